@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(toponav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Dependencies: Debian packages only (scripts/setup.sh installs them).
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
+include(cmake/Rosbag.cmake)
+
+set(TOPONAV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+
+# Layering. Each layer compiles against a generated include "view" that holds only the headers
+# it may use, so a wrong-direction include is a compile error, not a review comment.
+include(cmake/LayerView.cmake)
+toponav_layer_view(algorithms DIRS algorithms)
+toponav_layer_view(exec_core FILES_IN exec)
+toponav_layer_view(hal FILES_IN exec DIRS hal)
+toponav_layer_view(hal_interfaces FILES_IN exec FILES_IN hal)
+toponav_layer_view(tasks FILES_IN exec DIRS algorithms tasks FILES_IN hal)
+toponav_layer_view(app DIRS exec algorithms hal tasks)
+
+function(toponav_library name view)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${TOPONAV_VIEW_${view}})
+  target_compile_options(${name} PRIVATE ${TOPONAV_WARNINGS})
+endfunction()
+
+add_subdirectory(algorithms)
+add_subdirectory(exec)
+add_subdirectory(hal)
+add_subdirectory(tasks)
+add_subdirectory(exec/app)
+
+enable_testing()
+add_subdirectory(tests)

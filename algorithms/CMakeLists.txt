@@ -1,0 +1,6 @@
+# Pure algorithms: no I/O, no clock, no executive.
+toponav_library(toponav_algorithms algorithms
+  odometry/wheel_odometry.cc
+  safety/velocity_governor.cc
+)
+target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen)

@@ -1,0 +1,53 @@
+#include "algorithms/safety/velocity_governor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::algorithms {
+
+const char* ToString(StopReason reason) {
+  switch (reason) {
+    case StopReason::kNone:
+      return "none";
+    case StopReason::kHazard:
+      return "hazard";
+    case StopReason::kStaleCommand:
+      return "stale_command";
+    case StopReason::kStaleBase:
+      return "stale_base";
+    case StopReason::kInvalidCommand:
+      return "invalid_command";
+  }
+  return "unknown";
+}
+
+GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& previous,
+                              const GovernorLimits& limits, double dt_s) {
+  GovernorOutput out;
+  if (in.hazard) {
+    out.reason = StopReason::kHazard;
+    return out;  // zero now: a ramp would keep pushing into what we hit
+  }
+  if (in.base_age_s > limits.base_timeout_s) {
+    out.reason = StopReason::kStaleBase;
+    return out;  // the base cannot be trusted to obey a ramp it does not hear
+  }
+  double target_v = 0.0;
+  double target_w = 0.0;
+  if (!std::isfinite(in.cmd_v_mps) || !std::isfinite(in.cmd_omega_radps)) {
+    out.reason = StopReason::kInvalidCommand;
+  } else if (in.cmd_age_s > limits.cmd_timeout_s) {
+    out.reason = StopReason::kStaleCommand;
+  } else {
+    target_v = std::clamp(in.cmd_v_mps, -limits.max_speed_mps, limits.max_speed_mps);
+    target_w = std::clamp(in.cmd_omega_radps, -limits.max_yaw_rate_radps,
+                          limits.max_yaw_rate_radps);
+  }
+  const double dv = limits.max_accel_mps2 * dt_s;
+  const double dw = limits.max_yaw_accel_radps2 * dt_s;
+  out.v_mps = previous.v_mps + std::clamp(target_v - previous.v_mps, -dv, dv);
+  out.omega_radps = previous.omega_radps + std::clamp(target_w - previous.omega_radps, -dw, dw);
+  return out;
+}
+
+}  // namespace toponav::algorithms

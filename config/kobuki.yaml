@@ -1,0 +1,50 @@
+# toponav robot configuration: a TurtleBot Kobuki with two URG-04LX lasers and an
+# omnidirectional camera. Every key is optional (defaults shown); unknown keys, wrong types and
+# values out of range are refused at load (`toponav check-config config/kobuki.yaml`).
+
+executive:
+  frame_ms: 20            # minor frame; every task period is a multiple of it
+  budget_margin: 0.2      # fraction of each frame the task budgets must leave free
+  seed: 1                 # run seed: simulation noise and every task's generator derive from it
+  realtime:
+    sched_fifo: true      # ask for SCHED_FIFO on the robot (warned once when refused)
+    priority: 80
+    mlockall: true
+
+record:
+  chunk_kb: 64            # bag chunk size: a crash loses at most the chunk being written
+
+# Overrides of the built-in task table (see README), by task name. Keys: period_ms,
+# offset_ms, budget_us, criticality (critical|normal|background),
+# overload (run_late|skip_next|degrade).
+tasks:
+  base_rx: { budget_us: 400 }
+
+robot:
+  wheel_base_m: 0.230
+  wheel_radius_m: 0.035
+  ticks_per_rev: 2578.33
+  max_speed_mps: 0.7
+  max_yaw_rate_radps: 3.14159
+  max_accel_mps2: 0.5
+  max_yaw_accel_radps2: 3.5
+  use_gyro_heading: true  # heading from the gyro (as kobuki_ros), position from the wheels
+
+safety:
+  cmd_timeout_s: 0.6      # no fresh velocity command for this long: stop
+  base_timeout_s: 0.1     # no base feedback for this long: stop
+
+drive:                    # scripted drive of the main job (a rounded square)
+  speed_mps: 0.3
+  yaw_rate_radps: 0.8
+  straight_s: 4.0
+
+sim:
+  duration_s: 60
+  wheel_slip_stddev: 0.01
+  gyro_noise_stddev_dps: 0.1
+  gyro_bias_dps: 0.05
+
+devices:
+  base:
+    port: /dev/kobuki     # see scripts/60-toponav.rules for the stable name

@@ -1,0 +1,20 @@
+# The composition root: everything above the layers, and the one binary build/toponav.
+toponav_library(toponav_app app
+  bench_exec.cc
+  config.cc
+  config_reader.cc
+  robot_stack.cc
+  ros_messages.cc
+  session.cc
+  telemetry.cc
+)
+set_source_files_properties(ros_messages.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+target_link_libraries(toponav_app PUBLIC
+  toponav_tasks toponav_hal toponav_algorithms toponav_exec
+  yaml-cpp CLI11::CLI11 spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs)
+
+add_executable(toponav main.cc)
+target_include_directories(toponav PRIVATE ${TOPONAV_VIEW_app})
+target_compile_options(toponav PRIVATE ${TOPONAV_WARNINGS})
+target_link_libraries(toponav PRIVATE toponav_app)
+set_target_properties(toponav PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

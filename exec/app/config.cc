@@ -1,0 +1,122 @@
+#include "exec/app/config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "exec/app/config_reader.h"
+
+namespace toponav::app {
+namespace {
+
+void ReadTaskOverrides(ConfigReader& r, Config* c) {
+  for (const std::string& name : r.MapKeys("tasks")) {
+    exec::TaskSpec spec;
+    spec.name = name;
+    spec.period_ms = -1;  // -1: keep the built-in value
+    spec.offset_ms = -1;
+    spec.budget_us = -1;
+    const std::string k = "tasks." + name;
+    r.Int(k + ".period_ms", &spec.period_ms, 1, 600000);
+    r.Int(k + ".offset_ms", &spec.offset_ms, 0, 600000);
+    r.Int(k + ".budget_us", &spec.budget_us, 1, 10000000);
+    std::string criticality;
+    std::string overload;
+    r.String(k + ".criticality", &criticality);
+    r.String(k + ".overload", &overload);
+    // Encode "not given" as the name being absent from the text fields below.
+    spec.criticality = exec::Criticality::kNormal;
+    spec.overload = exec::OverloadPolicy::kRunLate;
+    if (!criticality.empty()) {
+      auto parsed = exec::ParseCriticality(criticality);
+      if (!parsed) r.Error(k + ".criticality", "must be one of critical, normal, background");
+      else spec.criticality = *parsed;
+    }
+    if (!overload.empty()) {
+      auto parsed = exec::ParseOverloadPolicy(overload);
+      if (!parsed) r.Error(k + ".overload", "must be one of run_late, skip_next, degrade");
+      else spec.overload = *parsed;
+    }
+    c->task_overrides[name] = spec;
+    c->task_override_text[name] = {criticality, overload};
+  }
+}
+
+}  // namespace
+
+exec::Status ParseConfig(const std::string& text, const std::string& name, Config* c) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return exec::Status::Error(name + ":" + std::to_string(e.mark.line + 1) +
+                               ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) return exec::Status::Error(name + ": the top level must be a map");
+  c->source = name;
+  c->text = text;
+  ConfigReader r(name, root);
+  r.Int("executive.frame_ms", &c->executive.frame_ms, 1, 1000);
+  r.Double("executive.budget_margin", &c->executive.budget_margin, 0.0, 0.9);
+  r.UInt64("executive.seed", &c->executive.seed);
+  r.Bool("executive.realtime.sched_fifo", &c->executive.sched_fifo);
+  r.Int("executive.realtime.priority", &c->executive.priority, 1, 99);
+  r.Bool("executive.realtime.mlockall", &c->executive.mlockall);
+  r.Int("record.chunk_kb", &c->record.chunk_kb, 1, 65536);
+  r.Double("robot.wheel_base_m", &c->robot.wheel_base_m, 0.05, 2.0);
+  r.Double("robot.wheel_radius_m", &c->robot.wheel_radius_m, 0.005, 0.5);
+  r.Double("robot.ticks_per_rev", &c->robot.ticks_per_rev, 1.0, 1e6);
+  r.Double("robot.max_speed_mps", &c->robot.max_speed_mps, 0.0, 2.0);
+  r.Double("robot.max_yaw_rate_radps", &c->robot.max_yaw_rate_radps, 0.0, 10.0);
+  r.Double("robot.max_accel_mps2", &c->robot.max_accel_mps2, 0.01, 10.0);
+  r.Double("robot.max_yaw_accel_radps2", &c->robot.max_yaw_accel_radps2, 0.01, 50.0);
+  r.Bool("robot.use_gyro_heading", &c->robot.use_gyro_heading);
+  r.Double("safety.cmd_timeout_s", &c->safety.cmd_timeout_s, 0.02, 10.0);
+  r.Double("safety.base_timeout_s", &c->safety.base_timeout_s, 0.02, 10.0);
+  r.Double("drive.speed_mps", &c->drive.speed_mps, 0.0, 2.0);
+  r.Double("drive.yaw_rate_radps", &c->drive.yaw_rate_radps, 0.0, 10.0);
+  r.Double("drive.straight_s", &c->drive.straight_s, 0.1, 3600.0);
+  r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
+  r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);
+  r.Double("sim.gyro_noise_stddev_dps", &c->sim.gyro_noise_stddev_dps, 0.0, 10.0);
+  r.Double("sim.gyro_bias_dps", &c->sim.gyro_bias_dps, -10.0, 10.0);
+  r.String("devices.base.port", &c->devices.base_port);
+  ReadTaskOverrides(r, c);
+  r.ReportUnknownKeys();
+  if (r.errors().empty()) return exec::Status::Ok();
+  std::string message;
+  for (const std::string& e : r.errors()) message += (message.empty() ? "" : "\n") + e;
+  return exec::Status::Error(message);
+}
+
+exec::Status LoadConfig(const std::string& path, Config* config) {
+  std::ifstream in(path);
+  if (!in) return exec::Status::Error(path + ": cannot read config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseConfig(text.str(), path, config);
+}
+
+exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table) {
+  for (const auto& [name, o] : config.task_overrides) {
+    exec::TaskSpec* row = nullptr;
+    for (exec::TaskSpec& t : *table) {
+      if (t.name == name) row = &t;
+    }
+    if (row == nullptr) {
+      std::string known;
+      for (const exec::TaskSpec& t : *table) known += (known.empty() ? "" : ", ") + t.name;
+      return exec::Status::Error(config.source + ": key 'tasks." + name +
+                                 "': no such task (tasks: " + known + ")");
+    }
+    if (o.period_ms >= 0) row->period_ms = o.period_ms;
+    if (o.offset_ms >= 0) row->offset_ms = o.offset_ms;
+    if (o.budget_us >= 0) row->budget_us = o.budget_us;
+    const auto& text = config.task_override_text.at(name);
+    if (!text.first.empty()) row->criticality = o.criticality;
+    if (!text.second.empty()) row->overload = o.overload;
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace toponav::app

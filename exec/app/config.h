@@ -1,0 +1,88 @@
+// The one typed configuration of toponav (config/kobuki.yaml), loaded with defaults and
+// validated: unknown keys, wrong types and out-of-range values are errors that name the file,
+// line and key (exit 2 at the command line).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "exec/status.h"
+#include "exec/task_table.h"
+
+namespace toponav::app {
+
+struct ExecutiveConfig {
+  int frame_ms = 20;
+  double budget_margin = 0.2;
+  uint64_t seed = 1;
+  bool sched_fifo = true;
+  int priority = 80;
+  bool mlockall = true;
+};
+
+struct RecordConfig {
+  int chunk_kb = 64;
+};
+
+struct RobotConfig {
+  double wheel_base_m = 0.230;
+  double wheel_radius_m = 0.035;
+  double ticks_per_rev = 2578.33;
+  double max_speed_mps = 0.7;
+  double max_yaw_rate_radps = 3.14159;
+  double max_accel_mps2 = 0.5;
+  double max_yaw_accel_radps2 = 3.5;
+  bool use_gyro_heading = true;
+};
+
+struct SafetyConfig {
+  double cmd_timeout_s = 0.6;
+  double base_timeout_s = 0.1;
+};
+
+// The scripted drive used as the main job until the navigation issue lands: a rounded square.
+struct DriveConfig {
+  double speed_mps = 0.3;
+  double yaw_rate_radps = 0.8;
+  double straight_s = 4.0;
+};
+
+struct SimConfig {
+  double duration_s = 60.0;
+  double wheel_slip_stddev = 0.01;     // relative speed noise per wheel
+  double gyro_noise_stddev_dps = 0.1;  // white noise on the rate
+  double gyro_bias_dps = 0.05;
+};
+
+struct DeviceConfig {
+  std::string base_port = "/dev/kobuki";
+};
+
+struct Config {
+  std::string source = "(defaults)";
+  std::string text;  // the YAML as read, recorded in the log's meta record
+  ExecutiveConfig executive;
+  RecordConfig record;
+  RobotConfig robot;
+  SafetyConfig safety;
+  DriveConfig drive;
+  SimConfig sim;
+  DeviceConfig devices;
+  // Per-task overrides of the built-in table, by task name.
+  // period/offset/budget of -1 keep the built-in value.
+  std::map<std::string, exec::TaskSpec> task_overrides;
+  // The criticality and overload texts as given ("" = keep the built-in value).
+  std::map<std::string, std::pair<std::string, std::string>> task_override_text;
+};
+
+// Loads `path`; on failure *error lists every problem found, one per line.
+exec::Status LoadConfig(const std::string& path, Config* config);
+// Parses YAML text (`name` is used in messages).
+exec::Status ParseConfig(const std::string& text, const std::string& name, Config* config);
+
+// The built-in task table with the config's overrides applied; unknown task names are errors.
+exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table);
+
+}  // namespace toponav::app

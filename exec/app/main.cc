@@ -1,0 +1,127 @@
+// toponav: the single composition root (design.md). Parses the command line, loads the config,
+// picks backends, builds the tasks and starts the schedule. Exit codes: 0 success, 1 the job
+// failed, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <spdlog/spdlog.h>
+
+#include "exec/app/bench_exec.h"
+#include "exec/app/config.h"
+#include "exec/app/robot_stack.h"
+#include "exec/app/session.h"
+#include "exec/task_table.h"
+
+namespace {
+
+using toponav::app::Config;
+
+// Loads --config if given, else the built-in defaults. Prints errors; false on failure.
+bool LoadOrDefault(const std::string& path, Config* config) {
+  if (path.empty()) return true;
+  toponav::exec::Status s = toponav::app::LoadConfig(path, config);
+  if (!s.ok()) std::cerr << s.message() << "\n";
+  return s.ok();
+}
+
+int CheckConfig(const std::string& path) {
+  Config config;
+  toponav::exec::Status s = toponav::app::LoadConfig(path, &config);
+  if (!s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  std::vector<toponav::exec::TaskSpec> table = toponav::app::DefaultTaskTable();
+  s = toponav::app::ApplyTaskOverrides(config, &table);
+  if (s.ok()) {
+    s = toponav::exec::CheckSchedulable(table, config.executive.frame_ms,
+                                        config.executive.budget_margin);
+  }
+  if (!s.ok()) {
+    std::cerr << path << ": " << s.message() << "\n";
+    return 2;
+  }
+  std::cout << path << ": ok\n" << toponav::exec::FormatTaskTable(table);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"toponav: robot executive and topological navigation for a TurtleBot Kobuki"};
+  app.require_subcommand(1);
+
+  std::string config_path;
+  std::string out_dir = "out";
+  double duration_s = -1.0;
+  bool record = false;
+
+  auto* run = app.add_subcommand("run", "run the robot (devices from the config)");
+  run->add_option("--config", config_path, "robot config YAML")->required();
+  run->add_option("--duration-s", duration_s, "stop after N seconds (default: until Ctrl-C)");
+  run->add_option("--out", out_dir, "output folder for summary.json, run.png, run.bag");
+  run->add_flag("--record", record, "record a ROS 1 bag (DIR/run.bag)");
+
+  auto* sim = app.add_subcommand("sim", "run the whole stack on the simulated robot");
+  sim->add_option("--config", config_path, "config YAML (default: built-in defaults)");
+  sim->add_option("--out", out_dir, "output folder for summary.json, run.png, run.bag");
+  sim->add_option("--duration-s", duration_s, "simulated seconds (default: sim.duration_s)");
+  sim->add_flag("--record", record, "record a ROS 1 bag (DIR/run.bag)");
+
+  std::string log_path;
+  bool verify = false;
+  auto* replay = app.add_subcommand("replay", "re-run the stack from a recorded log");
+  replay->add_option("log", log_path, "recorded run.bag")->required();
+  replay->add_flag("--verify", verify, "exit 1 unless every frame's channel hashes match");
+
+  auto* bench = app.add_subcommand("bench", "benchmarks (JSON with --json)");
+  bench->require_subcommand(1);
+  bool json = false;
+  toponav::app::BenchExecArgs bench_exec_args;
+  auto* bench_exec = bench->add_subcommand("exec", "executive: dispatch, wake-up, replay, memory");
+  bench_exec->add_flag("--json", json, "print one JSON document");
+  bench_exec->add_option("--wakeups", bench_exec_args.wakeups, "wake-ups per sleep method");
+  bench_exec->add_option("--replay-s", bench_exec_args.replay_s, "simulated seconds to replay");
+  bench_exec->add_option("--long-run-s", bench_exec_args.long_run_s,
+                         "simulated seconds of the memory run");
+
+  std::string check_path;
+  auto* check = app.add_subcommand("check-config", "validate a config file and its task table");
+  check->add_option("file", check_path, "config YAML")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  spdlog::set_pattern("[%l] %v");
+  if (check->parsed()) return CheckConfig(check_path);
+  if (replay->parsed()) {
+    toponav::app::ReplayArgs args;
+    args.log_path = log_path;
+    args.verify = verify;
+    return toponav::app::RunReplay(args).exit_code;
+  }
+  if (bench_exec->parsed()) {
+    const nlohmann::json result = toponav::app::BenchExec(bench_exec_args);
+    std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+    return 0;
+  }
+  Config config;
+  if (!LoadOrDefault(config_path, &config)) return 2;
+  if (sim->parsed()) {
+    toponav::app::SimArgs args;
+    args.config = config;
+    args.out_dir = out_dir;
+    args.duration_s = duration_s;
+    args.record = record;
+    return toponav::app::RunSim(args).exit_code;
+  }
+  toponav::app::RunArgs args;
+  args.config = config;
+  args.out_dir = out_dir;
+  args.duration_s = duration_s;
+  args.record = record;
+  return toponav::app::RunRobot(args).exit_code;
+}

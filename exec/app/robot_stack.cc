@@ -1,0 +1,75 @@
+#include "exec/app/robot_stack.h"
+
+#include <cmath>
+
+#include "tasks/base/base_rx_task.h"
+#include "tasks/base/base_tx_task.h"
+#include "tasks/drive/scripted_drive_task.h"
+#include "tasks/monitor/monitor_task.h"
+#include "tasks/safety/safety_task.h"
+
+namespace toponav::app {
+
+using exec::Criticality;
+using exec::OverloadPolicy;
+
+std::vector<exec::TaskSpec> DefaultTaskTable() {
+  // name, period_ms, offset_ms, budget_us, criticality, overload policy
+  return {
+      {"base_rx", 20, 0, 400, Criticality::kCritical, OverloadPolicy::kRunLate},
+      {"drive", 100, 20, 300, Criticality::kNormal, OverloadPolicy::kSkipNext},
+      {"safety", 20, 0, 200, Criticality::kCritical, OverloadPolicy::kRunLate},
+      {"monitor", 1000, 40, 300, Criticality::kBackground, OverloadPolicy::kSkipNext},
+      {"base_tx", 20, 0, 300, Criticality::kCritical, OverloadPolicy::kRunLate},
+  };
+}
+
+exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config) {
+  exec::ExecutiveOptions o;
+  o.frame_ms = config.executive.frame_ms;
+  o.budget_margin = config.executive.budget_margin;
+  o.seed = config.executive.seed;
+  return o;
+}
+
+exec::Status RobotStack::Build(const Config& config, exec::ByteStream* base_port,
+                               exec::Executive* executive) {
+  std::vector<exec::TaskSpec> table = DefaultTaskTable();
+  if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
+
+  base_ = std::make_unique<hal::kobuki::KobukiBase>(base_port);
+  const RobotConfig& r = config.robot;
+  algorithms::WheelOdometryParams odo;
+  odo.wheel_base_m = r.wheel_base_m;
+  odo.m_per_tick = 2.0 * M_PI * r.wheel_radius_m / r.ticks_per_rev;
+  odo.use_gyro_heading = r.use_gyro_heading;
+
+  algorithms::GovernorLimits limits;
+  limits.max_speed_mps = r.max_speed_mps;
+  limits.max_yaw_rate_radps = r.max_yaw_rate_radps;
+  limits.max_accel_mps2 = r.max_accel_mps2;
+  limits.max_yaw_accel_radps2 = r.max_yaw_accel_radps2;
+  limits.cmd_timeout_s = config.safety.cmd_timeout_s;
+  limits.base_timeout_s = config.safety.base_timeout_s;
+
+  tasks::ScriptedDriveParams drive;
+  drive.speed_mps = config.drive.speed_mps;
+  drive.yaw_rate_radps = config.drive.yaw_rate_radps;
+  drive.straight_s = config.drive.straight_s;
+
+  for (const exec::TaskSpec& spec : table) {
+    std::unique_ptr<exec::Task> task;
+    if (spec.name == "base_rx") task = std::make_unique<tasks::BaseRxTask>(base_.get(), odo);
+    if (spec.name == "drive") task = std::make_unique<tasks::ScriptedDriveTask>(drive);
+    if (spec.name == "safety") {
+      task = std::make_unique<tasks::SafetyTask>(limits, config.executive.frame_ms * 1e-3);
+    }
+    if (spec.name == "monitor") task = std::make_unique<tasks::MonitorTask>();
+    if (spec.name == "base_tx") task = std::make_unique<tasks::BaseTxTask>(base_.get());
+    executive->AddTask(spec, task.get());
+    tasks_.push_back(std::move(task));
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace toponav::app

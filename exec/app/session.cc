@@ -1,0 +1,379 @@
+#include "exec/app/session.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "exec/app/robot_stack.h"
+#include "exec/app/telemetry.h"
+#include "exec/clock.h"
+#include "exec/executive.h"
+#include "exec/recorder.h"
+#include "exec/replay.h"
+#include "hal/serial/serial_stream.h"
+#include "hal/sim/sim_kobuki.h"
+
+namespace toponav::app {
+namespace {
+
+constexpr size_t kMaxBaseBytesPerFrame = 1 << 16;
+std::atomic<bool> g_stop{false};
+
+void OnSignal(int /*signal*/) { g_stop.store(true); }
+
+hal::sim::SimKobukiParams SimParamsFrom(const Config& c) {
+  hal::sim::SimKobukiParams p;
+  p.max_speed_mps = c.robot.max_speed_mps;
+  p.max_yaw_rate_radps = c.robot.max_yaw_rate_radps;
+  p.max_accel_mps2 = c.robot.max_accel_mps2;
+  p.max_yaw_accel_radps2 = c.robot.max_yaw_accel_radps2;
+  p.wheel_base_m = c.robot.wheel_base_m;
+  p.wheel_radius_m = c.robot.wheel_radius_m;
+  p.ticks_per_rev = c.robot.ticks_per_rev;
+  p.wheel_slip_stddev = c.sim.wheel_slip_stddev;
+  p.gyro_noise_stddev_dps = c.sim.gyro_noise_stddev_dps;
+  p.gyro_bias_dps = c.sim.gyro_bias_dps;
+  p.frame_s = c.executive.frame_ms * 1e-3;
+  return p;
+}
+
+nlohmann::json MetaJson(const Config& config, const std::string& mode,
+                        const exec::Executive& executive) {
+  nlohmann::json channels = nlohmann::json::array();
+  for (const exec::ChannelBase* c : executive.bus().channels()) {
+    channels.push_back({{"name", c->name()}, {"producer", executive.bus().endpoints(c->name()).producer}});
+  }
+  return {{"toponav_version", "0.1.0"},
+          {"mode", mode},
+          {"config_source", config.source},
+          {"config_yaml", config.text},
+          {"seed", config.executive.seed},
+          {"frame_ms", config.executive.frame_ms},
+          {"channels", channels},
+          {"task_table", exec::StatsToJson(executive.table(), executive.task_stats())}};
+}
+
+nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
+                           double wall_s) {
+  const exec::FrameStats& f = executive.frame_stats();
+  return {{"mode", mode},
+          {"frames", f.frames},
+          {"missed_frames", f.missed_frames},
+          {"wall_s", wall_s},
+          {"run_hash", HashHex(executive.run_hash())},
+          {"lateness_us_p50", static_cast<double>(f.lateness_ns.Percentile(0.5)) / 1000.0},
+          {"lateness_us_p99", static_cast<double>(f.lateness_ns.Percentile(0.99)) / 1000.0},
+          {"lateness_us_max", static_cast<double>(f.lateness_ns.max()) / 1000.0},
+          {"tasks", exec::StatsToJson(executive.table(), executive.task_stats())}};
+}
+
+bool WriteJson(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  return static_cast<bool>(out);
+}
+
+void Progress(const char* what, double fraction) {
+  if (isatty(STDERR_FILENO) == 0) return;
+  std::fprintf(stderr, "\r%s %5.1f %%", what, 100.0 * fraction);
+  if (fraction >= 1.0) std::fprintf(stderr, "\n");
+}
+
+// Runs `frames` frames, showing progress on a terminal every 2 %.
+void RunWithProgress(exec::Executive* executive, int64_t frames, const char* what) {
+  const int64_t step = std::max<int64_t>(1, frames / 50);
+  for (int64_t done = 0; done < frames && !g_stop.load();) {
+    const int64_t n = std::min(step, frames - done);
+    executive->Run(n, &g_stop);
+    done += n;
+    Progress(what, static_cast<double>(done) / static_cast<double>(frames));
+  }
+}
+
+}  // namespace
+
+std::string HashHex(uint64_t hash) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+long PeakRssKb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+SessionResult RunSim(const SimArgs& args) {
+  SessionResult result;
+  const Config& config = args.config;
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  if (ec) {
+    spdlog::error("{}: cannot create output folder: {}", args.out_dir, ec.message());
+    result.exit_code = 2;
+    return result;
+  }
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  hal::sim::SimKobuki sim(SimParamsFrom(config),
+                          exec::Rng::DeriveSeed(config.executive.seed, "sim_base"), {});
+  executive.SetEnvironment(&sim);
+
+  std::unique_ptr<exec::Recorder> recorder;
+  exec::ByteStream* base_port = sim.driver_port();
+  const std::string bag_path = args.out_dir + "/run.bag";
+  if (args.record) {
+    exec::Status s = exec::Status::Ok();
+    recorder = exec::Recorder::Open(bag_path, config.record.chunk_kb, &s);
+    if (!recorder) {
+      spdlog::error("{}", s.message());
+      result.exit_code = 2;
+      return result;
+    }
+    base_port = recorder->Tap("base", base_port, kMaxBaseBytesPerFrame);
+  }
+  RobotStack stack;
+  if (exec::Status s = stack.Build(config, base_port, &executive); !s.ok()) {
+    spdlog::error("{}", s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  if (exec::Status s = executive.Start(); !s.ok()) {
+    spdlog::error("{}: {}", config.source, s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  const double duration_s = args.duration_s > 0 ? args.duration_s : config.sim.duration_s;
+  const int frame_ms = config.executive.frame_ms;
+  const auto frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / frame_ms));
+  const int every = std::max(1, 100 / frame_ms);
+  Telemetry telemetry(executive.bus(), recorder.get(), &sim, every,
+                      static_cast<size_t>(frames / every + 2));
+  executive.AddObserver(&telemetry);
+  if (recorder) {
+    executive.AddObserver(recorder.get());
+    recorder->WriteMeta(MetaJson(config, "sim", executive).dump());
+  }
+  if (!args.quiet) std::cout << exec::FormatTaskTable(executive.table()) << "\n";
+
+  const exec::Duration t0 = exec::MonotonicNow();
+  RunWithProgress(&executive, frames, "sim");
+  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  result.frames = executive.frame_stats().frames;
+  result.run_hash = HashHex(executive.run_hash());
+
+  nlohmann::json summary = SummaryJson(executive, "sim", result.wall_s);
+  summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
+  summary["seed"] = config.executive.seed;
+  summary["config"] = config.source;
+  const auto& track = telemetry.track();
+  if (!track.empty()) {
+    summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
+    summary["truth_final"] = {{"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m},
+                              {"yaw_rad", sim.pose().yaw_rad}};
+  }
+  summary["safety_stop_frames"] = telemetry.stop_frames();
+  result.peak_rss_kb = PeakRssKb();
+  summary["peak_rss_kb"] = result.peak_rss_kb;
+  if (recorder) {
+    recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));
+    summary["log"] = bag_path;
+    if (!recorder->status().ok()) {
+      summary["log_error"] = recorder->status().message();
+      spdlog::error("{}", recorder->status().message());
+      result.exit_code = 1;
+    }
+  }
+  std::string error;
+  if (!WriteTrackPng(args.out_dir + "/run.png", track,
+                     "toponav sim: scripted drive, " + std::to_string(result.frames) + " frames",
+                     &error)) {
+    spdlog::warn("{}", error);
+  }
+  if (!WriteJson(args.out_dir + "/summary.json", summary)) {
+    spdlog::error("{}/summary.json: cannot write", args.out_dir);
+    result.exit_code = 1;
+  }
+  if (!args.quiet) {
+    std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
+                                        executive.frame_stats());
+    std::cout << "run_hash " << result.run_hash << "\n";
+    std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
+              << (recorder ? ", " + bag_path : std::string()) << "\n";
+  }
+  return result;
+}
+
+SessionResult RunReplay(const ReplayArgs& args) {
+  SessionResult result;
+  std::ostream null_stream(nullptr);
+  std::ostream& out = args.quiet ? null_stream : std::cout;
+  exec::ReplaySource source;
+  if (exec::Status s = source.Open(args.log_path); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  nlohmann::json meta = nlohmann::json::parse(source.meta_json(), nullptr, false);
+  if (meta.is_discarded() || !meta.contains("config_yaml") || !meta["config_yaml"].is_string()) {
+    std::cerr << args.log_path << ": meta record holds no recorded config\n";
+    result.exit_code = 2;
+    return result;
+  }
+  Config config;
+  if (exec::Status s = ParseConfig(meta["config_yaml"].get<std::string>(),
+                                   args.log_path + " (recorded config)", &config);
+      !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  executive.SetEnvironment(&source);
+  RobotStack stack;
+  if (exec::Status s = stack.Build(config, source.Stream("base"), &executive); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  if (exec::Status s = executive.Start(); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  exec::ReplayVerifier verifier(&source, &executive.bus());
+  executive.AddObserver(&verifier);
+  const exec::Duration t0 = exec::MonotonicNow();
+  int64_t shown = 0;
+  while (source.LoadNextFrame()) {
+    executive.RunFrame();
+    if (args.verify && !verifier.first_difference().empty()) break;
+    if (++shown % 500 == 0) Progress("replay", source.progress());
+  }
+  Progress("replay", 1.0);
+  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  result.frames = executive.frame_stats().frames;
+  result.run_hash = HashHex(executive.run_hash());
+  {
+    out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
+              << (result.wall_s > 0
+                      ? static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3 /
+                            result.wall_s
+                      : 0.0)
+              << "x real time)\n";
+  }
+  if (args.verify && !verifier.first_difference().empty()) {
+    out << "replay differs from the log at " << verifier.first_difference() << "\n";
+    result.exit_code = 1;
+    return result;
+  }
+  if (!source.status().ok()) {
+    std::cerr << source.status().message() << " (" << verifier.frames_verified()
+              << " frames verified before it)\n";
+    result.exit_code = 2;
+    return result;
+  }
+  if (args.verify) {
+    std::optional<std::string> summary = source.summary_json();
+    if (summary) {
+      nlohmann::json s = nlohmann::json::parse(*summary, nullptr, false);
+      if (!s.is_discarded() && s.contains("run_hash") && s["run_hash"] != result.run_hash) {
+        out << "replay run_hash " << result.run_hash << " differs from the recorded "
+                  << s["run_hash"] << "\n";
+        result.exit_code = 1;
+        return result;
+      }
+    }
+    out << "verified " << verifier.frames_verified() << " frames: every channel hash matches\n";
+  }
+  out << "run_hash " << result.run_hash << "\n";
+  return result;
+}
+
+SessionResult RunRobot(const RunArgs& args) {
+  SessionResult result;
+  const Config& config = args.config;
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  hal::SerialStream serial(config.devices.base_port, LibSerial::BaudRate::BAUD_115200);
+  std::string error;
+  if (!serial.Open(&error)) {
+    spdlog::error("base: {} (devices.base.port in {})", error, config.source);
+    result.exit_code = 2;
+    return result;
+  }
+  const std::string refused =
+      config.executive.sched_fifo
+          ? exec::RequestRealtime(config.executive.priority, config.executive.mlockall)
+          : std::string("real-time scheduling disabled in the config");
+  if (!refused.empty()) spdlog::warn("running without real-time guarantees: {}", refused);
+
+  exec::MonotonicClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  std::unique_ptr<exec::Recorder> recorder;
+  exec::ByteStream* base_port = &serial;
+  if (args.record) {
+    exec::Status s = exec::Status::Ok();
+    recorder = exec::Recorder::Open(args.out_dir + "/run.bag", config.record.chunk_kb, &s);
+    if (!recorder) {
+      spdlog::error("{}", s.message());
+      result.exit_code = 2;
+      return result;
+    }
+    base_port = recorder->Tap("base", base_port, kMaxBaseBytesPerFrame);
+  }
+  RobotStack stack;
+  if (exec::Status s = stack.Build(config, base_port, &executive); !s.ok()) {
+    spdlog::error("{}", s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  if (exec::Status s = executive.Start(); !s.ok()) {
+    spdlog::error("{}: {}", config.source, s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  Telemetry telemetry(executive.bus(), recorder.get(), nullptr, 5, 1 << 16);
+  executive.AddObserver(&telemetry);
+  if (recorder) {
+    executive.AddObserver(recorder.get());
+    recorder->WriteMeta(MetaJson(config, "robot", executive).dump());
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  std::cout << exec::FormatTaskTable(executive.table()) << "\n";
+  const int64_t frames =
+      args.duration_s > 0
+          ? static_cast<int64_t>(args.duration_s * 1000.0 / config.executive.frame_ms)
+          : INT64_MAX;
+  const exec::Duration t0 = exec::MonotonicNow();
+  executive.Run(frames, &g_stop);
+  // Safe stop: whatever ended the run, the base gets a zero velocity.
+  stack.base()->SendVelocity(0.0, 0.0);
+  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  result.frames = executive.frame_stats().frames;
+  nlohmann::json summary = SummaryJson(executive, "robot", result.wall_s);
+  summary["duration_s"] = static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3;
+  summary["realtime_refused"] = refused;
+  if (recorder) recorder->Close(summary.dump(), exec::Milliseconds(result.frames * config.executive.frame_ms));
+  WriteJson(args.out_dir + "/summary.json", summary);
+  WriteTrackPng(args.out_dir + "/run.png", telemetry.track(), "toponav run", &error);
+  std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
+                                      executive.frame_stats());
+  return result;
+}
+
+}  // namespace toponav::app

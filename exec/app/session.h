@@ -1,0 +1,50 @@
+// The three ways toponav runs the same stack: on the robot, in simulation, and in replay of a
+// recorded log. Each returns the process exit code: 0 success, 1 the job failed, 2 bad input.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "exec/app/config.h"
+
+namespace toponav::app {
+
+struct SimArgs {
+  Config config;
+  std::string out_dir = "out";
+  double duration_s = -1.0;  // < 0: config sim.duration_s
+  bool record = false;
+  bool quiet = false;        // no table on stdout (benchmarks)
+};
+
+struct RunArgs {
+  Config config;
+  std::string out_dir = "out";
+  double duration_s = -1.0;  // < 0: until SIGINT/SIGTERM
+  bool record = false;
+};
+
+struct ReplayArgs {
+  std::string log_path;
+  bool verify = false;
+  bool quiet = false;
+};
+
+// Results other tools and benchmarks use.
+struct SessionResult {
+  int exit_code = 0;
+  int64_t frames = 0;
+  std::string run_hash;
+  double wall_s = 0.0;
+  long peak_rss_kb = 0;
+};
+
+SessionResult RunSim(const SimArgs& args);
+SessionResult RunRobot(const RunArgs& args);
+SessionResult RunReplay(const ReplayArgs& args);
+
+std::string HashHex(uint64_t hash);
+long PeakRssKb();
+
+}  // namespace toponav::app

@@ -1,0 +1,9 @@
+# Device interfaces and backends. Interfaces (hal/*.h) are visible to tasks; backends only to
+# the composition root (exec/app).
+toponav_library(toponav_hal hal
+  kobuki/kobuki_base.cc
+  kobuki/kobuki_protocol.cc
+  serial/serial_stream.cc
+  sim/sim_kobuki.cc
+)
+target_link_libraries(toponav_hal PUBLIC toponav_exec PkgConfig::LIBSERIAL)

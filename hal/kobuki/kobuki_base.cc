@@ -1,0 +1,43 @@
+#include "hal/kobuki/kobuki_base.h"
+
+namespace toponav::hal::kobuki {
+
+bool KobukiBase::Poll(BaseFeedback* latest) {
+  // Bounded: at most 8 reads (4 KB, 50 frames) per poll.
+  for (int i = 0; i < 8; ++i) {
+    const size_t n = port_->Read(read_buf_);
+    if (n == 0) break;
+    parser_.Push({read_buf_.data(), n});
+  }
+  bool got = false;
+  while (true) {
+    const FrameParser::Event event = parser_.Next();
+    if (event == FrameParser::Event::kNone) break;
+    if (event == FrameParser::Event::kChecksumError || event == FrameParser::Event::kLengthError) {
+      ++health_.checksum_errors;
+      continue;
+    }
+    if (!DecodeFeedback(parser_.payload(), &feedback_) || !feedback_.has_basic) {
+      ++health_.malformed;
+      continue;
+    }
+    *latest = feedback_.base;
+    ++health_.frames_ok;
+    got = true;
+  }
+  if (got) {
+    empty_polls_ = 0;
+    health_.connected = true;
+  } else if (++empty_polls_ == kPollsUntilTimeout) {
+    ++health_.timeouts;
+    health_.connected = false;
+  }
+  return got;
+}
+
+bool KobukiBase::SendVelocity(double v_mps, double omega_radps) {
+  const size_t n = EncodeBaseControl(ToBaseControl(v_mps, omega_radps), write_buf_);
+  return port_->Write({write_buf_.data(), n});
+}
+
+}  // namespace toponav::hal::kobuki

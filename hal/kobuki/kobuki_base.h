@@ -1,0 +1,37 @@
+// The Kobuki backend of hal::Base over any byte stream: a serial port (libserial), a
+// pseudo-terminal, the simulated base's in-memory pipe, or a replayed log. Reads are bounded and
+// never block; partial frames stay in the parser between polls.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "exec/byte_stream.h"
+#include "hal/base.h"
+#include "hal/kobuki/kobuki_protocol.h"
+
+namespace toponav::hal::kobuki {
+
+class KobukiBase final : public Base {
+ public:
+  // With no valid frame in this many consecutive polls the base counts as disconnected
+  // (5 polls at 50 Hz = kobuki_core's 0.1 s).
+  static constexpr int kPollsUntilTimeout = 5;
+
+  explicit KobukiBase(exec::ByteStream* port) : port_(port) {}
+
+  bool Poll(BaseFeedback* latest) override;
+  bool SendVelocity(double v_mps, double omega_radps) override;
+  BaseHealth health() const override { return health_; }
+
+ private:
+  exec::ByteStream* port_;
+  FrameParser parser_;
+  Feedback feedback_;
+  BaseHealth health_;
+  int empty_polls_ = 0;
+  std::array<uint8_t, 512> read_buf_{};
+  std::array<uint8_t, kMaxFrameBytes> write_buf_{};
+};
+
+}  // namespace toponav::hal::kobuki

@@ -1,0 +1,84 @@
+#include "hal/serial/serial_stream.h"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+namespace toponav::hal {
+
+SerialStream::SerialStream(std::string device, LibSerial::BaudRate baud,
+                           int reopen_interval_polls)
+    : device_(std::move(device)), baud_(baud), reopen_interval_polls_(reopen_interval_polls) {}
+
+SerialStream::~SerialStream() { Drop(); }
+
+bool SerialStream::Open(std::string* error) {
+  try {
+    auto port = std::make_unique<LibSerial::SerialPort>();
+    port->Open(device_);
+    port->SetBaudRate(baud_);
+    port->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
+    port->SetParity(LibSerial::Parity::PARITY_NONE);
+    port->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
+    port->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+    fd_ = port->GetFileDescriptor();
+    port_ = std::move(port);
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = device_ + ": " + e.what();
+    fd_ = -1;
+    return false;
+  }
+  return true;
+}
+
+void SerialStream::Drop() {
+  if (port_) {
+    try {
+      port_->Close();
+    } catch (const std::exception&) {
+      // The device is already gone; nothing more to release.
+    }
+  }
+  port_.reset();
+  fd_ = -1;
+  polls_since_drop_ = 0;
+}
+
+size_t SerialStream::Read(std::span<uint8_t> out) {
+  if (fd_ < 0) {
+    if (++polls_since_drop_ < reopen_interval_polls_) return 0;
+    polls_since_drop_ = 0;
+    if (!Open(nullptr)) return 0;
+    ++reconnects_;
+  }
+  pollfd p{fd_, POLLIN, 0};
+  const int ready = poll(&p, 1, 0);
+  if (ready <= 0) return 0;
+  if ((p.revents & (POLLERR | POLLHUP | POLLNVAL)) != 0 && (p.revents & POLLIN) == 0) {
+    Drop();
+    return 0;
+  }
+  const ssize_t n = ::read(fd_, out.data(), out.size());
+  if (n < 0) {
+    if (errno != EAGAIN && errno != EINTR) Drop();
+    return 0;
+  }
+  if (n == 0) {
+    Drop();  // end of file on a tty: the device went away
+    return 0;
+  }
+  return static_cast<size_t>(n);
+}
+
+bool SerialStream::Write(std::span<const uint8_t> bytes) {
+  if (fd_ < 0) return false;
+  const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+  if (n < 0 && errno != EAGAIN) {
+    Drop();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace toponav::hal

@@ -1,0 +1,10 @@
+# Fixed-rate tasks: adapt HAL data to algorithm types and back. They see the executive core,
+# the algorithms and the HAL interfaces, never a HAL backend.
+toponav_library(toponav_tasks tasks
+  base/base_rx_task.cc
+  base/base_tx_task.cc
+  drive/scripted_drive_task.cc
+  monitor/monitor_task.cc
+  safety/safety_task.cc
+)
+target_link_libraries(toponav_tasks PUBLIC toponav_algorithms toponav_exec)

@@ -1,0 +1,89 @@
+// The channel message types of the robot stack: fixed-size, hashed field by field.
+#pragma once
+
+#include <cstdint>
+
+#include "exec/hash.h"
+
+namespace toponav::tasks {
+
+// base_rx -> safety, monitor: the base's discrete state and link health.
+struct BaseStateMsg {
+  uint8_t bumper = 0;
+  uint8_t wheel_drop = 0;
+  uint8_t cliff = 0;
+  uint8_t buttons = 0;
+  uint8_t charger = 0;
+  double battery_v = 0.0;
+  uint64_t frames_ok = 0;
+  uint64_t checksum_errors = 0;
+  bool connected = false;
+
+  bool hazard() const { return bumper != 0 || wheel_drop != 0 || cliff != 0; }
+  void HashInto(exec::Hasher& h) const {
+    h.Add(bumper);
+    h.Add(wheel_drop);
+    h.Add(cliff);
+    h.Add(buttons);
+    h.Add(charger);
+    h.Add(battery_v);
+    h.Add(frames_ok);
+    h.Add(checksum_errors);
+    h.Add(connected);
+  }
+};
+
+// base_rx -> everyone: wheel (+ gyro) odometry in the odom frame.
+struct OdometryMsg {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(x_m);
+    h.Add(y_m);
+    h.Add(yaw_rad);
+    h.Add(v_mps);
+    h.Add(omega_radps);
+  }
+};
+
+// controller -> safety ("cmd_vel") and safety -> base_tx ("safe_cmd").
+struct VelocityMsg {
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+  uint8_t stop_reason = 0;  // algorithms::StopReason on safe_cmd, 0 on cmd_vel
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(v_mps);
+    h.Add(omega_radps);
+    h.Add(stop_reason);
+  }
+};
+
+// monitor -> telemetry: slow health summary.
+struct HealthMsg {
+  double battery_percent = 0.0;
+  uint64_t base_frames_ok = 0;
+  uint64_t base_checksum_errors = 0;
+  double distance_m = 0.0;
+  bool low_battery = false;
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(battery_percent);
+    h.Add(base_frames_ok);
+    h.Add(base_checksum_errors);
+    h.Add(distance_m);
+    h.Add(low_battery);
+  }
+};
+
+inline constexpr const char* kChannelBaseState = "base_state";
+inline constexpr const char* kChannelOdom = "odom";
+inline constexpr const char* kChannelCmdVel = "cmd_vel";
+inline constexpr const char* kChannelSafeCmd = "safe_cmd";
+inline constexpr const char* kChannelHealth = "health";
+
+}  // namespace toponav::tasks
