@@ -37,7 +37,36 @@ class ReplaySource::Stream_ final : public ByteStream {
   size_t cursor_ = 0;
 };
 
-ReplaySource::ReplaySource() = default;
+ReplaySource::ReplaySource() {
+  expected_types_[log::kTopicMeta] = log::RunInfo::kType;
+  expected_types_[log::kTopicSummary] = log::RunInfo::kType;
+  expected_types_[log::kTopicFrame] = log::FrameHashes::kType;
+}
+
+void ReplaySource::ExpectTopic(const std::string& topic, const RosMessageType& type) {
+  expected_types_[topic] = type;
+}
+
+bool ReplaySource::CheckType(const BagMessage& msg) {
+  const std::string device_prefix = log::kTopicDevicePrefix;
+  const RosMessageType* type = nullptr;
+  if (auto it = expected_types_.find(msg.topic); it != expected_types_.end()) {
+    type = &it->second;
+  } else if (msg.topic.rfind(device_prefix, 0) == 0) {
+    type = &log::DeviceBytes::kType;
+  }
+  if (type == nullptr) {
+    Corrupt(msg.offset, "unexpected topic '" + msg.topic + "'");
+    return false;
+  }
+  const BagConnection& c = *msg.connection;
+  if (c.datatype != type->datatype || c.md5sum != type->md5sum ||
+      c.definition != type->definition) {
+    Corrupt(msg.offset, "topic '" + msg.topic + "' has the wrong message type");
+    return false;
+  }
+  return true;
+}
 ReplaySource::~ReplaySource() = default;
 
 Status ReplaySource::Open(const std::string& path) {
@@ -49,7 +78,7 @@ Status ReplaySource::Open(const std::string& path) {
   }
   log::RunInfo info;
   RosCursor c(msg.data.data(), msg.data.size());
-  if (msg.topic != log::kTopicMeta || !info.Parse(&c)) {
+  if (msg.topic != log::kTopicMeta || !CheckType(msg) || !info.Parse(&c)) {
     return Status::Error(path + ": corrupt log at byte offset " + std::to_string(msg.offset) +
                          ": first record is not a valid " + log::kTopicMeta);
   }
@@ -85,6 +114,7 @@ bool ReplaySource::LoadNextFrame() {
   BagMessage msg;
   const std::string device_prefix = log::kTopicDevicePrefix;
   while (reader_.Next(&msg)) {
+    if (!CheckType(msg)) return false;
     RosCursor c(msg.data.data(), msg.data.size());
     if (msg.topic == log::kTopicFrame) {
       log::FrameHashes fh;

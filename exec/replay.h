@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "exec/bag_reader.h"
+#include "exec/bag_writer.h"
 #include "exec/byte_stream.h"
 #include "exec/executive.h"
 #include "exec/hash.h"
@@ -32,6 +33,9 @@ class ReplaySource final : public Environment {
 
   // The stream that replays what the driver of `name` read. Create all before the first frame.
   ByteStream* Stream(const std::string& name);
+  // Declares a telemetry topic the log may hold. Any other topic, or a known topic whose type,
+  // md5sum or definition differ from the declared one, is corruption.
+  void ExpectTopic(const std::string& topic, const RosMessageType& type);
 
   // Reads the next frame's records. False at the end of the log or on corruption (status()).
   bool LoadNextFrame();
@@ -51,11 +55,13 @@ class ReplaySource final : public Environment {
  private:
   class Stream_;
   void Corrupt(uint64_t offset, const std::string& what);
+  bool CheckType(const BagMessage& msg);
 
   BagReader reader_;
   std::string meta_json_;
   std::optional<std::string> summary_json_;
   std::map<std::string, std::unique_ptr<Stream_>> streams_;
+  std::map<std::string, RosMessageType> expected_types_;
   struct Pending {
     std::string stream;
     std::vector<uint32_t> reads;

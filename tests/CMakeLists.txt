@@ -1,1 +1,46 @@
-# placeholder
+# Unit tests mirror the source tree; integration tests run the stack end to end.
+add_library(toponav_test_support STATIC support/alloc_counter.cc)
+target_include_directories(toponav_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+
+function(toponav_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${TOPONAV_VIEW_app} ${CMAKE_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${TOPONAV_WARNINGS})
+  target_compile_definitions(${name} PRIVATE TOPONAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE toponav_app toponav_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+include(GoogleTest)
+toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_table_test.cc)
+toponav_test(hal_test hal/kobuki_protocol_test.cc)
+toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc)
+toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
+toponav_test(app_test app/config_test.cc app/record_replay_test.cc)
+
+# Layering: a wrong-direction include must not build (WILL_FAIL), the control must.
+function(toponav_layering_test name view file expect_fail)
+  add_test(NAME layering.${name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${TOPONAV_VIEW_${view}}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layering/${file})
+  set_tests_properties(layering.${name} PROPERTIES WILL_FAIL ${expect_fail})
+endfunction()
+toponav_layering_test(algorithms_cannot_include_exec algorithms algorithms_includes_exec.cc TRUE)
+toponav_layering_test(tasks_cannot_include_hal_backend tasks tasks_includes_hal_backend.cc TRUE)
+toponav_layering_test(exec_cannot_include_tasks exec_core exec_includes_tasks.cc TRUE)
+toponav_layering_test(tasks_may_include_their_layers tasks tasks_includes_allowed.cc FALSE)
+
+# The command line: contracts other tools rely on.
+set(TOPONAV_BIN $<TARGET_FILE:toponav>)
+add_test(NAME cli.help COMMAND ${TOPONAV_BIN} sim --help)
+add_test(NAME cli.check_config_ok COMMAND ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml)
+add_test(NAME cli.check_config_bad_exits_2
+         COMMAND sh -c "printf 'robot:\\n  max_speed_mps: 9\\n' > bad.yaml; ${TOPONAV_BIN} check-config bad.yaml; test $? -eq 2")
+add_test(NAME cli.over_budget_table_exits_2
+         COMMAND sh -c "printf 'tasks:\\n  safety: {budget_us: 15900}\\n' > over.yaml; ${TOPONAV_BIN} sim --config over.yaml --out o 2>err.txt; rc=$?; grep -q 'frame 0' err.txt && grep -q safety err.txt && test $rc -eq 2")
+add_test(NAME cli.sim_record_replay_verify
+         COMMAND sh -c "${TOPONAV_BIN} sim --out cli_sim --duration-s 5 --record >/dev/null && ${TOPONAV_BIN} replay cli_sim/run.bag --verify | grep -q '^run_hash '")
+add_test(NAME cli.unknown_option_exits_2
+         COMMAND sh -c "${TOPONAV_BIN} sim --no-such-flag; test $? -eq 2")
+set_tests_properties(cli.check_config_bad_exits_2 cli.over_budget_table_exits_2
+  cli.sim_record_replay_verify cli.unknown_option_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -3,6 +3,7 @@
 // failed, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "exec/app/bench_exec.h"
@@ -95,6 +96,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  // Diagnostics go to stderr; stdout carries tables and JSON for other tools.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("toponav"));
   spdlog::set_pattern("[%l] %v");
   if (check->parsed()) return CheckConfig(check_path);
   if (replay->parsed()) {

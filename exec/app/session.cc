@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "exec/app/robot_stack.h"
+#include "exec/app/ros_messages.h"
 #include "exec/app/telemetry.h"
 #include "exec/clock.h"
 #include "exec/executive.h"
@@ -238,6 +239,9 @@ SessionResult RunReplay(const ReplayArgs& args) {
     result.exit_code = 2;
     return result;
   }
+  source.ExpectTopic("/odom", OdometryType());
+  source.ExpectTopic("/tf", TfType());
+  source.ExpectTopic("/cmd_vel", TwistType());
   exec::VirtualClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);

@@ -50,6 +50,9 @@ class SimKobuki final : public exec::Environment {
   const SimPose& pose() const { return pose_; }
   double v_mps() const { return v_; }
   double omega_radps() const { return omega_; }
+  // The velocity the last BaseControl command asked for.
+  double commanded_v_mps() const { return target_v_; }
+  double commanded_omega_radps() const { return target_omega_; }
   // Bumper bits to report from the next frame on (scripted contact).
   void set_bumper(uint8_t bits) { bumper_ = bits; }
 

@@ -1,0 +1,77 @@
+#include "exec/app/config.h"
+
+#include <gtest/gtest.h>
+
+#include "exec/app/robot_stack.h"
+
+namespace toponav::app {
+namespace {
+
+TEST(ConfigTest, EmptyTextGivesDefaults) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("", "t.yaml", &c).ok());
+  EXPECT_EQ(c.executive.frame_ms, 20);
+  EXPECT_DOUBLE_EQ(c.robot.wheel_base_m, 0.230);
+}
+
+TEST(ConfigTest, ReadsValues) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("executive: {seed: 7}\nrobot:\n  max_speed_mps: 0.5\n", "t.yaml", &c).ok());
+  EXPECT_EQ(c.executive.seed, 7U);
+  EXPECT_DOUBLE_EQ(c.robot.max_speed_mps, 0.5);
+}
+
+TEST(ConfigTest, UnknownKeyNamesKeyAndLine) {
+  Config c;
+  const exec::Status s = ParseConfig("robot:\n  max_sped_mps: 0.5\n", "t.yaml", &c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("t.yaml:2"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("robot.max_sped_mps"), std::string::npos) << s.message();
+}
+
+TEST(ConfigTest, OutOfRangeNamesTheRange) {
+  Config c;
+  const exec::Status s = ParseConfig("safety:\n  cmd_timeout_s: 99\n", "t.yaml", &c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("safety.cmd_timeout_s"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("[0.02, 10]"), std::string::npos) << s.message();
+}
+
+TEST(ConfigTest, WrongTypeAndSyntaxError) {
+  Config c;
+  EXPECT_FALSE(ParseConfig("executive:\n  frame_ms: fast\n", "t.yaml", &c).ok());
+  EXPECT_FALSE(ParseConfig("executive:\n  seed: -3\n", "t.yaml", &c).ok());
+  const exec::Status s = ParseConfig("a: [1, 2\n", "t.yaml", &c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("syntax"), std::string::npos) << s.message();
+}
+
+TEST(ConfigTest, TaskOverridesApplyAndUnknownTaskIsRefused) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("tasks:\n  drive: {budget_us: 777, overload: degrade}\n", "t.yaml", &c).ok());
+  std::vector<exec::TaskSpec> table = DefaultTaskTable();
+  ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
+  for (const exec::TaskSpec& t : table) {
+    if (t.name == "drive") {
+      EXPECT_EQ(t.budget_us, 777);
+      EXPECT_EQ(t.overload, exec::OverloadPolicy::kDegrade);
+      EXPECT_EQ(t.period_ms, 100);  // unchanged
+    }
+  }
+  Config bad;
+  ASSERT_TRUE(ParseConfig("tasks:\n  plannr: {budget_us: 1}\n", "t.yaml", &bad).ok());
+  const exec::Status s = ApplyTaskOverrides(bad, &table);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("plannr"), std::string::npos);
+  Config enum_bad;
+  EXPECT_FALSE(ParseConfig("tasks:\n  drive: {criticality: urgent}\n", "t.yaml", &enum_bad).ok());
+}
+
+TEST(ConfigTest, ShippedConfigLoads) {
+  Config c;
+  const exec::Status s = LoadConfig(TOPONAV_SOURCE_DIR "/config/kobuki.yaml", &c);
+  EXPECT_TRUE(s.ok()) << s.message();
+}
+
+}  // namespace
+}  // namespace toponav::app

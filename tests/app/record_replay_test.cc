@@ -1,0 +1,148 @@
+// End-to-end: simulate, record, replay bit for bit; corrupt and truncated logs are reported.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "exec/app/session.h"
+
+namespace toponav::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("toponav_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+SessionResult Sim(const fs::path& dir, double seconds, bool record, uint64_t seed = 1) {
+  SimArgs args;
+  args.out_dir = dir.string();
+  args.duration_s = seconds;
+  args.record = record;
+  args.quiet = true;
+  args.config.executive.seed = seed;
+  args.config.text = "executive:\n  seed: " + std::to_string(seed) + "\n";
+  return RunSim(args);
+}
+
+SessionResult Replay(const fs::path& bag) {
+  ReplayArgs args;
+  args.log_path = bag.string();
+  args.verify = true;
+  args.quiet = true;
+  return RunReplay(args);
+}
+
+std::vector<char> ReadAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteAll(const fs::path& p, const std::vector<char>& bytes) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+TEST(RecordReplayTest, SameInputsGiveSameRunHash) {
+  const SessionResult a = Sim(TempDir("a"), 10.0, false);
+  const SessionResult b = Sim(TempDir("b"), 10.0, false);
+  const SessionResult c = Sim(TempDir("c"), 10.0, false, /*seed=*/2);
+  ASSERT_EQ(a.exit_code, 0);
+  EXPECT_EQ(a.frames, 500);
+  EXPECT_EQ(a.run_hash, b.run_hash);
+  EXPECT_NE(a.run_hash, c.run_hash);
+}
+
+TEST(RecordReplayTest, SummaryHasTheContractKeys) {
+  const fs::path dir = TempDir("summary");
+  ASSERT_EQ(Sim(dir, 2.0, true).exit_code, 0);
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* key : {"frames", "missed_frames", "run_hash", "tasks"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  ASSERT_FALSE(s["tasks"].empty());
+  for (const char* key : {"name", "period_ms", "budget_us", "releases", "overruns", "skips",
+                          "cpu_us_p50", "cpu_us_p99", "cpu_us_max"}) {
+    EXPECT_TRUE(s["tasks"][0].contains(key)) << key;
+  }
+  EXPECT_EQ(s["frames"], 100);
+  EXPECT_TRUE(fs::exists(dir / "run.png"));
+  EXPECT_TRUE(fs::exists(dir / "run.bag"));
+}
+
+TEST(RecordReplayTest, RecordedRunReplaysToTheSameHash) {
+  const fs::path dir = TempDir("replay");
+  const SessionResult rec = Sim(dir, 20.0, true);
+  ASSERT_EQ(rec.exit_code, 0);
+  const SessionResult rep = Replay(dir / "run.bag");
+  EXPECT_EQ(rep.exit_code, 0);
+  EXPECT_EQ(rep.frames, rec.frames);
+  EXPECT_EQ(rep.run_hash, rec.run_hash);
+}
+
+TEST(RecordReplayTest, EveryFlippedByteIsReportedNeverCrashes) {
+  const fs::path dir = TempDir("flip");
+  ASSERT_EQ(Sim(dir, 3.0, true).exit_code, 0);
+  const std::vector<char> good = ReadAll(dir / "run.bag");
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<size_t> pick(0, good.size() - 1);
+  for (int i = 0; i < 60; ++i) {
+    std::vector<char> bad = good;
+    const size_t at = pick(rng);
+    bad[at] = static_cast<char>(bad[at] ^ (1 << (i % 8)));
+    WriteAll(dir / "flip.bag", bad);
+    const SessionResult r = Replay(dir / "flip.bag");
+    EXPECT_NE(r.exit_code, 0) << "flip at byte " << at << " went unnoticed";
+  }
+}
+
+TEST(RecordReplayTest, TruncatedLogExitsTwoAfterVerifyingCompleteChunks) {
+  const fs::path dir = TempDir("truncate");
+  ASSERT_EQ(Sim(dir, 30.0, true).exit_code, 0);
+  std::vector<char> bytes = ReadAll(dir / "run.bag");
+  bytes.resize(bytes.size() * 2 / 3);
+  WriteAll(dir / "cut.bag", bytes);
+  const SessionResult r = Replay(dir / "cut.bag");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_GT(r.frames, 100);  // the complete chunks were replayed
+}
+
+TEST(RecordReplayTest, LogOfAKilledRecorderReadsUpToItsLastCompleteChunk) {
+  const fs::path dir = TempDir("killed");
+  const pid_t child = fork();
+  if (child == 0) {
+    Sim(dir, 3600.0, true);
+    _exit(0);
+  }
+  // Wait (bounded) until a few chunks are on disk, then pull the plug.
+  for (int i = 0; i < 2000; ++i) {
+    std::error_code ec;
+    if (fs::exists(dir / "run.bag") && fs::file_size(dir / "run.bag", ec) > 400'000) break;
+    usleep(5000);
+  }
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  const SessionResult r = Replay(dir / "run.bag");
+  EXPECT_EQ(r.exit_code, 2);  // cut short: reported, not crashed on
+  EXPECT_GT(r.frames, 500);
+}
+
+TEST(RecordReplayTest, MissingAndGarbageLogsExitTwo) {
+  const fs::path dir = TempDir("garbage");
+  EXPECT_EQ(Replay(dir / "none.bag").exit_code, 2);
+  WriteAll(dir / "junk.bag", std::vector<char>(5000, 'x'));
+  EXPECT_EQ(Replay(dir / "junk.bag").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace toponav::app

@@ -1,0 +1,2 @@
+// Must NOT compile: the executive core knows no robot words.
+#include "tasks/messages.h"

@@ -1,0 +1,60 @@
+// Real-time properties of the fixed-rate tasks: no heap allocation after start, and the timing
+// budget check (CPU-time p99 per task against its declared budget; the measured table is written
+// to timing_budgets.json in the working directory so budgets can be set from data).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/alloc_counter.h"
+#include "tests/support/sim_stack.h"
+
+namespace toponav::tasks {
+namespace {
+
+TEST(RealtimeTest, FramesAllocateNothingAfterStart) {
+  testing::SimStack s;
+  ASSERT_TRUE(s.build_status.ok());
+  s.executive.Run(100);  // warm-up: first feedback, first commands
+  int64_t allocations = 0;
+  {
+    toponav::testing::ScopedAllocationCount count;
+    s.executive.Run(3000);
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(RealtimeTest, AllocationCounterCountsAllocations) {
+  int64_t n = 0;
+  {
+    toponav::testing::ScopedAllocationCount count;
+    auto* p = new std::vector<int>(100);
+    delete p;
+    n = count.count();
+  }
+  EXPECT_GE(n, 2);  // proves the zero above is a measurement
+}
+
+TEST(RealtimeTest, CpuTimeP99WithinBudget) {
+  testing::SimStack s;
+  ASSERT_TRUE(s.build_status.ok());
+  s.executive.Run(15000);  // 5 simulated minutes of representative input
+  nlohmann::json table = nlohmann::json::array();
+  const auto& specs = s.executive.table();
+  const auto& stats = s.executive.task_stats();
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const double p50_us = static_cast<double>(stats[i].cpu_ns.Percentile(0.5)) / 1000.0;
+    const double p99_us = static_cast<double>(stats[i].cpu_ns.Percentile(0.99)) / 1000.0;
+    table.push_back({{"task", specs[i].name}, {"budget_us", specs[i].budget_us},
+                     {"cpu_us_p50", p50_us}, {"cpu_us_p99", p99_us},
+                     {"cpu_us_max", static_cast<double>(stats[i].cpu_ns.max()) / 1000.0},
+                     {"runs", stats[i].cpu_ns.count()}});
+    EXPECT_LE(p99_us, specs[i].budget_us) << specs[i].name;
+    EXPECT_GT(stats[i].cpu_ns.count(), 0) << specs[i].name;
+  }
+  std::ofstream("timing_budgets.json") << table.dump(2) << "\n";
+}
+
+}  // namespace
+}  // namespace toponav::tasks
