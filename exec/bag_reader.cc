@@ -79,16 +79,15 @@ bool ParseConnectionHeader(const uint8_t* p, size_t n, BagConnection* c) {
   }
   // The record header carries the topic; rosbag does not repeat it here, others may.
   if (auto it = f.find("topic"); it != f.end() && it->second != c->topic) return false;
-  return FieldText(f, "type", &c->datatype) &&
-         FieldText(f, "md5sum", &c->md5sum) && c->md5sum.size() == 32 &&
-         FieldText(f, "message_definition", &c->definition);
+  return FieldText(f, "type", &c->datatype) && FieldText(f, "md5sum", &c->md5sum) &&
+         c->md5sum.size() == 32 && FieldText(f, "message_definition", &c->definition);
 }
 
 }  // namespace
 
 bool BagReader::Fail(uint64_t offset, const std::string& what) {
-  status_ = Status::Error(path_ + ": corrupt log at byte offset " + std::to_string(offset) + ": " +
-                          what);
+  status_ =
+      Status::Error(path_ + ": corrupt log at byte offset " + std::to_string(offset) + ": " + what);
   done_ = true;
   return false;
 }
@@ -116,8 +115,7 @@ Status BagReader::Open(const std::string& path) {
   Record header;
   bool at_end = false;
   if (!ReadRecord(&header, &at_end)) {
-    return status_.ok() ? Status::Error(path + ": log cut short inside its file header")
-                        : status_;
+    return status_.ok() ? Status::Error(path + ": log cut short inside its file header") : status_;
   }
   if (header.op != kOpFileHeader || !FieldInt(header.fields, "index_pos", &index_pos_) ||
       !FieldInt(header.fields, "conn_count", &conn_count_) ||
@@ -355,8 +353,8 @@ bool BagReader::ReadIndexSection() {
       }
       if (chunk_pos != c.offset || start != c.start_time || end != c.end_time ||
           counts != c.counts) {
-        return Fail(r.offset, "chunk info does not match chunk at byte offset " +
-                                  std::to_string(c.offset));
+        return Fail(r.offset,
+                    "chunk info does not match chunk at byte offset " + std::to_string(c.offset));
       }
       ++infos;
     } else {

@@ -1,9 +1,9 @@
 // Compiled as C++17: see bag_writer.h.
 #include "exec/bag_writer.h"
 
-#include <rosbag/bag.h>
 #include <ros/message_traits.h>
 #include <ros/serialization.h>
+#include <rosbag/bag.h>
 
 namespace toponav::exec {
 namespace {

@@ -21,8 +21,7 @@ class BagWriter {
  public:
   // Opens `path` for writing with uncompressed chunks of about `chunk_kb`. Null and *error set
   // when the file cannot be created.
-  static std::unique_ptr<BagWriter> Open(const std::string& path, int chunk_kb,
-                                         std::string* error);
+  static std::unique_ptr<BagWriter> Open(const std::string& path, int chunk_kb, std::string* error);
   ~BagWriter();
   BagWriter(const BagWriter&) = delete;
   BagWriter& operator=(const BagWriter&) = delete;

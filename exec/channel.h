@@ -24,7 +24,8 @@ namespace toponav::exec {
 
 class ChannelBase {
  public:
-  ChannelBase(std::string name, const std::type_info& type) : name_(std::move(name)), type_(&type) {}
+  ChannelBase(std::string name, const std::type_info& type)
+      : name_(std::move(name)), type_(&type) {}
   virtual ~ChannelBase() = default;
   ChannelBase(const ChannelBase&) = delete;
   ChannelBase& operator=(const ChannelBase&) = delete;

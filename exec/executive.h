@@ -29,10 +29,10 @@ namespace toponav::exec {
 
 struct ExecutiveOptions {
   int frame_ms = 20;
-  double budget_margin = 0.2;       // fraction of each frame kept free of budgets
-  uint64_t seed = 1;                // run seed; each task's generator derives from it
-  bool enforce_overload = false;    // apply overload policies in virtual time (tests)
-  int max_catchup_frames = 5;       // further behind than this, skip ahead and count missed
+  double budget_margin = 0.2;     // fraction of each frame kept free of budgets
+  uint64_t seed = 1;              // run seed; each task's generator derives from it
+  bool enforce_overload = false;  // apply overload policies in virtual time (tests)
+  int max_catchup_frames = 5;     // further behind than this, skip ahead and count missed
 };
 
 // Measures one release. The real meter reads thread CPU time and CLOCK_MONOTONIC; tests script

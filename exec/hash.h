@@ -26,14 +26,12 @@ class Hasher {
 
   // Arithmetic values and enums by their object bytes (no padding in these types).
   template <typename T>
-    requires(std::is_arithmetic_v<T> || std::is_enum_v<T>)
-  void Add(T value) {
+  requires(std::is_arithmetic_v<T> || std::is_enum_v<T>) void Add(T value) {
     AddBytes(&value, sizeof(value));
   }
 
   template <typename T, size_t N>
-    requires(std::is_arithmetic_v<T>)
-  void Add(const std::array<T, N>& values) {
+  requires(std::is_arithmetic_v<T>) void Add(const std::array<T, N>& values) {
     AddBytes(values.data(), sizeof(T) * N);
   }
 
@@ -52,6 +50,8 @@ class Hasher {
 // representation is never hashed whole). A message type provides
 //   void HashInto(Hasher& h) const;
 template <typename T>
-concept Hashable = requires(const T& value, Hasher& h) { value.HashInto(h); };
+concept Hashable = requires(const T& value, Hasher& h) {
+  value.HashInto(h);
+};
 
 }  // namespace toponav::exec

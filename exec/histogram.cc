@@ -33,7 +33,8 @@ void Histogram::Record(int64_t value_ns) {
 
 int64_t Histogram::Percentile(double q) const {
   if (count_ == 0) return 0;
-  const auto rank = static_cast<int64_t>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_)));
+  const auto rank =
+      static_cast<int64_t>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_)));
   int64_t seen = 0;
   for (int b = 0; b < kBuckets; ++b) {
     seen += counts_[static_cast<size_t>(b)];

@@ -39,7 +39,9 @@ struct DeviceBytes {
     w.Vector(reads);
     w.Vector(data);
   }
-  bool Parse(RosCursor* c) { return c->U64(&frame) && c->String(&stream) && c->Vector(&reads) && c->Vector(&data); }
+  bool Parse(RosCursor* c) {
+    return c->U64(&frame) && c->String(&stream) && c->Vector(&reads) && c->Vector(&data);
+  }
 };
 
 struct FrameHashes {
@@ -75,9 +77,8 @@ struct RunInfo {
   std::string json;
   uint64_t check = 0;
 
-  static constexpr RosMessageType kType = {"toponav_msgs/RunInfo",
-                                           "8833beadfd21f98eec4d752284c9c77f",
-                                           "string json\nuint64 check\n"};
+  static constexpr RosMessageType kType = {
+      "toponav_msgs/RunInfo", "8833beadfd21f98eec4d752284c9c77f", "string json\nuint64 check\n"};
   uint64_t ComputeCheck() const {
     Hasher h;
     h.Add(std::string_view(json));

@@ -100,9 +100,9 @@ void ReplaySource::Corrupt(uint64_t offset, const std::string& what) {
 }
 
 double ReplaySource::progress() const {
-  return reader_.file_size() == 0 ? 1.0
-                                  : static_cast<double>(reader_.position()) /
-                                        static_cast<double>(reader_.file_size());
+  return reader_.file_size() == 0
+             ? 1.0
+             : static_cast<double>(reader_.position()) / static_cast<double>(reader_.file_size());
 }
 
 bool ReplaySource::LoadNextFrame() {

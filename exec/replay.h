@@ -3,9 +3,9 @@
 // ReplaySource is the Environment of a replay run. LoadNextFrame() reads the log up to and
 // including the next FrameHashes record and checks the frame's record digest (corruption ->
 // error, exit 2); the replay loop runs a frame only when it loaded, so a replay runs exactly the
-// recorded frames. Advance() then hands each recorded device read to the stream of that name. The Verifier
-// compares the re-run's channel hashes with the recorded ones and keeps the first difference
-// (frame, channel, producing task: exit 1).
+// recorded frames. Advance() then hands each recorded device read to the stream of that name. The
+// Verifier compares the re-run's channel hashes with the recorded ones and keeps the first
+// difference (frame, channel, producing task: exit 1).
 #pragma once
 
 #include <deque>

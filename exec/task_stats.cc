@@ -68,8 +68,7 @@ std::string FormatStatsTable(const std::vector<TaskSpec>& table,
   out += line;
   for (size_t i = 0; i < table.size(); ++i) {
     const TaskStats& s = stats[i];
-    std::snprintf(line, sizeof(line),
-                  "%-16s %9lld %8lld %8lld %6d %9.1f %9.1f %9.1f %9.1f %9.1f\n",
+    std::snprintf(line, sizeof(line), "%-16s %9lld %8lld %8lld %6d %9.1f %9.1f %9.1f %9.1f %9.1f\n",
                   table[i].name.c_str(), static_cast<long long>(s.releases),
                   static_cast<long long>(s.overruns), static_cast<long long>(s.skips),
                   table[i].budget_us, Us(s.cpu_ns.Percentile(0.5)), Us(s.cpu_ns.Percentile(0.99)),

@@ -72,7 +72,8 @@ Status CheckSchedulable(const std::vector<TaskSpec>& table, int frame_ms, double
   const double capacity_us = frame_ms * 1000.0 * (1.0 - margin);
   // Offsets are below the period, so frames [max_offset, max_offset + hyper) cover every pattern.
   int64_t max_offset = 0;
-  for (const TaskSpec& t : table) max_offset = std::max<int64_t>(max_offset, t.offset_ms / frame_ms);
+  for (const TaskSpec& t : table)
+    max_offset = std::max<int64_t>(max_offset, t.offset_ms / frame_ms);
   for (int64_t frame = 0; frame < max_offset + hyper; ++frame) {
     int64_t sum_us = 0;
     std::ostringstream who;
@@ -84,9 +85,8 @@ Status CheckSchedulable(const std::vector<TaskSpec>& table, int frame_ms, double
     if (static_cast<double>(sum_us) > capacity_us) {
       std::ostringstream msg;
       msg << "unschedulable: frame " << frame << " (t = " << frame * frame_ms << " ms) needs "
-          << sum_us << " us but a " << frame_ms << " ms frame with margin " << margin
-          << " allows " << static_cast<int64_t>(capacity_us) << " us; tasks released: "
-          << who.str();
+          << sum_us << " us but a " << frame_ms << " ms frame with margin " << margin << " allows "
+          << static_cast<int64_t>(capacity_us) << " us; tasks released: " << who.str();
       return Status::Error(msg.str());
     }
   }

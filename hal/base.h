@@ -21,7 +21,7 @@ struct BaseFeedback {
   double battery_v = 0.0;
   uint8_t overcurrent = 0;  // bits: 1 left, 2 right
   bool has_inertial = false;
-  double gyro_angle_rad = 0.0;      // the base's integrated heading, CCW positive
+  double gyro_angle_rad = 0.0;  // the base's integrated heading, CCW positive
   double gyro_rate_radps = 0.0;
   std::array<uint16_t, 3> cliff_adc{};  // right, centre, left
   std::array<double, 2> current_a{};    // left, right

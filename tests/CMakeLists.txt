@@ -44,3 +44,15 @@ add_test(NAME cli.unknown_option_exits_2
          COMMAND sh -c "${TOPONAV_BIN} sim --no-such-flag; test $? -eq 2")
 set_tests_properties(cli.check_config_bad_exits_2 cli.over_budget_table_exits_2
   cli.sim_record_replay_verify cli.unknown_option_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Formatting is part of the build's contract (.clang-format at the root).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE TOPONAV_FORMATTED CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/exec/*.h ${CMAKE_SOURCE_DIR}/exec/*.cc
+       ${CMAKE_SOURCE_DIR}/hal/*.h ${CMAKE_SOURCE_DIR}/hal/*.cc
+       ${CMAKE_SOURCE_DIR}/tasks/*.h ${CMAKE_SOURCE_DIR}/tasks/*.cc
+       ${CMAKE_SOURCE_DIR}/algorithms/*.h ${CMAKE_SOURCE_DIR}/algorithms/*.cc
+       ${CMAKE_SOURCE_DIR}/tests/*.h ${CMAKE_SOURCE_DIR}/tests/*.cc)
+  add_test(NAME format.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${TOPONAV_FORMATTED})
+endif()

@@ -5,8 +5,7 @@
 namespace toponav::algorithms {
 
 const OdometryEstimate& WheelOdometry::Update(uint16_t left_ticks, uint16_t right_ticks,
-                                              std::optional<double> gyro_angle_rad,
-                                              double dt_s) {
+                                              std::optional<double> gyro_angle_rad, double dt_s) {
   const bool gyro_ok = gyro_angle_rad.has_value() && std::isfinite(*gyro_angle_rad);
   if (!initialised_) {
     initialised_ = true;

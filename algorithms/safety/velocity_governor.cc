@@ -40,8 +40,8 @@ GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& pre
     out.reason = StopReason::kStaleCommand;
   } else {
     target_v = std::clamp(in.cmd_v_mps, -limits.max_speed_mps, limits.max_speed_mps);
-    target_w = std::clamp(in.cmd_omega_radps, -limits.max_yaw_rate_radps,
-                          limits.max_yaw_rate_radps);
+    target_w =
+        std::clamp(in.cmd_omega_radps, -limits.max_yaw_rate_radps, limits.max_yaw_rate_radps);
   }
   const double dv = limits.max_accel_mps2 * dt_s;
   const double dw = limits.max_yaw_accel_radps2 * dt_s;

@@ -11,7 +11,7 @@ namespace toponav::algorithms {
 
 enum class StopReason : uint8_t {
   kNone = 0,
-  kHazard = 1,      // bumper, cliff or wheel drop
+  kHazard = 1,  // bumper, cliff or wheel drop
   kStaleCommand = 2,
   kStaleBase = 3,
   kInvalidCommand = 4,  // NaN or inf

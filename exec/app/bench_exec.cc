@@ -22,12 +22,18 @@ class NopTask final : public exec::Task {
   exec::StepStatus Step(const exec::StepContext& /*ctx*/) override { return exec::StepStatus::kOk; }
 };
 
+// Measures nothing: isolates the scheduler's own cost from the clock reads of the real meter.
+class NullMeter final : public exec::ExecutionMeter {
+ public:
+  void Start(int /*task*/) override {}
+  Sample Stop(int /*task*/) override { return {}; }
+};
+
 // Wall time of `frames` frames of `tasks` no-op tasks on the virtual clock, in ns.
-double DispatchWallNs(int tasks, int frames) {
+double DispatchWallNs(int tasks, int frames, exec::ExecutionMeter* meter) {
   exec::VirtualClock clock;
-  exec::ThreadTimeMeter meter;
   exec::ExecutiveOptions options;
-  exec::Executive executive(options, &clock, &meter);
+  exec::Executive executive(options, &clock, meter);
   std::vector<NopTask> nops(static_cast<size_t>(tasks));
   for (int i = 0; i < tasks; ++i) {
     executive.AddTask({"nop" + std::to_string(i), 20, 0, 10, exec::Criticality::kNormal,
@@ -41,14 +47,17 @@ double DispatchWallNs(int tasks, int frames) {
 }
 
 void BusyFor(double ms) {
-  const exec::Duration until = exec::MonotonicNow() + exec::Duration(static_cast<int64_t>(ms * 1e6));
+  const exec::Duration until =
+      exec::MonotonicNow() + exec::Duration(static_cast<int64_t>(ms * 1e6));
   while (exec::MonotonicNow() < until) {
   }
 }
 
 nlohmann::json Percentiles(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return v.empty() ? 0.0 : v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))]; };
+  auto at = [&](double q) {
+    return v.empty() ? 0.0 : v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
+  };
   return {{"p50", at(0.5)}, {"p99", at(0.99)}, {"max", v.empty() ? 0.0 : v.back()}};
 }
 
@@ -100,32 +109,37 @@ double LongRunPeakRssMb(double sim_s, const std::string& out_dir) {
 nlohmann::json BenchExec(const BenchExecArgs& args) {
   nlohmann::json out;
   out["bench"] = "exec";
-  out["inputs"] = {{"dispatch_frames", args.dispatch_frames},
-                   {"dispatch_tasks", args.dispatch_tasks},
-                   {"wakeups_per_method", args.wakeups},
-                   {"period_ms", 20},
-                   {"work_ms_per_cycle", args.work_ms},
-                   {"replay_sim_s", args.replay_s},
-                   {"long_run_sim_s", args.long_run_s}};
+  out["inputs"] = {
+      {"dispatch_frames", args.dispatch_frames}, {"dispatch_tasks", args.dispatch_tasks},
+      {"wakeups_per_method", args.wakeups},      {"period_ms", 20},
+      {"work_ms_per_cycle", args.work_ms},       {"replay_sim_s", args.replay_s},
+      {"long_run_sim_s", args.long_run_s}};
 
-  // Dispatch: the extra wall time per task release, from runs with and without the tasks.
-  std::vector<double> per_task;
-  for (int rep = 0; rep < 5; ++rep) {
-    const double with = DispatchWallNs(args.dispatch_tasks, args.dispatch_frames);
-    const double without = DispatchWallNs(0, args.dispatch_frames);
-    per_task.push_back((with - without) / (static_cast<double>(args.dispatch_frames) *
-                                           args.dispatch_tasks));
+  // Dispatch: the extra wall time per task release, from runs with and without the tasks,
+  // with the real meter (thread CPU time + monotonic, as in every run) and without any meter.
+  exec::ThreadTimeMeter real_meter;
+  NullMeter null_meter;
+  for (auto [key, meter] :
+       {std::pair{"dispatch_ns_per_task", static_cast<exec::ExecutionMeter*>(&real_meter)},
+        std::pair{"dispatch_ns_per_task_no_meter",
+                  static_cast<exec::ExecutionMeter*>(&null_meter)}}) {
+    std::vector<double> per_task;
+    for (int rep = 0; rep < 5; ++rep) {
+      const double with = DispatchWallNs(args.dispatch_tasks, args.dispatch_frames, meter);
+      const double without = DispatchWallNs(0, args.dispatch_frames, meter);
+      per_task.push_back((with - without) /
+                         (static_cast<double>(args.dispatch_frames) * args.dispatch_tasks));
+    }
+    std::sort(per_task.begin(), per_task.end());
+    out[std::string(key) + "_median"] = per_task[per_task.size() / 2];
   }
-  std::sort(per_task.begin(), per_task.end());
-  out["dispatch_ns_per_task_median"] = per_task[per_task.size() / 2];
-  out["dispatch_ns_per_task_runs"] = per_task;
 
   out["wakeup_lateness_us"] = {
       {"absolute_deadline", Percentiles(LatenessAbsolute(args.wakeups, args.work_ms))},
       {"naive_relative_sleep", Percentiles(LatenessRelative(args.wakeups, args.work_ms))}};
 
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("toponav_bench_exec_" + std::to_string(getpid()));
+  const std::string dir =
+      std::filesystem::temp_directory_path() / ("toponav_bench_exec_" + std::to_string(getpid()));
   SimArgs sim;
   sim.out_dir = dir;
   sim.duration_s = args.replay_s;

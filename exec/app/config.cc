@@ -28,13 +28,17 @@ void ReadTaskOverrides(ConfigReader& r, Config* c) {
     spec.overload = exec::OverloadPolicy::kRunLate;
     if (!criticality.empty()) {
       auto parsed = exec::ParseCriticality(criticality);
-      if (!parsed) r.Error(k + ".criticality", "must be one of critical, normal, background");
-      else spec.criticality = *parsed;
+      if (!parsed)
+        r.Error(k + ".criticality", "must be one of critical, normal, background");
+      else
+        spec.criticality = *parsed;
     }
     if (!overload.empty()) {
       auto parsed = exec::ParseOverloadPolicy(overload);
-      if (!parsed) r.Error(k + ".overload", "must be one of run_late, skip_next, degrade");
-      else spec.overload = *parsed;
+      if (!parsed)
+        r.Error(k + ".overload", "must be one of run_late, skip_next, degrade");
+      else
+        spec.overload = *parsed;
     }
     c->task_overrides[name] = spec;
     c->task_override_text[name] = {criticality, overload};

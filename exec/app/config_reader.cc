@@ -38,8 +38,8 @@ void ConfigReader::Int(const std::string& key, int* value, int lo, int hi) {
   if (!node.IsDefined()) return;
   int v = 0;
   if (!node.IsScalar() || !YAML::convert<int>::decode(node, v)) {
-    return Error(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                          "]");
+    return Error(key,
+                 "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   if (v < lo || v > hi) {
     return Error(key, "= " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
@@ -110,8 +110,8 @@ void ConfigReader::CollectKeys(const YAML::Node& node, const std::string& prefix
   for (const auto& kv : node) {
     const std::string key = (prefix.empty() ? "" : prefix + ".") + kv.first.as<std::string>();
     if (used_.count(key) == 0) {
-      errors_.push_back(file_ + ":" + std::to_string(kv.first.Mark().line + 1) +
-                        ": unknown key '" + key + "'");
+      errors_.push_back(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
+                        key + "'");
       continue;
     }
     CollectKeys(kv.second, key);

@@ -1,10 +1,10 @@
 // toponav: the single composition root (design.md). Parses the command line, loads the config,
 // picks backends, builds the tasks and starts the schedule. Exit codes: 0 success, 1 the job
 // failed, 2 bad input.
-#include <CLI/CLI.hpp>
-#include <iostream>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "exec/app/bench_exec.h"
 #include "exec/app/config.h"

@@ -20,8 +20,7 @@ class RobotStack {
  public:
   // Builds the driver and the tasks and adds them to `executive` in table order (with the
   // config's overrides). Fails on an unknown task name in the config.
-  exec::Status Build(const Config& config, exec::ByteStream* base_port,
-                     exec::Executive* executive);
+  exec::Status Build(const Config& config, exec::ByteStream* base_port, exec::Executive* executive);
   hal::kobuki::KobukiBase* base() { return base_.get(); }
 
  private:

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -10,7 +11,6 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "exec/app/robot_stack.h"
 #include "exec/app/ros_messages.h"
@@ -50,7 +50,8 @@ nlohmann::json MetaJson(const Config& config, const std::string& mode,
                         const exec::Executive& executive) {
   nlohmann::json channels = nlohmann::json::array();
   for (const exec::ChannelBase* c : executive.bus().channels()) {
-    channels.push_back({{"name", c->name()}, {"producer", executive.bus().endpoints(c->name()).producer}});
+    channels.push_back(
+        {{"name", c->name()}, {"producer", executive.bus().endpoints(c->name()).producer}});
   }
   return {{"toponav_version", "0.1.0"},
           {"mode", mode},
@@ -180,8 +181,8 @@ SessionResult RunSim(const SimArgs& args) {
   const auto& track = telemetry.track();
   if (!track.empty()) {
     summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
-    summary["truth_final"] = {{"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m},
-                              {"yaw_rad", sim.pose().yaw_rad}};
+    summary["truth_final"] = {
+        {"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m}, {"yaw_rad", sim.pose().yaw_rad}};
   }
   summary["safety_stop_frames"] = telemetry.stop_frames();
   result.peak_rss_kb = PeakRssKb();
@@ -272,11 +273,10 @@ SessionResult RunReplay(const ReplayArgs& args) {
   result.run_hash = HashHex(executive.run_hash());
   {
     out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
-              << (result.wall_s > 0
-                      ? static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3 /
-                            result.wall_s
-                      : 0.0)
-              << "x real time)\n";
+        << (result.wall_s > 0 ? static_cast<double>(result.frames) * config.executive.frame_ms *
+                                    1e-3 / result.wall_s
+                              : 0.0)
+        << "x real time)\n";
   }
   if (args.verify && !verifier.first_difference().empty()) {
     out << "replay differs from the log at " << verifier.first_difference() << "\n";
@@ -295,7 +295,7 @@ SessionResult RunReplay(const ReplayArgs& args) {
       nlohmann::json s = nlohmann::json::parse(*summary, nullptr, false);
       if (!s.is_discarded() && s.contains("run_hash") && s["run_hash"] != result.run_hash) {
         out << "replay run_hash " << result.run_hash << " differs from the recorded "
-                  << s["run_hash"] << "\n";
+            << s["run_hash"] << "\n";
         result.exit_code = 1;
         return result;
       }
@@ -372,7 +372,8 @@ SessionResult RunRobot(const RunArgs& args) {
   nlohmann::json summary = SummaryJson(executive, "robot", result.wall_s);
   summary["duration_s"] = static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3;
   summary["realtime_refused"] = refused;
-  if (recorder) recorder->Close(summary.dump(), exec::Milliseconds(result.frames * config.executive.frame_ms));
+  if (recorder)
+    recorder->Close(summary.dump(), exec::Milliseconds(result.frames * config.executive.frame_ms));
   WriteJson(args.out_dir + "/summary.json", summary);
   WriteTrackPng(args.out_dir + "/run.png", telemetry.track(), "toponav run", &error);
   std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),

@@ -15,7 +15,7 @@ struct SimArgs {
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: config sim.duration_s
   bool record = false;
-  bool quiet = false;        // no table on stdout (benchmarks)
+  bool quiet = false;  // no table on stdout (benchmarks)
 };
 
 struct RunArgs {

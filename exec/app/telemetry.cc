@@ -81,11 +81,11 @@ bool WriteTrackPng(const std::string& path, const std::vector<TrackPoint>& track
              cv::LINE_AA);
   }
   if (!track.empty()) {
-    cv::circle(img, to_px(track.front().odom_x_m, track.front().odom_y_m), 6,
-               cv::Scalar(0, 0, 0), 2);
+    cv::circle(img, to_px(track.front().odom_x_m, track.front().odom_y_m), 6, cv::Scalar(0, 0, 0),
+               2);
   }
-  cv::putText(img, title, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0),
-              1, cv::LINE_AA);
+  cv::putText(img, title, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
   cv::putText(img, "blue: odometry  green: ground truth  red: safety stop  grid: 1 m",
               cv::Point(10, size_px - 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60),
               1, cv::LINE_AA);

@@ -25,8 +25,8 @@ struct TrackPoint {
 class Telemetry final : public exec::FrameObserver {
  public:
   // `recorder` and `truth` may be null. `every_frames` sets the rate (5 = 10 Hz at 20 ms).
-  Telemetry(const exec::ChannelBus& bus, exec::Recorder* recorder,
-            const hal::sim::SimKobuki* truth, int every_frames, size_t expected_points);
+  Telemetry(const exec::ChannelBus& bus, exec::Recorder* recorder, const hal::sim::SimKobuki* truth,
+            int every_frames, size_t expected_points);
   void OnFrameEnd(int64_t frame, exec::Duration now, const std::vector<uint64_t>& hashes) override;
 
   const std::vector<TrackPoint>& track() const { return track_; }

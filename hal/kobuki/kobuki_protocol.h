@@ -27,12 +27,12 @@ struct Feedback {
   bool has_gyro = false;
   bool has_dock_ir = false;
   bool has_gp_input = false;
-  BaseFeedback base;  // basic, inertial, cliff ADC and currents in SI units
+  BaseFeedback base;            // basic, inertial, cliff ADC and currents in SI units
   uint16_t raw_angle_cdeg = 0;  // inertial angle, 0.01 degree (signed on the wire)
   int16_t raw_rate_cdps = 0;
   std::array<uint8_t, 3> dock_ir{};
   uint8_t gyro_frame_id = 0;
-  int gyro_samples = 0;  // 0..3
+  int gyro_samples = 0;                             // 0..3
   std::array<std::array<double, 3>, 3> gyro_dps{};  // robot frame: x = -k*y, y = k*x, z = k*z
   uint16_t gp_digital_in = 0;
   std::array<uint16_t, 4> gp_analog_in{};

@@ -7,8 +7,7 @@
 
 namespace toponav::hal {
 
-SerialStream::SerialStream(std::string device, LibSerial::BaudRate baud,
-                           int reopen_interval_polls)
+SerialStream::SerialStream(std::string device, LibSerial::BaudRate baud, int reopen_interval_polls)
     : device_(std::move(device)), baud_(baud), reopen_interval_polls_(reopen_interval_polls) {}
 
 SerialStream::~SerialStream() { Drop(); }

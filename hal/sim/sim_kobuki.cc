@@ -58,13 +58,15 @@ void SimKobuki::Integrate(double dt_s) {
   // Wheels slip a little: the encoders see the commanded wheel travel times (1 + noise).
   const double half_b = 0.5 * params_.wheel_base_m;
   const double m_per_tick = 2.0 * M_PI * params_.wheel_radius_m / params_.ticks_per_rev;
-  const double left_m = (v_ - omega_ * half_b) * dt_s * (1.0 + rng_.Normal(0.0, params_.wheel_slip_stddev));
-  const double right_m = (v_ + omega_ * half_b) * dt_s * (1.0 + rng_.Normal(0.0, params_.wheel_slip_stddev));
+  const double left_m =
+      (v_ - omega_ * half_b) * dt_s * (1.0 + rng_.Normal(0.0, params_.wheel_slip_stddev));
+  const double right_m =
+      (v_ + omega_ * half_b) * dt_s * (1.0 + rng_.Normal(0.0, params_.wheel_slip_stddev));
   left_ticks_ += left_m / m_per_tick;
   right_ticks_ += right_m / m_per_tick;
 
-  const double rate_dps = omega_ * kDegPerRad + params_.gyro_bias_dps +
-                          rng_.Normal(0.0, params_.gyro_noise_stddev_dps);
+  const double rate_dps =
+      omega_ * kDegPerRad + params_.gyro_bias_dps + rng_.Normal(0.0, params_.gyro_noise_stddev_dps);
   gyro_yaw_rad_ = std::remainder(gyro_yaw_rad_ + rate_dps / kDegPerRad * dt_s, 2.0 * M_PI);
 }
 
@@ -82,8 +84,10 @@ void SimKobuki::EmitFeedback(exec::Duration now) {
   uint8_t* in = b + 17;
   in[0] = 4;
   in[1] = 7;
-  PutU16(in + 2, static_cast<uint16_t>(static_cast<int16_t>(std::lround(gyro_yaw_rad_ * kDegPerRad * 100.0))));
-  PutU16(in + 4, static_cast<uint16_t>(static_cast<int16_t>(std::lround(omega_ * kDegPerRad * 100.0))));
+  PutU16(in + 2, static_cast<uint16_t>(
+                     static_cast<int16_t>(std::lround(gyro_yaw_rad_ * kDegPerRad * 100.0))));
+  PutU16(in + 4,
+         static_cast<uint16_t>(static_cast<int16_t>(std::lround(omega_ * kDegPerRad * 100.0))));
   uint8_t* cl = in + 9;
   cl[0] = 5;
   cl[1] = 6;

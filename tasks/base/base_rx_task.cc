@@ -13,9 +13,9 @@ exec::Status BaseRxTask::Wire(exec::ChannelBus& bus) {
 exec::StepStatus BaseRxTask::Step(const exec::StepContext& ctx) {
   if (!base_->Poll(&feedback_)) return exec::StepStatus::kNoInput;
   // dt from the base's own millisecond counter (wraps at 2^16), not from host receipt time.
-  const int dt_ms = have_time_ ? algorithms::WheelOdometry::TickDelta(feedback_.device_time_ms,
-                                                                      last_device_ms_)
-                               : 0;
+  const int dt_ms =
+      have_time_ ? algorithms::WheelOdometry::TickDelta(feedback_.device_time_ms, last_device_ms_)
+                 : 0;
   have_time_ = true;
   last_device_ms_ = feedback_.device_time_ms;
   const std::optional<double> gyro =

@@ -19,7 +19,7 @@ GovernorInput Fresh(double v, double w) {
 TEST(VelocityGovernorTest, FollowsWithAccelerationLimits) {
   GovernorLimits l;
   GovernorOutput out = GovernVelocity(Fresh(0.5, 2.0), {}, l, 0.02);
-  EXPECT_NEAR(out.v_mps, 0.01, 1e-12);      // 0.5 m/s^2 * 20 ms
+  EXPECT_NEAR(out.v_mps, 0.01, 1e-12);        // 0.5 m/s^2 * 20 ms
   EXPECT_NEAR(out.omega_radps, 0.07, 1e-12);  // 3.5 rad/s^2 * 20 ms
   EXPECT_EQ(out.reason, StopReason::kNone);
 }
@@ -58,7 +58,8 @@ TEST(VelocityGovernorTest, StaleCommandRampsDownStaleBaseStopsAtOnce) {
 
 TEST(VelocityGovernorTest, NaNCommandIsRefused) {
   GovernorLimits l;
-  GovernorOutput out = GovernVelocity(Fresh(std::nan(""), 0.0), {0.2, 0.0, StopReason::kNone}, l, 0.02);
+  GovernorOutput out =
+      GovernVelocity(Fresh(std::nan(""), 0.0), {0.2, 0.0, StopReason::kNone}, l, 0.02);
   EXPECT_EQ(out.reason, StopReason::kInvalidCommand);
   EXPECT_TRUE(std::isfinite(out.v_mps));
   EXPECT_LT(out.v_mps, 0.2);

@@ -36,7 +36,7 @@ TEST(WheelOdometryTest, PureRotationFromWheelsAndFromGyro) {
 
   p.use_gyro_heading = true;
   WheelOdometry gyro(p);
-  gyro.Update(0, 0, 3.0, 0.0);  // heading relative to the first gyro reading
+  gyro.Update(0, 0, 3.0, 0.0);                   // heading relative to the first gyro reading
   const auto& g = gyro.Update(0, 0, -3.0, 0.1);  // crossed +-pi: +0.283 rad
   EXPECT_NEAR(g.pose.yaw_rad, 2 * M_PI - 6.0, 1e-12);
 }

@@ -16,7 +16,8 @@ TEST(ConfigTest, EmptyTextGivesDefaults) {
 
 TEST(ConfigTest, ReadsValues) {
   Config c;
-  ASSERT_TRUE(ParseConfig("executive: {seed: 7}\nrobot:\n  max_speed_mps: 0.5\n", "t.yaml", &c).ok());
+  ASSERT_TRUE(
+      ParseConfig("executive: {seed: 7}\nrobot:\n  max_speed_mps: 0.5\n", "t.yaml", &c).ok());
   EXPECT_EQ(c.executive.seed, 7U);
   EXPECT_DOUBLE_EQ(c.robot.max_speed_mps, 0.5);
 }
@@ -48,7 +49,8 @@ TEST(ConfigTest, WrongTypeAndSyntaxError) {
 
 TEST(ConfigTest, TaskOverridesApplyAndUnknownTaskIsRefused) {
   Config c;
-  ASSERT_TRUE(ParseConfig("tasks:\n  drive: {budget_us: 777, overload: degrade}\n", "t.yaml", &c).ok());
+  ASSERT_TRUE(
+      ParseConfig("tasks:\n  drive: {budget_us: 777, overload: degrade}\n", "t.yaml", &c).ok());
   std::vector<exec::TaskSpec> table = DefaultTaskTable();
   ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
   for (const exec::TaskSpec& t : table) {

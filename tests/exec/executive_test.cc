@@ -27,7 +27,8 @@ class Probe final : public Task {
   StepStatus Step(const StepContext& ctx) override {
     ++releases_;
     std::string entry = std::to_string(ctx.frame) + ":" + name_;
-    if (!in_name_.empty()) entry += "(" + std::to_string(in_.has_value() ? in_.value().value : -1) + ")";
+    if (!in_name_.empty())
+      entry += "(" + std::to_string(in_.has_value() ? in_.value().value : -1) + ")";
     if (ctx.degrade) entry += "[degraded]";
     log_->push_back(entry);
     if (!out_name_.empty()) out_.Publish({releases_}, ctx.now);
@@ -62,8 +63,8 @@ class ScriptedMeter final : public ExecutionMeter {
   std::map<int, std::vector<int64_t>> cpu_ns;
 };
 
-TaskSpec Spec(const char* name, int period_ms, int offset_ms, OverloadPolicy p = OverloadPolicy::kRunLate,
-              Criticality c = Criticality::kNormal) {
+TaskSpec Spec(const char* name, int period_ms, int offset_ms,
+              OverloadPolicy p = OverloadPolicy::kRunLate, Criticality c = Criticality::kNormal) {
   return {name, period_ms, offset_ms, 1000, c, p};
 }
 

@@ -46,8 +46,10 @@ TEST(RealtimeTest, CpuTimeP99WithinBudget) {
   for (size_t i = 0; i < specs.size(); ++i) {
     const double p50_us = static_cast<double>(stats[i].cpu_ns.Percentile(0.5)) / 1000.0;
     const double p99_us = static_cast<double>(stats[i].cpu_ns.Percentile(0.99)) / 1000.0;
-    table.push_back({{"task", specs[i].name}, {"budget_us", specs[i].budget_us},
-                     {"cpu_us_p50", p50_us}, {"cpu_us_p99", p99_us},
+    table.push_back({{"task", specs[i].name},
+                     {"budget_us", specs[i].budget_us},
+                     {"cpu_us_p50", p50_us},
+                     {"cpu_us_p99", p99_us},
                      {"cpu_us_max", static_cast<double>(stats[i].cpu_ns.max()) / 1000.0},
                      {"runs", stats[i].cpu_ns.count()}});
     EXPECT_LE(p99_us, specs[i].budget_us) << specs[i].name;

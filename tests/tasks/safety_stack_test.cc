@@ -58,7 +58,8 @@ TEST(SafetyStackTest, OdometryFollowsGroundTruth) {
   s.executive.Run(1000);  // 20 s of the scripted square
   auto odom = s.executive.bus().Peek<OdometryMsg>(kChannelOdom);
   ASSERT_TRUE(odom.has_value());
-  const double err = std::hypot(odom.value().x_m - s.sim.pose().x_m, odom.value().y_m - s.sim.pose().y_m);
+  const double err =
+      std::hypot(odom.value().x_m - s.sim.pose().x_m, odom.value().y_m - s.sim.pose().y_m);
   EXPECT_LT(err, 0.15);  // wheel slip 1 %, gyro bias 0.05 deg/s
   EXPECT_GT(std::hypot(s.sim.pose().x_m, s.sim.pose().y_m), 0.3);  // it moved
 }
