@@ -1,6 +1,7 @@
 #include "exec/clock.h"
 
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 #include <time.h>
 
@@ -34,7 +35,10 @@ void MonotonicClock::SleepUntil(Duration deadline) {
   }
 }
 
+void MinimiseTimerSlack() { prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); }
+
 std::string RequestRealtime(int priority, bool lock_memory) {
+  MinimiseTimerSlack();
   std::string refused;
   sched_param param{};
   param.sched_priority = priority;

@@ -49,7 +49,11 @@ class MonotonicClock final : public Clock {
 Duration MonotonicNow();
 Duration ThreadCpuNow();
 
-// Asks for SCHED_FIFO at `priority` and mlockall. Returns an empty string when both were
+// Sets this thread's timer slack to 1 ns (the default 50 us delays every absolute-deadline
+// wake-up by up to that much).
+void MinimiseTimerSlack();
+
+// Also minimises the timer slack. Asks for SCHED_FIFO at `priority` and mlockall. Returns an empty string when both were
 // granted, otherwise one sentence saying what was refused (the caller warns once).
 std::string RequestRealtime(int priority, bool lock_memory);
 

@@ -134,6 +134,7 @@ nlohmann::json BenchExec(const BenchExecArgs& args) {
     out[std::string(key) + "_median"] = per_task[per_task.size() / 2];
   }
 
+  exec::MinimiseTimerSlack();  // as `toponav run` does; applies to both sleep methods
   out["wakeup_lateness_us"] = {
       {"absolute_deadline", Percentiles(LatenessAbsolute(args.wakeups, args.work_ms))},
       {"naive_relative_sleep", Percentiles(LatenessRelative(args.wakeups, args.work_ms))}};
