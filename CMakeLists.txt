@@ -51,5 +51,7 @@ add_subdirectory(hal)
 add_subdirectory(tasks)
 add_subdirectory(exec/app)
 
+# The shared data and docs (../shared beside the checkout), read in place by tests and benches.
+set(TOPONAV_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder")
 enable_testing()
 add_subdirectory(tests)

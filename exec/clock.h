@@ -53,8 +53,9 @@ Duration ThreadCpuNow();
 // wake-up by up to that much).
 void MinimiseTimerSlack();
 
-// Also minimises the timer slack. Asks for SCHED_FIFO at `priority` and mlockall. Returns an empty string when both were
-// granted, otherwise one sentence saying what was refused (the caller warns once).
+// Also minimises the timer slack. Asks for SCHED_FIFO at `priority` and mlockall. Returns an empty
+// string when both were granted, otherwise one sentence saying what was refused (the caller warns
+// once).
 std::string RequestRealtime(int priority, bool lock_memory);
 
 }  // namespace toponav::exec

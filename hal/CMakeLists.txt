@@ -3,6 +3,7 @@
 toponav_library(toponav_hal hal
   kobuki/kobuki_base.cc
   kobuki/kobuki_protocol.cc
+  urg/scip_protocol.cc
   serial/serial_stream.cc
   sim/sim_kobuki.cc
 )

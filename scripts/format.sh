@@ -1,0 +1,5 @@
+#!/usr/bin/env bash
+# Formats every C++ source in place with the root .clang-format (ctest's format test checks it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+git ls-files '*.h' '*.cc' | xargs clang-format -i
