@@ -34,7 +34,7 @@ set(TOPONAV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 include(cmake/LayerView.cmake)
 toponav_layer_view(algorithms DIRS algorithms)
 toponav_layer_view(exec_core FILES_IN exec)
-toponav_layer_view(hal FILES_IN exec DIRS hal)
+toponav_layer_view(hal FILES_IN exec DIRS hal algorithms)
 toponav_layer_view(hal_interfaces FILES_IN exec FILES_IN hal)
 toponav_layer_view(tasks FILES_IN exec DIRS algorithms tasks FILES_IN hal)
 toponav_layer_view(app DIRS exec algorithms hal tasks)

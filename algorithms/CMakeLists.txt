@@ -1,6 +1,8 @@
 # Pure algorithms: no I/O, no clock, no executive.
 toponav_library(toponav_algorithms algorithms
+  geometry/occupancy_grid.cc
   odometry/wheel_odometry.cc
+  perception/scan_merge.cc
   safety/velocity_governor.cc
 )
 target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen)

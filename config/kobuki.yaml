@@ -29,10 +29,15 @@ robot:
   max_accel_mps2: 0.5
   max_yaw_accel_radps2: 3.5
   use_gyro_heading: true  # heading from the gyro (as kobuki_ros), position from the wheels
+  radius_m: 0.177
+  laser_front: { x_m: 0.10, y_m: 0.0, yaw_rad: 0.0 }
+  laser_rear: { x_m: -0.10, y_m: 0.0, yaw_rad: 3.14159265 }
 
 safety:
   cmd_timeout_s: 0.6      # no fresh velocity command for this long: stop
   base_timeout_s: 0.1     # no base feedback for this long: stop
+  laser_timeout_s: 0.3    # no merged laser scan for this long: stop
+  stop_distance_m: 0.08   # kept free ahead of the robot, on top of the braking distance
 
 drive:                    # scripted drive of the main job (a rounded square)
   speed_mps: 0.3
@@ -41,6 +46,7 @@ drive:                    # scripted drive of the main job (a rounded square)
 
 sim:
   duration_s: 60
+  laser_noise_stddev_m: 0.005
   wheel_slip_stddev: 0.01
   gyro_noise_stddev_dps: 0.1
   gyro_bias_dps: 0.05
@@ -48,3 +54,11 @@ sim:
 devices:
   base:
     port: /dev/kobuki     # see scripts/60-toponav.rules for the stable name
+  lasers_enabled: true
+  laser_front:
+    port: /dev/laser_front
+  laser_rear:
+    port: /dev/laser_rear
+  camera:
+    enabled: false        # the omnidirectional camera (OpenCV VideoCapture index)
+    index: 0

@@ -4,7 +4,11 @@ toponav_library(toponav_hal hal
   kobuki/kobuki_base.cc
   kobuki/kobuki_protocol.cc
   urg/scip_protocol.cc
+  urg/urg_laser.cc
   serial/serial_stream.cc
+  sim/sim_environment.cc
   sim/sim_kobuki.cc
+  sim/sim_urg.cc
+  sim/world_loader.cc
 )
-target_link_libraries(toponav_hal PUBLIC toponav_exec PkgConfig::LIBSERIAL)
+target_link_libraries(toponav_hal PUBLIC toponav_exec toponav_algorithms PkgConfig::LIBSERIAL yaml-cpp)

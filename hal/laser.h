@@ -9,11 +9,11 @@ namespace toponav::hal {
 
 struct LaserScan {
   static constexpr int kMaxReadings = 1081;
-  uint32_t device_time_ms = 0;      // 24-bit counter latched at the first step (URG: step 0)
-  double angle_min_rad = 0.0;       // angle of readings[0] in the sensor frame (CCW positive)
+  uint32_t device_time_ms = 0;  // 24-bit counter latched at the first step (URG: step 0)
+  double angle_min_rad = 0.0;   // angle of readings[0] in the sensor frame (CCW positive)
   double angle_increment_rad = 0.0;
-  double time_increment_s = 0.0;    // time between consecutive readings
-  double time_to_first_s = 0.0;     // from device_time_ms to readings[0]
+  double time_increment_s = 0.0;  // time between consecutive readings
+  double time_to_first_s = 0.0;   // from device_time_ms to readings[0]
   double range_min_m = 0.0;
   double range_max_m = 0.0;
   int count = 0;

@@ -2,4 +2,4 @@
 # Formats every C++ source in place with the root .clang-format (ctest's format test checks it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-git ls-files '*.h' '*.cc' | xargs clang-format -i
+git ls-files --cached --others --exclude-standard '*.h' '*.cc' | xargs clang-format -i

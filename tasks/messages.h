@@ -1,6 +1,8 @@
 // The channel message types of the robot stack: fixed-size, hashed field by field.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "exec/hash.h"
@@ -80,6 +82,29 @@ struct HealthMsg {
   }
 };
 
+// laser -> safety, mapping, telemetry: the merged 360 degree scan in base_link at `stamp`.
+struct ScanMsg {
+  static constexpr size_t kMaxPoints = 2 * 682 + 16;
+  uint32_t count = 0;
+  uint64_t front_scans = 0;  // scans received so far from each laser
+  uint64_t rear_scans = 0;
+  bool front_fresh = false;  // this merge used a scan received within the last 0.3 s
+  bool rear_fresh = false;
+  std::array<float, kMaxPoints> x_m{};
+  std::array<float, kMaxPoints> y_m{};
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(count);
+    h.Add(front_scans);
+    h.Add(rear_scans);
+    h.Add(front_fresh);
+    h.Add(rear_fresh);
+    h.AddBytes(x_m.data(), sizeof(float) * count);
+    h.AddBytes(y_m.data(), sizeof(float) * count);
+  }
+};
+
+inline constexpr const char* kChannelScan = "scan";
 inline constexpr const char* kChannelBaseState = "base_state";
 inline constexpr const char* kChannelOdom = "odom";
 inline constexpr const char* kChannelCmdVel = "cmd_vel";

@@ -17,6 +17,10 @@ const char* ToString(StopReason reason) {
       return "stale_base";
     case StopReason::kInvalidCommand:
       return "invalid_command";
+    case StopReason::kStaleLaser:
+      return "stale_laser";
+    case StopReason::kObstacle:
+      return "obstacle";
   }
   return "unknown";
 }
@@ -32,6 +36,10 @@ GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& pre
     out.reason = StopReason::kStaleBase;
     return out;  // the base cannot be trusted to obey a ramp it does not hear
   }
+  if (limits.require_laser && in.laser_age_s > limits.laser_timeout_s) {
+    out.reason = StopReason::kStaleLaser;
+    return out;  // blind: stop now
+  }
   double target_v = 0.0;
   double target_w = 0.0;
   if (!std::isfinite(in.cmd_v_mps) || !std::isfinite(in.cmd_omega_radps)) {
@@ -42,12 +50,32 @@ GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& pre
     target_v = std::clamp(in.cmd_v_mps, -limits.max_speed_mps, limits.max_speed_mps);
     target_w =
         std::clamp(in.cmd_omega_radps, -limits.max_yaw_rate_radps, limits.max_yaw_rate_radps);
+    // Brake when the clearance is down to the margin plus the braking distance v^2 / (2 a).
+    const double v0 = std::max(previous.v_mps, 0.0);
+    const double braking_m = v0 * v0 / (2.0 * limits.max_accel_mps2);
+    if (target_v > 0.0 && in.front_clearance_m < limits.stop_distance_m + braking_m) {
+      target_v = 0.0;
+      out.reason = StopReason::kObstacle;
+    }
   }
   const double dv = limits.max_accel_mps2 * dt_s;
   const double dw = limits.max_yaw_accel_radps2 * dt_s;
   out.v_mps = previous.v_mps + std::clamp(target_v - previous.v_mps, -dv, dv);
   out.omega_radps = previous.omega_radps + std::clamp(target_w - previous.omega_radps, -dw, dw);
   return out;
+}
+
+double FrontClearance(const float* xs, const float* ys, size_t count, double robot_radius_m,
+                      double lateral_margin_m) {
+  double best = 1e9;
+  for (size_t i = 0; i < count; ++i) {
+    if (xs[i] <= 0.0F || std::abs(ys[i]) >= robot_radius_m + lateral_margin_m) continue;
+    // Distance from the robot's round front to the point along x.
+    const double half_chord = std::sqrt(
+        std::max(0.0, robot_radius_m * robot_radius_m - static_cast<double>(ys[i]) * ys[i]));
+    best = std::min(best, xs[i] - half_chord);
+  }
+  return best;
 }
 
 }  // namespace toponav::algorithms

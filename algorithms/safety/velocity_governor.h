@@ -1,10 +1,14 @@
 // The safety governor between the controller and the base (issue "HAL ..." item 7):
 //   - a bumper, cliff or wheel-drop bit zeroes the velocity at once (same frame, no ramp);
 //   - no fresh command for cmd_timeout_s, or base feedback older than base_timeout_s: stop;
+//   - no merged laser scan for laser_timeout_s (when lasers are required): stop;
+//   - an obstacle closer than stop_distance_m ahead of the robot's front: no forward speed
+//     (turning and reversing stay allowed, so the controller can get away);
 //   - otherwise the command, clamped to the speed limits, is followed with the acceleration
 //     limits: |v_k - v_{k-1}| <= a_max dt, |w_k - w_{k-1}| <= alpha_max dt.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace toponav::algorithms {
@@ -15,6 +19,8 @@ enum class StopReason : uint8_t {
   kStaleCommand = 2,
   kStaleBase = 3,
   kInvalidCommand = 4,  // NaN or inf
+  kStaleLaser = 5,
+  kObstacle = 6,  // something within stop_distance_m ahead: forward speed held at 0
 };
 
 const char* ToString(StopReason reason);
@@ -26,13 +32,18 @@ struct GovernorLimits {
   double max_yaw_accel_radps2 = 3.5;
   double cmd_timeout_s = 0.6;
   double base_timeout_s = 0.1;
+  double laser_timeout_s = 0.3;
+  bool require_laser = true;
+  double stop_distance_m = 0.08;
 };
 
 struct GovernorInput {
   double cmd_v_mps = 0.0;
   double cmd_omega_radps = 0.0;
-  double cmd_age_s = 1e9;   // time since the command was published (large when never)
-  double base_age_s = 1e9;  // time since the last base feedback
+  double cmd_age_s = 1e9;          // time since the command was published (large when never)
+  double base_age_s = 1e9;         // time since the last base feedback
+  double laser_age_s = 1e9;        // time since the last merged scan
+  double front_clearance_m = 1e9;  // free distance ahead of the robot's front
   bool hazard = false;
 };
 
@@ -41,6 +52,11 @@ struct GovernorOutput {
   double omega_radps = 0.0;
   StopReason reason = StopReason::kNone;
 };
+
+// Free distance ahead: the smallest x - radius over points (x, y) in base_link with x > 0 and
+// |y| < radius + lateral_margin_m; 1e9 when there is none.
+double FrontClearance(const float* xs, const float* ys, size_t count, double robot_radius_m,
+                      double lateral_margin_m);
 
 GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& previous,
                               const GovernorLimits& limits, double dt_s);

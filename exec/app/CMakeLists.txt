@@ -4,6 +4,7 @@ toponav_library(toponav_app app
   config.cc
   config_reader.cc
   robot_stack.cc
+  scenario_loader.cc
   ros_messages.cc
   session.cc
   telemetry.cc

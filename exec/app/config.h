@@ -35,11 +35,20 @@ struct RobotConfig {
   double max_accel_mps2 = 0.5;
   double max_yaw_accel_radps2 = 3.5;
   bool use_gyro_heading = true;
+  double radius_m = 0.177;
+  double laser_front_x_m = 0.10;  // mounting poses in base_link
+  double laser_front_y_m = 0.0;
+  double laser_front_yaw_rad = 0.0;
+  double laser_rear_x_m = -0.10;
+  double laser_rear_y_m = 0.0;
+  double laser_rear_yaw_rad = 3.14159265358979;
 };
 
 struct SafetyConfig {
   double cmd_timeout_s = 0.6;
   double base_timeout_s = 0.1;
+  double laser_timeout_s = 0.3;
+  double stop_distance_m = 0.08;  // margin kept ahead of the robot, plus the braking distance
 };
 
 // The scripted drive used as the main job until the navigation issue lands: a rounded square.
@@ -51,6 +60,7 @@ struct DriveConfig {
 
 struct SimConfig {
   double duration_s = 60.0;
+  double laser_noise_stddev_m = 0.005;
   double wheel_slip_stddev = 0.01;     // relative speed noise per wheel
   double gyro_noise_stddev_dps = 0.1;  // white noise on the rate
   double gyro_bias_dps = 0.05;
@@ -58,6 +68,11 @@ struct SimConfig {
 
 struct DeviceConfig {
   std::string base_port = "/dev/kobuki";
+  bool lasers_enabled = true;  // false: a base-only robot (the safety task then needs no scan)
+  std::string laser_front_port = "/dev/laser_front";
+  std::string laser_rear_port = "/dev/laser_rear";
+  bool camera_enabled = false;
+  int camera_index = 0;
 };
 
 struct Config {

@@ -63,7 +63,11 @@ int main(int argc, char** argv) {
   run->add_flag("--record", record, "record a ROS 1 bag (DIR/run.bag)");
 
   auto* sim = app.add_subcommand("sim", "run the whole stack on the simulated robot");
+  std::string world_path;
+  std::string scenario_path;
   sim->add_option("--config", config_path, "config YAML (default: built-in defaults)");
+  sim->add_option("--world", world_path, "world: map_server .yaml, Moving AI .map, BARN .world");
+  sim->add_option("--scenario", scenario_path, "scenario YAML (start, goals, obstacles, faults)");
   sim->add_option("--out", out_dir, "output folder for summary.json, run.png, run.bag");
   sim->add_option("--duration-s", duration_s, "simulated seconds (default: sim.duration_s)");
   sim->add_flag("--record", record, "record a ROS 1 bag (DIR/run.bag)");
@@ -116,6 +120,8 @@ int main(int argc, char** argv) {
   if (sim->parsed()) {
     toponav::app::SimArgs args;
     args.config = config;
+    args.world_path = world_path;
+    args.scenario_path = scenario_path;
     args.out_dir = out_dir;
     args.duration_s = duration_s;
     args.record = record;

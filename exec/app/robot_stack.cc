@@ -5,6 +5,7 @@
 #include "tasks/base/base_rx_task.h"
 #include "tasks/base/base_tx_task.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/laser/laser_task.h"
 #include "tasks/monitor/monitor_task.h"
 #include "tasks/safety/safety_task.h"
 
@@ -13,15 +14,22 @@ namespace toponav::app {
 using exec::Criticality;
 using exec::OverloadPolicy;
 
-std::vector<exec::TaskSpec> DefaultTaskTable() {
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers) {
   // name, period_ms, offset_ms, budget_us, criticality, overload policy
-  return {
+  std::vector<exec::TaskSpec> table = {
       {"base_rx", 20, 0, 400, Criticality::kCritical, OverloadPolicy::kRunLate},
+      {"laser", 20, 0, 1500, Criticality::kCritical, OverloadPolicy::kRunLate},
       {"drive", 100, 20, 300, Criticality::kNormal, OverloadPolicy::kSkipNext},
       {"safety", 20, 0, 200, Criticality::kCritical, OverloadPolicy::kRunLate},
       {"monitor", 1000, 40, 300, Criticality::kBackground, OverloadPolicy::kSkipNext},
       {"base_tx", 20, 0, 300, Criticality::kCritical, OverloadPolicy::kRunLate},
   };
+  if (!with_lasers) table.erase(table.begin() + 1);
+  return table;
+}
+
+size_t RobotStack::waypoints_reached() const {
+  return drive_ == nullptr ? 0 : drive_->waypoints_reached();
 }
 
 exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config) {
@@ -32,12 +40,22 @@ exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config) {
   return o;
 }
 
-exec::Status RobotStack::Build(const Config& config, exec::ByteStream* base_port,
+exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
+                               const std::vector<algorithms::Pose2d>& waypoints,
                                exec::Executive* executive) {
-  std::vector<exec::TaskSpec> table = DefaultTaskTable();
+  const bool lasers = config.devices.lasers_enabled;
+  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers);
   if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
+  if (lasers && (ports.laser_front == nullptr || ports.laser_rear == nullptr)) {
+    return exec::Status::Error("lasers are enabled but no laser port was given");
+  }
 
-  base_ = std::make_unique<hal::kobuki::KobukiBase>(base_port);
+  base_ = std::make_unique<hal::kobuki::KobukiBase>(ports.base);
+  if (lasers) {
+    // Polled every frame: 50 polls without a reply = 1 s before the handshake restarts.
+    front_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_front, 50);
+    rear_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_rear, 50);
+  }
   const RobotConfig& r = config.robot;
   algorithms::WheelOdometryParams odo;
   odo.wheel_base_m = r.wheel_base_m;
@@ -51,18 +69,35 @@ exec::Status RobotStack::Build(const Config& config, exec::ByteStream* base_port
   limits.max_yaw_accel_radps2 = r.max_yaw_accel_radps2;
   limits.cmd_timeout_s = config.safety.cmd_timeout_s;
   limits.base_timeout_s = config.safety.base_timeout_s;
+  limits.laser_timeout_s = config.safety.laser_timeout_s;
+  limits.stop_distance_m = config.safety.stop_distance_m;
+  limits.require_laser = lasers;
+
+  tasks::LaserTaskParams laser;
+  laser.front_mount = {r.laser_front_x_m, r.laser_front_y_m, r.laser_front_yaw_rad};
+  laser.rear_mount = {r.laser_rear_x_m, r.laser_rear_y_m, r.laser_rear_yaw_rad};
+  laser.stale_after_s = config.safety.laser_timeout_s;
 
   tasks::ScriptedDriveParams drive;
   drive.speed_mps = config.drive.speed_mps;
   drive.yaw_rate_radps = config.drive.yaw_rate_radps;
   drive.straight_s = config.drive.straight_s;
+  drive.waypoints = waypoints;
 
   for (const exec::TaskSpec& spec : table) {
     std::unique_ptr<exec::Task> task;
     if (spec.name == "base_rx") task = std::make_unique<tasks::BaseRxTask>(base_.get(), odo);
-    if (spec.name == "drive") task = std::make_unique<tasks::ScriptedDriveTask>(drive);
+    if (spec.name == "laser") {
+      task = std::make_unique<tasks::LaserTask>(front_.get(), rear_.get(), laser);
+    }
+    if (spec.name == "drive") {
+      auto d = std::make_unique<tasks::ScriptedDriveTask>(drive);
+      drive_ = d.get();
+      task = std::move(d);
+    }
     if (spec.name == "safety") {
-      task = std::make_unique<tasks::SafetyTask>(limits, config.executive.frame_ms * 1e-3);
+      task =
+          std::make_unique<tasks::SafetyTask>(limits, config.executive.frame_ms * 1e-3, r.radius_m);
     }
     if (spec.name == "monitor") task = std::make_unique<tasks::MonitorTask>();
     if (spec.name == "base_tx") task = std::make_unique<tasks::BaseTxTask>(base_.get());

@@ -6,26 +6,44 @@
 #include <memory>
 #include <vector>
 
+#include "algorithms/geometry/pose2d.h"
 #include "exec/app/config.h"
 #include "exec/byte_stream.h"
 #include "exec/executive.h"
 #include "hal/kobuki/kobuki_base.h"
+#include "hal/urg/urg_laser.h"
+#include "tasks/drive/scripted_drive_task.h"
 
 namespace toponav::app {
 
 // The built-in task table, in execution order within a frame: sense, decide, guard, act.
-std::vector<exec::TaskSpec> DefaultTaskTable();
+// Without lasers the `laser` row is dropped.
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers = true);
+
+// The device streams the stack drives; lasers may be null when config.devices.lasers_enabled
+// is false.
+struct DevicePorts {
+  exec::ByteStream* base = nullptr;
+  exec::ByteStream* laser_front = nullptr;
+  exec::ByteStream* laser_rear = nullptr;
+};
 
 class RobotStack {
  public:
-  // Builds the driver and the tasks and adds them to `executive` in table order (with the
-  // config's overrides). Fails on an unknown task name in the config.
-  exec::Status Build(const Config& config, exec::ByteStream* base_port, exec::Executive* executive);
+  // Builds the drivers and the tasks and adds them to `executive` in table order (with the
+  // config's overrides). `waypoints` (odom frame) drive the scripted drive. Fails on an unknown
+  // task name in the config.
+  exec::Status Build(const Config& config, const DevicePorts& ports,
+                     const std::vector<algorithms::Pose2d>& waypoints, exec::Executive* executive);
   hal::kobuki::KobukiBase* base() { return base_.get(); }
+  size_t waypoints_reached() const;
 
  private:
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
+  std::unique_ptr<hal::urg::UrgLaser> front_;
+  std::unique_ptr<hal::urg::UrgLaser> rear_;
   std::vector<std::unique_ptr<exec::Task>> tasks_;
+  const tasks::ScriptedDriveTask* drive_ = nullptr;
 };
 
 exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config);

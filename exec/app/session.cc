@@ -14,13 +14,16 @@
 
 #include "exec/app/robot_stack.h"
 #include "exec/app/ros_messages.h"
+#include "exec/app/scenario_loader.h"
 #include "exec/app/telemetry.h"
 #include "exec/clock.h"
 #include "exec/executive.h"
 #include "exec/recorder.h"
 #include "exec/replay.h"
 #include "hal/serial/serial_stream.h"
+#include "hal/sim/sim_environment.h"
 #include "hal/sim/sim_kobuki.h"
+#include "hal/sim/world_loader.h"
 
 namespace toponav::app {
 namespace {
@@ -89,17 +92,6 @@ void Progress(const char* what, double fraction) {
   if (fraction >= 1.0) std::fprintf(stderr, "\n");
 }
 
-// Runs `frames` frames, showing progress on a terminal every 2 %.
-void RunWithProgress(exec::Executive* executive, int64_t frames, const char* what) {
-  const int64_t step = std::max<int64_t>(1, frames / 50);
-  for (int64_t done = 0; done < frames && !g_stop.load();) {
-    const int64_t n = std::min(step, frames - done);
-    executive->Run(n, &g_stop);
-    done += n;
-    Progress(what, static_cast<double>(done) / static_cast<double>(frames));
-  }
-}
-
 }  // namespace
 
 std::string HashHex(uint64_t hash) {
@@ -114,9 +106,74 @@ long PeakRssKb() {
   return usage.ru_maxrss;
 }
 
+namespace {
+
+// The simulated world of a run: the scenario (or an empty room) and its world.
+exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
+                          hal::sim::World* world) {
+  if (!args.scenario_path.empty()) {
+    if (exec::Status s = LoadScenario(args.scenario_path, scenario); !s.ok()) return s;
+  }
+  if (!args.world_path.empty()) scenario->world_path = args.world_path;
+  if (scenario->world_path.empty()) {
+    // No world given: an empty 12 m x 12 m room with walls, the robot in the middle.
+    world->grid = algorithms::OccupancyGrid(240, 240, 0.05, -6.0, -6.0);
+    for (int i = 0; i < 240; ++i) {
+      world->grid.Set(i, 0, true);
+      world->grid.Set(i, 239, true);
+      world->grid.Set(0, i, true);
+      world->grid.Set(239, i, true);
+    }
+    world->source = "(empty room)";
+    scenario->source = "(no scenario)";
+    return exec::Status::Ok();
+  }
+  if (exec::Status s = hal::sim::LoadWorld(scenario->world_path, scenario->resolution_m, world);
+      !s.ok()) {
+    return s;
+  }
+  if (args.scenario_path.empty() && scenario->world_path.ends_with(".world")) {
+    scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start and goal
+    scenario->goals = {{-2.25, 13.0, M_PI / 2}};
+  }
+  return CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
+}
+
+// Goals are given in the world frame; the drive works in the odom frame, which starts at the
+// start pose.
+std::vector<algorithms::Pose2d> GoalsInOdom(const hal::sim::Scenario& s) {
+  std::vector<algorithms::Pose2d> out;
+  const double c = std::cos(s.start.yaw_rad), sn = std::sin(s.start.yaw_rad);
+  for (const algorithms::Pose2d& g : s.goals) {
+    const double dx = g.x_m - s.start.x_m, dy = g.y_m - s.start.y_m;
+    out.push_back(
+        {c * dx + sn * dy, -sn * dx + c * dy, algorithms::WrapAngle(g.yaw_rad - s.start.yaw_rad)});
+  }
+  return out;
+}
+
+nlohmann::json PosesJson(const std::vector<algorithms::Pose2d>& poses) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& p : poses) j.push_back({p.x_m, p.y_m, p.yaw_rad});
+  return j;
+}
+
+hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
+  hal::sim::SimEnvironmentParams p;
+  p.base = SimParamsFrom(c);
+  p.laser.noise_stddev_m = c.sim.laser_noise_stddev_m;
+  p.laser.scan_every_frames = std::max(1, 100 / c.executive.frame_ms);
+  p.robot_radius_m = c.robot.radius_m;
+  p.front = {c.robot.laser_front_x_m, c.robot.laser_front_y_m, c.robot.laser_front_yaw_rad};
+  p.rear = {c.robot.laser_rear_x_m, c.robot.laser_rear_y_m, c.robot.laser_rear_yaw_rad};
+  return p;
+}
+
+}  // namespace
+
 SessionResult RunSim(const SimArgs& args) {
   SessionResult result;
-  const Config& config = args.config;
+  Config config = args.config;
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
   if (ec) {
@@ -124,15 +181,23 @@ SessionResult RunSim(const SimArgs& args) {
     result.exit_code = 2;
     return result;
   }
+  hal::sim::Scenario scenario;
+  hal::sim::World world;
+  if (exec::Status s = PrepareWorld(args, &scenario, &world); !s.ok()) {
+    spdlog::error("{}", s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  if (scenario.has_seed) config.executive.seed = scenario.seed;
   exec::VirtualClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
-  hal::sim::SimKobuki sim(SimParamsFrom(config),
-                          exec::Rng::DeriveSeed(config.executive.seed, "sim_base"), {});
+  hal::sim::SimEnvironment sim(EnvironmentParamsFrom(config), world.grid, scenario,
+                               config.executive.seed);
   executive.SetEnvironment(&sim);
 
   std::unique_ptr<exec::Recorder> recorder;
-  exec::ByteStream* base_port = sim.driver_port();
+  DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port()};
   const std::string bag_path = args.out_dir + "/run.bag";
   if (args.record) {
     exec::Status s = exec::Status::Ok();
@@ -142,10 +207,14 @@ SessionResult RunSim(const SimArgs& args) {
       result.exit_code = 2;
       return result;
     }
-    base_port = recorder->Tap("base", base_port, kMaxBaseBytesPerFrame);
+    ports.base = recorder->Tap("base", ports.base, kMaxBaseBytesPerFrame);
+    ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
+    ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
   }
+  if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
+  const std::vector<algorithms::Pose2d> waypoints = GoalsInOdom(scenario);
   RobotStack stack;
-  if (exec::Status s = stack.Build(config, base_port, &executive); !s.ok()) {
+  if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
     spdlog::error("{}", s.message());
     result.exit_code = 2;
     return result;
@@ -155,29 +224,60 @@ SessionResult RunSim(const SimArgs& args) {
     result.exit_code = 2;
     return result;
   }
-  const double duration_s = args.duration_s > 0 ? args.duration_s : config.sim.duration_s;
+  const double duration_s = args.duration_s > 0           ? args.duration_s
+                            : !args.scenario_path.empty() ? scenario.time_limit_s
+                                                          : config.sim.duration_s;
   const int frame_ms = config.executive.frame_ms;
   const auto frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / frame_ms));
   const int every = std::max(1, 100 / frame_ms);
-  Telemetry telemetry(executive.bus(), recorder.get(), &sim, every,
+  Telemetry telemetry(executive.bus(), recorder.get(), &sim, scenario.start, every,
                       static_cast<size_t>(frames / every + 2));
   executive.AddObserver(&telemetry);
   if (recorder) {
     executive.AddObserver(recorder.get());
-    recorder->WriteMeta(MetaJson(config, "sim", executive).dump());
+    nlohmann::json meta = MetaJson(config, "sim", executive);
+    meta["waypoints_odom"] = PosesJson(waypoints);
+    meta["scenario"] = scenario.source;
+    meta["world"] = world.source;
+    recorder->WriteMeta(meta.dump());
   }
   if (!args.quiet) std::cout << exec::FormatTaskTable(executive.table()) << "\n";
 
   const exec::Duration t0 = exec::MonotonicNow();
-  RunWithProgress(&executive, frames, "sim");
+  // Runs to the time limit, or 1 s past the last goal.
+  const int64_t step = std::max<int64_t>(1, frames / 50);
+  int64_t done = 0;
+  int64_t settle = -1;
+  while (done < frames && !g_stop.load()) {
+    const int64_t n = std::min(step, frames - done);
+    for (int64_t i = 0; i < n && settle != 0; ++i) {
+      executive.RunFrame();
+      if (settle > 0) --settle;
+      if (settle < 0 && !waypoints.empty() && stack.waypoints_reached() == waypoints.size()) {
+        settle = 1000 / frame_ms;
+      }
+    }
+    done += n;
+    if (!args.quiet) Progress("sim", static_cast<double>(done) / static_cast<double>(frames));
+    if (settle == 0) break;
+  }
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   result.frames = executive.frame_stats().frames;
   result.run_hash = HashHex(executive.run_hash());
+  result.collisions = sim.collisions();
+  result.goals_total = waypoints.size();
+  result.goals_reached = stack.waypoints_reached();
 
   nlohmann::json summary = SummaryJson(executive, "sim", result.wall_s);
   summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
   summary["seed"] = config.executive.seed;
   summary["config"] = config.source;
+  summary["world"] = world.source;
+  summary["scenario"] = scenario.source;
+  summary["collisions"] = result.collisions;
+  summary["goals_total"] = result.goals_total;
+  summary["goals_reached"] = result.goals_reached;
+  summary["obstacles_appeared"] = sim.obstacles_appeared();
   const auto& track = telemetry.track();
   if (!track.empty()) {
     summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
@@ -196,12 +296,18 @@ SessionResult RunSim(const SimArgs& args) {
       result.exit_code = 1;
     }
   }
+  PictureInput picture;
+  picture.title = "toponav sim: " + world.source + ", " + std::to_string(result.frames) +
+                  " frames, " + std::to_string(result.goals_reached) + "/" +
+                  std::to_string(result.goals_total) + " goals, " +
+                  std::to_string(result.collisions) + " collisions";
+  picture.world = &sim.world();
+  picture.track = &track;
+  picture.laser_points = &telemetry.laser_points();
+  picture.goals = scenario.goals;
+  picture.has_truth = true;
   std::string error;
-  if (!WriteTrackPng(args.out_dir + "/run.png", track,
-                     "toponav sim: scripted drive, " + std::to_string(result.frames) + " frames",
-                     &error)) {
-    spdlog::warn("{}", error);
-  }
+  if (!WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
   if (!WriteJson(args.out_dir + "/summary.json", summary)) {
     spdlog::error("{}/summary.json: cannot write", args.out_dir);
     result.exit_code = 1;
@@ -209,6 +315,8 @@ SessionResult RunSim(const SimArgs& args) {
   if (!args.quiet) {
     std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
                                         executive.frame_stats());
+    std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
+              << result.collisions << "\n";
     std::cout << "run_hash " << result.run_hash << "\n";
     std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
               << (recorder ? ", " + bag_path : std::string()) << "\n";
@@ -247,8 +355,25 @@ SessionResult RunReplay(const ReplayArgs& args) {
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
   executive.SetEnvironment(&source);
+  std::vector<algorithms::Pose2d> waypoints;
+  if (meta.contains("waypoints_odom") && meta["waypoints_odom"].is_array()) {
+    for (const auto& w : meta["waypoints_odom"]) {
+      if (!w.is_array() || w.size() != 3 || !w[0].is_number() || !w[1].is_number() ||
+          !w[2].is_number()) {
+        std::cerr << args.log_path << ": meta record has a malformed waypoint\n";
+        result.exit_code = 2;
+        return result;
+      }
+      waypoints.push_back({w[0].get<double>(), w[1].get<double>(), w[2].get<double>()});
+    }
+  }
+  DevicePorts ports{source.Stream("base"), nullptr, nullptr};
+  if (config.devices.lasers_enabled) {
+    ports.laser_front = source.Stream("laser_front");
+    ports.laser_rear = source.Stream("laser_rear");
+  }
   RobotStack stack;
-  if (exec::Status s = stack.Build(config, source.Stream("base"), &executive); !s.ok()) {
+  if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
     std::cerr << s.message() << "\n";
     result.exit_code = 2;
     return result;
@@ -324,11 +449,25 @@ SessionResult RunRobot(const RunArgs& args) {
           : std::string("real-time scheduling disabled in the config");
   if (!refused.empty()) spdlog::warn("running without real-time guarantees: {}", refused);
 
+  // USB CDC-ACM ignores the baud rate; 115200 also suits an RS-232 adapter set to it.
+  hal::SerialStream front(config.devices.laser_front_port, LibSerial::BaudRate::BAUD_115200, 25);
+  hal::SerialStream rear(config.devices.laser_rear_port, LibSerial::BaudRate::BAUD_115200, 25);
+  DevicePorts ports{&serial, nullptr, nullptr};
+  if (config.devices.lasers_enabled) {
+    for (hal::SerialStream* laser : {&front, &rear}) {
+      if (!laser->Open(&error)) {
+        spdlog::error("laser: {} (devices.laser_*.port in {})", error, config.source);
+        result.exit_code = 2;
+        return result;
+      }
+    }
+    ports.laser_front = &front;
+    ports.laser_rear = &rear;
+  }
   exec::MonotonicClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
   std::unique_ptr<exec::Recorder> recorder;
-  exec::ByteStream* base_port = &serial;
   if (args.record) {
     exec::Status s = exec::Status::Ok();
     recorder = exec::Recorder::Open(args.out_dir + "/run.bag", config.record.chunk_kb, &s);
@@ -337,10 +476,14 @@ SessionResult RunRobot(const RunArgs& args) {
       result.exit_code = 2;
       return result;
     }
-    base_port = recorder->Tap("base", base_port, kMaxBaseBytesPerFrame);
+    ports.base = recorder->Tap("base", ports.base, kMaxBaseBytesPerFrame);
+    if (ports.laser_front != nullptr) {
+      ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
+      ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
+    }
   }
   RobotStack stack;
-  if (exec::Status s = stack.Build(config, base_port, &executive); !s.ok()) {
+  if (exec::Status s = stack.Build(config, ports, {}, &executive); !s.ok()) {
     spdlog::error("{}", s.message());
     result.exit_code = 2;
     return result;
@@ -350,7 +493,7 @@ SessionResult RunRobot(const RunArgs& args) {
     result.exit_code = 2;
     return result;
   }
-  Telemetry telemetry(executive.bus(), recorder.get(), nullptr, 5, 1 << 16);
+  Telemetry telemetry(executive.bus(), recorder.get(), nullptr, {}, 5, 1 << 16);
   executive.AddObserver(&telemetry);
   if (recorder) {
     executive.AddObserver(recorder.get());
@@ -375,7 +518,11 @@ SessionResult RunRobot(const RunArgs& args) {
   if (recorder)
     recorder->Close(summary.dump(), exec::Milliseconds(result.frames * config.executive.frame_ms));
   WriteJson(args.out_dir + "/summary.json", summary);
-  WriteTrackPng(args.out_dir + "/run.png", telemetry.track(), "toponav run", &error);
+  PictureInput picture;
+  picture.title = "toponav run: " + std::to_string(result.frames) + " frames";
+  picture.track = &telemetry.track();
+  picture.laser_points = &telemetry.laser_points();
+  WriteRunPng(args.out_dir + "/run.png", picture, &error);
   std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
                                       executive.frame_stats());
   return result;

@@ -12,6 +12,8 @@ namespace toponav::app {
 
 struct SimArgs {
   Config config;
+  std::string world_path;     // overrides the scenario's world
+  std::string scenario_path;  // empty: an empty 12 m x 12 m room, start at its centre
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: config sim.duration_s
   bool record = false;
@@ -38,6 +40,9 @@ struct SessionResult {
   std::string run_hash;
   double wall_s = 0.0;
   long peak_rss_kb = 0;
+  int collisions = 0;
+  size_t goals_reached = 0;
+  size_t goals_total = 0;
 };
 
 SessionResult RunSim(const SimArgs& args);

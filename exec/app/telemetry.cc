@@ -10,14 +10,23 @@
 namespace toponav::app {
 
 Telemetry::Telemetry(const exec::ChannelBus& bus, exec::Recorder* recorder,
-                     const hal::sim::SimKobuki* truth, int every_frames, size_t expected_points)
+                     const hal::sim::SimEnvironment* sim, algorithms::Pose2d odom_origin,
+                     int every_frames, size_t expected_points)
     : odom_(bus.Peek<tasks::OdometryMsg>(tasks::kChannelOdom)),
       safe_cmd_(bus.Peek<tasks::VelocityMsg>(tasks::kChannelSafeCmd)),
+      scan_(bus.Peek<tasks::ScanMsg>(tasks::kChannelScan)),
       recorder_(recorder),
-      truth_(truth),
+      sim_(sim),
+      origin_(odom_origin),
       every_frames_(std::max(1, every_frames)) {
   track_.reserve(expected_points);
+  laser_points_.reserve(std::min<size_t>(expected_points * 140, 4'000'000));
   buffer_.reserve(1024);
+}
+
+algorithms::Pose2d Telemetry::ToWorld(double x, double y, double yaw) const {
+  const double c = std::cos(origin_.yaw_rad), s = std::sin(origin_.yaw_rad);
+  return {origin_.x_m + c * x - s * y, origin_.y_m + s * x + c * y, origin_.yaw_rad + yaw};
 }
 
 void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
@@ -25,21 +34,38 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
   if (safe_cmd_.has_value() && safe_cmd_.value().stop_reason != 0) ++stop_frames_;
   if (frame % every_frames_ != 0 || !odom_.has_value()) return;
   const tasks::OdometryMsg& o = odom_.value();
+  const algorithms::Pose2d ow = ToWorld(o.x_m, o.y_m, o.yaw_rad);
   TrackPoint p;
   p.t_s = exec::ToSeconds(now);
-  p.odom_x_m = o.x_m;
-  p.odom_y_m = o.y_m;
-  if (truth_ != nullptr) {
-    p.truth_x_m = truth_->pose().x_m;
-    p.truth_y_m = truth_->pose().y_m;
+  p.odom_x_m = ow.x_m;
+  p.odom_y_m = ow.y_m;
+  if (sim_ != nullptr) {
+    p.truth_x_m = sim_->pose().x_m;
+    p.truth_y_m = sim_->pose().y_m;
   }
   p.stop_reason = safe_cmd_.has_value() ? safe_cmd_.value().stop_reason : 0;
   track_.push_back(p);
+
+  // Once a second, the latest merged scan in the world frame (ground truth pose in simulation).
+  if (scan_.has_value() && scan_.seq() != last_scan_seq_ && frame % (10 * every_frames_) == 0 &&
+      laser_points_.size() + tasks::ScanMsg::kMaxPoints < laser_points_.capacity()) {
+    last_scan_seq_ = scan_.seq();
+    const algorithms::Pose2d base =
+        sim_ != nullptr
+            ? algorithms::Pose2d{sim_->pose().x_m, sim_->pose().y_m, sim_->pose().yaw_rad}
+            : ow;
+    const double c = std::cos(base.yaw_rad), s = std::sin(base.yaw_rad);
+    const tasks::ScanMsg& scan = scan_.value();
+    for (uint32_t i = 0; i < scan.count; ++i) {
+      laser_points_.emplace_back(static_cast<float>(base.x_m + c * scan.x_m[i] - s * scan.y_m[i]),
+                                 static_cast<float>(base.y_m + s * scan.x_m[i] + c * scan.y_m[i]));
+    }
+  }
   if (recorder_ == nullptr) return;
-  PlanarState s{exec::Recorder::BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};
-  SerializeOdometry(s, &buffer_);
+  PlanarState st{exec::Recorder::BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};
+  SerializeOdometry(st, &buffer_);
   recorder_->WriteTelemetry("/odom", OdometryType(), now, buffer_);
-  SerializeTf(s, &buffer_);
+  SerializeTf(st, &buffer_);
   recorder_->WriteTelemetry("/tf", TfType(), now, buffer_);
   if (safe_cmd_.has_value()) {
     SerializeTwist(safe_cmd_.value().v_mps, safe_cmd_.value().omega_radps, &buffer_);
@@ -47,48 +73,92 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
   }
 }
 
-bool WriteTrackPng(const std::string& path, const std::vector<TrackPoint>& track,
-                   const std::string& title, std::string* error) {
-  double min_x = -1.0, max_x = 1.0, min_y = -1.0, max_y = 1.0;
-  for (const TrackPoint& p : track) {
-    min_x = std::min({min_x, p.odom_x_m, p.truth_x_m});
-    max_x = std::max({max_x, p.odom_x_m, p.truth_x_m});
-    min_y = std::min({min_y, p.odom_y_m, p.truth_y_m});
-    max_y = std::max({max_y, p.odom_y_m, p.truth_y_m});
-  }
-  const int size_px = 800;
-  const int margin_px = 50;
-  const double span = std::max(max_x - min_x, max_y - min_y) + 1.0;
-  const double px_per_m = (size_px - 2 * margin_px) / span;
-  cv::Mat img(size_px, size_px, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto to_px = [&](double x, double y) {
-    return cv::Point(margin_px + static_cast<int>((x - min_x + 0.5) * px_per_m),
-                     size_px - margin_px - static_cast<int>((y - min_y + 0.5) * px_per_m));
+bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error) {
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  auto grow = [&](double x, double y) {
+    min_x = std::min(min_x, x);
+    max_x = std::max(max_x, x);
+    min_y = std::min(min_y, y);
+    max_y = std::max(max_y, y);
   };
-  for (double g = std::floor(min_x - 0.5); g <= max_x + 0.5; g += 1.0) {
-    cv::line(img, to_px(g, min_y - 0.5), to_px(g, max_y + 0.5), cv::Scalar(225, 225, 225), 1);
+  if (in.world != nullptr && !in.world->empty()) {
+    grow(in.world->origin_x_m(), in.world->origin_y_m());
+    grow(in.world->origin_x_m() + in.world->width() * in.world->resolution_m(),
+         in.world->origin_y_m() + in.world->height() * in.world->resolution_m());
   }
-  for (double g = std::floor(min_y - 0.5); g <= max_y + 0.5; g += 1.0) {
-    cv::line(img, to_px(min_x - 0.5, g), to_px(max_x + 0.5, g), cv::Scalar(225, 225, 225), 1);
+  if (in.track != nullptr) {
+    for (const TrackPoint& p : *in.track) {
+      grow(p.odom_x_m, p.odom_y_m);
+      if (in.has_truth) grow(p.truth_x_m, p.truth_y_m);
+    }
   }
-  for (size_t i = 1; i < track.size(); ++i) {
-    const TrackPoint& a = track[i - 1];
-    const TrackPoint& b = track[i];
-    cv::line(img, to_px(a.truth_x_m, a.truth_y_m), to_px(b.truth_x_m, b.truth_y_m),
-             cv::Scalar(60, 170, 60), 2, cv::LINE_AA);
-    cv::line(img, to_px(a.odom_x_m, a.odom_y_m), to_px(b.odom_x_m, b.odom_y_m),
-             b.stop_reason != 0 ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 90, 30), 1,
-             cv::LINE_AA);
+  for (const auto& g : in.goals) grow(g.x_m, g.y_m);
+  if (min_x > max_x) {
+    min_x = min_y = -1;
+    max_x = max_y = 1;
   }
-  if (!track.empty()) {
-    cv::circle(img, to_px(track.front().odom_x_m, track.front().odom_y_m), 6, cv::Scalar(0, 0, 0),
-               2);
+  const int size_px = 900, margin_px = 40;
+  const double span = std::max({max_x - min_x, max_y - min_y, 1.0});
+  const double ppm = (size_px - 2 * margin_px) / span;
+  const int w = static_cast<int>((max_x - min_x) * ppm) + 2 * margin_px;
+  const int h = static_cast<int>((max_y - min_y) * ppm) + 2 * margin_px + 30;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto px = [&](double x, double y) {
+    return cv::Point(margin_px + static_cast<int>((x - min_x) * ppm),
+                     h - 30 - margin_px - static_cast<int>((y - min_y) * ppm));
+  };
+  if (in.world != nullptr) {
+    const auto& g = *in.world;
+    for (int cy = 0; cy < g.height(); ++cy) {
+      for (int cx = 0; cx < g.width(); ++cx) {
+        if (!g.Occupied(cx, cy)) continue;
+        const double x = g.origin_x_m() + cx * g.resolution_m();
+        const double y = g.origin_y_m() + cy * g.resolution_m();
+        cv::rectangle(img, px(x, y + g.resolution_m()), px(x + g.resolution_m(), y),
+                      cv::Scalar(70, 70, 70), cv::FILLED);
+      }
+    }
   }
-  cv::putText(img, title, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  cv::putText(img, "blue: odometry  green: ground truth  red: safety stop  grid: 1 m",
-              cv::Point(10, size_px - 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60),
+  for (double gx = std::floor(min_x); gx <= max_x; gx += 1.0) {
+    cv::line(img, px(gx, min_y), px(gx, max_y), cv::Scalar(232, 232, 232), 1);
+  }
+  for (double gy = std::floor(min_y); gy <= max_y; gy += 1.0) {
+    cv::line(img, px(min_x, gy), px(max_x, gy), cv::Scalar(232, 232, 232), 1);
+  }
+  if (in.laser_points != nullptr) {
+    for (const auto& [x, y] : *in.laser_points) {
+      cv::circle(img, px(x, y), 1, cv::Scalar(60, 60, 230), cv::FILLED);
+    }
+  }
+  if (in.track != nullptr) {
+    const auto& t = *in.track;
+    for (size_t i = 1; i < t.size(); ++i) {
+      if (in.has_truth) {
+        cv::line(img, px(t[i - 1].truth_x_m, t[i - 1].truth_y_m),
+                 px(t[i].truth_x_m, t[i].truth_y_m), cv::Scalar(60, 170, 60), 3, cv::LINE_AA);
+      }
+      cv::line(img, px(t[i - 1].odom_x_m, t[i - 1].odom_y_m), px(t[i].odom_x_m, t[i].odom_y_m),
+               t[i].stop_reason != 0 ? cv::Scalar(30, 30, 150) : cv::Scalar(200, 90, 30), 1,
+               cv::LINE_AA);
+    }
+    if (!t.empty())
+      cv::circle(img, px(t.front().odom_x_m, t.front().odom_y_m), 6, cv::Scalar(0, 0, 0), 2);
+  }
+  for (size_t i = 0; i < in.goals.size(); ++i) {
+    const auto& g = in.goals[i];
+    const cv::Point a = px(g.x_m, g.y_m);
+    const cv::Point b = px(g.x_m + 0.35 * std::cos(g.yaw_rad), g.y_m + 0.35 * std::sin(g.yaw_rad));
+    cv::arrowedLine(img, a, b, cv::Scalar(0, 140, 255), 2, cv::LINE_AA, 0, 0.3);
+    cv::putText(img, std::to_string(i + 1), a + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(0, 110, 230), 1, cv::LINE_AA);
+  }
+  cv::putText(img, in.title, cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0),
               1, cv::LINE_AA);
+  cv::putText(img,
+              "walls dark, laser red, truth green, odometry blue (dark red: safety hold), goals "
+              "orange, grid 1 m",
+              cv::Point(10, h - 10), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1,
+              cv::LINE_AA);
   try {
     if (!cv::imwrite(path, img)) {
       *error = path + ": cannot write PNG";

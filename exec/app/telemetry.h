@@ -1,21 +1,24 @@
-// Telemetry of a run: at 10 Hz it writes /odom, /cmd_vel and /tf to the log (if recording) and
-// keeps the track (odometry and, in simulation, ground truth) for the run picture.
+// Telemetry of a run: at 10 Hz it writes /odom, /tf and /cmd_vel to the log (when recording) and
+// keeps the track (odometry and, in simulation, ground truth) and, once a second, the laser
+// points in the world frame for the run picture.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "algorithms/geometry/occupancy_grid.h"
+#include "algorithms/geometry/pose2d.h"
 #include "exec/executive.h"
 #include "exec/recorder.h"
-#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/sim_environment.h"
 #include "tasks/messages.h"
 
 namespace toponav::app {
 
 struct TrackPoint {
   double t_s = 0.0;
-  double odom_x_m = 0.0;
+  double odom_x_m = 0.0;  // odometry mapped into the world frame through the start pose
   double odom_y_m = 0.0;
   double truth_x_m = 0.0;
   double truth_y_m = 0.0;
@@ -24,27 +27,44 @@ struct TrackPoint {
 
 class Telemetry final : public exec::FrameObserver {
  public:
-  // `recorder` and `truth` may be null. `every_frames` sets the rate (5 = 10 Hz at 20 ms).
-  Telemetry(const exec::ChannelBus& bus, exec::Recorder* recorder, const hal::sim::SimKobuki* truth,
-            int every_frames, size_t expected_points);
+  // `recorder` and `sim` may be null. `odom_origin` is the world pose of the odom frame.
+  Telemetry(const exec::ChannelBus& bus, exec::Recorder* recorder,
+            const hal::sim::SimEnvironment* sim, algorithms::Pose2d odom_origin, int every_frames,
+            size_t expected_points);
   void OnFrameEnd(int64_t frame, exec::Duration now, const std::vector<uint64_t>& hashes) override;
 
   const std::vector<TrackPoint>& track() const { return track_; }
+  const std::vector<std::pair<float, float>>& laser_points() const { return laser_points_; }
   int64_t stop_frames() const { return stop_frames_; }
 
  private:
+  algorithms::Pose2d ToWorld(double x, double y, double yaw) const;
+
   exec::Reader<tasks::OdometryMsg> odom_;
   exec::Reader<tasks::VelocityMsg> safe_cmd_;
+  exec::Reader<tasks::ScanMsg> scan_;
   exec::Recorder* recorder_;
-  const hal::sim::SimKobuki* truth_;
+  const hal::sim::SimEnvironment* sim_;
+  algorithms::Pose2d origin_;
   int every_frames_;
   std::vector<TrackPoint> track_;
+  std::vector<std::pair<float, float>> laser_points_;
   std::vector<uint8_t> buffer_;
+  uint64_t last_scan_seq_ = 0;
   int64_t stop_frames_ = 0;
 };
 
-// Draws the track (odometry blue, ground truth green, safety stops red) with a 1 m grid.
-bool WriteTrackPng(const std::string& path, const std::vector<TrackPoint>& track,
-                   const std::string& title, std::string* error);
+struct PictureInput {
+  std::string title;
+  const algorithms::OccupancyGrid* world = nullptr;  // may be null (robot runs)
+  const std::vector<TrackPoint>* track = nullptr;
+  const std::vector<std::pair<float, float>>* laser_points = nullptr;
+  std::vector<algorithms::Pose2d> goals;
+  bool has_truth = false;
+};
+
+// Draws the world (walls dark), laser points (red), ground truth (green), odometry (blue, dark
+// red where the safety task held the robot), goals (orange arrows) and a 1 m grid.
+bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error);
 
 }  // namespace toponav::app

@@ -29,7 +29,7 @@ void SimKobuki::ApplyCommands() {
   while (true) {
     const size_t n = from_driver_.Pop(buf);
     if (n == 0) break;
-    command_parser_.Push({buf.data(), n});
+    if (!silent_) command_parser_.Push({buf.data(), n});  // unplugged: commands are lost
   }
   while (true) {
     const kobuki::FrameParser::Event e = command_parser_.Next();
@@ -101,13 +101,38 @@ void SimKobuki::EmitFeedback(exec::Duration now) {
   to_driver_.Push({scratch_.data(), n});
 }
 
-void SimKobuki::Advance(int64_t frame, exec::Duration now) {
+void SimKobuki::Step(int64_t frame) {
+  saved_ = {pose_, left_ticks_, right_ticks_, gyro_yaw_rad_};
   if (last_frame_ >= 0) {
     ApplyCommands();
     Integrate(static_cast<double>(frame - last_frame_) * params_.frame_s);
   }
   last_frame_ = frame;
-  EmitFeedback(now);
+}
+
+void SimKobuki::Revert() {
+  pose_ = saved_.pose;
+  left_ticks_ = saved_.left_ticks;
+  right_ticks_ = saved_.right_ticks;
+  gyro_yaw_rad_ = saved_.gyro_yaw_rad;
+  v_ = 0.0;
+  omega_ = 0.0;
+}
+
+void SimKobuki::Emit(exec::Duration now) {
+  if (!silent_) EmitFeedback(now);
+}
+
+void SimKobuki::InjectGarbage(int bytes) {
+  for (int i = 0; i < bytes; ++i) {
+    const auto b = static_cast<uint8_t>(rng_.NextU64() & 0xFF);
+    to_driver_.Push({&b, 1});
+  }
+}
+
+void SimKobuki::Advance(int64_t frame, exec::Duration now) {
+  Step(frame);
+  Emit(now);
 }
 
 }  // namespace toponav::hal::sim

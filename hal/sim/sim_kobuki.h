@@ -45,7 +45,17 @@ class SimKobuki final : public exec::Environment {
 
   // The driver's end of the serial link.
   exec::ByteStream* driver_port() { return &driver_port_; }
+  // Step, then Emit: as a stand-alone environment.
   void Advance(int64_t frame, exec::Duration now) override;
+  // Decodes the driver's commands and moves the robot to frame `frame`.
+  void Step(int64_t frame);
+  // Undoes the last Step's motion (the robot hit something) and stops the wheels.
+  void Revert();
+  // Emits the feedback frame for time `now` (nothing while silent).
+  void Emit(exec::Duration now);
+  // Fault injection: a silent base sends nothing and loses the commands it is sent.
+  void set_silent(bool silent) { silent_ = silent; }
+  void InjectGarbage(int bytes);
 
   const SimPose& pose() const { return pose_; }
   double v_mps() const { return v_; }
@@ -79,6 +89,11 @@ class SimKobuki final : public exec::Environment {
   double gyro_yaw_rad_ = 0.0;
   uint8_t bumper_ = 0;
   int64_t last_frame_ = -1;
+  bool silent_ = false;
+  struct Saved {
+    SimPose pose;
+    double left_ticks = 0, right_ticks = 0, gyro_yaw_rad = 0;
+  } saved_;
 };
 
 }  // namespace toponav::hal::sim

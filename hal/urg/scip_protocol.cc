@@ -206,7 +206,8 @@ bool DecodeScan(const ScipReply& reply, ScipScan* scan) {
 
 float ScipRangeToMetres(uint32_t value_mm) {
   if (value_mm == 0) return std::numeric_limits<float>::infinity();
-  if (value_mm < static_cast<uint32_t>(kUrgErrorBelow)) return std::numeric_limits<float>::quiet_NaN();
+  if (value_mm < static_cast<uint32_t>(kUrgErrorBelow))
+    return std::numeric_limits<float>::quiet_NaN();
   return static_cast<float>(value_mm) * 1e-3F;
 }
 

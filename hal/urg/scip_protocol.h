@@ -40,9 +40,9 @@ std::string MdCommand(int start_step, int end_step, int cluster, int interval, i
 struct ScipReply {
   enum class Error { kNone, kSum, kEcho, kFormat };
   Error error = Error::kNone;
-  uint64_t offset = 0;          // stream offset of the echo's first byte
-  std::string echo;    // the command as echoed
-  std::string status;  // two characters, e.g. "00", "99", "0E"
+  uint64_t offset = 0;  // stream offset of the echo's first byte
+  std::string echo;     // the command as echoed
+  std::string status;   // two characters, e.g. "00", "99", "0E"
   // Following lines, sums stripped: lines[0..line_count). Strings are reused between replies,
   // so a steady stream of scans does not allocate.
   std::vector<std::string> lines;
@@ -69,7 +69,7 @@ class ReplyParser {
   void Discard(size_t n);
 
   std::string buffer_;
-  uint64_t consumed_ = 0;   // stream offset of buffer_[0]
+  uint64_t consumed_ = 0;  // stream offset of buffer_[0]
   uint64_t dropped_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "tasks/drive/scripted_drive_task.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/geometry/pose2d.h"
@@ -12,13 +13,26 @@ exec::Status ScriptedDriveTask::Wire(exec::ChannelBus& bus) {
   return exec::Status::Ok();
 }
 
-exec::StepStatus ScriptedDriveTask::Step(const exec::StepContext& ctx) {
+VelocityMsg ScriptedDriveTask::FollowWaypoints(const OdometryMsg& odom) {
   VelocityMsg cmd;
-  if (!odom_in_.has_value()) {
-    cmd_out_.Publish(cmd, ctx.now);
-    return exec::StepStatus::kNoInput;
+  while (next_waypoint_ < params_.waypoints.size()) {
+    const algorithms::Pose2d& w = params_.waypoints[next_waypoint_];
+    const double dx = w.x_m - odom.x_m, dy = w.y_m - odom.y_m;
+    const double dist = std::hypot(dx, dy);
+    if (dist < 0.15) {
+      ++next_waypoint_;
+      continue;
+    }
+    const double err = algorithms::WrapAngle(std::atan2(dy, dx) - odom.yaw_rad);
+    cmd.omega_radps = std::clamp(1.5 * err, -params_.yaw_rate_radps, params_.yaw_rate_radps);
+    cmd.v_mps = std::abs(err) > 0.5 ? 0.0 : std::min(params_.speed_mps, dist);
+    break;
   }
-  const double yaw = odom_in_.value().yaw_rad;
+  return cmd;
+}
+
+VelocityMsg ScriptedDriveTask::Square(const exec::StepContext& ctx, double yaw) {
+  VelocityMsg cmd;
   if (phase_ == Phase::kStraight) {
     if (exec::ToSeconds(ctx.now - phase_start_) >= params_.straight_s) {
       phase_ = Phase::kTurn;
@@ -34,6 +48,17 @@ exec::StepStatus ScriptedDriveTask::Step(const exec::StepContext& ctx) {
     cmd.v_mps = 0.2 * params_.speed_mps;
     cmd.omega_radps = params_.yaw_rate_radps;
   }
+  return cmd;
+}
+
+exec::StepStatus ScriptedDriveTask::Step(const exec::StepContext& ctx) {
+  if (!odom_in_.has_value()) {
+    cmd_out_.Publish(VelocityMsg{}, ctx.now);
+    return exec::StepStatus::kNoInput;
+  }
+  const OdometryMsg& odom = odom_in_.value();
+  const VelocityMsg cmd =
+      params_.waypoints.empty() ? Square(ctx, odom.yaw_rad) : FollowWaypoints(odom);
   cmd_out_.Publish(cmd, ctx.now);
   return exec::StepStatus::kOk;
 }

@@ -1,6 +1,9 @@
 // drive: the scripted drive of the main job until the navigation issue brings the controller.
-// It drives a square with rounded corners, closed on odometry: straight for drive.straight_s,
-// then turn at drive.yaw_rate_radps until the heading has advanced by pi/2.
+// With waypoints (in the odom frame) it visits them in order: turn in place towards the next one
+// when it is more than 0.5 rad off, otherwise drive with omega = 1.5 * heading error and
+// v = min(speed, distance); a waypoint within 0.15 m is reached. Without waypoints it drives a
+// square with rounded corners: straight for straight_s, then turn until the heading has advanced
+// by pi/2. The safety task, not this one, keeps the robot off obstacles.
 //
 //   rate      10 Hz, normal
 //   inputs    odom (OdometryMsg)
@@ -8,6 +11,9 @@
 //   missing   no odometry yet: publishes zero velocity
 #pragma once
 
+#include <vector>
+
+#include "algorithms/geometry/pose2d.h"
 #include "exec/task.h"
 #include "tasks/messages.h"
 
@@ -17,6 +23,7 @@ struct ScriptedDriveParams {
   double speed_mps = 0.3;
   double yaw_rate_radps = 0.8;
   double straight_s = 4.0;
+  std::vector<algorithms::Pose2d> waypoints;  // odom frame
 };
 
 class ScriptedDriveTask final : public exec::Task {
@@ -27,6 +34,14 @@ class ScriptedDriveTask final : public exec::Task {
 
  private:
   enum class Phase { kStraight, kTurn };
+  VelocityMsg Square(const exec::StepContext& ctx, double yaw);
+  VelocityMsg FollowWaypoints(const OdometryMsg& odom);
+  size_t next_waypoint_ = 0;
+
+ public:
+  size_t waypoints_reached() const { return next_waypoint_; }
+
+ private:
   ScriptedDriveParams params_;
   exec::Reader<OdometryMsg> odom_in_;
   exec::Writer<VelocityMsg> cmd_out_;

@@ -5,6 +5,7 @@ namespace toponav::tasks {
 exec::Status SafetyTask::Wire(exec::ChannelBus& bus) {
   cmd_in_ = bus.Subscribe<VelocityMsg>(kChannelCmdVel);
   base_in_ = bus.Subscribe<BaseStateMsg>(kChannelBaseState);
+  if (limits_.require_laser) scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
   safe_out_ = bus.Provide<VelocityMsg>(kChannelSafeCmd);
   return exec::Status::Ok();
 }
@@ -19,6 +20,12 @@ exec::StepStatus SafetyTask::Step(const exec::StepContext& ctx) {
   if (base_in_.has_value()) {
     in.base_age_s = exec::ToSeconds(ctx.now - base_in_.stamp());
     in.hazard = base_in_.value().hazard();
+  }
+  if (scan_in_.has_value()) {
+    const ScanMsg& scan = scan_in_.value();
+    in.laser_age_s = exec::ToSeconds(ctx.now - scan_in_.stamp());
+    in.front_clearance_m = algorithms::FrontClearance(scan.x_m.data(), scan.y_m.data(), scan.count,
+                                                      robot_radius_m_, 0.03);
   }
   previous_ = algorithms::GovernVelocity(in, previous_, limits_, frame_s_);
   VelocityMsg out;

@@ -127,7 +127,7 @@ TEST(RecordReplayTest, LogOfAKilledRecorderReadsUpToItsLastCompleteChunk) {
   // Wait (bounded) until a few chunks are on disk, then pull the plug.
   for (int i = 0; i < 2000; ++i) {
     std::error_code ec;
-    if (fs::exists(dir / "run.bag") && fs::file_size(dir / "run.bag", ec) > 400'000) break;
+    if (fs::exists(dir / "run.bag") && fs::file_size(dir / "run.bag", ec) > 1'500'000) break;
     usleep(5000);
   }
   kill(child, SIGKILL);

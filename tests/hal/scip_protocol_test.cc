@@ -47,7 +47,10 @@ TEST(ScipProtocolTest, CharacterEncodingRoundTrips) {
   uint32_t v = 0;
   ASSERT_TRUE(ScipDecode("m2@0", &v));
   EXPECT_EQ(v, 16000000U);
-  EXPECT_FALSE(ScipDecode("\x7f" "0", &v));
+  EXPECT_FALSE(
+      ScipDecode("\x7f"
+                 "0",
+                 &v));
 }
 
 TEST(ScipProtocolTest, CommandBuilders) {
@@ -89,7 +92,8 @@ TEST(ScipProtocolTest, RealUrg04lxCaptureDecodesExactly) {
   std::ifstream expected_in(kData + "capture_A_decoded_mm.txt");
   std::vector<uint32_t> expected;
   for (std::string line; std::getline(expected_in, line);) {
-    if (!line.empty() && line[0] != '#') expected.push_back(static_cast<uint32_t>(std::stoul(line)));
+    if (!line.empty() && line[0] != '#')
+      expected.push_back(static_cast<uint32_t>(std::stoul(line)));
   }
   ASSERT_EQ(expected.size(), 682U);
   ReplyParser parser;

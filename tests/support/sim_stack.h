@@ -1,4 +1,5 @@
-// The robot stack on the simulated base, wired as `toponav sim` does, for task-level tests.
+// The robot stack on the simulated robot in an empty 12 m x 12 m room, wired as `toponav sim`
+// does, with a gate on every device stream to pull the plug in tests.
 #pragma once
 
 #include <memory>
@@ -8,7 +9,7 @@
 #include "exec/byte_stream.h"
 #include "exec/clock.h"
 #include "exec/executive.h"
-#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/sim_environment.h"
 
 namespace toponav::testing {
 
@@ -24,19 +25,35 @@ class GatedStream final : public exec::ByteStream {
   exec::ByteStream* inner_;
 };
 
+inline algorithms::OccupancyGrid EmptyRoom() {
+  algorithms::OccupancyGrid g(240, 240, 0.05, -6.0, -6.0);
+  for (int i = 0; i < 240; ++i) {
+    g.Set(i, 0, true);
+    g.Set(i, 239, true);
+    g.Set(0, i, true);
+    g.Set(239, i, true);
+  }
+  return g;
+}
+
 struct SimStack {
-  explicit SimStack(const app::Config& config = {})
-      : sim(hal::sim::SimKobukiParams{}, 7, {}),
-        gate(sim.driver_port()),
+  explicit SimStack(const app::Config& config = {}, const hal::sim::Scenario& scenario = {},
+                    algorithms::OccupancyGrid world = EmptyRoom())
+      : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
+        base_gate(sim.base_port()),
+        front_gate(sim.front_laser_port()),
+        rear_gate(sim.rear_laser_port()),
         executive(app::ExecutiveOptionsFrom(config), &clock, &meter) {
     executive.SetEnvironment(&sim);
-    build_status = stack.Build(config, &gate, &executive);
+    build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate}, {}, &executive);
     if (build_status.ok()) build_status = executive.Start();
   }
   exec::VirtualClock clock;
   exec::ThreadTimeMeter meter;
-  hal::sim::SimKobuki sim;
-  GatedStream gate;
+  hal::sim::SimEnvironment sim;
+  GatedStream base_gate;
+  GatedStream front_gate;
+  GatedStream rear_gate;
   exec::Executive executive;
   app::RobotStack stack;
   exec::Status build_status = exec::Status::Ok();

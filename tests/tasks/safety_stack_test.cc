@@ -18,7 +18,7 @@ TEST(SafetyStackTest, BumperStopsTheBaseInTheSameFrame) {
   auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
   ASSERT_TRUE(safe.has_value());
   ASSERT_GT(safe.value().v_mps, 0.05);
-  s.sim.set_bumper(2);  // centre bumper, seen in the next frame's feedback
+  s.sim.set_scripted_bumper(2);  // centre bumper, seen in the next frame's feedback
   const int64_t frame = s.executive.next_frame();
   s.executive.RunFrame();
   EXPECT_EQ(safe.stamp(), exec::Milliseconds(frame * 20));
@@ -26,16 +26,16 @@ TEST(SafetyStackTest, BumperStopsTheBaseInTheSameFrame) {
   EXPECT_EQ(safe.value().omega_radps, 0.0);
   EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(StopReason::kHazard));
   s.executive.RunFrame();  // the base decodes the command bytes sent in that frame
-  EXPECT_EQ(s.sim.commanded_v_mps(), 0.0);
-  EXPECT_EQ(s.sim.commanded_omega_radps(), 0.0);
-  EXPECT_LT(s.sim.v_mps(), 0.3);  // and brakes at its deceleration limit
+  EXPECT_EQ(s.sim.base().commanded_v_mps(), 0.0);
+  EXPECT_EQ(s.sim.base().commanded_omega_radps(), 0.0);
+  EXPECT_LT(s.sim.base().v_mps(), 0.3);  // and brakes at its deceleration limit
 }
 
 TEST(SafetyStackTest, StaleBaseFeedbackStops) {
   testing::SimStack s;
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(150);
-  s.gate.open = false;  // unplugged
+  s.base_gate.open = false;  // unplugged
   auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
   int frames_until_stop = 0;
   while (safe.value().stop_reason != static_cast<uint8_t>(StopReason::kStaleBase) &&
@@ -46,10 +46,42 @@ TEST(SafetyStackTest, StaleBaseFeedbackStops) {
   EXPECT_EQ(safe.value().v_mps, 0.0);
   // base_timeout_s = 0.1 s = 5 frames; the sixth frame without feedback stops.
   EXPECT_EQ(frames_until_stop, 6);
-  s.gate.open = true;  // replugged: the stack drives again
+  s.base_gate.open = true;  // replugged: the stack drives again
   s.executive.Run(100);
   EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(StopReason::kNone));
   EXPECT_GT(safe.value().v_mps, 0.0);
+}
+
+TEST(SafetyStackTest, StaleLaserStops) {
+  testing::SimStack s;
+  ASSERT_TRUE(s.build_status.ok());
+  s.executive.Run(150);
+  auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
+  ASSERT_GT(safe.value().v_mps, 0.05);
+  s.front_gate.open = false;
+  s.rear_gate.open = false;
+  int frames = 0;
+  while (safe.value().stop_reason != static_cast<uint8_t>(StopReason::kStaleLaser) &&
+         frames < 100) {
+    s.executive.RunFrame();
+    ++frames;
+  }
+  EXPECT_EQ(safe.value().v_mps, 0.0);
+  // The last scan may be up to 100 ms old when the plug is pulled; stop within 0.3 s after it.
+  EXPECT_GE(frames, 10);
+  EXPECT_LE(frames, 16);
+}
+
+TEST(SafetyStackTest, WallAheadHoldsForwardSpeedWithoutCollision) {
+  app::Config config;
+  config.drive.straight_s = 60.0;  // drive straight at the wall 6 m away
+  testing::SimStack s(config);
+  ASSERT_TRUE(s.build_status.ok());
+  s.executive.Run(2000);  // 40 s
+  auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
+  EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(StopReason::kObstacle));
+  EXPECT_EQ(s.sim.collisions(), 0);
+  EXPECT_GT(s.sim.pose().x_m, 5.3);  // it got close: 6 m wall minus radius and margins
 }
 
 TEST(SafetyStackTest, OdometryFollowsGroundTruth) {
