@@ -57,3 +57,20 @@ if(CLANG_FORMAT)
        ${CMAKE_SOURCE_DIR}/tests/*.h ${CMAKE_SOURCE_DIR}/tests/*.cc)
   add_test(NAME format.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${TOPONAV_FORMATTED})
 endif()
+
+# Every world format loads and runs in `toponav sim` (shared public data, read in place).
+add_test(NAME sim.world_map_server
+         COMMAND ${TOPONAV_BIN} sim --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --out w_ms --duration-s 10)
+add_test(NAME sim.world_movingai
+         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --out w_mai --duration-s 10)
+add_test(NAME sim.world_barn
+         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/barn/worlds_sample/world_0.world --out w_barn --duration-s 10)
+add_test(NAME sim.demo_scenario_reaches_every_goal_without_collision
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_demo --record | grep -q 'goals 10/10, collisions 0' && ${TOPONAV_BIN} replay w_demo/run.bag --verify >/dev/null")
+add_test(NAME sim.goal_inside_obstacle_exits_2
+         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad 2>err.txt; rc=$?; grep -q 'goals\\[0\\]' err.txt && test $rc -eq 2")
+add_test(NAME sim.bad_scenario_key_exits_2
+         COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
+set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn
+  sim.demo_scenario_reaches_every_goal_without_collision sim.goal_inside_obstacle_exits_2
+  sim.bad_scenario_key_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

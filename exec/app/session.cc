@@ -108,6 +108,27 @@ long PeakRssKb() {
 
 namespace {
 
+// Spirals out from the grid's centre to the nearest cell with `clearance_m` free around it.
+bool FindFreeSpot(const algorithms::OccupancyGrid& g, double clearance_m, algorithms::Pose2d* out) {
+  const int cx = g.width() / 2, cy = g.height() / 2;
+  const int max_r = std::max(g.width(), g.height());
+  const int step = std::max(1, static_cast<int>(0.1 / g.resolution_m()));
+  for (int r = 0; r < max_r; r += step) {
+    for (int dy = -r; dy <= r; dy += step) {
+      for (int dx = -r; dx <= r; dx += step) {
+        if (std::max(std::abs(dx), std::abs(dy)) != r && r != 0) continue;
+        const double x = g.origin_x_m() + (cx + dx + 0.5) * g.resolution_m();
+        const double y = g.origin_y_m() + (cy + dy + 0.5) * g.resolution_m();
+        if (!g.DiskOverlaps(x, y, clearance_m)) {
+          *out = {x, y, 0.0};
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 // The simulated world of a run: the scenario (or an empty room) and its world.
 exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
                           hal::sim::World* world) {
@@ -135,6 +156,11 @@ exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
   if (args.scenario_path.empty() && scenario->world_path.ends_with(".world")) {
     scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start and goal
     scenario->goals = {{-2.25, 13.0, M_PI / 2}};
+  } else if (args.scenario_path.empty()) {
+    // A world without a scenario: start at the free spot nearest the world's centre.
+    if (!FindFreeSpot(world->grid, args.config.robot.radius_m + 0.1, &scenario->start)) {
+      return exec::Status::Error(scenario->world_path + ": no free spot for the robot");
+    }
   }
   return CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
 }
