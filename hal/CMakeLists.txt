@@ -7,8 +7,9 @@ toponav_library(toponav_hal hal
   urg/urg_laser.cc
   serial/serial_stream.cc
   sim/sim_environment.cc
+  sim/pty_link.cc
   sim/sim_kobuki.cc
   sim/sim_urg.cc
   sim/world_loader.cc
 )
-target_link_libraries(toponav_hal PUBLIC toponav_exec toponav_algorithms PkgConfig::LIBSERIAL yaml-cpp)
+target_link_libraries(toponav_hal PUBLIC toponav_exec toponav_algorithms PkgConfig::LIBSERIAL yaml-cpp util)

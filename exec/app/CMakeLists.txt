@@ -3,6 +3,7 @@ toponav_library(toponav_app app
   bench_exec.cc
   config.cc
   config_reader.cc
+  decode.cc
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc

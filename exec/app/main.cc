@@ -8,6 +8,7 @@
 
 #include "exec/app/bench_exec.h"
 #include "exec/app/config.h"
+#include "exec/app/decode.h"
 #include "exec/app/robot_stack.h"
 #include "exec/app/session.h"
 #include "exec/task_table.h"
@@ -89,6 +90,15 @@ int main(int argc, char** argv) {
   bench_exec->add_option("--long-run-s", bench_exec_args.long_run_s,
                          "simulated seconds of the memory run");
 
+  std::string decode_kind;
+  std::string decode_path;
+  auto* decode =
+      app.add_subcommand("decode", "print a raw Kobuki or SCIP 2.0 capture as JSON lines");
+  decode->add_option("protocol", decode_kind, "kobuki or scip")
+      ->required()
+      ->check(CLI::IsMember({"kobuki", "scip"}));
+  decode->add_option("file", decode_path, "raw byte capture")->required();
+
   std::string check_path;
   auto* check = app.add_subcommand("check-config", "validate a config file and its task table");
   check->add_option("file", check_path, "config YAML")->required();
@@ -104,6 +114,10 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("toponav"));
   spdlog::set_pattern("[%l] %v");
   if (check->parsed()) return CheckConfig(check_path);
+  if (decode->parsed()) {
+    return decode_kind == "kobuki" ? toponav::app::DecodeKobukiFile(decode_path, std::cout)
+                                   : toponav::app::DecodeScipFile(decode_path, std::cout);
+  }
   if (replay->parsed()) {
     toponav::app::ReplayArgs args;
     args.log_path = log_path;

@@ -35,11 +35,16 @@ void SerialStream::Drop() {
   if (port_) {
     try {
       port_->Close();
+      port_.reset();
     } catch (const std::exception&) {
-      // The device is already gone; nothing more to release.
+      // libserial 1.0 restores the saved termios before closing; on a device that is gone that
+      // fails (EIO), the port stays "open", and its destructor would throw again and terminate
+      // the process. Close the descriptor ourselves and deliberately leak the small SerialPort
+      // object instead: a few hundred bytes per unplug, never a crash.
+      if (fd_ >= 0) ::close(fd_);
+      (void)port_.release();
     }
   }
-  port_.reset();
   fd_ = -1;
   polls_since_drop_ = 0;
 }

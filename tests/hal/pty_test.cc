@@ -1,0 +1,210 @@
+// The real serial backends (libserial + the Kobuki and URG drivers) against the simulated
+// devices over pseudo-terminals: normal operation, garbage on the line, unplug and replug, and
+// the safety stops of the whole stack through real tty descriptors.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "algorithms/safety/velocity_governor.h"
+#include "exec/app/robot_stack.h"
+#include "hal/kobuki/kobuki_base.h"
+#include "hal/serial/serial_stream.h"
+#include "hal/sim/pty_link.h"
+#include "hal/sim/sim_environment.h"
+#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/sim_urg.h"
+#include "hal/urg/urg_laser.h"
+#include "tasks/messages.h"
+#include "tests/support/sim_stack.h"
+
+namespace toponav::hal {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string LinkPath(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("toponav_pty_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+exec::Duration Frame(int64_t f) { return exec::Milliseconds(20 * f); }
+
+TEST(PtyTest, KobukiBackendResyncsAfterGarbageAndReconnectsAfterReplug) {
+  sim::SimKobuki device(sim::SimKobukiParams{}, 3, {});
+  sim::PtyLink link(device.driver_port(), LinkPath("kobuki"));
+  std::string error;
+  ASSERT_TRUE(link.Plug(&error)) << error;
+  SerialStream serial(link.link_path(), LibSerial::BaudRate::BAUD_115200,
+                      /*reopen_interval_polls=*/5);
+  ASSERT_TRUE(serial.Open(&error)) << error;
+  kobuki::KobukiBase base(&serial);
+  BaseFeedback fb;
+  int64_t f = 0;
+  auto step = [&] {
+    device.Advance(f, Frame(f));
+    ++f;
+    if (link.Pump() > 0) link.WaitDriverReadable(200);
+    return base.Poll(&fb);
+  };
+  int got = 0;
+  for (int i = 0; i < 20; ++i) got += step() ? 1 : 0;
+  EXPECT_GE(got, 19);
+  EXPECT_EQ(base.health().frames_ok, static_cast<uint64_t>(got));
+
+  // Garbage, including a false header with a bad checksum, between two frames.
+  link.InjectToDriver(std::string("\x13\x37\xAA\x55\x05\x01\x02\x03\x04\x05\x06\xAA", 12));
+  const uint64_t before = base.health().frames_ok;
+  for (int i = 0; i < 20; ++i) step();
+  EXPECT_GE(base.health().frames_ok, before + 19);
+  EXPECT_GE(base.health().checksum_errors, 1U);
+
+  // Unplug: no frames, the link counts as lost after 5 polls.
+  link.Unplug();
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(step());
+  EXPECT_FALSE(base.health().connected);
+  // Replug: frames flow again within 1 s (50 frames).
+  ASSERT_TRUE(link.Plug(&error)) << error;
+  int frames_until_back = 0;
+  while (!step() && frames_until_back < 100) ++frames_until_back;
+  EXPECT_LE(frames_until_back, 50);
+  EXPECT_TRUE(base.health().connected);
+  EXPECT_GE(serial.reconnects(), 1U);
+}
+
+class ConstantRange final : public sim::RangeSource {
+ public:
+  double Range(double /*t_s*/, double /*angle_rad*/, double /*max_range_m*/) override {
+    return 2.0;
+  }
+};
+
+TEST(PtyTest, UrgBackendStreamsResyncsAndRestartsAfterReplug) {
+  ConstantRange walls;
+  sim::SimUrgParams params;
+  params.noise_stddev_m = 0.0;
+  sim::SimUrg device(params, 5, &walls);
+  sim::PtyLink link(device.driver_port(), LinkPath("urg"));
+  std::string error;
+  ASSERT_TRUE(link.Plug(&error)) << error;
+  SerialStream serial(link.link_path(), LibSerial::BaudRate::BAUD_115200, 5);
+  ASSERT_TRUE(serial.Open(&error)) << error;
+  urg::UrgLaser laser(&serial, 50);
+  LaserScan scan;
+  int64_t f = 0;
+  auto step = [&] {
+    link.Pump();  // the driver's commands to the device
+    device.Advance(f, Frame(f));
+    ++f;
+    if (link.Pump() > 0) link.WaitDriverReadable(200);
+    return laser.Poll(&scan);
+  };
+  int scans = 0;
+  for (int i = 0; i < 60; ++i) scans += step() ? 1 : 0;
+  EXPECT_GE(scans, 10);  // handshake, then 10 Hz
+  ASSERT_EQ(scan.count, 682);
+  EXPECT_FLOAT_EQ(scan.ranges_m[341], 2.0F);
+  EXPECT_NEAR(scan.angle_min_rad, -2.0862, 1e-4);
+
+  link.InjectToDriver("zz\nGARBAGE\n\n");
+  const uint64_t ok_before = laser.health().scans_ok;
+  for (int i = 0; i < 30; ++i) step();
+  EXPECT_GE(laser.health().scans_ok, ok_before + 5);
+  EXPECT_GE(laser.health().echo_errors + laser.health().sum_errors, 1U);
+
+  link.Unplug();
+  for (int i = 0; i < 60; ++i) step();
+  EXPECT_GE(laser.health().timeouts, 1U);
+  ASSERT_TRUE(link.Plug(&error)) << error;
+  int frames_until_scan = 0;
+  while (!step() && frames_until_scan < 200) ++frames_until_scan;
+  EXPECT_LT(frames_until_scan, 200);
+  EXPECT_TRUE(laser.health().connected);
+}
+
+// The whole stack with every device behind a pty.
+class PtyStack : public ::testing::Test {
+ protected:
+  struct Pumps final : public exec::Environment {
+    sim::SimEnvironment* sim = nullptr;
+    std::vector<sim::PtyLink*> links;
+    void Advance(int64_t frame, exec::Duration now) override {
+      for (auto* l : links) l->Pump();  // commands written during the last frame
+      sim->Advance(frame, now);
+      for (auto* l : links) {
+        if (l->Pump() > 0) l->WaitDriverReadable(200);
+      }
+    }
+  };
+
+  void SetUp() override {
+    sim_ = std::make_unique<sim::SimEnvironment>(sim::SimEnvironmentParams{}, testing::EmptyRoom(),
+                                                 sim::Scenario{}, 11);
+    base_link_ = std::make_unique<sim::PtyLink>(sim_->base_port(), LinkPath("stack_base"));
+    front_link_ = std::make_unique<sim::PtyLink>(sim_->front_laser_port(), LinkPath("stack_front"));
+    rear_link_ = std::make_unique<sim::PtyLink>(sim_->rear_laser_port(), LinkPath("stack_rear"));
+    std::string error;
+    for (auto* l : {base_link_.get(), front_link_.get(), rear_link_.get()}) {
+      ASSERT_TRUE(l->Plug(&error)) << error;
+    }
+    base_ =
+        std::make_unique<SerialStream>(base_link_->link_path(), LibSerial::BaudRate::BAUD_115200);
+    front_ =
+        std::make_unique<SerialStream>(front_link_->link_path(), LibSerial::BaudRate::BAUD_115200);
+    rear_ =
+        std::make_unique<SerialStream>(rear_link_->link_path(), LibSerial::BaudRate::BAUD_115200);
+    for (auto* s : {base_.get(), front_.get(), rear_.get()}) ASSERT_TRUE(s->Open(&error)) << error;
+    pumps_.sim = sim_.get();
+    pumps_.links = {base_link_.get(), front_link_.get(), rear_link_.get()};
+    executive_ = std::make_unique<exec::Executive>(exec::ExecutiveOptions{}, &clock_, &meter_);
+    executive_->SetEnvironment(&pumps_);
+    ASSERT_TRUE(
+        stack_.Build(app::Config{}, {base_.get(), front_.get(), rear_.get()}, {}, executive_.get())
+            .ok());
+    ASSERT_TRUE(executive_->Start().ok());
+  }
+
+  exec::VirtualClock clock_;
+  exec::ThreadTimeMeter meter_;
+  std::unique_ptr<sim::SimEnvironment> sim_;
+  std::unique_ptr<sim::PtyLink> base_link_, front_link_, rear_link_;
+  std::unique_ptr<SerialStream> base_, front_, rear_;
+  Pumps pumps_;
+  std::unique_ptr<exec::Executive> executive_;
+  app::RobotStack stack_;
+};
+
+TEST_F(PtyStack, BumperStopsInTheSameFrame) {
+  executive_->Run(150);
+  auto safe = executive_->bus().Peek<tasks::VelocityMsg>(tasks::kChannelSafeCmd);
+  ASSERT_GT(safe.value().v_mps, 0.05);
+  sim_->set_scripted_bumper(1);
+  const int64_t frame = executive_->next_frame();
+  executive_->RunFrame();
+  EXPECT_EQ(safe.stamp(), Frame(frame));
+  EXPECT_EQ(safe.value().v_mps, 0.0);
+  EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(algorithms::StopReason::kHazard));
+  executive_->RunFrame();  // the zero command crossed the pty and reached the base
+  EXPECT_EQ(sim_->base().commanded_v_mps(), 0.0);
+}
+
+TEST_F(PtyStack, StaleLaserStops) {
+  executive_->Run(150);
+  auto safe = executive_->bus().Peek<tasks::VelocityMsg>(tasks::kChannelSafeCmd);
+  ASSERT_GT(safe.value().v_mps, 0.05);
+  front_link_->Unplug();
+  rear_link_->Unplug();
+  int frames = 0;
+  while (safe.value().stop_reason != static_cast<uint8_t>(algorithms::StopReason::kStaleLaser) &&
+         frames < 100) {
+    executive_->RunFrame();
+    ++frames;
+  }
+  EXPECT_LE(frames, 16);  // 0.3 s after the last scan, which is at most 0.1 s old
+  EXPECT_EQ(safe.value().v_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace toponav::hal
