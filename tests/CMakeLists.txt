@@ -77,7 +77,7 @@ set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn
 
 # `toponav decode`: the protocol vectors and the real URG-04LX capture.
 add_test(NAME decode.kobuki_vectors
-         COMMAND sh -c "${TOPONAV_BIN} decode kobuki ${CMAKE_CURRENT_SOURCE_DIR}/data/kobuki_capture.bin > k.jsonl && test $(wc -l < k.jsonl) -eq 5 && grep -q '\"offset\":2,' k.jsonl && grep -q '\"timestamp_ms\":59584' k.jsonl && grep -q '\"angle_deg\":90.0' k.jsonl && grep -q '\"base_control\":{\"radius_mm\":0,\"speed_mm_s\":100},\"offset\":83' k.jsonl && grep -q '\"error\":\"checksum\",\"offset\":93' k.jsonl && grep -q '\"gyro_dps\":\\[\\[0.175,0.0875,2.625\\]' k.jsonl")
+         COMMAND sh -c "${TOPONAV_BIN} decode kobuki ${CMAKE_CURRENT_SOURCE_DIR}/data/kobuki_capture.bin > k.jsonl && test $(wc -l < k.jsonl) -eq 5 && grep -q '\"offset\":2}' k.jsonl && grep -q '\"timestamp_ms\":59584' k.jsonl && grep -q '\"angle_deg\":90.0' k.jsonl && grep -q '\"base_control\":{\"radius_mm\":0,\"speed_mm_s\":100},\"offset\":83' k.jsonl && grep -q '\"error\":\"checksum\",\"offset\":93' k.jsonl && grep -q '\"gyro_dps\":\\[\\[0.175,0.0875,2.625\\]' k.jsonl")
 add_test(NAME decode.scip_real_capture
          COMMAND sh -c "${TOPONAV_BIN} decode scip ${TOPONAV_SHARED_DIR}/data/hokuyo_scip2/urg04lx_ug01_GD0044072501_capture_A.txt | grep -q '\"command\":\"GD0044072501\",\"offset\":0,\"ranges_mm\":\\[6,6,6,4190,'")
 add_test(NAME decode.unreadable_file_exits_2 COMMAND sh -c "${TOPONAV_BIN} decode scip /nonexistent/capture; test $? -eq 2")
