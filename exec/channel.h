@@ -59,16 +59,23 @@ class Channel final : public ChannelBase {
   }
   const T& value() const { return value_; }
 
+  // Cached per sequence number: a channel published at 10 Hz is hashed 10 times a second, not
+  // at the 50 Hz frame rate.
   uint64_t Hash() const override {
+    if (hashed_seq_ == seq_ && seq_ != 0) return hash_;
     Hasher h;
     h.Add(seq_);
     h.Add(static_cast<int64_t>(stamp_.count()));
     value_.HashInto(h);
-    return h.digest();
+    hash_ = h.digest();
+    hashed_seq_ = seq_;
+    return hash_;
   }
 
  private:
   T value_{};
+  mutable uint64_t hash_ = 0;
+  mutable uint64_t hashed_seq_ = 0;
 };
 
 // A task's handle to read a channel.

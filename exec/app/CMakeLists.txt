@@ -1,6 +1,7 @@
 # The composition root: everything above the layers, and the one binary build/toponav.
 toponav_library(toponav_app app
   bench_exec.cc
+  bench_hal.cc
   config.cc
   config_reader.cc
   decode.cc

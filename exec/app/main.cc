@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "exec/app/bench_exec.h"
+#include "exec/app/bench_hal.h"
 #include "exec/app/config.h"
 #include "exec/app/decode.h"
 #include "exec/app/robot_stack.h"
@@ -99,6 +100,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"kobuki", "scip"}));
   decode->add_option("file", decode_path, "raw byte capture")->required();
 
+  toponav::app::BenchHalArgs bench_hal_args;
+  auto* bench_hal = bench->add_subcommand("hal", "device decoders and simulation speed");
+  bench_hal->add_flag("--json", json, "print one JSON document");
+  bench_hal->add_option("--scenario", bench_hal_args.scenario, "scenario for the simulation speed");
+  bench_hal->add_option("--sim-s", bench_hal_args.sim_s, "simulated seconds per run");
+
   std::string check_path;
   auto* check = app.add_subcommand("check-config", "validate a config file and its task table");
   check->add_option("file", check_path, "config YAML")->required();
@@ -123,6 +130,11 @@ int main(int argc, char** argv) {
     args.log_path = log_path;
     args.verify = verify;
     return toponav::app::RunReplay(args).exit_code;
+  }
+  if (bench_hal->parsed()) {
+    const nlohmann::json result = toponav::app::BenchHal(bench_hal_args);
+    std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+    return 0;
   }
   if (bench_exec->parsed()) {
     const nlohmann::json result = toponav::app::BenchExec(bench_exec_args);
