@@ -60,5 +60,9 @@ devices:
   laser_rear:
     port: /dev/laser_rear
   camera:
-    enabled: false        # the omnidirectional camera (OpenCV VideoCapture index)
+    enabled: true         # the omnidirectional camera (OpenCV VideoCapture index)
     index: 0
+    center_x_px: -1       # mirror centre and ring radii in the raw image (-1: automatic)
+    center_y_px: -1
+    radius_min_px: -1
+    radius_max_px: -1

@@ -105,6 +105,23 @@ struct ScanMsg {
 };
 
 inline constexpr const char* kChannelScan = "scan";
+
+// camera -> appearance (localization, place detection): the latest unwrapped panorama.
+struct PanoramaMsg {
+  static constexpr int kWidth = 640;
+  static constexpr int kHeight = 142;
+  uint32_t device_seq = 0;
+  uint64_t frames = 0;
+  std::array<uint8_t, static_cast<size_t>(kWidth) * kHeight> gray{};
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(device_seq);
+    h.Add(frames);
+    h.Add(gray);
+  }
+};
+
+inline constexpr const char* kChannelPanorama = "panorama";
 inline constexpr const char* kChannelBaseState = "base_state";
 inline constexpr const char* kChannelOdom = "odom";
 inline constexpr const char* kChannelCmdVel = "cmd_vel";

@@ -100,6 +100,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.String("devices.laser_rear.port", &c->devices.laser_rear_port);
   r.Bool("devices.camera.enabled", &c->devices.camera_enabled);
   r.Int("devices.camera.index", &c->devices.camera_index, 0, 63);
+  r.Double("devices.camera.center_x_px", &c->devices.camera_center_x_px, -1.0, 10000.0);
+  r.Double("devices.camera.center_y_px", &c->devices.camera_center_y_px, -1.0, 10000.0);
+  r.Double("devices.camera.radius_min_px", &c->devices.camera_radius_min_px, -1.0, 10000.0);
+  r.Double("devices.camera.radius_max_px", &c->devices.camera_radius_max_px, -1.0, 10000.0);
   ReadTaskOverrides(r, c);
   r.ReportUnknownKeys();
   if (r.errors().empty()) return exec::Status::Ok();

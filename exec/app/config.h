@@ -73,6 +73,10 @@ struct DeviceConfig {
   std::string laser_rear_port = "/dev/laser_rear";
   bool camera_enabled = false;
   int camera_index = 0;
+  double camera_center_x_px = -1.0;  // mirror centre and radii in the raw image; < 0: automatic
+  double camera_center_y_px = -1.0;
+  double camera_radius_min_px = -1.0;
+  double camera_radius_max_px = -1.0;
 };
 
 struct Config {

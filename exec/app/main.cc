@@ -33,7 +33,8 @@ int CheckConfig(const std::string& path) {
     std::cerr << s.message() << "\n";
     return 2;
   }
-  std::vector<toponav::exec::TaskSpec> table = toponav::app::DefaultTaskTable();
+  std::vector<toponav::exec::TaskSpec> table =
+      toponav::app::DefaultTaskTable(config.devices.lasers_enabled, config.devices.camera_enabled);
   s = toponav::app::ApplyTaskOverrides(config, &table);
   if (s.ok()) {
     s = toponav::exec::CheckSchedulable(table, config.executive.frame_ms,

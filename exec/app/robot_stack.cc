@@ -4,6 +4,7 @@
 
 #include "tasks/base/base_rx_task.h"
 #include "tasks/base/base_tx_task.h"
+#include "tasks/camera/camera_task.h"
 #include "tasks/drive/scripted_drive_task.h"
 #include "tasks/laser/laser_task.h"
 #include "tasks/monitor/monitor_task.h"
@@ -14,7 +15,7 @@ namespace toponav::app {
 using exec::Criticality;
 using exec::OverloadPolicy;
 
-std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers) {
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera) {
   // name, period_ms, offset_ms, budget_us, criticality, overload policy
   std::vector<exec::TaskSpec> table = {
       {"base_rx", 20, 0, 400, Criticality::kCritical, OverloadPolicy::kRunLate},
@@ -24,6 +25,10 @@ std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers) {
       {"monitor", 1000, 40, 300, Criticality::kBackground, OverloadPolicy::kSkipNext},
       {"base_tx", 20, 0, 300, Criticality::kCritical, OverloadPolicy::kRunLate},
   };
+  if (with_camera) {
+    table.insert(table.begin() + 2,
+                 {"camera", 100, 60, 500, Criticality::kNormal, OverloadPolicy::kSkipNext});
+  }
   if (!with_lasers) table.erase(table.begin() + 1);
   return table;
 }
@@ -44,7 +49,12 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
                                const std::vector<algorithms::Pose2d>& waypoints,
                                exec::Executive* executive) {
   const bool lasers = config.devices.lasers_enabled;
-  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers);
+  const bool camera = config.devices.camera_enabled;
+  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers, camera);
+  if (camera && ports.camera == nullptr) {
+    return exec::Status::Error("the camera is enabled but no camera stream was given");
+  }
+  if (camera) camera_ = std::make_unique<hal::camera::StreamCamera>(ports.camera);
   if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
   if (lasers && (ports.laser_front == nullptr || ports.laser_rear == nullptr)) {
     return exec::Status::Error("lasers are enabled but no laser port was given");
@@ -99,6 +109,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
       task =
           std::make_unique<tasks::SafetyTask>(limits, config.executive.frame_ms * 1e-3, r.radius_m);
     }
+    if (spec.name == "camera") task = std::make_unique<tasks::CameraTask>(camera_.get());
     if (spec.name == "monitor") task = std::make_unique<tasks::MonitorTask>();
     if (spec.name == "base_tx") task = std::make_unique<tasks::BaseTxTask>(base_.get());
     executive->AddTask(spec, task.get());

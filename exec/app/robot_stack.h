@@ -10,6 +10,7 @@
 #include "exec/app/config.h"
 #include "exec/byte_stream.h"
 #include "exec/executive.h"
+#include "hal/camera/frame_codec.h"
 #include "hal/kobuki/kobuki_base.h"
 #include "hal/urg/urg_laser.h"
 #include "tasks/drive/scripted_drive_task.h"
@@ -18,7 +19,7 @@ namespace toponav::app {
 
 // The built-in task table, in execution order within a frame: sense, decide, guard, act.
 // Without lasers the `laser` row is dropped.
-std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers = true);
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers = true, bool with_camera = false);
 
 // The device streams the stack drives; lasers may be null when config.devices.lasers_enabled
 // is false.
@@ -26,6 +27,7 @@ struct DevicePorts {
   exec::ByteStream* base = nullptr;
   exec::ByteStream* laser_front = nullptr;
   exec::ByteStream* laser_rear = nullptr;
+  exec::ByteStream* camera = nullptr;  // null when config.devices.camera.enabled is false
 };
 
 class RobotStack {
@@ -42,6 +44,7 @@ class RobotStack {
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
   std::unique_ptr<hal::urg::UrgLaser> front_;
   std::unique_ptr<hal::urg::UrgLaser> rear_;
+  std::unique_ptr<hal::camera::StreamCamera> camera_;
   std::vector<std::unique_ptr<exec::Task>> tasks_;
   const tasks::ScriptedDriveTask* drive_ = nullptr;
 };

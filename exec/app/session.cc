@@ -20,6 +20,7 @@
 #include "exec/executive.h"
 #include "exec/recorder.h"
 #include "exec/replay.h"
+#include "hal/camera/opencv_camera.h"
 #include "hal/serial/serial_stream.h"
 #include "hal/sim/sim_environment.h"
 #include "hal/sim/sim_kobuki.h"
@@ -29,6 +30,7 @@ namespace toponav::app {
 namespace {
 
 constexpr size_t kMaxBaseBytesPerFrame = 1 << 16;
+constexpr size_t kMaxCameraBytesPerFrame = 1 << 18;  // two encoded panoramas
 std::atomic<bool> g_stop{false};
 
 void OnSignal(int /*signal*/) { g_stop.store(true); }
@@ -223,7 +225,8 @@ SessionResult RunSim(const SimArgs& args) {
   executive.SetEnvironment(&sim);
 
   std::unique_ptr<exec::Recorder> recorder;
-  DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port()};
+  DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port(),
+                    sim.camera_port()};
   const std::string bag_path = args.out_dir + "/run.bag";
   if (args.record) {
     exec::Status s = exec::Status::Ok();
@@ -236,8 +239,12 @@ SessionResult RunSim(const SimArgs& args) {
     ports.base = recorder->Tap("base", ports.base, kMaxBaseBytesPerFrame);
     ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
     ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
+    if (config.devices.camera_enabled) {
+      ports.camera = recorder->Tap("camera", ports.camera, kMaxCameraBytesPerFrame);
+    }
   }
   if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
+  if (!config.devices.camera_enabled) ports.camera = nullptr;
   const std::vector<algorithms::Pose2d> waypoints = GoalsInOdom(scenario);
   RobotStack stack;
   if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
@@ -334,6 +341,11 @@ SessionResult RunSim(const SimArgs& args) {
   picture.has_truth = true;
   std::string error;
   if (!WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
+  if (auto pano = executive.bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
+      pano.has_value()) {
+    if (!WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), &error))
+      spdlog::warn("{}", error);
+  }
   if (!WriteJson(args.out_dir + "/summary.json", summary)) {
     spdlog::error("{}/summary.json: cannot write", args.out_dir);
     result.exit_code = 1;
@@ -398,6 +410,7 @@ SessionResult RunReplay(const ReplayArgs& args) {
     ports.laser_front = source.Stream("laser_front");
     ports.laser_rear = source.Stream("laser_rear");
   }
+  if (config.devices.camera_enabled) ports.camera = source.Stream("camera");
   RobotStack stack;
   if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
     std::cerr << s.message() << "\n";
@@ -490,6 +503,19 @@ SessionResult RunRobot(const RunArgs& args) {
     ports.laser_front = &front;
     ports.laser_rear = &rear;
   }
+  hal::camera::UnwrapParams unwrap{
+      config.devices.camera_center_x_px, config.devices.camera_center_y_px,
+      config.devices.camera_radius_min_px, config.devices.camera_radius_max_px};
+  hal::camera::OpenCvCameraSource camera(config.devices.camera_index, unwrap);
+  if (config.devices.camera_enabled) {
+    if (!camera.Start(&error)) {
+      spdlog::error("{} (devices.camera in {}; set enabled: false to run without it)", error,
+                    config.source);
+      result.exit_code = 2;
+      return result;
+    }
+    ports.camera = &camera;
+  }
   exec::MonotonicClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
@@ -506,6 +532,9 @@ SessionResult RunRobot(const RunArgs& args) {
     if (ports.laser_front != nullptr) {
       ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
       ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
+    }
+    if (ports.camera != nullptr) {
+      ports.camera = recorder->Tap("camera", ports.camera, kMaxCameraBytesPerFrame);
     }
   }
   RobotStack stack;

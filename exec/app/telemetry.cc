@@ -171,4 +171,19 @@ bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* e
   return true;
 }
 
+bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano, std::string* error) {
+  const cv::Mat gray(tasks::PanoramaMsg::kHeight, tasks::PanoramaMsg::kWidth, CV_8UC1,
+                     const_cast<uint8_t*>(pano.gray.data()));
+  cv::Mat big;
+  cv::resize(gray, big, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
+  try {
+    if (cv::imwrite(path, big)) return true;
+  } catch (const cv::Exception& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+  *error = path + ": cannot write PNG";
+  return false;
+}
+
 }  // namespace toponav::app

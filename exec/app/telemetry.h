@@ -66,5 +66,7 @@ struct PictureInput {
 // Draws the world (walls dark), laser points (red), ground truth (green), odometry (blue, dark
 // red where the safety task held the robot), goals (orange arrows) and a 1 m grid.
 bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error);
+// The camera's last panorama, scaled up 2x.
+bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano, std::string* error);
 
 }  // namespace toponav::app

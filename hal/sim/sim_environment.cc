@@ -32,6 +32,7 @@ SimEnvironment::SimEnvironment(const SimEnvironmentParams& params, algorithms::O
               {scenario.start.x_m, scenario.start.y_m, scenario.start.yaw_rad}),
       front_beam_(std::make_unique<Beam>(this, params.front)),
       rear_beam_(std::make_unique<Beam>(this, params.rear)),
+      camera_(params.camera, exec::Rng::DeriveSeed(seed, "sim_camera")),
       appeared_(scenario.obstacles.size(), 0) {
   SimUrgParams rear_params = params.laser;
   rear_params.phase_frames = params.laser.phase_frames + 2;  // scans land in different frames
@@ -116,6 +117,7 @@ void SimEnvironment::Advance(int64_t frame, exec::Duration now) {
   kobuki_.Emit(now);
   front_->Advance(frame, now);
   rear_->Advance(frame, now);
+  camera_.Advance(frame, world_, kobuki_.pose().x_m, kobuki_.pose().y_m, kobuki_.pose().yaw_rad);
 }
 
 }  // namespace toponav::hal::sim

@@ -13,6 +13,7 @@
 #include "algorithms/geometry/occupancy_grid.h"
 #include "exec/task.h"
 #include "hal/sim/scenario.h"
+#include "hal/sim/sim_camera.h"
 #include "hal/sim/sim_kobuki.h"
 #include "hal/sim/sim_urg.h"
 
@@ -27,6 +28,7 @@ struct LaserMount {
 struct SimEnvironmentParams {
   SimKobukiParams base;
   SimUrgParams laser;
+  SimCameraParams camera;
   double robot_radius_m = 0.177;
   LaserMount front{0.10, 0.0, 0.0};
   LaserMount rear{-0.10, 0.0, M_PI};
@@ -41,6 +43,7 @@ class SimEnvironment final : public exec::Environment {
   exec::ByteStream* base_port() { return kobuki_.driver_port(); }
   exec::ByteStream* front_laser_port() { return front_->driver_port(); }
   exec::ByteStream* rear_laser_port() { return rear_->driver_port(); }
+  exec::ByteStream* camera_port() { return camera_.driver_port(); }
   void Advance(int64_t frame, exec::Duration now) override;
 
   const SimPose& pose() const { return kobuki_.pose(); }
@@ -65,6 +68,7 @@ class SimEnvironment final : public exec::Environment {
   std::unique_ptr<Beam> rear_beam_;
   std::unique_ptr<SimUrg> front_;
   std::unique_ptr<SimUrg> rear_;
+  SimCamera camera_;
   std::vector<unsigned char> appeared_;
   // Robot poses of the last frames, for step-timed laser sampling.
   static constexpr size_t kHistory = 16;

@@ -45,7 +45,8 @@ struct SimStack {
         rear_gate(sim.rear_laser_port()),
         executive(app::ExecutiveOptionsFrom(config), &clock, &meter) {
     executive.SetEnvironment(&sim);
-    build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate}, {}, &executive);
+    build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()}, {},
+                               &executive);
     if (build_status.ok()) build_status = executive.Start();
   }
   exec::VirtualClock clock;

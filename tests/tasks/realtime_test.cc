@@ -12,8 +12,14 @@
 namespace toponav::tasks {
 namespace {
 
+app::Config WithCamera() {
+  app::Config c;
+  c.devices.camera_enabled = true;
+  return c;
+}
+
 TEST(RealtimeTest, FramesAllocateNothingAfterStart) {
-  testing::SimStack s;
+  testing::SimStack s(WithCamera());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(100);  // warm-up: first feedback, first commands
   int64_t allocations = 0;
@@ -37,7 +43,7 @@ TEST(RealtimeTest, AllocationCounterCountsAllocations) {
 }
 
 TEST(RealtimeTest, CpuTimeP99WithinBudget) {
-  testing::SimStack s;
+  testing::SimStack s(WithCamera());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(15000);  // 5 simulated minutes of representative input
   nlohmann::json table = nlohmann::json::array();

@@ -1,0 +1,56 @@
+#include "hal/sim/sim_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exec/hash.h"
+#include "hal/camera/frame_codec.h"
+
+namespace toponav::hal::sim {
+
+SimCamera::SimCamera(const SimCameraParams& params, uint64_t seed) : params_(params), rng_(seed) {
+  encoded_.reserve(Panorama::kWidth * Panorama::kHeight + 64);
+}
+
+void SimCamera::Render(const algorithms::OccupancyGrid& world, double x, double y, double yaw,
+                       Panorama* out) {
+  constexpr int W = Panorama::kWidth, H = Panorama::kHeight;
+  for (int u = 0; u < W; ++u) {
+    const double theta = yaw + 2.0 * M_PI * u / W - M_PI;
+    const double d = world.CastRay(x, y, theta, 12.0);
+    // The wall block the beam hits: its texture does not change with the viewpoint.
+    const double hx = x + (d + 0.01) * std::cos(theta), hy = y + (d + 0.01) * std::sin(theta);
+    exec::Hasher block;
+    block.Add(static_cast<int32_t>(std::floor(hx / 0.2)));
+    block.Add(static_cast<int32_t>(std::floor(hy / 0.2)));
+    const double wall_grey = 70.0 + static_cast<double>(block.digest() % 150);
+    const double dim = 1.0 / (1.0 + 0.08 * d);
+    for (int v = 0; v < H; ++v) {
+      const double phi =
+          params_.phi_top_rad - (params_.phi_top_rad - params_.phi_bottom_rad) * v / (H - 1);
+      const double z = params_.camera_height_m + d * std::tan(phi);
+      double g = 0.0;
+      if (d >= 12.0 || z > 2.0) {
+        g = 235.0;  // ceiling
+      } else if (z < 0.0) {
+        g = 45.0 + 20.0 * std::min(1.0, -z);  // floor
+      } else {
+        g = (std::abs(z - 1.0) < 0.05 ? 30.0 : wall_grey) * dim + 20.0;
+      }
+      g += rng_.Normal(0.0, params_.noise_stddev);
+      out->gray[static_cast<size_t>(v * W + u)] = static_cast<uint8_t>(std::clamp(g, 0.0, 255.0));
+    }
+  }
+}
+
+void SimCamera::Advance(int64_t frame, const algorithms::OccupancyGrid& world, double x, double y,
+                        double yaw) {
+  if (frame % params_.every_frames != 0) return;
+  Render(world, x, y, yaw, &image_);
+  image_.device_seq = seq_;
+  encoded_.clear();
+  camera::EncodeFrame(Panorama::kWidth, Panorama::kHeight, seq_++, image_.gray, &encoded_);
+  if (!silent_) pipe_.Push(encoded_);
+}
+
+}  // namespace toponav::hal::sim
