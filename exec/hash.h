@@ -1,6 +1,8 @@
-// FNV-1a, 64 bit. Used for per-frame channel hashes, the run hash and log record digests: fast,
-// stable across builds and platforms, no dependency. Not cryptographic; it detects divergence
-// and corruption, not tampering.
+// FNV-1a, 64 bit, applied to 8-byte little-endian words (then to the remaining bytes one by
+// one): eight times fewer multiplies than byte-wise FNV for the large messages (scans, images).
+// Used for per-frame channel hashes, the run hash and log record digests: fast, stable across
+// builds and platforms, no dependency. Not cryptographic; it detects divergence and corruption,
+// not tampering.
 #pragma once
 
 #include <array>
@@ -19,7 +21,14 @@ class Hasher {
 
   void AddBytes(const void* data, size_t size) {
     const auto* bytes = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < size; ++i) {
+    size_t i = 0;
+    for (; i + 8 <= size; i += 8) {
+      uint64_t word = 0;
+      std::memcpy(&word, bytes + i, 8);
+      state_ = (state_ ^ word) * kPrime;
+      state_ ^= state_ >> 29;  // FNV's low bits mix poorly across whole words
+    }
+    for (; i < size; ++i) {
       state_ = (state_ ^ bytes[i]) * kPrime;
     }
   }

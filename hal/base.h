@@ -43,6 +43,11 @@ class Base {
   virtual bool Poll(BaseFeedback* latest) = 0;
   // Sends a velocity command (m/s, rad/s, REP-103). False when the device is gone.
   virtual bool SendVelocity(double v_mps, double omega_radps) = 0;
+  // LEDs: bits 0x01 LED1 red, 0x02 LED1 green, 0x04 LED2 red, 0x08 LED2 green.
+  virtual bool SetLeds(uint8_t leds) = 0;
+  // A built-in sound sequence (Kobuki: 0 on, 1 off, 2 recharge, 3 button, 4 error, 5 clean
+  // start, 6 clean end).
+  virtual bool PlaySound(uint8_t sequence) = 0;
   virtual BaseHealth health() const = 0;
 };
 

@@ -16,6 +16,9 @@ struct LaserScan {
   double time_to_first_s = 0.0;   // from device_time_ms to readings[0]
   double range_min_m = 0.0;
   double range_max_m = 0.0;
+  double mount_x_m = 0.0;  // the sensor's pose in base_link (from the config)
+  double mount_y_m = 0.0;
+  double mount_yaw_rad = 0.0;
   int count = 0;
   // Metres; +inf = no return within range, NaN = the device reported an error for the step.
   std::array<float, kMaxReadings> ranges_m{};

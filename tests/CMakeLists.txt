@@ -13,7 +13,8 @@ function(toponav_test name)
 endfunction()
 
 include(GoogleTest)
-toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_table_test.cc)
+toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_table_test.cc
+             exec/byte_stream_test.cc)
 toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/pty_test.cc
              hal/camera_test.cc)
 toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc)

@@ -126,6 +126,7 @@ nlohmann::json BenchHal(const BenchHalArgs& args) {
     sim.out_dir = dir;
     sim.duration_s = args.sim_s;
     sim.quiet = true;
+    sim.config.devices.camera_enabled = true;  // the whole stack: base, two lasers, camera
     const SessionResult r = RunSim(sim);
     speeds.push_back(static_cast<double>(r.frames) * 0.02 / std::max(r.wall_s, 1e-9));
   }
@@ -133,7 +134,7 @@ nlohmann::json BenchHal(const BenchHalArgs& args) {
   std::filesystem::remove_all(dir, ec);
   out["simulation"] = {
       {"input", args.scenario.empty() ? "empty 12 m room, scripted square" : args.scenario},
-      {"devices", "Kobuki 50 Hz, two URG-04LX at 10 Hz over SCIP 2.0 (no camera yet)"},
+      {"devices", "Kobuki 50 Hz, two URG-04LX at 10 Hz over SCIP 2.0, camera 640x142 at 2 Hz"},
       {"sim_s", args.sim_s},
       {"speed_x_realtime_median", Median(speeds)},
       {"goal_x_realtime", 200}};

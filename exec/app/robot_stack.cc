@@ -63,8 +63,11 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   base_ = std::make_unique<hal::kobuki::KobukiBase>(ports.base);
   if (lasers) {
     // Polled every frame: 50 polls without a reply = 1 s before the handshake restarts.
-    front_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_front, 50);
-    rear_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_rear, 50);
+    const RobotConfig& rc = config.robot;
+    front_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_front, 50, rc.laser_front_x_m,
+                                                  rc.laser_front_y_m, rc.laser_front_yaw_rad);
+    rear_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_rear, 50, rc.laser_rear_x_m,
+                                                 rc.laser_rear_y_m, rc.laser_rear_yaw_rad);
   }
   const RobotConfig& r = config.robot;
   algorithms::WheelOdometryParams odo;
@@ -84,8 +87,6 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   limits.require_laser = lasers;
 
   tasks::LaserTaskParams laser;
-  laser.front_mount = {r.laser_front_x_m, r.laser_front_y_m, r.laser_front_yaw_rad};
-  laser.rear_mount = {r.laser_rear_x_m, r.laser_rear_y_m, r.laser_rear_yaw_rad};
   laser.stale_after_s = config.safety.laser_timeout_s;
 
   tasks::ScriptedDriveParams drive;

@@ -40,4 +40,16 @@ bool KobukiBase::SendVelocity(double v_mps, double omega_radps) {
   return port_->Write({write_buf_.data(), n});
 }
 
+bool KobukiBase::SetLeds(uint8_t leds) {
+  gp_word_ = static_cast<uint16_t>((gp_word_ & ~0x0F00U) | ((leds & 0x0FU) << 8));
+  const size_t n = EncodeGpOutput(gp_word_, write_buf_);
+  return port_->Write({write_buf_.data(), n});
+}
+
+bool KobukiBase::PlaySound(uint8_t sequence) {
+  if (sequence > 6) return false;
+  const size_t n = EncodeSoundSequence(sequence, write_buf_);
+  return port_->Write({write_buf_.data(), n});
+}
+
 }  // namespace toponav::hal::kobuki

@@ -22,6 +22,11 @@ class KobukiBase final : public Base {
 
   bool Poll(BaseFeedback* latest) override;
   bool SendVelocity(double v_mps, double omega_radps) override;
+  // GP output is one word: the LED bits are overlaid on the last word sent, so the power rails
+  // (0x00F0, on by default) stay on; sending 0 would cut the accessory power.
+  bool SetLeds(uint8_t leds) override;
+  bool PlaySound(uint8_t sequence) override;
+  uint16_t gp_output_word() const { return gp_word_; }
   BaseHealth health() const override { return health_; }
 
  private:
@@ -30,6 +35,7 @@ class KobukiBase final : public Base {
   Feedback feedback_;
   BaseHealth health_;
   int empty_polls_ = 0;
+  uint16_t gp_word_ = 0x00F0;
   std::array<uint8_t, 512> read_buf_{};
   std::array<uint8_t, kMaxFrameBytes> write_buf_{};
 };

@@ -10,11 +10,20 @@ namespace toponav::hal::sim {
 
 SimCamera::SimCamera(const SimCameraParams& params, uint64_t seed) : params_(params), rng_(seed) {
   encoded_.reserve(Panorama::kWidth * Panorama::kHeight + 64);
+  for (int v = 0; v < Panorama::kHeight; ++v) {
+    const double phi = params_.phi_top_rad -
+                       (params_.phi_top_rad - params_.phi_bottom_rad) * v / (Panorama::kHeight - 1);
+    tan_phi_[static_cast<size_t>(v)] = std::tan(phi);
+  }
+  for (float& n : noise_) n = static_cast<float>(rng_.Normal(0.0, params_.noise_stddev));
 }
 
 void SimCamera::Render(const algorithms::OccupancyGrid& world, double x, double y, double yaw,
                        Panorama* out) {
   constexpr int W = Panorama::kWidth, H = Panorama::kHeight;
+  // Pixel noise comes from a seeded table of Gaussian values, read from a fresh random offset
+  // each frame: per-pixel draws would cost more than the rendering.
+  const size_t offset = static_cast<size_t>(rng_.NextU64() % kNoise);
   for (int u = 0; u < W; ++u) {
     const double theta = yaw + 2.0 * M_PI * u / W - M_PI;
     const double d = world.CastRay(x, y, theta, 12.0);
@@ -25,19 +34,18 @@ void SimCamera::Render(const algorithms::OccupancyGrid& world, double x, double 
     block.Add(static_cast<int32_t>(std::floor(hy / 0.2)));
     const double wall_grey = 70.0 + static_cast<double>(block.digest() % 150);
     const double dim = 1.0 / (1.0 + 0.08 * d);
+    const double wall = wall_grey * dim + 20.0, band = 30.0 * dim + 20.0;
     for (int v = 0; v < H; ++v) {
-      const double phi =
-          params_.phi_top_rad - (params_.phi_top_rad - params_.phi_bottom_rad) * v / (H - 1);
-      const double z = params_.camera_height_m + d * std::tan(phi);
+      const double z = params_.camera_height_m + d * tan_phi_[static_cast<size_t>(v)];
       double g = 0.0;
       if (d >= 12.0 || z > 2.0) {
         g = 235.0;  // ceiling
       } else if (z < 0.0) {
         g = 45.0 + 20.0 * std::min(1.0, -z);  // floor
       } else {
-        g = (std::abs(z - 1.0) < 0.05 ? 30.0 : wall_grey) * dim + 20.0;
+        g = std::abs(z - 1.0) < 0.05 ? band : wall;
       }
-      g += rng_.Normal(0.0, params_.noise_stddev);
+      g += noise_[(offset + static_cast<size_t>(u * 131 + v * 7)) % kNoise];
       out->gray[static_cast<size_t>(v * W + u)] = static_cast<uint8_t>(std::clamp(g, 0.0, 255.0));
     }
   }

@@ -9,6 +9,7 @@
 // distance; above is ceiling, below is floor. Seeded pixel noise.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,9 @@ class SimCamera {
   exec::BytePipe pipe_{2 * (Panorama::kWidth * Panorama::kHeight + 64)};
   exec::PipeStream port_{&pipe_, nullptr};
   Panorama image_;
+  std::array<double, Panorama::kHeight> tan_phi_{};
+  static constexpr size_t kNoise = 4099;  // prime, so rows and columns do not repeat in step
+  std::array<float, kNoise> noise_{};
   std::vector<uint8_t> encoded_;
   uint32_t seq_ = 0;
   bool silent_ = false;

@@ -4,9 +4,13 @@
 
 namespace toponav::hal::urg {
 
-UrgLaser::UrgLaser(exec::ByteStream* port, int timeout_polls)
+UrgLaser::UrgLaser(exec::ByteStream* port, int timeout_polls, double mount_x_m, double mount_y_m,
+                   double mount_yaw_rad)
     : port_(port),
       timeout_polls_(timeout_polls),
+      mount_x_m_(mount_x_m),
+      mount_y_m_(mount_y_m),
+      mount_yaw_rad_(mount_yaw_rad),
       md_command_(MdCommand(kUrgFirstStep, kUrgLastStep, 0, 0, 0)),
       md_prefix_(md_command_.substr(0, 13)) {
   scan_.values.reserve(LaserScan::kMaxReadings);
@@ -71,6 +75,9 @@ void UrgLaser::HandleReply(LaserScan* latest, bool* got) {
       latest->time_to_first_s = scan_.start_step * kUrgStepTimeS;
       latest->range_min_m = 0.02;
       latest->range_max_m = 5.6;
+      latest->mount_x_m = mount_x_m_;
+      latest->mount_y_m = mount_y_m_;
+      latest->mount_yaw_rad = mount_yaw_rad_;
       for (int i = 0; i < n; ++i) {
         latest->ranges_m[static_cast<size_t>(i)] =
             ScipRangeToMetres(scan_.values[static_cast<size_t>(i)]);

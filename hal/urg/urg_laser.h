@@ -20,7 +20,9 @@ class UrgLaser final : public Laser {
  public:
   // `timeout_polls`: polls without a complete reply before the link counts as lost (10 at 10 Hz
   // = 1 s, about urg_c's 16 scan periods).
-  explicit UrgLaser(exec::ByteStream* port, int timeout_polls = 10);
+  // `mount_*`: the sensor's pose in base_link, reported with every scan.
+  explicit UrgLaser(exec::ByteStream* port, int timeout_polls = 10, double mount_x_m = 0.0,
+                    double mount_y_m = 0.0, double mount_yaw_rad = 0.0);
 
   bool Poll(LaserScan* latest) override;
   LaserHealth health() const override { return health_; }
@@ -34,6 +36,7 @@ class UrgLaser final : public Laser {
 
   exec::ByteStream* port_;
   int timeout_polls_;
+  double mount_x_m_, mount_y_m_, mount_yaw_rad_;
   State state_ = State::kStart;
   ReplyParser parser_;
   ScipReply reply_;

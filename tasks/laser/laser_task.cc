@@ -10,7 +10,8 @@ exec::Status LaserTask::Wire(exec::ChannelBus& bus) {
   return exec::Status::Ok();
 }
 
-void LaserTask::Append(const Latest& l, const algorithms::Pose2d& mount, exec::Duration now) {
+void LaserTask::Append(const Latest& l, exec::Duration now) {
+  const algorithms::Pose2d mount{l.scan.mount_x_m, l.scan.mount_y_m, l.scan.mount_yaw_rad};
   algorithms::ScanGeometry g;
   g.angle_min_rad = l.scan.angle_min_rad;
   g.angle_increment_rad = l.scan.angle_increment_rad;
@@ -53,8 +54,8 @@ exec::StepStatus LaserTask::Step(const exec::StepContext& ctx) {
   msg_.rear_fresh = rear_fresh;
   msg_.front_scans = front_latest_.count;
   msg_.rear_scans = rear_latest_.count;
-  if (front_fresh) Append(front_latest_, params_.front_mount, ctx.now);
-  if (rear_fresh) Append(rear_latest_, params_.rear_mount, ctx.now);
+  if (front_fresh) Append(front_latest_, ctx.now);
+  if (rear_fresh) Append(rear_latest_, ctx.now);
   scan_out_.Publish(msg_, ctx.now);
   return front_fresh && rear_fresh ? exec::StepStatus::kOk : exec::StepStatus::kDegraded;
 }

@@ -16,9 +16,8 @@
 
 namespace toponav::tasks {
 
+// The lasers' mounting poses come with their scans (hal::LaserScan::mount_*).
 struct LaserTaskParams {
-  algorithms::Pose2d front_mount{0.10, 0.0, 0.0};
-  algorithms::Pose2d rear_mount{-0.10, 0.0, 3.14159265358979};
   double stale_after_s = 0.3;
 };
 
@@ -35,7 +34,7 @@ class LaserTask final : public exec::Task {
     exec::Duration received{0};
     uint64_t count = 0;
   };
-  void Append(const Latest& l, const algorithms::Pose2d& mount, exec::Duration now);
+  void Append(const Latest& l, exec::Duration now);
 
   hal::Laser* front_;
   hal::Laser* rear_;

@@ -1,5 +1,6 @@
 // Vectors from ../shared/docs/protocols.md section 1.
 #include "hal/kobuki/kobuki_protocol.h"
+#include "hal/kobuki/kobuki_base.h"
 
 #include <gtest/gtest.h>
 
@@ -115,6 +116,34 @@ TEST(KobukiProtocolTest, MalformedSubPayloadIsRejectedUnknownIsSkipped) {
   ASSERT_TRUE(DecodeFeedback(unknown, &f));
   EXPECT_EQ(f.unknown_subpayloads, 1);
   EXPECT_TRUE(f.has_current);
+}
+
+}  // namespace
+}  // namespace toponav::hal::kobuki
+
+namespace toponav::hal::kobuki {
+namespace {
+
+class Capture final : public exec::ByteStream {
+ public:
+  size_t Read(std::span<uint8_t>) override { return 0; }
+  bool Write(std::span<const uint8_t> b) override {
+    bytes.assign(b.begin(), b.end());
+    return true;
+  }
+  std::vector<uint8_t> bytes;
+};
+
+TEST(KobukiBaseTest, LedsKeepThePowerRailsOnAndSoundsEncode) {
+  Capture port;
+  KobukiBase base(&port);
+  ASSERT_TRUE(base.SetLeds(0x02));  // LED1 green: the protocols.md vector, rails 0x00F0 kept
+  EXPECT_EQ(port.bytes, (std::vector<uint8_t>{0xAA, 0x55, 0x04, 0x0C, 0x02, 0xF0, 0x02, 0xF8}));
+  ASSERT_TRUE(base.SetLeds(0x00));
+  EXPECT_EQ(base.gp_output_word(), 0x00F0);
+  ASSERT_TRUE(base.PlaySound(4));
+  EXPECT_EQ(port.bytes, (std::vector<uint8_t>{0xAA, 0x55, 0x03, 0x04, 0x01, 0x04, 0x02}));
+  EXPECT_FALSE(base.PlaySound(9));
 }
 
 }  // namespace
