@@ -156,7 +156,13 @@ nlohmann::json BenchExec(const BenchExecArgs& args) {
   out["replay_verify_speed_x_realtime"] = args.replay_s / std::max(replayed.wall_s, 1e-9);
   out["replay_verified"] = replayed.exit_code == 0 && replayed.run_hash == recorded.run_hash;
 
-  out["long_run_peak_rss_mb"] = LongRunPeakRssMb(args.long_run_s, dir + "/long");
+  // Peak RSS of the long run against a 10 s run (the shared libraries dominate both): the
+  // difference is what a long run accumulates.
+  const double short_mb = LongRunPeakRssMb(10.0, dir + "/short");
+  const double long_mb = LongRunPeakRssMb(args.long_run_s, dir + "/long");
+  out["long_run_peak_rss_mb"] = long_mb;
+  out["short_run_peak_rss_mb"] = short_mb;
+  out["long_run_rss_growth_mb"] = long_mb - short_mb;
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   return out;

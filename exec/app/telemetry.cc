@@ -20,7 +20,7 @@ Telemetry::Telemetry(const exec::ChannelBus& bus, exec::Recorder* recorder,
       origin_(odom_origin),
       every_frames_(std::max(1, every_frames)) {
   track_.reserve(expected_points);
-  laser_points_.reserve(std::min<size_t>(expected_points * 140, 4'000'000));
+  laser_points_.reserve(std::min<size_t>(expected_points * 140, 600'000));
   buffer_.reserve(1024);
 }
 
