@@ -54,25 +54,16 @@ void SimUrg::EmitScan(const std::string& echo, exec::Duration now, const std::st
     const double angle = (s - urg::kUrgFrontStep) * 2.0 * M_PI / urg::kUrgStepsPerRev;
     const double t = exec::ToSeconds(latched) + s * urg::kUrgStepTimeS;
     const double r = source_->Range(t, angle, 6.0) + rng_.Normal(0.0, params_.noise_stddev_m);
-    uint32_t mm = 0;
-    if (r < 0.02)
-      mm = 1;  // too close: an error code
-    else if (r > 5.6)
-      mm = 0;  // nothing within range
-    else
-      mm = static_cast<uint32_t>(std::lround(r * 1000.0));
+    // Too close gives error code 1, nothing within range gives 0, as the device reports.
+    const uint32_t mm = r < 0.02  ? 1U
+                        : r > 5.6 ? 0U
+                                  : static_cast<uint32_t>(std::lround(r * 1000.0));
     ScipEncode(mm, 3, &data);
   }
   for (size_t i = 0; i < data.size(); i += 64) {
     AppendLineWithSum(std::string_view(data).substr(i, 64), &body);
   }
-  out_.clear();
-  out_ += echo;
-  out_ += '\n';
-  AppendLineWithSum(status, &out_);
-  out_ += body;
-  out_ += '\n';
-  if (!silent_) to_driver_.Push({reinterpret_cast<const uint8_t*>(out_.data()), out_.size()});
+  Reply(echo, status, body);
   ++scans_sent_;
 }
 
