@@ -24,6 +24,8 @@ Duration ThreadCpuNow() { return Read(CLOCK_THREAD_CPUTIME_ID); }
 
 MonotonicClock::MonotonicClock() : origin_(MonotonicNow()) {}
 
+void MonotonicClock::Restart() { origin_ = MonotonicNow(); }
+
 Duration MonotonicClock::Now() const { return MonotonicNow() - origin_; }
 
 void MonotonicClock::SleepUntil(Duration deadline) {

@@ -37,6 +37,8 @@ class VirtualClock final : public Clock {
 class MonotonicClock final : public Clock {
  public:
   MonotonicClock();
+  // Makes now the clock's zero (call right before the first frame, after start-up work).
+  void Restart();
   Duration Now() const override;
   void SleepUntil(Duration deadline) override;
   bool is_virtual() const override { return false; }

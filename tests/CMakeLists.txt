@@ -92,3 +92,9 @@ if(CLANGXX_14)
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(fuzz.decoders PROPERTIES TIMEOUT 300)
 endif()
+
+# Hardware in the loop: `toponav run` (monotonic clock, libserial, real-time path) against the
+# simulated robot behind pseudo-terminals (`toponav emulate`), in real time for a few seconds.
+add_test(NAME hil.run_against_emulated_robot
+         COMMAND sh -c "rm -rf hil && mkdir -p hil && printf 'devices:\\n  base: {port: hil/emu/kobuki}\\n  laser_front: {port: hil/emu/laser_front}\\n  laser_rear: {port: hil/emu/laser_rear}\\n  camera: {enabled: false}\\n' > hil/robot.yaml && (${TOPONAV_BIN} emulate --dir hil/emu --duration-s 7 > hil/emu.log 2>&1 &) && sleep 1 && ${TOPONAV_BIN} run --config hil/robot.yaml --duration-s 3 --out hil/out --record > hil/run.log 2>&1 && grep -q '\"frames\": 150' hil/out/summary.json && ${TOPONAV_BIN} replay hil/out/run.bag --verify > hil/replay.log && wait")
+set_tests_properties(hil.run_against_emulated_robot PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 60)

@@ -5,6 +5,7 @@ toponav_library(toponav_app app
   config.cc
   config_reader.cc
   decode.cc
+  emulate.cc
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc

@@ -10,6 +10,7 @@
 #include "exec/app/bench_hal.h"
 #include "exec/app/config.h"
 #include "exec/app/decode.h"
+#include "exec/app/emulate.h"
 #include "exec/app/robot_stack.h"
 #include "exec/app/session.h"
 #include "exec/task_table.h"
@@ -107,6 +108,17 @@ int main(int argc, char** argv) {
   bench_hal->add_option("--scenario", bench_hal_args.scenario, "scenario for the simulation speed");
   bench_hal->add_option("--sim-s", bench_hal_args.sim_s, "simulated seconds per run");
 
+  std::string emulate_dir = "emulated";
+  std::string emulate_scenario;
+  double emulate_s = 60.0;
+  auto* emulate =
+      app.add_subcommand("emulate", "the simulated robot behind pseudo-terminals, in real time");
+  emulate->add_option("--dir", emulate_dir,
+                      "folder for the device links (kobuki, laser_front, laser_rear)");
+  emulate->add_option("--scenario", emulate_scenario, "scenario YAML (default: an empty room)");
+  emulate->add_option("--duration-s", emulate_s, "seconds to run");
+  emulate->add_option("--config", config_path, "config YAML (seed, frame)");
+
   std::string check_path;
   auto* check = app.add_subcommand("check-config", "validate a config file and its task table");
   check->add_option("file", check_path, "config YAML")->required();
@@ -144,6 +156,14 @@ int main(int argc, char** argv) {
   }
   Config config;
   if (!LoadOrDefault(config_path, &config)) return 2;
+  if (emulate->parsed()) {
+    toponav::app::EmulateArgs args;
+    args.config = config;
+    args.scenario_path = emulate_scenario;
+    args.dir = emulate_dir;
+    args.duration_s = emulate_s;
+    return toponav::app::RunEmulator(args);
+  }
   if (sim->parsed()) {
     toponav::app::SimArgs args;
     args.config = config;

@@ -562,6 +562,7 @@ SessionResult RunRobot(const RunArgs& args) {
           ? static_cast<int64_t>(args.duration_s * 1000.0 / config.executive.frame_ms)
           : INT64_MAX;
   const exec::Duration t0 = exec::MonotonicNow();
+  clock.Restart();  // frame 0 is now, not when the clock was built before start-up
   executive.Run(frames, &g_stop);
   // Safe stop: whatever ended the run, the base gets a zero velocity.
   stack.base()->SendVelocity(0.0, 0.0);
