@@ -4,5 +4,8 @@ toponav_library(toponav_algorithms algorithms
   odometry/wheel_odometry.cc
   perception/scan_merge.cc
   safety/velocity_governor.cc
+  topomap/graph.cc
+  topomap/place_overlay.cc
+  topomap/shortest_path.cc
 )
 target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen)

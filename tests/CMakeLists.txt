@@ -17,7 +17,8 @@ toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_t
              exec/byte_stream_test.cc)
 toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/pty_test.cc
              hal/camera_test.cc)
-toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc)
+toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
+             algorithms/place_overlay_test.cc)
 toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
 toponav_test(app_test app/config_test.cc app/record_replay_test.cc)
 
@@ -98,3 +99,18 @@ endif()
 add_test(NAME hil.run_against_emulated_robot
          COMMAND sh -c "rm -rf hil && mkdir -p hil && printf 'devices:\\n  base: {port: hil/emu/kobuki}\\n  laser_front: {port: hil/emu/laser_front}\\n  laser_rear: {port: hil/emu/laser_rear}\\n  camera: {enabled: false}\\n' > hil/robot.yaml && (${TOPONAV_BIN} emulate --dir hil/emu --duration-s 7 > hil/emu.log 2>&1 &) && sleep 1 && ${TOPONAV_BIN} run --config hil/robot.yaml --duration-s 3 --out hil/out --record > hil/run.log 2>&1 && grep -q '\"frames\": 150' hil/out/summary.json && ${TOPONAV_BIN} replay hil/out/run.bag --verify > hil/replay.log && wait")
 set_tests_properties(hil.run_against_emulated_robot PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 60)
+
+# Hierarchical route search: the graph generator, the route command and the exactness on
+# Moving AI problems (the .scen optimal lengths).
+add_test(NAME hier.gen_graph_route_json
+         COMMAND sh -c "${TOPONAV_BIN} gen-graph --nodes 1459 --seed 2 --out hier_g > /dev/null && ${TOPONAV_BIN} route --gr hier_g.gr --co hier_g.co --places hier_g.places.txt --from 1 --to 1200 --method exact --json > r_exact.json && ${TOPONAV_BIN} route --gr hier_g.gr --co hier_g.co --places hier_g.places.txt --from 1 --to 1200 --method dijkstra --json > r_dij.json && grep -q '\"nodes\":\\[1,' r_exact.json && test \"$(grep -o '\"cost\":[0-9.]*' r_exact.json)\" = \"$(grep -o '\"cost\":[0-9.]*' r_dij.json)\"")
+add_test(NAME hier.bad_graph_line_exits_2
+         COMMAND sh -c "printf 'p sp 2 1\\na 1 3 5\\n' > bad.gr; ${TOPONAV_BIN} route --gr bad.gr --from 1 --to 2 2>err_gr.txt; rc=$?; grep -q 'bad.gr:2' err_gr.txt && test $rc -eq 2")
+add_test(NAME hier.negative_cost_exits_2
+         COMMAND sh -c "printf 'p sp 2 1\\na 1 2 -5\\n' > neg.gr; ${TOPONAV_BIN} route --gr neg.gr --from 1 --to 2; test $? -eq 2")
+add_test(NAME hier.no_route_exits_1
+         COMMAND sh -c "printf 'p sp 2 1\\na 1 2 5\\n' > one.gr; ${TOPONAV_BIN} route --gr one.gr --from 2 --to 1; test $? -eq 1")
+add_test(NAME hier.movingai_arena_exact_matches_every_optimal_length
+         COMMAND sh -c "${TOPONAV_BIN} bench hier --movingai ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --scen ${TOPONAV_SHARED_DIR}/data/movingai/arena.map.scen --json | grep -q '\"movingai_exact_matches\":160,\"movingai_problems\":160'")
+set_tests_properties(hier.gen_graph_route_json hier.bad_graph_line_exits_2 hier.negative_cost_exits_2
+  hier.no_route_exits_1 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -6,6 +6,8 @@ toponav_library(toponav_app app
   config_reader.cc
   decode.cc
   emulate.cc
+  graph_io.cc
+  hier_cli.cc
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc

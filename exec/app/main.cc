@@ -11,6 +11,7 @@
 #include "exec/app/config.h"
 #include "exec/app/decode.h"
 #include "exec/app/emulate.h"
+#include "exec/app/hier_cli.h"
 #include "exec/app/robot_stack.h"
 #include "exec/app/session.h"
 #include "exec/task_table.h"
@@ -119,6 +120,41 @@ int main(int argc, char** argv) {
   emulate->add_option("--duration-s", emulate_s, "seconds to run");
   emulate->add_option("--config", config_path, "config YAML (seed, frame)");
 
+  toponav::app::HierBenchArgs hier;
+  auto* bench_hier =
+      bench->add_subcommand("hier", "hierarchical route search against Dijkstra and A*");
+  bench_hier->add_option("--gr", hier.gr, "DIMACS .gr arcs");
+  bench_hier->add_option("--co", hier.co, "DIMACS .co coordinates");
+  bench_hier->add_option("--places", hier.places, "place file (node_id place_id)");
+  bench_hier->add_option("--queries", hier.queries, "query file (FROM TO per line)");
+  bench_hier->add_option("--random", hier.random, "random queries (default 100)");
+  bench_hier->add_option("--seed", hier.seed, "seed of the random queries and generated graph");
+  bench_hier->add_option("--movingai", hier.movingai, "Moving AI .map grid");
+  bench_hier->add_option("--scen", hier.scen, "Moving AI .scen problems");
+  bench_hier->add_option("--generate", hier.generate, "generate an indoor graph of N nodes");
+  bench_hier->add_flag("--json", hier.json, "one-line JSON");
+
+  int gen_nodes = 1459;
+  uint64_t gen_seed = 1;
+  std::string gen_out = "indoor";
+  auto* gen = app.add_subcommand("gen-graph", "a COLD-like indoor graph in DIMACS files");
+  gen->add_option("--nodes", gen_nodes, "about this many nodes (the thesis's graph: 1459)");
+  gen->add_option("--seed", gen_seed, "seed");
+  gen->add_option("--out", gen_out, "output stem: STEM.gr, STEM.co, STEM.places.txt");
+
+  std::string r_gr, r_co, r_places, r_method = "rhps";
+  int64_t r_from = 0, r_to = 0;
+  bool r_json = false;
+  auto* route = app.add_subcommand("route", "one route on a DIMACS graph with places");
+  route->add_option("--gr", r_gr, "DIMACS .gr")->required();
+  route->add_option("--co", r_co, "DIMACS .co");
+  route->add_option("--places", r_places, "place file");
+  route->add_option("--from", r_from, "start node id")->required();
+  route->add_option("--to", r_to, "goal node id")->required();
+  route->add_option("--method", r_method, "rhps, exact or dijkstra")
+      ->check(CLI::IsMember({"rhps", "exact", "dijkstra"}));
+  route->add_flag("--json", r_json, "JSON output");
+
   std::string check_path;
   auto* check = app.add_subcommand("check-config", "validate a config file and its task table");
   check->add_option("file", check_path, "config YAML")->required();
@@ -143,6 +179,11 @@ int main(int argc, char** argv) {
     args.log_path = log_path;
     args.verify = verify;
     return toponav::app::RunReplay(args).exit_code;
+  }
+  if (bench_hier->parsed()) return toponav::app::BenchHierCommand(hier);
+  if (gen->parsed()) return toponav::app::GenGraphCommand(gen_nodes, gen_seed, gen_out);
+  if (route->parsed()) {
+    return toponav::app::RouteCommand(r_gr, r_co, r_places, r_from, r_to, r_method, r_json);
   }
   if (bench_hal->parsed()) {
     const nlohmann::json result = toponav::app::BenchHal(bench_hal_args);

@@ -1,0 +1,340 @@
+#include "algorithms/topomap/place_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace toponav::algorithms {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Entry = std::pair<double, int32_t>;
+using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+
+}  // namespace
+
+PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places)
+    : g_(graph),
+      place_of_(std::move(place_of)),
+      num_places_(num_places),
+      transition_(static_cast<size_t>(num_places)),
+      local_index_(static_cast<size_t>(graph.num_nodes()), -1),
+      clique_(static_cast<size_t>(num_places)),
+      intervals_(static_cast<size_t>(num_places)),
+      place_arcs_(static_cast<size_t>(num_places)),
+      search_(graph),
+      allowed_(static_cast<size_t>(num_places), 0),
+      dist_(static_cast<size_t>(graph.num_nodes()), kInf),
+      parent_(static_cast<size_t>(graph.num_nodes()), -1) {
+  std::vector<std::vector<double>> best(static_cast<size_t>(num_places));
+  for (int32_t u = 0; u < g_.num_nodes(); ++u) {
+    const int32_t pu = place_of_[static_cast<size_t>(u)];
+    bool transition = false;
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t pv = place_of_[static_cast<size_t>(g_.head(a))];
+      if (pv == pu) continue;
+      transition = true;
+      auto& arcs = place_arcs_[static_cast<size_t>(pu)];
+      auto it =
+          std::find_if(arcs.begin(), arcs.end(), [&](const auto& e) { return e.first == pv; });
+      if (it == arcs.end())
+        arcs.emplace_back(pv, g_.cost(a));
+      else
+        it->second = std::min(it->second, g_.cost(a));
+    }
+    if (transition) {
+      local_index_[static_cast<size_t>(u)] =
+          static_cast<int32_t>(transition_[static_cast<size_t>(pu)].size());
+      transition_[static_cast<size_t>(pu)].push_back(u);
+    }
+  }
+  for (int32_t p = 0; p < num_places_; ++p) RebuildPlace(p);
+}
+
+void PlaceOverlay::RebuildPlace(int32_t place) {
+  const auto& t = transition_[static_cast<size_t>(place)];
+  const size_t k = t.size();
+  auto& c = clique_[static_cast<size_t>(place)];
+  c.assign(k * k, kInf);
+  allowed_[static_cast<size_t>(place)] = 1;
+  const SearchFilter inside{&place_of_, &allowed_};
+  PlaceInterval iv{kInf, 0.0};
+  for (size_t i = 0; i < k; ++i) {
+    const std::vector<double>& d = search_.DistancesFrom(t[i], inside);
+    for (size_t j = 0; j < k; ++j) {
+      c[i * k + j] = d[static_cast<size_t>(t[j])];
+      if (i != j && std::isfinite(c[i * k + j])) {
+        iv.min = std::min(iv.min, c[i * k + j]);
+        iv.max = std::max(iv.max, c[i * k + j]);
+      }
+    }
+  }
+  allowed_[static_cast<size_t>(place)] = 0;
+  if (!std::isfinite(iv.min)) iv = {0.0, 0.0};
+  intervals_[static_cast<size_t>(place)] = iv;
+}
+
+double PlaceOverlay::Clique(int32_t place, int32_t i, int32_t j) const {
+  const auto& c = clique_[static_cast<size_t>(place)];
+  const size_t k = transition_[static_cast<size_t>(place)].size();
+  return c[static_cast<size_t>(i) * k + static_cast<size_t>(j)];
+}
+
+HierPath PlaceOverlay::Exact(int32_t s, int32_t t) {
+  for (int32_t v : touched_) {
+    dist_[static_cast<size_t>(v)] = kInf;
+    parent_[static_cast<size_t>(v)] = -1;
+  }
+  touched_.clear();
+  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
+  MinHeap heap;
+  dist_[static_cast<size_t>(s)] = 0.0;
+  touched_.push_back(s);
+  heap.push({0.0, s});
+  auto relax = [&](int32_t u, int32_t v, double nd) {
+    if (nd < dist_[static_cast<size_t>(v)]) {
+      if (!std::isfinite(dist_[static_cast<size_t>(v)])) touched_.push_back(v);
+      dist_[static_cast<size_t>(v)] = nd;
+      parent_[static_cast<size_t>(v)] = u;
+      heap.push({nd, v});
+    }
+  };
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist_[static_cast<size_t>(u)]) continue;
+    if (u == t) break;
+    const int32_t pu = place_of_[static_cast<size_t>(u)];
+    const bool open = pu == ps || pu == pt;
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t v = g_.head(a);
+      const int32_t pv = place_of_[static_cast<size_t>(v)];
+      // Inside an open place every arc; elsewhere only the arcs that leave the place.
+      if (open || pv != pu) relax(u, v, d + g_.cost(a));
+    }
+    if (!open) {
+      const auto& tr = transition_[static_cast<size_t>(pu)];
+      const int32_t i = local_index_[static_cast<size_t>(u)];
+      for (size_t j = 0; j < tr.size(); ++j) {
+        const double c = Clique(pu, i, static_cast<int32_t>(j));
+        if (std::isfinite(c) && tr[j] != u) relax(u, tr[j], d + c);
+      }
+    }
+  }
+  HierPath r;
+  if (!std::isfinite(dist_[static_cast<size_t>(t)])) return r;
+  r.found = true;
+  r.cost = dist_[static_cast<size_t>(t)];
+  r.lower_bound = r.cost;
+  std::vector<int32_t> overlay;
+  for (int32_t v = t; v != -1; v = v == s ? -1 : parent_[static_cast<size_t>(v)])
+    overlay.push_back(v);
+  std::reverse(overlay.begin(), overlay.end());
+  Unpack(overlay, &r.nodes);
+  return r;
+}
+
+void PlaceOverlay::Unpack(const std::vector<int32_t>& overlay, std::vector<int32_t>* ground) {
+  ground->clear();
+  if (overlay.empty()) return;
+  ground->push_back(overlay.front());
+  for (size_t i = 1; i < overlay.size(); ++i) {
+    const int32_t a = overlay[i - 1], b = overlay[i];
+    bool arc = false;
+    for (int64_t e = g_.begin(a); e < g_.end(a) && !arc; ++e) arc = g_.head(e) == b;
+    if (arc) {
+      ground->push_back(b);
+      continue;
+    }
+    // A clique arc: the shortest path between a and b inside their place.
+    const int32_t p = place_of_[static_cast<size_t>(a)];
+    allowed_[static_cast<size_t>(p)] = 1;
+    const PathResult piece = search_.Dijkstra(a, b, SearchFilter{&place_of_, &allowed_});
+    allowed_[static_cast<size_t>(p)] = 0;
+    ground->insert(ground->end(), piece.nodes.begin() + 1, piece.nodes.end());
+  }
+}
+
+HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
+  HierPath r;
+  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
+  // Place-level search with interval minima (optimistic), predecessor links.
+  const auto n = static_cast<size_t>(num_places_);
+  std::vector<double> dp(n, kInf), lb(n, kInf);
+  std::vector<int32_t> pred(n, -1);
+  MinHeap heap;
+  dp[static_cast<size_t>(ps)] = 0.0;
+  heap.push({0.0, ps});
+  while (!heap.empty()) {
+    const auto [d, p] = heap.top();
+    heap.pop();
+    if (d > dp[static_cast<size_t>(p)]) continue;
+    if (p == pt) break;
+    const double through = p == ps ? 0.0 : intervals_[static_cast<size_t>(p)].min;
+    for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
+      const double nd = d + through + c;
+      if (nd < dp[static_cast<size_t>(q)]) {
+        dp[static_cast<size_t>(q)] = nd;
+        pred[static_cast<size_t>(q)] = p;
+        heap.push({nd, q});
+      }
+    }
+  }
+  if (!std::isfinite(dp[static_cast<size_t>(pt)])) return r;
+  for (int32_t p = pt; p != -1; p = pred[static_cast<size_t>(p)]) r.places.push_back(p);
+  std::reverse(r.places.begin(), r.places.end());
+  // Refinement on the ground, inside the places of the route.
+  for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 1;
+  PathResult ground = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});
+  for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 0;
+  if (!ground.found) {
+    // A place split inside (its nodes not all connected): fall back to the exact overlay search.
+    HierPath exact = Exact(s, t);
+    exact.places = r.places;
+    return exact;
+  }
+  r.found = true;
+  r.cost = ground.cost;
+  r.nodes = std::move(ground.nodes);
+  // Certified lower bound: the cheapest place walk counting only the arcs between places.
+  std::vector<double> zero(n, kInf);
+  MinHeap h2;
+  zero[static_cast<size_t>(ps)] = 0.0;
+  h2.push({0.0, ps});
+  while (!h2.empty()) {
+    const auto [d, p] = h2.top();
+    h2.pop();
+    if (d > zero[static_cast<size_t>(p)]) continue;
+    for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
+      if (d + c < zero[static_cast<size_t>(q)]) {
+        zero[static_cast<size_t>(q)] = d + c;
+        h2.push({d + c, q});
+      }
+    }
+  }
+  r.lower_bound = ps == pt ? 0.0 : zero[static_cast<size_t>(pt)];
+  r.lower_bound = std::min(r.lower_bound, r.cost);
+  return r;
+}
+
+void PlaceOverlay::BuildTables() {
+  const auto n = static_cast<size_t>(g_.num_nodes());
+  members_.assign(static_cast<size_t>(num_places_), {});
+  index_in_place_.assign(n, -1);
+  for (int32_t v = 0; v < g_.num_nodes(); ++v) {
+    auto& m = members_[static_cast<size_t>(place_of_[static_cast<size_t>(v)])];
+    index_in_place_[static_cast<size_t>(v)] = static_cast<int32_t>(m.size());
+    m.push_back(v);
+  }
+  // All pairs inside each place (one restricted Dijkstra per node).
+  inside_.assign(static_cast<size_t>(num_places_), {});
+  to_border_.assign(n, {});
+  from_border_.assign(n, {});
+  for (int32_t p = 0; p < num_places_; ++p) {
+    const auto& m = members_[static_cast<size_t>(p)];
+    const auto& tr = transition_[static_cast<size_t>(p)];
+    auto& in = inside_[static_cast<size_t>(p)];
+    in.assign(m.size() * m.size(), kInf);
+    allowed_[static_cast<size_t>(p)] = 1;
+    const SearchFilter filter{&place_of_, &allowed_};
+    for (size_t i = 0; i < m.size(); ++i) {
+      const std::vector<double>& d = search_.DistancesFrom(m[i], filter);
+      for (size_t j = 0; j < m.size(); ++j) in[i * m.size() + j] = d[static_cast<size_t>(m[j])];
+    }
+    allowed_[static_cast<size_t>(p)] = 0;
+    for (size_t i = 0; i < m.size(); ++i) {
+      auto& to = to_border_[static_cast<size_t>(m[i])];
+      auto& from = from_border_[static_cast<size_t>(m[i])];
+      to.resize(tr.size());
+      from.resize(tr.size());
+      for (size_t b = 0; b < tr.size(); ++b) {
+        const auto bi = static_cast<size_t>(index_in_place_[static_cast<size_t>(tr[b])]);
+        to[b] = in[i * m.size() + bi];
+        from[b] = in[bi * m.size() + i];
+      }
+    }
+  }
+  // All pairs between transition nodes on the overlay (every place closed: cliques + cut arcs).
+  all_transitions_.clear();
+  global_index_.assign(n, -1);
+  for (int32_t p = 0; p < num_places_; ++p) {
+    for (int32_t v : transition_[static_cast<size_t>(p)]) {
+      global_index_[static_cast<size_t>(v)] = static_cast<int32_t>(all_transitions_.size());
+      all_transitions_.push_back(v);
+    }
+  }
+  const size_t k = all_transitions_.size();
+  overlay_dist_.assign(k * k, kInf);
+  std::vector<double> d(k);
+  for (size_t src = 0; src < k; ++src) {
+    std::fill(d.begin(), d.end(), kInf);
+    MinHeap heap;
+    d[src] = 0.0;
+    heap.push({0.0, static_cast<int32_t>(src)});
+    while (!heap.empty()) {
+      const auto [du, ui] = heap.top();
+      heap.pop();
+      if (du > d[static_cast<size_t>(ui)]) continue;
+      const int32_t u = all_transitions_[static_cast<size_t>(ui)];
+      const int32_t pu = place_of_[static_cast<size_t>(u)];
+      auto relax = [&](int32_t v, double nd) {
+        const int32_t vi = global_index_[static_cast<size_t>(v)];
+        if (vi >= 0 && nd < d[static_cast<size_t>(vi)]) {
+          d[static_cast<size_t>(vi)] = nd;
+          heap.push({nd, vi});
+        }
+      };
+      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+        if (place_of_[static_cast<size_t>(g_.head(a))] != pu) relax(g_.head(a), du + g_.cost(a));
+      }
+      const auto& tr = transition_[static_cast<size_t>(pu)];
+      const int32_t li = local_index_[static_cast<size_t>(u)];
+      for (size_t j = 0; j < tr.size(); ++j) {
+        const double c = Clique(pu, li, static_cast<int32_t>(j));
+        if (std::isfinite(c)) relax(tr[j], du + c);
+      }
+    }
+    std::copy(d.begin(), d.end(), overlay_dist_.begin() + static_cast<ptrdiff_t>(src * k));
+  }
+}
+
+double PlaceOverlay::ExactCost(int32_t s, int32_t t) const {
+  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
+  double best = kInf;
+  if (ps == pt) {
+    const auto& m = members_[static_cast<size_t>(ps)];
+    best = inside_[static_cast<size_t>(ps)]
+                  [static_cast<size_t>(index_in_place_[static_cast<size_t>(s)]) * m.size() +
+                   static_cast<size_t>(index_in_place_[static_cast<size_t>(t)])];
+  }
+  const auto& ts = transition_[static_cast<size_t>(ps)];
+  const auto& tt = transition_[static_cast<size_t>(pt)];
+  const auto& to = to_border_[static_cast<size_t>(s)];
+  const auto& from = from_border_[static_cast<size_t>(t)];
+  const size_t k = all_transitions_.size();
+  for (size_t a = 0; a < ts.size(); ++a) {
+    if (!std::isfinite(to[a]) || to[a] >= best) continue;
+    const double* row =
+        overlay_dist_.data() + static_cast<size_t>(global_index_[static_cast<size_t>(ts[a])]) * k;
+    for (size_t b = 0; b < tt.size(); ++b) {
+      const double c = to[a] + row[global_index_[static_cast<size_t>(tt[b])]] + from[b];
+      best = std::min(best, c);
+    }
+  }
+  return best;
+}
+
+size_t PlaceOverlay::memory_bytes() const {
+  size_t bytes = place_of_.size() * 4 + local_index_.size() * 4 + dist_.size() * 12;
+  for (const auto& c : clique_) bytes += c.size() * sizeof(double);
+  for (const auto& t : transition_) bytes += t.size() * 4;
+  for (const auto& a : place_arcs_) bytes += a.size() * 16;
+  bytes += overlay_dist_.size() * sizeof(double) + global_index_.size() * 4;
+  for (const auto& v : inside_) bytes += v.size() * sizeof(double);
+  for (const auto& v : to_border_) bytes += v.size() * sizeof(double);
+  for (const auto& v : from_border_) bytes += v.size() * sizeof(double);
+  return bytes;
+}
+
+}  // namespace toponav::algorithms

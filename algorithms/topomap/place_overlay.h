@@ -1,0 +1,102 @@
+// Places over the ground graph (thesis sections 5.2-5.3, 5.6) and two route searches on them.
+//
+// Every ground node belongs to one place. A transition node of place P has an arc to a node of
+// another place (section 5.2 (i)); internal nodes have none. For each place the overlay stores
+// the shortest paths *inside P* between all pairs of its transition nodes (a clique), and P's
+// interval internal cost [min, max] over distinct pairs (the thesis's rho_n).
+//
+// Exact(s, t): Dijkstra on the overlay graph made of the ground arcs inside place(s) and
+//   place(t), the cliques of all other places, and the arcs between places. A shortest path
+//   splits into pieces inside one place each; a piece in another place runs between two of its
+//   transition nodes and is no shorter than its clique arc, so the search is exact. Clique arcs
+//   are unpacked by a search restricted to their place.
+// Rhps(s, t): the optimistic search of figures F.13-F.14 at the place level, with the errata
+//   fixes: Dijkstra over places with cost = arc cost between places + the lower end of the
+//   intermediate places' internal intervals (predecessor links, not argmin rebuilding); then the
+//   route is refined on the ground inside the places of the place route only. Not exact: its
+//   gap to Exact is measured by `toponav bench hier`. `lower_bound` is certified: the cheapest
+//   place walk counting only the arcs between places (every s-t path pays at least that).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/topomap/graph.h"
+#include "algorithms/topomap/shortest_path.h"
+
+namespace toponav::algorithms {
+
+struct PlaceInterval {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+struct HierPath {
+  bool found = false;
+  double cost = 0.0;         // true ground cost of `nodes`
+  double lower_bound = 0.0;  // Rhps: certified lower bound on the optimum
+  std::vector<int32_t> nodes;
+  std::vector<int32_t> places;  // Rhps: the place route
+};
+
+class PlaceOverlay {
+ public:
+  // place_of[v] in [0, num_places). Builds the cliques (one restricted Dijkstra per transition
+  // node).
+  PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places);
+
+  HierPath Exact(int32_t s, int32_t t);
+  // The exact cost alone from distance tables (transit-node style), no search at query time:
+  //   min over transition nodes a of place(s), b of place(t) of
+  //       d_in(s, a) + D(a, b) + d_in(b, t)     (and d_in(s, t) when s and t share a place)
+  // with d_in the shortest distance inside a place and D the all-pairs distances between
+  // transition nodes on the overlay. Needs BuildTables() first; +inf when there is no route.
+  double ExactCost(int32_t s, int32_t t) const;
+  // Builds d_in for every node to and from its place's transition nodes, D between all
+  // transition nodes, and all pairs inside each place (memory: sum of place sizes squared).
+  void BuildTables();
+  bool has_tables() const { return !overlay_dist_.empty(); }
+  HierPath Rhps(int32_t s, int32_t t);
+  // Recomputes one place's cliques and interval (after its nodes or arcs changed).
+  void RebuildPlace(int32_t place);
+
+  int32_t num_places() const { return num_places_; }
+  const PlaceInterval& interval(int32_t place) const {
+    return intervals_[static_cast<size_t>(place)];
+  }
+  const std::vector<int32_t>& transition_nodes(int32_t place) const {
+    return transition_[static_cast<size_t>(place)];
+  }
+  size_t memory_bytes() const;
+
+ private:
+  double Clique(int32_t place, int32_t i, int32_t j) const;
+  void Unpack(const std::vector<int32_t>& overlay_path, std::vector<int32_t>* ground);
+
+  const Graph& g_;
+  std::vector<int32_t> place_of_;
+  int32_t num_places_;
+  std::vector<std::vector<int32_t>> transition_;  // per place
+  std::vector<int32_t> local_index_;              // node -> index in its place's transition list
+  std::vector<std::vector<double>> clique_;       // per place, k x k
+  std::vector<PlaceInterval> intervals_;
+  // Place graph: min arc cost between adjacent places.
+  std::vector<std::vector<std::pair<int32_t, double>>> place_arcs_;
+  ShortestPathSearch search_;
+  std::vector<uint8_t> allowed_;
+  // Tables of ExactCost.
+  std::vector<int32_t> global_index_;  // transition node -> index in overlay_dist_
+  std::vector<int32_t> all_transitions_;
+  std::vector<double> overlay_dist_;              // K x K
+  std::vector<std::vector<double>> to_border_;    // per node: to its place's transition nodes
+  std::vector<std::vector<double>> from_border_;  // per node: from them
+  std::vector<int32_t> index_in_place_;           // node -> index among its place's nodes
+  std::vector<std::vector<int32_t>> members_;     // per place
+  std::vector<std::vector<double>> inside_;       // per place, all pairs inside it
+  // Overlay search workspace.
+  std::vector<double> dist_;
+  std::vector<int32_t> parent_;
+  std::vector<int32_t> touched_;
+};
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,126 @@
+#include "algorithms/topomap/shortest_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace toponav::algorithms {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Entry = std::pair<double, int32_t>;
+using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+
+}  // namespace
+
+ShortestPathSearch::ShortestPathSearch(const Graph& graph)
+    : g_(graph),
+      dist_(static_cast<size_t>(graph.num_nodes()), kInf),
+      parent_(static_cast<size_t>(graph.num_nodes()), -1) {
+  if (graph.has_coordinates()) {
+    double k = kInf;
+    for (int32_t u = 0; u < graph.num_nodes(); ++u) {
+      for (int64_t a = graph.begin(u); a < graph.end(u); ++a) {
+        const int32_t v = graph.head(a);
+        const double len =
+            std::hypot(graph.x[static_cast<size_t>(u)] - graph.x[static_cast<size_t>(v)],
+                       graph.y[static_cast<size_t>(u)] - graph.y[static_cast<size_t>(v)]);
+        if (len > 1e-12) k = std::min(k, graph.cost(a) / len);
+      }
+    }
+    heuristic_scale_ = std::isfinite(k) ? k : 0.0;
+  }
+}
+
+void ShortestPathSearch::Reset() {
+  for (int32_t v : touched_) {
+    dist_[static_cast<size_t>(v)] = kInf;
+    parent_[static_cast<size_t>(v)] = -1;
+  }
+  touched_.clear();
+}
+
+PathResult ShortestPathSearch::Extract(int32_t s, int32_t t) const {
+  PathResult r;
+  if (!std::isfinite(dist_[static_cast<size_t>(t)])) return r;
+  r.found = true;
+  r.cost = dist_[static_cast<size_t>(t)];
+  for (int32_t v = t; v != -1; v = v == s ? -1 : parent_[static_cast<size_t>(v)])
+    r.nodes.push_back(v);
+  std::reverse(r.nodes.begin(), r.nodes.end());
+  return r;
+}
+
+PathResult ShortestPathSearch::Dijkstra(int32_t s, int32_t t, const Filter& filter) {
+  Reset();
+  MinHeap heap;
+  dist_[static_cast<size_t>(s)] = 0.0;
+  touched_.push_back(s);
+  heap.push({0.0, s});
+  int64_t settled = 0;
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist_[static_cast<size_t>(u)]) continue;
+    ++settled;
+    if (u == t) break;
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t v = g_.head(a);
+      if (!filter.Allows(v)) continue;
+      const double nd = d + g_.cost(a);
+      if (nd < dist_[static_cast<size_t>(v)]) {
+        if (!std::isfinite(dist_[static_cast<size_t>(v)])) touched_.push_back(v);
+        dist_[static_cast<size_t>(v)] = nd;
+        parent_[static_cast<size_t>(v)] = u;
+        heap.push({nd, v});
+      }
+    }
+  }
+  PathResult r = Extract(s, t);
+  r.settled = settled;
+  return r;
+}
+
+const std::vector<double>& ShortestPathSearch::DistancesFrom(int32_t s, const Filter& filter) {
+  Dijkstra(s, -1, filter);
+  return dist_;
+}
+
+PathResult ShortestPathSearch::AStar(int32_t s, int32_t t) {
+  if (!g_.has_coordinates()) return Dijkstra(s, t);
+  Reset();
+  const double tx = g_.x[static_cast<size_t>(t)], ty = g_.y[static_cast<size_t>(t)];
+  auto h = [&](int32_t v) {
+    return heuristic_scale_ *
+           std::hypot(g_.x[static_cast<size_t>(v)] - tx, g_.y[static_cast<size_t>(v)] - ty);
+  };
+  MinHeap heap;
+  dist_[static_cast<size_t>(s)] = 0.0;
+  touched_.push_back(s);
+  heap.push({h(s), s});
+  int64_t settled = 0;
+  while (!heap.empty()) {
+    const auto [f, u] = heap.top();
+    heap.pop();
+    const double du = dist_[static_cast<size_t>(u)];
+    if (f > du + h(u) + 1e-12) continue;
+    ++settled;
+    if (u == t) break;
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t v = g_.head(a);
+      const double nd = du + g_.cost(a);
+      if (nd < dist_[static_cast<size_t>(v)]) {
+        if (!std::isfinite(dist_[static_cast<size_t>(v)])) touched_.push_back(v);
+        dist_[static_cast<size_t>(v)] = nd;
+        parent_[static_cast<size_t>(v)] = u;
+        heap.push({nd + h(v), v});
+      }
+    }
+  }
+  PathResult r = Extract(s, t);
+  r.settled = settled;
+  return r;
+}
+
+}  // namespace toponav::algorithms

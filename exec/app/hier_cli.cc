@@ -1,0 +1,243 @@
+#include "exec/app/hier_cli.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "algorithms/topomap/place_overlay.h"
+#include "algorithms/topomap/shortest_path.h"
+#include "exec/app/graph_io.h"
+#include "exec/app/session.h"
+#include "exec/clock.h"
+#include "exec/rng.h"
+
+namespace toponav::app {
+namespace {
+
+struct Query {
+  int32_t s = 0, t = 0;
+  double reference = -1.0;  // Moving AI optimal length, when known
+};
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+}  // namespace
+
+int GenGraphCommand(int nodes, uint64_t seed, const std::string& out_stem) {
+  if (nodes < 100 || nodes > 20'000'000) {
+    std::cerr << "gen-graph: --nodes must be in [100, 2e7]\n";
+    return 2;
+  }
+  const PlaceGraph g = GenerateIndoorGraph(nodes, seed);
+  if (exec::Status s = WriteDimacs(g, out_stem); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  std::cout << g.name << ": " << g.graph.num_nodes() << " nodes, " << g.graph.num_arcs()
+            << " arcs, " << g.num_places << " places -> " << out_stem << ".gr, .co, .places.txt\n";
+  return 0;
+}
+
+int RouteCommand(const std::string& gr, const std::string& co, const std::string& places,
+                 int64_t from, int64_t to, const std::string& method, bool json) {
+  PlaceGraph g;
+  if (exec::Status s = LoadDimacs(gr, co, places, &g); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  const int64_t n = g.graph.num_nodes();
+  if (from < 1 || from > n || to < 1 || to > n) {
+    std::cerr << "route: --from and --to must be node ids in 1.." << n << " of " << gr << "\n";
+    return 2;
+  }
+  const auto s = static_cast<int32_t>(from - 1), t = static_cast<int32_t>(to - 1);
+  algorithms::HierPath path;
+  if (method == "dijkstra") {
+    algorithms::ShortestPathSearch search(g.graph);
+    const algorithms::PathResult r = search.Dijkstra(s, t);
+    path.found = r.found;
+    path.cost = r.cost;
+    path.nodes = r.nodes;
+  } else {
+    algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places);
+    path = method == "exact" ? overlay.Exact(s, t) : overlay.Rhps(s, t);
+  }
+  if (!path.found) {
+    std::cerr << "no route from " << from << " to " << to << "\n";
+    return 1;
+  }
+  nlohmann::json nodes = nlohmann::json::array();
+  for (int32_t v : path.nodes) nodes.push_back(v + 1);
+  if (json) {
+    std::cout << nlohmann::json{{"cost", path.cost}, {"nodes", nodes}}.dump() << "\n";
+  } else {
+    std::cout << "cost " << path.cost << "\nnodes " << nodes.dump() << "\n";
+  }
+  return 0;
+}
+
+int BenchHierCommand(const HierBenchArgs& args) {
+  PlaceGraph g;
+  std::vector<Query> queries;
+  const exec::Duration t_load = exec::MonotonicNow();
+  if (args.generate > 0) {
+    g = GenerateIndoorGraph(args.generate, args.seed);
+  } else if (!args.movingai.empty()) {
+    int width = 0;
+    if (exec::Status s = LoadMovingAiGraph(args.movingai, args.movingai_block, &g, &width);
+        !s.ok()) {
+      std::cerr << s.message() << "\n";
+      return 2;
+    }
+    std::ifstream in(args.scen);
+    if (!in) {
+      std::cerr << args.scen << ": cannot read scenarios\n";
+      return 2;
+    }
+    std::string line;
+    std::getline(in, line);  // "version 1"
+    for (int no = 2; std::getline(in, line); ++no) {
+      std::istringstream ls(line);
+      int bucket = 0, w = 0, h = 0, sx = 0, sy = 0, gx = 0, gy = 0;
+      std::string map;
+      double optimal = 0;
+      if (!(ls >> bucket >> map >> w >> h >> sx >> sy >> gx >> gy >> optimal)) continue;
+      if (sx < 0 || sy < 0 || gx < 0 || gy < 0 || sx >= width || gx >= width ||
+          static_cast<int64_t>(sy) * width + sx >= g.graph.num_nodes() ||
+          static_cast<int64_t>(gy) * width + gx >= g.graph.num_nodes()) {
+        std::cerr << args.scen << ":" << no << ": start or goal outside the map\n";
+        return 2;
+      }
+      queries.push_back({sy * width + sx, gy * width + gx, optimal});
+    }
+  } else {
+    if (exec::Status s = LoadDimacs(args.gr, args.co, args.places, &g); !s.ok()) {
+      std::cerr << s.message() << "\n";
+      return 2;
+    }
+  }
+  if (queries.empty()) {
+    if (!args.queries.empty()) {
+      std::ifstream in(args.queries);
+      std::string line;
+      for (int no = 1; std::getline(in, line); ++no) {
+        std::istringstream ls(line);
+        int64_t u = 0, v = 0;
+        if (!(ls >> u >> v) || u < 1 || v < 1 || u > g.graph.num_nodes() ||
+            v > g.graph.num_nodes()) {
+          std::cerr << args.queries << ":" << no << ": expected 'FROM TO' node ids\n";
+          return 2;
+        }
+        queries.push_back({static_cast<int32_t>(u - 1), static_cast<int32_t>(v - 1)});
+      }
+    } else {
+      exec::Rng rng(args.seed);
+      for (int i = 0; i < args.random; ++i) {
+        queries.push_back(
+            {static_cast<int32_t>(rng.NextU64() % static_cast<uint64_t>(g.graph.num_nodes())),
+             static_cast<int32_t>(rng.NextU64() % static_cast<uint64_t>(g.graph.num_nodes()))});
+      }
+    }
+  }
+  const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
+  const exec::Duration t_build = exec::MonotonicNow();
+  algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places);
+  overlay.BuildTables();
+  const double build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
+  // Adding (re-deriving) a place: its cliques and interval, timed over every place.
+  std::vector<double> add_us;
+  for (int32_t p = 0; p < std::min<int32_t>(g.num_places, 200); ++p) {
+    const exec::Duration t0 = exec::MonotonicNow();
+    overlay.RebuildPlace(p);
+    add_us.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
+  }
+  algorithms::ShortestPathSearch search(g.graph);
+
+  struct Method {
+    const char* name;
+    std::vector<double> us;
+    std::vector<double> cost;
+  };
+  std::vector<Method> methods = {
+      {"rhps", {}, {}}, {"exact", {}, {}}, {"dijkstra", {}, {}}, {"astar", {}, {}}};
+  int reference_matches = 0, reference_total = 0;
+  for (const Query& q : queries) {
+    for (Method& m : methods) {
+      const exec::Duration t0 = exec::MonotonicNow();
+      double cost = -1.0;
+      const std::string name = m.name;
+      if (name == "rhps") {
+        const auto r = overlay.Rhps(q.s, q.t);
+        cost = r.found ? r.cost : -1.0;
+      } else if (name == "exact") {
+        const double c = overlay.ExactCost(q.s, q.t);
+        cost = std::isfinite(c) ? c : -1.0;
+      } else if (name == "dijkstra") {
+        const auto r = search.Dijkstra(q.s, q.t);
+        cost = r.found ? r.cost : -1.0;
+      } else {
+        const auto r = search.AStar(q.s, q.t);
+        cost = r.found ? r.cost : -1.0;
+      }
+      m.us.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
+      m.cost.push_back(cost);
+    }
+    if (q.reference >= 0) {
+      ++reference_total;
+      const double exact = methods[1].cost.back();
+      // .scen lengths are printed with 5 decimals.
+      if (exact >= 0 && std::abs(exact - q.reference) <= 1e-4) ++reference_matches;
+    }
+  }
+  // Gaps relative to Dijkstra (the exact oracle), over the queries with a route.
+  nlohmann::json out_methods = nlohmann::json::array();
+  for (const Method& m : methods) {
+    std::vector<double> gaps;
+    int exact_count = 0, routed = 0;
+    for (size_t i = 0; i < queries.size(); ++i) {
+      const double ref = methods[2].cost[i];
+      if (ref < 0) continue;
+      ++routed;
+      const double gap = ref > 0 ? (m.cost[i] - ref) / ref : (m.cost[i] == ref ? 0.0 : 1.0);
+      gaps.push_back(gap);
+      if (std::abs(m.cost[i] - ref) <= 1e-9 * std::max(1.0, ref)) ++exact_count;
+    }
+    double mean = 0;
+    for (double x : gaps) mean += x;
+    out_methods.push_back(
+        {{"name", m.name},
+         {"query_us_p50", Percentile(m.us, 0.5)},
+         {"query_us_p99", Percentile(m.us, 0.99)},
+         {"gap_mean", gaps.empty() ? 0.0 : mean / static_cast<double>(gaps.size())},
+         {"gap_p99", Percentile(gaps, 0.99)},
+         {"gap_max", gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end())},
+         {"exact_fraction", routed == 0 ? 1.0 : static_cast<double>(exact_count) / routed}});
+  }
+  nlohmann::json out = {
+      {"graph", g.name},
+      {"nodes", g.graph.num_nodes()},
+      {"edges", g.graph.num_arcs()},
+      {"places", g.num_places},
+      {"queries", queries.size()},
+      {"load_s", load_s},
+      {"build_s", build_s},
+      {"add_place_us", Percentile(add_us, 0.5)},
+      {"memory_mb", static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes()) / 1e6},
+      {"peak_rss_mb", static_cast<double>(PeakRssKb()) / 1024.0},
+      {"methods", out_methods}};
+  if (reference_total > 0) {
+    out["movingai_exact_matches"] = reference_matches;
+    out["movingai_problems"] = reference_total;
+  }
+  std::cout << (args.json ? out.dump() : out.dump(2)) << "\n";
+  return 0;
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,25 @@
+// The command-line faces of the hierarchical route search: `toponav gen-graph`, `toponav route`
+// and `toponav bench hier` (RHPS, exact overlay search, Dijkstra and A* in one run).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace toponav::app {
+
+struct HierBenchArgs {
+  std::string gr, co, places, queries;
+  std::string movingai, scen;
+  int movingai_block = 16;
+  int generate = 0;  // > 0: generate an indoor graph of this many nodes instead of reading one
+  int random = 100;
+  uint64_t seed = 1;
+  bool json = false;
+};
+
+int GenGraphCommand(int nodes, uint64_t seed, const std::string& out_stem);
+int RouteCommand(const std::string& gr, const std::string& co, const std::string& places,
+                 int64_t from, int64_t to, const std::string& method, bool json);
+int BenchHierCommand(const HierBenchArgs& args);
+
+}  // namespace toponav::app

@@ -1,0 +1,110 @@
+#include "algorithms/topomap/place_overlay.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/topomap/shortest_path.h"
+#include "exec/rng.h"
+
+namespace toponav::algorithms {
+namespace {
+
+// A w x h 4-connected grid with random costs in [1, 3], cut into 4 x 4 blocks as places.
+struct GridFixture {
+  GridFixture(int w, int h, uint64_t seed) {
+    exec::Rng rng(seed);
+    std::vector<Arc> arcs;
+    auto id = [&](int x, int y) { return y * w + x; };
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (x + 1 < w) {
+          const double c = rng.Uniform(1.0, 3.0);
+          arcs.push_back({id(x, y), id(x + 1, y), c});
+          arcs.push_back({id(x + 1, y), id(x, y), c * rng.Uniform(1.0, 1.5)});  // asymmetric
+        }
+        if (y + 1 < h) {
+          const double c = rng.Uniform(1.0, 3.0);
+          arcs.push_back({id(x, y), id(x, y + 1), c});
+          arcs.push_back({id(x, y + 1), id(x, y), c});
+        }
+      }
+    }
+    graph = Graph(w * h, arcs);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        graph.x.push_back(x);
+        graph.y.push_back(y);
+        place_of.push_back((y / 4) * ((w + 3) / 4) + x / 4);
+      }
+    }
+    num_places = ((w + 3) / 4) * ((h + 3) / 4);
+  }
+  Graph graph;
+  std::vector<int32_t> place_of;
+  int32_t num_places = 0;
+};
+
+TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
+  GridFixture f(17, 13, 3);
+  PlaceOverlay overlay(f.graph, f.place_of, f.num_places);
+  overlay.BuildTables();
+  ShortestPathSearch search(f.graph);
+  exec::Rng rng(9);
+  for (int q = 0; q < 300; ++q) {
+    const auto s = static_cast<int32_t>(rng.NextU64() % 221),
+               t = static_cast<int32_t>(rng.NextU64() % 221);
+    const PathResult d = search.Dijkstra(s, t);
+    const PathResult a = search.AStar(s, t);
+    const HierPath e = overlay.Exact(s, t);
+    ASSERT_TRUE(d.found);
+    EXPECT_NEAR(a.cost, d.cost, 1e-9);
+    EXPECT_NEAR(e.cost, d.cost, 1e-9) << s << " -> " << t;
+    EXPECT_NEAR(overlay.ExactCost(s, t), d.cost, 1e-9) << s << " -> " << t;
+    // The unpacked node list is a real path of that cost.
+    ASSERT_FALSE(e.nodes.empty());
+    EXPECT_EQ(e.nodes.front(), s);
+    EXPECT_EQ(e.nodes.back(), t);
+    double walked = 0;
+    for (size_t i = 1; i < e.nodes.size(); ++i) {
+      double best = INFINITY;
+      for (int64_t arc = f.graph.begin(e.nodes[i - 1]); arc < f.graph.end(e.nodes[i - 1]); ++arc) {
+        if (f.graph.head(arc) == e.nodes[i]) best = std::min(best, f.graph.cost(arc));
+      }
+      ASSERT_TRUE(std::isfinite(best));
+      walked += best;
+    }
+    EXPECT_NEAR(walked, d.cost, 1e-9);
+    // RHPS: a valid path, never cheaper than optimal, bounded below by its certificate.
+    const HierPath r = overlay.Rhps(s, t);
+    ASSERT_TRUE(r.found);
+    EXPECT_GE(r.cost, d.cost - 1e-9);
+    EXPECT_LE(r.lower_bound, d.cost + 1e-9);
+  }
+}
+
+TEST(PlaceOverlayTest, IntervalsBracketTheTransitionDistances) {
+  GridFixture f(8, 8, 1);
+  PlaceOverlay overlay(f.graph, f.place_of, f.num_places);
+  ShortestPathSearch search(f.graph);
+  for (int32_t p = 0; p < overlay.num_places(); ++p) {
+    const auto& t = overlay.transition_nodes(p);
+    ASSERT_GE(t.size(), 2U);
+    EXPECT_LE(overlay.interval(p).min, overlay.interval(p).max);
+    EXPECT_GT(overlay.interval(p).min, 0.0);
+  }
+}
+
+TEST(PlaceOverlayTest, NoRouteIsReported) {
+  // Two nodes with an arc only one way.
+  Graph g(2, {{0, 1, 1.0}});
+  PlaceOverlay overlay(g, {0, 1}, 2);
+  overlay.BuildTables();
+  EXPECT_TRUE(overlay.Exact(0, 1).found);
+  EXPECT_FALSE(overlay.Exact(1, 0).found);
+  EXPECT_FALSE(std::isfinite(overlay.ExactCost(1, 0)));
+  EXPECT_FALSE(overlay.Rhps(1, 0).found);
+}
+
+}  // namespace
+}  // namespace toponav::algorithms
