@@ -156,12 +156,10 @@ void PlaceOverlay::Unpack(const std::vector<int32_t>& overlay, std::vector<int32
   }
 }
 
-HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
-  HierPath r;
+std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
   const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
-  // Place-level search with interval minima (optimistic), predecessor links.
   const auto n = static_cast<size_t>(num_places_);
-  std::vector<double> dp(n, kInf), lb(n, kInf);
+  std::vector<double> dp(n, kInf);
   std::vector<int32_t> pred(n, -1);
   MinHeap heap;
   dp[static_cast<size_t>(ps)] = 0.0;
@@ -181,9 +179,59 @@ HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
       }
     }
   }
-  if (!std::isfinite(dp[static_cast<size_t>(pt)])) return r;
-  for (int32_t p = pt; p != -1; p = pred[static_cast<size_t>(p)]) r.places.push_back(p);
-  std::reverse(r.places.begin(), r.places.end());
+  std::vector<int32_t> route;
+  if (!std::isfinite(dp[static_cast<size_t>(pt)])) return route;
+  for (int32_t p = pt; p != -1; p = pred[static_cast<size_t>(p)]) route.push_back(p);
+  std::reverse(route.begin(), route.end());
+  return route;
+}
+
+double PlaceOverlay::RhpsCost(int32_t s, int32_t t) const {
+  const std::vector<int32_t> route = PlaceRoute(s, t);
+  if (route.empty()) return kInf;
+  auto inside = [&](int32_t place, int32_t a, int32_t b) {
+    const size_t m = members_[static_cast<size_t>(place)].size();
+    return inside_[static_cast<size_t>(place)]
+                  [static_cast<size_t>(index_in_place_[static_cast<size_t>(a)]) * m +
+                   static_cast<size_t>(index_in_place_[static_cast<size_t>(b)])];
+  };
+  std::vector<std::pair<int32_t, double>> entries = {{s, 0.0}};
+  for (size_t i = 0; i < route.size(); ++i) {
+    const int32_t p = route[i];
+    if (i + 1 == route.size()) {
+      double best = kInf;
+      for (const auto& [e, c] : entries) best = std::min(best, c + inside(p, e, t));
+      return best;
+    }
+    const int32_t q = route[i + 1];
+    const auto& tq = transition_[static_cast<size_t>(q)];
+    std::vector<double> next(tq.size(), kInf);
+    for (int32_t a : transition_[static_cast<size_t>(p)]) {
+      double to_a = kInf;
+      for (const auto& [e, c] : entries) to_a = std::min(to_a, c + inside(p, e, a));
+      if (!std::isfinite(to_a)) continue;
+      for (int64_t arc = g_.begin(a); arc < g_.end(a); ++arc) {
+        const int32_t b = g_.head(arc);
+        if (place_of_[static_cast<size_t>(b)] != q) continue;
+        auto& slot = next[static_cast<size_t>(local_index_[static_cast<size_t>(b)])];
+        slot = std::min(slot, to_a + g_.cost(arc));
+      }
+    }
+    entries.clear();
+    for (size_t j = 0; j < tq.size(); ++j) {
+      if (std::isfinite(next[j])) entries.emplace_back(tq[j], next[j]);
+    }
+    if (entries.empty()) return kInf;
+  }
+  return kInf;
+}
+
+HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
+  HierPath r;
+  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
+  const auto n = static_cast<size_t>(num_places_);
+  r.places = PlaceRoute(s, t);
+  if (r.places.empty()) return r;
   // Refinement on the ground, inside the places of the route.
   for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 1;
   PathResult ground = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});

@@ -57,6 +57,13 @@ class PlaceOverlay {
   void BuildTables();
   bool has_tables() const { return !overlay_dist_.empty(); }
   HierPath Rhps(int32_t s, int32_t t);
+  // RHPS's cost from the tables: the same place route, refined by a dynamic programme over the
+  // transition nodes of consecutive places (inside distances + the arcs between them) instead
+  // of a ground search. The route visits the places in order; the cost is that of a real path.
+  // Needs BuildTables(); +inf when there is no place route.
+  double RhpsCost(int32_t s, int32_t t) const;
+  // The place route of RHPS (interval minima, predecessor links); empty when none.
+  std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;
   // Recomputes one place's cliques and interval (after its nodes or arcs changed).
   void RebuildPlace(int32_t place);
 

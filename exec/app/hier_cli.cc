@@ -174,8 +174,8 @@ int BenchHierCommand(const HierBenchArgs& args) {
       double cost = -1.0;
       const std::string name = m.name;
       if (name == "rhps") {
-        const auto r = overlay.Rhps(q.s, q.t);
-        cost = r.found ? r.cost : -1.0;
+        const double c = overlay.RhpsCost(q.s, q.t);
+        cost = std::isfinite(c) ? c : -1.0;
       } else if (name == "exact") {
         const double c = overlay.ExactCost(q.s, q.t);
         cost = std::isfinite(c) ? c : -1.0;

@@ -80,6 +80,11 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
     ASSERT_TRUE(r.found);
     EXPECT_GE(r.cost, d.cost - 1e-9);
     EXPECT_LE(r.lower_bound, d.cost + 1e-9);
+    // The table-driven RHPS follows the same place route; its cost is a real path's, so it is
+    // never below the optimum and never below the corridor search's.
+    const double fast = overlay.RhpsCost(s, t);
+    EXPECT_GE(fast, r.cost - 1e-9);
+    EXPECT_TRUE(std::isfinite(fast));
   }
 }
 
