@@ -7,5 +7,6 @@ toponav_library(toponav_algorithms algorithms
   topomap/graph.cc
   topomap/place_overlay.cc
   topomap/shortest_path.cc
+  topomap/slink_hierarchy.cc
 )
 target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen)

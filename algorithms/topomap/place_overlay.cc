@@ -156,9 +156,49 @@ void PlaceOverlay::Unpack(const std::vector<int32_t>& overlay, std::vector<int32
   }
 }
 
+std::vector<PlaceEdge> PlaceOverlay::PlaceEdges() const {
+  const auto n = static_cast<size_t>(num_places_);
+  std::vector<double> cx(n, 0.0), cy(n, 0.0), count(n, 0.0);
+  if (g_.has_coordinates()) {
+    for (int32_t v = 0; v < g_.num_nodes(); ++v) {
+      const auto p = static_cast<size_t>(place_of_[static_cast<size_t>(v)]);
+      cx[p] += g_.x[static_cast<size_t>(v)];
+      cy[p] += g_.y[static_cast<size_t>(v)];
+      count[p] += 1.0;
+    }
+  }
+  std::vector<PlaceEdge> edges;
+  for (int32_t p = 0; p < num_places_; ++p) {
+    for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
+      if (q < p) continue;  // one edge per pair
+      double d = c;
+      const auto a = static_cast<size_t>(p), b = static_cast<size_t>(q);
+      if (g_.has_coordinates() && count[a] > 0 && count[b] > 0) {
+        d = std::hypot(cx[a] / count[a] - cx[b] / count[b], cy[a] / count[a] - cy[b] / count[b]);
+      }
+      edges.push_back({p, q, d});
+    }
+  }
+  return edges;
+}
+
 std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
+  return PlaceRouteIn(s, t, true);
+}
+
+std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const {
   const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
   const auto n = static_cast<size_t>(num_places_);
+  // The first common ancestor bounds the search (section 5.6): only its places are entered.
+  const std::vector<int32_t>* level = nullptr;
+  int32_t ancestor = -1;
+  if (use_hierarchy && hierarchy_ != nullptr && hierarchy_->num_places() == num_places_) {
+    const int l = hierarchy_->CommonAncestorLevel(ps, pt);
+    if (l >= 0) {
+      level = &hierarchy_->levels()[static_cast<size_t>(l)];
+      ancestor = (*level)[static_cast<size_t>(ps)];
+    }
+  }
   std::vector<double> dp(n, kInf);
   std::vector<int32_t> pred(n, -1);
   MinHeap heap;
@@ -171,6 +211,7 @@ std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
     if (p == pt) break;
     const double through = p == ps ? 0.0 : intervals_[static_cast<size_t>(p)].min;
     for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
+      if (level != nullptr && (*level)[static_cast<size_t>(q)] != ancestor) continue;
       const double nd = d + through + c;
       if (nd < dp[static_cast<size_t>(q)]) {
         dp[static_cast<size_t>(q)] = nd;
@@ -180,7 +221,10 @@ std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
     }
   }
   std::vector<int32_t> route;
-  if (!std::isfinite(dp[static_cast<size_t>(pt)])) return route;
+  if (!std::isfinite(dp[static_cast<size_t>(pt)])) {
+    // A cluster of a directed graph need not be strongly connected: plan over all places.
+    return level == nullptr ? route : PlaceRouteIn(s, t, false);
+  }
   for (int32_t p = pt; p != -1; p = pred[static_cast<size_t>(p)]) route.push_back(p);
   std::reverse(route.begin(), route.end());
   return route;

@@ -23,6 +23,7 @@
 
 #include "algorithms/topomap/graph.h"
 #include "algorithms/topomap/shortest_path.h"
+#include "algorithms/topomap/slink_hierarchy.h"
 
 namespace toponav::algorithms {
 
@@ -64,6 +65,12 @@ class PlaceOverlay {
   double RhpsCost(int32_t s, int32_t t) const;
   // The place route of RHPS (interval minima, predecessor links); empty when none.
   std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;
+  // Place adjacency with the eq. 5.4 distance (centroids in the graph's frame; without
+  // coordinates the cheapest arc between the places), the input of the SLINK hierarchy.
+  std::vector<PlaceEdge> PlaceEdges() const;
+  // With a hierarchy, RHPS plans inside the first common ancestor of the start and goal places
+  // (section 5.6) instead of over all places.
+  void SetHierarchy(const SlinkHierarchy* hierarchy) { hierarchy_ = hierarchy; }
   // Recomputes one place's cliques and interval (after its nodes or arcs changed).
   void RebuildPlace(int32_t place);
 
@@ -78,6 +85,7 @@ class PlaceOverlay {
 
  private:
   double Clique(int32_t place, int32_t i, int32_t j) const;
+  std::vector<int32_t> PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const;
   void Unpack(const std::vector<int32_t>& overlay_path, std::vector<int32_t>* ground);
 
   const Graph& g_;
@@ -90,6 +98,7 @@ class PlaceOverlay {
   // Place graph: min arc cost between adjacent places.
   std::vector<std::vector<std::pair<int32_t, double>>> place_arcs_;
   ShortestPathSearch search_;
+  const SlinkHierarchy* hierarchy_ = nullptr;
   std::vector<uint8_t> allowed_;
   // Tables of ExactCost.
   std::vector<int32_t> global_index_;  // transition node -> index in overlay_dist_

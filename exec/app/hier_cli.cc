@@ -150,14 +150,29 @@ int BenchHierCommand(const HierBenchArgs& args) {
   const exec::Duration t_build = exec::MonotonicNow();
   algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places);
   overlay.BuildTables();
+  const std::vector<algorithms::PlaceEdge> place_edges = overlay.PlaceEdges();
+  algorithms::SlinkHierarchy hierarchy(g.num_places, place_edges,
+                                       algorithms::LevelCriterion::kThird);
+  overlay.SetHierarchy(&hierarchy);
   const double build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
-  // Adding (re-deriving) a place: its cliques and interval, timed over every place.
-  std::vector<double> add_us;
-  for (int32_t p = 0; p < std::min<int32_t>(g.num_places, 200); ++p) {
-    const exec::Duration t0 = exec::MonotonicNow();
-    overlay.RebuildPlace(p);
-    add_us.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
+  // Adding a place: the SLINK update with the last place's edges (a hierarchy built without it)
+  // plus that place's cliques and interval; the median over 20 repetitions.
+  std::vector<double> add_place;
+  if (g.num_places >= 2) {
+    const int32_t last = g.num_places - 1;
+    std::vector<algorithms::PlaceEdge> without, with_last;
+    for (const auto& e : place_edges)
+      (e.a == last || e.b == last ? with_last : without).push_back(e);
+    for (int rep = 0; rep < 20; ++rep) {
+      algorithms::SlinkHierarchy h(last, without, algorithms::LevelCriterion::kThird);
+      const exec::Duration t0 = exec::MonotonicNow();
+      h.AddPlace(with_last);
+      overlay.RebuildPlace(last);
+      add_place.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
+    }
   }
+  nlohmann::json level_sizes = nlohmann::json::array();
+  for (int l = 0; l < hierarchy.num_levels(); ++l) level_sizes.push_back(hierarchy.level_size(l));
   algorithms::ShortestPathSearch search(g.graph);
 
   struct Method {
@@ -228,7 +243,8 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"queries", queries.size()},
       {"load_s", load_s},
       {"build_s", build_s},
-      {"add_place_us", Percentile(add_us, 0.5)},
+      {"add_place_us", Percentile(add_place, 0.5)},
+      {"levels", level_sizes},
       {"memory_mb", static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes()) / 1e6},
       {"peak_rss_mb", static_cast<double>(PeakRssKb()) / 1024.0},
       {"methods", out_methods}};

@@ -88,6 +88,33 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
   }
 }
 
+TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
+  GridFixture f(16, 16, 5);
+  PlaceOverlay overlay(f.graph, f.place_of, f.num_places);
+  overlay.BuildTables();
+  SlinkHierarchy hierarchy(f.num_places, overlay.PlaceEdges(), LevelCriterion::kThird);
+  ASSERT_GE(hierarchy.num_levels(), 3);
+  overlay.SetHierarchy(&hierarchy);
+  ShortestPathSearch search(f.graph);
+  exec::Rng rng(4);
+  for (int q = 0; q < 200; ++q) {
+    const auto s = static_cast<int32_t>(rng.NextU64() % 256),
+               t = static_cast<int32_t>(rng.NextU64() % 256);
+    const double optimal = search.Dijkstra(s, t).cost;
+    const std::vector<int32_t> route = overlay.PlaceRoute(s, t);
+    ASSERT_FALSE(route.empty());
+    const int level = hierarchy.CommonAncestorLevel(f.place_of[static_cast<size_t>(s)],
+                                                    f.place_of[static_cast<size_t>(t)]);
+    for (int32_t p : route) {  // every place of the route lies in the common ancestor
+      EXPECT_EQ(hierarchy.levels()[static_cast<size_t>(level)][static_cast<size_t>(p)],
+                hierarchy.levels()[static_cast<size_t>(level)]
+                                  [static_cast<size_t>(f.place_of[static_cast<size_t>(s)])]);
+    }
+    EXPECT_GE(overlay.RhpsCost(s, t), optimal - 1e-9);
+    EXPECT_NEAR(overlay.ExactCost(s, t), optimal, 1e-9);
+  }
+}
+
 TEST(PlaceOverlayTest, IntervalsBracketTheTransitionDistances) {
   GridFixture f(8, 8, 1);
   PlaceOverlay overlay(f.graph, f.place_of, f.num_places);
