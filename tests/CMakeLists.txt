@@ -114,3 +114,6 @@ add_test(NAME hier.movingai_arena_exact_matches_every_optimal_length
          COMMAND sh -c "${TOPONAV_BIN} bench hier --movingai ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --scen ${TOPONAV_SHARED_DIR}/data/movingai/arena.map.scen --json | grep -q '\"movingai_exact_matches\":160,\"movingai_problems\":160'")
 set_tests_properties(hier.gen_graph_route_json hier.bad_graph_line_exits_2 hier.negative_cost_exits_2
   hier.no_route_exits_1 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME hier.bench_writes_pictures
+         COMMAND sh -c "mkdir -p hier_png && ${TOPONAV_BIN} bench hier --generate 3000 --random 20 --png hier_png --json | grep -q '\"levels\":\\[' && test -s hier_png/dendrogram.png && test -s hier_png/levels.png")
+set_tests_properties(hier.bench_writes_pictures PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

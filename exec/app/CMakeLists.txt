@@ -8,6 +8,7 @@ toponav_library(toponav_app app
   emulate.cc
   graph_io.cc
   hier_cli.cc
+  hier_png.cc
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc

@@ -10,6 +10,7 @@
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/app/graph_io.h"
+#include "exec/app/hier_png.h"
 #include "exec/app/session.h"
 #include "exec/clock.h"
 #include "exec/rng.h"
@@ -169,6 +170,14 @@ int BenchHierCommand(const HierBenchArgs& args) {
       h.AddPlace(with_last);
       overlay.RebuildPlace(last);
       add_place.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
+    }
+  }
+  if (!args.png_dir.empty()) {
+    std::string error;
+    if (!WriteDendrogramPng(args.png_dir + "/dendrogram.png", hierarchy, &error) ||
+        (g.graph.has_coordinates() &&
+         !WriteLevelsPng(args.png_dir + "/levels.png", g, hierarchy, place_edges, &error))) {
+      std::cerr << error << "\n";
     }
   }
   nlohmann::json level_sizes = nlohmann::json::array();

@@ -15,6 +15,7 @@ struct HierBenchArgs {
   int random = 100;
   uint64_t seed = 1;
   bool json = false;
+  std::string png_dir;  // non-empty: write dendrogram.png and levels.png there
 };
 
 int GenGraphCommand(int nodes, uint64_t seed, const std::string& out_stem);

@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
   bench_hier->add_option("--scen", hier.scen, "Moving AI .scen problems");
   bench_hier->add_option("--generate", hier.generate, "generate an indoor graph of N nodes");
   bench_hier->add_flag("--json", hier.json, "one-line JSON");
+  bench_hier->add_option("--png", hier.png_dir, "folder for dendrogram.png and levels.png");
 
   int gen_nodes = 1459;
   uint64_t gen_seed = 1;

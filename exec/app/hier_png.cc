@@ -1,0 +1,143 @@
+#include "exec/app/hier_png.h"
+
+#include <algorithm>
+#include <functional>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace toponav::app {
+namespace {
+
+bool Save(const std::string& path, const cv::Mat& img, std::string* error) {
+  try {
+    if (cv::imwrite(path, img)) return true;
+  } catch (const cv::Exception& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+  *error = path + ": cannot write PNG";
+  return false;
+}
+
+cv::Scalar Colour(int32_t k) {
+  static const cv::Scalar palette[] = {{200, 90, 30},  {60, 170, 60},  {40, 40, 220}, {0, 140, 255},
+                                       {160, 60, 160}, {30, 160, 200}, {120, 120, 0}, {90, 90, 90}};
+  return palette[static_cast<size_t>(k) % 8];
+}
+
+}  // namespace
+
+bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarchy& h,
+                        std::string* error) {
+  const int32_t n = h.num_places();
+  const auto& merges = h.merges();
+  const int W = std::max(600, std::min(4000, 12 * n + 80)), H = 500, margin = 40;
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  // Leaf order: depth-first through the merge tree, so that branches do not cross.
+  std::vector<int32_t> left(merges.size()), right(merges.size());
+  for (size_t k = 0; k < merges.size(); ++k) {
+    left[k] = merges[k].left;
+    right[k] = merges[k].right;
+  }
+  std::vector<double> x_of(static_cast<size_t>(n) + merges.size(), 0.0), y_of(x_of.size(), 0.0);
+  double next_leaf = 0;
+  const double top = merges.empty() ? 1.0 : std::max(1e-9, merges.back().distance);
+  std::function<void(int32_t)> place = [&](int32_t c) {
+    if (c < n) {
+      x_of[static_cast<size_t>(c)] = next_leaf++;
+      return;
+    }
+    const auto k = static_cast<size_t>(c - n);
+    place(left[k]);
+    place(right[k]);
+    x_of[static_cast<size_t>(c)] =
+        0.5 * (x_of[static_cast<size_t>(left[k])] + x_of[static_cast<size_t>(right[k])]);
+    y_of[static_cast<size_t>(c)] = merges[k].distance;
+  };
+  std::vector<uint8_t> is_child(x_of.size(), 0);
+  for (size_t k = 0; k < merges.size(); ++k)
+    is_child[static_cast<size_t>(left[k])] = is_child[static_cast<size_t>(right[k])] = 1;
+  for (size_t c = 0; c < x_of.size(); ++c) {
+    if (is_child[c] == 0) place(static_cast<int32_t>(c));  // roots (one per component)
+  }
+  const double sx = (W - 2 * margin) / std::max(1.0, next_leaf - 1);
+  auto px = [&](double x, double y) {
+    return cv::Point(margin + static_cast<int>(x * sx),
+                     H - margin - static_cast<int>(y / top * (H - 2 * margin)));
+  };
+  for (size_t k = 0; k < merges.size(); ++k) {
+    const auto c = static_cast<size_t>(n) + k;
+    for (int32_t child : {left[k], right[k]}) {
+      const auto ch = static_cast<size_t>(child);
+      cv::line(img, px(x_of[ch], y_of[ch]), px(x_of[ch], y_of[c]), cv::Scalar(60, 60, 60), 1);
+    }
+    cv::line(img, px(x_of[static_cast<size_t>(left[k])], y_of[c]),
+             px(x_of[static_cast<size_t>(right[k])], y_of[c]), cv::Scalar(60, 60, 60), 1);
+  }
+  cv::putText(
+      img,
+      "SLINK dendrogram, " + std::to_string(n) + " places, levels " +
+          [&] {
+            std::string s;
+            for (int l = 0; l < h.num_levels(); ++l)
+              s += (l ? "/" : "") + std::to_string(h.level_size(l));
+            return s;
+          }() +
+          " (height: eq. 5.4 distance)",
+      cv::Point(10, 22), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  return Save(path, img, error);
+}
+
+bool WriteLevelsPng(const std::string& path, const PlaceGraph& g,
+                    const algorithms::SlinkHierarchy& h,
+                    const std::vector<algorithms::PlaceEdge>& edges, std::string* error) {
+  if (!g.graph.has_coordinates()) {
+    *error = path + ": the graph has no coordinates";
+    return false;
+  }
+  const auto n = static_cast<size_t>(g.num_places);
+  std::vector<double> cx(n, 0), cy(n, 0), cnt(n, 0);
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int32_t v = 0; v < g.graph.num_nodes(); ++v) {
+    const auto p = static_cast<size_t>(g.place_of[static_cast<size_t>(v)]);
+    cx[p] += g.graph.x[static_cast<size_t>(v)];
+    cy[p] += g.graph.y[static_cast<size_t>(v)];
+    cnt[p] += 1;
+    x0 = std::min(x0, g.graph.x[static_cast<size_t>(v)]);
+    x1 = std::max(x1, g.graph.x[static_cast<size_t>(v)]);
+    y0 = std::min(y0, g.graph.y[static_cast<size_t>(v)]);
+    y1 = std::max(y1, g.graph.y[static_cast<size_t>(v)]);
+  }
+  const int W = 1000, margin = 30;
+  const double scale = (W - 2 * margin) / std::max({x1 - x0, y1 - y0, 1e-9});
+  const int H = static_cast<int>((y1 - y0) * scale) + 2 * margin + 30;
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto px = [&](double x, double y) {
+    return cv::Point(margin + static_cast<int>((x - x0) * scale),
+                     H - 30 - margin - static_cast<int>((y - y0) * scale));
+  };
+  const std::vector<int32_t>& level1 = h.num_levels() > 1 ? h.levels()[1] : h.levels()[0];
+  // Ground nodes, faint, in their level-1 cluster's colour.
+  for (int32_t v = 0; v < g.graph.num_nodes(); v += std::max(1, g.graph.num_nodes() / 20000)) {
+    const cv::Scalar c = Colour(level1[static_cast<size_t>(g.place_of[static_cast<size_t>(v)])]);
+    cv::circle(img, px(g.graph.x[static_cast<size_t>(v)], g.graph.y[static_cast<size_t>(v)]), 1,
+               (c + cv::Scalar(255, 255, 255) * 1.5) / 2.5, cv::FILLED);
+  }
+  for (const auto& e : edges) {
+    const auto a = static_cast<size_t>(e.a), b = static_cast<size_t>(e.b);
+    if (cnt[a] == 0 || cnt[b] == 0) continue;
+    cv::line(img, px(cx[a] / cnt[a], cy[a] / cnt[a]), px(cx[b] / cnt[b], cy[b] / cnt[b]),
+             cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  }
+  for (size_t p = 0; p < n; ++p) {
+    if (cnt[p] == 0) continue;
+    cv::circle(img, px(cx[p] / cnt[p], cy[p] / cnt[p]), 6, Colour(level1[p]), cv::FILLED,
+               cv::LINE_AA);
+  }
+  cv::putText(img, "places (dots: centroids) and their transition edges; colour = level-1 cluster",
+              cv::Point(10, H - 10), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1,
+              cv::LINE_AA);
+  return Save(path, img, error);
+}
+
+}  // namespace toponav::app
