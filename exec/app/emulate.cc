@@ -33,13 +33,7 @@ int RunEmulator(const EmulateArgs& args) {
       return 2;
     }
   } else {
-    world.grid = algorithms::OccupancyGrid(240, 240, 0.05, -6.0, -6.0);
-    for (int i = 0; i < 240; ++i) {
-      world.grid.Set(i, 0, true);
-      world.grid.Set(i, 239, true);
-      world.grid.Set(0, i, true);
-      world.grid.Set(239, i, true);
-    }
+    world = hal::sim::EmptyRoom();
   }
   std::error_code ec;
   std::filesystem::create_directories(args.dir, ec);

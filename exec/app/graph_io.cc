@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "exec/rng.h"
+#include "hal/sim/world_loader.h"
 
 namespace toponav::app {
 namespace {
@@ -114,40 +115,15 @@ exec::Status LoadDimacs(const std::string& gr, const std::string& co, const std:
 
 exec::Status LoadMovingAiGraph(const std::string& map_path, int block, PlaceGraph* out,
                                int* width_out) {
-  std::ifstream in(map_path);
-  if (!in) return exec::Status::Error(map_path + ": cannot read map");
-  std::string line;
-  int h = -1, w = -1, no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream ls(line);
-    std::string key;
-    ls >> key;
-    if (key == "type") continue;
-    if (key == "height")
-      ls >> h;
-    else if (key == "width")
-      ls >> w;
-    else if (key == "map")
-      break;
-    else
-      return LineError(map_path, no, "unexpected header line");
-  }
-  if (h <= 0 || w <= 0 || static_cast<int64_t>(h) * w > 50'000'000) {
-    return exec::Status::Error(map_path + ": needs 'height' and 'width' before 'map'");
-  }
+  hal::sim::World world;  // the same parser as the simulator's Moving AI worlds
+  if (exec::Status s = hal::sim::LoadMovingAi(map_path, 1.0, &world); !s.ok()) return s;
+  const int h = world.grid.height(), w = world.grid.width();
+  if (static_cast<int64_t>(h) * w > 50'000'000)
+    return exec::Status::Error(map_path + ": map too large");
   std::vector<uint8_t> free(static_cast<size_t>(h) * w, 0);
   for (int r = 0; r < h; ++r) {
-    ++no;
-    if (!std::getline(in, line)) return LineError(map_path, no, "map ends early");
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (static_cast<int>(line.size()) != w)
-      return LineError(map_path, no, "row length differs from width");
-    for (int c = 0; c < w; ++c) {
-      const char ch = line[static_cast<size_t>(c)];
-      free[static_cast<size_t>(r) * w + c] = (ch == '.' || ch == 'G' || ch == 'S') ? 1 : 0;
-    }
+    for (int c = 0; c < w; ++c)
+      free[static_cast<size_t>(r) * w + c] = world.grid.Occupied(c, h - 1 - r) ? 0 : 1;
   }
   // Node id = r * w + c for every cell (blocked cells are isolated nodes): ids match .scen.
   std::vector<algorithms::Arc> arcs;

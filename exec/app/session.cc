@@ -140,14 +140,7 @@ exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
   if (!args.world_path.empty()) scenario->world_path = args.world_path;
   if (scenario->world_path.empty()) {
     // No world given: an empty 12 m x 12 m room with walls, the robot in the middle.
-    world->grid = algorithms::OccupancyGrid(240, 240, 0.05, -6.0, -6.0);
-    for (int i = 0; i < 240; ++i) {
-      world->grid.Set(i, 0, true);
-      world->grid.Set(i, 239, true);
-      world->grid.Set(0, i, true);
-      world->grid.Set(239, i, true);
-    }
-    world->source = "(empty room)";
+    *world = hal::sim::EmptyRoom();
     scenario->source = "(no scenario)";
     return exec::Status::Ok();
   }

@@ -244,6 +244,20 @@ exec::Status LoadBarn(const std::string& path, World* world) {
   return exec::Status::Ok();
 }
 
+World EmptyRoom(double side_m, double resolution_m) {
+  const int n = static_cast<int>(std::lround(side_m / resolution_m));
+  World w;
+  w.grid = algorithms::OccupancyGrid(n, n, resolution_m, -side_m / 2, -side_m / 2);
+  for (int i = 0; i < n; ++i) {
+    w.grid.Set(i, 0, true);
+    w.grid.Set(i, n - 1, true);
+    w.grid.Set(0, i, true);
+    w.grid.Set(n - 1, i, true);
+  }
+  w.source = "(empty room)";
+  return w;
+}
+
 exec::Status LoadWorld(const std::string& path, double movingai_resolution_m, World* world) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".yaml" || ext == ".yml") return LoadMapServer(path, world);

@@ -22,6 +22,9 @@ struct World {
   std::string source;
 };
 
+// The default world when none is given: an empty square room with walls, centred on the origin.
+World EmptyRoom(double side_m = 12.0, double resolution_m = 0.05);
+
 // Picks the format by extension: .yaml/.yml, .map, .world.
 exec::Status LoadWorld(const std::string& path, double movingai_resolution_m, World* world);
 

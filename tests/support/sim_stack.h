@@ -10,6 +10,7 @@
 #include "exec/clock.h"
 #include "exec/executive.h"
 #include "hal/sim/sim_environment.h"
+#include "hal/sim/world_loader.h"
 
 namespace toponav::testing {
 
@@ -25,16 +26,7 @@ class GatedStream final : public exec::ByteStream {
   exec::ByteStream* inner_;
 };
 
-inline algorithms::OccupancyGrid EmptyRoom() {
-  algorithms::OccupancyGrid g(240, 240, 0.05, -6.0, -6.0);
-  for (int i = 0; i < 240; ++i) {
-    g.Set(i, 0, true);
-    g.Set(i, 239, true);
-    g.Set(0, i, true);
-    g.Set(239, i, true);
-  }
-  return g;
-}
+inline algorithms::OccupancyGrid EmptyRoom() { return hal::sim::EmptyRoom().grid; }
 
 struct SimStack {
   explicit SimStack(const app::Config& config = {}, const hal::sim::Scenario& scenario = {},
