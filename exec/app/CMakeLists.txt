@@ -12,7 +12,10 @@ toponav_library(toponav_app app
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc
-  session.cc
+  session_common.cc
+  session_replay.cc
+  session_robot.cc
+  session_sim.cc
   telemetry.cc
 )
 set_source_files_properties(ros_messages.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")

@@ -1,0 +1,113 @@
+#include "exec/app/session.h"
+#include "exec/app/session_internal.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "exec/app/robot_stack.h"
+#include "exec/app/ros_messages.h"
+#include "exec/app/scenario_loader.h"
+#include "exec/app/telemetry.h"
+#include "exec/clock.h"
+#include "exec/executive.h"
+#include "exec/recorder.h"
+#include "exec/replay.h"
+#include "hal/camera/opencv_camera.h"
+#include "hal/serial/serial_stream.h"
+#include "hal/sim/sim_environment.h"
+#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/world_loader.h"
+
+namespace toponav::app {
+namespace internal {
+
+std::atomic<bool>& StopFlag() {
+  static std::atomic<bool> stop{false};
+  return stop;
+}
+
+void OnSignal(int /*signal*/) { StopFlag().store(true); }
+
+hal::sim::SimKobukiParams SimParamsFrom(const Config& c) {
+  hal::sim::SimKobukiParams p;
+  p.max_speed_mps = c.robot.max_speed_mps;
+  p.max_yaw_rate_radps = c.robot.max_yaw_rate_radps;
+  p.max_accel_mps2 = c.robot.max_accel_mps2;
+  p.max_yaw_accel_radps2 = c.robot.max_yaw_accel_radps2;
+  p.wheel_base_m = c.robot.wheel_base_m;
+  p.wheel_radius_m = c.robot.wheel_radius_m;
+  p.ticks_per_rev = c.robot.ticks_per_rev;
+  p.wheel_slip_stddev = c.sim.wheel_slip_stddev;
+  p.gyro_noise_stddev_dps = c.sim.gyro_noise_stddev_dps;
+  p.gyro_bias_dps = c.sim.gyro_bias_dps;
+  p.frame_s = c.executive.frame_ms * 1e-3;
+  return p;
+}
+
+nlohmann::json MetaJson(const Config& config, const std::string& mode,
+                        const exec::Executive& executive) {
+  nlohmann::json channels = nlohmann::json::array();
+  for (const exec::ChannelBase* c : executive.bus().channels()) {
+    channels.push_back(
+        {{"name", c->name()}, {"producer", executive.bus().endpoints(c->name()).producer}});
+  }
+  return {{"toponav_version", "0.1.0"},
+          {"mode", mode},
+          {"config_source", config.source},
+          {"config_yaml", config.text},
+          {"seed", config.executive.seed},
+          {"frame_ms", config.executive.frame_ms},
+          {"channels", channels},
+          {"task_table", exec::StatsToJson(executive.table(), executive.task_stats())}};
+}
+
+nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
+                           double wall_s) {
+  const exec::FrameStats& f = executive.frame_stats();
+  return {{"mode", mode},
+          {"frames", f.frames},
+          {"missed_frames", f.missed_frames},
+          {"wall_s", wall_s},
+          {"run_hash", HashHex(executive.run_hash())},
+          {"lateness_us_p50", static_cast<double>(f.lateness_ns.Percentile(0.5)) / 1000.0},
+          {"lateness_us_p99", static_cast<double>(f.lateness_ns.Percentile(0.99)) / 1000.0},
+          {"lateness_us_max", static_cast<double>(f.lateness_ns.max()) / 1000.0},
+          {"tasks", exec::StatsToJson(executive.table(), executive.task_stats())}};
+}
+
+bool WriteJson(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  return static_cast<bool>(out);
+}
+
+void Progress(const char* what, double fraction) {
+  if (isatty(STDERR_FILENO) == 0) return;
+  std::fprintf(stderr, "\r%s %5.1f %%", what, 100.0 * fraction);
+  if (fraction >= 1.0) std::fprintf(stderr, "\n");
+}
+
+}  // namespace internal
+
+std::string HashHex(uint64_t hash) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+long PeakRssKb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,33 @@
+// Helpers shared by the three session kinds (sim, replay, robot): not part of the interface.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "exec/app/config.h"
+#include "exec/executive.h"
+#include "hal/sim/sim_kobuki.h"
+
+namespace toponav::app::internal {
+
+inline constexpr size_t kMaxBaseBytesPerFrame = 1 << 16;
+inline constexpr size_t kMaxCameraBytesPerFrame = 1 << 18;  // two encoded panoramas
+
+// Set by SIGINT / SIGTERM (robot) and checked between frames.
+std::atomic<bool>& StopFlag();
+void OnSignal(int signal);
+
+hal::sim::SimKobukiParams SimParamsFrom(const Config& c);
+// The log's meta record: config, seed, channels and the task table.
+nlohmann::json MetaJson(const Config& config, const std::string& mode,
+                        const exec::Executive& executive);
+// summary.json's common part: frames, missed frames, run hash, lateness, per-task statistics.
+nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
+                           double wall_s);
+bool WriteJson(const std::string& path, const nlohmann::json& j);
+// A progress line on stderr when it is a terminal.
+void Progress(const char* what, double fraction);
+
+}  // namespace toponav::app::internal

@@ -1,0 +1,143 @@
+#include "exec/app/session.h"
+#include "exec/app/session_internal.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "exec/app/robot_stack.h"
+#include "exec/app/ros_messages.h"
+#include "exec/app/scenario_loader.h"
+#include "exec/app/telemetry.h"
+#include "exec/clock.h"
+#include "exec/executive.h"
+#include "exec/recorder.h"
+#include "exec/replay.h"
+#include "hal/camera/opencv_camera.h"
+#include "hal/serial/serial_stream.h"
+#include "hal/sim/sim_environment.h"
+#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/world_loader.h"
+
+namespace toponav::app {
+
+using internal::kMaxBaseBytesPerFrame;
+using internal::kMaxCameraBytesPerFrame;
+
+SessionResult RunReplay(const ReplayArgs& args) {
+  SessionResult result;
+  std::ostream null_stream(nullptr);
+  std::ostream& out = args.quiet ? null_stream : std::cout;
+  exec::ReplaySource source;
+  if (exec::Status s = source.Open(args.log_path); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  nlohmann::json meta = nlohmann::json::parse(source.meta_json(), nullptr, false);
+  if (meta.is_discarded() || !meta.contains("config_yaml") || !meta["config_yaml"].is_string()) {
+    std::cerr << args.log_path << ": meta record holds no recorded config\n";
+    result.exit_code = 2;
+    return result;
+  }
+  Config config;
+  if (exec::Status s = ParseConfig(meta["config_yaml"].get<std::string>(),
+                                   args.log_path + " (recorded config)", &config);
+      !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  source.ExpectTopic("/odom", OdometryType());
+  source.ExpectTopic("/tf", TfType());
+  source.ExpectTopic("/cmd_vel", TwistType());
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  executive.SetEnvironment(&source);
+  std::vector<algorithms::Pose2d> waypoints;
+  if (meta.contains("waypoints_odom") && meta["waypoints_odom"].is_array()) {
+    for (const auto& w : meta["waypoints_odom"]) {
+      if (!w.is_array() || w.size() != 3 || !w[0].is_number() || !w[1].is_number() ||
+          !w[2].is_number()) {
+        std::cerr << args.log_path << ": meta record has a malformed waypoint\n";
+        result.exit_code = 2;
+        return result;
+      }
+      waypoints.push_back({w[0].get<double>(), w[1].get<double>(), w[2].get<double>()});
+    }
+  }
+  DevicePorts ports{source.Stream("base"), nullptr, nullptr};
+  if (config.devices.lasers_enabled) {
+    ports.laser_front = source.Stream("laser_front");
+    ports.laser_rear = source.Stream("laser_rear");
+  }
+  if (config.devices.camera_enabled) ports.camera = source.Stream("camera");
+  RobotStack stack;
+  if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  if (exec::Status s = executive.Start(); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+  exec::ReplayVerifier verifier(&source, &executive.bus());
+  executive.AddObserver(&verifier);
+  const exec::Duration t0 = exec::MonotonicNow();
+  int64_t shown = 0;
+  while (source.LoadNextFrame()) {
+    executive.RunFrame();
+    if (args.verify && !verifier.first_difference().empty()) break;
+    if (++shown % 500 == 0) internal::Progress("replay", source.progress());
+  }
+  internal::Progress("replay", 1.0);
+  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  result.frames = executive.frame_stats().frames;
+  result.run_hash = HashHex(executive.run_hash());
+  {
+    out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
+        << (result.wall_s > 0 ? static_cast<double>(result.frames) * config.executive.frame_ms *
+                                    1e-3 / result.wall_s
+                              : 0.0)
+        << "x real time)\n";
+  }
+  if (args.verify && !verifier.first_difference().empty()) {
+    out << "replay differs from the log at " << verifier.first_difference() << "\n";
+    result.exit_code = 1;
+    return result;
+  }
+  if (!source.status().ok()) {
+    std::cerr << source.status().message() << " (" << verifier.frames_verified()
+              << " frames verified before it)\n";
+    result.exit_code = 2;
+    return result;
+  }
+  if (args.verify) {
+    std::optional<std::string> summary = source.summary_json();
+    if (summary) {
+      nlohmann::json s = nlohmann::json::parse(*summary, nullptr, false);
+      if (!s.is_discarded() && s.contains("run_hash") && s["run_hash"] != result.run_hash) {
+        out << "replay run_hash " << result.run_hash << " differs from the recorded "
+            << s["run_hash"] << "\n";
+        result.exit_code = 1;
+        return result;
+      }
+    }
+    out << "verified " << verifier.frames_verified() << " frames: every channel hash matches\n";
+  }
+  out << "run_hash " << result.run_hash << "\n";
+  return result;
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,283 @@
+#include "exec/app/session.h"
+#include "exec/app/session_internal.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "exec/app/robot_stack.h"
+#include "exec/app/ros_messages.h"
+#include "exec/app/scenario_loader.h"
+#include "exec/app/telemetry.h"
+#include "exec/clock.h"
+#include "exec/executive.h"
+#include "exec/recorder.h"
+#include "exec/replay.h"
+#include "hal/camera/opencv_camera.h"
+#include "hal/serial/serial_stream.h"
+#include "hal/sim/sim_environment.h"
+#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/world_loader.h"
+
+namespace toponav::app {
+
+using internal::kMaxBaseBytesPerFrame;
+using internal::kMaxCameraBytesPerFrame;
+
+namespace {
+
+// Spirals out from the grid's centre to the nearest cell with `clearance_m` free around it.
+bool FindFreeSpot(const algorithms::OccupancyGrid& g, double clearance_m, algorithms::Pose2d* out) {
+  const int cx = g.width() / 2, cy = g.height() / 2;
+  const int max_r = std::max(g.width(), g.height());
+  const int step = std::max(1, static_cast<int>(0.1 / g.resolution_m()));
+  for (int r = 0; r < max_r; r += step) {
+    for (int dy = -r; dy <= r; dy += step) {
+      for (int dx = -r; dx <= r; dx += step) {
+        if (std::max(std::abs(dx), std::abs(dy)) != r && r != 0) continue;
+        const double x = g.origin_x_m() + (cx + dx + 0.5) * g.resolution_m();
+        const double y = g.origin_y_m() + (cy + dy + 0.5) * g.resolution_m();
+        if (!g.DiskOverlaps(x, y, clearance_m)) {
+          *out = {x, y, 0.0};
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+// The simulated world of a run: the scenario (or an empty room) and its world.
+exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
+                          hal::sim::World* world) {
+  if (!args.scenario_path.empty()) {
+    if (exec::Status s = LoadScenario(args.scenario_path, scenario); !s.ok()) return s;
+  }
+  if (!args.world_path.empty()) scenario->world_path = args.world_path;
+  if (scenario->world_path.empty()) {
+    // No world given: an empty 12 m x 12 m room with walls, the robot in the middle.
+    *world = hal::sim::EmptyRoom();
+    scenario->source = "(no scenario)";
+    return exec::Status::Ok();
+  }
+  if (exec::Status s = hal::sim::LoadWorld(scenario->world_path, scenario->resolution_m, world);
+      !s.ok()) {
+    return s;
+  }
+  if (args.scenario_path.empty() && scenario->world_path.ends_with(".world")) {
+    scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start and goal
+    scenario->goals = {{-2.25, 13.0, M_PI / 2}};
+  } else if (args.scenario_path.empty()) {
+    // A world without a scenario: start at the free spot nearest the world's centre.
+    if (!FindFreeSpot(world->grid, args.config.robot.radius_m + 0.1, &scenario->start)) {
+      return exec::Status::Error(scenario->world_path + ": no free spot for the robot");
+    }
+  }
+  return CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
+}
+
+// Goals are given in the world frame; the drive works in the odom frame, which starts at the
+// start pose.
+std::vector<algorithms::Pose2d> GoalsInOdom(const hal::sim::Scenario& s) {
+  std::vector<algorithms::Pose2d> out;
+  const double c = std::cos(s.start.yaw_rad), sn = std::sin(s.start.yaw_rad);
+  for (const algorithms::Pose2d& g : s.goals) {
+    const double dx = g.x_m - s.start.x_m, dy = g.y_m - s.start.y_m;
+    out.push_back(
+        {c * dx + sn * dy, -sn * dx + c * dy, algorithms::WrapAngle(g.yaw_rad - s.start.yaw_rad)});
+  }
+  return out;
+}
+
+nlohmann::json PosesJson(const std::vector<algorithms::Pose2d>& poses) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& p : poses) j.push_back({p.x_m, p.y_m, p.yaw_rad});
+  return j;
+}
+
+hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
+  hal::sim::SimEnvironmentParams p;
+  p.base = internal::SimParamsFrom(c);
+  p.laser.noise_stddev_m = c.sim.laser_noise_stddev_m;
+  p.laser.scan_every_frames = std::max(1, 100 / c.executive.frame_ms);
+  p.robot_radius_m = c.robot.radius_m;
+  p.front = {c.robot.laser_front_x_m, c.robot.laser_front_y_m, c.robot.laser_front_yaw_rad};
+  p.rear = {c.robot.laser_rear_x_m, c.robot.laser_rear_y_m, c.robot.laser_rear_yaw_rad};
+  return p;
+}
+
+}  // namespace
+
+SessionResult RunSim(const SimArgs& args) {
+  SessionResult result;
+  Config config = args.config;
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  if (ec) {
+    spdlog::error("{}: cannot create output folder: {}", args.out_dir, ec.message());
+    result.exit_code = 2;
+    return result;
+  }
+  hal::sim::Scenario scenario;
+  hal::sim::World world;
+  if (exec::Status s = PrepareWorld(args, &scenario, &world); !s.ok()) {
+    spdlog::error("{}", s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  if (scenario.has_seed) config.executive.seed = scenario.seed;
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  hal::sim::SimEnvironment sim(EnvironmentParamsFrom(config), world.grid, scenario,
+                               config.executive.seed);
+  executive.SetEnvironment(&sim);
+
+  std::unique_ptr<exec::Recorder> recorder;
+  DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port(),
+                    sim.camera_port()};
+  const std::string bag_path = args.out_dir + "/run.bag";
+  if (args.record) {
+    exec::Status s = exec::Status::Ok();
+    recorder = exec::Recorder::Open(bag_path, config.record.chunk_kb, &s);
+    if (!recorder) {
+      spdlog::error("{}", s.message());
+      result.exit_code = 2;
+      return result;
+    }
+    ports.base = recorder->Tap("base", ports.base, kMaxBaseBytesPerFrame);
+    ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
+    ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
+    if (config.devices.camera_enabled) {
+      ports.camera = recorder->Tap("camera", ports.camera, kMaxCameraBytesPerFrame);
+    }
+  }
+  if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
+  if (!config.devices.camera_enabled) ports.camera = nullptr;
+  const std::vector<algorithms::Pose2d> waypoints = GoalsInOdom(scenario);
+  RobotStack stack;
+  if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
+    spdlog::error("{}", s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  if (exec::Status s = executive.Start(); !s.ok()) {
+    spdlog::error("{}: {}", config.source, s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  const double duration_s = args.duration_s > 0           ? args.duration_s
+                            : !args.scenario_path.empty() ? scenario.time_limit_s
+                                                          : config.sim.duration_s;
+  const int frame_ms = config.executive.frame_ms;
+  const auto frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / frame_ms));
+  const int every = std::max(1, 100 / frame_ms);
+  Telemetry telemetry(executive.bus(), recorder.get(), &sim, scenario.start, every,
+                      static_cast<size_t>(frames / every + 2));
+  executive.AddObserver(&telemetry);
+  if (recorder) {
+    executive.AddObserver(recorder.get());
+    nlohmann::json meta = internal::MetaJson(config, "sim", executive);
+    meta["waypoints_odom"] = PosesJson(waypoints);
+    meta["scenario"] = scenario.source;
+    meta["world"] = world.source;
+    recorder->WriteMeta(meta.dump());
+  }
+  if (!args.quiet) std::cout << exec::FormatTaskTable(executive.table()) << "\n";
+
+  const exec::Duration t0 = exec::MonotonicNow();
+  // Runs to the time limit, or 1 s past the last goal.
+  const int64_t step = std::max<int64_t>(1, frames / 50);
+  int64_t done = 0;
+  int64_t settle = -1;
+  while (done < frames && !internal::StopFlag().load()) {
+    const int64_t n = std::min(step, frames - done);
+    for (int64_t i = 0; i < n && settle != 0; ++i) {
+      executive.RunFrame();
+      if (settle > 0) --settle;
+      if (settle < 0 && !waypoints.empty() && stack.waypoints_reached() == waypoints.size()) {
+        settle = 1000 / frame_ms;
+      }
+    }
+    done += n;
+    if (!args.quiet)
+      internal::Progress("sim", static_cast<double>(done) / static_cast<double>(frames));
+    if (settle == 0) break;
+  }
+  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  result.frames = executive.frame_stats().frames;
+  result.run_hash = HashHex(executive.run_hash());
+  result.collisions = sim.collisions();
+  result.goals_total = waypoints.size();
+  result.goals_reached = stack.waypoints_reached();
+
+  nlohmann::json summary = internal::SummaryJson(executive, "sim", result.wall_s);
+  summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
+  summary["seed"] = config.executive.seed;
+  summary["config"] = config.source;
+  summary["world"] = world.source;
+  summary["scenario"] = scenario.source;
+  summary["collisions"] = result.collisions;
+  summary["goals_total"] = result.goals_total;
+  summary["goals_reached"] = result.goals_reached;
+  summary["obstacles_appeared"] = sim.obstacles_appeared();
+  const auto& track = telemetry.track();
+  if (!track.empty()) {
+    summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
+    summary["truth_final"] = {
+        {"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m}, {"yaw_rad", sim.pose().yaw_rad}};
+  }
+  summary["safety_stop_frames"] = telemetry.stop_frames();
+  result.peak_rss_kb = PeakRssKb();
+  summary["peak_rss_kb"] = result.peak_rss_kb;
+  if (recorder) {
+    recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));
+    summary["log"] = bag_path;
+    if (!recorder->status().ok()) {
+      summary["log_error"] = recorder->status().message();
+      spdlog::error("{}", recorder->status().message());
+      result.exit_code = 1;
+    }
+  }
+  PictureInput picture;
+  picture.title = "toponav sim: " + world.source + ", " + std::to_string(result.frames) +
+                  " frames, " + std::to_string(result.goals_reached) + "/" +
+                  std::to_string(result.goals_total) + " goals, " +
+                  std::to_string(result.collisions) + " collisions";
+  picture.world = &sim.world();
+  picture.track = &track;
+  picture.laser_points = &telemetry.laser_points();
+  picture.goals = scenario.goals;
+  picture.has_truth = true;
+  std::string error;
+  if (!WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
+  if (auto pano = executive.bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
+      pano.has_value()) {
+    if (!WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), &error))
+      spdlog::warn("{}", error);
+  }
+  if (!internal::WriteJson(args.out_dir + "/summary.json", summary)) {
+    spdlog::error("{}/summary.json: cannot write", args.out_dir);
+    result.exit_code = 1;
+  }
+  if (!args.quiet) {
+    std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
+                                        executive.frame_stats());
+    std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
+              << result.collisions << "\n";
+    std::cout << "run_hash " << result.run_hash << "\n";
+    std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
+              << (recorder ? ", " + bag_path : std::string()) << "\n";
+  }
+  return result;
+}
+
+}  // namespace toponav::app
