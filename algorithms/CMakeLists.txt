@@ -6,6 +6,7 @@ toponav_library(toponav_algorithms algorithms
   safety/velocity_governor.cc
   topomap/graph.cc
   topomap/place_overlay.cc
+  topomap/rhps.cc
   topomap/shortest_path.cc
   topomap/slink_hierarchy.cc
 )

@@ -231,7 +231,10 @@ std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_h
 }
 
 double PlaceOverlay::RhpsCost(int32_t s, int32_t t) const {
-  const std::vector<int32_t> route = PlaceRoute(s, t);
+  return RefineCost(s, t, PlaceRoute(s, t));
+}
+
+double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& route) const {
   if (route.empty()) return kInf;
   auto inside = [&](int32_t place, int32_t a, int32_t b) {
     const size_t m = members_[static_cast<size_t>(place)].size();

@@ -63,6 +63,14 @@ class PlaceOverlay {
   // of a ground search. The route visits the places in order; the cost is that of a real path.
   // Needs BuildTables(); +inf when there is no place route.
   double RhpsCost(int32_t s, int32_t t) const;
+  // The refinement step alone: the cheapest path from s to t that visits `places` in order
+  // (inside distances + the arcs between consecutive places). Needs BuildTables().
+  double RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& places) const;
+  const std::vector<std::pair<int32_t, double>>& place_arcs(int32_t place) const {
+    return place_arcs_[static_cast<size_t>(place)];
+  }
+  const std::vector<int32_t>& place_of() const { return place_of_; }
+  const Graph& graph() const { return g_; }
   // The place route of RHPS (interval minima, predecessor links); empty when none.
   std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;
   // Place adjacency with the eq. 5.4 distance (centroids in the graph's frame; without

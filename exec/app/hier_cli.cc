@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "algorithms/topomap/place_overlay.h"
+#include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/app/graph_io.h"
 #include "exec/app/hier_png.h"
@@ -155,6 +156,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
   algorithms::SlinkHierarchy hierarchy(g.num_places, place_edges,
                                        algorithms::LevelCriterion::kThird);
   overlay.SetHierarchy(&hierarchy);
+  const algorithms::RecursiveHierarchicalSearch rhps(&overlay, &hierarchy);
   const double build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
   // Adding a place: the SLINK update with the last place's edges (a hierarchy built without it)
   // plus that place's cliques and interval; the median over 20 repetitions.
@@ -198,7 +200,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
       double cost = -1.0;
       const std::string name = m.name;
       if (name == "rhps") {
-        const double c = overlay.RhpsCost(q.s, q.t);
+        const double c = rhps.Cost(q.s, q.t);
         cost = std::isfinite(c) ? c : -1.0;
       } else if (name == "exact") {
         const double c = overlay.ExactCost(q.s, q.t);

@@ -1,4 +1,5 @@
 #include "algorithms/topomap/place_overlay.h"
+#include "algorithms/topomap/rhps.h"
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,12 @@ TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
   SlinkHierarchy hierarchy(f.num_places, overlay.PlaceEdges(), LevelCriterion::kThird);
   ASSERT_GE(hierarchy.num_levels(), 3);
   overlay.SetHierarchy(&hierarchy);
+  const RecursiveHierarchicalSearch rhps(&overlay, &hierarchy);
+  for (int l = 1; l < hierarchy.num_levels(); ++l) {
+    for (int32_t c = 0; c < hierarchy.level_size(l); ++c) {
+      EXPECT_LE(rhps.interval(l, c).min, rhps.interval(l, c).max);
+    }
+  }
   ShortestPathSearch search(f.graph);
   exec::Rng rng(4);
   for (int q = 0; q < 200; ++q) {
@@ -111,6 +118,10 @@ TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
                                   [static_cast<size_t>(f.place_of[static_cast<size_t>(s)])]);
     }
     EXPECT_GE(overlay.RhpsCost(s, t), optimal - 1e-9);
+    // The recursive search through every level: a real path, never below the optimum.
+    const double recursive = rhps.Cost(s, t);
+    EXPECT_TRUE(std::isfinite(recursive));
+    EXPECT_GE(recursive, optimal - 1e-9);
     EXPECT_NEAR(overlay.ExactCost(s, t), optimal, 1e-9);
   }
 }

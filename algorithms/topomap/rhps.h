@@ -1,0 +1,48 @@
+// Recursive Hierarchical Path Search over the SLINK levels (thesis section 5.6, figures
+// F.13-F.14 with the errata fixes).
+//
+// Every cluster of every level gets an interval internal cost [min, max]: the shortest paths
+// inside the cluster between its transition nodes (nodes with an arc leaving the cluster), min
+// and max over distinct pairs (for the places themselves, PlaceOverlay's intervals). A query
+// finds the first common ancestor of the start and goal places, plans among its children with
+// cost = arc between clusters + the lower end of each intermediate cluster's interval
+// (optimistic, predecessor links), then refines level by level: at each lower level only the
+// children of the clusters on the route above are entered. The place route at the bottom is
+// refined on the ground by PlaceOverlay::RefineCost. Not exact; bench hier measures the gap.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/topomap/place_overlay.h"
+#include "algorithms/topomap/slink_hierarchy.h"
+
+namespace toponav::algorithms {
+
+class RecursiveHierarchicalSearch {
+ public:
+  // Computes the interval internal costs of every cluster above the places.
+  RecursiveHierarchicalSearch(PlaceOverlay* overlay, const SlinkHierarchy* hierarchy);
+
+  // The place route after refining through every level (empty: no route).
+  std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;
+  // The cost of the refined ground path (+inf: none).
+  double Cost(int32_t s, int32_t t) const;
+  const PlaceInterval& interval(int level, int32_t cluster) const {
+    return intervals_[static_cast<size_t>(level)][static_cast<size_t>(cluster)];
+  }
+
+ private:
+  // Route over the clusters of `level` from cluster a to b entering only clusters marked in
+  // `allowed` (indexed by cluster).
+  std::vector<int32_t> RouteAtLevel(int level, int32_t a, int32_t b,
+                                    const std::vector<uint8_t>& allowed) const;
+
+  PlaceOverlay* overlay_;
+  const SlinkHierarchy* h_;
+  // Per level: cluster -> interval, cluster arcs (min arc cost between clusters).
+  std::vector<std::vector<PlaceInterval>> intervals_;
+  std::vector<std::vector<std::vector<std::pair<int32_t, double>>>> arcs_;
+};
+
+}  // namespace toponav::algorithms
