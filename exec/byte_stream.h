@@ -18,6 +18,9 @@ class ByteStream {
   virtual size_t Read(std::span<uint8_t> out) = 0;
   // Queues bytes for the device; returns false when the device is gone.
   virtual bool Write(std::span<const uint8_t> bytes) = 0;
+  // Changes whenever the stream reconnects to its device (a serial port reopened after an
+  // unplug), so a driver with a session state (the URG's SCIP handshake) can start over at once.
+  virtual uint64_t connection_id() const { return 0; }
 };
 
 // A bounded FIFO of bytes with a fixed capacity allocated at construction (no allocation when

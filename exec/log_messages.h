@@ -1,9 +1,12 @@
 // The executive's own record types in the ROS 1 bag (package name toponav_msgs). Their
 // definitions travel in each connection header, so Foxglove and rqt_bag can decode them.
 //
-//   toponav_msgs/DeviceBytes  uint64 frame, string stream, uint32[] reads, uint8[] data
+//   toponav_msgs/DeviceBytes  uint64 frame, string stream, uint32[] reads,
+//                             uint64[] connection_ids, uint8[] data
 //       Everything a driver read from one device stream in one frame; `reads` holds the length
-//       returned by each Read call so replay returns exactly the same chunks.
+//       returned by each Read call (empty reads only when the connection changed in them) and
+//       `connection_ids` the stream's connection id after it, so replay returns exactly the same
+//       chunks and reconnections at the same calls.
 //   toponav_msgs/FrameHashes  uint64 frame, uint64 records_digest, uint64[] hashes, uint64 check
 //       Written last in every frame: the hash of every channel (ChannelBus order), a digest of
 //       every other record of the frame, and a check over this record, so one flipped byte
@@ -27,20 +30,23 @@ struct DeviceBytes {
   uint64_t frame = 0;
   std::string stream;
   std::vector<uint32_t> reads;
+  std::vector<uint64_t> connection_ids;
   std::vector<uint8_t> data;
 
   static constexpr RosMessageType kType = {
-      "toponav_msgs/DeviceBytes", "0296af4fef2da6309d021721e51f4347",
-      "uint64 frame\nstring stream\nuint32[] reads\nuint8[] data\n"};
+      "toponav_msgs/DeviceBytes", "4ce1c46d372facc4c67c4ff5f157b64c",
+      "uint64 frame\nstring stream\nuint32[] reads\nuint64[] connection_ids\nuint8[] data\n"};
   void Serialize(std::vector<uint8_t>* out) const {
     RosWriter w(out);
     w.Scalar(frame);
     w.String(stream);
     w.Vector(reads);
+    w.Vector(connection_ids);
     w.Vector(data);
   }
   bool Parse(RosCursor* c) {
-    return c->U64(&frame) && c->String(&stream) && c->Vector(&reads) && c->Vector(&data);
+    return c->U64(&frame) && c->String(&stream) && c->Vector(&reads) &&
+           c->Vector(&connection_ids) && c->Vector(&data) && connection_ids.size() == reads.size();
   }
 };
 

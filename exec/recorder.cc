@@ -11,22 +11,28 @@ class Recorder::TapStream final : public ByteStream {
     msg_.stream = std::move(name);
     msg_.data.reserve(max_bytes);
     msg_.reads.reserve(256);
+    msg_.connection_ids.reserve(256);
     topic_ = std::string(log::kTopicDevicePrefix) + msg_.stream;
   }
   size_t Read(std::span<uint8_t> out) override {
     const size_t n = inner_->Read(out);
-    if (n > 0) {
+    const uint64_t id = inner_->connection_id();
+    if (n > 0 || id != last_id_) {
       msg_.reads.push_back(static_cast<uint32_t>(n));
+      msg_.connection_ids.push_back(id);
       msg_.data.insert(msg_.data.end(), out.begin(), out.begin() + static_cast<ptrdiff_t>(n));
     }
+    last_id_ = id;
     return n;
   }
   bool Write(std::span<const uint8_t> bytes) override { return inner_->Write(bytes); }
+  uint64_t connection_id() const override { return inner_->connection_id(); }
   log::DeviceBytes& message() { return msg_; }
   const std::string& topic() const { return topic_; }
 
  private:
   ByteStream* inner_;
+  uint64_t last_id_ = 0;
   log::DeviceBytes msg_;
   std::string topic_;
 };
@@ -92,6 +98,7 @@ void Recorder::OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_
       Write(tap->topic(), log::DeviceBytes::kType, now, scratch_, /*digest=*/true);
     }
     msg.reads.clear();
+    msg.connection_ids.clear();
     msg.data.clear();
   }
   frame_msg_.frame = static_cast<uint64_t>(frame);

@@ -10,13 +10,16 @@ namespace toponav::exec {
 // Returns, read by read, the bytes recorded for the current frame.
 class ReplaySource::Stream_ final : public ByteStream {
  public:
-  void Load(std::vector<uint32_t> reads, std::vector<uint8_t> data) {
+  void Load(const std::vector<uint32_t>& reads, const std::vector<uint64_t>& ids,
+            std::vector<uint8_t> data) {
     reads_.assign(reads.begin(), reads.end());
+    ids_.assign(ids.begin(), ids.end());
     data_ = std::move(data);
     cursor_ = 0;
   }
   void Clear() {
     reads_.clear();
+    ids_.clear();
     data_.clear();
     cursor_ = 0;
   }
@@ -27,12 +30,17 @@ class ReplaySource::Stream_ final : public ByteStream {
     std::memcpy(out.data(), data_.data() + cursor_, n);
     cursor_ += n;
     reads_.pop_front();
+    connection_id_ = ids_.front();  // a reconnection happens in the same call as recorded
+    ids_.pop_front();
     return n;
   }
+  uint64_t connection_id() const override { return connection_id_; }
   bool Write(std::span<const uint8_t> /*bytes*/) override { return true; }
 
  private:
   std::deque<uint32_t> reads_;
+  std::deque<uint64_t> ids_;
+  uint64_t connection_id_ = 0;
   std::vector<uint8_t> data_;
   size_t cursor_ = 0;
 };
@@ -158,7 +166,8 @@ bool ReplaySource::LoadNextFrame() {
         Corrupt(msg.offset, "device stream '" + dev.stream + "' has no driver");
         return false;
       }
-      pending_.push_back({dev.stream, std::move(dev.reads), std::move(dev.data)});
+      pending_.push_back(
+          {dev.stream, std::move(dev.reads), std::move(dev.connection_ids), std::move(dev.data)});
     }
   }
   finished_ = true;
@@ -169,7 +178,8 @@ bool ReplaySource::LoadNextFrame() {
 void ReplaySource::Advance(int64_t frame, Duration /*now*/) {
   for (auto& [name, stream] : streams_) stream->Clear();
   if (frame != loaded_frame_) return;  // nothing recorded for this frame
-  for (Pending& p : pending_) streams_[p.stream]->Load(std::move(p.reads), std::move(p.data));
+  for (Pending& p : pending_)
+    streams_[p.stream]->Load(p.reads, p.connection_ids, std::move(p.data));
   pending_.clear();
 }
 

@@ -65,6 +65,7 @@ class ReplaySource final : public Environment {
   struct Pending {
     std::string stream;
     std::vector<uint32_t> reads;
+    std::vector<uint64_t> connection_ids;
     std::vector<uint8_t> data;
   };
   std::vector<Pending> pending_;

@@ -25,6 +25,7 @@ class SerialStream final : public exec::ByteStream {
   bool Write(std::span<const uint8_t> bytes) override;
 
   bool is_open() const { return fd_ >= 0; }
+  uint64_t connection_id() const override { return reconnects_; }
   uint64_t reconnects() const { return reconnects_; }
 
  private:

@@ -93,6 +93,13 @@ void UrgLaser::HandleReply(LaserScan* latest, bool* got) {
 }
 
 bool UrgLaser::Poll(LaserScan* latest) {
+  if (port_->connection_id() != connection_id_) {
+    // The port was reopened (the laser was unplugged and came back): a new SCIP session.
+    connection_id_ = port_->connection_id();
+    parser_.Reset();
+    consecutive_errors_ = 0;
+    state_ = State::kStart;
+  }
   if (state_ == State::kStart) {
     Send("SCIP2.0\n");
     state_ = State::kWaitScip;

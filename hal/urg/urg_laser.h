@@ -46,6 +46,7 @@ class UrgLaser final : public Laser {
   LaserHealth health_;
   int consecutive_errors_ = 0;
   int idle_polls_ = 0;
+  uint64_t connection_id_ = 0;
   std::array<uint8_t, 4096> read_buf_{};
 };
 

@@ -146,3 +146,48 @@ TEST(RecordReplayTest, MissingAndGarbageLogsExitTwo) {
 
 }  // namespace
 }  // namespace toponav::app
+
+#include "exec/app/robot_stack.h"
+#include "exec/app/ros_messages.h"
+#include "exec/replay.h"
+#include "hal/sim/sim_environment.h"
+
+namespace toponav::app {
+namespace {
+
+// Replaying with a changed stack (here: a faster scripted drive) names the first frame, task and
+// channel that differ.
+TEST(RecordReplayTest, DivergenceNamesFrameTaskAndChannel) {
+  const fs::path dir = TempDir("diverge");
+  ASSERT_EQ(Sim(dir, 5.0, true).exit_code, 0);
+  exec::ReplaySource source;
+  ASSERT_TRUE(source.Open((dir / "run.bag").string()).ok());
+  source.ExpectTopic("/odom", OdometryType());
+  source.ExpectTopic("/tf", TfType());
+  source.ExpectTopic("/cmd_vel", TwistType());
+  Config changed;
+  changed.drive.speed_mps = 0.25;  // the recording drove at 0.3 m/s
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(changed), &clock, &meter);
+  executive.SetEnvironment(&source);
+  RobotStack stack;
+  ASSERT_TRUE(
+      stack
+          .Build(changed,
+                 {source.Stream("base"), source.Stream("laser_front"), source.Stream("laser_rear")},
+                 {}, &executive)
+          .ok());
+  ASSERT_TRUE(executive.Start().ok());
+  exec::ReplayVerifier verifier(&source, &executive.bus());
+  executive.AddObserver(&verifier);
+  while (source.LoadNextFrame() && verifier.first_difference().empty()) executive.RunFrame();
+  ASSERT_TRUE(source.status().ok()) << source.status().message();
+  EXPECT_NE(verifier.first_difference().find("task 'drive', channel 'cmd_vel'"), std::string::npos)
+      << verifier.first_difference();
+  EXPECT_NE(verifier.first_difference().find("frame 1,"), std::string::npos)
+      << verifier.first_difference();
+}
+
+}  // namespace
+}  // namespace toponav::app

@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "algorithms/safety/velocity_governor.h"
 #include "exec/app/robot_stack.h"
+#include "exec/app/session.h"
+#include "exec/recorder.h"
 #include "hal/kobuki/kobuki_base.h"
 #include "hal/serial/serial_stream.h"
 #include "hal/sim/pty_link.h"
@@ -120,7 +123,7 @@ TEST(PtyTest, UrgBackendStreamsResyncsAndRestartsAfterReplug) {
   ASSERT_TRUE(link.Plug(&error)) << error;
   int frames_until_scan = 0;
   while (!step() && frames_until_scan < 200) ++frames_until_scan;
-  EXPECT_LT(frames_until_scan, 200);
+  EXPECT_LE(frames_until_scan, 50);  // within 1 s of the device reappearing
   EXPECT_TRUE(laser.health().connected);
 }
 
@@ -204,6 +207,54 @@ TEST_F(PtyStack, StaleLaserStops) {
   }
   EXPECT_LE(frames, 16);  // 0.3 s after the last scan, which is at most 0.1 s old
   EXPECT_EQ(safe.value().v_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace toponav::hal
+
+namespace toponav::hal {
+namespace {
+
+// A robot run over ptys with the lasers unplugged and plugged back, recorded, then replayed:
+// the reconnection must replay at the same read as recorded.
+TEST_F(PtyStack, RunWithAnUnplugReplaysBitForBit) {
+  const std::string bag = LinkPath("unplug_run.bag");
+  exec::Status status = exec::Status::Ok();
+  auto recorder = exec::Recorder::Open(bag, 64, &status);
+  ASSERT_TRUE(recorder) << status.message();
+  // A second stack on the same devices, recorded (the fixture's stack stays idle).
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(exec::ExecutiveOptions{}, &clock, &meter);
+  executive.SetEnvironment(&pumps_);
+  app::RobotStack stack;
+  ASSERT_TRUE(stack
+                  .Build(app::Config{},
+                         {recorder->Tap("base", base_.get(), 1 << 16),
+                          recorder->Tap("laser_front", front_.get(), 1 << 16),
+                          recorder->Tap("laser_rear", rear_.get(), 1 << 16)},
+                         {}, &executive)
+                  .ok());
+  ASSERT_TRUE(executive.Start().ok());
+  executive.AddObserver(recorder.get());
+  recorder->WriteMeta(R"({"config_yaml": ""})");
+  executive.Run(100);
+  front_link_->Unplug();
+  executive.Run(40);
+  std::string error;
+  ASSERT_TRUE(front_link_->Plug(&error)) << error;
+  executive.Run(150);
+  EXPECT_GE(front_->reconnects(), 1U);
+  recorder->Close(R"({"run_hash": ")" + app::HashHex(executive.run_hash()) + "\"}",
+                  exec::Milliseconds(290 * 20));
+  app::ReplayArgs replay;
+  replay.log_path = bag;
+  replay.verify = true;
+  replay.quiet = true;
+  const app::SessionResult r = app::RunReplay(replay);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.frames, 290);
+  EXPECT_EQ(r.run_hash, app::HashHex(executive.run_hash()));
 }
 
 }  // namespace
