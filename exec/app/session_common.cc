@@ -96,6 +96,31 @@ void Progress(const char* what, double fraction) {
   if (fraction >= 1.0) std::fprintf(stderr, "\n");
 }
 
+std::unique_ptr<exec::Recorder> OpenRecording(const std::string& path, const Config& config,
+                                              DevicePorts* ports, exec::Status* status) {
+  std::unique_ptr<exec::Recorder> recorder =
+      exec::Recorder::Open(path, config.record.chunk_kb, status);
+  if (!recorder) return nullptr;
+  auto tap = [&](const char* name, exec::ByteStream** port, size_t bytes) {
+    if (*port != nullptr) *port = recorder->Tap(name, *port, bytes);
+  };
+  tap("base", &ports->base, kMaxBaseBytesPerFrame);
+  tap("laser_front", &ports->laser_front, kMaxBaseBytesPerFrame);
+  tap("laser_rear", &ports->laser_rear, kMaxBaseBytesPerFrame);
+  tap("camera", &ports->camera, kMaxCameraBytesPerFrame);
+  return recorder;
+}
+
+exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
+                           const std::vector<algorithms::Pose2d>& waypoints, RobotStack* stack,
+                           exec::Executive* executive) {
+  if (exec::Status s = stack->Build(config, ports, waypoints, executive); !s.ok()) return s;
+  if (exec::Status s = executive->Start(); !s.ok()) {
+    return exec::Status::Error(config.source + ": " + s.message());
+  }
+  return exec::Status::Ok();
+}
+
 }  // namespace internal
 
 std::string HashHex(uint64_t hash) {

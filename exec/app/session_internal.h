@@ -6,8 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include <memory>
+#include <vector>
+
 #include "exec/app/config.h"
+#include "exec/app/robot_stack.h"
 #include "exec/executive.h"
+#include "exec/recorder.h"
 #include "hal/sim/sim_kobuki.h"
 
 namespace toponav::app::internal {
@@ -27,6 +32,14 @@ nlohmann::json MetaJson(const Config& config, const std::string& mode,
 nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
                            double wall_s);
 bool WriteJson(const std::string& path, const nlohmann::json& j);
+
+// Opens DIR/run.bag and routes every device stream in *ports through it (null ports stay null).
+std::unique_ptr<exec::Recorder> OpenRecording(const std::string& path, const Config& config,
+                                              DevicePorts* ports, exec::Status* status);
+// Builds the stack on `ports` and starts the executive (wiring and schedule checked).
+exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
+                           const std::vector<algorithms::Pose2d>& waypoints, RobotStack* stack,
+                           exec::Executive* executive);
 // A progress line on stderr when it is a terminal.
 void Progress(const char* what, double fraction);
 

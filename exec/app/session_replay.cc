@@ -29,9 +29,6 @@
 
 namespace toponav::app {
 
-using internal::kMaxBaseBytesPerFrame;
-using internal::kMaxCameraBytesPerFrame;
-
 SessionResult RunReplay(const ReplayArgs& args) {
   SessionResult result;
   std::ostream null_stream(nullptr);
@@ -82,12 +79,8 @@ SessionResult RunReplay(const ReplayArgs& args) {
   }
   if (config.devices.camera_enabled) ports.camera = source.Stream("camera");
   RobotStack stack;
-  if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
-    std::cerr << s.message() << "\n";
-    result.exit_code = 2;
-    return result;
-  }
-  if (exec::Status s = executive.Start(); !s.ok()) {
+  if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
+      !s.ok()) {
     std::cerr << s.message() << "\n";
     result.exit_code = 2;
     return result;

@@ -29,9 +29,6 @@
 
 namespace toponav::app {
 
-using internal::kMaxBaseBytesPerFrame;
-using internal::kMaxCameraBytesPerFrame;
-
 SessionResult RunRobot(const RunArgs& args) {
   SessionResult result;
   const Config& config = args.config;
@@ -84,29 +81,16 @@ SessionResult RunRobot(const RunArgs& args) {
   std::unique_ptr<exec::Recorder> recorder;
   if (args.record) {
     exec::Status s = exec::Status::Ok();
-    recorder = exec::Recorder::Open(args.out_dir + "/run.bag", config.record.chunk_kb, &s);
+    recorder = internal::OpenRecording(args.out_dir + "/run.bag", config, &ports, &s);
     if (!recorder) {
       spdlog::error("{}", s.message());
       result.exit_code = 2;
       return result;
     }
-    ports.base = recorder->Tap("base", ports.base, kMaxBaseBytesPerFrame);
-    if (ports.laser_front != nullptr) {
-      ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
-      ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
-    }
-    if (ports.camera != nullptr) {
-      ports.camera = recorder->Tap("camera", ports.camera, kMaxCameraBytesPerFrame);
-    }
   }
   RobotStack stack;
-  if (exec::Status s = stack.Build(config, ports, {}, &executive); !s.ok()) {
+  if (exec::Status s = internal::BuildAndStart(config, ports, {}, &stack, &executive); !s.ok()) {
     spdlog::error("{}", s.message());
-    result.exit_code = 2;
-    return result;
-  }
-  if (exec::Status s = executive.Start(); !s.ok()) {
-    spdlog::error("{}: {}", config.source, s.message());
     result.exit_code = 2;
     return result;
   }

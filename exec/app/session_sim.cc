@@ -29,9 +29,6 @@
 
 namespace toponav::app {
 
-using internal::kMaxBaseBytesPerFrame;
-using internal::kMaxCameraBytesPerFrame;
-
 namespace {
 
 // Spirals out from the grid's centre to the nearest cell with `clearance_m` free around it.
@@ -145,32 +142,22 @@ SessionResult RunSim(const SimArgs& args) {
   DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port(),
                     sim.camera_port()};
   const std::string bag_path = args.out_dir + "/run.bag";
+  if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
+  if (!config.devices.camera_enabled) ports.camera = nullptr;
   if (args.record) {
     exec::Status s = exec::Status::Ok();
-    recorder = exec::Recorder::Open(bag_path, config.record.chunk_kb, &s);
+    recorder = internal::OpenRecording(bag_path, config, &ports, &s);
     if (!recorder) {
       spdlog::error("{}", s.message());
       result.exit_code = 2;
       return result;
     }
-    ports.base = recorder->Tap("base", ports.base, kMaxBaseBytesPerFrame);
-    ports.laser_front = recorder->Tap("laser_front", ports.laser_front, kMaxBaseBytesPerFrame);
-    ports.laser_rear = recorder->Tap("laser_rear", ports.laser_rear, kMaxBaseBytesPerFrame);
-    if (config.devices.camera_enabled) {
-      ports.camera = recorder->Tap("camera", ports.camera, kMaxCameraBytesPerFrame);
-    }
   }
-  if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
-  if (!config.devices.camera_enabled) ports.camera = nullptr;
   const std::vector<algorithms::Pose2d> waypoints = GoalsInOdom(scenario);
   RobotStack stack;
-  if (exec::Status s = stack.Build(config, ports, waypoints, &executive); !s.ok()) {
+  if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
+      !s.ok()) {
     spdlog::error("{}", s.message());
-    result.exit_code = 2;
-    return result;
-  }
-  if (exec::Status s = executive.Start(); !s.ok()) {
-    spdlog::error("{}: {}", config.source, s.message());
     result.exit_code = 2;
     return result;
   }
