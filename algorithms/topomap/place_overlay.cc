@@ -186,48 +186,54 @@ std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
   return PlaceRouteIn(s, t, true);
 }
 
-std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const {
-  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
-  const auto n = static_cast<size_t>(num_places_);
-  // The first common ancestor bounds the search (section 5.6): only its places are entered.
-  const std::vector<int32_t>* level = nullptr;
-  int32_t ancestor = -1;
-  if (use_hierarchy && hierarchy_ != nullptr && hierarchy_->num_places() == num_places_) {
-    const int l = hierarchy_->CommonAncestorLevel(ps, pt);
-    if (l >= 0) {
-      level = &hierarchy_->levels()[static_cast<size_t>(l)];
-      ancestor = (*level)[static_cast<size_t>(ps)];
-    }
-  }
-  std::vector<double> dp(n, kInf);
-  std::vector<int32_t> pred(n, -1);
+std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
+                                     const std::vector<PlaceInterval>& intervals, int32_t a,
+                                     int32_t b, const std::vector<uint8_t>* allowed) {
+  std::vector<double> dist(arcs.size(), kInf);
+  std::vector<int32_t> pred(arcs.size(), -1);
   MinHeap heap;
-  dp[static_cast<size_t>(ps)] = 0.0;
-  heap.push({0.0, ps});
+  dist[static_cast<size_t>(a)] = 0.0;
+  heap.push({0.0, a});
   while (!heap.empty()) {
-    const auto [d, p] = heap.top();
+    const auto [d, u] = heap.top();
     heap.pop();
-    if (d > dp[static_cast<size_t>(p)]) continue;
-    if (p == pt) break;
-    const double through = p == ps ? 0.0 : intervals_[static_cast<size_t>(p)].min;
-    for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
-      if (level != nullptr && (*level)[static_cast<size_t>(q)] != ancestor) continue;
+    if (d > dist[static_cast<size_t>(u)]) continue;
+    if (u == b) break;
+    const double through = u == a ? 0.0 : intervals[static_cast<size_t>(u)].min;
+    for (const auto& [v, c] : arcs[static_cast<size_t>(u)]) {
+      if (allowed != nullptr && (*allowed)[static_cast<size_t>(v)] == 0) continue;
       const double nd = d + through + c;
-      if (nd < dp[static_cast<size_t>(q)]) {
-        dp[static_cast<size_t>(q)] = nd;
-        pred[static_cast<size_t>(q)] = p;
-        heap.push({nd, q});
+      if (nd < dist[static_cast<size_t>(v)]) {
+        dist[static_cast<size_t>(v)] = nd;
+        pred[static_cast<size_t>(v)] = u;
+        heap.push({nd, v});
       }
     }
   }
   std::vector<int32_t> route;
-  if (!std::isfinite(dp[static_cast<size_t>(pt)])) {
-    // A cluster of a directed graph need not be strongly connected: plan over all places.
-    return level == nullptr ? route : PlaceRouteIn(s, t, false);
-  }
-  for (int32_t p = pt; p != -1; p = pred[static_cast<size_t>(p)]) route.push_back(p);
+  if (!std::isfinite(dist[static_cast<size_t>(b)])) return route;
+  for (int32_t v = b; v != -1; v = pred[static_cast<size_t>(v)]) route.push_back(v);
   std::reverse(route.begin(), route.end());
   return route;
+}
+
+std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const {
+  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
+  // The first common ancestor bounds the search (section 5.6): only its places are entered.
+  if (use_hierarchy && hierarchy_ != nullptr && hierarchy_->num_places() == num_places_) {
+    const int l = hierarchy_->CommonAncestorLevel(ps, pt);
+    if (l >= 0) {
+      const std::vector<int32_t>& level = hierarchy_->levels()[static_cast<size_t>(l)];
+      std::vector<uint8_t> allowed(static_cast<size_t>(num_places_), 0);
+      for (size_t p = 0; p < allowed.size(); ++p) {
+        allowed[p] = level[p] == level[static_cast<size_t>(ps)] ? 1 : 0;
+      }
+      std::vector<int32_t> route = OptimisticRoute(place_arcs_, intervals_, ps, pt, &allowed);
+      // A cluster of a directed graph need not be strongly connected: then plan over all places.
+      if (!route.empty()) return route;
+    }
+  }
+  return OptimisticRoute(place_arcs_, intervals_, ps, pt, nullptr);
 }
 
 double PlaceOverlay::RhpsCost(int32_t s, int32_t t) const {

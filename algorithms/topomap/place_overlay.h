@@ -32,6 +32,14 @@ struct PlaceInterval {
   double max = 0.0;
 };
 
+// The optimistic search of figure F.13 on a small graph of places or clusters: Dijkstra with
+// cost = arc + the lower end of each intermediate node's interval, predecessor links (errata).
+// Only nodes with allowed[node] != 0 are entered (null: all). Empty when b is not reached.
+using ClusterArcs = std::vector<std::vector<std::pair<int32_t, double>>>;
+std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
+                                     const std::vector<PlaceInterval>& intervals, int32_t a,
+                                     int32_t b, const std::vector<uint8_t>* allowed);
+
 struct HierPath {
   bool found = false;
   double cost = 0.0;         // true ground cost of `nodes`
@@ -104,7 +112,7 @@ class PlaceOverlay {
   std::vector<std::vector<double>> clique_;       // per place, k x k
   std::vector<PlaceInterval> intervals_;
   // Place graph: min arc cost between adjacent places.
-  std::vector<std::vector<std::pair<int32_t, double>>> place_arcs_;
+  ClusterArcs place_arcs_;
   ShortestPathSearch search_;
   const SlinkHierarchy* hierarchy_ = nullptr;
   std::vector<uint8_t> allowed_;

@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 namespace toponav::algorithms {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-using Entry = std::pair<double, int32_t>;
-using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
 
 }  // namespace
 
@@ -81,38 +78,6 @@ RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
   }
 }
 
-std::vector<int32_t> RecursiveHierarchicalSearch::RouteAtLevel(
-    int level, int32_t a, int32_t b, const std::vector<uint8_t>& allowed) const {
-  const auto& arcs = arcs_[static_cast<size_t>(level)];
-  const auto& iv = intervals_[static_cast<size_t>(level)];
-  std::vector<double> dist(arcs.size(), kInf);
-  std::vector<int32_t> pred(arcs.size(), -1);
-  MinHeap heap;
-  dist[static_cast<size_t>(a)] = 0.0;
-  heap.push({0.0, a});
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist[static_cast<size_t>(u)]) continue;
-    if (u == b) break;
-    const double through = u == a ? 0.0 : iv[static_cast<size_t>(u)].min;
-    for (const auto& [v, c] : arcs[static_cast<size_t>(u)]) {
-      if (allowed[static_cast<size_t>(v)] == 0) continue;
-      const double nd = d + through + c;
-      if (nd < dist[static_cast<size_t>(v)]) {
-        dist[static_cast<size_t>(v)] = nd;
-        pred[static_cast<size_t>(v)] = u;
-        heap.push({nd, v});
-      }
-    }
-  }
-  std::vector<int32_t> route;
-  if (!std::isfinite(dist[static_cast<size_t>(b)])) return route;
-  for (int32_t v = b; v != -1; v = pred[static_cast<size_t>(v)]) route.push_back(v);
-  std::reverse(route.begin(), route.end());
-  return route;
-}
-
 std::vector<int32_t> RecursiveHierarchicalSearch::PlaceRoute(int32_t s, int32_t t) const {
   const std::vector<int32_t>& place_of = overlay_->place_of();
   const int32_t ps = place_of[static_cast<size_t>(s)], pt = place_of[static_cast<size_t>(t)];
@@ -133,7 +98,8 @@ std::vector<int32_t> RecursiveHierarchicalSearch::PlaceRoute(int32_t s, int32_t 
   for (int l = top - 1; l >= 0; --l) {
     const auto& level = levels[static_cast<size_t>(l)];
     route =
-        RouteAtLevel(l, level[static_cast<size_t>(ps)], level[static_cast<size_t>(pt)], allowed);
+        OptimisticRoute(arcs_[static_cast<size_t>(l)], intervals_[static_cast<size_t>(l)],
+                        level[static_cast<size_t>(ps)], level[static_cast<size_t>(pt)], &allowed);
     if (route.empty()) return overlay_->PlaceRoute(s, t);  // a cluster not strongly connected
     if (l == 0) break;
     // The next level down may enter only the children of the clusters on this route.

@@ -33,16 +33,11 @@ class RecursiveHierarchicalSearch {
   }
 
  private:
-  // Route over the clusters of `level` from cluster a to b entering only clusters marked in
-  // `allowed` (indexed by cluster).
-  std::vector<int32_t> RouteAtLevel(int level, int32_t a, int32_t b,
-                                    const std::vector<uint8_t>& allowed) const;
-
   PlaceOverlay* overlay_;
   const SlinkHierarchy* h_;
   // Per level: cluster -> interval, cluster arcs (min arc cost between clusters).
   std::vector<std::vector<PlaceInterval>> intervals_;
-  std::vector<std::vector<std::vector<std::pair<int32_t, double>>>> arcs_;
+  std::vector<ClusterArcs> arcs_;
 };
 
 }  // namespace toponav::algorithms
