@@ -1,13 +1,14 @@
 #include "algorithms/topomap/rhps.h"
 
+#include "algorithms/topomap/min_heap.h"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace toponav::algorithms {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInf = kInfiniteCost;
 
 }  // namespace
 

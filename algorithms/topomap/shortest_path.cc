@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <queue>
+
+#include "algorithms/topomap/min_heap.h"
 
 namespace toponav::algorithms {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-using Entry = std::pair<double, int32_t>;
-using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+constexpr double kInf = kInfiniteCost;
 
 }  // namespace
 
