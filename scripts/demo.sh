@@ -13,4 +13,5 @@ out="${1:-out/demo}"
 ./build/toponav replay "$out/run.bag" --verify
 echo
 echo "outputs: $out/summary.json (statistics), $out/run.png (map, track, laser points),"
+echo "         $out/panorama.png (the camera's last panorama),"
 echo "         $out/run.bag (ROS 1 bag: open it in Foxglove Studio, PlotJuggler or rqt_bag)"
