@@ -40,7 +40,6 @@ Status Executive::Start() {
   skip_next_.assign(table_.size(), 0);
   degrade_next_.assign(table_.size(), 0);
   hashes_.assign(bus_.channels().size(), 0);
-  started_ = true;
   return Status::Ok();
 }
 

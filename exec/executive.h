@@ -112,7 +112,6 @@ class Executive {
   std::vector<uint64_t> hashes_;
   Hasher run_hash_;
   int64_t frame_ = 0;
-  bool started_ = false;
 };
 
 }  // namespace toponav::exec
