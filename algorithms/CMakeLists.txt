@@ -1,6 +1,12 @@
 # Pure algorithms: no I/O, no clock, no executive.
 toponav_library(toponav_algorithms algorithms
   geometry/occupancy_grid.cc
+  navigation/astar_dwa_navigator.cc
+  navigation/covering_disks.cc
+  navigation/local_costmap.cc
+  navigation/obstacle_memory.cc
+  navigation/potential.cc
+  navigation/reactive_navigator.cc
   odometry/wheel_odometry.cc
   perception/scan_merge.cc
   safety/velocity_governor.cc

@@ -7,6 +7,7 @@ toponav_library(toponav_tasks tasks
   drive/scripted_drive_task.cc
   laser/laser_task.cc
   monitor/monitor_task.cc
+  nav/nav_task.cc
   safety/safety_task.cc
 )
 target_link_libraries(toponav_tasks PUBLIC toponav_algorithms toponav_exec)

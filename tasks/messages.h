@@ -86,6 +86,7 @@ struct HealthMsg {
 struct ScanMsg {
   static constexpr size_t kMaxPoints = 2 * 682 + 16;
   uint32_t count = 0;
+  uint32_t front_count = 0;  // points [0, front_count) are the front laser's, the rest the rear's
   uint64_t front_scans = 0;  // scans received so far from each laser
   uint64_t rear_scans = 0;
   bool front_fresh = false;  // this merge used a scan received within the last 0.3 s
@@ -95,6 +96,7 @@ struct ScanMsg {
 
   void HashInto(exec::Hasher& h) const {
     h.Add(count);
+    h.Add(front_count);
     h.Add(front_scans);
     h.Add(rear_scans);
     h.Add(front_fresh);

@@ -18,9 +18,10 @@ toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_t
 toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/pty_test.cc
              hal/camera_test.cc)
 toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
-             algorithms/place_overlay_test.cc algorithms/slink_hierarchy_test.cc)
+             algorithms/place_overlay_test.cc algorithms/slink_hierarchy_test.cc
+             algorithms/navigation_test.cc)
 toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
-toponav_test(app_test app/config_test.cc app/record_replay_test.cc)
+toponav_test(app_test app/config_test.cc app/record_replay_test.cc app/nav_session_test.cc)
 
 # Layering: a wrong-direction include must not build (WILL_FAIL), the control must.
 function(toponav_layering_test name view file expect_fail)

@@ -2,6 +2,7 @@
 toponav_library(toponav_app app
   bench_exec.cc
   bench_hal.cc
+  bench_nav.cc
   config.cc
   config_reader.cc
   decode.cc

@@ -89,6 +89,37 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("drive.speed_mps", &c->drive.speed_mps, 0.0, 2.0);
   r.Double("drive.yaw_rate_radps", &c->drive.yaw_rate_radps, 0.0, 10.0);
   r.Double("drive.straight_s", &c->drive.straight_s, 0.1, 3600.0);
+  r.String("nav.controller", &c->nav.controller);
+  if (c->nav.controller != "reactive" && c->nav.controller != "astar-dwa" &&
+      c->nav.controller != "scripted") {
+    r.Error("nav.controller",
+            "'" + c->nav.controller + "' is not one of reactive, astar-dwa, scripted");
+  }
+  NavConfig& n = c->nav;
+  r.Double("nav.v_max_mps", &n.v_max_mps, 0.01, 2.0);
+  r.Double("nav.omega_max_radps", &n.omega_max_radps, 0.05, 10.0);
+  r.Double("nav.tau_c_m", &n.tau_c_m, 0.01, 2.0);
+  r.Double("nav.tau_alpha_rad", &n.tau_alpha_rad, 0.001, 3.2);
+  r.Double("nav.slow_radius_m", &n.slow_radius_m, 0.01, 10.0);
+  r.Double("nav.tau_d", &n.tau_d, 0.001, 1.0);
+  r.Double("nav.rho_max_m", &n.rho_max_m, 0.02, 2.0);
+  r.Double("nav.k", &n.k, 0.1, 100.0);
+  r.Double("nav.eta1", &n.eta1, 0.0, 100.0);
+  r.Double("nav.eta2", &n.eta2, 0.0, 100.0);
+  r.Double("nav.margin_m", &n.margin_m, 0.0, 1.0);
+  r.Double("nav.influence_m", &n.influence_m, 0.01, 5.0);
+  r.Double("nav.delta_p_m", &n.delta_p_m, 0.0, 1.0);
+  r.Int("nav.imagine_steps", &n.imagine_steps, 1, 1000);
+  r.Double("nav.memory_horizon_s", &n.memory_horizon_s, 0.0, 600.0);
+  r.Double("nav.progress_timeout_s", &n.progress_timeout_s, 1.0, 3600.0);
+  r.Double("nav.blocked_timeout_s", &n.blocked_timeout_s, 0.1, 3600.0);
+  r.Double("nav.path_bias", &n.path_bias, 0.0, 1000.0);
+  r.Double("nav.goal_bias", &n.goal_bias, 0.0, 1000.0);
+  r.Int("nav.vx_samples", &n.vx_samples, 1, 100);
+  r.Int("nav.vth_samples", &n.vth_samples, 1, 100);
+  r.Double("nav.sim_time_s", &n.sim_time_s, 0.1, 10.0);
+  r.Double("nav.tau_b", &n.tau_b, 0.0, 100.0);
+  r.Double("nav.costmap_size_m", &n.costmap_size_m, 2.0, 100.0);
   r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
   r.Double("sim.laser_noise_stddev_m", &c->sim.laser_noise_stddev_m, 0.0, 0.5);
   r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);

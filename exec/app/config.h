@@ -58,6 +58,37 @@ struct DriveConfig {
   double straight_s = 4.0;
 };
 
+// Navigation to the goal sequence (thesis chapter 2; the README lists every key). The defaults are
+// table 2.2's where it gives one, with the Kobuki's speed and tighter arrival thresholds.
+struct NavConfig {
+  std::string controller = "reactive";  // reactive | astar-dwa | scripted
+  double v_max_mps = 0.4;
+  double omega_max_radps = 1.0;
+  double tau_c_m = 0.10;        // arrival: position
+  double tau_alpha_rad = 0.03;  // arrival: heading
+  double slow_radius_m = 0.5;
+  double tau_d = 0.05;     // segment split at this relative range jump (eq. 2.10)
+  double rho_max_m = 0.2;  // largest covering disk
+  double k = 2.0;          // goal weight against obstacles (eq. 2.3)
+  double eta1 = 1.0;       // eq. 2.4
+  double eta2 = 1.0;
+  double margin_m = 0.05;         // kept beyond robot radius + disk radius by the potential
+  double influence_m = 0.25;      // obstacle influence scale of the potential
+  double delta_p_m = 0.03;        // accessibility margin (eq. 2.8)
+  int imagine_steps = 50;         // k_max
+  double memory_horizon_s = 9.0;  // K dt
+  double progress_timeout_s = 20.0;
+  double blocked_timeout_s = 10.0;
+  // A* + DWA baseline (table 2.2, appendix A)
+  double path_bias = 72.0;
+  double goal_bias = 24.0;
+  int vx_samples = 10;
+  int vth_samples = 20;
+  double sim_time_s = 3.0;
+  double tau_b = 0.5;
+  double costmap_size_m = 24.0;
+};
+
 struct SimConfig {
   double duration_s = 60.0;
   double laser_noise_stddev_m = 0.005;
@@ -87,6 +118,7 @@ struct Config {
   RobotConfig robot;
   SafetyConfig safety;
   DriveConfig drive;
+  NavConfig nav;
   SimConfig sim;
   DeviceConfig devices;
   // Per-task overrides of the built-in table, by task name.

@@ -8,6 +8,7 @@
 
 #include "exec/app/bench_exec.h"
 #include "exec/app/bench_hal.h"
+#include "exec/app/bench_nav.h"
 #include "exec/app/config.h"
 #include "exec/app/decode.h"
 #include "exec/app/emulate.h"
@@ -103,6 +104,17 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"kobuki", "scip"}));
   decode->add_option("file", decode_path, "raw byte capture")->required();
 
+  toponav::app::BenchNavArgs nav_args;
+  std::string nav_config;
+  auto* bench_nav = bench->add_subcommand("nav", "navigation: reactive (chapter 2) vs A* + DWA");
+  bench_nav->add_flag("--json", json, "print one JSON document");
+  bench_nav->add_option("--scenario", nav_args.scenario, "scenario YAML");
+  bench_nav->add_option("--world", nav_args.world,
+                        "world (BARN .world: the challenge's start/goal)");
+  bench_nav->add_option("--planner", nav_args.planner, "reactive, astar-dwa or both")
+      ->check(CLI::IsMember({"reactive", "astar-dwa", "both"}));
+  bench_nav->add_option("--config", nav_config, "config YAML (default: built-in defaults)");
+  bench_nav->add_option("--out", nav_args.out_dir, "folder for each planner's run");
   toponav::app::BenchHalArgs bench_hal_args;
   auto* bench_hal = bench->add_subcommand("hal", "device decoders and simulation speed");
   bench_hal->add_flag("--json", json, "print one JSON document");
@@ -185,6 +197,18 @@ int main(int argc, char** argv) {
   if (gen->parsed()) return toponav::app::GenGraphCommand(gen_nodes, gen_seed, gen_out);
   if (route->parsed()) {
     return toponav::app::RouteCommand(r_gr, r_co, r_places, r_from, r_to, r_method, r_json);
+  }
+  if (bench_nav->parsed()) {
+    if (!LoadOrDefault(nav_config, &nav_args.config)) return 2;
+    if (nav_args.scenario.empty() && nav_args.world.empty()) {
+      spdlog::error("bench nav: give --scenario or --world");
+      return 2;
+    }
+    nlohmann::json result;
+    const int code = toponav::app::BenchNav(nav_args, &result);
+    if (code != 0) return code;
+    std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+    return 0;
   }
   if (bench_hal->parsed()) {
     const nlohmann::json result = toponav::app::BenchHal(bench_hal_args);

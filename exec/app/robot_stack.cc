@@ -15,7 +15,14 @@ namespace toponav::app {
 using exec::Criticality;
 using exec::OverloadPolicy;
 
-std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera) {
+DriveKind DriveKindFor(const Config& config, size_t goals) {
+  if (goals == 0 || !config.devices.lasers_enabled || config.nav.controller == "scripted") {
+    return DriveKind::kScripted;
+  }
+  return config.nav.controller == "astar-dwa" ? DriveKind::kAstarDwa : DriveKind::kReactive;
+}
+
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera, DriveKind drive) {
   // name, period_ms, offset_ms, budget_us, criticality, overload policy
   std::vector<exec::TaskSpec> table = {
       {"base_rx", 20, 0, 400, Criticality::kCritical, OverloadPolicy::kRunLate},
@@ -25,6 +32,11 @@ std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera)
       {"monitor", 1000, 40, 300, Criticality::kBackground, OverloadPolicy::kSkipNext},
       {"base_tx", 20, 0, 300, Criticality::kCritical, OverloadPolicy::kRunLate},
   };
+  // The controllers run at 25 Hz. A* + DWA replans on the whole grid, hence its budget.
+  if (drive == DriveKind::kReactive)
+    table[2] = {"drive", 40, 20, 1000, Criticality::kNormal, OverloadPolicy::kSkipNext};
+  if (drive == DriveKind::kAstarDwa)
+    table[2] = {"drive", 40, 20, 12000, Criticality::kNormal, OverloadPolicy::kSkipNext};
   if (with_camera) {
     table.insert(table.begin() + 2,
                  {"camera", 100, 60, 500, Criticality::kNormal, OverloadPolicy::kSkipNext});
@@ -34,7 +46,58 @@ std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera)
 }
 
 size_t RobotStack::waypoints_reached() const {
+  if (nav_ != nullptr) return nav_->arrived();
   return drive_ == nullptr ? 0 : drive_->waypoints_reached();
+}
+
+tasks::NavTaskParams NavParamsFrom(const Config& config,
+                                   const std::vector<algorithms::Pose2d>& goals, DriveKind kind,
+                                   const exec::TaskSpec& row) {
+  const NavConfig& n = config.nav;
+  const RobotConfig& r = config.robot;
+  tasks::NavTaskParams p;
+  p.controller = kind == DriveKind::kAstarDwa ? tasks::NavController::kAstarDwa
+                                              : tasks::NavController::kReactive;
+  p.goals = goals;
+  p.progress_timeout_s = n.progress_timeout_s;
+  p.blocked_timeout_s = n.blocked_timeout_s;
+  algorithms::ArrivalParams arrival;
+  arrival.tau_c_m = n.tau_c_m;
+  arrival.tau_alpha_rad = n.tau_alpha_rad;
+  const double v_max = std::min(n.v_max_mps, r.max_speed_mps);
+  const double w_max = std::min(n.omega_max_radps, r.max_yaw_rate_radps);
+  algorithms::ReactiveParams& re = p.reactive;
+  re.v_max_mps = v_max;
+  re.omega_max_radps = w_max;
+  re.slow_radius_m = n.slow_radius_m;
+  re.arrival = arrival;
+  re.covering.tau_d = n.tau_d;
+  re.covering.rho_max_m = n.rho_max_m;
+  re.potential.k = n.k;
+  re.potential.eta1 = n.eta1;
+  re.potential.eta2 = n.eta2;
+  re.potential.robot_radius_m = r.radius_m;
+  re.potential.margin_m = n.margin_m;
+  re.potential.influence_m = n.influence_m;
+  re.delta_p_m = n.delta_p_m;
+  re.imagine_steps = n.imagine_steps;
+  re.memory_horizon_s = n.memory_horizon_s;
+  algorithms::AstarDwaParams& ad = p.astar_dwa;
+  ad.v_max_mps = v_max;
+  ad.omega_max_radps = w_max;
+  ad.accel_mps2 = r.max_accel_mps2;
+  ad.yaw_accel_radps2 = r.max_yaw_accel_radps2;
+  ad.control_dt_s = row.period_ms * 1e-3;
+  ad.robot_radius_m = r.radius_m;
+  ad.tau_b = n.tau_b;
+  ad.vx_samples = n.vx_samples;
+  ad.vth_samples = n.vth_samples;
+  ad.sim_time_s = n.sim_time_s;
+  ad.path_bias = n.path_bias;
+  ad.goal_bias = n.goal_bias;
+  ad.costmap.size_m = n.costmap_size_m;
+  ad.arrival = arrival;
+  return p;
 }
 
 exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config) {
@@ -50,7 +113,8 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
                                exec::Executive* executive) {
   const bool lasers = config.devices.lasers_enabled;
   const bool camera = config.devices.camera_enabled;
-  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers, camera);
+  const DriveKind kind = DriveKindFor(config, waypoints.size());
+  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers, camera, kind);
   if (camera && ports.camera == nullptr) {
     return exec::Status::Error("the camera is enabled but no camera stream was given");
   }
@@ -101,7 +165,11 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
     if (spec.name == "laser") {
       task = std::make_unique<tasks::LaserTask>(front_.get(), rear_.get(), laser);
     }
-    if (spec.name == "drive") {
+    if (spec.name == "drive" && kind != DriveKind::kScripted) {
+      auto n = std::make_unique<tasks::NavTask>(NavParamsFrom(config, waypoints, kind, spec));
+      nav_ = n.get();
+      task = std::move(n);
+    } else if (spec.name == "drive") {
       auto d = std::make_unique<tasks::ScriptedDriveTask>(drive);
       drive_ = d.get();
       task = std::move(d);

@@ -14,12 +14,19 @@
 #include "hal/kobuki/kobuki_base.h"
 #include "hal/urg/urg_laser.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/nav/nav_task.h"
 
 namespace toponav::app {
 
+// Which task runs in the `drive` row: the navigation controller (reactive or A* + DWA) or, with
+// no goals or no lasers, the scripted drive.
+enum class DriveKind { kScripted, kReactive, kAstarDwa };
+DriveKind DriveKindFor(const Config& config, size_t goals);
+
 // The built-in task table, in execution order within a frame: sense, decide, guard, act.
-// Without lasers the `laser` row is dropped.
-std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers = true, bool with_camera = false);
+// Without lasers the `laser` row is dropped. The `drive` row's rate and budget follow its kind.
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers = true, bool with_camera = false,
+                                             DriveKind drive = DriveKind::kScripted);
 
 // The device streams the stack drives; lasers may be null when config.devices.lasers_enabled
 // is false.
@@ -39,6 +46,8 @@ class RobotStack {
                      const std::vector<algorithms::Pose2d>& waypoints, exec::Executive* executive);
   hal::kobuki::KobukiBase* base() { return base_.get(); }
   size_t waypoints_reached() const;
+  // The navigation task when the drive row runs a controller, else null.
+  const tasks::NavTask* nav() const { return nav_; }
 
  private:
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
@@ -47,8 +56,13 @@ class RobotStack {
   std::unique_ptr<hal::camera::StreamCamera> camera_;
   std::vector<std::unique_ptr<exec::Task>> tasks_;
   const tasks::ScriptedDriveTask* drive_ = nullptr;
+  const tasks::NavTask* nav_ = nullptr;
 };
 
 exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config);
+// The navigation task's parameters from the config (speeds capped by the robot's limits).
+tasks::NavTaskParams NavParamsFrom(const Config& config,
+                                   const std::vector<algorithms::Pose2d>& goals, DriveKind kind,
+                                   const exec::TaskSpec& row);
 
 }  // namespace toponav::app

@@ -196,7 +196,17 @@ exec::Status LoadScenario(const std::string& path, Scenario* s) {
 
 exec::Status CheckScenarioAgainstWorld(const Scenario& s, const hal::sim::World& world,
                                        double robot_radius_m) {
-  const auto& g = world.grid;
+  // Obstacles there from the start count as walls; later ones may cover a goal on purpose (the
+  // goal then fails at run time with its reason).
+  algorithms::OccupancyGrid g = world.grid;
+  for (const hal::sim::SimObstacle& o : s.obstacles) {
+    if (o.appear_s > 0.0) continue;
+    if (o.circle) {
+      g.FillDisk(o.x_m, o.y_m, o.r_m);
+    } else {
+      g.FillPolygon(o.polygon);
+    }
+  }
   auto check = [&](const algorithms::Pose2d& p, const std::string& what) -> exec::Status {
     if (!g.InBounds(g.CellX(p.x_m), g.CellY(p.y_m))) {
       return exec::Status::Error(s.source + ": " + what + " (" + std::to_string(p.x_m) + ", " +
@@ -205,7 +215,7 @@ exec::Status CheckScenarioAgainstWorld(const Scenario& s, const hal::sim::World&
     if (g.DiskOverlaps(p.x_m, p.y_m, robot_radius_m)) {
       return exec::Status::Error(s.source + ": " + what + " (" + std::to_string(p.x_m) + ", " +
                                  std::to_string(p.y_m) + ") is inside an obstacle of " +
-                                 world.source);
+                                 world.source + " or of the scenario");
     }
     return exec::Status::Ok();
   };

@@ -5,8 +5,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "exec/app/config.h"
+#include "hal/sim/scenario.h"
+#include "hal/sim/world_loader.h"
 
 namespace toponav::app {
 
@@ -43,9 +46,27 @@ struct SessionResult {
   int collisions = 0;
   size_t goals_reached = 0;
   size_t goals_total = 0;
+  // Navigation (simulation with goals): per goal, in order.
+  struct Goal {
+    std::string outcome;  // arrived | no progress | blocked | pending
+    double end_s = 0.0;
+    double heading_error_rad = 0.0;       // |truth yaw - goal yaw| when it ended
+    double position_error_m = 0.0;        // truth distance to the goal when it ended
+    double heading_error_odom_rad = 0.0;  // the same by the robot's own odometry
+  };
+  std::vector<Goal> goals;
+  std::string controller;      // reactive | astar-dwa | scripted
+  double nav_time_s = 0.0;     // when the last goal ended (or the run's end)
+  double path_length_m = 0.0;  // ground truth, sampled each frame
+  double drive_cpu_us_p50 = 0.0;
+  double drive_cpu_us_p99 = 0.0;
 };
 
 SessionResult RunSim(const SimArgs& args);
+// The world and scenario a sim run would use (the scenario's, --world's, BARN's start and goal,
+// or an empty room), checked against each other.
+exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
+                             hal::sim::World* world);
 SessionResult RunRobot(const RunArgs& args);
 SessionResult RunReplay(const ReplayArgs& args);
 

@@ -52,9 +52,10 @@ bool FindFreeSpot(const algorithms::OccupancyGrid& g, double clearance_m, algori
   return false;
 }
 
-// The simulated world of a run: the scenario (or an empty room) and its world.
-exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
-                          hal::sim::World* world) {
+}  // namespace
+
+exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
+                             hal::sim::World* world) {
   if (!args.scenario_path.empty()) {
     if (exec::Status s = LoadScenario(args.scenario_path, scenario); !s.ok()) return s;
   }
@@ -80,6 +81,8 @@ exec::Status PrepareWorld(const SimArgs& args, hal::sim::Scenario* scenario,
   }
   return CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
 }
+
+namespace {
 
 // Goals are given in the world frame; the drive works in the odom frame, which starts at the
 // start pose.
@@ -111,6 +114,56 @@ hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
   return p;
 }
 
+// Watches the navigation from outside the stack, against ground truth: the path driven and each
+// goal's end pose.
+class NavMeter final : public exec::FrameObserver {
+ public:
+  NavMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim,
+           const std::vector<algorithms::Pose2d>& goals_world,
+           const std::vector<algorithms::Pose2d>& goals_odom)
+      : nav_(bus.Peek<tasks::NavStatusMsg>(tasks::kChannelNav)),
+        odom_(bus.Peek<tasks::OdometryMsg>(tasks::kChannelOdom)),
+        sim_(sim),
+        goals_(goals_world),
+        goals_odom_(goals_odom) {
+    results_.resize(goals_.size());
+    last_x_ = sim->pose().x_m;
+    last_y_ = sim->pose().y_m;
+  }
+  void OnFrameEnd(int64_t, exec::Duration now, const std::vector<uint64_t>&) override {
+    const hal::sim::SimPose& p = sim_->pose();
+    path_m_ += std::hypot(p.x_m - last_x_, p.y_m - last_y_);
+    last_x_ = p.x_m;
+    last_y_ = p.y_m;
+    if (!nav_.has_value()) return;
+    const tasks::NavStatusMsg& st = nav_.value();
+    while (ended_ < st.goal_index && ended_ < goals_.size()) {
+      const algorithms::Pose2d& g = goals_[ended_];
+      results_[ended_].end_s = exec::ToSeconds(now);
+      results_[ended_].heading_error_rad = std::abs(algorithms::WrapAngle(p.yaw_rad - g.yaw_rad));
+      results_[ended_].position_error_m = std::hypot(p.x_m - g.x_m, p.y_m - g.y_m);
+      if (odom_.has_value()) {
+        results_[ended_].heading_error_odom_rad =
+            std::abs(algorithms::WrapAngle(odom_.value().yaw_rad - goals_odom_[ended_].yaw_rad));
+      }
+      last_end_s_ = exec::ToSeconds(now);
+      ++ended_;
+    }
+  }
+  std::vector<SessionResult::Goal> results_;
+  double path_m_ = 0.0;
+  double last_end_s_ = 0.0;
+  size_t ended_ = 0;
+
+ private:
+  exec::Reader<tasks::NavStatusMsg> nav_;
+  exec::Reader<tasks::OdometryMsg> odom_;
+  const hal::sim::SimEnvironment* sim_;
+  std::vector<algorithms::Pose2d> goals_;
+  std::vector<algorithms::Pose2d> goals_odom_;
+  double last_x_ = 0.0, last_y_ = 0.0;
+};
+
 }  // namespace
 
 SessionResult RunSim(const SimArgs& args) {
@@ -125,7 +178,7 @@ SessionResult RunSim(const SimArgs& args) {
   }
   hal::sim::Scenario scenario;
   hal::sim::World world;
-  if (exec::Status s = PrepareWorld(args, &scenario, &world); !s.ok()) {
+  if (exec::Status s = PrepareSimWorld(args, &scenario, &world); !s.ok()) {
     spdlog::error("{}", s.message());
     result.exit_code = 2;
     return result;
@@ -170,6 +223,11 @@ SessionResult RunSim(const SimArgs& args) {
   Telemetry telemetry(executive.bus(), recorder.get(), &sim, scenario.start, every,
                       static_cast<size_t>(frames / every + 2));
   executive.AddObserver(&telemetry);
+  std::unique_ptr<NavMeter> nav_meter;
+  if (stack.nav() != nullptr) {
+    nav_meter = std::make_unique<NavMeter>(executive.bus(), &sim, scenario.goals, waypoints);
+    executive.AddObserver(nav_meter.get());
+  }
   if (recorder) {
     executive.AddObserver(recorder.get());
     nlohmann::json meta = internal::MetaJson(config, "sim", executive);
@@ -190,7 +248,11 @@ SessionResult RunSim(const SimArgs& args) {
     for (int64_t i = 0; i < n && settle != 0; ++i) {
       executive.RunFrame();
       if (settle > 0) --settle;
-      if (settle < 0 && !waypoints.empty() && stack.waypoints_reached() == waypoints.size()) {
+      const bool all_ended =
+          stack.nav() != nullptr
+              ? stack.nav()->arrived() + stack.nav()->failed() == waypoints.size()
+              : stack.waypoints_reached() == waypoints.size();
+      if (settle < 0 && !waypoints.empty() && all_ended) {
         settle = 1000 / frame_ms;
       }
     }
@@ -216,6 +278,35 @@ SessionResult RunSim(const SimArgs& args) {
   summary["goals_total"] = result.goals_total;
   summary["goals_reached"] = result.goals_reached;
   summary["obstacles_appeared"] = sim.obstacles_appeared();
+  result.controller = config.nav.controller;
+  result.path_length_m = nav_meter ? nav_meter->path_m_ : 0.0;
+  if (stack.nav() != nullptr) {
+    result.goals = nav_meter->results_;
+    for (size_t i = 0; i < result.goals.size(); ++i) {
+      result.goals[i].outcome = tasks::GoalOutcomeName(stack.nav()->results()[i].outcome);
+    }
+    result.nav_time_s = nav_meter->ended_ == waypoints.size()
+                            ? nav_meter->last_end_s_
+                            : static_cast<double>(result.frames) * frame_ms * 1e-3;
+    for (size_t i = 0; i < executive.table().size(); ++i) {
+      if (executive.table()[i].name != "drive") continue;
+      const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
+      result.drive_cpu_us_p50 = static_cast<double>(h.Percentile(0.5)) / 1000.0;
+      result.drive_cpu_us_p99 = static_cast<double>(h.Percentile(0.99)) / 1000.0;
+    }
+    nlohmann::json goals = nlohmann::json::array();
+    for (const SessionResult::Goal& g : result.goals) {
+      goals.push_back({{"outcome", g.outcome},
+                       {"end_s", g.end_s},
+                       {"heading_error_rad", g.heading_error_rad},
+                       {"heading_error_odom_rad", g.heading_error_odom_rad},
+                       {"position_error_m", g.position_error_m}});
+    }
+    summary["navigation"] = {{"controller", result.controller},
+                             {"time_s", result.nav_time_s},
+                             {"path_length_m", result.path_length_m},
+                             {"goals", goals}};
+  }
   const auto& track = telemetry.track();
   if (!track.empty()) {
     summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};

@@ -55,6 +55,7 @@ exec::StepStatus LaserTask::Step(const exec::StepContext& ctx) {
   msg_.front_scans = front_latest_.count;
   msg_.rear_scans = rear_latest_.count;
   if (front_fresh) Append(front_latest_, ctx.now);
+  msg_.front_count = msg_.count;
   if (rear_fresh) Append(rear_latest_, ctx.now);
   scan_out_.Publish(msg_, ctx.now);
   return front_fresh && rear_fresh ? exec::StepStatus::kOk : exec::StepStatus::kDegraded;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "exec/app/config.h"
 #include "exec/app/robot_stack.h"
@@ -29,16 +30,18 @@ class GatedStream final : public exec::ByteStream {
 inline algorithms::OccupancyGrid EmptyRoom() { return hal::sim::EmptyRoom().grid; }
 
 struct SimStack {
+  // `goals` (odom frame) make the drive row run config.nav.controller.
   explicit SimStack(const app::Config& config = {}, const hal::sim::Scenario& scenario = {},
-                    algorithms::OccupancyGrid world = EmptyRoom())
+                    algorithms::OccupancyGrid world = EmptyRoom(),
+                    const std::vector<algorithms::Pose2d>& goals = {})
       : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
         base_gate(sim.base_port()),
         front_gate(sim.front_laser_port()),
         rear_gate(sim.rear_laser_port()),
         executive(app::ExecutiveOptionsFrom(config), &clock, &meter) {
     executive.SetEnvironment(&sim);
-    build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()}, {},
-                               &executive);
+    build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()},
+                               goals, &executive);
     if (build_status.ok()) build_status = executive.Start();
   }
   exec::VirtualClock clock;

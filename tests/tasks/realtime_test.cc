@@ -31,6 +31,41 @@ TEST(RealtimeTest, FramesAllocateNothingAfterStart) {
   EXPECT_EQ(allocations, 0);
 }
 
+// Both navigation controllers, driving back and forth between goals in the empty room (with a
+// post in the way), allocate nothing either: disks, memory, imagination, wavefront, costmap, A*
+// and DWA all use buffers sized at construction.
+std::vector<algorithms::Pose2d> ShuttleGoals() {
+  std::vector<algorithms::Pose2d> goals;
+  for (int i = 0; i < 10; ++i)
+    goals.push_back(i % 2 == 0 ? algorithms::Pose2d{3.0, 0.5, 0.0}
+                               : algorithms::Pose2d{0.0, 0.0, M_PI});
+  return goals;
+}
+algorithms::OccupancyGrid RoomWithPost() {
+  algorithms::OccupancyGrid g = testing::EmptyRoom();
+  g.FillDisk(1.5, 0.2, 0.2);  // the robot starts at the room's centre, the odom origin
+  return g;
+}
+
+TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
+  for (const char* controller : {"reactive", "astar-dwa"}) {
+    app::Config config;
+    config.nav.controller = controller;
+    testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals());
+    ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
+    ASSERT_NE(s.stack.nav(), nullptr);
+    s.executive.Run(100);
+    int64_t allocations = 0;
+    {
+      toponav::testing::ScopedAllocationCount count;
+      s.executive.Run(3000);
+      allocations = count.count();
+    }
+    EXPECT_EQ(allocations, 0) << controller;
+    EXPECT_GE(s.stack.nav()->arrived(), 2u) << controller;  // it did drive
+  }
+}
+
 TEST(RealtimeTest, AllocationCounterCountsAllocations) {
   int64_t n = 0;
   {
@@ -43,7 +78,8 @@ TEST(RealtimeTest, AllocationCounterCountsAllocations) {
 }
 
 TEST(RealtimeTest, CpuTimeP99WithinBudget) {
-  testing::SimStack s(WithCamera());
+  // The main job's stack: camera on, the reactive navigator driving the shuttle.
+  testing::SimStack s(WithCamera(), {}, RoomWithPost(), ShuttleGoals());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(15000);  // 5 simulated minutes of representative input
   nlohmann::json table = nlohmann::json::array();

@@ -1,0 +1,232 @@
+#include "algorithms/navigation/astar_dwa_navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace toponav::algorithms {
+
+double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, double tau_b,
+                                  double min_dist_m) {
+  const double dx = goal.x_m - x_m, dy = goal.y_m - y_m;
+  const double d = std::hypot(dx, dy);
+  if (d < 1e-9) return 0.0;
+  const double dot = (std::cos(goal.yaw_rad) * dx + std::sin(goal.yaw_rad) * dy) / d;
+  return d + tau_b / std::max(d, min_dist_m) * (1.0 - dot);
+}
+
+AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin)
+    : params_(params), costmap_(params.costmap, origin.x_m, origin.y_m) {
+  const size_t cells = static_cast<size_t>(costmap_.size()) * costmap_.size();
+  g_.assign(cells, 0.0f);
+  parent_.assign(cells, -1);
+  visit_.assign(cells, 0);
+  heap_.reserve(8 * cells);
+  path_.resize(cells);
+}
+
+void AstarDwaNavigator::SetGoal(const Pose2d& goal) {
+  goal_ = goal;
+  has_goal_ = true;
+  aligning_ = false;
+  planned_ = false;
+  path_len_ = 0;
+}
+
+void AstarDwaNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
+                               std::span<const float> ys, int64_t now_ns) {
+  (void)now_ns;
+  costmap_.AddScan(robot, xs, ys);
+}
+
+bool AstarDwaNavigator::Free(int cx, int cy) const {
+  return costmap_.InBounds(cx, cy) && costmap_.Distance(cx, cy) >= params_.robot_radius_m;
+}
+
+double AstarDwaNavigator::StepCost(int cx, int cy, double length_m) const {
+  const double d = costmap_.Distance(cx, cy);
+  const double near = std::max(0.0, 1.0 - d / params_.inflation_m);
+  return length_m * (1.0 + params_.cost_scale * near);
+}
+
+bool AstarDwaNavigator::Plan(const Pose2d& start) {
+  path_len_ = 0;
+  const int n = costmap_.size();
+  const double res = costmap_.resolution_m();
+  int sx = costmap_.CellX(start.x_m), sy = costmap_.CellY(start.y_m);
+  const int gx = costmap_.CellX(goal_.x_m), gy = costmap_.CellY(goal_.y_m);
+  if (!costmap_.InBounds(sx, sy) || !costmap_.InBounds(gx, gy)) return false;
+  if (++generation_ == 0) {
+    std::fill(visit_.begin(), visit_.end(), 0);
+    generation_ = 1;
+  }
+  heap_.clear();
+  const auto push = [&](float f, int32_t idx) {
+    heap_.emplace_back(f, idx);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  };
+  const int32_t start_idx = static_cast<int32_t>(costmap_.Index(sx, sy));
+  const int32_t goal_idx = static_cast<int32_t>(costmap_.Index(gx, gy));
+  g_[start_idx] = 0.0f;
+  parent_[start_idx] = -1;
+  visit_[start_idx] = generation_;
+  push(0.0f, start_idx);
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false;
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [f, idx] = heap_.back();
+    heap_.pop_back();
+    if (idx == goal_idx) {
+      found = true;
+      break;
+    }
+    const int x = idx % n, y = idx / n;
+    const float g_here = g_[idx];
+    const double h_here = TargetOrientationHeuristic(
+        costmap_.CellCentreX(x), costmap_.CellCentreY(y), goal_, params_.tau_b, res);
+    if (f > g_here + static_cast<float>(h_here) + 1e-4f) continue;  // stale entry
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      // The start cell may sit inside the margin (the robot is where it is); others may not.
+      if (!Free(nx, ny)) continue;
+      if (k >= 4 && (!Free(x + kDx[k], y) || !Free(x, y + kDy[k]))) continue;  // no corner cut
+      const int32_t nidx = static_cast<int32_t>(costmap_.Index(nx, ny));
+      const float ng = g_here + static_cast<float>(StepCost(nx, ny, k < 4 ? res : res * M_SQRT2));
+      if (visit_[nidx] == generation_ && ng >= g_[nidx]) continue;
+      visit_[nidx] = generation_;
+      g_[nidx] = ng;
+      parent_[nidx] = idx;
+      const double h = TargetOrientationHeuristic(
+          costmap_.CellCentreX(nx), costmap_.CellCentreY(ny), goal_, params_.tau_b, res);
+      if (heap_.size() + 1 > heap_.capacity()) return false;  // never grow in a task
+      push(ng + static_cast<float>(h), nidx);
+    }
+  }
+  if (!found) return false;
+  // Walk back from the goal, then reverse.
+  for (int32_t idx = goal_idx; idx >= 0 && path_len_ < path_.size(); idx = parent_[idx]) {
+    path_[path_len_++] = {costmap_.CellCentreX(idx % n), costmap_.CellCentreY(idx / n), 0.0};
+    if (idx == start_idx) break;
+  }
+  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
+  path_[path_len_ - 1] = goal_;
+  return true;
+}
+
+bool AstarDwaNavigator::PathBlocked() const {
+  for (size_t k = 0; k + 1 < path_len_; ++k) {
+    if (!Free(costmap_.CellX(path_[k].x_m), costmap_.CellY(path_[k].y_m)) && k > 2) return true;
+  }
+  return false;
+}
+
+NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double omega_now_radps,
+                                   int64_t now_ns) {
+  NavCommand cmd;
+  if (!has_goal_) return cmd;
+  const double dg = std::hypot(goal_.x_m - robot.x_m, goal_.y_m - robot.y_m);
+  const ArrivalParams& arrival = params_.arrival;
+  if (dg < arrival.tau_c_m) aligning_ = true;
+  if (aligning_ && dg > 2.0 * arrival.tau_c_m) aligning_ = false;
+  if (aligning_) {
+    const double err = WrapAngle(goal_.yaw_rad - robot.yaw_rad);
+    if (std::abs(err) < arrival.tau_alpha_rad) {
+      cmd.state = NavState::kArrived;
+      return cmd;
+    }
+    double w =
+        std::clamp(arrival.align_gain * err, -params_.omega_max_radps, params_.omega_max_radps);
+    if (std::abs(w) < arrival.omega_min_radps) w = std::copysign(arrival.omega_min_radps, err);
+    cmd.omega_radps = w;
+    cmd.state = NavState::kAligning;
+    return cmd;
+  }
+  if (!planned_ || now_ns - last_plan_ns_ >= static_cast<int64_t>(params_.replan_s * 1e9) ||
+      PathBlocked()) {
+    planned_ = Plan(robot);
+    last_plan_ns_ = now_ns;
+  }
+  if (!planned_ || path_len_ == 0) {
+    cmd.state = NavState::kBlocked;
+    return cmd;
+  }
+  // The path point nearest the robot, and the local goal lookahead_m further along.
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < path_len_; ++k) {
+    const double d = std::hypot(path_[k].x_m - robot.x_m, path_[k].y_m - robot.y_m);
+    if (d < best) best = d, nearest = k;
+  }
+  size_t local = nearest;
+  double along = 0.0;
+  while (local + 1 < path_len_ && along < params_.lookahead_m) {
+    along += std::hypot(path_[local + 1].x_m - path_[local].x_m,
+                        path_[local + 1].y_m - path_[local].y_m);
+    ++local;
+  }
+  const size_t window_end = std::min(path_len_, local + 1);
+  // The dynamic window.
+  const double dt = params_.control_dt_s;
+  const double v_lo = std::max(0.0, v_now_mps - params_.accel_mps2 * dt);
+  const double v_hi = std::min(params_.v_max_mps, v_now_mps + params_.accel_mps2 * dt);
+  const double w_lo =
+      std::max(-params_.omega_max_radps, omega_now_radps - params_.yaw_accel_radps2 * dt);
+  const double w_hi =
+      std::min(params_.omega_max_radps, omega_now_radps + params_.yaw_accel_radps2 * dt);
+  double best_cost = std::numeric_limits<double>::infinity();
+  const int steps =
+      std::max(1, static_cast<int>(std::lround(params_.sim_time_s / params_.sim_dt_s)));
+  for (int iv = 0; iv < params_.vx_samples; ++iv) {
+    const double v =
+        params_.vx_samples > 1 ? v_lo + (v_hi - v_lo) * iv / (params_.vx_samples - 1) : v_hi;
+    for (int iw = 0; iw < params_.vth_samples; ++iw) {
+      const double w =
+          params_.vth_samples > 1 ? w_lo + (w_hi - w_lo) * iw / (params_.vth_samples - 1) : 0.0;
+      double x = robot.x_m, y = robot.y_m, a = robot.yaw_rad;
+      double occ = 0.0;
+      bool hit = false;
+      for (int s = 0; s < steps; ++s) {
+        x += v * std::cos(a) * params_.sim_dt_s;
+        y += v * std::sin(a) * params_.sim_dt_s;
+        a += w * params_.sim_dt_s;
+        const double d = costmap_.DistanceAt(x, y);
+        if (d < params_.robot_radius_m) {
+          hit = true;
+          break;
+        }
+        occ = std::max(
+            occ, 254.0 * std::max(0.0, 1.0 - (d - params_.robot_radius_m) / params_.inflation_m));
+      }
+      if (hit) continue;
+      double path_dist = std::numeric_limits<double>::infinity();
+      for (size_t k = nearest; k < window_end; ++k) {
+        path_dist = std::min(path_dist, std::hypot(path_[k].x_m - x, path_[k].y_m - y));
+      }
+      const double goal_dist = std::hypot(path_[local].x_m - x, path_[local].y_m - y);
+      const double cost = params_.path_bias * path_dist + params_.goal_bias * goal_dist +
+                          params_.occdist_scale * occ;
+      if (cost < best_cost) {
+        best_cost = cost;
+        cmd.v_mps = v;
+        cmd.omega_radps = w;
+      }
+    }
+  }
+  if (!std::isfinite(best_cost)) {
+    // Every rollout collides: turn in place towards the local goal (move_base's rotate
+    // recovery) and replan next cycle.
+    const double bearing = std::atan2(path_[local].y_m - robot.y_m, path_[local].x_m - robot.x_m);
+    cmd.v_mps = 0.0;
+    cmd.omega_radps =
+        std::copysign(0.5 * params_.omega_max_radps, WrapAngle(bearing - robot.yaw_rad));
+    cmd.state = NavState::kBlocked;
+    planned_ = false;
+    return cmd;
+  }
+  cmd.state = NavState::kDriving;
+  return cmd;
+}
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,96 @@
+// The thesis's baseline (section 2.5, appendix A): a global path by A* on the laser occupancy
+// grid with the target-orientation heuristic, followed by the Dynamic Window Approach.
+//
+// A* (8-connected, no corner cutting): a cell is free when its distance to the nearest occupied
+// cell is at least the robot radius; a step costs its length times 1 + cost_scale * (1 - d /
+// inflation_m) within inflation_m of obstacles. Heuristic, eq. A.1:
+//   h(c) = |c_g - c| + tau_b / |c_g - c| * (1 - [cos alpha_g, sin alpha_g] . u(c_g - c))
+// (|c_g - c| floored at one cell). Replanned every replan_s and when the path becomes blocked.
+//
+// DWA (table 2.2): vx_samples x vth_samples constant (v, omega) pairs in the dynamic window
+// [v -+ a dt] x [omega -+ alpha dt] with v >= 0 (the thesis limits DWA to positive speeds),
+// each rolled out for sim_time; a rollout whose footprint reaches an obstacle is discarded;
+// the rest score
+//   path_bias * (distance of its end to the path) + goal_bias * (distance of its end to the local
+//   goal, the path point lookahead_m ahead) + occdist_scale * (max obstacle cost along it),
+// the smallest wins. Arrival and the final turn to the goal heading are the shared ArrivalParams.
+// Buffers are sized at construction; Step and OnScan do not allocate.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "algorithms/geometry/pose2d.h"
+#include "algorithms/navigation/local_costmap.h"
+#include "algorithms/navigation/nav_types.h"
+
+namespace toponav::algorithms {
+
+struct AstarDwaParams {
+  double v_max_mps = 0.4;
+  double omega_max_radps = 1.0;
+  double accel_mps2 = 0.5;
+  double yaw_accel_radps2 = 3.5;
+  double control_dt_s = 0.04;
+  double robot_radius_m = 0.177;
+  double inflation_m = 0.5;
+  double cost_scale = 3.0;
+  double tau_b = 0.5;  // eq. A.1 bias
+  double replan_s = 0.5;
+  int vx_samples = 10;
+  int vth_samples = 20;
+  double sim_time_s = 3.0;
+  double sim_dt_s = 0.1;
+  double path_bias = 72.0;
+  double goal_bias = 24.0;
+  double occdist_scale = 0.01;
+  double lookahead_m = 1.0;
+  CostmapParams costmap;
+  ArrivalParams arrival;
+};
+
+// Eq. A.1.
+double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, double tau_b,
+                                  double min_dist_m);
+
+class AstarDwaNavigator {
+ public:
+  // The costmap window is centred on `origin` (odom frame), normally the start pose.
+  AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin);
+
+  void SetGoal(const Pose2d& goal);
+  void OnScan(const Pose2d& robot, std::span<const float> xs, std::span<const float> ys,
+              int64_t now_ns);
+  // `v_now`, `omega_now`: the robot's current speeds (for the dynamic window).
+  NavCommand Step(const Pose2d& robot, double v_now_mps, double omega_now_radps, int64_t now_ns);
+
+  // The current global path (odom frame), for pictures and tests.
+  std::span<const Pose2d> path() const { return {path_.data(), path_len_}; }
+  const LocalCostmap& costmap() const { return costmap_; }
+  // Plans from `start` to the goal; false when no path exists.
+  bool Plan(const Pose2d& start);
+
+ private:
+  bool PathBlocked() const;
+  bool Free(int cx, int cy) const;
+  double StepCost(int cx, int cy, double length_m) const;
+
+  AstarDwaParams params_;
+  LocalCostmap costmap_;
+  Pose2d goal_;
+  bool has_goal_ = false;
+  bool aligning_ = false;
+  int64_t last_plan_ns_ = 0;
+  bool planned_ = false;
+  // A* state, one entry per cell.
+  std::vector<float> g_;
+  std::vector<int32_t> parent_;
+  std::vector<uint32_t> visit_;  // generation stamp: g_/parent_ valid when == generation_
+  uint32_t generation_ = 0;
+  std::vector<std::pair<float, int32_t>> heap_;
+  std::vector<Pose2d> path_;
+  size_t path_len_ = 0;
+};
+
+}  // namespace toponav::algorithms

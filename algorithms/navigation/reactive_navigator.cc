@@ -1,0 +1,274 @@
+#include "algorithms/navigation/reactive_navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace toponav::algorithms {
+
+namespace {
+
+double Dist(double ax, double ay, double bx, double by) { return std::hypot(ax - bx, ay - by); }
+
+// (x, y) in the frame of `frame` (both odom).
+void ToFrame(const Pose2d& frame, double x_m, double y_m, double* bx, double* by) {
+  const double c = std::cos(frame.yaw_rad), s = std::sin(frame.yaw_rad);
+  const double dx = x_m - frame.x_m, dy = y_m - frame.y_m;
+  *bx = c * dx + s * dy;
+  *by = -s * dx + c * dy;
+}
+
+}  // namespace
+
+NavCommand PotentialControl(double alpha_rad, double alpha_nu_rad, double dist_to_goal_m,
+                            const ReactiveParams& params) {
+  NavCommand cmd;
+  cmd.state = NavState::kDriving;
+  const double delta = WrapAngle(alpha_nu_rad - alpha_rad);
+  const double slow = std::min(1.0, dist_to_goal_m / params.slow_radius_m);
+  cmd.v_mps = params.v_max_mps * slow * std::max(0.0, std::cos(delta));
+  cmd.omega_radps = std::abs(delta) <= M_PI / 2 ? params.omega_max_radps * std::sin(delta)
+                                                : std::copysign(params.omega_max_radps, delta);
+  return cmd;
+}
+
+ReactiveNavigator::ReactiveNavigator(const ReactiveParams& params)
+    : params_(params),
+      memory_(params.max_disks, params.memory_horizon_s),
+      scan_disks_(params.max_disks) {
+  wave_n_ =
+      std::max(8, static_cast<int>(std::lround(params.escape_window_m / params.escape_cell_m)));
+  const size_t cells = static_cast<size_t>(wave_n_) * wave_n_;
+  wave_blocked_.assign(cells, 0);
+  wave_cost_.assign(cells, 0.0f);
+  wave_heap_.reserve(8 * cells);
+}
+
+void ReactiveNavigator::SetGoal(const Pose2d& goal) {
+  goal_ = goal;
+  has_goal_ = true;
+  aligning_ = false;
+  escaping_ = false;
+  waypoint_ = goal;
+}
+
+void ReactiveNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
+                               std::span<const float> ys, std::span<const size_t> breaks,
+                               int64_t now_ns) {
+  const size_t n = CoverWithDisks(xs, ys, breaks, params_.covering, now_ns, scan_disks_);
+  polar_.Build(xs, ys);
+  has_scan_ = true;
+  scan_pose_ = robot;
+  memory_.Update(robot, {scan_disks_.data(), n}, polar_, now_ns);
+}
+
+bool ReactiveNavigator::Visible(const Pose2d& robot, double px_m, double py_m) const {
+  (void)robot;                   // the scan's own pose is the viewpoint
+  if (!has_scan_) return false;  // an empty scan (open space) sees everything
+  double bx, by;
+  ToFrame(scan_pose_, px_m, py_m, &bx, &by);
+  return polar_.Visible(bx, by, 0.0);  // eq. 2.7: the ray itself; eq. 2.8 checks the body
+}
+
+bool ReactiveNavigator::Accessible(const Pose2d& robot, double px_m, double py_m) const {
+  const double ux = px_m - robot.x_m, uy = py_m - robot.y_m;
+  const double len = std::hypot(ux, uy);
+  const double clearance = params_.potential.robot_radius_m + params_.delta_p_m;
+  const double stand = params_.potential.robot_radius_m + params_.delta_p_m;
+  for (const Disk& o : memory_.disks()) {
+    if (Dist(o.x_m, o.y_m, px_m, py_m) < stand + o.r_m) return false;  // cannot stand at p
+    if (len < 1e-6) continue;
+    const double ox = o.x_m - robot.x_m, oy = o.y_m - robot.y_m;
+    const double t = (ox * ux + oy * uy) / len;
+    if (t <= 0.0 || t >= len) continue;
+    const double perp = std::abs(ox * uy - oy * ux) / len;
+    if (perp - o.r_m < clearance) return false;
+  }
+  return true;
+}
+
+double ReactiveNavigator::VisitedCount(double x_m, double y_m) const {
+  double n = 0.0;
+  for (size_t k = 0; k < visited_count_; ++k) {
+    if (Dist(visited_[k].x_m, visited_[k].y_m, x_m, y_m) < params_.visited_radius_m) n += 1.0;
+  }
+  return n;
+}
+
+void ReactiveNavigator::Remember(const Pose2d& robot, int64_t now_ns) {
+  if (visited_count_ > 0 && now_ns - last_visit_ns_ < 1'000'000'000) return;
+  last_visit_ns_ = now_ns;
+  visited_[visited_head_] = robot;
+  visited_head_ = (visited_head_ + 1) % kVisited;
+  visited_count_ = std::min(kVisited, visited_count_ + 1);
+}
+
+bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
+  const int n = wave_n_;
+  const double cell = params_.escape_cell_m;
+  const double x0 = robot.x_m - 0.5 * n * cell, y0 = robot.y_m - 0.5 * n * cell;
+  const auto cell_of = [&](double x, double y, int* cx, int* cy) {
+    *cx = static_cast<int>(std::floor((x - x0) / cell));
+    *cy = static_cast<int>(std::floor((y - y0) / cell));
+    return *cx >= 0 && *cy >= 0 && *cx < n && *cy < n;
+  };
+  std::fill(wave_blocked_.begin(), wave_blocked_.end(), 0);
+  const double grow = params_.potential.robot_radius_m + params_.potential.margin_m;
+  for (const Disk& o : memory_.disks()) {
+    const double r = o.r_m + grow;
+    int ax, ay, bx, by;
+    cell_of(o.x_m - r, o.y_m - r, &ax, &ay);
+    cell_of(o.x_m + r, o.y_m + r, &bx, &by);
+    for (int cy = std::max(0, ay); cy <= std::min(n - 1, by); ++cy) {
+      for (int cx = std::max(0, ax); cx <= std::min(n - 1, bx); ++cx) {
+        const double px = x0 + (cx + 0.5) * cell, py = y0 + (cy + 0.5) * cell;
+        if (Dist(px, py, o.x_m, o.y_m) < r) wave_blocked_[static_cast<size_t>(cy) * n + cx] = 1;
+      }
+    }
+  }
+  // The goal, or the window's edge point nearest to it when it lies outside.
+  const double half = 0.5 * n * cell - 0.5 * cell;
+  const double gx = std::clamp(goal_.x_m, robot.x_m - half, robot.x_m + half);
+  const double gy = std::clamp(goal_.y_m, robot.y_m - half, robot.y_m + half);
+  int gcx, gcy, rcx, rcy;
+  if (!cell_of(gx, gy, &gcx, &gcy) || !cell_of(robot.x_m, robot.y_m, &rcx, &rcy)) return false;
+  // Dijkstra from the goal over free cells (8-connected).
+  std::fill(wave_cost_.begin(), wave_cost_.end(), std::numeric_limits<float>::infinity());
+  wave_heap_.clear();
+  const int32_t goal_idx = gcy * n + gcx;
+  wave_cost_[goal_idx] = 0.0f;
+  wave_heap_.emplace_back(0.0f, goal_idx);
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  static constexpr float kLen[8] = {1, 1, 1, 1, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
+  while (!wave_heap_.empty()) {
+    std::pop_heap(wave_heap_.begin(), wave_heap_.end(), std::greater<>());
+    const auto [c, idx] = wave_heap_.back();
+    wave_heap_.pop_back();
+    if (c > wave_cost_[idx]) continue;
+    const int x = idx % n, y = idx / n;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= n || ny >= n) continue;
+      const int32_t nidx = ny * n + nx;
+      if (wave_blocked_[nidx] && nidx != rcy * n + rcx) continue;
+      const float nc = c + kLen[k];
+      if (nc >= wave_cost_[nidx]) continue;
+      if (wave_heap_.size() == wave_heap_.capacity()) return false;
+      wave_cost_[nidx] = nc;
+      wave_heap_.emplace_back(nc, nidx);
+      std::push_heap(wave_heap_.begin(), wave_heap_.end(), std::greater<>());
+    }
+  }
+  int32_t at = rcy * n + rcx;
+  if (!std::isfinite(wave_cost_[at])) return false;
+  // Descend the wavefront; keep the furthest point that is visible and accessible.
+  bool found = false;
+  for (int guard = 0; guard < 4 * n && wave_cost_[at] > 0.0f; ++guard) {
+    const int x = at % n, y = at / n;
+    int32_t next = at;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= n || ny >= n) continue;
+      if (wave_cost_[ny * n + nx] < wave_cost_[next]) next = ny * n + nx;
+    }
+    if (next == at) break;
+    const double px = x0 + (next % n + 0.5) * cell, py = y0 + (next / n + 0.5) * cell;
+    if (!(Visible(robot, px, py) && Accessible(robot, px, py))) {
+      if (found) break;
+    } else if (Dist(px, py, robot.x_m, robot.y_m) > 0.15) {
+      waypoint_ = {px, py, std::atan2(py - robot.y_m, px - robot.x_m)};
+      found = true;
+    }
+    at = next;
+  }
+  return found;
+}
+
+void ReactiveNavigator::UpdateWaypoint(const Pose2d& robot) {
+  waypoint_is_goal_ = false;
+  if (escaping_) {
+    // Keep the escape waypoint until it is reached or the goal comes into reach.
+    if (Dist(robot.x_m, robot.y_m, waypoint_.x_m, waypoint_.y_m) > 0.25 &&
+        !(Visible(robot, goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m))) {
+      return;
+    }
+    escaping_ = false;
+  }
+  if (Visible(robot, goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m)) {
+    waypoint_ = goal_;
+    waypoint_is_goal_ = true;
+    return;
+  }
+  // Imagine the motion towards g over the known disks.
+  const std::span<const Disk> disks = memory_.disks();
+  Pose2d pose = robot;
+  Pose2d last_ok = robot;
+  bool boundary_found = false;
+  const double d0 = Dist(robot.x_m, robot.y_m, goal_.x_m, goal_.y_m);
+  double best_d = d0;
+  for (int i = 0; i < params_.imagine_steps; ++i) {
+    const double dg = Dist(pose.x_m, pose.y_m, goal_.x_m, goal_.y_m);
+    if (dg < params_.arrival.tau_c_m) break;
+    const GradientResult g =
+        NegativeGradientBearing(pose.x_m, pose.y_m, goal_, disks, params_.potential);
+    const NavCommand cmd = PotentialControl(pose.yaw_rad, g.bearing_rad, dg, params_);
+    const double dt = params_.imagine_dt_s;
+    pose.x_m += cmd.v_mps * std::cos(pose.yaw_rad) * dt;
+    pose.y_m += cmd.v_mps * std::sin(pose.yaw_rad) * dt;
+    pose.yaw_rad = WrapAngle(pose.yaw_rad + cmd.omega_radps * dt);
+    best_d = std::min(best_d, Dist(pose.x_m, pose.y_m, goal_.x_m, goal_.y_m));
+    if (!boundary_found) {
+      if (Visible(robot, pose.x_m, pose.y_m) && Accessible(robot, pose.x_m, pose.y_m)) {
+        last_ok = pose;
+      } else {
+        boundary_found = true;
+      }
+    }
+  }
+  const bool stalled = best_d > d0 - 0.2 ||
+                       Dist(robot.x_m, robot.y_m, last_ok.x_m, last_ok.y_m) < 0.2 ||
+                       VisitedCount(robot.x_m, robot.y_m) >= params_.stall_visits;
+  if (stalled && WavefrontWaypoint(robot)) {
+    escaping_ = true;
+    return;
+  }
+  waypoint_ = last_ok;
+}
+
+NavCommand ReactiveNavigator::Step(const Pose2d& robot, int64_t now_ns) {
+  NavCommand cmd;
+  if (!has_goal_) return cmd;
+  Remember(robot, now_ns);
+  const double dg = Dist(robot.x_m, robot.y_m, goal_.x_m, goal_.y_m);
+  const ArrivalParams& arrival = params_.arrival;
+  if (dg < arrival.tau_c_m) aligning_ = true;
+  if (aligning_ && dg > 2.0 * arrival.tau_c_m) aligning_ = false;
+  if (aligning_) {
+    const double err = WrapAngle(goal_.yaw_rad - robot.yaw_rad);
+    if (std::abs(err) < arrival.tau_alpha_rad) {
+      cmd.state = NavState::kArrived;
+      return cmd;
+    }
+    double w =
+        std::clamp(arrival.align_gain * err, -params_.omega_max_radps, params_.omega_max_radps);
+    if (std::abs(w) < arrival.omega_min_radps) w = std::copysign(arrival.omega_min_radps, err);
+    cmd.omega_radps = w;
+    cmd.state = NavState::kAligning;
+    return cmd;
+  }
+  UpdateWaypoint(robot);
+  const GradientResult g =
+      NegativeGradientBearing(robot.x_m, robot.y_m, waypoint_, memory_.disks(), params_.potential);
+  cmd = PotentialControl(robot.yaw_rad, g.bearing_rad, dg, params_);
+  if (!waypoint_is_goal_) {
+    // Towards an intermediate waypoint the speed follows the distance to it, not to g.
+    const double dw = Dist(robot.x_m, robot.y_m, waypoint_.x_m, waypoint_.y_m);
+    cmd = PotentialControl(robot.yaw_rad, g.bearing_rad, std::max(dw, params_.slow_radius_m),
+                           params_);
+  }
+  if (g.blocked) cmd.state = NavState::kBlocked;
+  return cmd;
+}
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Runs `toponav bench nav` over a folder of scenarios (default: config/scenarios/nav) and prints
+# tables like thesis tables 2.1 and 2.3: time, normalized path length and arrival heading error
+# for the reactive navigator and A* + DWA, per scenario and averaged. With --barn DIR it runs
+# every BARN world in DIR instead and prints the challenge's success, collisions, time and score.
+#   scripts/bench_nav.sh [SCENARIO_DIR] [--barn WORLD_DIR] [--json OUT.json]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=build/toponav
+[[ -x $BIN ]] || bash scripts/build.sh >/dev/null
+DIR=config/scenarios/nav
+BARN=""
+OUT=""
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --barn) BARN=$2; shift 2 ;;
+    --json) OUT=$2; shift 2 ;;
+    *) DIR=$1; shift ;;
+  esac
+done
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+if [[ -n $BARN ]]; then
+  files=("$BARN"/world_*.world)
+  i=0
+  for f in "${files[@]}"; do
+    i=$((i + 1))
+    printf '\r[%d/%d] %s' "$i" "${#files[@]}" "$(basename "$f")" >&2
+    "$BIN" bench nav --world "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .world).json"
+  done
+else
+  files=("$DIR"/*.yaml)
+  i=0
+  for f in "${files[@]}"; do
+    i=$((i + 1))
+    printf '\r[%d/%d] %s' "$i" "${#files[@]}" "$(basename "$f")" >&2
+    "$BIN" bench nav --scenario "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .yaml).json"
+  done
+fi
+echo >&2
+python3 - "$TMP" "${OUT}" <<'PY'
+import glob, json, os, sys
+tmp, out = sys.argv[1], sys.argv[2]
+docs = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(tmp, "*.json")))]
+if out:
+    json.dump(docs, open(out, "w"), indent=1)
+def run(d, name):
+    return next(r for r in d["runs"] if r["planner"] == name)
+barn = any("barn" in r for d in docs for r in d["runs"])
+if barn:
+    print("| planner | worlds | success | collisions | mean time (s) | mean score |")
+    print("|---|---|---|---|---|---|")
+    for name in ("reactive", "astar-dwa"):
+        rs = [run(d, name) for d in docs]
+        ok = [r for r in rs if r["barn"]["success"]]
+        t = sum(r["barn"]["kobuki_time_s"] for r in ok) / max(1, len(ok))
+        print("| %s | %d | %.3f | %.3f | %.1f | %.4f |" % (
+            name, len(rs), len(ok) / len(rs), sum(r["collisions"] > 0 for r in rs) / len(rs), t,
+            sum(r["barn"]["score"] for r in rs) / len(rs)))
+    sys.exit(0)
+print("| scenario | time (s) reactive | A*+DWA | norm. path reactive | A*+DWA | heading err (rad) reactive | A*+DWA | goals reactive | A*+DWA | collisions |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+tot = {"n": 0}
+for d in docs:
+    name = os.path.basename(d["scenario"]).replace(".yaml", "")
+    a, b = run(d, "reactive"), run(d, "astar-dwa")
+    print("| %s | %.1f | %.1f | %.2f | %.2f | %.3f | %.3f | %d/%d | %d/%d | %d / %d |" % (
+        name, a["time_s"], b["time_s"], a["normalized_path_length"], b["normalized_path_length"],
+        a["heading_error_rad_mean"], b["heading_error_rad_mean"], a["goals_arrived"],
+        a["goals_total"], b["goals_arrived"], b["goals_total"], a["collisions"], b["collisions"]))
+    for k, r in (("a", a), ("b", b)):
+        for m in ("time_s", "normalized_path_length", "heading_error_rad_mean"):
+            tot[k + m] = tot.get(k + m, 0.0) + r[m]
+    tot["n"] += 1
+n = max(1, tot["n"])
+print("| **mean** | %.1f | %.1f | %.2f | %.2f | %.3f | %.3f | | | |" % (
+    tot.get("atime_s", 0) / n, tot.get("btime_s", 0) / n, tot.get("anormalized_path_length", 0) / n,
+    tot.get("bnormalized_path_length", 0) / n, tot.get("aheading_error_rad_mean", 0) / n,
+    tot.get("bheading_error_rad_mean", 0) / n))
+p99 = [run(d, "reactive")["controller_us_p99"] for d in docs]
+print("\nreactive controller p99 per scenario (us): " + ", ".join("%.0f" % v for v in p99))
+PY

@@ -1,0 +1,134 @@
+#include "tasks/nav/nav_task.h"
+
+#include <cmath>
+
+namespace toponav::tasks {
+
+using algorithms::NavCommand;
+using algorithms::NavState;
+using algorithms::Pose2d;
+
+const char* GoalOutcomeName(GoalOutcome o) {
+  switch (o) {
+    case GoalOutcome::kPending:
+      return "pending";
+    case GoalOutcome::kArrived:
+      return "arrived";
+    case GoalOutcome::kNoProgress:
+      return "no progress";
+    case GoalOutcome::kBlocked:
+      return "blocked";
+  }
+  return "?";
+}
+
+NavTask::NavTask(const NavTaskParams& params) : params_(params), results_(params.goals.size()) {
+  if (params_.controller == NavController::kReactive) {
+    reactive_ = std::make_unique<algorithms::ReactiveNavigator>(params_.reactive);
+  } else {
+    astar_ = std::make_unique<algorithms::AstarDwaNavigator>(params_.astar_dwa, Pose2d{});
+  }
+  status_.goals_total = static_cast<uint32_t>(params_.goals.size());
+}
+
+exec::Status NavTask::Wire(exec::ChannelBus& bus) {
+  odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
+  scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
+  cmd_out_ = bus.Provide<VelocityMsg>(kChannelCmdVel);
+  status_out_ = bus.Provide<NavStatusMsg>(kChannelNav);
+  return exec::Status::Ok();
+}
+
+void NavTask::StartGoal(size_t index, exec::Duration now) {
+  status_.goal_index = static_cast<uint32_t>(index);
+  if (index >= params_.goals.size()) {
+    status_.done = true;
+    return;
+  }
+  const Pose2d& g = params_.goals[index];
+  if (reactive_) reactive_->SetGoal(g);
+  if (astar_) astar_->SetGoal(g);
+  best_dist_m_ = 1e300;
+  progress_at_ = now;
+  blocked_since_ = exec::Duration(-1);
+}
+
+void NavTask::EndGoal(GoalOutcome outcome, exec::Duration now) {
+  GoalResult& r = results_[status_.goal_index];
+  r.outcome = outcome;
+  r.end_s = exec::ToSeconds(now);
+  if (outcome == GoalOutcome::kArrived) {
+    ++status_.arrived;
+  } else {
+    ++status_.failed;
+  }
+  StartGoal(status_.goal_index + 1, now);
+}
+
+exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
+  if (!odom_in_.has_value() || !scan_in_.has_value()) {
+    cmd_out_.Publish(VelocityMsg{}, ctx.now);
+    status_out_.Publish(status_, ctx.now);
+    return exec::StepStatus::kNoInput;
+  }
+  const OdometryMsg& odom = odom_in_.value();
+  const Pose2d robot{odom.x_m, odom.y_m, odom.yaw_rad};
+  const int64_t now_ns = ctx.now.count();
+  if (scan_in_.seq() != last_scan_seq_) {
+    last_scan_seq_ = scan_in_.seq();
+    const ScanMsg& scan = scan_in_.value();
+    const std::span<const float> xs(scan.x_m.data(), scan.count);
+    const std::span<const float> ys(scan.y_m.data(), scan.count);
+    const size_t breaks[1] = {scan.front_count};
+    if (reactive_) reactive_->OnScan(robot, xs, ys, breaks, now_ns);
+    if (astar_) astar_->OnScan(robot, xs, ys, now_ns);
+  }
+  if (!started_) {
+    started_ = true;
+    StartGoal(0, ctx.now);
+  }
+  VelocityMsg cmd;
+  if (!status_.done) {
+    const NavCommand c = reactive_ ? reactive_->Step(robot, now_ns)
+                                   : astar_->Step(robot, odom.v_mps, odom.omega_radps, now_ns);
+    cmd.v_mps = c.v_mps;
+    cmd.omega_radps = c.omega_radps;
+    status_.state = static_cast<uint8_t>(c.state);
+    const Pose2d& g = params_.goals[status_.goal_index];
+    const double dist = std::hypot(g.x_m - robot.x_m, g.y_m - robot.y_m);
+    if (dist < best_dist_m_ - params_.progress_m || c.state == NavState::kAligning) {
+      best_dist_m_ = std::min(best_dist_m_, dist);
+      progress_at_ = ctx.now;
+    }
+    if (c.state == NavState::kBlocked) {
+      if (blocked_since_.count() < 0) blocked_since_ = ctx.now;
+    } else {
+      blocked_since_ = exec::Duration(-1);
+    }
+    if (c.state == NavState::kArrived) {
+      cmd = VelocityMsg{};
+      EndGoal(GoalOutcome::kArrived, ctx.now);
+    } else if (exec::ToSeconds(ctx.now - progress_at_) > params_.progress_timeout_s) {
+      cmd = VelocityMsg{};
+      EndGoal(GoalOutcome::kNoProgress, ctx.now);
+    } else if (blocked_since_.count() >= 0 &&
+               exec::ToSeconds(ctx.now - blocked_since_) > params_.blocked_timeout_s) {
+      cmd = VelocityMsg{};
+      EndGoal(GoalOutcome::kBlocked, ctx.now);
+    }
+  }
+  if (status_.done) status_.state = static_cast<uint8_t>(NavState::kIdle);
+  if (reactive_) {
+    status_.waypoint_x_m = reactive_->waypoint().x_m;
+    status_.waypoint_y_m = reactive_->waypoint().y_m;
+    status_.waypoint_yaw_rad = reactive_->waypoint().yaw_rad;
+    status_.obstacles = static_cast<uint32_t>(reactive_->obstacles().size());
+  } else {
+    status_.obstacles = static_cast<uint32_t>(astar_->path().size());
+  }
+  cmd_out_.Publish(cmd, ctx.now);
+  status_out_.Publish(status_, ctx.now);
+  return exec::StepStatus::kOk;
+}
+
+}  // namespace toponav::tasks

@@ -1,0 +1,108 @@
+// nav: goes through the goal sequence with the configured controller, the thesis's reactive
+// navigator (chapter 2) or the A* + DWA baseline (section 2.5), and publishes the velocity
+// command and the navigation status.
+//
+//   rate      25 Hz (40 ms), normal
+//   inputs    odom (OdometryMsg), scan (ScanMsg)
+//   outputs   cmd_vel (VelocityMsg), nav (NavStatusMsg)
+//   goals     odom frame, in order; each ends arrived or failed. A goal fails when the distance
+//             to it has not shrunk by progress_m for progress_timeout_s (alignment counts as
+//             progress), or when the controller reports no way forward for blocked_timeout_s;
+//             the reason is kept and the next goal is taken. After the last goal: zero velocity.
+//   missing   no odometry or no scan yet: zero velocity, state idle.
+// The controllers are built at construction; Step does not allocate.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "algorithms/geometry/pose2d.h"
+#include "algorithms/navigation/astar_dwa_navigator.h"
+#include "algorithms/navigation/reactive_navigator.h"
+#include "exec/task.h"
+#include "tasks/messages.h"
+
+namespace toponav::tasks {
+
+enum class NavController : uint8_t { kReactive = 0, kAstarDwa = 1 };
+
+// nav -> telemetry, benchmarks: where the goal sequence stands.
+struct NavStatusMsg {
+  uint32_t goal_index = 0;  // the goal being driven to (== goals total when done)
+  uint32_t goals_total = 0;
+  uint32_t arrived = 0;
+  uint32_t failed = 0;
+  uint8_t state = 0;  // algorithms::NavState
+  bool done = false;
+  double waypoint_x_m = 0.0;  // odom frame
+  double waypoint_y_m = 0.0;
+  double waypoint_yaw_rad = 0.0;
+  uint32_t obstacles = 0;  // disks (reactive) or path cells (A* + DWA)
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(goal_index);
+    h.Add(goals_total);
+    h.Add(arrived);
+    h.Add(failed);
+    h.Add(state);
+    h.Add(done);
+    h.Add(waypoint_x_m);
+    h.Add(waypoint_y_m);
+    h.Add(waypoint_yaw_rad);
+    h.Add(obstacles);
+  }
+};
+inline constexpr const char* kChannelNav = "nav";
+
+struct NavTaskParams {
+  NavController controller = NavController::kReactive;
+  algorithms::ReactiveParams reactive;
+  algorithms::AstarDwaParams astar_dwa;
+  std::vector<algorithms::Pose2d> goals;  // odom frame
+  double progress_m = 0.1;
+  double progress_timeout_s = 20.0;
+  double blocked_timeout_s = 10.0;
+};
+
+enum class GoalOutcome : uint8_t { kPending, kArrived, kNoProgress, kBlocked };
+const char* GoalOutcomeName(GoalOutcome o);
+
+struct GoalResult {
+  GoalOutcome outcome = GoalOutcome::kPending;
+  double end_s = 0.0;  // run time when it ended
+};
+
+class NavTask final : public exec::Task {
+ public:
+  explicit NavTask(const NavTaskParams& params);
+  exec::Status Wire(exec::ChannelBus& bus) override;
+  exec::StepStatus Step(const exec::StepContext& ctx) override;
+
+  const std::vector<GoalResult>& results() const { return results_; }
+  size_t arrived() const { return status_.arrived; }
+  size_t failed() const { return status_.failed; }
+  const algorithms::ReactiveNavigator* reactive() const { return reactive_.get(); }
+  const algorithms::AstarDwaNavigator* astar_dwa() const { return astar_.get(); }
+
+ private:
+  void StartGoal(size_t index, exec::Duration now);
+  void EndGoal(GoalOutcome outcome, exec::Duration now);
+
+  NavTaskParams params_;
+  std::unique_ptr<algorithms::ReactiveNavigator> reactive_;
+  std::unique_ptr<algorithms::AstarDwaNavigator> astar_;
+  std::vector<GoalResult> results_;
+  exec::Reader<OdometryMsg> odom_in_;
+  exec::Reader<ScanMsg> scan_in_;
+  exec::Writer<VelocityMsg> cmd_out_;
+  exec::Writer<NavStatusMsg> status_out_;
+  NavStatusMsg status_;
+  uint64_t last_scan_seq_ = 0;
+  bool started_ = false;
+  double best_dist_m_ = 0.0;
+  exec::Duration progress_at_{0};
+  exec::Duration blocked_since_{-1};
+};
+
+}  // namespace toponav::tasks
