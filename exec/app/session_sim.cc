@@ -335,6 +335,38 @@ SessionResult RunSim(const SimArgs& args) {
   picture.laser_points = &telemetry.laser_points();
   picture.goals = scenario.goals;
   picture.has_truth = true;
+  for (const hal::sim::SimObstacle& o : scenario.obstacles) {
+    if (o.appear_s > static_cast<double>(result.frames) * frame_ms * 1e-3) continue;
+    if (o.circle) {
+      picture.appeared.push_back({o.x_m, o.y_m, o.r_m});
+    } else if (!o.polygon.empty()) {
+      double cx = 0.0, cy = 0.0, r = 0.0;
+      for (const auto& v : o.polygon) cx += v.x_m, cy += v.y_m;
+      cx /= static_cast<double>(o.polygon.size());
+      cy /= static_cast<double>(o.polygon.size());
+      for (const auto& v : o.polygon) r = std::max(r, std::hypot(v.x_m - cx, v.y_m - cy));
+      picture.appeared.push_back({cx, cy, r});
+    }
+  }
+  if (const tasks::NavTask* nav = stack.nav(); nav != nullptr) {
+    // Odom frame -> world through the start pose.
+    const double c = std::cos(scenario.start.yaw_rad), sn = std::sin(scenario.start.yaw_rad);
+    const auto world_of = [&](double x, double y) {
+      return std::pair{scenario.start.x_m + c * x - sn * y, scenario.start.y_m + sn * x + c * y};
+    };
+    if (nav->reactive() != nullptr) {
+      for (const algorithms::Disk& d : nav->reactive()->obstacles()) {
+        const auto [x, y] = world_of(d.x_m, d.y_m);
+        picture.disks.push_back({x, y, d.r_m});
+      }
+    }
+    if (nav->astar_dwa() != nullptr) {
+      for (const algorithms::Pose2d& q : nav->astar_dwa()->path()) {
+        const auto [x, y] = world_of(q.x_m, q.y_m);
+        picture.path.push_back({x, y, 0.0});
+      }
+    }
+  }
   std::string error;
   if (!WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
   if (auto pano = executive.bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);

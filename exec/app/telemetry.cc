@@ -144,6 +144,16 @@ bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* e
     if (!t.empty())
       cv::circle(img, px(t.front().odom_x_m, t.front().odom_y_m), 6, cv::Scalar(0, 0, 0), 2);
   }
+  const auto ring = [&](const std::array<double, 3>& c, const cv::Scalar& colour, int width) {
+    cv::circle(img, px(c[0], c[1]), std::max(1, static_cast<int>(c[2] * ppm)), colour, width,
+               cv::LINE_AA);
+  };
+  for (const auto& d : in.disks) ring(d, cv::Scalar(200, 60, 160), 1);
+  for (const auto& o : in.appeared) ring(o, cv::Scalar(30, 30, 220), 2);
+  for (size_t i = 1; i < in.path.size(); ++i) {
+    cv::line(img, px(in.path[i - 1].x_m, in.path[i - 1].y_m), px(in.path[i].x_m, in.path[i].y_m),
+             cv::Scalar(160, 160, 0), 1, cv::LINE_AA);
+  }
   for (size_t i = 0; i < in.goals.size(); ++i) {
     const auto& g = in.goals[i];
     const cv::Point a = px(g.x_m, g.y_m);
@@ -156,7 +166,7 @@ bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* e
               1, cv::LINE_AA);
   cv::putText(img,
               "walls dark, laser red, truth green, odometry blue (dark red: safety hold), goals "
-              "orange, grid 1 m",
+              "orange, appeared obstacles red rings, disks purple, A* path teal, grid 1 m",
               cv::Point(10, h - 10), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1,
               cv::LINE_AA);
   try {

@@ -3,6 +3,7 @@
 // points in the world frame for the run picture.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -61,6 +62,11 @@ struct PictureInput {
   const std::vector<std::pair<float, float>>* laser_points = nullptr;
   std::vector<algorithms::Pose2d> goals;
   bool has_truth = false;
+  // Navigation extras (world frame): the obstacles that appeared during the run (x, y, r; a
+  // polygon's bounding circle), the controller's covering disks at the end, the A* path.
+  std::vector<std::array<double, 3>> appeared;
+  std::vector<std::array<double, 3>> disks;
+  std::vector<algorithms::Pose2d> path;
 };
 
 // Draws the world (walls dark), laser points (red), ground truth (green), odometry (blue, dark
