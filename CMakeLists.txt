@@ -16,6 +16,8 @@ endif()
 
 # Dependencies: Debian packages only (scripts/setup.sh installs them).
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -24,6 +26,9 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(PkgConfig REQUIRED)
+# PCL is the scan-matching peer of `toponav bench scan-match` (its ICP). Through pkg-config:
+# Debian's PCLConfig.cmake drags in VTK, whose CMake files fail without MPI's.
+pkg_check_modules(PCL_REGISTRATION REQUIRED IMPORTED_TARGET pcl_registration)
 pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
 include(cmake/Rosbag.cmake)
 

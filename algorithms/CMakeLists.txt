@@ -1,6 +1,10 @@
 # Pure algorithms: no I/O, no clock, no executive.
 toponav_library(toponav_algorithms algorithms
   geometry/occupancy_grid.cc
+  localization/ceres_refine.cc
+  localization/point_hash.cc
+  localization/pose_ekf.cc
+  localization/scan_matcher.cc
   navigation/astar_dwa_navigator.cc
   navigation/covering_disks.cc
   navigation/local_costmap.cc
@@ -16,4 +20,4 @@ toponav_library(toponav_algorithms algorithms
   topomap/shortest_path.cc
   topomap/slink_hierarchy.cc
 )
-target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen)
+target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen Ceres::ceres)

@@ -19,7 +19,7 @@ toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/
              hal/camera_test.cc)
 toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
              algorithms/place_overlay_test.cc algorithms/slink_hierarchy_test.cc
-             algorithms/navigation_test.cc)
+             algorithms/navigation_test.cc algorithms/localization_test.cc)
 toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
 toponav_test(app_test app/config_test.cc app/record_replay_test.cc app/nav_session_test.cc)
 
@@ -118,3 +118,22 @@ set_tests_properties(hier.gen_graph_route_json hier.bad_graph_line_exits_2 hier.
 add_test(NAME hier.bench_writes_pictures
          COMMAND sh -c "mkdir -p hier_png && ${TOPONAV_BIN} bench hier --generate 3000 --random 20 --png hier_png --json | grep -q '\"levels\":\\[' && test -s hier_png/dendrogram.png && test -s hier_png/levels.png")
 set_tests_properties(hier.bench_writes_pictures PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Localization on real data: the EKF on the shared bag ends within robot_localization's
+# tolerance of its end position; the laser pose correction recovers most Intel pairs and beats
+# PCL's ICP there; the BreezySLAM URG-04LX log loads and matches; bad logs exit 2.
+add_test(NAME loc.ekf_bag_matches_robot_localization
+         COMMAND sh -c "${TOPONAV_BIN} bench ekf --bag ${TOPONAV_SHARED_DIR}/data/ekf_odom_imu_bags/robot_localization_test2_jackal.bag --expect 1.0206 3.4292 --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d[\"distance_to_expected_m\"] < 0.1383 and d[\"steps\"] > 1000 else 1)'")
+add_test(NAME loc.scan_match_intel_pairs
+         COMMAND sh -c "${TOPONAV_BIN} bench scan-match --carmen ${TOPONAV_SHARED_DIR}/data/carmen_corrected_logs/intel-corrected.log.gz --max-pairs 60 --seed 3 --json 2>/dev/null | python3 -c 'import json,sys; m={x[\"name\"]: x for x in json.load(sys.stdin)[\"methods\"]}; ok=m[\"disk-irls\"][\"success_rate\"] >= 0.9 and m[\"disk-ceres\"][\"success_rate\"] >= 0.9 and m[\"disk-irls\"][\"trans_error_m_mean\"] < m[\"pcl-icp\"][\"trans_error_m_mean\"]; sys.exit(0 if ok else 1)'")
+add_test(NAME loc.scan_match_breezyslam_runs
+         COMMAND sh -c "${TOPONAV_BIN} bench scan-match --breezyslam ${TOPONAV_SHARED_DIR}/data/breezyslam_urg04lx/exp1.dat --max-pairs 20 --json 2>/dev/null | grep -q '\"name\":\"pcl-icp\"'")
+add_test(NAME loc.scan_match_bad_log_exits_2
+         COMMAND sh -c "printf 'FLASER 3 1.0 2.0\\n' > bad.log; ${TOPONAV_BIN} bench scan-match --carmen bad.log --json 2>err_sm.txt; rc=$?; grep -q 'bad.log:1' err_sm.txt && test $rc -eq 2")
+# Navigation: the V-shaped trap of thesis figure 2.6(c), every goal, no collision, both planners
+# in the same run.
+add_test(NAME nav.bench_v_trap_reactive_succeeds
+         COMMAND sh -c "${TOPONAV_BIN} bench nav --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/nav/place1_dense3.yaml --out nav_v --json | python3 -c 'import json,sys; r={x[\"planner\"]: x for x in json.load(sys.stdin)[\"runs\"]}; sys.exit(0 if r[\"reactive\"][\"success\"] and r[\"reactive\"][\"collisions\"] == 0 and \"astar-dwa\" in r else 1)'")
+set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel_pairs
+  loc.scan_match_breezyslam_runs loc.scan_match_bad_log_exits_2 nav.bench_v_trap_reactive_succeeds
+  PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

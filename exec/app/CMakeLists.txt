@@ -1,8 +1,10 @@
 # The composition root: everything above the layers, and the one binary build/toponav.
 toponav_library(toponav_app app
+  bench_ekf.cc
   bench_exec.cc
   bench_hal.cc
   bench_nav.cc
+  bench_scan_match.cc
   config.cc
   config_reader.cc
   decode.cc
@@ -10,6 +12,8 @@ toponav_library(toponav_app app
   graph_io.cc
   hier_cli.cc
   hier_png.cc
+  laser_logs.cc
+  pcl_icp.cc
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc
@@ -20,9 +24,12 @@ toponav_library(toponav_app app
   telemetry.cc
 )
 set_source_files_properties(ros_messages.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).
+set_source_files_properties(pcl_icp.cc PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
 target_link_libraries(toponav_app PUBLIC
   toponav_tasks toponav_hal toponav_algorithms toponav_exec
-  yaml-cpp CLI11::CLI11 spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs)
+  yaml-cpp CLI11::CLI11 spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs
+  PkgConfig::PCL_REGISTRATION ZLIB::ZLIB)
 
 add_executable(toponav main.cc)
 target_include_directories(toponav PRIVATE ${TOPONAV_VIEW_app})

@@ -6,9 +6,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "exec/app/bench_ekf.h"
 #include "exec/app/bench_exec.h"
 #include "exec/app/bench_hal.h"
 #include "exec/app/bench_nav.h"
+#include "exec/app/bench_scan_match.h"
 #include "exec/app/config.h"
 #include "exec/app/decode.h"
 #include "exec/app/emulate.h"
@@ -115,6 +117,23 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"reactive", "astar-dwa", "both"}));
   bench_nav->add_option("--config", nav_config, "config YAML (default: built-in defaults)");
   bench_nav->add_option("--out", nav_args.out_dir, "folder for each planner's run");
+  toponav::app::BenchEkfArgs ekf_args;
+  auto* bench_ekf = bench->add_subcommand("ekf", "the pose EKF on a ROS 1 bag (odometry + IMU)");
+  bench_ekf->add_flag("--json", json, "print one JSON document");
+  bench_ekf->add_option("--bag", ekf_args.bag, "ROS 1 bag")->required();
+  bench_ekf->add_option("--expect", ekf_args.expect, "reference end position X Y")->expected(2);
+  toponav::app::BenchScanMatchArgs sm;
+  auto* bench_sm = bench->add_subcommand("scan-match", "laser pose correction vs PCL ICP on logs");
+  bench_sm->add_flag("--json", json, "print one JSON document");
+  bench_sm->add_option("--carmen", sm.carmen, "CARMEN log (.log or .log.gz)");
+  bench_sm->add_option("--breezyslam", sm.breezyslam, "BreezySLAM exp.dat");
+  bench_sm->add_option("--gap", sm.gap, "scans between the two of a pair (default 1)");
+  bench_sm->add_option("--perturb-m", sm.perturb_m, "translation perturbation of the guess (m)");
+  bench_sm->add_option("--perturb-rad", sm.perturb_rad, "heading perturbation of the guess (rad)");
+  bench_sm->add_option("--seed", sm.seed, "seed of the perturbations");
+  bench_sm->add_option("--max-pairs", sm.max_pairs, "at most this many pairs (0: all)");
+  bench_sm->add_option("--relations", sm.relations, "relation file (Kuemmerle et al. 2009)");
+  bench_sm->add_option("--stamps", sm.stamps, "JSON with the scans' absolute stamps");
   toponav::app::BenchHalArgs bench_hal_args;
   auto* bench_hal = bench->add_subcommand("hal", "device decoders and simulation speed");
   bench_hal->add_flag("--json", json, "print one JSON document");
@@ -197,6 +216,24 @@ int main(int argc, char** argv) {
   if (gen->parsed()) return toponav::app::GenGraphCommand(gen_nodes, gen_seed, gen_out);
   if (route->parsed()) {
     return toponav::app::RouteCommand(r_gr, r_co, r_places, r_from, r_to, r_method, r_json);
+  }
+  if (bench_ekf->parsed()) {
+    nlohmann::json result;
+    const int code = toponav::app::BenchEkf(ekf_args, &result);
+    if (code != 0) return code;
+    std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+    return 0;
+  }
+  if (bench_sm->parsed()) {
+    if (sm.carmen.empty() == sm.breezyslam.empty()) {
+      spdlog::error("bench scan-match: give one of --carmen or --breezyslam");
+      return 2;
+    }
+    nlohmann::json result;
+    const int code = toponav::app::BenchScanMatch(sm, &result);
+    if (code != 0) return code;
+    std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+    return 0;
   }
   if (bench_nav->parsed()) {
     if (!LoadOrDefault(nav_config, &nav_args.config)) return 2;

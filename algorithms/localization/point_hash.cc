@@ -1,0 +1,79 @@
+#include "algorithms/localization/point_hash.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace toponav::algorithms {
+
+PointHash::PointHash(size_t max_points, int max_cells_per_side)
+    : max_points_(max_points),
+      max_side_(max_cells_per_side),
+      xs_(max_points),
+      ys_(max_points),
+      start_(static_cast<size_t>(max_cells_per_side) * max_cells_per_side + 1),
+      order_(max_points),
+      cell_of_(max_points),
+      cursor_(static_cast<size_t>(max_cells_per_side) * max_cells_per_side) {}
+
+void PointHash::Build(std::span<const double> xs, std::span<const double> ys, double cell_m) {
+  n_ = std::min({xs.size(), ys.size(), max_points_});
+  if (n_ == 0) {
+    side_x_ = side_y_ = 0;
+    return;
+  }
+  double min_x = xs[0], max_x = xs[0], min_y = ys[0], max_y = ys[0];
+  for (size_t i = 0; i < n_; ++i) {
+    xs_[i] = xs[i];
+    ys_[i] = ys[i];
+    min_x = std::min(min_x, xs[i]);
+    max_x = std::max(max_x, xs[i]);
+    min_y = std::min(min_y, ys[i]);
+    max_y = std::max(max_y, ys[i]);
+  }
+  const double extent = std::max(max_x - min_x, max_y - min_y);
+  cell_m_ = std::max(cell_m, extent / (max_side_ - 1));
+  x0_ = min_x;
+  y0_ = min_y;
+  side_x_ = std::min(max_side_, static_cast<int>((max_x - min_x) / cell_m_) + 1);
+  side_y_ = std::min(max_side_, static_cast<int>((max_y - min_y) / cell_m_) + 1);
+  const size_t cells = static_cast<size_t>(side_x_) * side_y_;
+  std::fill(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells + 1), 0);
+  for (size_t i = 0; i < n_; ++i) {
+    const int cx = std::min(side_x_ - 1, static_cast<int>((xs_[i] - x0_) / cell_m_));
+    const int cy = std::min(side_y_ - 1, static_cast<int>((ys_[i] - y0_) / cell_m_));
+    cell_of_[i] = cy * side_x_ + cx;
+    ++start_[cell_of_[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  // Counting sort of the points by cell (stable, so the result is deterministic).
+  std::copy(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells), cursor_.begin());
+  for (size_t i = 0; i < n_; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<int32_t>(i);
+}
+
+int PointHash::Nearest(double x_m, double y_m, double radius_m, double* dist_m) const {
+  if (n_ == 0) return -1;
+  const int cx = static_cast<int>(std::floor((x_m - x0_) / cell_m_));
+  const int cy = static_cast<int>(std::floor((y_m - y0_) / cell_m_));
+  const int reach = std::max(1, static_cast<int>(std::ceil(radius_m / cell_m_)));
+  double best2 = radius_m * radius_m;
+  int best = -1;
+  for (int y = std::max(0, cy - reach); y <= std::min(side_y_ - 1, cy + reach); ++y) {
+    for (int x = std::max(0, cx - reach); x <= std::min(side_x_ - 1, cx + reach); ++x) {
+      const int c = y * side_x_ + x;
+      for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
+        const int32_t i = order_[k];
+        const double dx = xs_[i] - x_m, dy = ys_[i] - y_m;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < best2) {
+          best2 = d2;
+          best = i;
+        }
+      }
+    }
+  }
+  if (dist_m != nullptr && best >= 0) *dist_m = std::sqrt(best2);
+  return best;
+}
+
+}  // namespace toponav::algorithms

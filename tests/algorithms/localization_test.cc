@@ -1,0 +1,203 @@
+// Chapter 4: the laser pose correction (disks of figures F.5-F.8, the refinement, the Ceres
+// variant) and the corrected EKF of section 4.4 (errata: eqs. 4.23, 4.25, heading wrap).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "algorithms/localization/ceres_refine.h"
+#include "algorithms/localization/pose_ekf.h"
+#include "algorithms/localization/scan_matcher.h"
+#include "tests/support/alloc_counter.h"
+
+namespace toponav::algorithms {
+namespace {
+
+// A 360-degree scan of an L-shaped room with a pillar, from `pose` (world), in the robot frame.
+void RoomScan(const Pose2d& pose, std::vector<double>* xs, std::vector<double>* ys) {
+  xs->clear();
+  ys->clear();
+  // Walls as segments (x0, y0, x1, y1).
+  const double walls[][4] = {{-2, -2, 6, -2}, {6, -2, 6, 1}, {6, 1, 2, 1},
+                             {2, 1, 2, 4},    {2, 4, -2, 4}, {-2, 4, -2, -2}};
+  for (int i = 0; i < 720; ++i) {
+    const double a = pose.yaw_rad + i * M_PI / 360.0;
+    const double ux = std::cos(a), uy = std::sin(a);
+    double best = 30.0;
+    for (const auto& w : walls) {
+      const double ex = w[2] - w[0], ey = w[3] - w[1];
+      const double den = ux * ey - uy * ex;
+      if (std::abs(den) < 1e-12) continue;
+      const double t = ((w[0] - pose.x_m) * ey - (w[1] - pose.y_m) * ex) / den;
+      const double s = ((w[0] - pose.x_m) * uy - (w[1] - pose.y_m) * ux) / den;
+      if (t > 0.02 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
+    }
+    // A pillar of radius 0.2 at (4, -1).
+    const double ox = pose.x_m - 4.0, oy = pose.y_m + 1.0;
+    const double b = ox * ux + oy * uy, disc = b * b - (ox * ox + oy * oy - 0.04);
+    if (disc >= 0.0 && -b - std::sqrt(disc) > 0.02) best = std::min(best, -b - std::sqrt(disc));
+    if (best >= 30.0) continue;
+    const double la = i * M_PI / 360.0;
+    xs->push_back(best * std::cos(la));
+    ys->push_back(best * std::sin(la));
+  }
+}
+
+Pose2d Between(const Pose2d& a, const Pose2d& b) {
+  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.yaw_rad - a.yaw_rad)};
+}
+
+struct Pair {
+  std::vector<double> rx, ry, cx, cy;
+  Pose2d truth;
+};
+Pair MakePair(const Pose2d& ref, const Pose2d& cur) {
+  Pair p;
+  RoomScan(ref, &p.rx, &p.ry);
+  RoomScan(cur, &p.cx, &p.cy);
+  p.truth = Between(ref, cur);
+  return p;
+}
+
+TEST(ScanMatcherTest, RecoversThePoseFrom30cmAnd03rad) {
+  const Pair p = MakePair({0.0, 0.0, 0.0}, {0.5, 0.2, 0.15});
+  ScanMatcher m;
+  ASSERT_TRUE(m.SetReference(p.rx, p.ry));
+  ASSERT_TRUE(m.SetCurrent(p.cx, p.cy));
+  const Pose2d guess{p.truth.x_m + 0.3 * std::cos(1.0), p.truth.y_m + 0.3 * std::sin(1.0),
+                     p.truth.yaw_rad - 0.3};
+  const MatchResult disks = m.MatchDisks(guess);
+  ASSERT_TRUE(disks.ok);
+  EXPECT_LT(std::hypot(disks.pose.x_m - p.truth.x_m, disks.pose.y_m - p.truth.y_m), 0.15);
+  const MatchResult r = m.Refine(disks.pose);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT(std::hypot(r.pose.x_m - p.truth.x_m, r.pose.y_m - p.truth.y_m), 0.01);
+  EXPECT_LT(std::abs(WrapAngle(r.pose.yaw_rad - p.truth.yaw_rad)), 0.005);
+  // The covariance is a real one: symmetric positive definite and small for a good match.
+  EXPECT_TRUE(r.covariance.isApprox(r.covariance.transpose()));
+  EXPECT_EQ(Eigen::LLT<Eigen::Matrix3d>(r.covariance).info(), Eigen::Success);
+  EXPECT_LT(r.covariance(0, 0), 1e-3);
+}
+
+TEST(ScanMatcherTest, FullHeadingSearchRecoversAnyInitialHeading) {
+  const Pair p = MakePair({0.0, 0.0, 0.0}, {0.3, -0.2, 2.4});
+  ScanMatcher m;
+  ASSERT_TRUE(m.SetReference(p.rx, p.ry));
+  ASSERT_TRUE(m.SetCurrent(p.cx, p.cy));
+  const MatchResult r = m.Match({p.truth.x_m, p.truth.y_m, 0.0});  // 2.4 rad off
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT(std::abs(WrapAngle(r.pose.yaw_rad - p.truth.yaw_rad)), 0.01);
+  EXPECT_LT(std::hypot(r.pose.x_m - p.truth.x_m, r.pose.y_m - p.truth.y_m), 0.02);
+}
+
+TEST(ScanMatcherTest, CeresAndTheAllocationFreeRefinementAgree) {
+  const Pair p = MakePair({0.5, 0.5, 0.3}, {0.8, 0.4, 0.1});
+  ScanMatcher m;
+  ASSERT_TRUE(m.SetReference(p.rx, p.ry));
+  ASSERT_TRUE(m.SetCurrent(p.cx, p.cy));
+  const Pose2d start{p.truth.x_m + 0.05, p.truth.y_m - 0.04, p.truth.yaw_rad + 0.03};
+  const MatchResult a = m.Refine(start);
+  const MatchResult b = RefineWithCeres(m, start);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_NEAR(a.pose.x_m, b.pose.x_m, 1e-3);
+  EXPECT_NEAR(a.pose.y_m, b.pose.y_m, 1e-3);
+  EXPECT_NEAR(a.pose.yaw_rad, b.pose.yaw_rad, 1e-3);
+  EXPECT_NEAR(b.pose.x_m, p.truth.x_m, 0.01);
+}
+
+TEST(ScanMatcherTest, EmptyAndDegenerateScansAreRefusedNotCrashedOn) {
+  ScanMatcher m;
+  const std::vector<double> none;
+  EXPECT_FALSE(m.SetReference(none, none));
+  EXPECT_FALSE(m.SetCurrent(none, none));
+  EXPECT_FALSE(m.MatchDisks({}).ok);
+  EXPECT_FALSE(m.Refine({}).ok);
+  const std::vector<double> nan(50, std::numeric_limits<double>::quiet_NaN());
+  m.SetCurrent(nan, nan);
+  const MatchResult r = m.Match({});
+  EXPECT_FALSE(r.ok);
+}
+
+TEST(ScanMatcherTest, MatchingAndTheEkfAllocateNothingOnceBuilt) {
+  // What a real-time localization task does per release.
+  const Pair p = MakePair({0.0, 0.0, 0.0}, {0.4, 0.1, 0.2});
+  ScanMatcher m;
+  PoseEkf ekf;
+  int64_t allocations = 0;
+  {
+    toponav::testing::ScopedAllocationCount count;
+    for (int i = 0; i < 5; ++i) {
+      m.SetReference(p.rx, p.ry);
+      m.SetCurrent(p.cx, p.cy);
+      const MatchResult r = m.Match({0.2, 0.3, 0.0});
+      ekf.Predict(0.2, 0.1, 0.02);
+      ekf.UpdatePose(r.pose, r.covariance);
+    }
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(PoseEkfTest, PredictionUsesTheCorrectedJacobianOfEquation423) {
+  PoseEkf ekf;
+  Eigen::Matrix3d p0;
+  p0 << 0.04, 0.01, 0.002, 0.01, 0.09, -0.003, 0.002, -0.003, 0.01;
+  const Pose2d x0{1.0, 2.0, 0.7};
+  ekf.Reset(x0, p0);
+  const double v = 0.5, w = 0.2, dt = 0.1;
+  ASSERT_EQ(ekf.Predict(v, w, dt), EkfInput::kAccepted);
+  // F from the errata: [[1, 0, -v sin(a) dt], [0, 1, v cos(a) dt], [0, 0, 1]].
+  Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+  f(0, 2) = -v * std::sin(0.7) * dt;
+  f(1, 2) = v * std::cos(0.7) * dt;
+  const Eigen::Matrix3d expected_without_q = f * p0 * f.transpose();
+  const Eigen::Matrix3d q = ekf.covariance() - expected_without_q;
+  // What is left is the diagonal process noise only (the printed, transposed F would leave
+  // off-diagonal terms here).
+  EXPECT_NEAR(q(0, 2), 0.0, 1e-12);
+  EXPECT_NEAR(q(1, 2), 0.0, 1e-12);
+  EXPECT_NEAR(q(0, 1), 0.0, 1e-12);
+  EXPECT_GT(q(0, 0), 0.0);
+  EXPECT_NEAR(ekf.pose().x_m, 1.0 + v * std::cos(0.7) * dt, 1e-12);
+}
+
+TEST(PoseEkfTest, GainIsPTimesInverseOfPPlusRAndHeadingInnovationWraps) {
+  PoseEkf ekf;
+  ekf.Reset({0.0, 0.0, M_PI - 0.01}, Eigen::Matrix3d::Identity() * 0.01);
+  // Equal covariances: the update lands halfway (K = P (P + R)^-1 = I / 2, errata eq. 4.25).
+  ASSERT_EQ(ekf.UpdatePose({0.2, -0.1, -M_PI + 0.03}, Eigen::Matrix3d::Identity() * 0.01),
+            EkfInput::kAccepted);
+  EXPECT_NEAR(ekf.pose().x_m, 0.1, 1e-12);
+  EXPECT_NEAR(ekf.pose().y_m, -0.05, 1e-12);
+  // The heading innovation is +0.04 across the +-pi seam, not -2 pi + 0.04.
+  EXPECT_NEAR(WrapAngle(ekf.pose().yaw_rad - (M_PI + 0.01)), 0.0, 1e-12);
+  EXPECT_NEAR(ekf.covariance()(0, 0), 0.005, 1e-12);
+}
+
+TEST(PoseEkfTest, OutliersAreGatedAndAbsurdInputsRefusedWithoutPoisoningTheState) {
+  PoseEkf ekf;
+  ekf.Reset({1.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01);
+  EXPECT_EQ(ekf.UpdatePose({5.0, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01), EkfInput::kGated);
+  EXPECT_EQ(ekf.gated(), 1u);
+  EXPECT_EQ(ekf.UpdatePose({1.1, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 1e308),
+            EkfInput::kInvalid);  // the Kobuki driver's "unknown"
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ekf.UpdatePose({nan, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 0.01),
+            EkfInput::kInvalid);
+  Eigen::Matrix3d not_pd = Eigen::Matrix3d::Identity() * 0.01;
+  not_pd(0, 1) = not_pd(1, 0) = 0.5;
+  EXPECT_EQ(ekf.UpdatePose({1.1, 1.0, 0.0}, not_pd), EkfInput::kInvalid);
+  EXPECT_EQ(ekf.Predict(nan, 0.0, 0.02), EkfInput::kInvalid);
+  EXPECT_EQ(ekf.Predict(0.1, 0.0, -0.02), EkfInput::kInvalid);
+  EXPECT_EQ(ekf.invalid(), 5u);
+  EXPECT_DOUBLE_EQ(ekf.pose().x_m, 1.0);
+  EXPECT_TRUE(ekf.covariance().allFinite());
+  EXPECT_DOUBLE_EQ(ekf.covariance()(0, 0), 0.01);
+}
+
+}  // namespace
+}  // namespace toponav::algorithms
