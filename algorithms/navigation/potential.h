@@ -31,10 +31,10 @@ namespace toponav::algorithms {
 struct PotentialParams {
   double eta1 = 1.0;
   double eta2 = 1.0;
-  double k = 2.0;
+  double k = 4.0;
   double robot_radius_m = 0.177;
   double margin_m = 0.05;     // added to rho + rho_o
-  double influence_m = 0.25;  // S = influence^2
+  double influence_m = 0.15;  // S = influence^2
 };
 
 struct GradientResult {

@@ -69,11 +69,11 @@ struct NavConfig {
   double slow_radius_m = 0.5;
   double tau_d = 0.05;     // segment split at this relative range jump (eq. 2.10)
   double rho_max_m = 0.2;  // largest covering disk
-  double k = 2.0;          // goal weight against obstacles (eq. 2.3)
+  double k = 4.0;          // goal weight against obstacles (eq. 2.3)
   double eta1 = 1.0;       // eq. 2.4
   double eta2 = 1.0;
   double margin_m = 0.05;         // kept beyond robot radius + disk radius by the potential
-  double influence_m = 0.25;      // obstacle influence scale of the potential
+  double influence_m = 0.15;      // obstacle influence scale of the potential
   double delta_p_m = 0.03;        // accessibility margin (eq. 2.8)
   int imagine_steps = 50;         // k_max
   double memory_horizon_s = 9.0;  // K dt
