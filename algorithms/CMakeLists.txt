@@ -1,6 +1,7 @@
 # Pure algorithms: no I/O, no clock, no executive.
 toponav_library(toponav_algorithms algorithms
   geometry/occupancy_grid.cc
+  localization/appearance.cc
   localization/ceres_refine.cc
   localization/point_hash.cc
   localization/pose_ekf.cc

@@ -19,7 +19,8 @@ toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/
              hal/camera_test.cc)
 toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
              algorithms/place_overlay_test.cc algorithms/slink_hierarchy_test.cc
-             algorithms/navigation_test.cc algorithms/localization_test.cc)
+             algorithms/navigation_test.cc algorithms/localization_test.cc
+             algorithms/appearance_test.cc)
 toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
 toponav_test(app_test app/config_test.cc app/record_replay_test.cc app/nav_session_test.cc)
 

@@ -3,6 +3,7 @@ toponav_library(toponav_app app
   bench_ekf.cc
   bench_exec.cc
   bench_hal.cc
+  bench_loc.cc
   bench_nav.cc
   bench_scan_match.cc
   config.cc

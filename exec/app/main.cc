@@ -9,6 +9,7 @@
 #include "exec/app/bench_ekf.h"
 #include "exec/app/bench_exec.h"
 #include "exec/app/bench_hal.h"
+#include "exec/app/bench_loc.h"
 #include "exec/app/bench_nav.h"
 #include "exec/app/bench_scan_match.h"
 #include "exec/app/config.h"
@@ -117,6 +118,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"reactive", "astar-dwa", "both"}));
   bench_nav->add_option("--config", nav_config, "config YAML (default: built-in defaults)");
   bench_nav->add_option("--out", nav_args.out_dir, "folder for each planner's run");
+  toponav::app::BenchLocArgs loc_args;
+  std::string loc_config;
+  auto* bench_loc =
+      bench->add_subcommand("loc", "localization, thesis protocol in simulation (section 4.5)");
+  bench_loc->add_flag("--json", json, "print one JSON document");
+  bench_loc->add_option("--scenario", loc_args.scenario, "scenario whose tour carries the nodes")
+      ->required();
+  bench_loc->add_option("--config", loc_config, "config YAML (default: built-in defaults)");
+  bench_loc->add_option("--spacing-m", loc_args.spacing_m, "reference node spacing (0.2)");
+  bench_loc->add_option("--perturb-m", loc_args.perturb_m, "laser guess perturbation (m)");
+  bench_loc->add_option("--perturb-rad", loc_args.perturb_rad, "laser guess perturbation (rad)");
+  bench_loc->add_option("--seed", loc_args.seed, "seed");
   toponav::app::BenchEkfArgs ekf_args;
   auto* bench_ekf = bench->add_subcommand("ekf", "the pose EKF on a ROS 1 bag (odometry + IMU)");
   bench_ekf->add_flag("--json", json, "print one JSON document");
@@ -216,6 +229,14 @@ int main(int argc, char** argv) {
   if (gen->parsed()) return toponav::app::GenGraphCommand(gen_nodes, gen_seed, gen_out);
   if (route->parsed()) {
     return toponav::app::RouteCommand(r_gr, r_co, r_places, r_from, r_to, r_method, r_json);
+  }
+  if (bench_loc->parsed()) {
+    if (!LoadOrDefault(loc_config, &loc_args.config)) return 2;
+    nlohmann::json result;
+    const int code = toponav::app::BenchLoc(loc_args, &result);
+    if (code != 0) return code;
+    std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+    return 0;
   }
   if (bench_ekf->parsed()) {
     nlohmann::json result;
