@@ -39,10 +39,23 @@ safety:
   laser_timeout_s: 0.3    # no merged laser scan for this long: stop
   stop_distance_m: 0.08   # kept free ahead of the robot, on top of the braking distance
 
-drive:                    # scripted drive of the main job (a rounded square)
+drive:                    # the scripted drive (a rounded square) when there are no goals
   speed_mps: 0.3
   yaw_rate_radps: 0.8
   straight_s: 4.0
+
+nav:                      # navigation to the goal sequence (thesis chapter 2)
+  controller: reactive    # reactive | astar-dwa | scripted (every nav.* key: exec/app/config.h)
+  v_max_mps: 0.4
+  omega_max_radps: 1.0
+  tau_c_m: 0.10           # arrival: within this of the goal, then turn
+  tau_alpha_rad: 0.03     # to within this of its heading
+
+localization:             # camera + laser localization fused by the EKF (thesis chapter 4)
+  enabled: true           # needs a reference map: in simulation, a survey of the scenario's tour
+  node_spacing_m: 0.2
+  laser_every: 2          # every 2nd merged scan: 5 Hz
+  camera_every_frames: 25 # 2 Hz
 
 sim:
   duration_s: 60

@@ -6,6 +6,7 @@ toponav_library(toponav_tasks tasks
   camera/camera_task.cc
   drive/scripted_drive_task.cc
   laser/laser_task.cc
+  localization/localization_tasks.cc
   monitor/monitor_task.cc
   nav/nav_task.cc
   safety/safety_task.cc

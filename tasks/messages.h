@@ -124,6 +124,55 @@ struct PanoramaMsg {
 };
 
 inline constexpr const char* kChannelPanorama = "panorama";
+
+// laser_loc / camera_loc -> ekf: a pose measurement in the map frame, valid in the frame it is
+// published (the fix is computed from data of that frame).
+struct PoseFixMsg {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  std::array<double, 9> covariance{};  // row-major 3x3 over (x, y, yaw)
+  uint32_t node = 0;                   // the reference node used
+  uint32_t quality = 0;                // matched disks (laser) or candidates (camera)
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(x_m);
+    h.Add(y_m);
+    h.Add(yaw_rad);
+    h.Add(covariance);
+    h.Add(node);
+    h.Add(quality);
+  }
+};
+
+// ekf -> everyone: the robot's pose in the map frame.
+struct MapPoseMsg {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  double var_x = 0.0, var_y = 0.0, var_yaw = 0.0;
+  uint64_t fused = 0;     // measurements fused so far
+  uint64_t gated = 0;     // rejected by the Mahalanobis gate
+  uint64_t invalid = 0;   // refused as NaN or with an absurd covariance
+  bool degraded = false;  // no measurement fused for 5 s: odometry only
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(x_m);
+    h.Add(y_m);
+    h.Add(yaw_rad);
+    h.Add(var_x);
+    h.Add(var_y);
+    h.Add(var_yaw);
+    h.Add(fused);
+    h.Add(gated);
+    h.Add(invalid);
+    h.Add(degraded);
+  }
+};
+
+inline constexpr const char* kChannelLaserFix = "laser_fix";
+inline constexpr const char* kChannelCameraFix = "camera_fix";
+inline constexpr const char* kChannelMapPose = "map_pose";
 inline constexpr const char* kChannelBaseState = "base_state";
 inline constexpr const char* kChannelOdom = "odom";
 inline constexpr const char* kChannelCmdVel = "cmd_vel";

@@ -138,3 +138,8 @@ add_test(NAME nav.bench_v_trap_reactive_succeeds
 set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel_pairs
   loc.scan_match_breezyslam_runs loc.scan_match_bad_log_exits_2 nav.bench_v_trap_reactive_succeeds
   PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The main job's localization (config/kobuki.yaml enables it): the fused map pose stays within
+# 2 cm of the truth on average over the demo tour, and the run replays bit for bit.
+add_test(NAME loc.sim_demo_fused_error
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_loc --record > /dev/null && ${TOPONAV_BIN} replay w_loc/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_loc/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"error_m_mean\"] < 0.02 and l[\"error_rad_mean\"] < 0.01 and l[\"fused\"] > 100 else 1)'")
+set_tests_properties(loc.sim_demo_fused_error PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -14,6 +14,7 @@ toponav_library(toponav_app app
   hier_cli.cc
   hier_png.cc
   laser_logs.cc
+  reference_survey.cc
   pcl_icp.cc
   robot_stack.cc
   scenario_loader.cc

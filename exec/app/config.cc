@@ -120,6 +120,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("nav.sim_time_s", &n.sim_time_s, 0.1, 10.0);
   r.Double("nav.tau_b", &n.tau_b, 0.0, 100.0);
   r.Double("nav.costmap_size_m", &n.costmap_size_m, 2.0, 100.0);
+  r.Bool("localization.enabled", &c->localization.enabled);
+  r.Double("localization.node_spacing_m", &c->localization.node_spacing_m, 0.05, 5.0);
+  r.Int("localization.laser_every", &c->localization.laser_every, 1, 100);
+  r.Int("localization.camera_every_frames", &c->localization.camera_every_frames, 1, 1000);
   r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
   r.Double("sim.laser_noise_stddev_m", &c->sim.laser_noise_stddev_m, 0.0, 0.5);
   r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);

@@ -89,6 +89,16 @@ struct NavConfig {
   double costmap_size_m = 24.0;
 };
 
+// Localization against reference nodes (thesis chapter 4). In simulation the nodes come from a
+// survey along the scenario's tour; on the robot there is no map source yet, so it stays off
+// there with a warning.
+struct LocalizationConfig {
+  bool enabled = false;
+  double node_spacing_m = 0.2;   // the thesis's spacing
+  int laser_every = 2;           // every 2nd merged scan: 5 Hz
+  int camera_every_frames = 25;  // at most 2 Hz
+};
+
 struct SimConfig {
   double duration_s = 60.0;
   double laser_noise_stddev_m = 0.005;
@@ -119,6 +129,7 @@ struct Config {
   SafetyConfig safety;
   DriveConfig drive;
   NavConfig nav;
+  LocalizationConfig localization;
   SimConfig sim;
   DeviceConfig devices;
   // Per-task overrides of the built-in table, by task name.

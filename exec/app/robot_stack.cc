@@ -1,5 +1,7 @@
 #include "exec/app/robot_stack.h"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 
 #include "tasks/base/base_rx_task.h"
@@ -22,7 +24,8 @@ DriveKind DriveKindFor(const Config& config, size_t goals) {
   return config.nav.controller == "astar-dwa" ? DriveKind::kAstarDwa : DriveKind::kReactive;
 }
 
-std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera, DriveKind drive) {
+std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera, DriveKind drive,
+                                             bool with_localization) {
   // name, period_ms, offset_ms, budget_us, criticality, overload policy
   std::vector<exec::TaskSpec> table = {
       {"base_rx", 20, 0, 400, Criticality::kCritical, OverloadPolicy::kRunLate},
@@ -40,6 +43,19 @@ std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers, bool with_camera,
   if (with_camera) {
     table.insert(table.begin() + 2,
                  {"camera", 100, 60, 500, Criticality::kNormal, OverloadPolicy::kSkipNext});
+  }
+  if (with_localization && with_lasers) {
+    // After the sensors, before the drive row. They work only in frames with new data.
+    auto at = table.begin() + (with_camera ? 3 : 2);
+    at = table.insert(at,
+                      {"laser_loc", 20, 0, 3000, Criticality::kNormal, OverloadPolicy::kSkipNext}) +
+         1;
+    if (with_camera) {
+      at = table.insert(
+               at, {"camera_loc", 20, 0, 2500, Criticality::kNormal, OverloadPolicy::kSkipNext}) +
+           1;
+    }
+    table.insert(at, {"ekf", 20, 0, 100, Criticality::kNormal, OverloadPolicy::kRunLate});
   }
   if (!with_lasers) table.erase(table.begin() + 1);
   return table;
@@ -114,7 +130,15 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   const bool lasers = config.devices.lasers_enabled;
   const bool camera = config.devices.camera_enabled;
   const DriveKind kind = DriveKindFor(config, waypoints.size());
-  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers, camera, kind);
+  // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
+  // one; on the robot there is no map source yet, so it stays off there (said once).
+  const bool localization =
+      config.localization.enabled && lasers && map_ != nullptr && !map_->empty();
+  if (config.localization.enabled && !localization) {
+    spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
+                 lasers ? "there is no reference map" : "the lasers are disabled");
+  }
+  std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers, camera, kind, localization);
   if (camera && ports.camera == nullptr) {
     return exec::Status::Error("the camera is enabled but no camera stream was given");
   }
@@ -179,6 +203,15 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
           std::make_unique<tasks::SafetyTask>(limits, config.executive.frame_ms * 1e-3, r.radius_m);
     }
     if (spec.name == "camera") task = std::make_unique<tasks::CameraTask>(camera_.get());
+    if (spec.name == "laser_loc") {
+      task = std::make_unique<tasks::LaserLocTask>(map_, config.localization.laser_every);
+    }
+    if (spec.name == "camera_loc") {
+      task = std::make_unique<tasks::CameraLocTask>(map_, config.localization.camera_every_frames);
+    }
+    if (spec.name == "ekf") {
+      task = std::make_unique<tasks::EkfTask>(map_start_, config.executive.frame_ms * 1e-3);
+    }
     if (spec.name == "monitor") task = std::make_unique<tasks::MonitorTask>();
     if (spec.name == "base_tx") task = std::make_unique<tasks::BaseTxTask>(base_.get());
     executive->AddTask(spec, task.get());

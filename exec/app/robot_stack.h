@@ -14,6 +14,7 @@
 #include "hal/kobuki/kobuki_base.h"
 #include "hal/urg/urg_laser.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/localization/localization_tasks.h"
 #include "tasks/nav/nav_task.h"
 
 namespace toponav::app {
@@ -25,8 +26,10 @@ DriveKind DriveKindFor(const Config& config, size_t goals);
 
 // The built-in task table, in execution order within a frame: sense, decide, guard, act.
 // Without lasers the `laser` row is dropped. The `drive` row's rate and budget follow its kind.
+// With localization, laser_loc, camera_loc (with the camera) and ekf run before the drive row.
 std::vector<exec::TaskSpec> DefaultTaskTable(bool with_lasers = true, bool with_camera = false,
-                                             DriveKind drive = DriveKind::kScripted);
+                                             DriveKind drive = DriveKind::kScripted,
+                                             bool with_localization = false);
 
 // The device streams the stack drives; lasers may be null when config.devices.lasers_enabled
 // is false.
@@ -44,6 +47,12 @@ class RobotStack {
   // task name in the config.
   exec::Status Build(const Config& config, const DevicePorts& ports,
                      const std::vector<algorithms::Pose2d>& waypoints, exec::Executive* executive);
+  // The reference map and the start pose in the map frame for localization.enabled (set before
+  // Build; the map must outlive the stack).
+  void SetLocalization(const algorithms::ReferenceMap* map, const algorithms::Pose2d& start) {
+    map_ = map;
+    map_start_ = start;
+  }
   hal::kobuki::KobukiBase* base() { return base_.get(); }
   size_t waypoints_reached() const;
   // The navigation task when the drive row runs a controller, else null.
@@ -57,6 +66,8 @@ class RobotStack {
   std::vector<std::unique_ptr<exec::Task>> tasks_;
   const tasks::ScriptedDriveTask* drive_ = nullptr;
   const tasks::NavTask* nav_ = nullptr;
+  const algorithms::ReferenceMap* map_ = nullptr;
+  algorithms::Pose2d map_start_;
 };
 
 exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config);

@@ -55,9 +55,11 @@ struct SessionResult {
     double heading_error_odom_rad = 0.0;  // the same by the robot's own odometry
   };
   std::vector<Goal> goals;
-  std::string controller;      // reactive | astar-dwa | scripted
-  double nav_time_s = 0.0;     // when the last goal ended (or the run's end)
-  double path_length_m = 0.0;  // ground truth, sampled each frame
+  std::string controller;         // reactive | astar-dwa | scripted
+  double nav_time_s = 0.0;        // when the last goal ended (or the run's end)
+  double path_length_m = 0.0;     // ground truth, sampled each frame
+  double loc_error_m_mean = 0.0;  // map-frame estimate against truth (localization.enabled)
+  double loc_error_rad_mean = 0.0;
   double drive_cpu_us_p50 = 0.0;
   double drive_cpu_us_p99 = 0.0;
 };

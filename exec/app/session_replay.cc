@@ -13,6 +13,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/reference_survey.h"
 #include "exec/app/robot_stack.h"
 #include "exec/app/ros_messages.h"
 #include "exec/app/scenario_loader.h"
@@ -79,6 +80,25 @@ SessionResult RunReplay(const ReplayArgs& args) {
   }
   if (config.devices.camera_enabled) ports.camera = source.Stream("camera");
   RobotStack stack;
+  // The reference map the run localized against is in the meta record.
+  algorithms::ReferenceMap map;
+  if (config.localization.enabled) {
+    const bool has_start = meta.contains("map_start") && meta["map_start"].is_array() &&
+                           meta["map_start"].size() == 3 && meta["map_start"][0].is_number() &&
+                           meta["map_start"][1].is_number() && meta["map_start"][2].is_number();
+    if (!has_start || !meta.contains("reference_map")) {
+      std::cerr << args.log_path << ": localization was on but the meta record has no map\n";
+      result.exit_code = 2;
+      return result;
+    }
+    if (exec::Status s = ReferenceMapFromJson(meta["reference_map"], &map); !s.ok()) {
+      std::cerr << args.log_path << ": meta record: " << s.message() << "\n";
+      result.exit_code = 2;
+      return result;
+    }
+    const auto& st = meta["map_start"];
+    stack.SetLocalization(&map, {st[0].get<double>(), st[1].get<double>(), st[2].get<double>()});
+  }
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {
     std::cerr << s.message() << "\n";

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/reference_survey.h"
 #include "exec/app/robot_stack.h"
 #include "exec/app/ros_messages.h"
 #include "exec/app/scenario_loader.h"
@@ -164,6 +165,47 @@ class NavMeter final : public exec::FrameObserver {
   double last_x_ = 0.0, last_y_ = 0.0;
 };
 
+// The map-frame estimate against ground truth, every frame once the EKF publishes.
+class LocMeter final : public exec::FrameObserver {
+ public:
+  LocMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim)
+      : pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)), sim_(sim) {}
+  void OnFrameEnd(int64_t, exec::Duration, const std::vector<uint64_t>&) override {
+    if (!pose_.has_value()) return;
+    const tasks::MapPoseMsg& m = pose_.value();
+    const hal::sim::SimPose& p = sim_->pose();
+    error_m_.Add(std::hypot(m.x_m - p.x_m, m.y_m - p.y_m));
+    error_rad_.Add(std::abs(algorithms::WrapAngle(m.yaw_rad - p.yaw_rad)));
+    last_ = m;
+  }
+  struct Series {
+    double sum = 0.0, max = 0.0;
+    int64_t n = 0;
+    void Add(double v) {
+      sum += v;
+      max = std::max(max, v);
+      ++n;
+    }
+    double Mean() const { return n > 0 ? sum / static_cast<double>(n) : 0.0; }
+  };
+  nlohmann::json Json() const {
+    return {{"error_m_mean", error_m_.Mean()},
+            {"error_m_max", error_m_.max},
+            {"error_rad_mean", error_rad_.Mean()},
+            {"error_rad_max", error_rad_.max},
+            {"fused", last_.fused},
+            {"gated", last_.gated},
+            {"invalid", last_.invalid},
+            {"degraded_at_end", last_.degraded}};
+  }
+  Series error_m_, error_rad_;
+
+ private:
+  exec::Reader<tasks::MapPoseMsg> pose_;
+  const hal::sim::SimEnvironment* sim_;
+  tasks::MapPoseMsg last_;
+};
+
 }  // namespace
 
 SessionResult RunSim(const SimArgs& args) {
@@ -208,6 +250,13 @@ SessionResult RunSim(const SimArgs& args) {
   }
   const std::vector<algorithms::Pose2d> waypoints = GoalsInOdom(scenario);
   RobotStack stack;
+  // Localization's reference nodes: a survey along the tour (the map frame is the world's).
+  algorithms::ReferenceMap map;
+  if (config.localization.enabled && !scenario.goals.empty()) {
+    map = SurveyReferenceMap(world.grid, scenario, config.localization.node_spacing_m,
+                             config.robot.radius_m, config.executive.seed);
+    stack.SetLocalization(&map, scenario.start);
+  }
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {
     spdlog::error("{}", s.message());
@@ -223,6 +272,11 @@ SessionResult RunSim(const SimArgs& args) {
   Telemetry telemetry(executive.bus(), recorder.get(), &sim, scenario.start, every,
                       static_cast<size_t>(frames / every + 2));
   executive.AddObserver(&telemetry);
+  std::unique_ptr<LocMeter> loc_meter;
+  if (!map.empty()) {
+    loc_meter = std::make_unique<LocMeter>(executive.bus(), &sim);
+    executive.AddObserver(loc_meter.get());
+  }
   std::unique_ptr<NavMeter> nav_meter;
   if (stack.nav() != nullptr) {
     nav_meter = std::make_unique<NavMeter>(executive.bus(), &sim, scenario.goals, waypoints);
@@ -232,6 +286,10 @@ SessionResult RunSim(const SimArgs& args) {
     executive.AddObserver(recorder.get());
     nlohmann::json meta = internal::MetaJson(config, "sim", executive);
     meta["waypoints_odom"] = PosesJson(waypoints);
+    if (!map.empty()) {
+      meta["reference_map"] = ReferenceMapJson(map);
+      meta["map_start"] = {scenario.start.x_m, scenario.start.y_m, scenario.start.yaw_rad};
+    }
     meta["scenario"] = scenario.source;
     meta["world"] = world.source;
     recorder->WriteMeta(meta.dump());
@@ -278,6 +336,11 @@ SessionResult RunSim(const SimArgs& args) {
   summary["goals_total"] = result.goals_total;
   summary["goals_reached"] = result.goals_reached;
   summary["obstacles_appeared"] = sim.obstacles_appeared();
+  if (loc_meter) {
+    summary["localization"] = loc_meter->Json();
+    result.loc_error_m_mean = loc_meter->error_m_.Mean();
+    result.loc_error_rad_mean = loc_meter->error_rad_.Mean();
+  }
   result.controller = config.nav.controller;
   result.path_length_m = nav_meter ? nav_meter->path_m_ : 0.0;
   if (stack.nav() != nullptr) {

@@ -33,13 +33,15 @@ struct SimStack {
   // `goals` (odom frame) make the drive row run config.nav.controller.
   explicit SimStack(const app::Config& config = {}, const hal::sim::Scenario& scenario = {},
                     algorithms::OccupancyGrid world = EmptyRoom(),
-                    const std::vector<algorithms::Pose2d>& goals = {})
+                    const std::vector<algorithms::Pose2d>& goals = {},
+                    const algorithms::ReferenceMap* map = nullptr)
       : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
         base_gate(sim.base_port()),
         front_gate(sim.front_laser_port()),
         rear_gate(sim.rear_laser_port()),
         executive(app::ExecutiveOptionsFrom(config), &clock, &meter) {
     executive.SetEnvironment(&sim);
+    if (map != nullptr) stack.SetLocalization(map, scenario.start);
     build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()},
                                goals, &executive);
     if (build_status.ok()) build_status = executive.Start();

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/reference_survey.h"
 #include "tests/support/alloc_counter.h"
 #include "tests/support/sim_stack.h"
 
@@ -64,6 +65,34 @@ TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
     EXPECT_EQ(allocations, 0) << controller;
     EXPECT_GE(s.stack.nav()->arrived(), 2u) << controller;  // it did drive
   }
+}
+
+TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
+  // laser_loc, camera_loc and ekf against nodes surveyed along the shuttle, camera on.
+  app::Config config = WithCamera();
+  config.localization.enabled = true;
+  hal::sim::Scenario tour;
+  tour.goals = {{3.0, 0.5, 0.0}, {0.0, 0.0, M_PI}};
+  const algorithms::OccupancyGrid world = RoomWithPost();
+  const algorithms::ReferenceMap map =
+      app::SurveyReferenceMap(world, tour, 0.2, config.robot.radius_m, 7);
+  ASSERT_GT(map.size(), 10u);
+  testing::SimStack s(config, tour, world, ShuttleGoals(), &map);
+  ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
+  s.executive.Run(100);
+  int64_t allocations = 0;
+  {
+    toponav::testing::ScopedAllocationCount count;
+    s.executive.Run(3000);
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  // And it localized: the map pose follows the truth.
+  const auto pose = s.executive.bus().Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_GT(pose.value().fused, 20u);
+  EXPECT_LT(std::hypot(pose.value().x_m - s.sim.pose().x_m, pose.value().y_m - s.sim.pose().y_m),
+            0.05);
 }
 
 TEST(RealtimeTest, AllocationCounterCountsAllocations) {
