@@ -412,10 +412,12 @@ SessionResult RunSim(const SimArgs& args) {
     }
   }
   if (const tasks::NavTask* nav = stack.nav(); nav != nullptr) {
-    // Odom frame -> world through the start pose.
-    const double c = std::cos(scenario.start.yaw_rad), sn = std::sin(scenario.start.yaw_rad);
+    // The controller's frame -> world: through the start pose from odom; the map frame is the
+    // world's.
+    const algorithms::Pose2d origin = nav->use_map_pose() ? algorithms::Pose2d{} : scenario.start;
+    const double c = std::cos(origin.yaw_rad), sn = std::sin(origin.yaw_rad);
     const auto world_of = [&](double x, double y) {
-      return std::pair{scenario.start.x_m + c * x - sn * y, scenario.start.y_m + sn * x + c * y};
+      return std::pair{origin.x_m + c * x - sn * y, origin.y_m + sn * x + c * y};
     };
     if (nav->reactive() != nullptr) {
       for (const algorithms::Disk& d : nav->reactive()->obstacles()) {

@@ -26,13 +26,14 @@ NavTask::NavTask(const NavTaskParams& params) : params_(params), results_(params
   if (params_.controller == NavController::kReactive) {
     reactive_ = std::make_unique<algorithms::ReactiveNavigator>(params_.reactive);
   } else {
-    astar_ = std::make_unique<algorithms::AstarDwaNavigator>(params_.astar_dwa, Pose2d{});
+    astar_ = std::make_unique<algorithms::AstarDwaNavigator>(params_.astar_dwa, params_.origin);
   }
   status_.goals_total = static_cast<uint32_t>(params_.goals.size());
 }
 
 exec::Status NavTask::Wire(exec::ChannelBus& bus) {
   odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
+  if (params_.use_map_pose) map_pose_in_ = bus.Subscribe<MapPoseMsg>(kChannelMapPose);
   scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
   cmd_out_ = bus.Provide<VelocityMsg>(kChannelCmdVel);
   status_out_ = bus.Provide<NavStatusMsg>(kChannelNav);
@@ -66,13 +67,18 @@ void NavTask::EndGoal(GoalOutcome outcome, exec::Duration now) {
 }
 
 exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
-  if (!odom_in_.has_value() || !scan_in_.has_value()) {
+  if (!odom_in_.has_value() || !scan_in_.has_value() ||
+      (params_.use_map_pose && !map_pose_in_.has_value())) {
     cmd_out_.Publish(VelocityMsg{}, ctx.now);
     status_out_.Publish(status_, ctx.now);
     return exec::StepStatus::kNoInput;
   }
   const OdometryMsg& odom = odom_in_.value();
-  const Pose2d robot{odom.x_m, odom.y_m, odom.yaw_rad};
+  Pose2d robot{odom.x_m, odom.y_m, odom.yaw_rad};
+  if (params_.use_map_pose) {
+    const MapPoseMsg& m = map_pose_in_.value();
+    robot = {m.x_m, m.y_m, m.yaw_rad};
+  }
   const int64_t now_ns = ctx.now.count();
   if (scan_in_.seq() != last_scan_seq_) {
     last_scan_seq_ = scan_in_.seq();

@@ -3,7 +3,9 @@
 // command and the navigation status.
 //
 //   rate      25 Hz (40 ms), normal
-//   inputs    odom (OdometryMsg), scan (ScanMsg)
+//   inputs    odom (OdometryMsg), scan (ScanMsg); map_pose (MapPoseMsg) with use_map_pose
+//   frame     the goals' and the controller's: odom, or with use_map_pose the map frame of the
+//             localization EKF (the robot's pose then comes from map_pose, its speeds from odom)
 //   outputs   cmd_vel (VelocityMsg), nav (NavStatusMsg)
 //   goals     odom frame, in order; each ends arrived or failed. A goal fails when the distance
 //             to it has not shrunk by progress_m for progress_timeout_s (alignment counts as
@@ -59,7 +61,9 @@ struct NavTaskParams {
   NavController controller = NavController::kReactive;
   algorithms::ReactiveParams reactive;
   algorithms::AstarDwaParams astar_dwa;
-  std::vector<algorithms::Pose2d> goals;  // odom frame
+  std::vector<algorithms::Pose2d> goals;  // odom frame, or map frame with use_map_pose
+  bool use_map_pose = false;
+  algorithms::Pose2d origin;  // where the robot starts in the goals' frame (A* grid centre)
   double progress_m = 0.1;
   double progress_timeout_s = 20.0;
   double blocked_timeout_s = 10.0;
@@ -82,6 +86,7 @@ class NavTask final : public exec::Task {
   const std::vector<GoalResult>& results() const { return results_; }
   size_t arrived() const { return status_.arrived; }
   size_t failed() const { return status_.failed; }
+  bool use_map_pose() const { return params_.use_map_pose; }
   const algorithms::ReactiveNavigator* reactive() const { return reactive_.get(); }
   const algorithms::AstarDwaNavigator* astar_dwa() const { return astar_.get(); }
 
@@ -94,6 +99,7 @@ class NavTask final : public exec::Task {
   std::unique_ptr<algorithms::AstarDwaNavigator> astar_;
   std::vector<GoalResult> results_;
   exec::Reader<OdometryMsg> odom_in_;
+  exec::Reader<MapPoseMsg> map_pose_in_;
   exec::Reader<ScanMsg> scan_in_;
   exec::Writer<VelocityMsg> cmd_out_;
   exec::Writer<NavStatusMsg> status_out_;
