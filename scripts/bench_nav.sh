@@ -3,7 +3,9 @@
 # tables like thesis tables 2.1 and 2.3: time, normalized path length and arrival heading error
 # for the reactive navigator and A* + DWA, per scenario and averaged. With --barn DIR it runs
 # every BARN world in DIR instead and prints the challenge's success, collisions, time and score.
-#   scripts/bench_nav.sh [SCENARIO_DIR] [--barn WORLD_DIR] [--json OUT.json]
+# With --config F every run uses that config (for example config/kobuki.yaml: camera and
+# localization on, the controllers then drive on the localized map pose).
+#   scripts/bench_nav.sh [SCENARIO_DIR] [--barn WORLD_DIR] [--config F] [--json OUT.json]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/toponav
@@ -11,10 +13,12 @@ BIN=build/toponav
 DIR=config/scenarios/nav
 BARN=""
 OUT=""
+CONFIG=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --barn) BARN=$2; shift 2 ;;
     --json) OUT=$2; shift 2 ;;
+    --config) CONFIG=(--config "$2"); shift 2 ;;
     *) DIR=$1; shift ;;
   esac
 done
@@ -26,7 +30,7 @@ if [[ -n $BARN ]]; then
   for f in "${files[@]}"; do
     i=$((i + 1))
     printf '\r[%d/%d] %s' "$i" "${#files[@]}" "$(basename "$f")" >&2
-    "$BIN" bench nav --world "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .world).json"
+    "$BIN" bench nav "${CONFIG[@]}" --world "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .world).json"
   done
 else
   files=("$DIR"/*.yaml)
@@ -34,7 +38,7 @@ else
   for f in "${files[@]}"; do
     i=$((i + 1))
     printf '\r[%d/%d] %s' "$i" "${#files[@]}" "$(basename "$f")" >&2
-    "$BIN" bench nav --scenario "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .yaml).json"
+    "$BIN" bench nav "${CONFIG[@]}" --scenario "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .yaml).json"
   done
 fi
 echo >&2
@@ -45,7 +49,14 @@ docs = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(tmp, "*.json")
 if out:
     json.dump(docs, open(out, "w"), indent=1)
 def run(d, name):
-    return next(r for r in d["runs"] if r["planner"] == name)
+    r = next(r for r in d["runs"] if r["planner"] == name)
+    if "error" in r:  # refused (for example unschedulable): show it as empty
+        r = dict(r, time_s=float("nan"), normalized_path_length=float("nan"),
+                 heading_error_rad_mean=float("nan"), goals_arrived=0,
+                 goals_total=len(d["runs"][0].get("heading_error_rad", [])), collisions=0,
+                 controller_us_p99=float("nan"),
+                 barn={"success": False, "kobuki_time_s": 0.0, "score": 0.0})
+    return r
 barn = any("barn" in r for d in docs for r in d["runs"])
 if barn:
     print("| planner | worlds | success | collisions | mean time (s) | mean score |")

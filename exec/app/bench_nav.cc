@@ -130,7 +130,14 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
     sim.out_dir = args.out_dir + "/" + planner;
     sim.quiet = true;
     const SessionResult r = RunSim(sim);
-    if (r.exit_code == 2) return 2;
+    if (r.exit_code == 2) {
+      // The scenario was checked above, so this is the stack refusing the config, for example
+      // a task table that does not fit its frames (A* + DWA's budget with localization on).
+      runs.push_back({{"planner", planner},
+                      {"success", false},
+                      {"error", "the stack refused this config (exit 2, reason on stderr)"}});
+      continue;
+    }
     size_t arrived = 0;
     nlohmann::json headings = nlohmann::json::array();
     nlohmann::json outcomes = nlohmann::json::array();
