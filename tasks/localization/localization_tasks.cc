@@ -6,21 +6,12 @@
 
 namespace toponav::tasks {
 
+using algorithms::Between;
+using algorithms::Compose;
 using algorithms::Pose2d;
 using algorithms::WrapAngle;
 
 namespace {
-
-Pose2d Between(const Pose2d& a, const Pose2d& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.yaw_rad - a.yaw_rad)};
-}
-Pose2d Compose(const Pose2d& a, const Pose2d& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m,
-          WrapAngle(a.yaw_rad + b.yaw_rad)};
-}
 
 algorithms::ScanMatchParams TaskMatchParams() {
   algorithms::ScanMatchParams p;

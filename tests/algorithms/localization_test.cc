@@ -45,12 +45,6 @@ void RoomScan(const Pose2d& pose, std::vector<double>* xs, std::vector<double>* 
   }
 }
 
-Pose2d Between(const Pose2d& a, const Pose2d& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.yaw_rad - a.yaw_rad)};
-}
-
 struct Pair {
   std::vector<double> rx, ry, cx, cy;
   Pose2d truth;
