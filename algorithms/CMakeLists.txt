@@ -18,6 +18,7 @@ toponav_library(toponav_algorithms algorithms
   topomap/graph.cc
   topomap/place_overlay.cc
   topomap/rhps.cc
+  topomap/route_planner.cc
   topomap/shortest_path.cc
   topomap/slink_hierarchy.cc
 )

@@ -9,6 +9,7 @@ toponav_library(toponav_tasks tasks
   localization/localization_tasks.cc
   monitor/monitor_task.cc
   nav/nav_task.cc
+  nav/planner_task.cc
   safety/safety_task.cc
 )
 target_link_libraries(toponav_tasks PUBLIC toponav_algorithms toponav_exec)

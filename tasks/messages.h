@@ -170,6 +170,23 @@ struct MapPoseMsg {
   }
 };
 
+// planner -> nav: a goal sequence (map frame) along a route on the topological map.
+struct RouteMsg {
+  static constexpr size_t kMaxGoals = 64;
+  uint32_t id = 0;     // a new id replaces the sequence nav is driving
+  uint32_t count = 0;  // 0: no route
+  std::array<double, kMaxGoals> x_m{}, y_m{}, yaw_rad{};
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(id);
+    h.Add(count);
+    h.Add(x_m);
+    h.Add(y_m);
+    h.Add(yaw_rad);
+  }
+};
+inline constexpr const char* kChannelRoute = "route";
+
 inline constexpr const char* kChannelLaserFix = "laser_fix";
 inline constexpr const char* kChannelCameraFix = "camera_fix";
 inline constexpr const char* kChannelMapPose = "map_pose";

@@ -20,7 +20,7 @@ toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/
 toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
              algorithms/place_overlay_test.cc algorithms/slink_hierarchy_test.cc
              algorithms/navigation_test.cc algorithms/localization_test.cc
-             algorithms/appearance_test.cc)
+             algorithms/appearance_test.cc algorithms/route_planner_test.cc)
 toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
 toponav_test(app_test app/config_test.cc app/record_replay_test.cc app/nav_session_test.cc)
 
@@ -143,3 +143,8 @@ set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel
 add_test(NAME loc.sim_demo_fused_error
          COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_loc --record > /dev/null && ${TOPONAV_BIN} replay w_loc/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_loc/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"error_m_mean\"] < 0.02 and l[\"error_rad_mean\"] < 0.01 and l[\"fused\"] > 100 else 1)'")
 set_tests_properties(loc.sim_demo_fused_error PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# Navigation along a route on the topological map (section 5.7): the robot is routed over the
+# surveyed nodes to route_to, arrives at every planned goal, and the run replays bit for bit.
+add_test(NAME nav.route_over_topological_map
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/route.yaml --out w_route --record > /dev/null && ${TOPONAV_BIN} replay w_route/run.bag --verify > /dev/null && python3 -c 'import json,sys; r=json.load(open(\"w_route/summary.json\"))[\"route\"]; sys.exit(0 if r[\"goals_planned\"] > 2 and r[\"goals_arrived\"] == r[\"goals_planned\"] and r[\"final_position_error_m\"] < 0.15 else 1)'")
+set_tests_properties(nav.route_over_topological_map PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -139,6 +139,21 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
                  lasers ? "there is no reference map" : "the lasers are disabled");
   }
   std::vector<exec::TaskSpec> table = DefaultTaskTable(lasers, camera, kind, localization);
+  const bool route = localization && has_route_ && kind != DriveKind::kScripted;
+  if (route) {
+    std::vector<algorithms::Pose2d> nodes;
+    for (const algorithms::ReferenceNode& n : *map_) nodes.push_back(n.pose);
+    planner_ = std::make_unique<algorithms::RoutePlanner>(nodes, 0.3);
+    for (size_t i = 0; i < table.size(); ++i) {
+      if (table[i].name != "drive") continue;
+      table.insert(table.begin() + static_cast<std::ptrdiff_t>(i),
+                   {"planner", 1000, 60, 2000, Criticality::kNormal, OverloadPolicy::kSkipNext});
+      break;
+    }
+  } else if (has_route_) {
+    spdlog::warn("{}: a route needs localization and a navigation controller: not routing",
+                 config.source);
+  }
   if (camera && ports.camera == nullptr) {
     return exec::Status::Error("the camera is enabled but no camera stream was given");
   }
@@ -191,6 +206,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
     }
     if (spec.name == "drive" && kind != DriveKind::kScripted) {
       tasks::NavTaskParams np = NavParamsFrom(config, waypoints, kind, spec);
+      np.route_input = route;
       if (localization) {
         // Drive on the localized map pose: the goals go from the odom frame (which starts at
         // the start pose) to the map frame.
@@ -220,6 +236,9 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
     }
     if (spec.name == "camera_loc") {
       task = std::make_unique<tasks::CameraLocTask>(map_, config.localization.camera_every_frames);
+    }
+    if (spec.name == "planner") {
+      task = std::make_unique<tasks::PlannerTask>(planner_.get(), route_goal_);
     }
     if (spec.name == "ekf") {
       task = std::make_unique<tasks::EkfTask>(map_start_, config.executive.frame_ms * 1e-3);

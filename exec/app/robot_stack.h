@@ -16,6 +16,7 @@
 #include "tasks/drive/scripted_drive_task.h"
 #include "tasks/localization/localization_tasks.h"
 #include "tasks/nav/nav_task.h"
+#include "tasks/nav/planner_task.h"
 
 namespace toponav::app {
 
@@ -53,6 +54,12 @@ class RobotStack {
     map_ = map;
     map_start_ = start;
   }
+  // Route to `goal` (map frame) over the reference map's nodes instead of driving the given
+  // goals (needs localization; set before Build).
+  void SetRoute(const algorithms::Pose2d& goal) {
+    route_goal_ = goal;
+    has_route_ = true;
+  }
   hal::kobuki::KobukiBase* base() { return base_.get(); }
   size_t waypoints_reached() const;
   // The navigation task when the drive row runs a controller, else null.
@@ -68,6 +75,9 @@ class RobotStack {
   const tasks::NavTask* nav_ = nullptr;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;
+  bool has_route_ = false;
+  algorithms::Pose2d route_goal_;
+  std::unique_ptr<algorithms::RoutePlanner> planner_;
 };
 
 exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config);

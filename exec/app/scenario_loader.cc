@@ -139,7 +139,7 @@ exec::Status LoadScenario(const std::string& path, Scenario* s) {
   s->source = path;
   if (!c.Keys(root, "",
               {"world", "resolution_m", "start", "goals", "obstacles", "faults", "time_limit_s",
-               "seed"})) {
+               "seed", "route_to"})) {
     return exec::Status::Error(c.error);
   }
   if (!root["world"] || !root["world"].IsScalar()) {
@@ -152,6 +152,10 @@ exec::Status LoadScenario(const std::string& path, Scenario* s) {
   if (root["resolution_m"])
     ok = ok && c.Number(root["resolution_m"], "resolution_m", &s->resolution_m, 0.001, 10);
   if (root["start"]) ok = ok && c.Pose(root["start"], "start", &s->start);
+  if (root["route_to"]) {
+    ok = ok && c.Pose(root["route_to"], "route_to", &s->route_to);
+    s->has_route_to = true;
+  }
   if (root["time_limit_s"])
     ok = ok && c.Number(root["time_limit_s"], "time_limit_s", &s->time_limit_s, 0.1, 1e6);
   if (root["seed"]) {
@@ -220,6 +224,9 @@ exec::Status CheckScenarioAgainstWorld(const Scenario& s, const hal::sim::World&
     return exec::Status::Ok();
   };
   if (exec::Status st = check(s.start, "start"); !st.ok()) return st;
+  if (s.has_route_to) {
+    if (exec::Status st = check(s.route_to, "route_to"); !st.ok()) return st;
+  }
   for (size_t i = 0; i < s.goals.size(); ++i) {
     if (exec::Status st = check(s.goals[i], "goals[" + std::to_string(i) + "]"); !st.ok())
       return st;

@@ -30,6 +30,20 @@
 
 namespace toponav::app {
 
+namespace {
+
+// [x, y, yaw] from the meta record; false when it is anything else.
+bool PoseFromJson(const nlohmann::json& j, algorithms::Pose2d* out) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() ||
+      !j[2].is_number()) {
+    return false;
+  }
+  *out = {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+  return true;
+}
+
+}  // namespace
+
 SessionResult RunReplay(const ReplayArgs& args) {
   SessionResult result;
   std::ostream null_stream(nullptr);
@@ -64,13 +78,13 @@ SessionResult RunReplay(const ReplayArgs& args) {
   std::vector<algorithms::Pose2d> waypoints;
   if (meta.contains("waypoints_odom") && meta["waypoints_odom"].is_array()) {
     for (const auto& w : meta["waypoints_odom"]) {
-      if (!w.is_array() || w.size() != 3 || !w[0].is_number() || !w[1].is_number() ||
-          !w[2].is_number()) {
+      algorithms::Pose2d p;
+      if (!PoseFromJson(w, &p)) {
         std::cerr << args.log_path << ": meta record has a malformed waypoint\n";
         result.exit_code = 2;
         return result;
       }
-      waypoints.push_back({w[0].get<double>(), w[1].get<double>(), w[2].get<double>()});
+      waypoints.push_back(p);
     }
   }
   DevicePorts ports{source.Stream("base"), nullptr, nullptr};
@@ -83,10 +97,9 @@ SessionResult RunReplay(const ReplayArgs& args) {
   // The reference map the run localized against is in the meta record.
   algorithms::ReferenceMap map;
   if (config.localization.enabled) {
-    const bool has_start = meta.contains("map_start") && meta["map_start"].is_array() &&
-                           meta["map_start"].size() == 3 && meta["map_start"][0].is_number() &&
-                           meta["map_start"][1].is_number() && meta["map_start"][2].is_number();
-    if (!has_start || !meta.contains("reference_map")) {
+    algorithms::Pose2d start;
+    if (!meta.contains("map_start") || !PoseFromJson(meta["map_start"], &start) ||
+        !meta.contains("reference_map")) {
       std::cerr << args.log_path << ": localization was on but the meta record has no map\n";
       result.exit_code = 2;
       return result;
@@ -96,8 +109,16 @@ SessionResult RunReplay(const ReplayArgs& args) {
       result.exit_code = 2;
       return result;
     }
-    const auto& st = meta["map_start"];
-    stack.SetLocalization(&map, {st[0].get<double>(), st[1].get<double>(), st[2].get<double>()});
+    stack.SetLocalization(&map, start);
+    if (meta.contains("route_to")) {
+      algorithms::Pose2d route_to;
+      if (!PoseFromJson(meta["route_to"], &route_to)) {
+        std::cerr << args.log_path << ": meta record has a malformed route_to\n";
+        result.exit_code = 2;
+        return result;
+      }
+      stack.SetRoute(route_to);
+    }
   }
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {

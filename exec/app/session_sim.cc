@@ -256,6 +256,7 @@ SessionResult RunSim(const SimArgs& args) {
     map = SurveyReferenceMap(world.grid, scenario, config.localization.node_spacing_m,
                              config.robot.radius_m, config.executive.seed);
     stack.SetLocalization(&map, scenario.start);
+    if (scenario.has_route_to) stack.SetRoute(scenario.route_to);
   }
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {
@@ -279,7 +280,11 @@ SessionResult RunSim(const SimArgs& args) {
   }
   std::unique_ptr<NavMeter> nav_meter;
   if (stack.nav() != nullptr) {
-    nav_meter = std::make_unique<NavMeter>(executive.bus(), &sim, scenario.goals, waypoints);
+    // A routed run's goals come from the planner at run time; its outcome is summarised apart.
+    const bool routed = stack.nav()->routed();
+    nav_meter = std::make_unique<NavMeter>(
+        executive.bus(), &sim, routed ? std::vector<algorithms::Pose2d>{} : scenario.goals,
+        routed ? std::vector<algorithms::Pose2d>{} : waypoints);
     executive.AddObserver(nav_meter.get());
   }
   if (recorder) {
@@ -289,6 +294,10 @@ SessionResult RunSim(const SimArgs& args) {
     if (!map.empty()) {
       meta["reference_map"] = ReferenceMapJson(map);
       meta["map_start"] = {scenario.start.x_m, scenario.start.y_m, scenario.start.yaw_rad};
+      if (scenario.has_route_to) {
+        meta["route_to"] = {scenario.route_to.x_m, scenario.route_to.y_m,
+                            scenario.route_to.yaw_rad};
+      }
     }
     meta["scenario"] = scenario.source;
     meta["world"] = world.source;
@@ -306,10 +315,10 @@ SessionResult RunSim(const SimArgs& args) {
     for (int64_t i = 0; i < n && settle != 0; ++i) {
       executive.RunFrame();
       if (settle > 0) --settle;
-      const bool all_ended =
-          stack.nav() != nullptr
-              ? stack.nav()->arrived() + stack.nav()->failed() == waypoints.size()
-              : stack.waypoints_reached() == waypoints.size();
+      const tasks::NavTask* nt = stack.nav();
+      const size_t total = nt == nullptr ? 0 : nt->routed() ? nt->goals_total() : waypoints.size();
+      const bool all_ended = nt != nullptr ? total > 0 && nt->arrived() + nt->failed() == total
+                                           : stack.waypoints_reached() == waypoints.size();
       if (settle < 0 && !waypoints.empty() && all_ended) {
         settle = 1000 / frame_ms;
       }
@@ -340,6 +349,25 @@ SessionResult RunSim(const SimArgs& args) {
     summary["localization"] = loc_meter->Json();
     result.loc_error_m_mean = loc_meter->error_m_.Mean();
     result.loc_error_rad_mean = loc_meter->error_rad_.Mean();
+  }
+  if (stack.nav() != nullptr && stack.nav()->routed()) {
+    const tasks::NavTask* nt = stack.nav();
+    nlohmann::json outcomes = nlohmann::json::array();
+    for (const tasks::GoalResult& g : nt->results())
+      outcomes.push_back(tasks::GoalOutcomeName(g.outcome));
+    const auto& p = sim.pose();
+    summary["route"] = {
+        {"route_to", {scenario.route_to.x_m, scenario.route_to.y_m, scenario.route_to.yaw_rad}},
+        {"goals_planned", nt->goals_total()},
+        {"goals_arrived", nt->arrived()},
+        {"outcomes", outcomes},
+        {"final_position_error_m",
+         std::hypot(p.x_m - scenario.route_to.x_m, p.y_m - scenario.route_to.y_m)},
+        {"final_heading_error_rad",
+         std::abs(algorithms::WrapAngle(p.yaw_rad - scenario.route_to.yaw_rad))},
+        {"path_length_m", nav_meter ? nav_meter->path_m_ : 0.0}};
+    result.goals_total = nt->goals_total();
+    result.goals_reached = nt->arrived();
   }
   result.controller = config.nav.controller;
   result.path_length_m = nav_meter ? nav_meter->path_m_ : 0.0;

@@ -34,6 +34,10 @@ struct Scenario {
   double resolution_m = 0.05;
   algorithms::Pose2d start;
   std::vector<algorithms::Pose2d> goals;
+  // With route_to, the goals are the survey tour that maps the place, and the robot is then
+  // routed to route_to over that topological map (thesis section 5.7).
+  bool has_route_to = false;
+  algorithms::Pose2d route_to;
   std::vector<SimObstacle> obstacles;
   std::vector<SimFault> faults;
   double time_limit_s = 120.0;

@@ -1,5 +1,6 @@
 #include "tasks/nav/nav_task.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace toponav::tasks {
@@ -23,6 +24,13 @@ const char* GoalOutcomeName(GoalOutcome o) {
 }
 
 NavTask::NavTask(const NavTaskParams& params) : params_(params), results_(params.goals.size()) {
+  if (params_.route_input) {
+    // Room for any route, so that taking one does not allocate.
+    params_.goals.clear();
+    params_.goals.reserve(RouteMsg::kMaxGoals);
+    results_.clear();
+    results_.reserve(RouteMsg::kMaxGoals);
+  }
   if (params_.controller == NavController::kReactive) {
     reactive_ = std::make_unique<algorithms::ReactiveNavigator>(params_.reactive);
   } else {
@@ -34,6 +42,7 @@ NavTask::NavTask(const NavTaskParams& params) : params_(params), results_(params
 exec::Status NavTask::Wire(exec::ChannelBus& bus) {
   odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
   if (params_.use_map_pose) map_pose_in_ = bus.Subscribe<MapPoseMsg>(kChannelMapPose);
+  if (params_.route_input) route_in_ = bus.Subscribe<RouteMsg>(kChannelRoute);
   scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
   cmd_out_ = bus.Provide<VelocityMsg>(kChannelCmdVel);
   status_out_ = bus.Provide<NavStatusMsg>(kChannelNav);
@@ -88,6 +97,24 @@ exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
     const size_t breaks[1] = {scan.front_count};
     if (reactive_) reactive_->OnScan(robot, xs, ys, breaks, now_ns);
     if (astar_) astar_->OnScan(robot, xs, ys, now_ns);
+  }
+  if (params_.route_input) {
+    if (!route_in_.has_value() || route_in_.value().count == 0) {
+      cmd_out_.Publish(VelocityMsg{}, ctx.now);
+      status_out_.Publish(status_, ctx.now);
+      return exec::StepStatus::kNoInput;  // waiting for a route
+    }
+    const RouteMsg& r = route_in_.value();
+    if (r.id != route_id_) {
+      route_id_ = r.id;
+      const size_t n = std::min<size_t>(r.count, RouteMsg::kMaxGoals);
+      params_.goals.resize(n);
+      for (size_t i = 0; i < n; ++i) params_.goals[i] = {r.x_m[i], r.y_m[i], r.yaw_rad[i]};
+      results_.assign(n, GoalResult{});
+      status_ = NavStatusMsg{};
+      status_.goals_total = static_cast<uint32_t>(n);
+      started_ = false;
+    }
   }
   if (!started_) {
     started_ = true;

@@ -63,6 +63,9 @@ struct NavTaskParams {
   algorithms::AstarDwaParams astar_dwa;
   std::vector<algorithms::Pose2d> goals;  // odom frame, or map frame with use_map_pose
   bool use_map_pose = false;
+  // Take the goals from the planner's route channel instead (section 5.7); each new route id
+  // replaces the sequence. Needs use_map_pose (routes are in the map frame).
+  bool route_input = false;
   algorithms::Pose2d origin;  // where the robot starts in the goals' frame (A* grid centre)
   double progress_m = 0.1;
   double progress_timeout_s = 20.0;
@@ -86,6 +89,8 @@ class NavTask final : public exec::Task {
   const std::vector<GoalResult>& results() const { return results_; }
   size_t arrived() const { return status_.arrived; }
   size_t failed() const { return status_.failed; }
+  size_t goals_total() const { return status_.goals_total; }
+  bool routed() const { return params_.route_input; }
   bool use_map_pose() const { return params_.use_map_pose; }
   const algorithms::ReactiveNavigator* reactive() const { return reactive_.get(); }
   const algorithms::AstarDwaNavigator* astar_dwa() const { return astar_.get(); }
@@ -100,6 +105,8 @@ class NavTask final : public exec::Task {
   std::vector<GoalResult> results_;
   exec::Reader<OdometryMsg> odom_in_;
   exec::Reader<MapPoseMsg> map_pose_in_;
+  exec::Reader<RouteMsg> route_in_;
+  uint32_t route_id_ = 0;
   exec::Reader<ScanMsg> scan_in_;
   exec::Writer<VelocityMsg> cmd_out_;
   exec::Writer<NavStatusMsg> status_out_;

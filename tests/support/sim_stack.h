@@ -34,7 +34,8 @@ struct SimStack {
   explicit SimStack(const app::Config& config = {}, const hal::sim::Scenario& scenario = {},
                     algorithms::OccupancyGrid world = EmptyRoom(),
                     const std::vector<algorithms::Pose2d>& goals = {},
-                    const algorithms::ReferenceMap* map = nullptr)
+                    const algorithms::ReferenceMap* map = nullptr,
+                    const algorithms::Pose2d* route_to = nullptr)
       : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
         base_gate(sim.base_port()),
         front_gate(sim.front_laser_port()),
@@ -42,6 +43,7 @@ struct SimStack {
         executive(app::ExecutiveOptionsFrom(config), &clock, &meter) {
     executive.SetEnvironment(&sim);
     if (map != nullptr) stack.SetLocalization(map, scenario.start);
+    if (route_to != nullptr) stack.SetRoute(*route_to);
     build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()},
                                goals, &executive);
     if (build_status.ok()) build_status = executive.Start();

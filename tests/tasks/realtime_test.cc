@@ -77,7 +77,10 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   const algorithms::ReferenceMap map =
       app::SurveyReferenceMap(world, tour, 0.2, config.robot.radius_m, 7);
   ASSERT_GT(map.size(), 10u);
-  testing::SimStack s(config, tour, world, ShuttleGoals(), &map);
+  // Routed over the nodes (the planner task and nav's route input) to a pose before the post,
+  // which cuts the surveyed line.
+  const algorithms::Pose2d route_to{0.9, 0.15, 0.5};
+  testing::SimStack s(config, tour, world, ShuttleGoals(), &map, &route_to);
   ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
   s.executive.Run(100);
   int64_t allocations = 0;
@@ -93,6 +96,10 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   EXPECT_GT(pose.value().fused, 20u);
   EXPECT_LT(std::hypot(pose.value().x_m - s.sim.pose().x_m, pose.value().y_m - s.sim.pose().y_m),
             0.05);
+  ASSERT_NE(s.stack.nav(), nullptr);
+  EXPECT_TRUE(s.stack.nav()->routed());
+  EXPECT_GE(s.stack.nav()->goals_total(), 1u);
+  EXPECT_EQ(s.stack.nav()->arrived(), s.stack.nav()->goals_total());
 }
 
 TEST(RealtimeTest, AllocationCounterCountsAllocations) {

@@ -1,0 +1,108 @@
+#include "algorithms/topomap/route_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace toponav::algorithms {
+
+RoutePlanner::RoutePlanner(std::span<const Pose2d> nodes, double max_edge_m)
+    : nodes_(nodes.begin(), nodes.end()) {
+  const size_t n = nodes_.size();
+  offsets_.assign(n + 1, 0);
+  // Edges between nodes within max_edge_m (both directions), in CSR form. A node grid makes this
+  // O(n) for the survey's evenly spread nodes; the quadratic scan is fine up to a few thousand.
+  std::vector<std::vector<std::pair<int32_t, double>>> adj(n);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      const double d = std::hypot(nodes_[i].x_m - nodes_[j].x_m, nodes_[i].y_m - nodes_[j].y_m);
+      if (d > max_edge_m) continue;
+      adj[i].push_back({static_cast<int32_t>(j), d});
+      adj[j].push_back({static_cast<int32_t>(i), d});
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    offsets_[i + 1] = offsets_[i] + static_cast<int32_t>(adj[i].size());
+    for (const auto& [h, c] : adj[i]) {
+      heads_.push_back(h);
+      costs_.push_back(c);
+    }
+  }
+  dist_.assign(n, 0.0);
+  parent_.assign(n, -1);
+  heap_.reserve(heads_.size() + n + 1);
+  path_.assign(n, 0);
+}
+
+int32_t RoutePlanner::Nearest(double x_m, double y_m, double max_m) const {
+  int32_t best = -1;
+  double best_d = max_m;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const double d = std::hypot(nodes_[i].x_m - x_m, nodes_[i].y_m - y_m);
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int32_t>(i);
+    }
+  }
+  return best;
+}
+
+size_t RoutePlanner::Plan(const Pose2d& robot, const Pose2d& goal, double goal_spacing_m,
+                          std::span<Pose2d> out) {
+  path_len_ = 0;
+  if (out.empty() || nodes_.empty()) return 0;
+  const int32_t s = Nearest(robot.x_m, robot.y_m, 1.0);
+  const int32_t t = Nearest(goal.x_m, goal.y_m, 1.0);
+  if (s < 0 || t < 0) return 0;
+  std::fill(dist_.begin(), dist_.end(), std::numeric_limits<double>::infinity());
+  std::fill(parent_.begin(), parent_.end(), -1);
+  heap_.clear();
+  dist_[static_cast<size_t>(s)] = 0.0;
+  heap_.emplace_back(0.0, s);
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [d, u] = heap_.back();
+    heap_.pop_back();
+    if (d > dist_[static_cast<size_t>(u)]) continue;
+    if (u == t) break;
+    for (int32_t a = offsets_[static_cast<size_t>(u)]; a < offsets_[static_cast<size_t>(u) + 1];
+         ++a) {
+      const int32_t v = heads_[static_cast<size_t>(a)];
+      const double nd = d + costs_[static_cast<size_t>(a)];
+      if (nd >= dist_[static_cast<size_t>(v)]) continue;
+      if (heap_.size() == heap_.capacity()) return 0;  // cannot happen: one push per relaxation
+      dist_[static_cast<size_t>(v)] = nd;
+      parent_[static_cast<size_t>(v)] = u;
+      heap_.emplace_back(nd, v);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    }
+  }
+  if (!std::isfinite(dist_[static_cast<size_t>(t)])) return 0;
+  for (int32_t v = t; v >= 0 && path_len_ < path_.size(); v = parent_[static_cast<size_t>(v)]) {
+    path_[path_len_++] = v;
+  }
+  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
+  // Goals every goal_spacing_m along the node path (the first one beyond the robot), headings
+  // per eq. 5.5, then g*.
+  size_t count = 0;
+  double since = 0.0;
+  for (size_t k = 1; k + 1 < path_len_ && count + 1 < out.size(); ++k) {
+    const Pose2d& a = nodes_[static_cast<size_t>(path_[k - 1])];
+    const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
+    since += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    if (since < goal_spacing_m) continue;
+    const Pose2d& next = nodes_[static_cast<size_t>(path_[k + 1])];
+    out[count++] = {b.x_m, b.y_m, std::atan2(next.y_m - b.y_m, next.x_m - b.x_m)};
+    since = 0.0;
+  }
+  // Drop a last intermediate goal that would sit right before g*.
+  if (count > 0 && std::hypot(out[count - 1].x_m - goal.x_m, out[count - 1].y_m - goal.y_m) <
+                       0.5 * goal_spacing_m) {
+    --count;
+  }
+  out[count++] = goal;
+  return count;
+}
+
+}  // namespace toponav::algorithms
