@@ -28,7 +28,7 @@ AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d&
 void AstarDwaNavigator::SetGoal(const Pose2d& goal) {
   goal_ = goal;
   has_goal_ = true;
-  aligning_ = false;
+  arrival_.Reset();
   planned_ = false;
   path_len_ = 0;
 }
@@ -126,23 +126,7 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
                                    int64_t now_ns) {
   NavCommand cmd;
   if (!has_goal_) return cmd;
-  const double dg = std::hypot(goal_.x_m - robot.x_m, goal_.y_m - robot.y_m);
-  const ArrivalParams& arrival = params_.arrival;
-  if (dg < arrival.tau_c_m) aligning_ = true;
-  if (aligning_ && dg > 2.0 * arrival.tau_c_m) aligning_ = false;
-  if (aligning_) {
-    const double err = WrapAngle(goal_.yaw_rad - robot.yaw_rad);
-    if (std::abs(err) < arrival.tau_alpha_rad) {
-      cmd.state = NavState::kArrived;
-      return cmd;
-    }
-    double w =
-        std::clamp(arrival.align_gain * err, -params_.omega_max_radps, params_.omega_max_radps);
-    if (std::abs(w) < arrival.omega_min_radps) w = std::copysign(arrival.omega_min_radps, err);
-    cmd.omega_radps = w;
-    cmd.state = NavState::kAligning;
-    return cmd;
-  }
+  if (arrival_.Step(robot, goal_, params_.arrival, params_.omega_max_radps, &cmd)) return cmd;
   if (!planned_ || now_ns - last_plan_ns_ >= static_cast<int64_t>(params_.replan_s * 1e9) ||
       PathBlocked()) {
     planned_ = Plan(robot);

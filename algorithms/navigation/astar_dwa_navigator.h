@@ -80,7 +80,7 @@ class AstarDwaNavigator {
   LocalCostmap costmap_;
   Pose2d goal_;
   bool has_goal_ = false;
-  bool aligning_ = false;
+  ArrivalTracker arrival_;
   int64_t last_plan_ns_ = 0;
   bool planned_ = false;
   // A* state, one entry per cell.

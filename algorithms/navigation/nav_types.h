@@ -1,7 +1,11 @@
 // What a navigation controller (reactive or A* + DWA) returns each cycle.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+
+#include "algorithms/geometry/pose2d.h"
 
 namespace toponav::algorithms {
 
@@ -26,6 +30,34 @@ struct ArrivalParams {
   double tau_alpha_rad = 0.03;
   double align_gain = 2.0;  // omega = gain * heading error, clamped to omega_max
   double omega_min_radps = 0.15;
+};
+
+// The arrival rule's state. Once within tau_c the robot aligns (until it drifts beyond 2 tau_c);
+// Step then returns true with the command: turn in place, or arrived.
+class ArrivalTracker {
+ public:
+  void Reset() { aligning_ = false; }
+  bool Step(const Pose2d& robot, const Pose2d& goal, const ArrivalParams& p, double omega_max,
+            NavCommand* cmd) {
+    const double dg = std::hypot(goal.x_m - robot.x_m, goal.y_m - robot.y_m);
+    if (dg < p.tau_c_m) aligning_ = true;
+    if (aligning_ && dg > 2.0 * p.tau_c_m) aligning_ = false;
+    if (!aligning_) return false;
+    *cmd = NavCommand{};
+    const double err = WrapAngle(goal.yaw_rad - robot.yaw_rad);
+    if (std::abs(err) < p.tau_alpha_rad) {
+      cmd->state = NavState::kArrived;
+      return true;
+    }
+    double w = std::clamp(p.align_gain * err, -omega_max, omega_max);
+    if (std::abs(w) < p.omega_min_radps) w = std::copysign(p.omega_min_radps, err);
+    cmd->omega_radps = w;
+    cmd->state = NavState::kAligning;
+    return true;
+  }
+
+ private:
+  bool aligning_ = false;
 };
 
 }  // namespace toponav::algorithms

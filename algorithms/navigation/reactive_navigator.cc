@@ -47,7 +47,7 @@ ReactiveNavigator::ReactiveNavigator(const ReactiveParams& params)
 void ReactiveNavigator::SetGoal(const Pose2d& goal) {
   goal_ = goal;
   has_goal_ = true;
-  aligning_ = false;
+  arrival_.Reset();
   escaping_ = false;
   waypoint_ = goal;
 }
@@ -240,23 +240,8 @@ NavCommand ReactiveNavigator::Step(const Pose2d& robot, int64_t now_ns) {
   NavCommand cmd;
   if (!has_goal_) return cmd;
   Remember(robot, now_ns);
+  if (arrival_.Step(robot, goal_, params_.arrival, params_.omega_max_radps, &cmd)) return cmd;
   const double dg = Dist(robot.x_m, robot.y_m, goal_.x_m, goal_.y_m);
-  const ArrivalParams& arrival = params_.arrival;
-  if (dg < arrival.tau_c_m) aligning_ = true;
-  if (aligning_ && dg > 2.0 * arrival.tau_c_m) aligning_ = false;
-  if (aligning_) {
-    const double err = WrapAngle(goal_.yaw_rad - robot.yaw_rad);
-    if (std::abs(err) < arrival.tau_alpha_rad) {
-      cmd.state = NavState::kArrived;
-      return cmd;
-    }
-    double w =
-        std::clamp(arrival.align_gain * err, -params_.omega_max_radps, params_.omega_max_radps);
-    if (std::abs(w) < arrival.omega_min_radps) w = std::copysign(arrival.omega_min_radps, err);
-    cmd.omega_radps = w;
-    cmd.state = NavState::kAligning;
-    return cmd;
-  }
   UpdateWaypoint(robot);
   const GradientResult g =
       NegativeGradientBearing(robot.x_m, robot.y_m, waypoint_, memory_.disks(), params_.potential);

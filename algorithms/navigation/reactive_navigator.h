@@ -91,7 +91,7 @@ class ReactiveNavigator {
   std::vector<Disk> scan_disks_;
   Pose2d goal_;
   bool has_goal_ = false;
-  bool aligning_ = false;
+  ArrivalTracker arrival_;
   Pose2d waypoint_;
   bool waypoint_is_goal_ = false;
   bool escaping_ = false;

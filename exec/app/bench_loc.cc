@@ -12,6 +12,7 @@
 #include "algorithms/localization/pose_ekf.h"
 #include "algorithms/localization/scan_matcher.h"
 #include "exec/app/pcl_icp.h"
+#include "exec/app/reference_survey.h"
 #include "exec/app/session.h"
 #include "exec/rng.h"
 #include "hal/sim/sim_camera.h"
@@ -29,24 +30,6 @@ double CpuUs() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
-
-struct View {
-  Pose2d pose;
-  std::vector<double> xs, ys;  // laser, robot frame
-  algorithms::Dfc dfc;
-};
-
-// A 360-degree scan of 720 beams to 5.6 m with range noise, as the two URG-04LX give.
-void Scan(const algorithms::OccupancyGrid& world, const Pose2d& p, exec::Rng* rng, View* v) {
-  for (int i = 0; i < 720; ++i) {
-    const double a = i * M_PI / 360.0;
-    const double r = world.CastRay(p.x_m, p.y_m, p.yaw_rad + a, 5.6);
-    if (r >= 5.6) continue;
-    const double noisy = r + rng->Normal(0.0, 0.005);
-    v->xs.push_back(noisy * std::cos(a));
-    v->ys.push_back(noisy * std::sin(a));
-  }
 }
 
 struct Series {
@@ -81,37 +64,20 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
     spdlog::error("{}: the tour needs goals", scenario.source);
     return 2;
   }
-  exec::Rng rng(args.seed);
-  hal::sim::SimCamera camera(hal::sim::SimCameraParams{}, args.seed);
-  algorithms::DfcComputer dfc(hal::Panorama::kWidth, hal::Panorama::kHeight);
-  auto pano = std::make_unique<hal::Panorama>();
-  const auto make_view = [&](const Pose2d& p) {
-    View v;
-    v.pose = p;
-    Scan(world.grid, p, &rng, &v);
-    camera.Render(world.grid, p.x_m, p.y_m, p.yaw_rad, pano.get());
-    dfc.Compute(pano->gray, hal::Panorama::kWidth, hal::Panorama::kHeight, &v.dfc);
-    return v;
-  };
-  // Reference nodes along the tour.
-  std::vector<View> nodes;
-  std::vector<algorithms::AppearanceNode> appearance;
-  Pose2d from = scenario.start;
-  for (const Pose2d& g : scenario.goals) {
-    const double len = std::hypot(g.x_m - from.x_m, g.y_m - from.y_m);
-    const double yaw = std::atan2(g.y_m - from.y_m, g.x_m - from.x_m);
-    for (double s = 0.0; s < len; s += args.spacing_m) {
-      const Pose2d p{from.x_m + s * std::cos(yaw), from.y_m + s * std::sin(yaw), yaw};
-      if (world.grid.DiskOverlaps(p.x_m, p.y_m, args.config.robot.radius_m)) continue;
-      nodes.push_back(make_view(p));
-      appearance.push_back({p, algorithms::Describe(nodes.back().dfc)});
-    }
-    from = g;
-  }
+  // Reference nodes along the tour: the survey the stack's localization uses.
+  const algorithms::ReferenceMap nodes = SurveyReferenceMap(world.grid, scenario, args.spacing_m,
+                                                            args.config.robot.radius_m, args.seed);
   if (nodes.size() < 3) {
     spdlog::error("{}: the tour is too short for reference nodes", scenario.source);
     return 2;
   }
+  std::vector<algorithms::AppearanceNode> appearance;
+  for (const algorithms::ReferenceNode& n : nodes) appearance.push_back({n.pose, n.descriptor});
+  // Test poses, their scans and panoramas from generators of their own.
+  exec::Rng rng(args.seed + 1);
+  hal::sim::SimCamera camera(hal::sim::SimCameraParams{}, args.seed + 1);
+  algorithms::DfcComputer dfc(hal::Panorama::kWidth, hal::Panorama::kHeight);
+  auto pano = std::make_unique<hal::Panorama>();
   Series cam_complete, cam_local, cam_heading, laser_t, laser_r, icp_t, icp_r, fused_t, fused_r,
       guess_t;
   Series us_dfc, us_interp, us_heading, us_laser, us_icp, us_ekf;
@@ -143,15 +109,15 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
     cam_local.Add(std::hypot(local.x_m - truth.x_m, local.y_m - truth.y_m));
     cam_complete.Add(std::hypot(complete.x_m - truth.x_m, complete.y_m - truth.y_m));
     // Camera heading against k*.
-    const View& ref = nodes[static_cast<size_t>(std::max(0, local.best_node))];
+    const algorithms::ReferenceNode& ref = nodes[static_cast<size_t>(std::max(0, local.best_node))];
     t0 = CpuUs();
     const double cam_yaw =
         WrapAngle(ref.pose.yaw_rad + algorithms::HeadingDifference(ref.dfc, here));
     us_heading.Add(CpuUs() - t0);
     cam_heading.Add(std::abs(WrapAngle(cam_yaw - truth.yaw_rad)));
     // Laser against k*, from a perturbed guess.
-    View scan;
-    Scan(world.grid, truth, &rng, &scan);
+    std::vector<double> scan_x, scan_y;
+    SimulatedScan(world.grid, truth, &rng, &scan_x, &scan_y);
     const Pose2d rel_truth = Between(ref.pose, truth);
     const double dir = rng.Uniform(0.0, 2.0 * M_PI);
     const Pose2d rel_guess{
@@ -162,7 +128,7 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
     guess_t.Add(std::hypot(guess.x_m - truth.x_m, guess.y_m - truth.y_m));
     t0 = CpuUs();
     matcher.SetReference(ref.xs, ref.ys);
-    matcher.SetCurrent(scan.xs, scan.ys);
+    matcher.SetCurrent(scan_x, scan_y);
     const algorithms::MatchResult m = matcher.Match(rel_guess);
     us_laser.Add(CpuUs() - t0);
     const Pose2d laser = Compose(ref.pose, m.pose);
@@ -170,7 +136,7 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
     laser_t.Add(std::hypot(laser.x_m - truth.x_m, laser.y_m - truth.y_m));
     laser_r.Add(std::abs(WrapAngle(laser.yaw_rad - truth.yaw_rad)));
     t0 = CpuUs();
-    const IcpResult icp = PclIcp(ref.xs, ref.ys, scan.xs, scan.ys, rel_guess);
+    const IcpResult icp = PclIcp(ref.xs, ref.ys, scan_x, scan_y, rel_guess);
     us_icp.Add(CpuUs() - t0);
     const Pose2d icp_w = Compose(ref.pose, icp.pose);
     icp_t.Add(std::hypot(icp_w.x_m - truth.x_m, icp_w.y_m - truth.y_m));

@@ -3,10 +3,21 @@
 #include <cmath>
 #include <memory>
 
-#include "exec/rng.h"
 #include "hal/sim/sim_camera.h"
 
 namespace toponav::app {
+
+void SimulatedScan(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& pose,
+                   exec::Rng* rng, std::vector<double>* xs, std::vector<double>* ys) {
+  for (int i = 0; i < 720; ++i) {
+    const double a = i * M_PI / 360.0;
+    const double r = world.CastRay(pose.x_m, pose.y_m, pose.yaw_rad + a, 5.6);
+    if (r >= 5.6) continue;
+    const double noisy = r + rng->Normal(0.0, 0.005);
+    xs->push_back(noisy * std::cos(a));
+    ys->push_back(noisy * std::sin(a));
+  }
+}
 
 algorithms::ReferenceMap SurveyReferenceMap(const algorithms::OccupancyGrid& world,
                                             const hal::sim::Scenario& scenario, double spacing_m,
@@ -25,14 +36,7 @@ algorithms::ReferenceMap SurveyReferenceMap(const algorithms::OccupancyGrid& wor
       if (world.DiskOverlaps(p.x_m, p.y_m, robot_radius_m)) continue;
       algorithms::ReferenceNode node;
       node.pose = p;
-      for (int i = 0; i < 720; ++i) {
-        const double a = i * M_PI / 360.0;
-        const double r = world.CastRay(p.x_m, p.y_m, p.yaw_rad + a, 5.6);
-        if (r >= 5.6) continue;
-        const double noisy = r + rng.Normal(0.0, 0.005);
-        node.xs.push_back(noisy * std::cos(a));
-        node.ys.push_back(noisy * std::sin(a));
-      }
+      SimulatedScan(world, p, &rng, &node.xs, &node.ys);
       camera.Render(world, p.x_m, p.y_m, p.yaw_rad, pano.get());
       dfc.Compute(pano->gray, hal::Panorama::kWidth, hal::Panorama::kHeight, &node.dfc);
       node.descriptor = algorithms::Describe(node.dfc);

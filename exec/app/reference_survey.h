@@ -6,13 +6,20 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "algorithms/geometry/occupancy_grid.h"
 #include "algorithms/localization/reference_map.h"
+#include "exec/rng.h"
 #include "exec/status.h"
 #include "hal/sim/scenario.h"
 
 namespace toponav::app {
+
+// The survey's laser: 720 beams over 360 degrees to 5.6 m with 5 mm noise from `rng`, the
+// returns in the robot frame (appended).
+void SimulatedScan(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& pose,
+                   exec::Rng* rng, std::vector<double>* xs, std::vector<double>* ys);
 
 algorithms::ReferenceMap SurveyReferenceMap(const algorithms::OccupancyGrid& world,
                                             const hal::sim::Scenario& scenario, double spacing_m,

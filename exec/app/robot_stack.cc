@@ -212,11 +212,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
         // the start pose) to the map frame.
         np.use_map_pose = true;
         np.origin = map_start_;
-        const double c = std::cos(map_start_.yaw_rad), sn = std::sin(map_start_.yaw_rad);
-        for (algorithms::Pose2d& g : np.goals) {
-          g = {map_start_.x_m + c * g.x_m - sn * g.y_m, map_start_.y_m + sn * g.x_m + c * g.y_m,
-               algorithms::WrapAngle(g.yaw_rad + map_start_.yaw_rad)};
-        }
+        for (algorithms::Pose2d& g : np.goals) g = algorithms::Compose(map_start_, g);
       }
       auto n = std::make_unique<tasks::NavTask>(np);
       nav_ = n.get();

@@ -89,12 +89,7 @@ namespace {
 // start pose.
 std::vector<algorithms::Pose2d> GoalsInOdom(const hal::sim::Scenario& s) {
   std::vector<algorithms::Pose2d> out;
-  const double c = std::cos(s.start.yaw_rad), sn = std::sin(s.start.yaw_rad);
-  for (const algorithms::Pose2d& g : s.goals) {
-    const double dx = g.x_m - s.start.x_m, dy = g.y_m - s.start.y_m;
-    out.push_back(
-        {c * dx + sn * dy, -sn * dx + c * dy, algorithms::WrapAngle(g.yaw_rad - s.start.yaw_rad)});
-  }
+  for (const algorithms::Pose2d& g : s.goals) out.push_back(algorithms::Between(s.start, g));
   return out;
 }
 
@@ -443,20 +438,15 @@ SessionResult RunSim(const SimArgs& args) {
     // The controller's frame -> world: through the start pose from odom; the map frame is the
     // world's.
     const algorithms::Pose2d origin = nav->use_map_pose() ? algorithms::Pose2d{} : scenario.start;
-    const double c = std::cos(origin.yaw_rad), sn = std::sin(origin.yaw_rad);
-    const auto world_of = [&](double x, double y) {
-      return std::pair{origin.x_m + c * x - sn * y, origin.y_m + sn * x + c * y};
-    };
     if (nav->reactive() != nullptr) {
       for (const algorithms::Disk& d : nav->reactive()->obstacles()) {
-        const auto [x, y] = world_of(d.x_m, d.y_m);
-        picture.disks.push_back({x, y, d.r_m});
+        const algorithms::Pose2d w = algorithms::Compose(origin, {d.x_m, d.y_m, 0.0});
+        picture.disks.push_back({w.x_m, w.y_m, d.r_m});
       }
     }
     if (nav->astar_dwa() != nullptr) {
       for (const algorithms::Pose2d& q : nav->astar_dwa()->path()) {
-        const auto [x, y] = world_of(q.x_m, q.y_m);
-        picture.path.push_back({x, y, 0.0});
+        picture.path.push_back(algorithms::Compose(origin, {q.x_m, q.y_m, 0.0}));
       }
     }
   }
