@@ -16,6 +16,7 @@ toponav_library(toponav_algorithms algorithms
   perception/scan_merge.cc
   safety/velocity_governor.cc
   topomap/graph.cc
+  topomap/multilevel_overlay.cc
   topomap/place_overlay.cc
   topomap/rhps.cc
   topomap/route_planner.cc

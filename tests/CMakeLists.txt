@@ -18,7 +18,8 @@ toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_t
 toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/pty_test.cc
              hal/camera_test.cc)
 toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
-             algorithms/place_overlay_test.cc algorithms/slink_hierarchy_test.cc
+             algorithms/place_overlay_test.cc algorithms/multilevel_overlay_test.cc
+             algorithms/slink_hierarchy_test.cc
              algorithms/navigation_test.cc algorithms/localization_test.cc
              algorithms/appearance_test.cc algorithms/route_planner_test.cc)
 toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)

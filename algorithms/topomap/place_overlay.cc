@@ -25,14 +25,16 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
       allowed_(static_cast<size_t>(num_places), 0),
       dist_(static_cast<size_t>(graph.num_nodes()), kInf),
       parent_(static_cast<size_t>(graph.num_nodes()), -1) {
-  std::vector<std::vector<double>> best(static_cast<size_t>(num_places));
+  // Transition nodes: a tail or a head of an arc between places (one-way arcs count at both
+  // ends, so a search entering a place always lands on a node of its clique).
+  std::vector<uint8_t> crosses(static_cast<size_t>(g_.num_nodes()), 0);
   for (int32_t u = 0; u < g_.num_nodes(); ++u) {
     const int32_t pu = place_of_[static_cast<size_t>(u)];
-    bool transition = false;
     for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-      const int32_t pv = place_of_[static_cast<size_t>(g_.head(a))];
+      const int32_t v = g_.head(a);
+      const int32_t pv = place_of_[static_cast<size_t>(v)];
       if (pv == pu) continue;
-      transition = true;
+      crosses[static_cast<size_t>(u)] = crosses[static_cast<size_t>(v)] = 1;
       auto& arcs = place_arcs_[static_cast<size_t>(pu)];
       auto it =
           std::find_if(arcs.begin(), arcs.end(), [&](const auto& e) { return e.first == pv; });
@@ -41,11 +43,13 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
       else
         it->second = std::min(it->second, g_.cost(a));
     }
-    if (transition) {
-      local_index_[static_cast<size_t>(u)] =
-          static_cast<int32_t>(transition_[static_cast<size_t>(pu)].size());
-      transition_[static_cast<size_t>(pu)].push_back(u);
-    }
+  }
+  for (int32_t u = 0; u < g_.num_nodes(); ++u) {
+    if (crosses[static_cast<size_t>(u)] == 0) continue;
+    const int32_t pu = place_of_[static_cast<size_t>(u)];
+    local_index_[static_cast<size_t>(u)] =
+        static_cast<int32_t>(transition_[static_cast<size_t>(pu)].size());
+    transition_[static_cast<size_t>(pu)].push_back(u);
   }
   for (int32_t p = 0; p < num_places_; ++p) RebuildPlace(p);
 }
@@ -234,47 +238,76 @@ std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_h
   return OptimisticRoute(place_arcs_, intervals_, ps, pt, nullptr);
 }
 
-double PlaceOverlay::RhpsCost(int32_t s, int32_t t) const {
-  return RefineCost(s, t, PlaceRoute(s, t));
-}
+double PlaceOverlay::RhpsCost(int32_t s, int32_t t) { return RefineCost(s, t, PlaceRoute(s, t)); }
 
-double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& route) const {
+double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& route) {
   if (route.empty()) return kInf;
-  auto inside = [&](int32_t place, int32_t a, int32_t b) {
-    const size_t m = members_[static_cast<size_t>(place)].size();
-    return inside_[static_cast<size_t>(place)]
-                  [static_cast<size_t>(index_in_place_[static_cast<size_t>(a)]) * m +
-                   static_cast<size_t>(index_in_place_[static_cast<size_t>(b)])];
-  };
-  std::vector<std::pair<int32_t, double>> entries = {{s, 0.0}};
-  for (size_t i = 0; i < route.size(); ++i) {
-    const int32_t p = route[i];
-    if (i + 1 == route.size()) {
-      double best = kInf;
-      for (const auto& [e, c] : entries) best = std::min(best, c + inside(p, e, t));
-      return best;
-    }
-    const int32_t q = route[i + 1];
+  const int32_t ps = route.front();
+  if (route.size() == 1) {
+    if (has_tables()) return Inside(s, t);
+    allowed_[static_cast<size_t>(ps)] = 1;
+    const PathResult r = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});
+    allowed_[static_cast<size_t>(ps)] = 0;
+    return r.found ? r.cost : kInf;
+  }
+  // Labels at the transition nodes of the current place (indexed as transition_nodes()).
+  std::vector<double> label(transition_[static_cast<size_t>(ps)].size(), kInf);
+  if (has_tables()) {
+    label = to_border(s);
+  } else {
+    allowed_[static_cast<size_t>(ps)] = 1;
+    const std::vector<double>& d = search_.DistancesFrom(s, SearchFilter{&place_of_, &allowed_});
+    allowed_[static_cast<size_t>(ps)] = 0;
+    const auto& tr = transition_[static_cast<size_t>(ps)];
+    for (size_t i = 0; i < tr.size(); ++i) label[i] = d[static_cast<size_t>(tr[i])];
+  }
+  for (size_t i = 0; i + 1 < route.size(); ++i) {
+    const int32_t p = route[i], q = route[i + 1];
+    const auto& tp = transition_[static_cast<size_t>(p)];
     const auto& tq = transition_[static_cast<size_t>(q)];
+    // Inside an intermediate place, from the entries to every transition node by the clique.
+    if (i > 0) {
+      const size_t k = tp.size();
+      const auto& c = clique_[static_cast<size_t>(p)];
+      std::vector<double> through(k, kInf);
+      for (size_t e = 0; e < k; ++e) {
+        if (!std::isfinite(label[e])) continue;
+        for (size_t a = 0; a < k; ++a) through[a] = std::min(through[a], label[e] + c[e * k + a]);
+      }
+      label = std::move(through);
+    }
+    // Across the arcs from p to q.
     std::vector<double> next(tq.size(), kInf);
-    for (int32_t a : transition_[static_cast<size_t>(p)]) {
-      double to_a = kInf;
-      for (const auto& [e, c] : entries) to_a = std::min(to_a, c + inside(p, e, a));
-      if (!std::isfinite(to_a)) continue;
+    for (size_t ai = 0; ai < tp.size(); ++ai) {
+      if (!std::isfinite(label[ai])) continue;
+      const int32_t a = tp[ai];
       for (int64_t arc = g_.begin(a); arc < g_.end(a); ++arc) {
         const int32_t b = g_.head(arc);
         if (place_of_[static_cast<size_t>(b)] != q) continue;
         auto& slot = next[static_cast<size_t>(local_index_[static_cast<size_t>(b)])];
-        slot = std::min(slot, to_a + g_.cost(arc));
+        slot = std::min(slot, label[ai] + g_.cost(arc));
       }
     }
-    entries.clear();
-    for (size_t j = 0; j < tq.size(); ++j) {
-      if (std::isfinite(next[j])) entries.emplace_back(tq[j], next[j]);
-    }
-    if (entries.empty()) return kInf;
+    label = std::move(next);
   }
-  return kInf;
+  // Inside the goal's place, from its entries to t.
+  const int32_t pt = route.back();
+  const auto& tt = transition_[static_cast<size_t>(pt)];
+  double best = kInf;
+  if (has_tables()) {
+    const std::vector<double>& from = from_border(t);
+    for (size_t e = 0; e < tt.size(); ++e) best = std::min(best, label[e] + from[e]);
+    return best;
+  }
+  std::vector<std::pair<int32_t, double>> sources;
+  for (size_t e = 0; e < tt.size(); ++e) {
+    if (std::isfinite(label[e])) sources.emplace_back(tt[e], label[e]);
+  }
+  if (sources.empty()) return kInf;
+  allowed_[static_cast<size_t>(pt)] = 1;
+  const PathResult r = search_.DijkstraFrom(sources, t, SearchFilter{&place_of_, &allowed_});
+  allowed_[static_cast<size_t>(pt)] = 0;
+  return r.found ? r.cost : kInf;
 }
 
 HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
@@ -317,8 +350,16 @@ HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
   return r;
 }
 
-void PlaceOverlay::BuildTables() {
+bool PlaceOverlay::BuildTables(size_t max_bytes) {
   const auto n = static_cast<size_t>(g_.num_nodes());
+  std::vector<size_t> size(static_cast<size_t>(num_places_), 0);
+  for (int32_t v = 0; v < g_.num_nodes(); ++v) ++size[static_cast<size_t>(place_of_[v])];
+  size_t bytes = 0;
+  for (int32_t p = 0; p < num_places_; ++p) {
+    const size_t m = size[static_cast<size_t>(p)];
+    bytes += (m * m + 2 * m * transition_[static_cast<size_t>(p)].size()) * sizeof(double);
+  }
+  if (bytes > max_bytes) return false;
   members_.assign(static_cast<size_t>(num_places_), {});
   index_in_place_.assign(n, -1);
   for (int32_t v = 0; v < g_.num_nodes(); ++v) {
@@ -354,74 +395,15 @@ void PlaceOverlay::BuildTables() {
       }
     }
   }
-  // All pairs between transition nodes on the overlay (every place closed: cliques + cut arcs).
-  all_transitions_.clear();
-  global_index_.assign(n, -1);
-  for (int32_t p = 0; p < num_places_; ++p) {
-    for (int32_t v : transition_[static_cast<size_t>(p)]) {
-      global_index_[static_cast<size_t>(v)] = static_cast<int32_t>(all_transitions_.size());
-      all_transitions_.push_back(v);
-    }
-  }
-  const size_t k = all_transitions_.size();
-  overlay_dist_.assign(k * k, kInf);
-  std::vector<double> d(k);
-  for (size_t src = 0; src < k; ++src) {
-    std::fill(d.begin(), d.end(), kInf);
-    MinHeap heap;
-    d[src] = 0.0;
-    heap.push({0.0, static_cast<int32_t>(src)});
-    while (!heap.empty()) {
-      const auto [du, ui] = heap.top();
-      heap.pop();
-      if (du > d[static_cast<size_t>(ui)]) continue;
-      const int32_t u = all_transitions_[static_cast<size_t>(ui)];
-      const int32_t pu = place_of_[static_cast<size_t>(u)];
-      auto relax = [&](int32_t v, double nd) {
-        const int32_t vi = global_index_[static_cast<size_t>(v)];
-        if (vi >= 0 && nd < d[static_cast<size_t>(vi)]) {
-          d[static_cast<size_t>(vi)] = nd;
-          heap.push({nd, vi});
-        }
-      };
-      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-        if (place_of_[static_cast<size_t>(g_.head(a))] != pu) relax(g_.head(a), du + g_.cost(a));
-      }
-      const auto& tr = transition_[static_cast<size_t>(pu)];
-      const int32_t li = local_index_[static_cast<size_t>(u)];
-      for (size_t j = 0; j < tr.size(); ++j) {
-        const double c = Clique(pu, li, static_cast<int32_t>(j));
-        if (std::isfinite(c)) relax(tr[j], du + c);
-      }
-    }
-    std::copy(d.begin(), d.end(), overlay_dist_.begin() + static_cast<ptrdiff_t>(src * k));
-  }
+  return true;
 }
 
-double PlaceOverlay::ExactCost(int32_t s, int32_t t) const {
-  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
-  double best = kInf;
-  if (ps == pt) {
-    const auto& m = members_[static_cast<size_t>(ps)];
-    best = inside_[static_cast<size_t>(ps)]
-                  [static_cast<size_t>(index_in_place_[static_cast<size_t>(s)]) * m.size() +
-                   static_cast<size_t>(index_in_place_[static_cast<size_t>(t)])];
-  }
-  const auto& ts = transition_[static_cast<size_t>(ps)];
-  const auto& tt = transition_[static_cast<size_t>(pt)];
-  const auto& to = to_border_[static_cast<size_t>(s)];
-  const auto& from = from_border_[static_cast<size_t>(t)];
-  const size_t k = all_transitions_.size();
-  for (size_t a = 0; a < ts.size(); ++a) {
-    if (!std::isfinite(to[a]) || to[a] >= best) continue;
-    const double* row =
-        overlay_dist_.data() + static_cast<size_t>(global_index_[static_cast<size_t>(ts[a])]) * k;
-    for (size_t b = 0; b < tt.size(); ++b) {
-      const double c = to[a] + row[global_index_[static_cast<size_t>(tt[b])]] + from[b];
-      best = std::min(best, c);
-    }
-  }
-  return best;
+double PlaceOverlay::Inside(int32_t a, int32_t b) const {
+  const auto p = static_cast<size_t>(place_of_[static_cast<size_t>(a)]);
+  if (place_of_[static_cast<size_t>(b)] != static_cast<int32_t>(p)) return kInf;
+  const size_t m = members_[p].size();
+  return inside_[p][static_cast<size_t>(index_in_place_[static_cast<size_t>(a)]) * m +
+                    static_cast<size_t>(index_in_place_[static_cast<size_t>(b)])];
 }
 
 size_t PlaceOverlay::memory_bytes() const {
@@ -429,7 +411,7 @@ size_t PlaceOverlay::memory_bytes() const {
   for (const auto& c : clique_) bytes += c.size() * sizeof(double);
   for (const auto& t : transition_) bytes += t.size() * 4;
   for (const auto& a : place_arcs_) bytes += a.size() * 16;
-  bytes += overlay_dist_.size() * sizeof(double) + global_index_.size() * 4;
+  bytes += index_in_place_.size() * 4;
   for (const auto& v : inside_) bytes += v.size() * sizeof(double);
   for (const auto& v : to_border_) bytes += v.size() * sizeof(double);
   for (const auto& v : from_border_) bytes += v.size() * sizeof(double);

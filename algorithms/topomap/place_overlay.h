@@ -1,9 +1,9 @@
 // Places over the ground graph (thesis sections 5.2-5.3, 5.6) and two route searches on them.
 //
-// Every ground node belongs to one place. A transition node of place P has an arc to a node of
-// another place (section 5.2 (i)); internal nodes have none. For each place the overlay stores
-// the shortest paths *inside P* between all pairs of its transition nodes (a clique), and P's
-// interval internal cost [min, max] over distinct pairs (the thesis's rho_n).
+// Every ground node belongs to one place. A transition node of place P has an arc to or from a
+// node of another place (section 5.2 (i)); internal nodes have none. For each place the overlay
+// stores the shortest paths *inside P* between all pairs of its transition nodes (a clique), and
+// P's interval internal cost [min, max] over distinct pairs (the thesis's rho_n).
 //
 // Exact(s, t): Dijkstra on the overlay graph made of the ground arcs inside place(s) and
 //   place(t), the cliques of all other places, and the arcs between places. A shortest path
@@ -55,25 +55,31 @@ class PlaceOverlay {
   PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places);
 
   HierPath Exact(int32_t s, int32_t t);
-  // The exact cost alone from distance tables (transit-node style), no search at query time:
-  //   min over transition nodes a of place(s), b of place(t) of
-  //       d_in(s, a) + D(a, b) + d_in(b, t)     (and d_in(s, t) when s and t share a place)
-  // with d_in the shortest distance inside a place and D the all-pairs distances between
-  // transition nodes on the overlay. Needs BuildTables() first; +inf when there is no route.
-  double ExactCost(int32_t s, int32_t t) const;
-  // Builds d_in for every node to and from its place's transition nodes, D between all
-  // transition nodes, and all pairs inside each place (memory: sum of place sizes squared).
-  void BuildTables();
-  bool has_tables() const { return !overlay_dist_.empty(); }
+  // Builds, when they fit in `max_bytes`, the distance tables inside each place: all pairs of
+  // its nodes, and every node to and from its place's transition nodes (memory: the sum of the
+  // squared place sizes). Without them the ends of RHPS and of MultiLevelOverlay are searched on
+  // the ground at query time. Returns whether they were built.
+  bool BuildTables(size_t max_bytes = static_cast<size_t>(1) << 30);
+  bool has_tables() const { return !members_.empty(); }
+  // Table lookups (need has_tables()): the shortest distance inside the place of a and b, and a
+  // node's distances to / from its place's transition nodes, in transition_nodes() order.
+  double Inside(int32_t a, int32_t b) const;
+  const std::vector<double>& to_border(int32_t node) const {
+    return to_border_[static_cast<size_t>(node)];
+  }
+  const std::vector<double>& from_border(int32_t node) const {
+    return from_border_[static_cast<size_t>(node)];
+  }
   HierPath Rhps(int32_t s, int32_t t);
   // RHPS's cost from the tables: the same place route, refined by a dynamic programme over the
   // transition nodes of consecutive places (inside distances + the arcs between them) instead
   // of a ground search. The route visits the places in order; the cost is that of a real path.
-  // Needs BuildTables(); +inf when there is no place route.
-  double RhpsCost(int32_t s, int32_t t) const;
+  // +inf when there is no place route.
+  double RhpsCost(int32_t s, int32_t t);
   // The refinement step alone: the cheapest path from s to t that visits `places` in order
-  // (inside distances + the arcs between consecutive places). Needs BuildTables().
-  double RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& places) const;
+  // (inside distances + the arcs between consecutive places; cliques in between, the tables or
+  // a ground search at the ends).
+  double RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& places);
   const std::vector<std::pair<int32_t, double>>& place_arcs(int32_t place) const {
     return place_arcs_[static_cast<size_t>(place)];
   }
@@ -91,6 +97,12 @@ class PlaceOverlay {
   void RebuildPlace(int32_t place);
 
   int32_t num_places() const { return num_places_; }
+  // The place's clique: k x k distances inside it between its transition nodes (row = from).
+  const std::vector<double>& clique(int32_t place) const {
+    return clique_[static_cast<size_t>(place)];
+  }
+  // A transition node's index in its place's transition_nodes() (-1: an internal node).
+  int32_t local_index(int32_t node) const { return local_index_[static_cast<size_t>(node)]; }
   const PlaceInterval& interval(int32_t place) const {
     return intervals_[static_cast<size_t>(place)];
   }
@@ -116,10 +128,7 @@ class PlaceOverlay {
   ShortestPathSearch search_;
   const SlinkHierarchy* hierarchy_ = nullptr;
   std::vector<uint8_t> allowed_;
-  // Tables of ExactCost.
-  std::vector<int32_t> global_index_;  // transition node -> index in overlay_dist_
-  std::vector<int32_t> all_transitions_;
-  std::vector<double> overlay_dist_;              // K x K
+  // Tables inside the places.
   std::vector<std::vector<double>> to_border_;    // per node: to its place's transition nodes
   std::vector<std::vector<double>> from_border_;  // per node: from them
   std::vector<int32_t> index_in_place_;           // node -> index among its place's nodes

@@ -1,9 +1,9 @@
 #include "algorithms/topomap/rhps.h"
 
-#include "algorithms/topomap/min_heap.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "algorithms/topomap/min_heap.h"
 
 namespace toponav::algorithms {
 namespace {
@@ -13,14 +13,12 @@ constexpr double kInf = kInfiniteCost;
 }  // namespace
 
 RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
-                                                         const SlinkHierarchy* hierarchy)
+                                                         const SlinkHierarchy* hierarchy,
+                                                         const MultiLevelOverlay& cells)
     : overlay_(overlay), h_(hierarchy) {
-  const Graph& g = overlay->graph();
-  const std::vector<int32_t>& place_of = overlay->place_of();
   const int levels = h_->num_levels();
   intervals_.resize(static_cast<size_t>(levels));
   arcs_.resize(static_cast<size_t>(levels));
-  ShortestPathSearch search(g);
   for (int l = 0; l < levels; ++l) {
     const std::vector<int32_t>& cluster_of_place = h_->levels()[static_cast<size_t>(l)];
     const auto k = static_cast<size_t>(h_->level_size(l));
@@ -41,41 +39,8 @@ RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
       }
     }
     auto& iv = intervals_[static_cast<size_t>(l)];
-    iv.assign(k, {});
-    if (l == 0) {
-      for (size_t p = 0; p < k; ++p) iv[p] = overlay->interval(static_cast<int32_t>(p));
-      continue;
-    }
-    // Transition nodes of each cluster and the shortest paths between them inside it.
-    std::vector<std::vector<int32_t>> transition(k);
-    for (int32_t u = 0; u < g.num_nodes(); ++u) {
-      const int32_t cu = cluster_of_place[static_cast<size_t>(place_of[static_cast<size_t>(u)])];
-      for (int64_t a = g.begin(u); a < g.end(u); ++a) {
-        if (cluster_of_place[static_cast<size_t>(place_of[static_cast<size_t>(g.head(a))])] != cu) {
-          transition[static_cast<size_t>(cu)].push_back(u);
-          break;
-        }
-      }
-    }
-    std::vector<uint8_t> allowed(static_cast<size_t>(overlay->num_places()), 0);
-    for (size_t c = 0; c < k; ++c) {
-      const auto& tr = transition[c];
-      for (int32_t p = 0; p < overlay->num_places(); ++p) {
-        allowed[static_cast<size_t>(p)] =
-            cluster_of_place[static_cast<size_t>(p)] == static_cast<int32_t>(c) ? 1 : 0;
-      }
-      PlaceInterval best{kInf, 0.0};
-      for (int32_t a : tr) {
-        const std::vector<double>& d = search.DistancesFrom(a, SearchFilter{&place_of, &allowed});
-        for (int32_t b : tr) {
-          const double x = d[static_cast<size_t>(b)];
-          if (b == a || !std::isfinite(x)) continue;
-          best.min = std::min(best.min, x);
-          best.max = std::max(best.max, x);
-        }
-      }
-      iv[c] = std::isfinite(best.min) ? best : PlaceInterval{0.0, 0.0};
-    }
+    iv.resize(k);
+    for (size_t c = 0; c < k; ++c) iv[c] = cells.Interval(l + 1, static_cast<int32_t>(c));
   }
 }
 

@@ -2,8 +2,9 @@
 // F.13-F.14 with the errata fixes).
 //
 // Every cluster of every level gets an interval internal cost [min, max]: the shortest paths
-// inside the cluster between its transition nodes (nodes with an arc leaving the cluster), min
-// and max over distinct pairs (for the places themselves, PlaceOverlay's intervals). A query
+// inside the cluster between its transition nodes (nodes with an arc into or out of the
+// cluster), min and max over distinct pairs. They are the multi-level overlay's cell cliques
+// (for the places themselves, PlaceOverlay's intervals). A query
 // finds the first common ancestor of the start and goal places, plans among its children with
 // cost = arc between clusters + the lower end of each intermediate cluster's interval
 // (optimistic, predecessor links), then refines level by level: at each lower level only the
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "algorithms/topomap/multilevel_overlay.h"
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/slink_hierarchy.h"
 
@@ -21,8 +23,9 @@ namespace toponav::algorithms {
 
 class RecursiveHierarchicalSearch {
  public:
-  // Computes the interval internal costs of every cluster above the places.
-  RecursiveHierarchicalSearch(PlaceOverlay* overlay, const SlinkHierarchy* hierarchy);
+  // Takes the interval internal costs of every cluster from the overlay's cells.
+  RecursiveHierarchicalSearch(PlaceOverlay* overlay, const SlinkHierarchy* hierarchy,
+                              const MultiLevelOverlay& cells);
 
   // The place route after refining through every level (empty: no route).
   std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;

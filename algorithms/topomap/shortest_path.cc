@@ -51,11 +51,19 @@ PathResult ShortestPathSearch::Extract(int32_t s, int32_t t) const {
 }
 
 PathResult ShortestPathSearch::Dijkstra(int32_t s, int32_t t, const Filter& filter) {
+  return DijkstraFrom({{s, 0.0}}, t, filter);
+}
+
+PathResult ShortestPathSearch::DijkstraFrom(const std::vector<std::pair<int32_t, double>>& sources,
+                                            int32_t t, const Filter& filter) {
   Reset();
   MinHeap heap;
-  dist_[static_cast<size_t>(s)] = 0.0;
-  touched_.push_back(s);
-  heap.push({0.0, s});
+  for (const auto& [s, d0] : sources) {
+    if (!(d0 < dist_[static_cast<size_t>(s)])) continue;
+    if (!std::isfinite(dist_[static_cast<size_t>(s)])) touched_.push_back(s);
+    dist_[static_cast<size_t>(s)] = d0;
+    heap.push({d0, s});
+  }
   int64_t settled = 0;
   while (!heap.empty()) {
     const auto [d, u] = heap.top();
@@ -75,7 +83,14 @@ PathResult ShortestPathSearch::Dijkstra(int32_t s, int32_t t, const Filter& filt
       }
     }
   }
-  PathResult r = Extract(s, t);
+  if (t < 0) return PathResult{};
+  PathResult r;
+  if (std::isfinite(dist_[static_cast<size_t>(t)])) {
+    r.found = true;
+    r.cost = dist_[static_cast<size_t>(t)];
+    for (int32_t v = t; v != -1; v = parent_[static_cast<size_t>(v)]) r.nodes.push_back(v);
+    std::reverse(r.nodes.begin(), r.nodes.end());
+  }
   r.settled = settled;
   return r;
 }

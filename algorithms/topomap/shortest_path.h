@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "algorithms/topomap/graph.h"
@@ -38,6 +39,9 @@ class ShortestPathSearch {
   using Filter = SearchFilter;
 
   PathResult Dijkstra(int32_t s, int32_t t, const SearchFilter& filter = SearchFilter{});
+  // Dijkstra from several sources at given start distances (t = -1: no target).
+  PathResult DijkstraFrom(const std::vector<std::pair<int32_t, double>>& sources, int32_t t,
+                          const SearchFilter& filter = SearchFilter{});
   PathResult AStar(int32_t s, int32_t t);
   // Distances from s to every node the filter allows (those not reached are +inf), for clique
   // computations; returns the dist array (valid until the next query).

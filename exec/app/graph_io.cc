@@ -1,5 +1,6 @@
 #include "exec/app/graph_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -215,6 +216,14 @@ PlaceGraph GenerateRooms(int rooms, uint64_t seed) {
     place.push_back(p);
   };
   const double corridor_y = room_h + 0.6;
+  // The corridor is cut into places of `segment_cols` room widths (as COLD labels corridor
+  // segments), so no place grows with the building.
+  const int segment_cols = 2;
+  const int segments = (per_side + segment_cols - 1) / segment_cols;
+  auto segment_of = [&](double x) {
+    const int col = std::clamp(static_cast<int>(x / room_w), 0, per_side - 1);
+    return rooms + col / segment_cols;
+  };
   for (int r = 0; r < rooms; ++r) {
     const int side = r % 2, col = r / 2;
     const double x0 = col * room_w, y0 = side == 0 ? 0.0 : room_h + 1.2;
@@ -232,10 +241,10 @@ PlaceGraph GenerateRooms(int rooms, uint64_t seed) {
     const double from = side == 0 ? room_h - 0.25 : y0 + 0.25;
     for (double y = from; side == 0 ? y <= corridor_y : y >= corridor_y;
          y += side == 0 ? step : -step) {
-      add(dx, y, std::abs(y - corridor_y) < 0.3 ? rooms : r);
+      add(dx, y, std::abs(y - corridor_y) < 0.3 ? segment_of(dx) : r);
     }
   }
-  for (double x = 0.25; x <= per_side * room_w - 0.25; x += step) add(x, corridor_y, rooms);
+  for (double x = 0.25; x <= per_side * room_w - 0.25; x += step) add(x, corridor_y, segment_of(x));
   // Arcs between nodes within `radius`, through a spatial hash.
   const auto n = static_cast<int32_t>(xs.size());
   std::unordered_map<int64_t, std::vector<int32_t>> cells;
@@ -268,9 +277,9 @@ PlaceGraph GenerateRooms(int rooms, uint64_t seed) {
   g.graph.x = xs;
   g.graph.y = ys;
   g.place_of = place;
-  g.num_places = rooms + 1;
-  g.name = "generated indoor graph (" + std::to_string(rooms) + " rooms + corridor, seed " +
-           std::to_string(seed) + ")";
+  g.num_places = rooms + segments;
+  g.name = "generated indoor graph (" + std::to_string(rooms) + " rooms + " +
+           std::to_string(segments) + " corridor segments, seed " + std::to_string(seed) + ")";
   return g;
 }
 

@@ -29,8 +29,8 @@ exec::Status LoadMovingAiGraph(const std::string& map_path, int block, PlaceGrap
 exec::Status WriteDimacs(const PlaceGraph& g, const std::string& stem);
 
 // A COLD-like indoor graph: a row of rooms off a corridor, the robot's path through each room
-// sampled every few centimetres, arcs between nodes up to 0.2 m apart, places = rooms (the
-// corridor is a place too). `target_nodes` sets the size (1459 for the thesis's graph).
+// sampled every few centimetres, arcs between nodes up to 0.2 m apart, places = rooms and
+// corridor segments two rooms long. `target_nodes` sets the size (1459 for the thesis's graph).
 PlaceGraph GenerateIndoorGraph(int32_t target_nodes, uint64_t seed);
 
 }  // namespace toponav::app

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "algorithms/topomap/multilevel_overlay.h"
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
@@ -69,7 +70,15 @@ int RouteCommand(const std::string& gr, const std::string& co, const std::string
     path.nodes = r.nodes;
   } else {
     algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places);
-    path = method == "exact" ? overlay.Exact(s, t) : overlay.Rhps(s, t);
+    const algorithms::SlinkHierarchy hierarchy(g.num_places, overlay.PlaceEdges(),
+                                               algorithms::LevelCriterion::kThird);
+    overlay.SetHierarchy(&hierarchy);
+    if (method == "exact") {
+      algorithms::MultiLevelOverlay cells(overlay, hierarchy);
+      path = cells.Path(s, t);
+    } else {
+      path = overlay.Rhps(s, t);
+    }
   }
   if (!path.found) {
     std::cerr << "no route from " << from << " to " << to << "\n";
@@ -151,12 +160,14 @@ int BenchHierCommand(const HierBenchArgs& args) {
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
   const exec::Duration t_build = exec::MonotonicNow();
   algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places);
-  overlay.BuildTables();
+  // The tables inside places speed up both searches' ends; they are left out past 256 MB.
+  const bool tables = overlay.BuildTables(static_cast<size_t>(256) << 20);
   const std::vector<algorithms::PlaceEdge> place_edges = overlay.PlaceEdges();
   algorithms::SlinkHierarchy hierarchy(g.num_places, place_edges,
                                        algorithms::LevelCriterion::kThird);
   overlay.SetHierarchy(&hierarchy);
-  const algorithms::RecursiveHierarchicalSearch rhps(&overlay, &hierarchy);
+  algorithms::MultiLevelOverlay cells(overlay, hierarchy, 2);
+  const algorithms::RecursiveHierarchicalSearch rhps(&overlay, &hierarchy, cells);
   const double build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
   // Adding a place: the SLINK update with the last place's edges (a hierarchy built without it)
   // plus that place's cliques and interval; the median over 20 repetitions.
@@ -203,7 +214,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
         const double c = rhps.Cost(q.s, q.t);
         cost = std::isfinite(c) ? c : -1.0;
       } else if (name == "exact") {
-        const double c = overlay.ExactCost(q.s, q.t);
+        const double c = cells.Cost(q.s, q.t);
         cost = std::isfinite(c) ? c : -1.0;
       } else if (name == "dijkstra") {
         const auto r = search.Dijkstra(q.s, q.t);
@@ -256,7 +267,10 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"build_s", build_s},
       {"add_place_us", Percentile(add_place, 0.5)},
       {"levels", level_sizes},
-      {"memory_mb", static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes()) / 1e6},
+      {"place_tables", tables},
+      {"memory_mb",
+       static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes() + cells.memory_bytes()) /
+           1e6},
       {"peak_rss_mb", static_cast<double>(PeakRssKb()) / 1024.0},
       {"methods", out_methods}};
   if (reference_total > 0) {

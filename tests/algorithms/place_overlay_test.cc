@@ -1,4 +1,5 @@
 #include "algorithms/topomap/place_overlay.h"
+#include "algorithms/topomap/multilevel_overlay.h"
 #include "algorithms/topomap/rhps.h"
 
 #include <gtest/gtest.h>
@@ -61,7 +62,6 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
     ASSERT_TRUE(d.found);
     EXPECT_NEAR(a.cost, d.cost, 1e-9);
     EXPECT_NEAR(e.cost, d.cost, 1e-9) << s << " -> " << t;
-    EXPECT_NEAR(overlay.ExactCost(s, t), d.cost, 1e-9) << s << " -> " << t;
     // The unpacked node list is a real path of that cost.
     ASSERT_FALSE(e.nodes.empty());
     EXPECT_EQ(e.nodes.front(), s);
@@ -96,7 +96,8 @@ TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
   SlinkHierarchy hierarchy(f.num_places, overlay.PlaceEdges(), LevelCriterion::kThird);
   ASSERT_GE(hierarchy.num_levels(), 3);
   overlay.SetHierarchy(&hierarchy);
-  const RecursiveHierarchicalSearch rhps(&overlay, &hierarchy);
+  const MultiLevelOverlay cells(overlay, hierarchy);
+  const RecursiveHierarchicalSearch rhps(&overlay, &hierarchy, cells);
   for (int l = 1; l < hierarchy.num_levels(); ++l) {
     for (int32_t c = 0; c < hierarchy.level_size(l); ++c) {
       EXPECT_LE(rhps.interval(l, c).min, rhps.interval(l, c).max);
@@ -122,7 +123,6 @@ TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
     const double recursive = rhps.Cost(s, t);
     EXPECT_TRUE(std::isfinite(recursive));
     EXPECT_GE(recursive, optimal - 1e-9);
-    EXPECT_NEAR(overlay.ExactCost(s, t), optimal, 1e-9);
   }
 }
 
@@ -145,7 +145,11 @@ TEST(PlaceOverlayTest, NoRouteIsReported) {
   overlay.BuildTables();
   EXPECT_TRUE(overlay.Exact(0, 1).found);
   EXPECT_FALSE(overlay.Exact(1, 0).found);
-  EXPECT_FALSE(std::isfinite(overlay.ExactCost(1, 0)));
+  const SlinkHierarchy hierarchy(2, overlay.PlaceEdges(), LevelCriterion::kThird);
+  MultiLevelOverlay cells(overlay, hierarchy);
+  EXPECT_TRUE(std::isfinite(cells.Cost(0, 1)));
+  EXPECT_FALSE(std::isfinite(cells.Cost(1, 0)));
+  EXPECT_FALSE(cells.Path(1, 0).found);
   EXPECT_FALSE(overlay.Rhps(1, 0).found);
 }
 

@@ -1,0 +1,109 @@
+// The exact route search over the SLINK levels: a multi-level overlay, in the manner of
+// customizable route planning (Delling et al. 2011), whose nested partition is the thesis's
+// hierarchy (sections 5.2-5.5) instead of a graph partitioner's.
+//
+// Cells: level 1 are the places, level l + 1 the clusters of SLINK level l. A boundary node of a
+// cell has an arc to a node outside it (the thesis's transition nodes, section 5.2 (i)). Every
+// cell stores its clique: the shortest distances *inside the cell* between all pairs of its
+// boundary nodes. Level 1 uses PlaceOverlay's place cliques; a cell of level l >= 2 is
+// customized by a Dijkstra over the level l - 1 overlay restricted to the cell (its children's
+// cliques plus the arcs between its children). The clique's minimum and maximum over distinct
+// pairs are the cell's interval internal cost [min, max], which RHPS plans with.
+//
+// Query (exact): one Dijkstra in which a node v outside the places of s and t is scanned at its
+// query level
+//     l(v) = max { l : cell_l(v) contains neither s nor t },
+// relaxing the clique row of v in cell_l(v) and the arcs that leave cell_l(v). The places of s
+// and t are searched on the ground; with PlaceOverlay's tables the search instead starts from
+// the start place's boundary at d_in(s, a) and closes with d_in(b, t). A shortest path splits
+// into pieces on the ground near s and t and maximal pieces inside cells of the query levels,
+// whose costs the cliques hold exactly, so the returned cost is optimal. No interval bound or
+// heuristic is involved. Paths are unpacked cell by cell down to the ground.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/topomap/min_heap.h"
+#include "algorithms/topomap/place_overlay.h"
+#include "algorithms/topomap/shortest_path.h"
+#include "algorithms/topomap/slink_hierarchy.h"
+
+namespace toponav::algorithms {
+
+class MultiLevelOverlay {
+ public:
+  // Customizes every cell above the places, `threads` cells at a time (1 or more).
+  MultiLevelOverlay(const PlaceOverlay& places, const SlinkHierarchy& hierarchy, int threads = 1);
+
+  // The optimal cost from s to t (+inf: no route).
+  double Cost(int32_t s, int32_t t);
+  // The optimal path, unpacked to ground nodes.
+  HierPath Path(int32_t s, int32_t t);
+
+  // Overlay levels above the ground: 1 (places) .. num_levels().
+  int num_levels() const { return static_cast<int>(cells_.size()); }
+  int32_t num_cells(int level) const;
+  // The interval internal cost of a cell (section 5.2): min and max of its clique over distinct
+  // boundary pairs with a finite distance; [0, 0] for a cell with fewer than two.
+  PlaceInterval Interval(int level, int32_t cell) const;
+  const std::vector<int32_t>& boundary(int level, int32_t cell) const;
+  size_t memory_bytes() const;
+
+ private:
+  struct Cell {
+    std::vector<int32_t> boundary;  // ground node ids
+    std::vector<double> clique;     // boundary.size()^2, row = from (level >= 2 only)
+    PlaceInterval interval;
+  };
+  // A search over the level `level - 1` overlay inside the level-`level` cell of its source.
+  struct CellSearch {
+    std::vector<double> dist;     // per transition node id
+    std::vector<int32_t> parent;  // transition id, -1 at the source
+    std::vector<int8_t> via;      // level of the step into the node: 0 arc, l clique
+    std::vector<int32_t> touched;
+    MinHeap heap;
+  };
+
+  int32_t CellOf(int level, int32_t node) const;
+  double CliqueEntry(int level, int32_t cell, int32_t i, int32_t j) const;
+  int32_t BoundaryIndex(int level, int32_t node) const;
+  void Customize(int level, int32_t cell, CellSearch* ws);
+  void SearchInCell(int level, int32_t source, int32_t target, CellSearch* ws) const;
+  int QueryLevel(int32_t v) const;
+  // The query's Dijkstra; `close_node` is the node the optimum was closed at (t, or with
+  // tables a boundary node of t's place, or s when the best path stays inside their place).
+  double Search(int32_t s, int32_t t, int32_t* close_node);
+  void UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out);
+  void UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out);
+
+  const PlaceOverlay& places_;
+  const SlinkHierarchy& h_;
+  const Graph& g_;
+  std::vector<int32_t> tid_;       // node -> transition id (-1: internal node)
+  std::vector<int32_t> tid_node_;  // transition id -> node
+  // Arcs that leave a place, per transition id (CSR), with the highest level whose cells they
+  // cross; sorted by that level, highest first.
+  std::vector<int64_t> cut_begin_;
+  std::vector<int32_t> cut_head_;
+  std::vector<double> cut_cost_;
+  std::vector<int8_t> cut_level_;
+  // cells_[l - 1][c] for overlay levels l = 1..L (level 1: boundaries only).
+  std::vector<std::vector<Cell>> cells_;
+  // boundary_index_[l - 1][tid]: index in its level-l cell's boundary, -1 when not on it.
+  std::vector<std::vector<int32_t>> boundary_index_;
+  CellSearch unpack_ws_;
+  // Query workspace, per ground node.
+  std::vector<double> dist_;
+  std::vector<int32_t> parent_;
+  std::vector<int8_t> via_;  // -1 seed/table, 0 ground arc, l >= 1 clique of level l
+  std::vector<int32_t> touched_;
+  MinHeap heap_;
+  std::vector<int32_t> query_cells_s_, query_cells_t_;
+  int32_t query_ps_ = -1, query_pt_ = -1;
+  ShortestPathSearch ground_;
+  std::vector<uint8_t> allowed_;
+};
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,148 @@
+#include "algorithms/topomap/multilevel_overlay.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/topomap/rhps.h"
+#include "algorithms/topomap/shortest_path.h"
+#include "exec/rng.h"
+
+namespace toponav::algorithms {
+namespace {
+
+// A w x h grid with random asymmetric costs and some one-way streets, cut into 3 x 3 places.
+struct OneWayGrid {
+  OneWayGrid(int w, int h, uint64_t seed) {
+    exec::Rng rng(seed);
+    std::vector<Arc> arcs;
+    auto id = [&](int x, int y) { return y * w + x; };
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
+          if (nx >= w || ny >= h) continue;
+          const bool one_way = rng.Uniform(0.0, 1.0) < 0.15;
+          arcs.push_back({id(x, y), id(nx, ny), rng.Uniform(1.0, 4.0)});
+          if (!one_way) arcs.push_back({id(nx, ny), id(x, y), rng.Uniform(1.0, 4.0)});
+        }
+      }
+    }
+    graph = Graph(w * h, arcs);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        graph.x.push_back(x);
+        graph.y.push_back(y);
+        place_of.push_back((y / 3) * ((w + 2) / 3) + x / 3);
+      }
+    }
+    num_places = ((w + 2) / 3) * ((h + 2) / 3);
+  }
+  Graph graph;
+  std::vector<int32_t> place_of;
+  int32_t num_places = 0;
+};
+
+double Walk(const Graph& g, const std::vector<int32_t>& nodes) {
+  double walked = 0;
+  for (size_t i = 1; i < nodes.size(); ++i) {
+    double best = INFINITY;
+    for (int64_t a = g.begin(nodes[i - 1]); a < g.end(nodes[i - 1]); ++a) {
+      if (g.head(a) == nodes[i]) best = std::min(best, g.cost(a));
+    }
+    walked += best;
+  }
+  return walked;
+}
+
+class MultiLevelOverlayTest : public ::testing::TestWithParam<bool> {};
+
+// Exact on every query, with the place tables (GetParam) and without, one-way arcs included;
+// the unpacked path is a real path of that cost.
+TEST_P(MultiLevelOverlayTest, CostAndPathAreOptimal) {
+  OneWayGrid f(24, 21, 7);
+  PlaceOverlay places(f.graph, f.place_of, f.num_places);
+  if (GetParam()) {
+    ASSERT_TRUE(places.BuildTables());
+  }
+  const SlinkHierarchy hierarchy(f.num_places, places.PlaceEdges(), LevelCriterion::kThird);
+  ASSERT_GE(hierarchy.num_levels(), 4);
+  MultiLevelOverlay overlay(places, hierarchy, 2);
+  ShortestPathSearch search(f.graph);
+  exec::Rng rng(11);
+  int routed = 0;
+  for (int q = 0; q < 400; ++q) {
+    const auto s = static_cast<int32_t>(rng.NextU64() % 504),
+               t = static_cast<int32_t>(rng.NextU64() % 504);
+    const PathResult d = search.Dijkstra(s, t);
+    const double cost = overlay.Cost(s, t);
+    if (!d.found) {
+      EXPECT_FALSE(std::isfinite(cost)) << s << " -> " << t;
+      continue;
+    }
+    ++routed;
+    ASSERT_NEAR(cost, d.cost, 1e-9) << s << " -> " << t;
+    const HierPath p = overlay.Path(s, t);
+    ASSERT_TRUE(p.found);
+    ASSERT_FALSE(p.nodes.empty());
+    EXPECT_EQ(p.nodes.front(), s);
+    EXPECT_EQ(p.nodes.back(), t);
+    EXPECT_NEAR(Walk(f.graph, p.nodes), d.cost, 1e-9) << s << " -> " << t;
+  }
+  EXPECT_GT(routed, 300);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tables, MultiLevelOverlayTest, ::testing::Bool());
+
+// A cell's clique entry is the shortest path that stays inside the cell (checked against a
+// ground Dijkstra restricted to the cell's places), and its interval brackets them.
+TEST(MultiLevelOverlayCells, CliquesAreShortestPathsInsideTheCell) {
+  OneWayGrid f(18, 18, 3);
+  PlaceOverlay places(f.graph, f.place_of, f.num_places);
+  const SlinkHierarchy hierarchy(f.num_places, places.PlaceEdges(), LevelCriterion::kThird);
+  const MultiLevelOverlay overlay(places, hierarchy);
+  ShortestPathSearch search(f.graph);
+  int checked = 0;
+  for (int l = 2; l <= overlay.num_levels(); ++l) {
+    const auto& cell_of_place = hierarchy.levels()[static_cast<size_t>(l - 1)];
+    for (int32_t c = 0; c < overlay.num_cells(l); ++c) {
+      std::vector<uint8_t> allowed(static_cast<size_t>(f.num_places), 0);
+      for (int32_t p = 0; p < f.num_places; ++p)
+        allowed[static_cast<size_t>(p)] = cell_of_place[p] == c;
+      const auto& b = overlay.boundary(l, c);
+      const PlaceInterval iv = overlay.Interval(l, c);
+      for (int32_t a : b) {
+        const std::vector<double>& d = search.DistancesFrom(a, SearchFilter{&f.place_of, &allowed});
+        for (int32_t z : b) {
+          if (z == a || !std::isfinite(d[static_cast<size_t>(z)])) continue;
+          EXPECT_GE(d[static_cast<size_t>(z)], iv.min - 1e-9);
+          EXPECT_LE(d[static_cast<size_t>(z)], iv.max + 1e-9);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+// RHPS refines the same place route with or without the place tables, to the same cost.
+TEST(MultiLevelOverlayCells, RhpsRefinementIsTheSameWithoutTables) {
+  OneWayGrid f(20, 20, 5);
+  PlaceOverlay with(f.graph, f.place_of, f.num_places), without(f.graph, f.place_of, f.num_places);
+  ASSERT_TRUE(with.BuildTables());
+  ASSERT_FALSE(without.BuildTables(16));  // too small a budget: no tables
+  const SlinkHierarchy hierarchy(f.num_places, with.PlaceEdges(), LevelCriterion::kThird);
+  with.SetHierarchy(&hierarchy);
+  without.SetHierarchy(&hierarchy);
+  exec::Rng rng(2);
+  for (int q = 0; q < 200; ++q) {
+    const auto s = static_cast<int32_t>(rng.NextU64() % 400),
+               t = static_cast<int32_t>(rng.NextU64() % 400);
+    const double a = with.RhpsCost(s, t), b = without.RhpsCost(s, t);
+    if (std::isfinite(a) || std::isfinite(b)) {
+      EXPECT_NEAR(a, b, 1e-9) << s << " -> " << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace toponav::algorithms
