@@ -254,11 +254,17 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close_node) {
     // Start from the start place's boundary at d_in(s, a); s itself closes when s and t share
     // a place.
     if (query_ps_ == query_pt_) {
-      best = places_.Inside(s, t);
-      if (std::isfinite(best)) *close_node = s;
+      allowed_[static_cast<size_t>(query_ps_)] = 1;
+      const PathResult inside =
+          ground_.Dijkstra(s, t, SearchFilter{&places_.place_of(), &allowed_});
+      allowed_[static_cast<size_t>(query_ps_)] = 0;
+      if (inside.found) {
+        best = inside.cost;
+        *close_node = s;
+      }
     }
     const auto& tr = places_.transition_nodes(query_ps_);
-    const std::vector<double>& to = places_.to_border(s);
+    const double* to = places_.to_border(s);
     for (size_t i = 0; i < tr.size(); ++i) {
       if (std::isfinite(to[i])) relax(s, tr[i], to[i], -1);
     }

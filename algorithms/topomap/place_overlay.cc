@@ -12,7 +12,8 @@ constexpr double kInf = kInfiniteCost;
 
 }  // namespace
 
-PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places)
+PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places,
+                           size_t table_bytes)
     : g_(graph),
       place_of_(std::move(place_of)),
       num_places_(num_places),
@@ -51,28 +52,125 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
         static_cast<int32_t>(transition_[static_cast<size_t>(pu)].size());
     transition_[static_cast<size_t>(pu)].push_back(u);
   }
+  members_.assign(static_cast<size_t>(num_places_), {});
+  index_in_place_.assign(static_cast<size_t>(g_.num_nodes()), -1);
+  for (int32_t v = 0; v < g_.num_nodes(); ++v) {
+    auto& m = members_[static_cast<size_t>(place_of_[static_cast<size_t>(v)])];
+    index_in_place_[static_cast<size_t>(v)] = static_cast<int32_t>(m.size());
+    m.push_back(v);
+  }
+  size_t entries = 0;
+  border_offset_.assign(static_cast<size_t>(num_places_), 0);
+  for (int32_t p = 0; p < num_places_; ++p) {
+    border_offset_[static_cast<size_t>(p)] = entries;
+    entries += members_[static_cast<size_t>(p)].size() * transition_[static_cast<size_t>(p)].size();
+  }
+  tables_ = 2 * entries * sizeof(double) <= table_bytes;
+  if (tables_) {
+    to_border_.assign(entries, kInf);
+    from_border_.assign(entries, kInf);
+  }
   for (int32_t p = 0; p < num_places_; ++p) RebuildPlace(p);
 }
 
-void PlaceOverlay::RebuildPlace(int32_t place) {
-  const auto& t = transition_[static_cast<size_t>(place)];
-  const size_t k = t.size();
-  auto& c = clique_[static_cast<size_t>(place)];
-  c.assign(k * k, kInf);
-  allowed_[static_cast<size_t>(place)] = 1;
-  const SearchFilter inside{&place_of_, &allowed_};
-  PlaceInterval iv{kInf, 0.0};
-  for (size_t i = 0; i < k; ++i) {
-    const std::vector<double>& d = search_.DistancesFrom(t[i], inside);
-    for (size_t j = 0; j < k; ++j) {
-      c[i * k + j] = d[static_cast<size_t>(t[j])];
-      if (i != j && std::isfinite(c[i * k + j])) {
-        iv.min = std::min(iv.min, c[i * k + j]);
-        iv.max = std::max(iv.max, c[i * k + j]);
+namespace {
+
+// One place's arcs in local indices (forward or reversed), so that searches inside the place
+// use small dense arrays instead of the whole graph's.
+struct LocalPlace {
+  std::vector<int32_t> offsets, heads;
+  std::vector<double> costs;
+};
+
+void BuildLocalPlace(const Graph& g, const std::vector<int32_t>& members,
+                     const std::vector<int32_t>& place_of,
+                     const std::vector<int32_t>& index_in_place, bool reversed, LocalPlace* lp) {
+  const size_t m = members.size();
+  lp->offsets.assign(m + 1, 0);
+  lp->heads.clear();
+  lp->costs.clear();
+  const int32_t place = place_of[static_cast<size_t>(members.front())];
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      for (size_t i = 0; i < m; ++i) lp->offsets[i + 1] += lp->offsets[i];
+      lp->heads.resize(static_cast<size_t>(lp->offsets[m]));
+      lp->costs.resize(lp->heads.size());
+    }
+    std::vector<int32_t> fill(lp->offsets.begin(), lp->offsets.end() - 1);
+    for (size_t i = 0; i < m; ++i) {
+      const int32_t u = members[i];
+      for (int64_t a = g.begin(u); a < g.end(u); ++a) {
+        const int32_t v = g.head(a);
+        if (place_of[static_cast<size_t>(v)] != place) continue;
+        const auto li = static_cast<int32_t>(i), lj = index_in_place[static_cast<size_t>(v)];
+        const int32_t tail = reversed ? lj : li, head = reversed ? li : lj;
+        if (pass == 0) {
+          ++lp->offsets[static_cast<size_t>(tail) + 1];
+        } else {
+          const auto slot = static_cast<size_t>(fill[static_cast<size_t>(tail)]++);
+          lp->heads[slot] = head;
+          lp->costs[slot] = g.cost(a);
+        }
       }
     }
   }
-  allowed_[static_cast<size_t>(place)] = 0;
+}
+
+void LocalDistances(const LocalPlace& lp, int32_t source, std::vector<double>* dist,
+                    MinHeap* heap) {
+  dist->assign(lp.offsets.size() - 1, kInf);
+  (*dist)[static_cast<size_t>(source)] = 0.0;
+  heap->push({0.0, source});
+  while (!heap->empty()) {
+    const auto [d, u] = heap->top();
+    heap->pop();
+    if (d > (*dist)[static_cast<size_t>(u)]) continue;
+    for (int32_t a = lp.offsets[static_cast<size_t>(u)]; a < lp.offsets[static_cast<size_t>(u) + 1];
+         ++a) {
+      const double nd = d + lp.costs[static_cast<size_t>(a)];
+      auto& dv = (*dist)[static_cast<size_t>(lp.heads[static_cast<size_t>(a)])];
+      if (nd < dv) {
+        dv = nd;
+        heap->push({nd, lp.heads[static_cast<size_t>(a)]});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void PlaceOverlay::RebuildPlace(int32_t place) {
+  const auto& t = transition_[static_cast<size_t>(place)];
+  const auto& m = members_[static_cast<size_t>(place)];
+  const size_t k = t.size();
+  auto& c = clique_[static_cast<size_t>(place)];
+  c.assign(k * k, kInf);
+  PlaceInterval iv{kInf, 0.0};
+  if (k > 0) {
+    LocalPlace lp;
+    std::vector<double> dist;
+    MinHeap heap;
+    const size_t block = border_offset_[static_cast<size_t>(place)];
+    for (int pass = 0; pass < (tables_ ? 2 : 1); ++pass) {
+      // Pass 0 forward: the clique and d(transition -> node); pass 1 reversed: d(node -> it).
+      BuildLocalPlace(g_, m, place_of_, index_in_place_, pass == 1, &lp);
+      for (size_t i = 0; i < k; ++i) {
+        LocalDistances(lp, index_in_place_[static_cast<size_t>(t[i])], &dist, &heap);
+        if (pass == 0) {
+          for (size_t j = 0; j < k; ++j) {
+            c[i * k + j] = dist[static_cast<size_t>(index_in_place_[static_cast<size_t>(t[j])])];
+            if (i != j && std::isfinite(c[i * k + j])) {
+              iv.min = std::min(iv.min, c[i * k + j]);
+              iv.max = std::max(iv.max, c[i * k + j]);
+            }
+          }
+        }
+        if (!tables_) continue;
+        auto& table = pass == 0 ? from_border_ : to_border_;
+        for (size_t v = 0; v < m.size(); ++v) table[block + v * k + i] = dist[v];
+      }
+    }
+  }
   if (!std::isfinite(iv.min)) iv = {0.0, 0.0};
   intervals_[static_cast<size_t>(place)] = iv;
 }
@@ -244,7 +342,6 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   if (route.empty()) return kInf;
   const int32_t ps = route.front();
   if (route.size() == 1) {
-    if (has_tables()) return Inside(s, t);
     allowed_[static_cast<size_t>(ps)] = 1;
     const PathResult r = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});
     allowed_[static_cast<size_t>(ps)] = 0;
@@ -253,7 +350,8 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   // Labels at the transition nodes of the current place (indexed as transition_nodes()).
   std::vector<double> label(transition_[static_cast<size_t>(ps)].size(), kInf);
   if (has_tables()) {
-    label = to_border(s);
+    const double* to = to_border(s);
+    label.assign(to, to + label.size());
   } else {
     allowed_[static_cast<size_t>(ps)] = 1;
     const std::vector<double>& d = search_.DistancesFrom(s, SearchFilter{&place_of_, &allowed_});
@@ -295,7 +393,7 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   const auto& tt = transition_[static_cast<size_t>(pt)];
   double best = kInf;
   if (has_tables()) {
-    const std::vector<double>& from = from_border(t);
+    const double* from = from_border(t);
     for (size_t e = 0; e < tt.size(); ++e) best = std::min(best, label[e] + from[e]);
     return best;
   }
@@ -350,71 +448,13 @@ HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
   return r;
 }
 
-bool PlaceOverlay::BuildTables(size_t max_bytes) {
-  const auto n = static_cast<size_t>(g_.num_nodes());
-  std::vector<size_t> size(static_cast<size_t>(num_places_), 0);
-  for (int32_t v = 0; v < g_.num_nodes(); ++v) ++size[static_cast<size_t>(place_of_[v])];
-  size_t bytes = 0;
-  for (int32_t p = 0; p < num_places_; ++p) {
-    const size_t m = size[static_cast<size_t>(p)];
-    bytes += (m * m + 2 * m * transition_[static_cast<size_t>(p)].size()) * sizeof(double);
-  }
-  if (bytes > max_bytes) return false;
-  members_.assign(static_cast<size_t>(num_places_), {});
-  index_in_place_.assign(n, -1);
-  for (int32_t v = 0; v < g_.num_nodes(); ++v) {
-    auto& m = members_[static_cast<size_t>(place_of_[static_cast<size_t>(v)])];
-    index_in_place_[static_cast<size_t>(v)] = static_cast<int32_t>(m.size());
-    m.push_back(v);
-  }
-  // All pairs inside each place (one restricted Dijkstra per node).
-  inside_.assign(static_cast<size_t>(num_places_), {});
-  to_border_.assign(n, {});
-  from_border_.assign(n, {});
-  for (int32_t p = 0; p < num_places_; ++p) {
-    const auto& m = members_[static_cast<size_t>(p)];
-    const auto& tr = transition_[static_cast<size_t>(p)];
-    auto& in = inside_[static_cast<size_t>(p)];
-    in.assign(m.size() * m.size(), kInf);
-    allowed_[static_cast<size_t>(p)] = 1;
-    const SearchFilter filter{&place_of_, &allowed_};
-    for (size_t i = 0; i < m.size(); ++i) {
-      const std::vector<double>& d = search_.DistancesFrom(m[i], filter);
-      for (size_t j = 0; j < m.size(); ++j) in[i * m.size() + j] = d[static_cast<size_t>(m[j])];
-    }
-    allowed_[static_cast<size_t>(p)] = 0;
-    for (size_t i = 0; i < m.size(); ++i) {
-      auto& to = to_border_[static_cast<size_t>(m[i])];
-      auto& from = from_border_[static_cast<size_t>(m[i])];
-      to.resize(tr.size());
-      from.resize(tr.size());
-      for (size_t b = 0; b < tr.size(); ++b) {
-        const auto bi = static_cast<size_t>(index_in_place_[static_cast<size_t>(tr[b])]);
-        to[b] = in[i * m.size() + bi];
-        from[b] = in[bi * m.size() + i];
-      }
-    }
-  }
-  return true;
-}
-
-double PlaceOverlay::Inside(int32_t a, int32_t b) const {
-  const auto p = static_cast<size_t>(place_of_[static_cast<size_t>(a)]);
-  if (place_of_[static_cast<size_t>(b)] != static_cast<int32_t>(p)) return kInf;
-  const size_t m = members_[p].size();
-  return inside_[p][static_cast<size_t>(index_in_place_[static_cast<size_t>(a)]) * m +
-                    static_cast<size_t>(index_in_place_[static_cast<size_t>(b)])];
-}
-
 size_t PlaceOverlay::memory_bytes() const {
   size_t bytes = place_of_.size() * 4 + local_index_.size() * 4 + dist_.size() * 12;
   for (const auto& c : clique_) bytes += c.size() * sizeof(double);
   for (const auto& t : transition_) bytes += t.size() * 4;
   for (const auto& a : place_arcs_) bytes += a.size() * 16;
-  bytes += index_in_place_.size() * 4;
-  for (const auto& v : inside_) bytes += v.size() * sizeof(double);
-  for (const auto& v : to_border_) bytes += v.size() * sizeof(double);
-  for (const auto& v : from_border_) bytes += v.size() * sizeof(double);
+  bytes += index_in_place_.size() * 4 + place_of_.size() * 4;  // members_ + index_in_place_
+  bytes += (to_border_.size() + from_border_.size()) * sizeof(double);
   return bytes;
 }
 

@@ -50,26 +50,20 @@ struct HierPath {
 
 class PlaceOverlay {
  public:
-  // place_of[v] in [0, num_places). Builds the cliques (one restricted Dijkstra per transition
-  // node).
-  PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places);
+  // place_of[v] in [0, num_places). Builds the cliques (one search inside the place per
+  // transition node) and, when they fit in `table_bytes`, the border tables (one more search
+  // per transition node, on the reversed arcs).
+  PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places,
+               size_t table_bytes = 0);
 
   HierPath Exact(int32_t s, int32_t t);
-  // Builds, when they fit in `max_bytes`, the distance tables inside each place: all pairs of
-  // its nodes, and every node to and from its place's transition nodes (memory: the sum of the
-  // squared place sizes). Without them the ends of RHPS and of MultiLevelOverlay are searched on
-  // the ground at query time. Returns whether they were built.
-  bool BuildTables(size_t max_bytes = static_cast<size_t>(1) << 30);
-  bool has_tables() const { return !members_.empty(); }
-  // Table lookups (need has_tables()): the shortest distance inside the place of a and b, and a
-  // node's distances to / from its place's transition nodes, in transition_nodes() order.
-  double Inside(int32_t a, int32_t b) const;
-  const std::vector<double>& to_border(int32_t node) const {
-    return to_border_[static_cast<size_t>(node)];
-  }
-  const std::vector<double>& from_border(int32_t node) const {
-    return from_border_[static_cast<size_t>(node)];
-  }
+  // Distance tables between every node and its place's transition nodes (inside the place), in
+  // transition_nodes() order; built when `table_bytes` at construction was enough for them
+  // (2 x sum over places of size x transitions doubles). With them the ends of RHPS and of
+  // MultiLevelOverlay are lookups, without them ground searches inside the end places.
+  bool has_tables() const { return tables_; }
+  const double* to_border(int32_t node) const { return to_border_.data() + BorderOffset(node); }
+  const double* from_border(int32_t node) const { return from_border_.data() + BorderOffset(node); }
   HierPath Rhps(int32_t s, int32_t t);
   // RHPS's cost from the tables: the same place route, refined by a dynamic programme over the
   // transition nodes of consecutive places (inside distances + the arcs between them) instead
@@ -128,12 +122,18 @@ class PlaceOverlay {
   ShortestPathSearch search_;
   const SlinkHierarchy* hierarchy_ = nullptr;
   std::vector<uint8_t> allowed_;
-  // Tables inside the places.
-  std::vector<std::vector<double>> to_border_;    // per node: to its place's transition nodes
-  std::vector<std::vector<double>> from_border_;  // per node: from them
-  std::vector<int32_t> index_in_place_;           // node -> index among its place's nodes
-  std::vector<std::vector<int32_t>> members_;     // per place
-  std::vector<std::vector<double>> inside_;       // per place, all pairs inside it
+  // Border tables: per place a block of size x transitions, row = the node's index in place.
+  size_t BorderOffset(int32_t node) const {
+    const auto p = static_cast<size_t>(place_of_[static_cast<size_t>(node)]);
+    return border_offset_[p] +
+           static_cast<size_t>(index_in_place_[static_cast<size_t>(node)]) * transition_[p].size();
+  }
+  bool tables_ = false;
+  std::vector<int32_t> index_in_place_;        // node -> index among its place's nodes
+  std::vector<std::vector<int32_t>> members_;  // per place
+  std::vector<size_t> border_offset_;          // per place
+  std::vector<double> to_border_;              // d(node -> transition node), inside the place
+  std::vector<double> from_border_;            // d(transition node -> node), inside the place
   // Overlay search workspace.
   std::vector<double> dist_;
   std::vector<int32_t> parent_;

@@ -159,9 +159,9 @@ int BenchHierCommand(const HierBenchArgs& args) {
   }
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
   const exec::Duration t_build = exec::MonotonicNow();
-  algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places);
-  // The tables inside places speed up both searches' ends; they are left out past 256 MB.
-  const bool tables = overlay.BuildTables(static_cast<size_t>(256) << 20);
+  // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
+  algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places, size_t{256} << 20);
+  const bool tables = overlay.has_tables();
   const std::vector<algorithms::PlaceEdge> place_edges = overlay.PlaceEdges();
   algorithms::SlinkHierarchy hierarchy(g.num_places, place_edges,
                                        algorithms::LevelCriterion::kThird);

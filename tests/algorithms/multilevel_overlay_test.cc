@@ -60,10 +60,8 @@ class MultiLevelOverlayTest : public ::testing::TestWithParam<bool> {};
 // the unpacked path is a real path of that cost.
 TEST_P(MultiLevelOverlayTest, CostAndPathAreOptimal) {
   OneWayGrid f(24, 21, 7);
-  PlaceOverlay places(f.graph, f.place_of, f.num_places);
-  if (GetParam()) {
-    ASSERT_TRUE(places.BuildTables());
-  }
+  PlaceOverlay places(f.graph, f.place_of, f.num_places, GetParam() ? size_t{1} << 30 : 0);
+  ASSERT_EQ(places.has_tables(), GetParam());
   const SlinkHierarchy hierarchy(f.num_places, places.PlaceEdges(), LevelCriterion::kThird);
   ASSERT_GE(hierarchy.num_levels(), 4);
   MultiLevelOverlay overlay(places, hierarchy, 2);
@@ -127,9 +125,10 @@ TEST(MultiLevelOverlayCells, CliquesAreShortestPathsInsideTheCell) {
 // RHPS refines the same place route with or without the place tables, to the same cost.
 TEST(MultiLevelOverlayCells, RhpsRefinementIsTheSameWithoutTables) {
   OneWayGrid f(20, 20, 5);
-  PlaceOverlay with(f.graph, f.place_of, f.num_places), without(f.graph, f.place_of, f.num_places);
-  ASSERT_TRUE(with.BuildTables());
-  ASSERT_FALSE(without.BuildTables(16));  // too small a budget: no tables
+  PlaceOverlay with(f.graph, f.place_of, f.num_places, size_t{1} << 30);
+  PlaceOverlay without(f.graph, f.place_of, f.num_places, 16);  // too small a budget
+  ASSERT_TRUE(with.has_tables());
+  ASSERT_FALSE(without.has_tables());
   const SlinkHierarchy hierarchy(f.num_places, with.PlaceEdges(), LevelCriterion::kThird);
   with.SetHierarchy(&hierarchy);
   without.SetHierarchy(&hierarchy);

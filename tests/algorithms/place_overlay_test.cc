@@ -49,8 +49,8 @@ struct GridFixture {
 
 TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
   GridFixture f(17, 13, 3);
-  PlaceOverlay overlay(f.graph, f.place_of, f.num_places);
-  overlay.BuildTables();
+  PlaceOverlay overlay(f.graph, f.place_of, f.num_places, size_t{1} << 30);
+  ASSERT_TRUE(overlay.has_tables());
   ShortestPathSearch search(f.graph);
   exec::Rng rng(9);
   for (int q = 0; q < 300; ++q) {
@@ -91,8 +91,8 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
 
 TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
   GridFixture f(16, 16, 5);
-  PlaceOverlay overlay(f.graph, f.place_of, f.num_places);
-  overlay.BuildTables();
+  PlaceOverlay overlay(f.graph, f.place_of, f.num_places, size_t{1} << 30);
+  ASSERT_TRUE(overlay.has_tables());
   SlinkHierarchy hierarchy(f.num_places, overlay.PlaceEdges(), LevelCriterion::kThird);
   ASSERT_GE(hierarchy.num_levels(), 3);
   overlay.SetHierarchy(&hierarchy);
@@ -141,8 +141,7 @@ TEST(PlaceOverlayTest, IntervalsBracketTheTransitionDistances) {
 TEST(PlaceOverlayTest, NoRouteIsReported) {
   // Two nodes with an arc only one way.
   Graph g(2, {{0, 1, 1.0}});
-  PlaceOverlay overlay(g, {0, 1}, 2);
-  overlay.BuildTables();
+  PlaceOverlay overlay(g, {0, 1}, 2, size_t{1} << 30);
   EXPECT_TRUE(overlay.Exact(0, 1).found);
   EXPECT_FALSE(overlay.Exact(1, 0).found);
   const SlinkHierarchy hierarchy(2, overlay.PlaceEdges(), LevelCriterion::kThird);
