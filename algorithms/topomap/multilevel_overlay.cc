@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <thread>
 
 namespace toponav::algorithms {
@@ -18,18 +17,25 @@ MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHier
       h_(hierarchy),
       g_(places.graph()),
       tid_(static_cast<size_t>(places.graph().num_nodes()), -1),
-      dist_(static_cast<size_t>(places.graph().num_nodes()), kInf),
-      parent_(static_cast<size_t>(places.graph().num_nodes()), -1),
-      via_(static_cast<size_t>(places.graph().num_nodes()), 0),
       ground_(places.graph()),
       allowed_(static_cast<size_t>(places.num_places()), 0) {
-  const int levels = h_.num_levels();
-  const std::vector<int32_t>& place_of = places_.place_of();
-  // Transition ids, place by place.
-  for (int32_t p = 0; p < places_.num_places(); ++p) {
+  const auto levels = static_cast<size_t>(h_.num_levels());
+  const int32_t num_places = places_.num_places();
+  cells_.resize(levels);
+  // Each place's cells at levels 1..L in one row, so a query reads one cache line per node.
+  ancestors_.resize(static_cast<size_t>(num_places) * levels);
+  for (int32_t p = 0; p < num_places; ++p) {
+    for (size_t l = 0; l < levels; ++l)
+      ancestors_[static_cast<size_t>(p) * levels + l] = h_.levels()[l][static_cast<size_t>(p)];
+  }
+  // Transition ids, place by place, so a place's boundary is a contiguous run of tids.
+  size_t largest_place = 0;
+  for (int32_t p = 0; p < num_places; ++p) {
+    largest_place = std::max(largest_place, places_.members(p).size());
     for (int32_t v : places_.transition_nodes(p)) {
       tid_[static_cast<size_t>(v)] = static_cast<int32_t>(tid_node_.size());
       tid_node_.push_back(v);
+      tid_place_.push_back(p);
     }
   }
   const size_t k = tid_node_.size();
@@ -45,17 +51,20 @@ MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHier
   std::vector<Cut> cuts;
   for (size_t i = 0; i < k; ++i) {
     const int32_t u = tid_node_[i];
+    const int32_t pu = tid_place_[i];
     const size_t first = cuts.size();
     for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-      const int32_t v = g_.head(a);
-      if (place_of[static_cast<size_t>(v)] == place_of[static_cast<size_t>(u)]) continue;
+      const int32_t v = tid_[static_cast<size_t>(g_.head(a))];
+      if (v < 0 || tid_place_[static_cast<size_t>(v)] == pu) continue;
+      const int32_t pv = tid_place_[static_cast<size_t>(v)];
       int level = 1;
-      while (level < levels && CellOf(level + 1, u) != CellOf(level + 1, v)) ++level;
-      cuts.push_back({v, g_.cost(a), static_cast<int8_t>(level)});
+      while (level < static_cast<int>(levels) &&
+             CellOfPlace(level + 1, pu) != CellOfPlace(level + 1, pv))
+        ++level;
       const auto l8 = static_cast<int8_t>(level);
+      cuts.push_back({v, g_.cost(a), l8});
       boundary_level[i] = std::max(boundary_level[i], l8);
-      auto& bv = boundary_level[static_cast<size_t>(tid_[static_cast<size_t>(v)])];
-      bv = std::max(bv, l8);
+      boundary_level[static_cast<size_t>(v)] = std::max(boundary_level[static_cast<size_t>(v)], l8);
     }
     std::stable_sort(cuts.begin() + static_cast<ptrdiff_t>(first), cuts.end(),
                      [](const Cut& x, const Cut& y) { return x.level > y.level; });
@@ -66,33 +75,33 @@ MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHier
     cut_cost_.push_back(c.cost);
     cut_level_.push_back(c.level);
   }
-  // Cells and their boundaries per level.
-  cells_.resize(static_cast<size_t>(levels));
-  boundary_index_.assign(static_cast<size_t>(levels), std::vector<int32_t>(k, -1));
-  for (int l = 2; l <= levels; ++l) {
-    auto& cells = cells_[static_cast<size_t>(l - 1)];
-    cells.resize(static_cast<size_t>(h_.level_size(l - 1)));
-    auto& index = boundary_index_[static_cast<size_t>(l - 1)];
-    for (size_t i = 0; i < k; ++i) {
-      if (boundary_level[i] < l) continue;
-      auto& b = cells[static_cast<size_t>(CellOf(l, tid_node_[i]))].boundary;
-      index[i] = static_cast<int32_t>(b.size());
-      b.push_back(tid_node_[i]);
+  // Level 1: the places, with PlaceOverlay's cliques (the same node order).
+  boundary_index_.assign(k * levels, -1);
+  cells_[0].resize(static_cast<size_t>(num_places));
+  for (int32_t p = 0; p < num_places; ++p) {
+    Cell& cell = cells_[0][static_cast<size_t>(p)];
+    cell.interval = places_.interval(p);
+    for (int32_t v : places_.transition_nodes(p)) {
+      const int32_t t = tid_[static_cast<size_t>(v)];
+      boundary_index_[static_cast<size_t>(t) * levels] = places_.local_index(v);
+      cell.boundary.push_back(t);
     }
   }
-  // Level 1: the places, with PlaceOverlay's cliques (the same node order).
-  cells_[0].resize(static_cast<size_t>(places_.num_places()));
-  for (int32_t p = 0; p < places_.num_places(); ++p) {
-    cells_[0][static_cast<size_t>(p)].boundary = places_.transition_nodes(p);
-    cells_[0][static_cast<size_t>(p)].interval = places_.interval(p);
-    for (int32_t v : places_.transition_nodes(p)) {
-      boundary_index_[0][static_cast<size_t>(tid_[static_cast<size_t>(v)])] =
-          places_.local_index(v);
+  // Levels 2..L: the boundary nodes whose arcs cross that level.
+  for (size_t l = 2; l <= levels; ++l) {
+    auto& cells = cells_[l - 1];
+    cells.resize(static_cast<size_t>(h_.level_size(static_cast<int>(l) - 1)));
+    for (size_t i = 0; i < k; ++i) {
+      if (static_cast<size_t>(boundary_level[i]) < l) continue;
+      auto& b = cells[static_cast<size_t>(CellOfTid(static_cast<int>(l), static_cast<int32_t>(i)))]
+                    .boundary;
+      boundary_index_[i * levels + l - 1] = static_cast<int32_t>(b.size());
+      b.push_back(static_cast<int32_t>(i));
     }
   }
   // Customization, bottom-up; the cells of one level are independent.
   const int workers = std::max(1, threads);
-  for (int l = 2; l <= levels; ++l) {
+  for (int l = 2; l <= static_cast<int>(levels); ++l) {
     const auto n_cells = static_cast<int32_t>(cells_[static_cast<size_t>(l - 1)].size());
     auto run = [&](int worker) {
       CellSearch ws;
@@ -103,37 +112,33 @@ MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHier
     run(0);
     for (std::thread& t : pool) t.join();
   }
-  query_cells_s_.resize(static_cast<size_t>(levels));
-  query_cells_t_.resize(static_cast<size_t>(levels));
-}
-
-int32_t MultiLevelOverlay::CellOf(int level, int32_t node) const {
-  return h_.levels()[static_cast<size_t>(level - 1)]
-                    [static_cast<size_t>(places_.place_of()[static_cast<size_t>(node)])];
+  const size_t ids = k + 2 * largest_place;
+  dist_.assign(ids, kInf);
+  parent_.assign(ids, -1);
+  via_.assign(ids, 0);
+  query_cells_s_.resize(levels);
+  query_cells_t_.resize(levels);
 }
 
 int32_t MultiLevelOverlay::num_cells(int level) const {
   return static_cast<int32_t>(cells_[static_cast<size_t>(level - 1)].size());
 }
 
-const std::vector<int32_t>& MultiLevelOverlay::boundary(int level, int32_t cell) const {
-  return cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)].boundary;
+std::vector<int32_t> MultiLevelOverlay::BoundaryNodes(int level, int32_t cell) const {
+  std::vector<int32_t> nodes;
+  for (int32_t t : cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)].boundary)
+    nodes.push_back(tid_node_[static_cast<size_t>(t)]);
+  return nodes;
 }
 
 PlaceInterval MultiLevelOverlay::Interval(int level, int32_t cell) const {
   return cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)].interval;
 }
 
-int32_t MultiLevelOverlay::BoundaryIndex(int level, int32_t node) const {
-  const int32_t t = tid_[static_cast<size_t>(node)];
-  return t < 0 ? -1 : boundary_index_[static_cast<size_t>(level - 1)][static_cast<size_t>(t)];
-}
-
-double MultiLevelOverlay::CliqueEntry(int level, int32_t cell, int32_t i, int32_t j) const {
+const double* MultiLevelOverlay::CliqueRow(int level, int32_t cell, int32_t i) const {
   const Cell& c = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)];
-  const size_t k = c.boundary.size();
   const std::vector<double>& clique = level == 1 ? places_.clique(cell) : c.clique;
-  return clique[static_cast<size_t>(i) * k + static_cast<size_t>(j)];
+  return clique.data() + static_cast<size_t>(i) * c.boundary.size();
 }
 
 void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
@@ -151,11 +156,10 @@ void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
   ws->touched.clear();
   ws->heap = MinHeap();
   const int child = level - 1;
-  const int32_t src = tid_[static_cast<size_t>(source)];
-  ws->dist[static_cast<size_t>(src)] = 0.0;
-  ws->touched.push_back(src);
-  ws->heap.push({0.0, src});
-  const int32_t target_tid = target < 0 ? -1 : tid_[static_cast<size_t>(target)];
+  ws->dist[static_cast<size_t>(source)] = 0.0;
+  ws->via[static_cast<size_t>(source)] = 0;
+  ws->touched.push_back(source);
+  ws->heap.push({0.0, source});
   auto relax = [&](int32_t from, int32_t to, double nd, int8_t via) {
     if (nd < ws->dist[static_cast<size_t>(to)]) {
       if (!std::isfinite(ws->dist[static_cast<size_t>(to)])) ws->touched.push_back(to);
@@ -166,29 +170,28 @@ void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
     }
   };
   while (!ws->heap.empty()) {
-    const auto [d, ui] = ws->heap.top();
+    const auto [d, u] = ws->heap.top();
     ws->heap.pop();
-    if (d > ws->dist[static_cast<size_t>(ui)]) continue;
-    if (ui == target_tid) break;
-    const int32_t u = tid_node_[static_cast<size_t>(ui)];
+    if (d > ws->dist[static_cast<size_t>(u)]) continue;
+    if (u == target) break;
     // The child cell's clique ...
-    const int32_t cu = CellOf(child, u);
+    // (not after a clique step: cliques are shortest distances, so a second step in the same
+    // clique is never shorter).
+    const int32_t cu = CellOfTid(child, u);
     const int32_t bi = BoundaryIndex(child, u);
-    if (bi >= 0) {
+    if (bi >= 0 && ws->via[static_cast<size_t>(u)] == 0) {
       const auto& b = cells_[static_cast<size_t>(child - 1)][static_cast<size_t>(cu)].boundary;
+      const double* row = CliqueRow(child, cu, bi);
       for (size_t j = 0; j < b.size(); ++j) {
-        const double c = CliqueEntry(child, cu, bi, static_cast<int32_t>(j));
-        if (std::isfinite(c) && b[j] != u)
-          relax(ui, tid_[static_cast<size_t>(b[j])], d + c, static_cast<int8_t>(child));
+        if (std::isfinite(row[j]) && b[j] != u)
+          relax(u, b[j], d + row[j], static_cast<int8_t>(child));
       }
     }
-    // ... and the arcs to the other children of this cell.
-    for (int64_t a = cut_begin_[static_cast<size_t>(ui)];
-         a < cut_begin_[static_cast<size_t>(ui) + 1]; ++a) {
+    // ... and the arcs to the other children of this cell (crossing level `child` exactly).
+    for (int64_t a = cut_begin_[static_cast<size_t>(u)]; a < cut_begin_[static_cast<size_t>(u) + 1];
+         ++a) {
       if (cut_level_[static_cast<size_t>(a)] != child) continue;
-      // Crossing level `child` exactly: between two children of this cell.
-      const int32_t v = cut_head_[static_cast<size_t>(a)];
-      relax(ui, tid_[static_cast<size_t>(v)], d + cut_cost_[static_cast<size_t>(a)], 0);
+      relax(u, cut_head_[static_cast<size_t>(a)], d + cut_cost_[static_cast<size_t>(a)], 0);
     }
   }
 }
@@ -201,7 +204,7 @@ void MultiLevelOverlay::Customize(int level, int32_t cell, CellSearch* ws) {
   for (size_t i = 0; i < k; ++i) {
     SearchInCell(level, c.boundary[i], -1, ws);
     for (size_t j = 0; j < k; ++j) {
-      const double d = ws->dist[static_cast<size_t>(tid_[static_cast<size_t>(c.boundary[j])])];
+      const double d = ws->dist[static_cast<size_t>(c.boundary[j])];
       c.clique[i * k + j] = d;
       if (i != j && std::isfinite(d)) {
         iv.min = std::min(iv.min, d);
@@ -212,19 +215,35 @@ void MultiLevelOverlay::Customize(int level, int32_t cell, CellSearch* ws) {
   c.interval = std::isfinite(iv.min) ? iv : PlaceInterval{0.0, 0.0};
 }
 
-int MultiLevelOverlay::QueryLevel(int32_t v) const {
-  const int32_t pv = places_.place_of()[static_cast<size_t>(v)];
-  if (pv == query_ps_ || pv == query_pt_) return 0;
-  for (int l = num_levels(); l >= 2; --l) {
-    const int32_t c = h_.levels()[static_cast<size_t>(l - 1)][static_cast<size_t>(pv)];
-    if (c != query_cells_s_[static_cast<size_t>(l - 1)] &&
-        c != query_cells_t_[static_cast<size_t>(l - 1)])
-      return l;
+int MultiLevelOverlay::QueryLevel(int32_t place) const {
+  if (place == query_ps_ || place == query_pt_) return 0;
+  const size_t levels = cells_.size();
+  const int32_t* cells = ancestors_.data() + static_cast<size_t>(place) * levels;
+  for (size_t l = levels; l >= 2; --l) {
+    if (cells[l - 1] != query_cells_s_[l - 1] && cells[l - 1] != query_cells_t_[l - 1])
+      return static_cast<int>(l);
   }
   return 1;
 }
 
-double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close_node) {
+int32_t MultiLevelOverlay::SearchId(int32_t node) const {
+  const int32_t t = tid_[static_cast<size_t>(node)];
+  if (t >= 0) return t;
+  const auto k = static_cast<int32_t>(tid_node_.size());
+  const int32_t i = places_.index_in_place(node);
+  if (places_.place_of()[static_cast<size_t>(node)] == query_ps_) return k + i;
+  return k + static_cast<int32_t>(places_.members(query_ps_).size()) + i;
+}
+
+int32_t MultiLevelOverlay::NodeOf(int32_t id) const {
+  const auto k = static_cast<int32_t>(tid_node_.size());
+  if (id < k) return tid_node_[static_cast<size_t>(id)];
+  const auto& ms = places_.members(query_ps_);
+  if (id - k < static_cast<int32_t>(ms.size())) return ms[static_cast<size_t>(id - k)];
+  return places_.members(query_pt_)[static_cast<size_t>(id - k) - ms.size()];
+}
+
+double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
   for (int32_t v : touched_) {
     dist_[static_cast<size_t>(v)] = kInf;
     parent_[static_cast<size_t>(v)] = -1;
@@ -235,8 +254,8 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close_node) {
   query_ps_ = place_of[static_cast<size_t>(s)];
   query_pt_ = place_of[static_cast<size_t>(t)];
   for (int l = 1; l <= num_levels(); ++l) {
-    query_cells_s_[static_cast<size_t>(l - 1)] = CellOf(l, s);
-    query_cells_t_[static_cast<size_t>(l - 1)] = CellOf(l, t);
+    query_cells_s_[static_cast<size_t>(l - 1)] = CellOfPlace(l, query_ps_);
+    query_cells_t_[static_cast<size_t>(l - 1)] = CellOfPlace(l, query_pt_);
   }
   auto relax = [&](int32_t from, int32_t to, double nd, int8_t via) {
     if (nd < dist_[static_cast<size_t>(to)]) {
@@ -247,12 +266,14 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close_node) {
       heap_.push({nd, to});
     }
   };
+  const auto k = static_cast<int32_t>(tid_node_.size());
   const bool tables = places_.has_tables();
+  const int32_t target = SearchId(t);
   double best = kInf;
-  *close_node = -1;
+  *close = -1;
   if (tables) {
-    // Start from the start place's boundary at d_in(s, a); s itself closes when s and t share
-    // a place.
+    // Start from the start place's boundary at d_in(s, a); a path inside the shared place
+    // closes at once.
     if (query_ps_ == query_pt_) {
       allowed_[static_cast<size_t>(query_ps_)] = 1;
       const PathResult inside =
@@ -260,52 +281,63 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close_node) {
       allowed_[static_cast<size_t>(query_ps_)] = 0;
       if (inside.found) {
         best = inside.cost;
-        *close_node = s;
+        *close = -2;
       }
     }
     const auto& tr = places_.transition_nodes(query_ps_);
     const double* to = places_.to_border(s);
     for (size_t i = 0; i < tr.size(); ++i) {
-      if (std::isfinite(to[i])) relax(s, tr[i], to[i], -1);
+      if (std::isfinite(to[i])) relax(-1, tid_[static_cast<size_t>(tr[i])], to[i], -1);
     }
   } else {
-    relax(-1, s, 0.0, 0);
+    relax(-1, SearchId(s), 0.0, 0);
   }
+  settled_ = 0;
   while (!heap_.empty()) {
     const auto [d, u] = heap_.top();
     heap_.pop();
     if (d > dist_[static_cast<size_t>(u)]) continue;
     if (d >= best) break;
-    int level = QueryLevel(u);
+    ++settled_;
+    const int32_t pu = u < k ? tid_place_[static_cast<size_t>(u)] : query_ps_;
+    int level = u < k ? QueryLevel(pu) : 0;
     if (tables) {
-      if (place_of[static_cast<size_t>(u)] == query_pt_) {
-        const double c = d + places_.from_border(t)[static_cast<size_t>(places_.local_index(u))];
+      if (pu == query_pt_) {
+        const double c =
+            d + places_.from_border(
+                    t)[static_cast<size_t>(places_.local_index(tid_node_[static_cast<size_t>(u)]))];
         if (c < best) {
           best = c;
-          *close_node = u;
+          *close = u;
         }
       }
       level = std::max(level, 1);
-    } else if (u == t) {
+    } else if (u == target) {
       best = d;
-      *close_node = t;
+      *close = u;
       break;
     }
     if (level == 0) {
-      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) relax(u, g_.head(a), d + g_.cost(a), 0);
+      const int32_t node = NodeOf(u);
+      for (int64_t a = g_.begin(node); a < g_.end(node); ++a)
+        relax(u, SearchId(g_.head(a)), d + g_.cost(a), 0);
       continue;
     }
-    const int32_t cu = CellOf(level, u);
+    // The clique of u's cell, unless u was reached by a clique step in that same cell or is a
+    // seed (d_in(s, .) already holds the start place's inside distances): the triangle
+    // inequality makes a second step no shorter.
+    const int32_t cu = CellOfPlace(level, pu);
     const int32_t bi = BoundaryIndex(level, u);
-    if (bi >= 0) {
+    if (bi >= 0 && via_[static_cast<size_t>(u)] == 0) {
       const auto& b = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cu)].boundary;
+      const double* row = CliqueRow(level, cu, bi);
       for (size_t j = 0; j < b.size(); ++j) {
-        const double c = CliqueEntry(level, cu, bi, static_cast<int32_t>(j));
-        if (std::isfinite(c) && b[j] != u) relax(u, b[j], d + c, static_cast<int8_t>(level));
+        if (std::isfinite(row[j]) && b[j] != u)
+          relax(u, b[j], d + row[j], static_cast<int8_t>(level));
       }
     }
-    const auto ui = static_cast<size_t>(tid_[static_cast<size_t>(u)]);
-    for (int64_t a = cut_begin_[ui]; a < cut_begin_[ui + 1]; ++a) {
+    for (int64_t a = cut_begin_[static_cast<size_t>(u)]; a < cut_begin_[static_cast<size_t>(u) + 1];
+         ++a) {
       if (cut_level_[static_cast<size_t>(a)] < level) break;  // sorted, highest level first
       relax(u, cut_head_[static_cast<size_t>(a)], d + cut_cost_[static_cast<size_t>(a)], 0);
     }
@@ -328,22 +360,19 @@ void MultiLevelOverlay::UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>
 
 void MultiLevelOverlay::UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out) {
   if (level == 1) {
-    UnpackInPlace(a, b, out);
+    UnpackInPlace(tid_node_[static_cast<size_t>(a)], tid_node_[static_cast<size_t>(b)], out);
     return;
   }
   SearchInCell(level, a, b, &unpack_ws_);
   // Copy the steps out before recursing (the workspace is reused).
-  std::vector<std::pair<int32_t, int8_t>> steps;  // (node, via) from b back to a
-  for (int32_t v = tid_[static_cast<size_t>(b)]; v != -1 && tid_node_[static_cast<size_t>(v)] != a;
-       v = unpack_ws_.parent[static_cast<size_t>(v)]) {
+  std::vector<std::pair<int32_t, int8_t>> steps;  // (tid, via) from b back to a
+  for (int32_t v = b; v != -1 && v != a; v = unpack_ws_.parent[static_cast<size_t>(v)])
     steps.emplace_back(v, unpack_ws_.via[static_cast<size_t>(v)]);
-  }
   std::reverse(steps.begin(), steps.end());
   int32_t from = a;
-  for (const auto& [vt, via] : steps) {
-    const int32_t v = tid_node_[static_cast<size_t>(vt)];
+  for (const auto& [v, via] : steps) {
     if (via == 0)
-      out->push_back(v);
+      out->push_back(tid_node_[static_cast<size_t>(v)]);
     else
       UnpackClique(via, from, v, out);
     from = v;
@@ -354,43 +383,41 @@ HierPath MultiLevelOverlay::Path(int32_t s, int32_t t) {
   int32_t close = -1;
   HierPath r;
   r.cost = Search(s, t, &close);
-  if (!std::isfinite(r.cost) || close < 0) return r;
+  if (!std::isfinite(r.cost) || close == -1) return r;
   r.found = true;
   r.lower_bound = r.cost;
   r.nodes.push_back(s);
-  if (places_.has_tables() && close == s) {  // inside the shared place
+  if (close == -2) {  // inside the shared place
     UnpackInPlace(s, t, &r.nodes);
     return r;
   }
-  std::vector<std::pair<int32_t, int8_t>> steps;  // (node, via) from close back to the start
-  for (int32_t v = close; v != -1 && !(v == s && via_[static_cast<size_t>(v)] == 0 &&
-                                       parent_[static_cast<size_t>(v)] == -1);
-       v = parent_[static_cast<size_t>(v)]) {
+  std::vector<std::pair<int32_t, int8_t>> steps;  // (search id, via) from close back to start
+  for (int32_t v = close; v != -1; v = parent_[static_cast<size_t>(v)])
     steps.emplace_back(v, via_[static_cast<size_t>(v)]);
-    if (via_[static_cast<size_t>(v)] == -1) break;  // a seed: its parent is s
-  }
   std::reverse(steps.begin(), steps.end());
-  int32_t from = s;
+  int32_t from = -1;
   for (const auto& [v, via] : steps) {
+    const int32_t node = NodeOf(v);
     if (via == -1)
-      UnpackInPlace(s, v, &r.nodes);
-    else if (via == 0)
-      r.nodes.push_back(v);
-    else
+      UnpackInPlace(s, node, &r.nodes);  // a seed: inside the start place
+    else if (via == 0 && from >= 0)
+      r.nodes.push_back(node);
+    else if (via > 0)
       UnpackClique(via, from, v, &r.nodes);
     from = v;
   }
-  if (close != t) UnpackInPlace(close, t, &r.nodes);
+  const int32_t last = NodeOf(close);
+  if (last != t) UnpackInPlace(last, t, &r.nodes);
   return r;
 }
 
 size_t MultiLevelOverlay::memory_bytes() const {
-  size_t bytes = (tid_.size() + tid_node_.size() + cut_head_.size()) * 4 + cut_begin_.size() * 8 +
-                 cut_cost_.size() * 8 + cut_level_.size() + dist_.size() * 13;
+  size_t bytes = (tid_.size() + tid_node_.size() + tid_place_.size() + cut_head_.size()) * 4 +
+                 cut_begin_.size() * 8 + cut_cost_.size() * 8 + cut_level_.size() +
+                 dist_.size() * 13 + (boundary_index_.size() + ancestors_.size()) * 4;
   for (const auto& level : cells_) {
     for (const Cell& c : level) bytes += c.boundary.size() * 4 + c.clique.size() * 8;
   }
-  for (const auto& index : boundary_index_) bytes += index.size() * 4;
   return bytes;
 }
 

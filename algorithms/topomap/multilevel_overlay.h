@@ -42,66 +42,86 @@ class MultiLevelOverlay {
   // The optimal path, unpacked to ground nodes.
   HierPath Path(int32_t s, int32_t t);
 
+  // Nodes the last query settled (ground and overlay).
+  int64_t last_settled() const { return settled_; }
   // Overlay levels above the ground: 1 (places) .. num_levels().
   int num_levels() const { return static_cast<int>(cells_.size()); }
   int32_t num_cells(int level) const;
   // The interval internal cost of a cell (section 5.2): min and max of its clique over distinct
   // boundary pairs with a finite distance; [0, 0] for a cell with fewer than two.
   PlaceInterval Interval(int level, int32_t cell) const;
-  const std::vector<int32_t>& boundary(int level, int32_t cell) const;
+  // The cell's boundary as ground node ids.
+  std::vector<int32_t> BoundaryNodes(int level, int32_t cell) const;
   size_t memory_bytes() const;
 
  private:
+  // Searches run over transition ids (tids, 0..K-1, the places' transition nodes in order); in
+  // a query without tables the internal nodes of the start and goal places follow at K + i.
   struct Cell {
-    std::vector<int32_t> boundary;  // ground node ids
+    std::vector<int32_t> boundary;  // tids
     std::vector<double> clique;     // boundary.size()^2, row = from (level >= 2 only)
     PlaceInterval interval;
   };
   // A search over the level `level - 1` overlay inside the level-`level` cell of its source.
   struct CellSearch {
-    std::vector<double> dist;     // per transition node id
-    std::vector<int32_t> parent;  // transition id, -1 at the source
+    std::vector<double> dist;     // per tid
+    std::vector<int32_t> parent;  // tid, -1 at the source
     std::vector<int8_t> via;      // level of the step into the node: 0 arc, l clique
     std::vector<int32_t> touched;
     MinHeap heap;
   };
 
-  int32_t CellOf(int level, int32_t node) const;
-  double CliqueEntry(int level, int32_t cell, int32_t i, int32_t j) const;
-  int32_t BoundaryIndex(int level, int32_t node) const;
+  int32_t CellOfPlace(int level, int32_t place) const {
+    return ancestors_[static_cast<size_t>(place) * cells_.size() + static_cast<size_t>(level - 1)];
+  }
+  int32_t CellOfTid(int level, int32_t tid) const {
+    return CellOfPlace(level, tid_place_[static_cast<size_t>(tid)]);
+  }
+  int32_t BoundaryIndex(int level, int32_t tid) const {
+    return boundary_index_[static_cast<size_t>(tid) * cells_.size() +
+                           static_cast<size_t>(level - 1)];
+  }
+  // Row i (from boundary node i) of a cell's clique.
+  const double* CliqueRow(int level, int32_t cell, int32_t i) const;
   void Customize(int level, int32_t cell, CellSearch* ws);
   void SearchInCell(int level, int32_t source, int32_t target, CellSearch* ws) const;
-  int QueryLevel(int32_t v) const;
-  // The query's Dijkstra; `close_node` is the node the optimum was closed at (t, or with
-  // tables a boundary node of t's place, or s when the best path stays inside their place).
-  double Search(int32_t s, int32_t t, int32_t* close_node);
-  void UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out);
-  void UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out);
+  int QueryLevel(int32_t place) const;
+  // Query search ids <-> ground nodes.
+  int32_t SearchId(int32_t node) const;
+  int32_t NodeOf(int32_t id) const;
+  // The query's Dijkstra; `close` is the search id the optimum was closed at (t, or with
+  // tables a boundary node of t's place, or -2 when the best path stays inside their place).
+  double Search(int32_t s, int32_t t, int32_t* close);
+  void UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out);  // tids
+  void UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out);            // nodes
 
   const PlaceOverlay& places_;
   const SlinkHierarchy& h_;
   const Graph& g_;
-  std::vector<int32_t> tid_;       // node -> transition id (-1: internal node)
-  std::vector<int32_t> tid_node_;  // transition id -> node
-  // Arcs that leave a place, per transition id (CSR), with the highest level whose cells they
-  // cross; sorted by that level, highest first.
+  std::vector<int32_t> tid_;        // node -> tid (-1: internal node)
+  std::vector<int32_t> tid_node_;   // tid -> node
+  std::vector<int32_t> tid_place_;  // tid -> place
+  // Arcs that leave a place, per tid (CSR), heads as tids, with the highest level whose cells
+  // they cross; sorted by that level, highest first.
   std::vector<int64_t> cut_begin_;
   std::vector<int32_t> cut_head_;
   std::vector<double> cut_cost_;
   std::vector<int8_t> cut_level_;
   // cells_[l - 1][c] for overlay levels l = 1..L (level 1: boundaries only).
   std::vector<std::vector<Cell>> cells_;
-  // boundary_index_[l - 1][tid]: index in its level-l cell's boundary, -1 when not on it.
-  std::vector<std::vector<int32_t>> boundary_index_;
+  // boundary_index_[tid * L + l - 1]: index in its level-l cell's boundary, -1 when not on it.
+  std::vector<int32_t> boundary_index_;
+  std::vector<int32_t> ancestors_;  // [place * L + l - 1]: the place's cell at level l
   CellSearch unpack_ws_;
-  // Query workspace, per ground node.
+  // Query workspace, per search id.
   std::vector<double> dist_;
   std::vector<int32_t> parent_;
-  std::vector<int8_t> via_;  // -1 seed/table, 0 ground arc, l >= 1 clique of level l
+  std::vector<int8_t> via_;  // -1 seed (tables), 0 ground arc, l >= 1 clique of level l
   std::vector<int32_t> touched_;
   MinHeap heap_;
   std::vector<int32_t> query_cells_s_, query_cells_t_;
   int32_t query_ps_ = -1, query_pt_ = -1;
+  int64_t settled_ = 0;
   ShortestPathSearch ground_;
   std::vector<uint8_t> allowed_;
 };

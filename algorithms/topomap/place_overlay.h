@@ -95,6 +95,10 @@ class PlaceOverlay {
   const std::vector<double>& clique(int32_t place) const {
     return clique_[static_cast<size_t>(place)];
   }
+  const std::vector<int32_t>& members(int32_t place) const {
+    return members_[static_cast<size_t>(place)];
+  }
+  int32_t index_in_place(int32_t node) const { return index_in_place_[static_cast<size_t>(node)]; }
   // A transition node's index in its place's transition_nodes() (-1: an internal node).
   int32_t local_index(int32_t node) const { return local_index_[static_cast<size_t>(node)]; }
   const PlaceInterval& interval(int32_t place) const {

@@ -194,7 +194,14 @@ int BenchHierCommand(const HierBenchArgs& args) {
     }
   }
   nlohmann::json level_sizes = nlohmann::json::array();
-  for (int l = 0; l < hierarchy.num_levels(); ++l) level_sizes.push_back(hierarchy.level_size(l));
+  nlohmann::json boundary_mean = nlohmann::json::array();
+  for (int l = 0; l < hierarchy.num_levels(); ++l) {
+    level_sizes.push_back(hierarchy.level_size(l));
+    size_t total = 0;
+    for (int32_t c = 0; c < cells.num_cells(l + 1); ++c)
+      total += cells.BoundaryNodes(l + 1, c).size();
+    boundary_mean.push_back(static_cast<double>(total) / std::max(1, cells.num_cells(l + 1)));
+  }
   algorithms::ShortestPathSearch search(g.graph);
 
   struct Method {
@@ -205,16 +212,20 @@ int BenchHierCommand(const HierBenchArgs& args) {
   std::vector<Method> methods = {
       {"rhps", {}, {}}, {"exact", {}, {}}, {"dijkstra", {}, {}}, {"astar", {}, {}}};
   int reference_matches = 0, reference_total = 0;
-  for (const Query& q : queries) {
-    for (Method& m : methods) {
+  int64_t exact_settled = 0;
+  // Method by method over all queries (as route-planning papers time them), so one method's
+  // sweep over the whole graph does not evict another's tables between its queries.
+  for (Method& m : methods) {
+    const std::string name = m.name;
+    for (const Query& q : queries) {
       const exec::Duration t0 = exec::MonotonicNow();
       double cost = -1.0;
-      const std::string name = m.name;
       if (name == "rhps") {
         const double c = rhps.Cost(q.s, q.t);
         cost = std::isfinite(c) ? c : -1.0;
       } else if (name == "exact") {
         const double c = cells.Cost(q.s, q.t);
+        exact_settled += cells.last_settled();
         cost = std::isfinite(c) ? c : -1.0;
       } else if (name == "dijkstra") {
         const auto r = search.Dijkstra(q.s, q.t);
@@ -226,12 +237,13 @@ int BenchHierCommand(const HierBenchArgs& args) {
       m.us.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
       m.cost.push_back(cost);
     }
-    if (q.reference >= 0) {
-      ++reference_total;
-      const double exact = methods[1].cost.back();
-      // .scen lengths are printed with 5 decimals.
-      if (exact >= 0 && std::abs(exact - q.reference) <= 1e-4) ++reference_matches;
-    }
+  }
+  for (size_t i = 0; i < queries.size(); ++i) {
+    if (queries[i].reference < 0) continue;
+    ++reference_total;
+    const double exact = methods[1].cost[i];
+    // .scen lengths are printed with 5 decimals.
+    if (exact >= 0 && std::abs(exact - queries[i].reference) <= 1e-4) ++reference_matches;
   }
   // Gaps relative to Dijkstra (the exact oracle), over the queries with a route.
   nlohmann::json out_methods = nlohmann::json::array();
@@ -267,7 +279,11 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"build_s", build_s},
       {"add_place_us", Percentile(add_place, 0.5)},
       {"levels", level_sizes},
+      {"boundary_nodes_mean", boundary_mean},
       {"place_tables", tables},
+      {"exact_settled_mean",
+       queries.empty() ? 0.0
+                       : static_cast<double>(exact_settled) / static_cast<double>(queries.size())},
       {"memory_mb",
        static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes() + cells.memory_bytes()) /
            1e6},

@@ -106,7 +106,7 @@ TEST(MultiLevelOverlayCells, CliquesAreShortestPathsInsideTheCell) {
       std::vector<uint8_t> allowed(static_cast<size_t>(f.num_places), 0);
       for (int32_t p = 0; p < f.num_places; ++p)
         allowed[static_cast<size_t>(p)] = cell_of_place[p] == c;
-      const auto& b = overlay.boundary(l, c);
+      const std::vector<int32_t> b = overlay.BoundaryNodes(l, c);
       const PlaceInterval iv = overlay.Interval(l, c);
       for (int32_t a : b) {
         const std::vector<double>& d = search.DistancesFrom(a, SearchFilter{&f.place_of, &allowed});
