@@ -24,8 +24,7 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
       place_arcs_(static_cast<size_t>(num_places)),
       search_(graph),
       allowed_(static_cast<size_t>(num_places), 0),
-      dist_(static_cast<size_t>(graph.num_nodes()), kInf),
-      parent_(static_cast<size_t>(graph.num_nodes()), -1) {
+      transition_offset_(static_cast<size_t>(num_places) + 1, 0) {
   // Transition nodes: a tail or a head of an arc between places (one-way arcs count at both
   // ends, so a search entering a place always lands on a node of its clique).
   std::vector<uint8_t> crosses(static_cast<size_t>(g_.num_nodes()), 0);
@@ -51,6 +50,28 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
     local_index_[static_cast<size_t>(u)] =
         static_cast<int32_t>(transition_[static_cast<size_t>(pu)].size());
     transition_[static_cast<size_t>(pu)].push_back(u);
+  }
+  // Arcs between places per transition node (for the refinement's steps between places).
+  for (int32_t p = 0; p < num_places_; ++p) {
+    transition_offset_[static_cast<size_t>(p) + 1] =
+        transition_offset_[static_cast<size_t>(p)] +
+        static_cast<int32_t>(transition_[static_cast<size_t>(p)].size());
+  }
+  cut_begin_.assign(static_cast<size_t>(transition_offset_.back()) + 1, 0);
+  for (int32_t p = 0; p < num_places_; ++p) {
+    for (int32_t u : transition_[static_cast<size_t>(p)]) {
+      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+        const int32_t v = g_.head(a);
+        const int32_t pv = place_of_[static_cast<size_t>(v)];
+        if (pv == p) continue;
+        cut_head_.push_back(local_index_[static_cast<size_t>(v)]);
+        cut_head_place_.push_back(pv);
+        cut_cost_.push_back(g_.cost(a));
+      }
+      cut_begin_[static_cast<size_t>(transition_offset_[static_cast<size_t>(p)] +
+                                     local_index_[static_cast<size_t>(u)]) +
+                 1] = static_cast<int64_t>(cut_head_.size());
+    }
   }
   members_.assign(static_cast<size_t>(num_places_), {});
   index_in_place_.assign(static_cast<size_t>(g_.num_nodes()), -1);
@@ -181,81 +202,6 @@ double PlaceOverlay::Clique(int32_t place, int32_t i, int32_t j) const {
   return c[static_cast<size_t>(i) * k + static_cast<size_t>(j)];
 }
 
-HierPath PlaceOverlay::Exact(int32_t s, int32_t t) {
-  for (int32_t v : touched_) {
-    dist_[static_cast<size_t>(v)] = kInf;
-    parent_[static_cast<size_t>(v)] = -1;
-  }
-  touched_.clear();
-  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
-  MinHeap heap;
-  dist_[static_cast<size_t>(s)] = 0.0;
-  touched_.push_back(s);
-  heap.push({0.0, s});
-  auto relax = [&](int32_t u, int32_t v, double nd) {
-    if (nd < dist_[static_cast<size_t>(v)]) {
-      if (!std::isfinite(dist_[static_cast<size_t>(v)])) touched_.push_back(v);
-      dist_[static_cast<size_t>(v)] = nd;
-      parent_[static_cast<size_t>(v)] = u;
-      heap.push({nd, v});
-    }
-  };
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist_[static_cast<size_t>(u)]) continue;
-    if (u == t) break;
-    const int32_t pu = place_of_[static_cast<size_t>(u)];
-    const bool open = pu == ps || pu == pt;
-    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-      const int32_t v = g_.head(a);
-      const int32_t pv = place_of_[static_cast<size_t>(v)];
-      // Inside an open place every arc; elsewhere only the arcs that leave the place.
-      if (open || pv != pu) relax(u, v, d + g_.cost(a));
-    }
-    if (!open) {
-      const auto& tr = transition_[static_cast<size_t>(pu)];
-      const int32_t i = local_index_[static_cast<size_t>(u)];
-      for (size_t j = 0; j < tr.size(); ++j) {
-        const double c = Clique(pu, i, static_cast<int32_t>(j));
-        if (std::isfinite(c) && tr[j] != u) relax(u, tr[j], d + c);
-      }
-    }
-  }
-  HierPath r;
-  if (!std::isfinite(dist_[static_cast<size_t>(t)])) return r;
-  r.found = true;
-  r.cost = dist_[static_cast<size_t>(t)];
-  r.lower_bound = r.cost;
-  std::vector<int32_t> overlay;
-  for (int32_t v = t; v != -1; v = v == s ? -1 : parent_[static_cast<size_t>(v)])
-    overlay.push_back(v);
-  std::reverse(overlay.begin(), overlay.end());
-  Unpack(overlay, &r.nodes);
-  return r;
-}
-
-void PlaceOverlay::Unpack(const std::vector<int32_t>& overlay, std::vector<int32_t>* ground) {
-  ground->clear();
-  if (overlay.empty()) return;
-  ground->push_back(overlay.front());
-  for (size_t i = 1; i < overlay.size(); ++i) {
-    const int32_t a = overlay[i - 1], b = overlay[i];
-    bool arc = false;
-    for (int64_t e = g_.begin(a); e < g_.end(a) && !arc; ++e) arc = g_.head(e) == b;
-    if (arc) {
-      ground->push_back(b);
-      continue;
-    }
-    // A clique arc: the shortest path between a and b inside their place.
-    const int32_t p = place_of_[static_cast<size_t>(a)];
-    allowed_[static_cast<size_t>(p)] = 1;
-    const PathResult piece = search_.Dijkstra(a, b, SearchFilter{&place_of_, &allowed_});
-    allowed_[static_cast<size_t>(p)] = 0;
-    ground->insert(ground->end(), piece.nodes.begin() + 1, piece.nodes.end());
-  }
-}
-
 std::vector<PlaceEdge> PlaceOverlay::PlaceEdges() const {
   const auto n = static_cast<size_t>(num_places_);
   std::vector<double> cx(n, 0.0), cy(n, 0.0), count(n, 0.0);
@@ -348,7 +294,8 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
     return r.found ? r.cost : kInf;
   }
   // Labels at the transition nodes of the current place (indexed as transition_nodes()).
-  std::vector<double> label(transition_[static_cast<size_t>(ps)].size(), kInf);
+  std::vector<double>& label = refine_label_;
+  label.assign(transition_[static_cast<size_t>(ps)].size(), kInf);
   if (has_tables()) {
     const double* to = to_border(s);
     label.assign(to, to + label.size());
@@ -359,34 +306,35 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
     const auto& tr = transition_[static_cast<size_t>(ps)];
     for (size_t i = 0; i < tr.size(); ++i) label[i] = d[static_cast<size_t>(tr[i])];
   }
+  std::vector<double>& through = refine_through_;
+  std::vector<double>& next = refine_next_;
   for (size_t i = 0; i + 1 < route.size(); ++i) {
     const int32_t p = route[i], q = route[i + 1];
-    const auto& tp = transition_[static_cast<size_t>(p)];
-    const auto& tq = transition_[static_cast<size_t>(q)];
+    const size_t kp = transition_[static_cast<size_t>(p)].size();
     // Inside an intermediate place, from the entries to every transition node by the clique.
     if (i > 0) {
-      const size_t k = tp.size();
-      const auto& c = clique_[static_cast<size_t>(p)];
-      std::vector<double> through(k, kInf);
-      for (size_t e = 0; e < k; ++e) {
+      const double* c = clique_[static_cast<size_t>(p)].data();
+      through.assign(kp, kInf);
+      for (size_t e = 0; e < kp; ++e) {
         if (!std::isfinite(label[e])) continue;
-        for (size_t a = 0; a < k; ++a) through[a] = std::min(through[a], label[e] + c[e * k + a]);
+        const double* row = c + e * kp;
+        for (size_t a = 0; a < kp; ++a) through[a] = std::min(through[a], label[e] + row[a]);
       }
-      label = std::move(through);
+      label.swap(through);
     }
     // Across the arcs from p to q.
-    std::vector<double> next(tq.size(), kInf);
-    for (size_t ai = 0; ai < tp.size(); ++ai) {
+    next.assign(transition_[static_cast<size_t>(q)].size(), kInf);
+    const int32_t base = transition_offset_[static_cast<size_t>(p)];
+    for (size_t ai = 0; ai < kp; ++ai) {
       if (!std::isfinite(label[ai])) continue;
-      const int32_t a = tp[ai];
-      for (int64_t arc = g_.begin(a); arc < g_.end(a); ++arc) {
-        const int32_t b = g_.head(arc);
-        if (place_of_[static_cast<size_t>(b)] != q) continue;
-        auto& slot = next[static_cast<size_t>(local_index_[static_cast<size_t>(b)])];
-        slot = std::min(slot, label[ai] + g_.cost(arc));
+      const auto g = static_cast<size_t>(base) + ai;
+      for (int64_t a = cut_begin_[g]; a < cut_begin_[g + 1]; ++a) {
+        if (cut_head_place_[static_cast<size_t>(a)] != q) continue;
+        auto& slot = next[static_cast<size_t>(cut_head_[static_cast<size_t>(a)])];
+        slot = std::min(slot, label[ai] + cut_cost_[static_cast<size_t>(a)]);
       }
     }
-    label = std::move(next);
+    label.swap(next);
   }
   // Inside the goal's place, from its entries to t.
   const int32_t pt = route.back();
@@ -419,10 +367,9 @@ HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
   PathResult ground = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});
   for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 0;
   if (!ground.found) {
-    // A place split inside (its nodes not all connected): fall back to the exact overlay search.
-    HierPath exact = Exact(s, t);
-    exact.places = r.places;
-    return exact;
+    // A place split inside (its nodes not all connected): fall back to the whole graph.
+    ground = search_.Dijkstra(s, t);
+    if (!ground.found) return r;
   }
   r.found = true;
   r.cost = ground.cost;
@@ -449,7 +396,8 @@ HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
 }
 
 size_t PlaceOverlay::memory_bytes() const {
-  size_t bytes = place_of_.size() * 4 + local_index_.size() * 4 + dist_.size() * 12;
+  size_t bytes = place_of_.size() * 4 + local_index_.size() * 4 + cut_head_.size() * 16 +
+                 transition_offset_.size() * 4;
   for (const auto& c : clique_) bytes += c.size() * sizeof(double);
   for (const auto& t : transition_) bytes += t.size() * 4;
   for (const auto& a : place_arcs_) bytes += a.size() * 16;

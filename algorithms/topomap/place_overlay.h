@@ -1,21 +1,17 @@
-// Places over the ground graph (thesis sections 5.2-5.3, 5.6) and two route searches on them.
+// Places over the ground graph (thesis sections 5.2-5.3, 5.6) and RHPS at the place level.
 //
 // Every ground node belongs to one place. A transition node of place P has an arc to or from a
 // node of another place (section 5.2 (i)); internal nodes have none. For each place the overlay
 // stores the shortest paths *inside P* between all pairs of its transition nodes (a clique), and
 // P's interval internal cost [min, max] over distinct pairs (the thesis's rho_n).
 //
-// Exact(s, t): Dijkstra on the overlay graph made of the ground arcs inside place(s) and
-//   place(t), the cliques of all other places, and the arcs between places. A shortest path
-//   splits into pieces inside one place each; a piece in another place runs between two of its
-//   transition nodes and is no shorter than its clique arc, so the search is exact. Clique arcs
-//   are unpacked by a search restricted to their place.
+// The exact search over these places and the SLINK levels above them is MultiLevelOverlay.
 // Rhps(s, t): the optimistic search of figures F.13-F.14 at the place level, with the errata
 //   fixes: Dijkstra over places with cost = arc cost between places + the lower end of the
 //   intermediate places' internal intervals (predecessor links, not argmin rebuilding); then the
 //   route is refined on the ground inside the places of the place route only. Not exact: its
-//   gap to Exact is measured by `toponav bench hier`. `lower_bound` is certified: the cheapest
-//   place walk counting only the arcs between places (every s-t path pays at least that).
+//   gap to the exact search is measured by `toponav bench hier`. `lower_bound` is certified: the
+//   cheapest place walk counting only the arcs between places (every s-t path pays at least that).
 #pragma once
 
 #include <cstdint>
@@ -56,7 +52,6 @@ class PlaceOverlay {
   PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places,
                size_t table_bytes = 0);
 
-  HierPath Exact(int32_t s, int32_t t);
   // Distance tables between every node and its place's transition nodes (inside the place), in
   // transition_nodes() order; built when `table_bytes` at construction was enough for them
   // (2 x sum over places of size x transitions doubles). With them the ends of RHPS and of
@@ -112,7 +107,6 @@ class PlaceOverlay {
  private:
   double Clique(int32_t place, int32_t i, int32_t j) const;
   std::vector<int32_t> PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const;
-  void Unpack(const std::vector<int32_t>& overlay_path, std::vector<int32_t>* ground);
 
   const Graph& g_;
   std::vector<int32_t> place_of_;
@@ -138,10 +132,14 @@ class PlaceOverlay {
   std::vector<size_t> border_offset_;          // per place
   std::vector<double> to_border_;              // d(node -> transition node), inside the place
   std::vector<double> from_border_;            // d(transition node -> node), inside the place
-  // Overlay search workspace.
-  std::vector<double> dist_;
-  std::vector<int32_t> parent_;
-  std::vector<int32_t> touched_;
+  // Arcs between places per transition node (CSR over transition_offset_[place] + local
+  // index): head's index in its place's transition list, head's place, cost.
+  std::vector<int32_t> transition_offset_;
+  std::vector<int64_t> cut_begin_;
+  std::vector<int32_t> cut_head_, cut_head_place_;
+  std::vector<double> cut_cost_;
+  // Refinement workspace.
+  std::vector<double> refine_label_, refine_through_, refine_next_;
 };
 
 }  // namespace toponav::algorithms

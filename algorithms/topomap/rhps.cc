@@ -19,6 +19,7 @@ RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
   const int levels = h_->num_levels();
   intervals_.resize(static_cast<size_t>(levels));
   arcs_.resize(static_cast<size_t>(levels));
+  work_.resize(static_cast<size_t>(levels));
   for (int l = 0; l < levels; ++l) {
     const std::vector<int32_t>& cluster_of_place = h_->levels()[static_cast<size_t>(l)];
     const auto k = static_cast<size_t>(h_->level_size(l));
@@ -41,7 +42,66 @@ RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
     auto& iv = intervals_[static_cast<size_t>(l)];
     iv.resize(k);
     for (size_t c = 0; c < k; ++c) iv[c] = cells.Interval(l + 1, static_cast<int32_t>(c));
+    Workspace& ws = work_[static_cast<size_t>(l)];
+    ws.dist.assign(k, kInfiniteCost);
+    ws.pred.assign(k, -1);
+    ws.allowed.assign(k, 0);
   }
+  // The children of every cluster, one level down.
+  children_.resize(static_cast<size_t>(levels));
+  for (int l = 1; l < levels; ++l) {
+    const auto& up = h_->levels()[static_cast<size_t>(l)];
+    const auto& down = h_->levels()[static_cast<size_t>(l - 1)];
+    auto& kids = children_[static_cast<size_t>(l)];
+    kids.assign(static_cast<size_t>(h_->level_size(l)), {});
+    std::vector<uint8_t> seen(static_cast<size_t>(h_->level_size(l - 1)), 0);
+    for (size_t p = 0; p < up.size(); ++p) {
+      if (seen[static_cast<size_t>(down[p])] != 0) continue;
+      seen[static_cast<size_t>(down[p])] = 1;
+      kids[static_cast<size_t>(up[p])].push_back(down[p]);
+    }
+  }
+}
+
+std::vector<int32_t> RecursiveHierarchicalSearch::RouteAtLevel(
+    int level, int32_t a, int32_t b, const std::vector<int32_t>& allowed) const {
+  Workspace& ws = work_[static_cast<size_t>(level)];
+  for (int32_t c : allowed) ws.allowed[static_cast<size_t>(c)] = 1;
+  for (int32_t c : ws.touched) {
+    ws.dist[static_cast<size_t>(c)] = kInfiniteCost;
+    ws.pred[static_cast<size_t>(c)] = -1;
+  }
+  ws.touched.clear();
+  const ClusterArcs& arcs = arcs_[static_cast<size_t>(level)];
+  const std::vector<PlaceInterval>& intervals = intervals_[static_cast<size_t>(level)];
+  MinHeap heap;
+  ws.dist[static_cast<size_t>(a)] = 0.0;
+  ws.touched.push_back(a);
+  heap.push({0.0, a});
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > ws.dist[static_cast<size_t>(u)]) continue;
+    if (u == b) break;
+    const double through = u == a ? 0.0 : intervals[static_cast<size_t>(u)].min;
+    for (const auto& [v, c] : arcs[static_cast<size_t>(u)]) {
+      if (ws.allowed[static_cast<size_t>(v)] == 0) continue;
+      const double nd = d + through + c;
+      if (nd < ws.dist[static_cast<size_t>(v)]) {
+        if (!std::isfinite(ws.dist[static_cast<size_t>(v)])) ws.touched.push_back(v);
+        ws.dist[static_cast<size_t>(v)] = nd;
+        ws.pred[static_cast<size_t>(v)] = u;
+        heap.push({nd, v});
+      }
+    }
+  }
+  for (int32_t c : allowed) ws.allowed[static_cast<size_t>(c)] = 0;
+  std::vector<int32_t> route;
+  if (!std::isfinite(ws.dist[static_cast<size_t>(b)])) return route;
+  for (int32_t v = b; v != -1; v = v == a ? -1 : ws.pred[static_cast<size_t>(v)])
+    route.push_back(v);
+  std::reverse(route.begin(), route.end());
+  return route;
 }
 
 std::vector<int32_t> RecursiveHierarchicalSearch::PlaceRoute(int32_t s, int32_t t) const {
@@ -51,32 +111,22 @@ std::vector<int32_t> RecursiveHierarchicalSearch::PlaceRoute(int32_t s, int32_t 
   const int top = h_->CommonAncestorLevel(ps, pt);
   if (top < 1) return {};  // different components
   const auto& levels = h_->levels();
-  // Children of the common ancestor, at level top - 1.
-  const int32_t ancestor = levels[static_cast<size_t>(top)][static_cast<size_t>(ps)];
-  std::vector<uint8_t> allowed(static_cast<size_t>(h_->level_size(top - 1)), 0);
-  for (int32_t p = 0; p < overlay_->num_places(); ++p) {
-    if (levels[static_cast<size_t>(top)][static_cast<size_t>(p)] == ancestor) {
-      allowed[static_cast<size_t>(levels[static_cast<size_t>(top - 1)][static_cast<size_t>(p)])] =
-          1;
-    }
-  }
+  // Plan among the children of the common ancestor, then among the children of the route's
+  // clusters, level by level down to the places.
+  std::vector<int32_t> allowed =
+      children_[static_cast<size_t>(top)]
+               [static_cast<size_t>(levels[static_cast<size_t>(top)][static_cast<size_t>(ps)])];
   std::vector<int32_t> route;
   for (int l = top - 1; l >= 0; --l) {
     const auto& level = levels[static_cast<size_t>(l)];
     route =
-        OptimisticRoute(arcs_[static_cast<size_t>(l)], intervals_[static_cast<size_t>(l)],
-                        level[static_cast<size_t>(ps)], level[static_cast<size_t>(pt)], &allowed);
+        RouteAtLevel(l, level[static_cast<size_t>(ps)], level[static_cast<size_t>(pt)], allowed);
     if (route.empty()) return overlay_->PlaceRoute(s, t);  // a cluster not strongly connected
     if (l == 0) break;
-    // The next level down may enter only the children of the clusters on this route.
-    std::vector<uint8_t> on_route(static_cast<size_t>(h_->level_size(l)), 0);
-    for (int32_t c : route) on_route[static_cast<size_t>(c)] = 1;
-    allowed.assign(static_cast<size_t>(h_->level_size(l - 1)), 0);
-    for (int32_t p = 0; p < overlay_->num_places(); ++p) {
-      if (on_route[static_cast<size_t>(level[static_cast<size_t>(p)])] != 0) {
-        allowed[static_cast<size_t>(levels[static_cast<size_t>(l - 1)][static_cast<size_t>(p)])] =
-            1;
-      }
+    allowed.clear();
+    for (int32_t c : route) {
+      const auto& kids = children_[static_cast<size_t>(l)][static_cast<size_t>(c)];
+      allowed.insert(allowed.end(), kids.begin(), kids.end());
     }
   }
   return route;

@@ -41,6 +41,17 @@ class RecursiveHierarchicalSearch {
   // Per level: cluster -> interval, cluster arcs (min arc cost between clusters).
   std::vector<std::vector<PlaceInterval>> intervals_;
   std::vector<ClusterArcs> arcs_;
+  std::vector<std::vector<std::vector<int32_t>>> children_;  // [level][cluster] -> level - 1
+  // The optimistic search of figure F.13 at one level, entering only `allowed` clusters.
+  std::vector<int32_t> RouteAtLevel(int level, int32_t a, int32_t b,
+                                    const std::vector<int32_t>& allowed) const;
+  struct Workspace {
+    std::vector<double> dist;
+    std::vector<int32_t> pred;
+    std::vector<uint8_t> allowed;
+    std::vector<int32_t> touched;
+  };
+  mutable std::vector<Workspace> work_;  // per level; queries are not thread-safe
 };
 
 }  // namespace toponav::algorithms

@@ -51,6 +51,8 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
   GridFixture f(17, 13, 3);
   PlaceOverlay overlay(f.graph, f.place_of, f.num_places, size_t{1} << 30);
   ASSERT_TRUE(overlay.has_tables());
+  const SlinkHierarchy hierarchy(f.num_places, overlay.PlaceEdges(), LevelCriterion::kThird);
+  MultiLevelOverlay cells(overlay, hierarchy);
   ShortestPathSearch search(f.graph);
   exec::Rng rng(9);
   for (int q = 0; q < 300; ++q) {
@@ -58,7 +60,7 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
                t = static_cast<int32_t>(rng.NextU64() % 221);
     const PathResult d = search.Dijkstra(s, t);
     const PathResult a = search.AStar(s, t);
-    const HierPath e = overlay.Exact(s, t);
+    const HierPath e = cells.Path(s, t);
     ASSERT_TRUE(d.found);
     EXPECT_NEAR(a.cost, d.cost, 1e-9);
     EXPECT_NEAR(e.cost, d.cost, 1e-9) << s << " -> " << t;
@@ -142,8 +144,6 @@ TEST(PlaceOverlayTest, NoRouteIsReported) {
   // Two nodes with an arc only one way.
   Graph g(2, {{0, 1, 1.0}});
   PlaceOverlay overlay(g, {0, 1}, 2, size_t{1} << 30);
-  EXPECT_TRUE(overlay.Exact(0, 1).found);
-  EXPECT_FALSE(overlay.Exact(1, 0).found);
   const SlinkHierarchy hierarchy(2, overlay.PlaceEdges(), LevelCriterion::kThird);
   MultiLevelOverlay cells(overlay, hierarchy);
   EXPECT_TRUE(std::isfinite(cells.Cost(0, 1)));
