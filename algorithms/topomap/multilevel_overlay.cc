@@ -285,9 +285,9 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
       }
     }
     const auto& tr = places_.transition_nodes(query_ps_);
-    const double* to = places_.to_border(s);
     for (size_t i = 0; i < tr.size(); ++i) {
-      if (std::isfinite(to[i])) relax(-1, tid_[static_cast<size_t>(tr[i])], to[i], -1);
+      const double d = places_.to_border(s, i);
+      if (std::isfinite(d)) relax(-1, tid_[static_cast<size_t>(tr[i])], d, -1);
     }
   } else {
     relax(-1, SearchId(s), 0.0, 0);
@@ -303,9 +303,8 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
     int level = u < k ? QueryLevel(pu) : 0;
     if (tables) {
       if (pu == query_pt_) {
-        const double c =
-            d + places_.from_border(
-                    t)[static_cast<size_t>(places_.local_index(tid_node_[static_cast<size_t>(u)]))];
+        const int32_t b = places_.local_index(tid_node_[static_cast<size_t>(u)]);
+        const double c = d + places_.from_border(t, static_cast<size_t>(b));
         if (c < best) {
           best = c;
           *close = u;

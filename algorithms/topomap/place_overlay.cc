@@ -86,10 +86,23 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
     border_offset_[static_cast<size_t>(p)] = entries;
     entries += members_[static_cast<size_t>(p)].size() * transition_[static_cast<size_t>(p)].size();
   }
-  tables_ = 2 * entries * sizeof(double) <= table_bytes;
+  // Single precision is exact when every arc cost is an integer and no path inside a place can
+  // sum past 2^24 (bounded by the sum of the place's arcs).
+  bool single = true;
+  std::vector<double> place_arc_sum(static_cast<size_t>(num_places_), 0.0);
+  for (int32_t u = 0; u < g_.num_nodes() && single; ++u) {
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const double c = g_.cost(a);
+      if (c != std::floor(c)) single = false;
+      if (place_of_[static_cast<size_t>(g_.head(a))] == place_of_[static_cast<size_t>(u)])
+        place_arc_sum[static_cast<size_t>(place_of_[static_cast<size_t>(u)])] += c;
+    }
+  }
+  for (double sum : place_arc_sum) single = single && sum < 16'777'216.0;
+  tables_ = 2 * entries * (single ? sizeof(float) : sizeof(double)) <= table_bytes;
   if (tables_) {
-    to_border_.assign(entries, kInf);
-    from_border_.assign(entries, kInf);
+    to_border_.Reset(entries, single);
+    from_border_.Reset(entries, single);
   }
   for (int32_t p = 0; p < num_places_; ++p) RebuildPlace(p);
 }
@@ -188,7 +201,7 @@ void PlaceOverlay::RebuildPlace(int32_t place) {
         }
         if (!tables_) continue;
         auto& table = pass == 0 ? from_border_ : to_border_;
-        for (size_t v = 0; v < m.size(); ++v) table[block + v * k + i] = dist[v];
+        for (size_t v = 0; v < m.size(); ++v) table.Set(block + v * k + i, dist[v]);
       }
     }
   }
@@ -297,8 +310,7 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   std::vector<double>& label = refine_label_;
   label.assign(transition_[static_cast<size_t>(ps)].size(), kInf);
   if (has_tables()) {
-    const double* to = to_border(s);
-    label.assign(to, to + label.size());
+    for (size_t i = 0; i < label.size(); ++i) label[i] = to_border(s, i);
   } else {
     allowed_[static_cast<size_t>(ps)] = 1;
     const std::vector<double>& d = search_.DistancesFrom(s, SearchFilter{&place_of_, &allowed_});
@@ -341,8 +353,7 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   const auto& tt = transition_[static_cast<size_t>(pt)];
   double best = kInf;
   if (has_tables()) {
-    const double* from = from_border(t);
-    for (size_t e = 0; e < tt.size(); ++e) best = std::min(best, label[e] + from[e]);
+    for (size_t e = 0; e < tt.size(); ++e) best = std::min(best, label[e] + from_border(t, e));
     return best;
   }
   std::vector<std::pair<int32_t, double>> sources;
@@ -402,7 +413,7 @@ size_t PlaceOverlay::memory_bytes() const {
   for (const auto& t : transition_) bytes += t.size() * 4;
   for (const auto& a : place_arcs_) bytes += a.size() * 16;
   bytes += index_in_place_.size() * 4 + place_of_.size() * 4;  // members_ + index_in_place_
-  bytes += (to_border_.size() + from_border_.size()) * sizeof(double);
+  bytes += to_border_.bytes() + from_border_.bytes();
   return bytes;
 }
 

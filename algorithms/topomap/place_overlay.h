@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "algorithms/topomap/graph.h"
@@ -57,8 +58,10 @@ class PlaceOverlay {
   // (2 x sum over places of size x transitions doubles). With them the ends of RHPS and of
   // MultiLevelOverlay are lookups, without them ground searches inside the end places.
   bool has_tables() const { return tables_; }
-  const double* to_border(int32_t node) const { return to_border_.data() + BorderOffset(node); }
-  const double* from_border(int32_t node) const { return from_border_.data() + BorderOffset(node); }
+  double to_border(int32_t node, size_t i) const { return to_border_.Get(BorderOffset(node) + i); }
+  double from_border(int32_t node, size_t i) const {
+    return from_border_.Get(BorderOffset(node) + i);
+  }
   HierPath Rhps(int32_t s, int32_t t);
   // RHPS's cost from the tables: the same place route, refined by a dynamic programme over the
   // transition nodes of consecutive places (inside distances + the arcs between them) instead
@@ -130,8 +133,31 @@ class PlaceOverlay {
   std::vector<int32_t> index_in_place_;        // node -> index among its place's nodes
   std::vector<std::vector<int32_t>> members_;  // per place
   std::vector<size_t> border_offset_;          // per place
-  std::vector<double> to_border_;              // d(node -> transition node), inside the place
-  std::vector<double> from_border_;            // d(transition node -> node), inside the place
+  // A node x transition-node distance table, held in float when that is exact (integer arc
+  // costs whose sum inside every place stays below 2^24, as in DIMACS files), else in double.
+  class BorderTable {
+   public:
+    void Reset(size_t entries, bool single) {
+      single_ = single;
+      f_.assign(single ? entries : 0, std::numeric_limits<float>::infinity());
+      d_.assign(single ? 0 : entries, std::numeric_limits<double>::infinity());
+    }
+    void Set(size_t i, double v) {
+      if (single_)
+        f_[i] = static_cast<float>(v);
+      else
+        d_[i] = v;
+    }
+    double Get(size_t i) const { return single_ ? static_cast<double>(f_[i]) : d_[i]; }
+    size_t bytes() const { return f_.size() * sizeof(float) + d_.size() * sizeof(double); }
+
+   private:
+    bool single_ = false;
+    std::vector<float> f_;
+    std::vector<double> d_;
+  };
+  BorderTable to_border_;    // d(node -> transition node), inside the place
+  BorderTable from_border_;  // d(transition node -> node), inside the place
   // Arcs between places per transition node (CSR over transition_offset_[place] + local
   // index): head's index in its place's transition list, head's place, cost.
   std::vector<int32_t> transition_offset_;

@@ -1,10 +1,12 @@
 #include "exec/app/graph_io.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <unordered_map>
 
 #include "exec/rng.h"
@@ -17,6 +19,39 @@ exec::Status LineError(const std::string& file, int line, const std::string& wha
   return exec::Status::Error(file + ":" + std::to_string(line) + ": " + what);
 }
 
+// The whitespace-separated fields of one line, parsed with std::from_chars (the .gr of a
+// million-node graph has 14 million lines; a stream per line would take most of the load).
+class Fields {
+ public:
+  explicit Fields(std::string_view line) : rest_(line) {}
+  bool Word(std::string_view* out) {
+    Skip();
+    const size_t end = rest_.find_first_of(" \t\r");
+    *out = rest_.substr(0, end);
+    rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end);
+    return !out->empty();
+  }
+  template <typename T>
+  bool Number(T* out) {
+    Skip();
+    const auto [ptr, ec] = std::from_chars(rest_.data(), rest_.data() + rest_.size(), *out);
+    if (ec != std::errc() || (ptr != rest_.data() + rest_.size() && !IsSpace(*ptr))) return false;
+    rest_.remove_prefix(static_cast<size_t>(ptr - rest_.data()));
+    return true;
+  }
+  bool AtEnd() {
+    Skip();
+    return rest_.empty();
+  }
+
+ private:
+  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  void Skip() {
+    while (!rest_.empty() && IsSpace(rest_.front())) rest_.remove_prefix(1);
+  }
+  std::string_view rest_;
+};
+
 }  // namespace
 
 exec::Status LoadDimacs(const std::string& gr, const std::string& co, const std::string& places,
@@ -28,28 +63,29 @@ exec::Status LoadDimacs(const std::string& gr, const std::string& co, const std:
   std::string line;
   for (int no = 1; std::getline(in, line); ++no) {
     if (line.empty() || line[0] == 'c') continue;
-    std::istringstream ls(line);
-    char kind = 0;
-    ls >> kind;
-    if (kind == 'p') {
-      std::string sp;
-      if (!(ls >> sp >> n >> m) || sp != "sp" || n <= 0 || n > 100'000'000 || m < 0) {
+    Fields f(line);
+    std::string_view kind;
+    f.Word(&kind);
+    if (kind == "p") {
+      std::string_view sp;
+      if (!f.Word(&sp) || sp != "sp" || !f.Number(&n) || !f.Number(&m) || !f.AtEnd() || n <= 0 ||
+          n > 100'000'000 || m < 0) {
         return LineError(gr, no, "expected 'p sp NODES ARCS'");
       }
-      arcs.reserve(static_cast<size_t>(m));
-    } else if (kind == 'a') {
+      arcs.reserve(static_cast<size_t>(std::min<int64_t>(m, 500'000'000)));
+    } else if (kind == "a") {
       int64_t u = 0, v = 0;
       double w = 0;
-      std::string rest;
       if (n < 0) return LineError(gr, no, "arc before the 'p sp' line");
-      if (!(ls >> u >> v >> w) || (ls >> rest)) return LineError(gr, no, "expected 'a U V COST'");
+      if (!f.Number(&u) || !f.Number(&v) || !f.Number(&w) || !f.AtEnd())
+        return LineError(gr, no, "expected 'a U V COST'");
       if (u < 1 || u > n || v < 1 || v > n) {
         return LineError(gr, no, "node id out of range 1.." + std::to_string(n));
       }
       if (!(w >= 0) || !std::isfinite(w)) return LineError(gr, no, "negative or invalid arc cost");
       arcs.push_back({static_cast<int32_t>(u - 1), static_cast<int32_t>(v - 1), w});
     } else {
-      return LineError(gr, no, std::string("unknown line type '") + kind + "'");
+      return LineError(gr, no, "unknown line type '" + std::string(kind) + "'");
     }
   }
   if (n < 0) return exec::Status::Error(gr + ": no 'p sp' line");
@@ -67,11 +103,12 @@ exec::Status LoadDimacs(const std::string& gr, const std::string& co, const std:
     std::vector<uint8_t> seen(static_cast<size_t>(n), 0);
     for (int no = 1; std::getline(cin, line); ++no) {
       if (line.empty() || line[0] == 'c' || line[0] == 'p') continue;
-      std::istringstream ls(line);
-      char kind = 0;
+      Fields f(line);
+      std::string_view kind;
       int64_t id = 0;
       double x = 0, y = 0;
-      if (!(ls >> kind >> id >> x >> y) || kind != 'v')
+      if (!f.Word(&kind) || kind != "v" || !f.Number(&id) || !f.Number(&x) || !f.Number(&y) ||
+          !f.AtEnd())
         return LineError(co, no, "expected 'v ID X Y'");
       if (id < 1 || id > n) return LineError(co, no, "node id out of range");
       out->graph.x[static_cast<size_t>(id - 1)] = x;
@@ -93,10 +130,9 @@ exec::Status LoadDimacs(const std::string& gr, const std::string& co, const std:
     std::vector<uint8_t> seen(static_cast<size_t>(n), 0);
     for (int no = 1; std::getline(pin, line); ++no) {
       if (line.empty() || line[0] == 'c' || line[0] == '#') continue;
-      std::istringstream ls(line);
+      Fields f(line);
       int64_t id = 0, place = 0;
-      std::string rest;
-      if (!(ls >> id >> place) || (ls >> rest))
+      if (!f.Number(&id) || !f.Number(&place) || !f.AtEnd())
         return LineError(places, no, "expected 'NODE_ID PLACE_ID'");
       if (id < 1 || id > n)
         return LineError(places, no, "node id out of range 1.." + std::to_string(n));

@@ -158,6 +158,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
     }
   }
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
+  const double load_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;
   const exec::Duration t_build = exec::MonotonicNow();
   // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
   algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places, size_t{256} << 20);
@@ -169,6 +170,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
   algorithms::MultiLevelOverlay cells(overlay, hierarchy, 2);
   const algorithms::RecursiveHierarchicalSearch rhps(&overlay, &hierarchy, cells);
   const double build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
+  const double build_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;  // before the baselines
   // Adding a place: the SLINK update with the last place's edges (a hierarchy built without it)
   // plus that place's cliques and interval; the median over 20 repetitions.
   std::vector<double> add_place;
@@ -287,6 +289,8 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"memory_mb",
        static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes() + cells.memory_bytes()) /
            1e6},
+      {"peak_rss_after_load_mb", load_rss_mb},
+      {"peak_rss_after_build_mb", build_rss_mb},
       {"peak_rss_mb", static_cast<double>(PeakRssKb()) / 1024.0},
       {"methods", out_methods}};
   if (reference_total > 0) {

@@ -13,7 +13,7 @@ namespace {
 
 // A w x h grid with random asymmetric costs and some one-way streets, cut into 3 x 3 places.
 struct OneWayGrid {
-  OneWayGrid(int w, int h, uint64_t seed) {
+  OneWayGrid(int w, int h, uint64_t seed, bool integer_costs = false) {
     exec::Rng rng(seed);
     std::vector<Arc> arcs;
     auto id = [&](int x, int y) { return y * w + x; };
@@ -22,8 +22,12 @@ struct OneWayGrid {
         for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
           if (nx >= w || ny >= h) continue;
           const bool one_way = rng.Uniform(0.0, 1.0) < 0.15;
-          arcs.push_back({id(x, y), id(nx, ny), rng.Uniform(1.0, 4.0)});
-          if (!one_way) arcs.push_back({id(nx, ny), id(x, y), rng.Uniform(1.0, 4.0)});
+          auto cost = [&] {
+            const double c = rng.Uniform(1.0, 4.0);
+            return integer_costs ? std::round(c * 1000.0) : c;
+          };
+          arcs.push_back({id(x, y), id(nx, ny), cost()});
+          if (!one_way) arcs.push_back({id(nx, ny), id(x, y), cost()});
         }
       }
     }
@@ -90,6 +94,30 @@ TEST_P(MultiLevelOverlayTest, CostAndPathAreOptimal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, MultiLevelOverlayTest, ::testing::Bool());
+
+// Integer costs (as in DIMACS files) put the border tables in single precision; the answers
+// stay exact, and the tables take half the memory of double ones.
+TEST(MultiLevelOverlayCells, SinglePrecisionTablesStayExact) {
+  OneWayGrid ints(24, 21, 7, true), reals(24, 21, 7, false);
+  PlaceOverlay places(ints.graph, ints.place_of, ints.num_places, size_t{1} << 30);
+  PlaceOverlay doubles(reals.graph, reals.place_of, reals.num_places, size_t{1} << 30);
+  ASSERT_TRUE(places.has_tables());
+  EXPECT_LT(places.memory_bytes(), doubles.memory_bytes());
+  const SlinkHierarchy hierarchy(ints.num_places, places.PlaceEdges(), LevelCriterion::kThird);
+  MultiLevelOverlay overlay(places, hierarchy);
+  ShortestPathSearch search(ints.graph);
+  exec::Rng rng(5);
+  for (int q = 0; q < 300; ++q) {
+    const auto s = static_cast<int32_t>(rng.NextU64() % 504),
+               t = static_cast<int32_t>(rng.NextU64() % 504);
+    const PathResult d = search.Dijkstra(s, t);
+    if (d.found) {
+      EXPECT_EQ(overlay.Cost(s, t), d.cost) << s << " -> " << t;
+    } else {
+      EXPECT_FALSE(std::isfinite(overlay.Cost(s, t)));
+    }
+  }
+}
 
 // A cell's clique entry is the shortest path that stays inside the cell (checked against a
 // ground Dijkstra restricted to the cell's places), and its interval brackets them.
