@@ -16,22 +16,45 @@ MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHier
     : places_(places),
       h_(hierarchy),
       g_(places.graph()),
-      tid_(static_cast<size_t>(places.graph().num_nodes()), -1),
+      threads_(std::max(1, threads)),
       ground_(places.graph()),
       allowed_(static_cast<size_t>(places.num_places()), 0) {
+  Rebuild(nullptr);
+}
+
+void MultiLevelOverlay::Update(const std::vector<std::vector<int32_t>>& changed) {
+  Rebuild(&changed);
+}
+
+void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed) {
+  // What an update may reuse: the previous cells, their places' cells and boundary nodes.
+  std::vector<std::vector<Cell>> old_cells;
+  std::swap(old_cells, cells_);
+  const std::vector<int32_t> old_ancestors = std::move(ancestors_);
+  const std::vector<int32_t> old_tid_node = std::move(tid_node_);
+  const size_t old_levels = old_cells.size();
+  tid_node_.clear();
+  tid_place_.clear();
+  cut_head_.clear();
+  cut_cost_.clear();
+  cut_level_.clear();
+  tid_.assign(static_cast<size_t>(g_.num_nodes()), -1);
+  touched_.clear();
+  customized_ = 0;
   const auto levels = static_cast<size_t>(h_.num_levels());
-  const int32_t num_places = places_.num_places();
+  const int32_t num_places = h_.num_places();  // the mapped places (PlaceOverlay::num_active)
   cells_.resize(levels);
   // Each place's cells at levels 1..L in one row, so a query reads one cache line per node.
-  ancestors_.resize(static_cast<size_t>(num_places) * levels);
+  ancestors_.assign(static_cast<size_t>(places_.num_places()) * levels, -1);
   for (int32_t p = 0; p < num_places; ++p) {
     for (size_t l = 0; l < levels; ++l)
       ancestors_[static_cast<size_t>(p) * levels + l] = h_.levels()[l][static_cast<size_t>(p)];
   }
   // Transition ids, place by place, so a place's boundary is a contiguous run of tids.
   size_t largest_place = 0;
-  for (int32_t p = 0; p < num_places; ++p) {
+  for (int32_t p = 0; p < places_.num_places(); ++p) {
     largest_place = std::max(largest_place, places_.members(p).size());
+    if (p >= num_places) continue;
     for (int32_t v : places_.transition_nodes(p)) {
       tid_[static_cast<size_t>(v)] = static_cast<int32_t>(tid_node_.size());
       tid_node_.push_back(v);
@@ -99,16 +122,48 @@ MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHier
       b.push_back(static_cast<int32_t>(i));
     }
   }
-  // Customization, bottom-up; the cells of one level are independent.
-  const int workers = std::max(1, threads);
+  // Customization, bottom-up; the cells of one level are independent. After an update a cell
+  // keeps its clique when SLINK left its places alone and its boundary nodes are the same.
+  const int workers = threads_;
   for (int l = 2; l <= static_cast<int>(levels); ++l) {
-    const auto n_cells = static_cast<int32_t>(cells_[static_cast<size_t>(l - 1)].size());
+    auto& cells = cells_[static_cast<size_t>(l - 1)];
+    std::vector<int32_t> todo;
+    std::vector<uint8_t> is_changed(cells.size(), changed == nullptr ? 1 : 0);
+    if (changed != nullptr && static_cast<size_t>(l - 1) < changed->size()) {
+      for (int32_t c : (*changed)[static_cast<size_t>(l - 1)])
+        is_changed[static_cast<size_t>(c)] = 1;
+    }
+    std::vector<int32_t> rep(cells.size(), -1);  // a place of each cell
+    for (int32_t p = num_places - 1; p >= 0; --p) rep[static_cast<size_t>(CellOfPlace(l, p))] = p;
+    for (size_t c = 0; c < cells.size(); ++c) {
+      bool reused = false;
+      if (is_changed[c] == 0 && static_cast<size_t>(l) <= old_levels && rep[c] >= 0 &&
+          static_cast<size_t>(rep[c]) * old_levels < old_ancestors.size()) {
+        const int32_t oc =
+            old_ancestors[static_cast<size_t>(rep[c]) * old_levels + static_cast<size_t>(l - 1)];
+        const Cell& old = old_cells[static_cast<size_t>(l - 1)][static_cast<size_t>(oc)];
+        bool same = oc >= 0 && old.boundary.size() == cells[c].boundary.size();
+        for (size_t i = 0; same && i < old.boundary.size(); ++i) {
+          same = old_tid_node[static_cast<size_t>(old.boundary[i])] ==
+                 tid_node_[static_cast<size_t>(cells[c].boundary[i])];
+        }
+        if (same) {
+          cells[c].clique = old.clique;
+          cells[c].interval = old.interval;
+          reused = true;
+        }
+      }
+      if (!reused) todo.push_back(static_cast<int32_t>(c));
+    }
+    const auto n_cells = static_cast<int32_t>(todo.size());
+    customized_ += n_cells;
     auto run = [&](int worker) {
       CellSearch ws;
-      for (int32_t c = worker; c < n_cells; c += workers) Customize(l, c, &ws);
+      for (int32_t i = worker; i < n_cells; i += workers)
+        Customize(l, todo[static_cast<size_t>(i)], &ws);
     };
     std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(run, w);
+    for (int w = 1; w < std::min(workers, n_cells); ++w) pool.emplace_back(run, w);
     run(0);
     for (std::thread& t : pool) t.join();
   }

@@ -37,6 +37,12 @@ class MultiLevelOverlay {
   // Customizes every cell above the places, `threads` cells at a time (1 or more).
   MultiLevelOverlay(const PlaceOverlay& places, const SlinkHierarchy& hierarchy, int threads = 1);
 
+  // After PlaceOverlay::AddPlace and SlinkHierarchy::AddPlace (whose per-level report of the
+  // clusters that changed is `changed`): re-customizes only those cells and the cells whose
+  // boundary nodes changed (figures F.9-F.12); every other cell keeps its clique.
+  void Update(const std::vector<std::vector<int32_t>>& changed);
+  int64_t last_customized() const { return customized_; }
+
   // The optimal cost from s to t (+inf: no route).
   double Cost(int32_t s, int32_t t);
   // The optimal path, unpacked to ground nodes.
@@ -71,6 +77,7 @@ class MultiLevelOverlay {
     MinHeap heap;
   };
 
+  void Rebuild(const std::vector<std::vector<int32_t>>* changed);
   int32_t CellOfPlace(int level, int32_t place) const {
     return ancestors_[static_cast<size_t>(place) * cells_.size() + static_cast<size_t>(level - 1)];
   }
@@ -98,6 +105,8 @@ class MultiLevelOverlay {
   const PlaceOverlay& places_;
   const SlinkHierarchy& h_;
   const Graph& g_;
+  int threads_ = 1;
+  int64_t customized_ = 0;          // cells customized by the last build or update
   std::vector<int32_t> tid_;        // node -> tid (-1: internal node)
   std::vector<int32_t> tid_node_;   // tid -> node
   std::vector<int32_t> tid_place_;  // tid -> place

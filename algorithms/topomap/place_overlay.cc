@@ -13,10 +13,15 @@ constexpr double kInf = kInfiniteCost;
 }  // namespace
 
 PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places,
-                           size_t table_bytes)
+                           size_t table_bytes, int32_t num_active)
     : g_(graph),
       place_of_(std::move(place_of)),
       num_places_(num_places),
+      num_active_(num_active < 0 ? num_places : std::min(num_active, num_places)),
+      active_(static_cast<size_t>(num_places), 0),
+      adjacent_(static_cast<size_t>(num_places)),
+      cx_(static_cast<size_t>(num_places), 0.0),
+      cy_(static_cast<size_t>(num_places), 0.0),
       transition_(static_cast<size_t>(num_places)),
       local_index_(static_cast<size_t>(graph.num_nodes()), -1),
       clique_(static_cast<size_t>(num_places)),
@@ -24,18 +29,88 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
       place_arcs_(static_cast<size_t>(num_places)),
       search_(graph),
       allowed_(static_cast<size_t>(num_places), 0),
-      transition_offset_(static_cast<size_t>(num_places) + 1, 0) {
-  // Transition nodes: a tail or a head of an arc between places (one-way arcs count at both
-  // ends, so a search entering a place always lands on a node of its clique).
+      members_(static_cast<size_t>(num_places)),
+      to_border_(static_cast<size_t>(num_places)),
+      from_border_(static_cast<size_t>(num_places)),
+      cuts_(static_cast<size_t>(num_places)) {
+  for (int32_t p = 0; p < num_active_; ++p) active_[static_cast<size_t>(p)] = 1;
+  index_in_place_.assign(static_cast<size_t>(g_.num_nodes()), -1);
+  for (int32_t v = 0; v < g_.num_nodes(); ++v) {
+    auto& m = members_[Place(v)];
+    index_in_place_[static_cast<size_t>(v)] = static_cast<int32_t>(m.size());
+    m.push_back(v);
+  }
+  if (g_.has_coordinates()) {
+    for (int32_t p = 0; p < num_places_; ++p) {
+      const auto& m = members_[static_cast<size_t>(p)];
+      for (int32_t v : m) {
+        cx_[static_cast<size_t>(p)] += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
+        cy_[static_cast<size_t>(p)] += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
+      }
+    }
+  }
+  // One pass over the arcs: the places' adjacency, the transition nodes of the mapped places
+  // (a tail or a head of an arc between two of them: one-way arcs count at both ends, so a
+  // search entering a place always lands on a node of its clique), and whether single
+  // precision tables are exact (every cost an integer, no place's arcs summing past 2^24).
   std::vector<uint8_t> crosses(static_cast<size_t>(g_.num_nodes()), 0);
+  std::vector<double> place_arc_sum(static_cast<size_t>(num_places_), 0.0);
+  single_ = true;
   for (int32_t u = 0; u < g_.num_nodes(); ++u) {
-    const int32_t pu = place_of_[static_cast<size_t>(u)];
+    const auto pu = static_cast<int32_t>(Place(u));
     for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
       const int32_t v = g_.head(a);
-      const int32_t pv = place_of_[static_cast<size_t>(v)];
-      if (pv == pu) continue;
-      crosses[static_cast<size_t>(u)] = crosses[static_cast<size_t>(v)] = 1;
-      auto& arcs = place_arcs_[static_cast<size_t>(pu)];
+      const auto pv = static_cast<int32_t>(Place(v));
+      const double c = g_.cost(a);
+      single_ = single_ && c == std::floor(c);
+      if (pv == pu) {
+        place_arc_sum[static_cast<size_t>(pu)] += c;
+        continue;
+      }
+      adjacent_[static_cast<size_t>(pu)].push_back(pv);
+      adjacent_[static_cast<size_t>(pv)].push_back(pu);
+      if (Active(pu) && Active(pv))
+        crosses[static_cast<size_t>(u)] = crosses[static_cast<size_t>(v)] = 1;
+    }
+  }
+  for (double sum : place_arc_sum) single_ = single_ && sum < 16'777'216.0;
+  for (auto& adj : adjacent_) {
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+  }
+  size_t entries = 0;
+  for (int32_t p = 0; p < num_active_; ++p) {
+    std::vector<int32_t> nodes;
+    for (int32_t v : members_[static_cast<size_t>(p)]) {
+      if (crosses[static_cast<size_t>(v)] != 0) nodes.push_back(v);
+    }
+    entries += members_[static_cast<size_t>(p)].size() * nodes.size();
+    SetTransitions(p, std::move(nodes));
+  }
+  tables_ = 2 * entries * (single_ ? sizeof(float) : sizeof(double)) <= table_bytes;
+  for (int32_t p = 0; p < num_active_; ++p) UpdatePlace(p, {}, {});
+}
+
+void PlaceOverlay::SetTransitions(int32_t place, std::vector<int32_t> nodes) {
+  for (int32_t v : transition_[static_cast<size_t>(place)])
+    local_index_[static_cast<size_t>(v)] = -1;
+  transition_[static_cast<size_t>(place)] = std::move(nodes);
+  const auto& tr = transition_[static_cast<size_t>(place)];
+  auto& arcs = place_arcs_[static_cast<size_t>(place)];
+  PlaceCuts& cuts = cuts_[static_cast<size_t>(place)];
+  arcs.clear();
+  cuts = PlaceCuts{};
+  cuts.begin.push_back(0);
+  for (size_t i = 0; i < tr.size(); ++i) {
+    const int32_t u = tr[i];
+    local_index_[static_cast<size_t>(u)] = static_cast<int32_t>(i);
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t v = g_.head(a);
+      const auto pv = static_cast<int32_t>(Place(v));
+      if (pv == place || !Active(pv)) continue;
+      cuts.head.push_back(v);
+      cuts.head_place.push_back(pv);
+      cuts.cost.push_back(g_.cost(a));
       auto it =
           std::find_if(arcs.begin(), arcs.end(), [&](const auto& e) { return e.first == pv; });
       if (it == arcs.end())
@@ -43,68 +118,8 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
       else
         it->second = std::min(it->second, g_.cost(a));
     }
+    cuts.begin.push_back(static_cast<int32_t>(cuts.head.size()));
   }
-  for (int32_t u = 0; u < g_.num_nodes(); ++u) {
-    if (crosses[static_cast<size_t>(u)] == 0) continue;
-    const int32_t pu = place_of_[static_cast<size_t>(u)];
-    local_index_[static_cast<size_t>(u)] =
-        static_cast<int32_t>(transition_[static_cast<size_t>(pu)].size());
-    transition_[static_cast<size_t>(pu)].push_back(u);
-  }
-  // Arcs between places per transition node (for the refinement's steps between places).
-  for (int32_t p = 0; p < num_places_; ++p) {
-    transition_offset_[static_cast<size_t>(p) + 1] =
-        transition_offset_[static_cast<size_t>(p)] +
-        static_cast<int32_t>(transition_[static_cast<size_t>(p)].size());
-  }
-  cut_begin_.assign(static_cast<size_t>(transition_offset_.back()) + 1, 0);
-  for (int32_t p = 0; p < num_places_; ++p) {
-    for (int32_t u : transition_[static_cast<size_t>(p)]) {
-      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-        const int32_t v = g_.head(a);
-        const int32_t pv = place_of_[static_cast<size_t>(v)];
-        if (pv == p) continue;
-        cut_head_.push_back(local_index_[static_cast<size_t>(v)]);
-        cut_head_place_.push_back(pv);
-        cut_cost_.push_back(g_.cost(a));
-      }
-      cut_begin_[static_cast<size_t>(transition_offset_[static_cast<size_t>(p)] +
-                                     local_index_[static_cast<size_t>(u)]) +
-                 1] = static_cast<int64_t>(cut_head_.size());
-    }
-  }
-  members_.assign(static_cast<size_t>(num_places_), {});
-  index_in_place_.assign(static_cast<size_t>(g_.num_nodes()), -1);
-  for (int32_t v = 0; v < g_.num_nodes(); ++v) {
-    auto& m = members_[static_cast<size_t>(place_of_[static_cast<size_t>(v)])];
-    index_in_place_[static_cast<size_t>(v)] = static_cast<int32_t>(m.size());
-    m.push_back(v);
-  }
-  size_t entries = 0;
-  border_offset_.assign(static_cast<size_t>(num_places_), 0);
-  for (int32_t p = 0; p < num_places_; ++p) {
-    border_offset_[static_cast<size_t>(p)] = entries;
-    entries += members_[static_cast<size_t>(p)].size() * transition_[static_cast<size_t>(p)].size();
-  }
-  // Single precision is exact when every arc cost is an integer and no path inside a place can
-  // sum past 2^24 (bounded by the sum of the place's arcs).
-  bool single = true;
-  std::vector<double> place_arc_sum(static_cast<size_t>(num_places_), 0.0);
-  for (int32_t u = 0; u < g_.num_nodes() && single; ++u) {
-    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-      const double c = g_.cost(a);
-      if (c != std::floor(c)) single = false;
-      if (place_of_[static_cast<size_t>(g_.head(a))] == place_of_[static_cast<size_t>(u)])
-        place_arc_sum[static_cast<size_t>(place_of_[static_cast<size_t>(u)])] += c;
-    }
-  }
-  for (double sum : place_arc_sum) single = single && sum < 16'777'216.0;
-  tables_ = 2 * entries * (single ? sizeof(float) : sizeof(double)) <= table_bytes;
-  if (tables_) {
-    to_border_.Reset(entries, single);
-    from_border_.Reset(entries, single);
-  }
-  for (int32_t p = 0; p < num_places_; ++p) RebuildPlace(p);
 }
 
 namespace {
@@ -173,69 +188,162 @@ void LocalDistances(const LocalPlace& lp, int32_t source, std::vector<double>* d
 
 }  // namespace
 
-void PlaceOverlay::RebuildPlace(int32_t place) {
+void PlaceOverlay::UpdatePlace(int32_t place, const std::vector<int32_t>& kept,
+                               const std::vector<double>& kept_clique) {
   const auto& t = transition_[static_cast<size_t>(place)];
   const auto& m = members_[static_cast<size_t>(place)];
-  const size_t k = t.size();
+  const size_t k = t.size(), k_old = kept.size();
+  // Each transition node's position in the previous list (both lists are in node order).
+  std::vector<int32_t> old_pos(k, -1);
+  for (size_t i = 0, j = 0; i < k && j < k_old;) {
+    if (t[i] == kept[j])
+      old_pos[i++] = static_cast<int32_t>(j++);
+    else if (t[i] < kept[j])
+      ++i;
+    else
+      ++j;
+  }
+  BorderTable old_to, old_from;
+  std::swap(old_to, to_border_[static_cast<size_t>(place)]);
+  std::swap(old_from, from_border_[static_cast<size_t>(place)]);
   auto& c = clique_[static_cast<size_t>(place)];
   c.assign(k * k, kInf);
-  PlaceInterval iv{kInf, 0.0};
-  if (k > 0) {
+  if (tables_) {
+    to_border_[static_cast<size_t>(place)].Reset(m.size() * k, single_);
+    from_border_[static_cast<size_t>(place)].Reset(m.size() * k, single_);
+  }
+  auto& to = to_border_[static_cast<size_t>(place)];
+  auto& from = from_border_[static_cast<size_t>(place)];
+  bool any_new = false, any_kept = false;
+  for (size_t i = 0; i < k; ++i) {
+    if (old_pos[i] < 0) {
+      any_new = true;
+      continue;
+    }
+    any_kept = true;
+    const auto oi = static_cast<size_t>(old_pos[i]);
+    for (size_t j = 0; j < k; ++j) {
+      if (old_pos[j] >= 0) c[i * k + j] = kept_clique[oi * k_old + static_cast<size_t>(old_pos[j])];
+    }
+    if (!tables_) continue;
+    for (size_t v = 0; v < m.size(); ++v) {
+      to.Set(v * k + i, old_to.Get(v * k_old + oi));
+      from.Set(v * k + i, old_from.Get(v * k_old + oi));
+    }
+  }
+  if (any_new) {
     LocalPlace lp;
     std::vector<double> dist;
     MinHeap heap;
-    const size_t block = border_offset_[static_cast<size_t>(place)];
-    for (int pass = 0; pass < (tables_ ? 2 : 1); ++pass) {
-      // Pass 0 forward: the clique and d(transition -> node); pass 1 reversed: d(node -> it).
+    // Forward from each new node: its clique row and d(it -> node); reversed: its column and
+    // d(node -> it). The reversed pass is needed for the tables or for the kept rows.
+    for (int pass = 0; pass < ((tables_ || any_kept) ? 2 : 1); ++pass) {
       BuildLocalPlace(g_, m, place_of_, index_in_place_, pass == 1, &lp);
       for (size_t i = 0; i < k; ++i) {
+        if (old_pos[i] >= 0) continue;
         LocalDistances(lp, index_in_place_[static_cast<size_t>(t[i])], &dist, &heap);
-        if (pass == 0) {
-          for (size_t j = 0; j < k; ++j) {
-            c[i * k + j] = dist[static_cast<size_t>(index_in_place_[static_cast<size_t>(t[j])])];
-            if (i != j && std::isfinite(c[i * k + j])) {
-              iv.min = std::min(iv.min, c[i * k + j]);
-              iv.max = std::max(iv.max, c[i * k + j]);
-            }
-          }
+        for (size_t j = 0; j < k; ++j) {
+          const double d = dist[static_cast<size_t>(index_in_place_[static_cast<size_t>(t[j])])];
+          (pass == 0 ? c[i * k + j] : c[j * k + i]) = d;
         }
         if (!tables_) continue;
-        auto& table = pass == 0 ? from_border_ : to_border_;
-        for (size_t v = 0; v < m.size(); ++v) table.Set(block + v * k + i, dist[v]);
+        auto& table = pass == 0 ? from : to;
+        for (size_t v = 0; v < m.size(); ++v) table.Set(v * k + i, dist[v]);
       }
     }
   }
-  if (!std::isfinite(iv.min)) iv = {0.0, 0.0};
-  intervals_[static_cast<size_t>(place)] = iv;
+  PlaceInterval iv{kInf, 0.0};
+  for (size_t i = 0; i < k; ++i) {
+    for (size_t j = 0; j < k; ++j) {
+      if (i != j && std::isfinite(c[i * k + j])) {
+        iv.min = std::min(iv.min, c[i * k + j]);
+        iv.max = std::max(iv.max, c[i * k + j]);
+      }
+    }
+  }
+  intervals_[static_cast<size_t>(place)] = std::isfinite(iv.min) ? iv : PlaceInterval{0.0, 0.0};
 }
 
-double PlaceOverlay::Clique(int32_t place, int32_t i, int32_t j) const {
-  const auto& c = clique_[static_cast<size_t>(place)];
-  const size_t k = transition_[static_cast<size_t>(place)].size();
-  return c[static_cast<size_t>(i) * k + static_cast<size_t>(j)];
+std::vector<PlaceEdge> PlaceOverlay::AddPlace() {
+  std::vector<PlaceEdge> edges;
+  if (num_active_ >= num_places_) return edges;
+  const int32_t p = num_active_++;
+  active_[static_cast<size_t>(p)] = 1;
+  // The arcs between p and its mapped neighbours make transition nodes at both ends.
+  std::vector<uint8_t> mark_p(members_[static_cast<size_t>(p)].size(), 0);
+  std::vector<std::pair<int32_t, std::vector<int32_t>>> gained;  // neighbour, its new nodes
+  auto gain = [&](int32_t q, int32_t node) {
+    auto it =
+        std::find_if(gained.begin(), gained.end(), [&](const auto& e) { return e.first == q; });
+    if (it == gained.end()) {
+      gained.emplace_back(q, std::vector<int32_t>{});
+      it = gained.end() - 1;
+    }
+    it->second.push_back(node);
+  };
+  for (int32_t u : members_[static_cast<size_t>(p)]) {
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t v = g_.head(a);
+      const auto q = static_cast<int32_t>(Place(v));
+      if (q == p || !Active(q)) continue;
+      mark_p[static_cast<size_t>(index_in_place_[static_cast<size_t>(u)])] = 1;
+      gain(q, v);
+    }
+  }
+  for (int32_t q : adjacent_[static_cast<size_t>(p)]) {
+    if (!Active(q) || q == p) continue;
+    for (int32_t u : members_[static_cast<size_t>(q)]) {
+      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+        const int32_t v = g_.head(a);
+        if (static_cast<int32_t>(Place(v)) != p) continue;
+        mark_p[static_cast<size_t>(index_in_place_[static_cast<size_t>(v)])] = 1;
+        gain(q, u);
+      }
+    }
+  }
+  std::vector<int32_t> nodes;
+  for (size_t i = 0; i < mark_p.size(); ++i) {
+    if (mark_p[i] != 0) nodes.push_back(members_[static_cast<size_t>(p)][i]);
+  }
+  SetTransitions(p, std::move(nodes));
+  UpdatePlace(p, {}, {});
+  for (auto& [q, added] : gained) {
+    std::vector<int32_t> kept = transition_[static_cast<size_t>(q)];
+    std::vector<double> kept_clique = std::move(clique_[static_cast<size_t>(q)]);
+    std::vector<int32_t> merged = kept;
+    merged.insert(merged.end(), added.begin(), added.end());
+    std::sort(merged.begin(), merged.end());
+    merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+    SetTransitions(q, std::move(merged));
+    UpdatePlace(q, kept, kept_clique);
+  }
+  for (int32_t q : adjacent_[static_cast<size_t>(p)]) {
+    if (Active(q) && q != p) edges.push_back({q, p, PlaceDistance(p, q)});
+  }
+  return edges;
+}
+
+double PlaceOverlay::PlaceDistance(int32_t p, int32_t q) const {
+  if (g_.has_coordinates()) {
+    return std::hypot(cx_[static_cast<size_t>(p)] - cx_[static_cast<size_t>(q)],
+                      cy_[static_cast<size_t>(p)] - cy_[static_cast<size_t>(q)]);
+  }
+  double d = kInf;  // without coordinates: the cheapest arc between them, either way
+  for (const auto& [r, c] : place_arcs_[static_cast<size_t>(p)]) {
+    if (r == q) d = std::min(d, c);
+  }
+  for (const auto& [r, c] : place_arcs_[static_cast<size_t>(q)]) {
+    if (r == p) d = std::min(d, c);
+  }
+  return d;
 }
 
 std::vector<PlaceEdge> PlaceOverlay::PlaceEdges() const {
-  const auto n = static_cast<size_t>(num_places_);
-  std::vector<double> cx(n, 0.0), cy(n, 0.0), count(n, 0.0);
-  if (g_.has_coordinates()) {
-    for (int32_t v = 0; v < g_.num_nodes(); ++v) {
-      const auto p = static_cast<size_t>(place_of_[static_cast<size_t>(v)]);
-      cx[p] += g_.x[static_cast<size_t>(v)];
-      cy[p] += g_.y[static_cast<size_t>(v)];
-      count[p] += 1.0;
-    }
-  }
   std::vector<PlaceEdge> edges;
   for (int32_t p = 0; p < num_places_; ++p) {
-    for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
-      if (q < p) continue;  // one edge per pair
-      double d = c;
-      const auto a = static_cast<size_t>(p), b = static_cast<size_t>(q);
-      if (g_.has_coordinates() && count[a] > 0 && count[b] > 0) {
-        d = std::hypot(cx[a] / count[a] - cx[b] / count[b], cy[a] / count[a] - cy[b] / count[b]);
-      }
-      edges.push_back({p, q, d});
+    if (!Active(p)) continue;
+    for (int32_t q : adjacent_[static_cast<size_t>(p)]) {
+      if (q > p && Active(q)) edges.push_back({p, q, PlaceDistance(p, q)});
     }
   }
   return edges;
@@ -279,7 +387,7 @@ std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
 std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const {
   const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
   // The first common ancestor bounds the search (section 5.6): only its places are entered.
-  if (use_hierarchy && hierarchy_ != nullptr && hierarchy_->num_places() == num_places_) {
+  if (use_hierarchy && hierarchy_ != nullptr && hierarchy_->num_places() == num_active_) {
     const int l = hierarchy_->CommonAncestorLevel(ps, pt);
     if (l >= 0) {
       const std::vector<int32_t>& level = hierarchy_->levels()[static_cast<size_t>(l)];
@@ -336,14 +444,14 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
     }
     // Across the arcs from p to q.
     next.assign(transition_[static_cast<size_t>(q)].size(), kInf);
-    const int32_t base = transition_offset_[static_cast<size_t>(p)];
+    const PlaceCuts& cuts = cuts_[static_cast<size_t>(p)];
     for (size_t ai = 0; ai < kp; ++ai) {
       if (!std::isfinite(label[ai])) continue;
-      const auto g = static_cast<size_t>(base) + ai;
-      for (int64_t a = cut_begin_[g]; a < cut_begin_[g + 1]; ++a) {
-        if (cut_head_place_[static_cast<size_t>(a)] != q) continue;
-        auto& slot = next[static_cast<size_t>(cut_head_[static_cast<size_t>(a)])];
-        slot = std::min(slot, label[ai] + cut_cost_[static_cast<size_t>(a)]);
+      for (int32_t a = cuts.begin[ai]; a < cuts.begin[ai + 1]; ++a) {
+        if (cuts.head_place[static_cast<size_t>(a)] != q) continue;
+        const int32_t b = local_index_[static_cast<size_t>(cuts.head[static_cast<size_t>(a)])];
+        auto& slot = next[static_cast<size_t>(b)];
+        slot = std::min(slot, label[ai] + cuts.cost[static_cast<size_t>(a)]);
       }
     }
     label.swap(next);
@@ -407,13 +515,15 @@ HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
 }
 
 size_t PlaceOverlay::memory_bytes() const {
-  size_t bytes = place_of_.size() * 4 + local_index_.size() * 4 + cut_head_.size() * 16 +
-                 transition_offset_.size() * 4;
-  for (const auto& c : clique_) bytes += c.size() * sizeof(double);
-  for (const auto& t : transition_) bytes += t.size() * 4;
-  for (const auto& a : place_arcs_) bytes += a.size() * 16;
-  bytes += index_in_place_.size() * 4 + place_of_.size() * 4;  // members_ + index_in_place_
-  bytes += to_border_.bytes() + from_border_.bytes();
+  size_t bytes = (place_of_.size() + local_index_.size() + index_in_place_.size()) * 4 +
+                 place_of_.size() * 4;  // members_
+  for (int32_t p = 0; p < num_places_; ++p) {
+    const auto i = static_cast<size_t>(p);
+    bytes += clique_[i].size() * sizeof(double) + transition_[i].size() * 4 +
+             place_arcs_[i].size() * 16 + adjacent_[i].size() * 4 +
+             (cuts_[i].begin.size() + cuts_[i].head.size() * 4) * 4;
+    bytes += to_border_[i].bytes() + from_border_[i].bytes();
+  }
   return bytes;
 }
 

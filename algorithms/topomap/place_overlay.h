@@ -50,17 +50,27 @@ class PlaceOverlay {
   // place_of[v] in [0, num_places). Builds the cliques (one search inside the place per
   // transition node) and, when they fit in `table_bytes`, the border tables (one more search
   // per transition node, on the reversed arcs).
+  // Places num_active.. are not mapped yet (exploration adds them with AddPlace, in order):
+  // their nodes are ignored until then. -1: all places are mapped.
   PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places,
-               size_t table_bytes = 0);
+               size_t table_bytes = 0, int32_t num_active = -1);
+
+  // Maps place `num_active()` (section 5.5, a new place): its transition nodes, cliques and
+  // tables, and the new transition nodes its doors give its neighbours (only their new rows
+  // and columns are searched). Returns the SLINK edges from it to the mapped places.
+  std::vector<PlaceEdge> AddPlace();
+  int32_t num_active() const { return num_active_; }
 
   // Distance tables between every node and its place's transition nodes (inside the place), in
   // transition_nodes() order; built when `table_bytes` at construction was enough for them
   // (2 x sum over places of size x transitions doubles). With them the ends of RHPS and of
   // MultiLevelOverlay are lookups, without them ground searches inside the end places.
   bool has_tables() const { return tables_; }
-  double to_border(int32_t node, size_t i) const { return to_border_.Get(BorderOffset(node) + i); }
+  double to_border(int32_t node, size_t i) const {
+    return to_border_[Place(node)].Get(BorderIndex(node, i));
+  }
   double from_border(int32_t node, size_t i) const {
-    return from_border_.Get(BorderOffset(node) + i);
+    return from_border_[Place(node)].Get(BorderIndex(node, i));
   }
   HierPath Rhps(int32_t s, int32_t t);
   // RHPS's cost from the tables: the same place route, refined by a dynamic programme over the
@@ -85,8 +95,6 @@ class PlaceOverlay {
   // With a hierarchy, RHPS plans inside the first common ancestor of the start and goal places
   // (section 5.6) instead of over all places.
   void SetHierarchy(const SlinkHierarchy* hierarchy) { hierarchy_ = hierarchy; }
-  // Recomputes one place's cliques and interval (after its nodes or arcs changed).
-  void RebuildPlace(int32_t place);
 
   int32_t num_places() const { return num_places_; }
   // The place's clique: k x k distances inside it between its transition nodes (row = from).
@@ -108,31 +116,47 @@ class PlaceOverlay {
   size_t memory_bytes() const;
 
  private:
-  double Clique(int32_t place, int32_t i, int32_t j) const;
+  size_t Place(int32_t node) const {
+    return static_cast<size_t>(place_of_[static_cast<size_t>(node)]);
+  }
+  // Border tables: per place a size x transitions block, row = the node's index in place.
+  size_t BorderIndex(int32_t node, size_t i) const {
+    return static_cast<size_t>(index_in_place_[static_cast<size_t>(node)]) *
+               transition_[Place(node)].size() +
+           i;
+  }
   std::vector<int32_t> PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const;
+  // Eq. 5.4: the centroid distance (without coordinates, the cheapest arc between them).
+  double PlaceDistance(int32_t p, int32_t q) const;
+  bool Active(int32_t place) const { return active_[static_cast<size_t>(place)] != 0; }
+  // Sets a place's transition list (node order), local indices, place arcs and cut arcs.
+  void SetTransitions(int32_t place, std::vector<int32_t> nodes);
+  // Cliques, tables and interval of a place. Rows and columns of the nodes in `kept` (its
+  // previous transition list) are copied from the previous clique and tables; the others are
+  // searched (forward for rows, reversed for columns).
+  void UpdatePlace(int32_t place, const std::vector<int32_t>& kept,
+                   const std::vector<double>& kept_clique);
 
   const Graph& g_;
   std::vector<int32_t> place_of_;
   int32_t num_places_;
+  int32_t num_active_;
+  std::vector<uint8_t> active_;
+  std::vector<std::vector<int32_t>> adjacent_;    // places sharing an arc, either direction
+  std::vector<double> cx_, cy_;                   // place centroids (eq. 5.4)
   std::vector<std::vector<int32_t>> transition_;  // per place
   std::vector<int32_t> local_index_;              // node -> index in its place's transition list
   std::vector<std::vector<double>> clique_;       // per place, k x k
   std::vector<PlaceInterval> intervals_;
-  // Place graph: min arc cost between adjacent places.
+  // Place graph: min arc cost between adjacent mapped places.
   ClusterArcs place_arcs_;
   ShortestPathSearch search_;
   const SlinkHierarchy* hierarchy_ = nullptr;
   std::vector<uint8_t> allowed_;
-  // Border tables: per place a block of size x transitions, row = the node's index in place.
-  size_t BorderOffset(int32_t node) const {
-    const auto p = static_cast<size_t>(place_of_[static_cast<size_t>(node)]);
-    return border_offset_[p] +
-           static_cast<size_t>(index_in_place_[static_cast<size_t>(node)]) * transition_[p].size();
-  }
   bool tables_ = false;
+  bool single_ = false;                        // tables in float (exact, see BorderTable)
   std::vector<int32_t> index_in_place_;        // node -> index among its place's nodes
   std::vector<std::vector<int32_t>> members_;  // per place
-  std::vector<size_t> border_offset_;          // per place
   // A node x transition-node distance table, held in float when that is exact (integer arc
   // costs whose sum inside every place stays below 2^24, as in DIMACS files), else in double.
   class BorderTable {
@@ -149,6 +173,7 @@ class PlaceOverlay {
         d_[i] = v;
     }
     double Get(size_t i) const { return single_ ? static_cast<double>(f_[i]) : d_[i]; }
+    size_t size() const { return single_ ? f_.size() : d_.size(); }
     size_t bytes() const { return f_.size() * sizeof(float) + d_.size() * sizeof(double); }
 
    private:
@@ -156,14 +181,16 @@ class PlaceOverlay {
     std::vector<float> f_;
     std::vector<double> d_;
   };
-  BorderTable to_border_;    // d(node -> transition node), inside the place
-  BorderTable from_border_;  // d(transition node -> node), inside the place
-  // Arcs between places per transition node (CSR over transition_offset_[place] + local
-  // index): head's index in its place's transition list, head's place, cost.
-  std::vector<int32_t> transition_offset_;
-  std::vector<int64_t> cut_begin_;
-  std::vector<int32_t> cut_head_, cut_head_place_;
-  std::vector<double> cut_cost_;
+  std::vector<BorderTable> to_border_;    // per place: d(node -> transition node) inside it
+  std::vector<BorderTable> from_border_;  // per place: d(transition node -> node) inside it
+  // Arcs from a place's transition nodes to other mapped places (CSR over its transition
+  // list): head node, head place, cost.
+  struct PlaceCuts {
+    std::vector<int32_t> begin;
+    std::vector<int32_t> head, head_place;
+    std::vector<double> cost;
+  };
+  std::vector<PlaceCuts> cuts_;
   // Refinement workspace.
   std::vector<double> refine_label_, refine_through_, refine_next_;
 };

@@ -15,7 +15,12 @@ constexpr double kInf = kInfiniteCost;
 RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
                                                          const SlinkHierarchy* hierarchy,
                                                          const MultiLevelOverlay& cells)
-    : overlay_(overlay), h_(hierarchy) {
+    : overlay_(overlay), h_(hierarchy), cells_(cells) {
+  Rebuild();
+}
+
+void RecursiveHierarchicalSearch::Rebuild() {
+  const MultiLevelOverlay& cells = cells_;
   const int levels = h_->num_levels();
   intervals_.resize(static_cast<size_t>(levels));
   arcs_.resize(static_cast<size_t>(levels));
@@ -25,9 +30,9 @@ RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
     const auto k = static_cast<size_t>(h_->level_size(l));
     auto& arcs = arcs_[static_cast<size_t>(l)];
     arcs.assign(k, {});
-    for (int32_t p = 0; p < overlay->num_places(); ++p) {
+    for (int32_t p = 0; p < h_->num_places(); ++p) {
       const int32_t cp = cluster_of_place[static_cast<size_t>(p)];
-      for (const auto& [q, c] : overlay->place_arcs(p)) {
+      for (const auto& [q, c] : overlay_->place_arcs(p)) {
         const int32_t cq = cluster_of_place[static_cast<size_t>(q)];
         if (cq == cp) continue;
         auto& out = arcs[static_cast<size_t>(cp)];

@@ -26,6 +26,8 @@ class RecursiveHierarchicalSearch {
   // Takes the interval internal costs of every cluster from the overlay's cells.
   RecursiveHierarchicalSearch(PlaceOverlay* overlay, const SlinkHierarchy* hierarchy,
                               const MultiLevelOverlay& cells);
+  // Takes the clusters' arcs and intervals again (after a place was added).
+  void Rebuild();
 
   // The place route after refining through every level (empty: no route).
   std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;
@@ -38,6 +40,7 @@ class RecursiveHierarchicalSearch {
  private:
   PlaceOverlay* overlay_;
   const SlinkHierarchy* h_;
+  const MultiLevelOverlay& cells_;
   // Per level: cluster -> interval, cluster arcs (min arc cost between clusters).
   std::vector<std::vector<PlaceInterval>> intervals_;
   std::vector<ClusterArcs> arcs_;

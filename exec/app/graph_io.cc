@@ -256,9 +256,11 @@ PlaceGraph GenerateRooms(int rooms, uint64_t seed) {
   // segments), so no place grows with the building.
   const int segment_cols = 2;
   const int segments = (per_side + segment_cols - 1) / segment_cols;
+  // Place ids: the corridor segments first, then the rooms, so the last place is a room (the
+  // kind of place exploration adds; `bench hier` adds the last place incrementally).
   auto segment_of = [&](double x) {
     const int col = std::clamp(static_cast<int>(x / room_w), 0, per_side - 1);
-    return rooms + col / segment_cols;
+    return col / segment_cols;
   };
   for (int r = 0; r < rooms; ++r) {
     const int side = r % 2, col = r / 2;
@@ -266,18 +268,18 @@ PlaceGraph GenerateRooms(int rooms, uint64_t seed) {
     for (int l = 0; l * lane <= room_h - 0.25; ++l) {
       const double y = y0 + 0.25 + l * lane;
       for (double x = 0.25; x <= room_w - 0.25; x += step)
-        add(x0 + (l % 2 == 0 ? x : room_w - x), y, r);
+        add(x0 + (l % 2 == 0 ? x : room_w - x), y, segments + r);
       // The turn to the next lane.
       const double tx = x0 + (l % 2 == 0 ? room_w - 0.25 : 0.25);
       for (double d = step; d < lane && (l + 1) * lane <= room_h - 0.25; d += step)
-        add(tx, y + d, r);
+        add(tx, y + d, segments + r);
     }
     // Doorway from the room's middle to the corridor.
     const double dx = x0 + room_w / 2;
     const double from = side == 0 ? room_h - 0.25 : y0 + 0.25;
     for (double y = from; side == 0 ? y <= corridor_y : y >= corridor_y;
          y += side == 0 ? step : -step) {
-      add(dx, y, std::abs(y - corridor_y) < 0.3 ? segment_of(dx) : r);
+      add(dx, y, std::abs(y - corridor_y) < 0.3 ? segment_of(dx) : segments + r);
     }
   }
   for (double x = 0.25; x <= per_side * room_w - 0.25; x += step) add(x, corridor_y, segment_of(x));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -159,34 +160,68 @@ int BenchHierCommand(const HierBenchArgs& args) {
   }
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
   const double load_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;
-  const exec::Duration t_build = exec::MonotonicNow();
-  // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
-  algorithms::PlaceOverlay overlay(g.graph, g.place_of, g.num_places, size_t{256} << 20);
+  // The hierarchical map is built with every place but the last mapped, then the last place is
+  // added incrementally (section 5.5), as exploration adds places: the PlaceOverlay maps it
+  // and the new doors of its neighbours, SLINK updates its spanning tree and reports the
+  // clusters that changed, the overlay re-customizes only those cells, RHPS takes the new
+  // intervals. The queries run on that incrementally completed map, so their gaps against
+  // Dijkstra also check the update. Small graphs repeat the whole thing 5 times (median).
+  struct HierMap {
+    std::unique_ptr<algorithms::PlaceOverlay> overlay;
+    std::unique_ptr<algorithms::SlinkHierarchy> hierarchy;
+    std::unique_ptr<algorithms::MultiLevelOverlay> cells;
+    std::unique_ptr<algorithms::RecursiveHierarchicalSearch> rhps;
+  };
+  const int32_t mapped_first = g.num_places >= 2 ? g.num_places - 1 : g.num_places;
+  auto build_map = [&] {
+    HierMap m;
+    // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
+    m.overlay = std::make_unique<algorithms::PlaceOverlay>(g.graph, g.place_of, g.num_places,
+                                                           size_t{256} << 20, mapped_first);
+    m.hierarchy = std::make_unique<algorithms::SlinkHierarchy>(
+        mapped_first, m.overlay->PlaceEdges(), algorithms::LevelCriterion::kThird);
+    m.overlay->SetHierarchy(m.hierarchy.get());
+    m.cells = std::make_unique<algorithms::MultiLevelOverlay>(*m.overlay, *m.hierarchy, 2);
+    m.rhps = std::make_unique<algorithms::RecursiveHierarchicalSearch>(m.overlay.get(),
+                                                                       m.hierarchy.get(), *m.cells);
+    return m;
+  };
+  const int reps = g.graph.num_nodes() <= 200'000 && mapped_first < g.num_places ? 5 : 1;
+  HierMap map;
+  double build_s = 0.0;
+  std::vector<double> add_place;
+  std::vector<double> add_place_parts[3];  // place cliques, SLINK, overlay cells + RHPS
+  int64_t add_place_cells = 0, total_cells = 0;
+  for (int rep = 0; rep < reps; ++rep) {
+    const exec::Duration t_build = exec::MonotonicNow();
+    map = build_map();
+    if (rep == 0) build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
+    if (mapped_first == g.num_places) break;
+    auto us = [](exec::Duration from, exec::Duration to) {
+      return static_cast<double>((to - from).count()) / 1000.0;
+    };
+    const exec::Duration t0 = exec::MonotonicNow();
+    const std::vector<algorithms::PlaceEdge> edges = map.overlay->AddPlace();
+    const exec::Duration t1 = exec::MonotonicNow();
+    const std::vector<std::vector<int32_t>> changed = map.hierarchy->AddPlace(edges);
+    const exec::Duration t2 = exec::MonotonicNow();
+    map.cells->Update(changed);
+    map.rhps->Rebuild();
+    const exec::Duration t3 = exec::MonotonicNow();
+    add_place.push_back(us(t0, t3));
+    add_place_parts[0].push_back(us(t0, t1));
+    add_place_parts[1].push_back(us(t1, t2));
+    add_place_parts[2].push_back(us(t2, t3));
+    add_place_cells = map.cells->last_customized();
+  }
+  const double build_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;  // before the baselines
+  algorithms::PlaceOverlay& overlay = *map.overlay;
+  const algorithms::SlinkHierarchy& hierarchy = *map.hierarchy;
+  algorithms::MultiLevelOverlay& cells = *map.cells;
+  const algorithms::RecursiveHierarchicalSearch& rhps = *map.rhps;
   const bool tables = overlay.has_tables();
   const std::vector<algorithms::PlaceEdge> place_edges = overlay.PlaceEdges();
-  algorithms::SlinkHierarchy hierarchy(g.num_places, place_edges,
-                                       algorithms::LevelCriterion::kThird);
-  overlay.SetHierarchy(&hierarchy);
-  algorithms::MultiLevelOverlay cells(overlay, hierarchy, 2);
-  const algorithms::RecursiveHierarchicalSearch rhps(&overlay, &hierarchy, cells);
-  const double build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
-  const double build_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;  // before the baselines
-  // Adding a place: the SLINK update with the last place's edges (a hierarchy built without it)
-  // plus that place's cliques and interval; the median over 20 repetitions.
-  std::vector<double> add_place;
-  if (g.num_places >= 2) {
-    const int32_t last = g.num_places - 1;
-    std::vector<algorithms::PlaceEdge> without, with_last;
-    for (const auto& e : place_edges)
-      (e.a == last || e.b == last ? with_last : without).push_back(e);
-    for (int rep = 0; rep < 20; ++rep) {
-      algorithms::SlinkHierarchy h(last, without, algorithms::LevelCriterion::kThird);
-      const exec::Duration t0 = exec::MonotonicNow();
-      h.AddPlace(with_last);
-      overlay.RebuildPlace(last);
-      add_place.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
-    }
-  }
+  for (int l = 2; l <= cells.num_levels(); ++l) total_cells += cells.num_cells(l);
   if (!args.png_dir.empty()) {
     std::string error;
     if (!WriteDendrogramPng(args.png_dir + "/dendrogram.png", hierarchy, &error) ||
@@ -280,6 +315,12 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"load_s", load_s},
       {"build_s", build_s},
       {"add_place_us", Percentile(add_place, 0.5)},
+      {"add_place_parts_us",
+       {{"place_cliques_and_tables", Percentile(add_place_parts[0], 0.5)},
+        {"slink", Percentile(add_place_parts[1], 0.5)},
+        {"cells_and_rhps", Percentile(add_place_parts[2], 0.5)}}},
+      {"add_place_cells_recustomized", add_place_cells},
+      {"cells_above_places", total_cells},
       {"levels", level_sizes},
       {"boundary_nodes_mean", boundary_mean},
       {"place_tables", tables},
