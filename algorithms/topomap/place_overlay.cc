@@ -74,6 +74,16 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
     }
   }
   for (double sum : place_arc_sum) single_ = single_ && sum < 16'777'216.0;
+  symmetric_ = true;
+  for (int32_t u = 0; u < g_.num_nodes() && symmetric_; ++u) {
+    for (int64_t a = g_.begin(u); a < g_.end(u) && symmetric_; ++a) {
+      const int32_t v = g_.head(a);
+      bool reverse = false;
+      for (int64_t b = g_.begin(v); b < g_.end(v) && !reverse; ++b)
+        reverse = g_.head(b) == u && g_.cost(b) == g_.cost(a);
+      symmetric_ = reverse;
+    }
+  }
   for (auto& adj : adjacent_) {
     std::sort(adj.begin(), adj.end());
     adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
@@ -87,7 +97,8 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
     entries += members_[static_cast<size_t>(p)].size() * nodes.size();
     SetTransitions(p, std::move(nodes));
   }
-  tables_ = 2 * entries * (single_ ? sizeof(float) : sizeof(double)) <= table_bytes;
+  tables_ =
+      (symmetric_ ? 1 : 2) * entries * (single_ ? sizeof(float) : sizeof(double)) <= table_bytes;
   for (int32_t p = 0; p < num_active_; ++p) UpdatePlace(p, {}, {});
 }
 
@@ -166,21 +177,21 @@ void BuildLocalPlace(const Graph& g, const std::vector<int32_t>& members,
 }
 
 void LocalDistances(const LocalPlace& lp, int32_t source, std::vector<double>* dist,
-                    MinHeap* heap) {
+                    IndexedMinHeap* heap) {
   dist->assign(lp.offsets.size() - 1, kInf);
-  (*dist)[static_cast<size_t>(source)] = 0.0;
-  heap->push({0.0, source});
+  double* d = dist->data();
+  heap->Reset(dist->size(), d);
+  d[source] = 0.0;
+  heap->Update(source);
   while (!heap->empty()) {
-    const auto [d, u] = heap->top();
-    heap->pop();
-    if (d > (*dist)[static_cast<size_t>(u)]) continue;
+    const int32_t u = heap->Pop();
     for (int32_t a = lp.offsets[static_cast<size_t>(u)]; a < lp.offsets[static_cast<size_t>(u) + 1];
          ++a) {
-      const double nd = d + lp.costs[static_cast<size_t>(a)];
-      auto& dv = (*dist)[static_cast<size_t>(lp.heads[static_cast<size_t>(a)])];
-      if (nd < dv) {
-        dv = nd;
-        heap->push({nd, lp.heads[static_cast<size_t>(a)]});
+      const int32_t v = lp.heads[static_cast<size_t>(a)];
+      const double nd = d[u] + lp.costs[static_cast<size_t>(a)];
+      if (nd < d[v]) {
+        d[v] = nd;
+        heap->Update(v);
       }
     }
   }
@@ -209,7 +220,7 @@ void PlaceOverlay::UpdatePlace(int32_t place, const std::vector<int32_t>& kept,
   auto& c = clique_[static_cast<size_t>(place)];
   c.assign(k * k, kInf);
   if (tables_) {
-    to_border_[static_cast<size_t>(place)].Reset(m.size() * k, single_);
+    to_border_[static_cast<size_t>(place)].Reset(symmetric_ ? 0 : m.size() * k, single_);
     from_border_[static_cast<size_t>(place)].Reset(m.size() * k, single_);
   }
   auto& to = to_border_[static_cast<size_t>(place)];
@@ -227,17 +238,19 @@ void PlaceOverlay::UpdatePlace(int32_t place, const std::vector<int32_t>& kept,
     }
     if (!tables_) continue;
     for (size_t v = 0; v < m.size(); ++v) {
-      to.Set(v * k + i, old_to.Get(v * k_old + oi));
+      if (!symmetric_) to.Set(v * k + i, old_to.Get(v * k_old + oi));
       from.Set(v * k + i, old_from.Get(v * k_old + oi));
     }
   }
   if (any_new) {
     LocalPlace lp;
     std::vector<double> dist;
-    MinHeap heap;
+    IndexedMinHeap heap;
     // Forward from each new node: its clique row and d(it -> node); reversed: its column and
-    // d(node -> it). The reversed pass is needed for the tables or for the kept rows.
-    for (int pass = 0; pass < ((tables_ || any_kept) ? 2 : 1); ++pass) {
+    // d(node -> it). The reversed pass is needed for the tables or for the kept rows, unless
+    // the arcs are symmetric (then the column is the row).
+    const bool reversed = !symmetric_ && (tables_ || any_kept);
+    for (int pass = 0; pass < (reversed ? 2 : 1); ++pass) {
       BuildLocalPlace(g_, m, place_of_, index_in_place_, pass == 1, &lp);
       for (size_t i = 0; i < k; ++i) {
         if (old_pos[i] >= 0) continue;
@@ -245,6 +258,7 @@ void PlaceOverlay::UpdatePlace(int32_t place, const std::vector<int32_t>& kept,
         for (size_t j = 0; j < k; ++j) {
           const double d = dist[static_cast<size_t>(index_in_place_[static_cast<size_t>(t[j])])];
           (pass == 0 ? c[i * k + j] : c[j * k + i]) = d;
+          if (symmetric_) c[j * k + i] = d;
         }
         if (!tables_) continue;
         auto& table = pass == 0 ? from : to;

@@ -67,7 +67,7 @@ class PlaceOverlay {
   // MultiLevelOverlay are lookups, without them ground searches inside the end places.
   bool has_tables() const { return tables_; }
   double to_border(int32_t node, size_t i) const {
-    return to_border_[Place(node)].Get(BorderIndex(node, i));
+    return (symmetric_ ? from_border_ : to_border_)[Place(node)].Get(BorderIndex(node, i));
   }
   double from_border(int32_t node, size_t i) const {
     return from_border_[Place(node)].Get(BorderIndex(node, i));
@@ -154,7 +154,10 @@ class PlaceOverlay {
   const SlinkHierarchy* hierarchy_ = nullptr;
   std::vector<uint8_t> allowed_;
   bool tables_ = false;
-  bool single_ = false;                        // tables in float (exact, see BorderTable)
+  bool single_ = false;  // tables in float (exact, see BorderTable)
+  // Every arc has a reverse arc of the same cost: distances inside a place are symmetric, so
+  // the reversed searches and the to_border table are not needed.
+  bool symmetric_ = false;
   std::vector<int32_t> index_in_place_;        // node -> index among its place's nodes
   std::vector<std::vector<int32_t>> members_;  // per place
   // A node x transition-node distance table, held in float when that is exact (integer arc

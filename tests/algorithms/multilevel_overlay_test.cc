@@ -13,7 +13,7 @@ namespace {
 
 // A w x h grid with random asymmetric costs and some one-way streets, cut into 3 x 3 places.
 struct OneWayGrid {
-  OneWayGrid(int w, int h, uint64_t seed, bool integer_costs = false) {
+  OneWayGrid(int w, int h, uint64_t seed, bool integer_costs = false, bool symmetric = false) {
     exec::Rng rng(seed);
     std::vector<Arc> arcs;
     auto id = [&](int x, int y) { return y * w + x; };
@@ -21,13 +21,14 @@ struct OneWayGrid {
       for (int x = 0; x < w; ++x) {
         for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
           if (nx >= w || ny >= h) continue;
-          const bool one_way = rng.Uniform(0.0, 1.0) < 0.15;
+          const bool one_way = !symmetric && rng.Uniform(0.0, 1.0) < 0.15;
           auto cost = [&] {
             const double c = rng.Uniform(1.0, 4.0);
             return integer_costs ? std::round(c * 1000.0) : c;
           };
-          arcs.push_back({id(x, y), id(nx, ny), cost()});
-          if (!one_way) arcs.push_back({id(nx, ny), id(x, y), cost()});
+          const double forward = cost();
+          arcs.push_back({id(x, y), id(nx, ny), forward});
+          if (!one_way) arcs.push_back({id(nx, ny), id(x, y), symmetric ? forward : cost()});
         }
       }
     }
@@ -181,60 +182,65 @@ namespace {
 // place: the same cliques and intervals at every level, the same optimal costs; and an update
 // re-customizes fewer cells than there are.
 TEST(MultiLevelOverlayCells, AddingPlacesEqualsBuildingFromScratch) {
-  OneWayGrid f(21, 21, 13);
-  const int32_t first = f.num_places - 4;
-  for (bool tables : {false, true}) {
-    const size_t bytes = tables ? size_t{1} << 30 : 0;
-    PlaceOverlay full(f.graph, f.place_of, f.num_places, bytes);
-    const SlinkHierarchy full_h(f.num_places, full.PlaceEdges(), LevelCriterion::kThird);
-    MultiLevelOverlay full_cells(full, full_h);
+  // Asymmetric costs with one-way arcs, and symmetric ones (where the reversed searches are
+  // skipped), each without and with the border tables.
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool tables = variant % 2 == 1;
+    OneWayGrid f(21, 21, 13, false, variant >= 2);
+    const int32_t first = f.num_places - 4;
+    {
+      const size_t bytes = tables ? size_t{1} << 30 : 0;
+      PlaceOverlay full(f.graph, f.place_of, f.num_places, bytes);
+      const SlinkHierarchy full_h(f.num_places, full.PlaceEdges(), LevelCriterion::kThird);
+      MultiLevelOverlay full_cells(full, full_h);
 
-    PlaceOverlay grown(f.graph, f.place_of, f.num_places, bytes, first);
-    SlinkHierarchy grown_h(first, grown.PlaceEdges(), LevelCriterion::kThird);
-    grown.SetHierarchy(&grown_h);
-    MultiLevelOverlay grown_cells(grown, grown_h);
-    RecursiveHierarchicalSearch rhps(&grown, &grown_h, grown_cells);
-    int64_t cells_total = 0, recustomized = 0;
-    while (grown.num_active() < f.num_places) {
-      const std::vector<PlaceEdge> edges = grown.AddPlace();
-      grown_cells.Update(grown_h.AddPlace(edges));
-      rhps.Rebuild();
-      recustomized += grown_cells.last_customized();
-      for (int l = 2; l <= grown_cells.num_levels(); ++l) cells_total += grown_cells.num_cells(l);
-    }
-    EXPECT_LT(recustomized, cells_total);
-    ASSERT_EQ(grown_h.num_levels(), full_h.num_levels());
-    for (int32_t p = 0; p < f.num_places; ++p) {
-      ASSERT_EQ(grown.transition_nodes(p), full.transition_nodes(p)) << "place " << p;
-      const auto& a = grown.clique(p);
-      const auto& b = full.clique(p);
-      ASSERT_EQ(a.size(), b.size());
-      for (size_t i = 0; i < a.size(); ++i) EXPECT_DOUBLE_EQ(a[i], b[i]) << "place " << p;
-      if (tables) {
-        for (int32_t v : grown.members(p)) {
-          for (size_t i = 0; i < grown.transition_nodes(p).size(); ++i) {
-            EXPECT_DOUBLE_EQ(grown.to_border(v, i), full.to_border(v, i));
-            EXPECT_DOUBLE_EQ(grown.from_border(v, i), full.from_border(v, i));
+      PlaceOverlay grown(f.graph, f.place_of, f.num_places, bytes, first);
+      SlinkHierarchy grown_h(first, grown.PlaceEdges(), LevelCriterion::kThird);
+      grown.SetHierarchy(&grown_h);
+      MultiLevelOverlay grown_cells(grown, grown_h);
+      RecursiveHierarchicalSearch rhps(&grown, &grown_h, grown_cells);
+      int64_t cells_total = 0, recustomized = 0;
+      while (grown.num_active() < f.num_places) {
+        const std::vector<PlaceEdge> edges = grown.AddPlace();
+        grown_cells.Update(grown_h.AddPlace(edges));
+        rhps.Rebuild();
+        recustomized += grown_cells.last_customized();
+        for (int l = 2; l <= grown_cells.num_levels(); ++l) cells_total += grown_cells.num_cells(l);
+      }
+      EXPECT_LT(recustomized, cells_total);
+      ASSERT_EQ(grown_h.num_levels(), full_h.num_levels());
+      for (int32_t p = 0; p < f.num_places; ++p) {
+        ASSERT_EQ(grown.transition_nodes(p), full.transition_nodes(p)) << "place " << p;
+        const auto& a = grown.clique(p);
+        const auto& b = full.clique(p);
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t i = 0; i < a.size(); ++i) EXPECT_DOUBLE_EQ(a[i], b[i]) << "place " << p;
+        if (tables) {
+          for (int32_t v : grown.members(p)) {
+            for (size_t i = 0; i < grown.transition_nodes(p).size(); ++i) {
+              EXPECT_DOUBLE_EQ(grown.to_border(v, i), full.to_border(v, i));
+              EXPECT_DOUBLE_EQ(grown.from_border(v, i), full.from_border(v, i));
+            }
           }
         }
       }
-    }
-    for (int l = 1; l <= full_cells.num_levels(); ++l) {
-      for (int32_t c = 0; c < full_cells.num_cells(l); ++c) {
-        EXPECT_DOUBLE_EQ(grown_cells.Interval(l, c).min, full_cells.Interval(l, c).min);
-        EXPECT_DOUBLE_EQ(grown_cells.Interval(l, c).max, full_cells.Interval(l, c).max);
+      for (int l = 1; l <= full_cells.num_levels(); ++l) {
+        for (int32_t c = 0; c < full_cells.num_cells(l); ++c) {
+          EXPECT_DOUBLE_EQ(grown_cells.Interval(l, c).min, full_cells.Interval(l, c).min);
+          EXPECT_DOUBLE_EQ(grown_cells.Interval(l, c).max, full_cells.Interval(l, c).max);
+        }
       }
-    }
-    exec::Rng rng(3);
-    for (int q = 0; q < 200; ++q) {
-      const auto s = static_cast<int32_t>(rng.NextU64() % 441),
-                 t = static_cast<int32_t>(rng.NextU64() % 441);
-      const double want = full_cells.Cost(s, t);
-      if (std::isfinite(want)) {
-        EXPECT_NEAR(grown_cells.Cost(s, t), want, 1e-9) << s << " -> " << t;
-        EXPECT_GE(rhps.Cost(s, t), want - 1e-9);
-      } else {
-        EXPECT_FALSE(std::isfinite(grown_cells.Cost(s, t)));
+      exec::Rng rng(3);
+      for (int q = 0; q < 200; ++q) {
+        const auto s = static_cast<int32_t>(rng.NextU64() % 441),
+                   t = static_cast<int32_t>(rng.NextU64() % 441);
+        const double want = full_cells.Cost(s, t);
+        if (std::isfinite(want)) {
+          EXPECT_NEAR(grown_cells.Cost(s, t), want, 1e-9) << s << " -> " << t;
+          EXPECT_GE(rhps.Cost(s, t), want - 1e-9);
+        } else {
+          EXPECT_FALSE(std::isfinite(grown_cells.Cost(s, t)));
+        }
       }
     }
   }
