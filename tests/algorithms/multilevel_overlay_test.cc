@@ -231,11 +231,15 @@ TEST(MultiLevelOverlayCells, AddingPlacesEqualsBuildingFromScratch) {
         }
       }
       exec::Rng rng(3);
+      ShortestPathSearch oracle(f.graph);
       for (int q = 0; q < 200; ++q) {
         const auto s = static_cast<int32_t>(rng.NextU64() % 441),
                    t = static_cast<int32_t>(rng.NextU64() % 441);
         const double want = full_cells.Cost(s, t);
+        const PathResult d = oracle.Dijkstra(s, t);
+        EXPECT_EQ(std::isfinite(want), d.found);
         if (std::isfinite(want)) {
+          EXPECT_NEAR(want, d.cost, 1e-9);
           EXPECT_NEAR(grown_cells.Cost(s, t), want, 1e-9) << s << " -> " << t;
           EXPECT_GE(rhps.Cost(s, t), want - 1e-9);
         } else {
