@@ -24,6 +24,11 @@ class IndexedMinHeap {
     pos_.assign(n, -1);
     heap_.clear();
   }
+  // Between searches over the same nodes: forgets only the nodes the last search touched.
+  void Forget(const std::vector<int32_t>& touched) {
+    for (int32_t v : touched) pos_[static_cast<size_t>(v)] = -1;
+    heap_.clear();
+  }
   bool empty() const { return heap_.empty(); }
   // Inserts `node`, or restores the order after its key was lowered.
   void Update(int32_t node) {

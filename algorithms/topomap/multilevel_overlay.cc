@@ -171,6 +171,7 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
   dist_.assign(ids, kInf);
   parent_.assign(ids, -1);
   via_.assign(ids, 0);
+  heap_.Reset(ids, dist_.data());
   query_cells_s_.resize(levels);
   query_cells_t_.resize(levels);
 }
@@ -203,31 +204,32 @@ void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
     ws->dist.assign(k, kInf);
     ws->parent.assign(k, -1);
     ws->via.assign(k, 0);
+    ws->heap.Reset(k, ws->dist.data());
+    ws->touched.clear();
   }
   for (int32_t t : ws->touched) {
     ws->dist[static_cast<size_t>(t)] = kInf;
     ws->parent[static_cast<size_t>(t)] = -1;
   }
+  ws->heap.Forget(ws->touched);
   ws->touched.clear();
-  ws->heap = MinHeap();
   const int child = level - 1;
   ws->dist[static_cast<size_t>(source)] = 0.0;
   ws->via[static_cast<size_t>(source)] = 0;
   ws->touched.push_back(source);
-  ws->heap.push({0.0, source});
+  ws->heap.Update(source);
   auto relax = [&](int32_t from, int32_t to, double nd, int8_t via) {
     if (nd < ws->dist[static_cast<size_t>(to)]) {
       if (!std::isfinite(ws->dist[static_cast<size_t>(to)])) ws->touched.push_back(to);
       ws->dist[static_cast<size_t>(to)] = nd;
       ws->parent[static_cast<size_t>(to)] = from;
       ws->via[static_cast<size_t>(to)] = via;
-      ws->heap.push({nd, to});
+      ws->heap.Update(to);
     }
   };
   while (!ws->heap.empty()) {
-    const auto [d, u] = ws->heap.top();
-    ws->heap.pop();
-    if (d > ws->dist[static_cast<size_t>(u)]) continue;
+    const int32_t u = ws->heap.Pop();
+    const double d = ws->dist[static_cast<size_t>(u)];
     if (u == target) break;
     // The child cell's clique ...
     // (not after a clique step: cliques are shortest distances, so a second step in the same
@@ -303,8 +305,8 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
     dist_[static_cast<size_t>(v)] = kInf;
     parent_[static_cast<size_t>(v)] = -1;
   }
+  heap_.Forget(touched_);
   touched_.clear();
-  heap_ = MinHeap();
   const std::vector<int32_t>& place_of = places_.place_of();
   query_ps_ = place_of[static_cast<size_t>(s)];
   query_pt_ = place_of[static_cast<size_t>(t)];
@@ -318,7 +320,7 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
       dist_[static_cast<size_t>(to)] = nd;
       parent_[static_cast<size_t>(to)] = from;
       via_[static_cast<size_t>(to)] = via;
-      heap_.push({nd, to});
+      heap_.Update(to);
     }
   };
   const auto k = static_cast<int32_t>(tid_node_.size());
@@ -349,9 +351,8 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
   }
   settled_ = 0;
   while (!heap_.empty()) {
-    const auto [d, u] = heap_.top();
-    heap_.pop();
-    if (d > dist_[static_cast<size_t>(u)]) continue;
+    const int32_t u = heap_.Pop();
+    const double d = dist_[static_cast<size_t>(u)];
     if (d >= best) break;
     ++settled_;
     const int32_t pu = u < k ? tid_place_[static_cast<size_t>(u)] : query_ps_;

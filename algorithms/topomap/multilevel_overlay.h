@@ -74,7 +74,7 @@ class MultiLevelOverlay {
     std::vector<int32_t> parent;  // tid, -1 at the source
     std::vector<int8_t> via;      // level of the step into the node: 0 arc, l clique
     std::vector<int32_t> touched;
-    MinHeap heap;
+    IndexedMinHeap heap;
   };
 
   void Rebuild(const std::vector<std::vector<int32_t>>* changed);
@@ -127,7 +127,7 @@ class MultiLevelOverlay {
   std::vector<int32_t> parent_;
   std::vector<int8_t> via_;  // -1 seed (tables), 0 ground arc, l >= 1 clique of level l
   std::vector<int32_t> touched_;
-  MinHeap heap_;
+  IndexedMinHeap heap_;
   std::vector<int32_t> query_cells_s_, query_cells_t_;
   int32_t query_ps_ = -1, query_pt_ = -1;
   int64_t settled_ = 0;

@@ -14,7 +14,7 @@ constexpr double kInf = kInfiniteCost;
 
 RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
                                                          const SlinkHierarchy* hierarchy,
-                                                         const MultiLevelOverlay& cells)
+                                                         MultiLevelOverlay& cells)
     : overlay_(overlay), h_(hierarchy), cells_(cells) {
   Rebuild();
 }
@@ -137,8 +137,12 @@ std::vector<int32_t> RecursiveHierarchicalSearch::PlaceRoute(int32_t s, int32_t 
   return route;
 }
 
-double RecursiveHierarchicalSearch::Cost(int32_t s, int32_t t) const {
-  return overlay_->RefineCost(s, t, PlaceRoute(s, t));
+double RecursiveHierarchicalSearch::Cost(int32_t s, int32_t t) {
+  const std::vector<int32_t> route = PlaceRoute(s, t);
+  const double cost = overlay_->RefineCost(s, t, route);
+  if (std::isfinite(cost) || route.empty()) return cost;
+  ++fallbacks_;
+  return cells_.Cost(s, t);
 }
 
 }  // namespace toponav::algorithms

@@ -25,14 +25,17 @@ class RecursiveHierarchicalSearch {
  public:
   // Takes the interval internal costs of every cluster from the overlay's cells.
   RecursiveHierarchicalSearch(PlaceOverlay* overlay, const SlinkHierarchy* hierarchy,
-                              const MultiLevelOverlay& cells);
+                              MultiLevelOverlay& cells);
   // Takes the clusters' arcs and intervals again (after a place was added).
   void Rebuild();
 
   // The place route after refining through every level (empty: no route).
   std::vector<int32_t> PlaceRoute(int32_t s, int32_t t) const;
-  // The cost of the refined ground path (+inf: none).
-  double Cost(int32_t s, int32_t t) const;
+  // The cost of the refined ground path (+inf: none). When the refinement finds no path
+  // through the place route although one exists (a place whose nodes are not all connected
+  // inside it), the exact search answers instead and fallbacks() counts it.
+  double Cost(int32_t s, int32_t t);
+  int64_t fallbacks() const { return fallbacks_; }
   const PlaceInterval& interval(int level, int32_t cluster) const {
     return intervals_[static_cast<size_t>(level)][static_cast<size_t>(cluster)];
   }
@@ -40,7 +43,8 @@ class RecursiveHierarchicalSearch {
  private:
   PlaceOverlay* overlay_;
   const SlinkHierarchy* h_;
-  const MultiLevelOverlay& cells_;
+  MultiLevelOverlay& cells_;
+  int64_t fallbacks_ = 0;
   // Per level: cluster -> interval, cluster arcs (min arc cost between clusters).
   std::vector<std::vector<PlaceInterval>> intervals_;
   std::vector<ClusterArcs> arcs_;

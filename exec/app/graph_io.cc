@@ -184,16 +184,61 @@ exec::Status LoadMovingAiGraph(const std::string& map_path, int block, PlaceGrap
   out->graph = algorithms::Graph(h * w, arcs);
   out->graph.x.resize(static_cast<size_t>(h) * w);
   out->graph.y.resize(static_cast<size_t>(h) * w);
-  out->place_of.resize(static_cast<size_t>(h) * w);
+  // Places: the connected pieces of free cells inside each block x block square (a wall can
+  // cut a square in two, and a place's map must be connected inside it). A square's blocked
+  // cells (isolated nodes) join its largest piece.
   const int bw = (w + block - 1) / block;
+  const auto cells = static_cast<size_t>(h) * w;
+  std::vector<int32_t> piece(cells, -1);
+  int32_t places = 0;
+  std::vector<int32_t> stack;
+  for (int br = 0; br * block < h; ++br) {
+    for (int bc = 0; bc < bw; ++bc) {
+      int32_t largest = -1, largest_size = 0;
+      for (int r = br * block; r < std::min(h, (br + 1) * block); ++r) {
+        for (int c = bc * block; c < std::min(w, (bc + 1) * block); ++c) {
+          const auto v = static_cast<size_t>(r) * w + c;
+          if (!free[v] || piece[v] >= 0) continue;
+          const int32_t id = places++;
+          int32_t size = 0;
+          piece[v] = id;
+          stack.assign(1, static_cast<int32_t>(v));
+          while (!stack.empty()) {
+            const int32_t u = stack.back();
+            stack.pop_back();
+            ++size;
+            for (int64_t a = out->graph.begin(u); a < out->graph.end(u); ++a) {
+              const int32_t x = out->graph.head(a);
+              const int xr = x / w, xc = x % w;
+              if (piece[static_cast<size_t>(x)] >= 0 || xr / block != br || xc / block != bc)
+                continue;
+              piece[static_cast<size_t>(x)] = id;
+              stack.push_back(x);
+            }
+          }
+          if (size > largest_size) {
+            largest_size = size;
+            largest = id;
+          }
+        }
+      }
+      if (largest < 0) largest = places++;  // a square with no free cell: one place of walls
+      for (int r = br * block; r < std::min(h, (br + 1) * block); ++r) {
+        for (int c = bc * block; c < std::min(w, (bc + 1) * block); ++c) {
+          const auto v = static_cast<size_t>(r) * w + c;
+          if (piece[v] < 0) piece[v] = largest;
+        }
+      }
+    }
+  }
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
       out->graph.x[static_cast<size_t>(r) * w + c] = c;
       out->graph.y[static_cast<size_t>(r) * w + c] = r;
-      out->place_of[static_cast<size_t>(r) * w + c] = (r / block) * bw + c / block;
     }
   }
-  out->num_places = bw * ((h + block - 1) / block);
+  out->place_of = std::move(piece);
+  out->num_places = places;
   out->name = map_path;
   if (width_out != nullptr) *width_out = w;
   return exec::Status::Ok();

@@ -23,7 +23,8 @@ struct PlaceGraph {
 
 exec::Status LoadDimacs(const std::string& gr, const std::string& co, const std::string& places,
                         PlaceGraph* out);
-// Places: square blocks of `block` x `block` cells (a simple room segmentation for grids).
+// Places: the connected pieces of free cells in each `block` x `block` square (a simple room
+// segmentation for grids; blocked cells join their square's largest piece).
 exec::Status LoadMovingAiGraph(const std::string& map_path, int block, PlaceGraph* out,
                                int* width = nullptr);
 exec::Status WriteDimacs(const PlaceGraph& g, const std::string& stem);

@@ -218,7 +218,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
   algorithms::PlaceOverlay& overlay = *map.overlay;
   const algorithms::SlinkHierarchy& hierarchy = *map.hierarchy;
   algorithms::MultiLevelOverlay& cells = *map.cells;
-  const algorithms::RecursiveHierarchicalSearch& rhps = *map.rhps;
+  algorithms::RecursiveHierarchicalSearch& rhps = *map.rhps;
   const bool tables = overlay.has_tables();
   const std::vector<algorithms::PlaceEdge> place_edges = overlay.PlaceEdges();
   for (int l = 2; l <= cells.num_levels(); ++l) total_cells += cells.num_cells(l);
@@ -279,8 +279,12 @@ int BenchHierCommand(const HierBenchArgs& args) {
     if (queries[i].reference < 0) continue;
     ++reference_total;
     const double exact = methods[1].cost[i];
-    // .scen lengths are printed with 5 decimals.
-    if (exact >= 0 && std::abs(exact - queries[i].reference) <= 1e-4) ++reference_matches;
+    // Some .scen files carry lengths summed in single precision (arena2: up to 5e-4 off over
+    // a 100-step path, 4.8e-6 relative), so the match allows the larger of 1e-4 absolute and
+    // 1e-5 relative.
+    if (exact >= 0 &&
+        std::abs(exact - queries[i].reference) <= std::max(1e-4, 1e-5 * queries[i].reference))
+      ++reference_matches;
   }
   // Gaps relative to Dijkstra (the exact oracle), over the queries with a route.
   nlohmann::json out_methods = nlohmann::json::array();
@@ -320,6 +324,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
         {"slink", Percentile(add_place_parts[1], 0.5)},
         {"cells_and_rhps", Percentile(add_place_parts[2], 0.5)}}},
       {"add_place_cells_recustomized", add_place_cells},
+      {"rhps_fallbacks", rhps.fallbacks()},
       {"cells_above_places", total_cells},
       {"levels", level_sizes},
       {"boundary_nodes_mean", boundary_mean},

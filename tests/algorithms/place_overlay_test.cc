@@ -98,8 +98,8 @@ TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
   SlinkHierarchy hierarchy(f.num_places, overlay.PlaceEdges(), LevelCriterion::kThird);
   ASSERT_GE(hierarchy.num_levels(), 3);
   overlay.SetHierarchy(&hierarchy);
-  const MultiLevelOverlay cells(overlay, hierarchy);
-  const RecursiveHierarchicalSearch rhps(&overlay, &hierarchy, cells);
+  MultiLevelOverlay cells(overlay, hierarchy);
+  RecursiveHierarchicalSearch rhps(&overlay, &hierarchy, cells);
   for (int l = 1; l < hierarchy.num_levels(); ++l) {
     for (int32_t c = 0; c < hierarchy.level_size(l); ++c) {
       EXPECT_LE(rhps.interval(l, c).min, rhps.interval(l, c).max);
