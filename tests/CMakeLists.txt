@@ -107,6 +107,9 @@ set_tests_properties(hil.run_against_emulated_robot PROPERTIES WORKING_DIRECTORY
 # Moving AI problems (the .scen optimal lengths).
 add_test(NAME hier.gen_graph_route_json
          COMMAND sh -c "${TOPONAV_BIN} gen-graph --nodes 1459 --seed 2 --out hier_g > /dev/null && ${TOPONAV_BIN} route --gr hier_g.gr --co hier_g.co --places hier_g.places.txt --from 1 --to 1200 --method exact --json > r_exact.json && ${TOPONAV_BIN} route --gr hier_g.gr --co hier_g.co --places hier_g.places.txt --from 1 --to 1200 --method dijkstra --json > r_dij.json && grep -q '\"nodes\":\\[1,' r_exact.json && test \"$(grep -o '\"cost\":[0-9.]*' r_exact.json)\" = \"$(grep -o '\"cost\":[0-9.]*' r_dij.json)\"")
+# The last place is added incrementally before the queries; the exact mode must stay exact.
+add_test(NAME hier.bench_after_adding_a_place_exact_is_exact
+         COMMAND sh -c "${TOPONAV_BIN} bench hier --generate 3000 --random 200 --seed 4 --json | grep -q '\"exact_fraction\":1.0,\"gap_max\":0.0,\"gap_mean\":0.0,\"gap_p99\":0.0,\"name\":\"exact\"'")
 add_test(NAME hier.bad_graph_line_exits_2
          COMMAND sh -c "printf 'p sp 2 1\\na 1 3 5\\n' > bad.gr; ${TOPONAV_BIN} route --gr bad.gr --from 1 --to 2 2>err_gr.txt; rc=$?; grep -q 'bad.gr:2' err_gr.txt && test $rc -eq 2")
 add_test(NAME hier.negative_cost_exits_2
