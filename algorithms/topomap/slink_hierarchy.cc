@@ -55,6 +55,8 @@ void SlinkHierarchy::Build() {
   levels_.assign(1, std::vector<int32_t>(n));
   std::iota(levels_[0].begin(), levels_[0].end(), 0);
   sizes_.assign(1, num_places_);
+  heights_.assign(1, 0.0);
+  double height = 0.0;
   int32_t clusters = num_places_;
   int32_t target = Varsigma(clusters, criterion_);
   auto cut = [&] {
@@ -68,6 +70,7 @@ void SlinkHierarchy::Build() {
     }
     levels_.push_back(level);
     sizes_.push_back(k);
+    heights_.push_back(height);
   };
   for (const PlaceEdge& e : tree_) {
     const int32_t ra = uf.Find(e.a), rb = uf.Find(e.b);
@@ -76,6 +79,7 @@ void SlinkHierarchy::Build() {
     merges_.push_back(
         {e.distance, cluster_id[static_cast<size_t>(ra)], cluster_id[static_cast<size_t>(rb)]});
     uf.parent[static_cast<size_t>(rb)] = ra;
+    height = e.distance;
     cluster_id[static_cast<size_t>(ra)] = num_places_ + static_cast<int32_t>(merges_.size()) - 1;
     --clusters;
     if (clusters <= target && clusters < sizes_.back()) {

@@ -49,6 +49,9 @@ class SlinkHierarchy {
   // levels()[i][place] = cluster of the place at level i (0..level_size(i)-1).
   const std::vector<std::vector<int32_t>>& levels() const { return levels_; }
   int32_t level_size(int i) const { return sizes_[static_cast<size_t>(i)]; }
+  // The level's height h(L^i) in the dendrogram: the distance of the last merge below its cut
+  // (0 for the places); the clusters of level i are the places joined by merges no higher.
+  double level_height(int i) const { return heights_[static_cast<size_t>(i)]; }
   const std::vector<Merge>& merges() const { return merges_; }
   // The lowest level at which two places share a cluster (-1: never, different components).
   int CommonAncestorLevel(int32_t a, int32_t b) const;
@@ -61,6 +64,7 @@ class SlinkHierarchy {
   std::vector<Merge> merges_;
   std::vector<std::vector<int32_t>> levels_;
   std::vector<int32_t> sizes_;
+  std::vector<double> heights_;
 };
 
 }  // namespace toponav::algorithms

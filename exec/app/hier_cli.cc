@@ -173,13 +173,17 @@ int BenchHierCommand(const HierBenchArgs& args) {
     std::unique_ptr<algorithms::RecursiveHierarchicalSearch> rhps;
   };
   const int32_t mapped_first = g.num_places >= 2 ? g.num_places - 1 : g.num_places;
+  const algorithms::LevelCriterion criterion =
+      args.criterion == "fifth"  ? algorithms::LevelCriterion::kFifth
+      : args.criterion == "sqrt" ? algorithms::LevelCriterion::kSqrt
+                                 : algorithms::LevelCriterion::kThird;
   auto build_map = [&] {
     HierMap m;
     // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
     m.overlay = std::make_unique<algorithms::PlaceOverlay>(g.graph, g.place_of, g.num_places,
                                                            size_t{256} << 20, mapped_first);
-    m.hierarchy = std::make_unique<algorithms::SlinkHierarchy>(
-        mapped_first, m.overlay->PlaceEdges(), algorithms::LevelCriterion::kThird);
+    m.hierarchy = std::make_unique<algorithms::SlinkHierarchy>(mapped_first,
+                                                               m.overlay->PlaceEdges(), criterion);
     m.overlay->SetHierarchy(m.hierarchy.get());
     m.cells = std::make_unique<algorithms::MultiLevelOverlay>(*m.overlay, *m.hierarchy, 2);
     m.rhps = std::make_unique<algorithms::RecursiveHierarchicalSearch>(m.overlay.get(),
@@ -232,8 +236,10 @@ int BenchHierCommand(const HierBenchArgs& args) {
   }
   nlohmann::json level_sizes = nlohmann::json::array();
   nlohmann::json boundary_mean = nlohmann::json::array();
+  nlohmann::json level_heights = nlohmann::json::array();
   for (int l = 0; l < hierarchy.num_levels(); ++l) {
     level_sizes.push_back(hierarchy.level_size(l));
+    level_heights.push_back(hierarchy.level_height(l));
     size_t total = 0;
     for (int32_t c = 0; c < cells.num_cells(l + 1); ++c)
       total += cells.BoundaryNodes(l + 1, c).size();
@@ -327,6 +333,8 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"rhps_fallbacks", rhps.fallbacks()},
       {"cells_above_places", total_cells},
       {"levels", level_sizes},
+      {"level_heights", level_heights},
+      {"criterion", args.criterion},
       {"boundary_nodes_mean", boundary_mean},
       {"place_tables", tables},
       {"exact_settled_mean",

@@ -11,6 +11,7 @@ struct HierBenchArgs {
   std::string gr, co, places, queries;
   std::string movingai, scen;
   int movingai_block = 16;
+  std::string criterion = "third";  // the level cut varsigma: fifth (|L|/5), third, sqrt
   int generate = 0;  // > 0: generate an indoor graph of this many nodes instead of reading one
   int random = 100;
   uint64_t seed = 1;

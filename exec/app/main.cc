@@ -178,6 +178,10 @@ int main(int argc, char** argv) {
   bench_hier->add_option("--generate", hier.generate, "generate an indoor graph of N nodes");
   bench_hier->add_flag("--json", hier.json, "one-line JSON");
   bench_hier->add_option("--png", hier.png_dir, "folder for dendrogram.png and levels.png");
+  bench_hier
+      ->add_option("--criterion", hier.criterion,
+                   "SLINK level cut: fifth (|L|/5), third (|L|/3, default), sqrt (sqrt|L|)")
+      ->check(CLI::IsMember({"fifth", "third", "sqrt"}));
 
   int gen_nodes = 1459;
   uint64_t gen_seed = 1;

@@ -25,6 +25,10 @@ TEST(SlinkHierarchyTest, MergesInSpanningTreeOrderAndCutsLevels) {
   EXPECT_EQ(h.CommonAncestorLevel(0, 1), 1);
   EXPECT_EQ(h.CommonAncestorLevel(0, 5), 2);
   EXPECT_EQ(h.CommonAncestorLevel(2, 2), 0);
+  // Heights: the places at 0, then the last merge below each cut (5.0 joins {0..3}; 9.0 all).
+  EXPECT_DOUBLE_EQ(h.level_height(0), 0.0);
+  EXPECT_DOUBLE_EQ(h.level_height(1), h.merges()[3].distance);
+  EXPECT_DOUBLE_EQ(h.level_height(2), 9.0);
 }
 
 TEST(SlinkHierarchyTest, CriteriaGiveTheThesisLevelSizes) {
