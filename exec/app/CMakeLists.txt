@@ -19,6 +19,7 @@ toponav_library(toponav_app app
   robot_stack.cc
   scenario_loader.cc
   ros_messages.cc
+  sample_stats.cc
   session_common.cc
   session_replay.cc
   session_robot.cc

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "exec/app/sample_stats.h"
 #include "exec/app/session.h"
 #include "exec/clock.h"
 #include "exec/executive.h"
@@ -53,12 +54,8 @@ void BusyFor(double ms) {
   }
 }
 
-nlohmann::json Percentiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    return v.empty() ? 0.0 : v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
-  };
-  return {{"p50", at(0.5)}, {"p99", at(0.99)}, {"max", v.empty() ? 0.0 : v.back()}};
+nlohmann::json Percentiles(const std::vector<double>& v) {
+  return {{"p50", Quantile(v, 0.5)}, {"p99", Quantile(v, 0.99)}, {"max", Quantile(v, 1.0)}};
 }
 
 // Lateness of wake-up k against the ideal release k * period, in microseconds.

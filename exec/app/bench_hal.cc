@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "exec/app/sample_stats.h"
 #include "exec/app/session.h"
 #include "exec/clock.h"
 #include "hal/kobuki/kobuki_protocol.h"
@@ -14,10 +15,7 @@
 namespace toponav::app {
 namespace {
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+double Median(const std::vector<double>& v) { return Quantile(v, 0.5); }
 
 // 4000 feedback frames as the simulated base emits them (basic, inertial, cliff, current).
 std::vector<uint8_t> KobukiStream() {

@@ -13,6 +13,7 @@
 #include "algorithms/localization/scan_matcher.h"
 #include "exec/app/pcl_icp.h"
 #include "exec/app/reference_survey.h"
+#include "exec/app/sample_stats.h"
 #include "exec/app/session.h"
 #include "exec/rng.h"
 #include "hal/sim/sim_camera.h"
@@ -31,22 +32,6 @@ double CpuUs() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
-
-struct Series {
-  std::vector<double> v;
-  void Add(double x) { v.push_back(x); }
-  double Mean() const {
-    double s = 0.0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-  }
-  double Q(double q) const {
-    if (v.empty()) return 0.0;
-    std::vector<double> s = v;
-    std::sort(s.begin(), s.end());
-    return s[static_cast<size_t>(std::llround(q * static_cast<double>(s.size() - 1)))];
-  }
-};
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include "algorithms/localization/scan_matcher.h"
 #include "exec/app/laser_logs.h"
 #include "exec/app/pcl_icp.h"
+#include "exec/app/sample_stats.h"
 
 namespace toponav::app {
 
@@ -46,17 +47,6 @@ struct Stats {
   std::vector<double> trans, rot, ms;
   int success = 0;
 };
-
-double Mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::llround(q * static_cast<double>(v.size() - 1)))];
-}
 
 // The relation metric: mean |translation| (m) and |rotation| (deg) of (x1^-1 x2) (-) relation.
 struct Relation {

@@ -14,6 +14,7 @@
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/app/graph_io.h"
 #include "exec/app/hier_png.h"
+#include "exec/app/sample_stats.h"
 #include "exec/app/session.h"
 #include "exec/clock.h"
 #include "exec/rng.h"
@@ -25,12 +26,6 @@ struct Query {
   int32_t s = 0, t = 0;
   double reference = -1.0;  // Moving AI optimal length, when known
 };
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
-}
 
 }  // namespace
 
@@ -309,10 +304,10 @@ int BenchHierCommand(const HierBenchArgs& args) {
     for (double x : gaps) mean += x;
     out_methods.push_back(
         {{"name", m.name},
-         {"query_us_p50", Percentile(m.us, 0.5)},
-         {"query_us_p99", Percentile(m.us, 0.99)},
+         {"query_us_p50", Quantile(m.us, 0.5)},
+         {"query_us_p99", Quantile(m.us, 0.99)},
          {"gap_mean", gaps.empty() ? 0.0 : mean / static_cast<double>(gaps.size())},
-         {"gap_p99", Percentile(gaps, 0.99)},
+         {"gap_p99", Quantile(gaps, 0.99)},
          {"gap_max", gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end())},
          {"exact_fraction", routed == 0 ? 1.0 : static_cast<double>(exact_count) / routed}});
   }
@@ -324,11 +319,11 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"queries", queries.size()},
       {"load_s", load_s},
       {"build_s", build_s},
-      {"add_place_us", Percentile(add_place, 0.5)},
+      {"add_place_us", Quantile(add_place, 0.5)},
       {"add_place_parts_us",
-       {{"place_cliques_and_tables", Percentile(add_place_parts[0], 0.5)},
-        {"slink", Percentile(add_place_parts[1], 0.5)},
-        {"cells_and_rhps", Percentile(add_place_parts[2], 0.5)}}},
+       {{"place_cliques_and_tables", Quantile(add_place_parts[0], 0.5)},
+        {"slink", Quantile(add_place_parts[1], 0.5)},
+        {"cells_and_rhps", Quantile(add_place_parts[2], 0.5)}}},
       {"add_place_cells_recustomized", add_place_cells},
       {"rhps_fallbacks", rhps.fallbacks()},
       {"cells_above_places", total_cells},
