@@ -122,6 +122,14 @@ void PlaceOverlay::SetTransitions(int32_t place, std::vector<int32_t> nodes) {
       cuts.head.push_back(v);
       cuts.head_place.push_back(pv);
       cuts.cost.push_back(g_.cost(a));
+      auto exit = std::find_if(cuts.exits.begin(), cuts.exits.end(),
+                               [&](const auto& e) { return e.first == pv; });
+      if (exit == cuts.exits.end()) {
+        cuts.exits.emplace_back(pv, std::vector<int32_t>{});
+        exit = cuts.exits.end() - 1;
+      }
+      if (exit->second.empty() || exit->second.back() != static_cast<int32_t>(i))
+        exit->second.push_back(static_cast<int32_t>(i));
       auto it =
           std::find_if(arcs.begin(), arcs.end(), [&](const auto& e) { return e.first == pv; });
       if (it == arcs.end())
@@ -442,30 +450,42 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   }
   std::vector<double>& through = refine_through_;
   std::vector<double>& next = refine_next_;
+  std::vector<int32_t> entries;
   for (size_t i = 0; i + 1 < route.size(); ++i) {
     const int32_t p = route[i], q = route[i + 1];
     const size_t kp = transition_[static_cast<size_t>(p)].size();
-    // Inside an intermediate place, from the entries to every transition node by the clique.
+    const PlaceCuts& cuts = cuts_[static_cast<size_t>(p)];
+    const std::vector<int32_t>* exits = cuts.ExitsTo(q);
+    next.assign(transition_[static_cast<size_t>(q)].size(), kInf);
+    if (exits == nullptr) return kInf;  // the route steps between places with no arc
+    // Inside an intermediate place, from its entries to its exits towards q by the clique.
     if (i > 0) {
+      entries.clear();
+      for (size_t e = 0; e < kp; ++e) {
+        if (std::isfinite(label[e])) entries.push_back(static_cast<int32_t>(e));
+      }
       const double* c = clique_[static_cast<size_t>(p)].data();
       through.assign(kp, kInf);
-      for (size_t e = 0; e < kp; ++e) {
-        if (!std::isfinite(label[e])) continue;
-        const double* row = c + e * kp;
-        for (size_t a = 0; a < kp; ++a) through[a] = std::min(through[a], label[e] + row[a]);
+      for (int32_t a : *exits) {
+        double best = kInf;
+        for (int32_t e : entries) {
+          best = std::min(best, label[static_cast<size_t>(e)] +
+                                    c[static_cast<size_t>(e) * kp + static_cast<size_t>(a)]);
+        }
+        through[static_cast<size_t>(a)] = best;
       }
       label.swap(through);
     }
     // Across the arcs from p to q.
-    next.assign(transition_[static_cast<size_t>(q)].size(), kInf);
-    const PlaceCuts& cuts = cuts_[static_cast<size_t>(p)];
-    for (size_t ai = 0; ai < kp; ++ai) {
-      if (!std::isfinite(label[ai])) continue;
-      for (int32_t a = cuts.begin[ai]; a < cuts.begin[ai + 1]; ++a) {
+    for (int32_t ai : *exits) {
+      const double from = label[static_cast<size_t>(ai)];
+      if (!std::isfinite(from)) continue;
+      for (int32_t a = cuts.begin[static_cast<size_t>(ai)];
+           a < cuts.begin[static_cast<size_t>(ai) + 1]; ++a) {
         if (cuts.head_place[static_cast<size_t>(a)] != q) continue;
         const int32_t b = local_index_[static_cast<size_t>(cuts.head[static_cast<size_t>(a)])];
         auto& slot = next[static_cast<size_t>(b)];
-        slot = std::min(slot, label[ai] + cuts.cost[static_cast<size_t>(a)]);
+        slot = std::min(slot, from + cuts.cost[static_cast<size_t>(a)]);
       }
     }
     label.swap(next);

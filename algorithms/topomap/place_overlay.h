@@ -192,6 +192,14 @@ class PlaceOverlay {
     std::vector<int32_t> begin;
     std::vector<int32_t> head, head_place;
     std::vector<double> cost;
+    // Per neighbouring place, the transition indices with an arc to it (the exits towards it).
+    std::vector<std::pair<int32_t, std::vector<int32_t>>> exits;
+    const std::vector<int32_t>* ExitsTo(int32_t place) const {
+      for (const auto& [q, list] : exits) {
+        if (q == place) return &list;
+      }
+      return nullptr;
+    }
   };
   std::vector<PlaceCuts> cuts_;
   // Refinement workspace.
