@@ -3,7 +3,7 @@
 // hierarchy (sections 5.2-5.5) instead of a graph partitioner's.
 //
 // Cells: level 1 are the places, level l + 1 the clusters of SLINK level l. A boundary node of a
-// cell has an arc to a node outside it (the thesis's transition nodes, section 5.2 (i)). Every
+// cell has an arc to or from a node outside it (the thesis's transition nodes, 5.2 (i)). Every
 // cell stores its clique: the shortest distances *inside the cell* between all pairs of its
 // boundary nodes. Level 1 uses PlaceOverlay's place cliques; a cell of level l >= 2 is
 // customized by a Dijkstra over the level l - 1 overlay restricted to the cell (its children's
@@ -18,7 +18,11 @@
 // the start place's boundary at d_in(s, a) and closes with d_in(b, t). A shortest path splits
 // into pieces on the ground near s and t and maximal pieces inside cells of the query levels,
 // whose costs the cliques hold exactly, so the returned cost is optimal. No interval bound or
-// heuristic is involved. Paths are unpacked cell by cell down to the ground.
+// heuristic is involved. Scanning never takes a second step in the clique it arrived by (the
+// triangle inequality makes it useless). Paths are unpacked cell by cell down to the ground.
+//
+// The queries and the update are not thread-safe (one workspace per object); customization
+// runs `threads` cells at a time.
 #pragma once
 
 #include <cstddef>

@@ -49,9 +49,9 @@ class PlaceOverlay {
  public:
   // place_of[v] in [0, num_places). Builds the cliques (one search inside the place per
   // transition node) and, when they fit in `table_bytes`, the border tables (one more search
-  // per transition node, on the reversed arcs).
-  // Places num_active.. are not mapped yet (exploration adds them with AddPlace, in order):
-  // their nodes are ignored until then. -1: all places are mapped.
+  // per transition node on the reversed arcs, none when every arc has a reverse of equal
+  // cost). Places num_active.. are not mapped yet (exploration adds them with AddPlace, in
+  // order): their nodes are ignored until then. -1: all places are mapped.
   PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, int32_t num_places,
                size_t table_bytes = 0, int32_t num_active = -1);
 
@@ -63,8 +63,9 @@ class PlaceOverlay {
 
   // Distance tables between every node and its place's transition nodes (inside the place), in
   // transition_nodes() order; built when `table_bytes` at construction was enough for them
-  // (2 x sum over places of size x transitions doubles). With them the ends of RHPS and of
-  // MultiLevelOverlay are lookups, without them ground searches inside the end places.
+  // (1 or 2 tables of sum over places of size x transitions, float or double). With them the
+  // ends of RHPS and of MultiLevelOverlay are lookups, without them ground searches inside the
+  // end places.
   bool has_tables() const { return tables_; }
   double to_border(int32_t node, size_t i) const {
     return (symmetric_ ? from_border_ : to_border_)[Place(node)].Get(BorderIndex(node, i));
