@@ -83,9 +83,13 @@ int RouteCommand(const std::string& gr, const std::string& co, const std::string
   nlohmann::json nodes = nlohmann::json::array();
   for (int32_t v : path.nodes) nodes.push_back(v + 1);
   if (json) {
-    std::cout << nlohmann::json{{"cost", path.cost}, {"nodes", nodes}}.dump() << "\n";
+    nlohmann::json out{{"cost", path.cost}, {"nodes", nodes}};
+    // RHPS also reports the bound its place graph certifies (every path costs at least that).
+    if (method == "rhps") out["lower_bound"] = path.lower_bound;
+    std::cout << out.dump() << "\n";
   } else {
     std::cout << "cost " << path.cost << "\nnodes " << nodes.dump() << "\n";
+    if (method == "rhps") std::cout << "lower_bound " << path.lower_bound << "\n";
   }
   return 0;
 }
