@@ -141,8 +141,9 @@ double RecursiveHierarchicalSearch::Cost(int32_t s, int32_t t) {
   const std::vector<int32_t> route = PlaceRoute(s, t);
   const double cost = overlay_->RefineCost(s, t, route);
   if (std::isfinite(cost) || route.empty()) return cost;
-  ++fallbacks_;
-  return cells_.Cost(s, t);
+  const double exact = cells_.Cost(s, t);
+  if (std::isfinite(exact)) ++fallbacks_;  // a route exists that the place route missed
+  return exact;
 }
 
 }  // namespace toponav::algorithms

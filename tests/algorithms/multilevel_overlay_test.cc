@@ -252,3 +252,57 @@ TEST(MultiLevelOverlayCells, AddingPlacesEqualsBuildingFromScratch) {
 
 }  // namespace
 }  // namespace toponav::algorithms
+
+namespace toponav::algorithms {
+namespace {
+
+// A random directed graph with zero-cost arcs, one-way arcs and places that are not connected
+// inside (arbitrary squares of the plane): the exact mode still returns Dijkstra's cost for
+// every pair, with and without the border tables.
+TEST(MultiLevelOverlayCells, ExactOnRandomDigraphsWithDisconnectedPlaces) {
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    exec::Rng rng(seed);
+    const int32_t n = 400;
+    std::vector<double> x(n), y(n);
+    for (int32_t i = 0; i < n; ++i) {
+      x[static_cast<size_t>(i)] = rng.Uniform(0.0, 40.0);
+      y[static_cast<size_t>(i)] = rng.Uniform(0.0, 40.0);
+    }
+    std::vector<Arc> arcs;
+    for (int32_t i = 0; i < n; ++i) {
+      for (int32_t j = 0; j < n; ++j) {
+        const double dx = x[static_cast<size_t>(i)] - x[static_cast<size_t>(j)],
+                     dy = y[static_cast<size_t>(i)] - y[static_cast<size_t>(j)];
+        if (i == j || dx * dx + dy * dy > 9.0 || rng.Uniform(0.0, 1.0) < 0.4) continue;
+        arcs.push_back({i, j, std::floor(rng.Uniform(0.0, 5.0))});  // costs 0..4
+      }
+    }
+    Graph g(n, arcs);
+    std::vector<int32_t> place_of(static_cast<size_t>(n));
+    for (int32_t i = 0; i < n; ++i) {
+      place_of[static_cast<size_t>(i)] =
+          static_cast<int32_t>(x[static_cast<size_t>(i)] / 10.0) * 4 +
+          static_cast<int32_t>(y[static_cast<size_t>(i)] / 10.0);
+    }
+    for (size_t bytes : {size_t{0}, size_t{1} << 30}) {
+      PlaceOverlay places(g, place_of, 16, bytes);
+      const SlinkHierarchy hierarchy(16, places.PlaceEdges(), LevelCriterion::kThird);
+      MultiLevelOverlay overlay(places, hierarchy);
+      ShortestPathSearch search(g);
+      for (int q = 0; q < 300; ++q) {
+        const auto s = static_cast<int32_t>(rng.NextU64() % n),
+                   t = static_cast<int32_t>(rng.NextU64() % n);
+        const PathResult d = search.Dijkstra(s, t);
+        const double cost = overlay.Cost(s, t);
+        ASSERT_EQ(std::isfinite(cost), d.found) << "seed " << seed << ": " << s << " -> " << t;
+        if (d.found) {
+          ASSERT_EQ(cost, d.cost) << "seed " << seed << ": " << s << " -> " << t;
+          EXPECT_EQ(Walk(g, overlay.Path(s, t).nodes), d.cost);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace toponav::algorithms
