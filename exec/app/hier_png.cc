@@ -31,7 +31,7 @@ bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarch
                         std::string* error) {
   const int32_t n = h.num_places();
   const auto& merges = h.merges();
-  const int W = std::max(600, std::min(4000, 12 * n + 80)), H = 500, margin = 40;
+  const int W = std::max(600, std::min(4000, 12 * n + 80)), H = 520, margin = 40, head = 60;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   // Leaf order: depth-first through the merge tree, so that branches do not cross.
   std::vector<int32_t> left(merges.size()), right(merges.size());
@@ -63,7 +63,7 @@ bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarch
   const double sx = (W - 2 * margin) / std::max(1.0, next_leaf - 1);
   auto px = [&](double x, double y) {
     return cv::Point(margin + static_cast<int>(x * sx),
-                     H - margin - static_cast<int>(y / top * (H - 2 * margin)));
+                     H - margin - static_cast<int>(y / top * (H - margin - head)));
   };
   for (size_t k = 0; k < merges.size(); ++k) {
     const auto c = static_cast<size_t>(n) + k;
@@ -74,17 +74,26 @@ bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarch
     cv::line(img, px(x_of[static_cast<size_t>(left[k])], y_of[c]),
              px(x_of[static_cast<size_t>(right[k])], y_of[c]), cv::Scalar(60, 60, 60), 1);
   }
-  cv::putText(
-      img,
-      "SLINK dendrogram, " + std::to_string(n) + " places, levels " +
-          [&] {
-            std::string s;
-            for (int l = 0; l < h.num_levels(); ++l)
-              s += (l ? "/" : "") + std::to_string(h.level_size(l));
-            return s;
-          }() +
-          " (height: eq. 5.4 distance)",
-      cv::Point(10, 22), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  // The level cuts: a dashed line at each level's height h(L^i), labelled with its size.
+  for (int l = 1; l < h.num_levels(); ++l) {
+    const int y = px(0.0, h.level_height(l)).y;
+    for (int x = margin; x < W - margin; x += 12)
+      cv::line(img, {x, y}, {std::min(x + 6, W - margin), y}, Colour(l - 1), 1);
+    // Named as in the thesis: L^1 are the places, so SLINK level l is L^(l+1). Labels are
+    // staggered so that levels cut at nearly the same height stay readable.
+    cv::putText(img, "L" + std::to_string(l + 1) + ": " + std::to_string(h.level_size(l)),
+                cv::Point(W - margin - 70 * l, y - 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, Colour(l - 1),
+                1, cv::LINE_AA);
+  }
+  std::string sizes;
+  for (int l = 0; l < h.num_levels(); ++l)
+    sizes += (l ? "/" : "") + std::to_string(h.level_size(l));
+  cv::putText(img, "SLINK dendrogram of " + std::to_string(n) + " places, levels " + sizes,
+              cv::Point(10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  cv::putText(img, "height: eq. 5.4 distance between place centroids; dashed: level cuts",
+              cv::Point(10, 36), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(90, 90, 90), 1,
+              cv::LINE_AA);
   return Save(path, img, error);
 }
 
@@ -95,48 +104,64 @@ bool WriteLevelsPng(const std::string& path, const PlaceGraph& g,
     *error = path + ": the graph has no coordinates";
     return false;
   }
-  const auto n = static_cast<size_t>(g.num_places);
-  std::vector<double> cx(n, 0), cy(n, 0), cnt(n, 0);
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (int32_t v = 0; v < g.graph.num_nodes(); ++v) {
-    const auto p = static_cast<size_t>(g.place_of[static_cast<size_t>(v)]);
-    cx[p] += g.graph.x[static_cast<size_t>(v)];
-    cy[p] += g.graph.y[static_cast<size_t>(v)];
-    cnt[p] += 1;
     x0 = std::min(x0, g.graph.x[static_cast<size_t>(v)]);
     x1 = std::max(x1, g.graph.x[static_cast<size_t>(v)]);
     y0 = std::min(y0, g.graph.y[static_cast<size_t>(v)]);
     y1 = std::max(y1, g.graph.y[static_cast<size_t>(v)]);
   }
-  const int W = 1000, margin = 30;
+  // One panel per level (figures E.1-E.3): the ground nodes, faint, in their cluster's colour;
+  // each cluster's centroid; the edges between clusters that the place edges induce.
+  const int W = 1000, margin = 30, caption = 24;
   const double scale = (W - 2 * margin) / std::max({x1 - x0, y1 - y0, 1e-9});
-  const int H = static_cast<int>((y1 - y0) * scale) + 2 * margin + 30;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto px = [&](double x, double y) {
-    return cv::Point(margin + static_cast<int>((x - x0) * scale),
-                     H - 30 - margin - static_cast<int>((y - y0) * scale));
-  };
-  const std::vector<int32_t>& level1 = h.num_levels() > 1 ? h.levels()[1] : h.levels()[0];
-  // Ground nodes, faint, in their level-1 cluster's colour.
-  for (int32_t v = 0; v < g.graph.num_nodes(); v += std::max(1, g.graph.num_nodes() / 20000)) {
-    const cv::Scalar c = Colour(level1[static_cast<size_t>(g.place_of[static_cast<size_t>(v)])]);
-    cv::circle(img, px(g.graph.x[static_cast<size_t>(v)], g.graph.y[static_cast<size_t>(v)]), 1,
-               (c + cv::Scalar(255, 255, 255) * 1.5) / 2.5, cv::FILLED);
+  const int panel = static_cast<int>((y1 - y0) * scale) + 2 * margin + caption;
+  const int levels = h.num_levels();
+  cv::Mat img(panel * levels, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int32_t mapped = h.num_places();
+  for (int l = 0; l < levels; ++l) {
+    const int top = l * panel;
+    auto px = [&](double x, double y) {
+      return cv::Point(margin + static_cast<int>((x - x0) * scale),
+                       top + panel - caption - margin - static_cast<int>((y - y0) * scale));
+    };
+    const std::vector<int32_t>& cluster = h.levels()[static_cast<size_t>(l)];
+    const auto k = static_cast<size_t>(h.level_size(l));
+    std::vector<double> cx(k, 0), cy(k, 0), cnt(k, 0);
+    const int step = std::max(1, g.graph.num_nodes() / 20000);
+    for (int32_t v = 0; v < g.graph.num_nodes(); ++v) {
+      const int32_t p = g.place_of[static_cast<size_t>(v)];
+      if (p >= mapped) continue;
+      const auto c = static_cast<size_t>(cluster[static_cast<size_t>(p)]);
+      const double x = g.graph.x[static_cast<size_t>(v)], y = g.graph.y[static_cast<size_t>(v)];
+      cx[c] += x;
+      cy[c] += y;
+      cnt[c] += 1;
+      if (v % step == 0) {
+        const cv::Scalar colour = Colour(static_cast<int32_t>(c));
+        cv::circle(img, px(x, y), 1, (colour + cv::Scalar(255, 255, 255) * 1.5) / 2.5, cv::FILLED);
+      }
+    }
+    for (const auto& e : edges) {
+      const auto a = static_cast<size_t>(cluster[static_cast<size_t>(e.a)]),
+                 b = static_cast<size_t>(cluster[static_cast<size_t>(e.b)]);
+      if (a == b || cnt[a] == 0 || cnt[b] == 0) continue;
+      cv::line(img, px(cx[a] / cnt[a], cy[a] / cnt[a]), px(cx[b] / cnt[b], cy[b] / cnt[b]),
+               cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+    }
+    for (size_t c = 0; c < k; ++c) {
+      if (cnt[c] == 0) continue;
+      cv::circle(img, px(cx[c] / cnt[c], cy[c] / cnt[c]), l == 0 ? 5 : 7,
+                 Colour(static_cast<int32_t>(c)), cv::FILLED, cv::LINE_AA);
+    }
+    const std::string what = l == 0 ? "places" : "clusters";
+    cv::putText(img,
+                "level " + std::to_string(l + 1) + ": " + std::to_string(k) + " " + what +
+                    " (dots: centroids, lines: transition edges between them)",
+                cv::Point(10, top + panel - 10), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+    if (l > 0) cv::line(img, {0, top}, {W, top}, cv::Scalar(200, 200, 200), 1);
   }
-  for (const auto& e : edges) {
-    const auto a = static_cast<size_t>(e.a), b = static_cast<size_t>(e.b);
-    if (cnt[a] == 0 || cnt[b] == 0) continue;
-    cv::line(img, px(cx[a] / cnt[a], cy[a] / cnt[a]), px(cx[b] / cnt[b], cy[b] / cnt[b]),
-             cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
-  }
-  for (size_t p = 0; p < n; ++p) {
-    if (cnt[p] == 0) continue;
-    cv::circle(img, px(cx[p] / cnt[p], cy[p] / cnt[p]), 6, Colour(level1[p]), cv::FILLED,
-               cv::LINE_AA);
-  }
-  cv::putText(img, "places (dots: centroids) and their transition edges; colour = level-1 cluster",
-              cv::Point(10, H - 10), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1,
-              cv::LINE_AA);
   return Save(path, img, error);
 }
 
