@@ -94,24 +94,19 @@ int RouteCommand(const std::string& gr, const std::string& co, const std::string
   return 0;
 }
 
-int BenchHierCommand(const HierBenchArgs& args) {
-  PlaceGraph g;
-  std::vector<Query> queries;
-  const exec::Duration t_load = exec::MonotonicNow();
+namespace {
+
+// The benchmark's graph (generated, Moving AI or DIMACS) and its queries (.scen problems, a
+// query file, or random pairs).
+exec::Status LoadBenchInput(const HierBenchArgs& args, PlaceGraph* g, std::vector<Query>* queries) {
   if (args.generate > 0) {
-    g = GenerateIndoorGraph(args.generate, args.seed);
+    *g = GenerateIndoorGraph(args.generate, args.seed);
   } else if (!args.movingai.empty()) {
     int width = 0;
-    if (exec::Status s = LoadMovingAiGraph(args.movingai, args.movingai_block, &g, &width);
-        !s.ok()) {
-      std::cerr << s.message() << "\n";
-      return 2;
-    }
+    if (exec::Status s = LoadMovingAiGraph(args.movingai, args.movingai_block, g, &width); !s.ok())
+      return s;
     std::ifstream in(args.scen);
-    if (!in) {
-      std::cerr << args.scen << ": cannot read scenarios\n";
-      return 2;
-    }
+    if (!in) return exec::Status::Error(args.scen + ": cannot read scenarios");
     std::string line;
     std::getline(in, line);  // "version 1"
     for (int no = 2; std::getline(in, line); ++no) {
@@ -121,41 +116,50 @@ int BenchHierCommand(const HierBenchArgs& args) {
       double optimal = 0;
       if (!(ls >> bucket >> map >> w >> h >> sx >> sy >> gx >> gy >> optimal)) continue;
       if (sx < 0 || sy < 0 || gx < 0 || gy < 0 || sx >= width || gx >= width ||
-          static_cast<int64_t>(sy) * width + sx >= g.graph.num_nodes() ||
-          static_cast<int64_t>(gy) * width + gx >= g.graph.num_nodes()) {
-        std::cerr << args.scen << ":" << no << ": start or goal outside the map\n";
-        return 2;
+          static_cast<int64_t>(sy) * width + sx >= g->graph.num_nodes() ||
+          static_cast<int64_t>(gy) * width + gx >= g->graph.num_nodes()) {
+        return exec::Status::Error(args.scen + ":" + std::to_string(no) +
+                                   ": start or goal outside the map");
       }
-      queries.push_back({sy * width + sx, gy * width + gx, optimal});
+      queries->push_back({sy * width + sx, gy * width + gx, optimal});
     }
-  } else {
-    if (exec::Status s = LoadDimacs(args.gr, args.co, args.places, &g); !s.ok()) {
-      std::cerr << s.message() << "\n";
-      return 2;
-    }
+  } else if (exec::Status s = LoadDimacs(args.gr, args.co, args.places, g); !s.ok()) {
+    return s;
   }
-  if (queries.empty()) {
-    if (!args.queries.empty()) {
-      std::ifstream in(args.queries);
-      std::string line;
-      for (int no = 1; std::getline(in, line); ++no) {
-        std::istringstream ls(line);
-        int64_t u = 0, v = 0;
-        if (!(ls >> u >> v) || u < 1 || v < 1 || u > g.graph.num_nodes() ||
-            v > g.graph.num_nodes()) {
-          std::cerr << args.queries << ":" << no << ": expected 'FROM TO' node ids\n";
-          return 2;
-        }
-        queries.push_back({static_cast<int32_t>(u - 1), static_cast<int32_t>(v - 1)});
+  if (!queries->empty()) return exec::Status::Ok();
+  const int64_t n = g->graph.num_nodes();
+  if (!args.queries.empty()) {
+    std::ifstream in(args.queries);
+    if (!in) return exec::Status::Error(args.queries + ": cannot read queries");
+    std::string line;
+    for (int no = 1; std::getline(in, line); ++no) {
+      std::istringstream ls(line);
+      int64_t u = 0, v = 0;
+      if (!(ls >> u >> v) || u < 1 || v < 1 || u > n || v > n) {
+        return exec::Status::Error(args.queries + ":" + std::to_string(no) +
+                                   ": expected 'FROM TO' node ids");
       }
-    } else {
-      exec::Rng rng(args.seed);
-      for (int i = 0; i < args.random; ++i) {
-        queries.push_back(
-            {static_cast<int32_t>(rng.NextU64() % static_cast<uint64_t>(g.graph.num_nodes())),
-             static_cast<int32_t>(rng.NextU64() % static_cast<uint64_t>(g.graph.num_nodes()))});
-      }
+      queries->push_back({static_cast<int32_t>(u - 1), static_cast<int32_t>(v - 1)});
     }
+    return exec::Status::Ok();
+  }
+  exec::Rng rng(args.seed);
+  for (int i = 0; i < args.random; ++i) {
+    queries->push_back({static_cast<int32_t>(rng.NextU64() % static_cast<uint64_t>(n)),
+                        static_cast<int32_t>(rng.NextU64() % static_cast<uint64_t>(n))});
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace
+
+int BenchHierCommand(const HierBenchArgs& args) {
+  PlaceGraph g;
+  std::vector<Query> queries;
+  const exec::Duration t_load = exec::MonotonicNow();
+  if (exec::Status s = LoadBenchInput(args, &g, &queries); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
   }
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
   const double load_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;
