@@ -151,6 +151,55 @@ exec::Status LoadBenchInput(const HierBenchArgs& args, PlaceGraph* g, std::vecto
   return exec::Status::Ok();
 }
 
+// The hierarchical map of a benchmark run: places, SLINK hierarchy, exact overlay, RHPS.
+struct HierMap {
+  std::unique_ptr<algorithms::PlaceOverlay> overlay;
+  std::unique_ptr<algorithms::SlinkHierarchy> hierarchy;
+  std::unique_ptr<algorithms::MultiLevelOverlay> cells;
+  std::unique_ptr<algorithms::RecursiveHierarchicalSearch> rhps;
+};
+
+// Builds the map with places 0..mapped-1 mapped.
+HierMap BuildHierMap(const PlaceGraph& g, int32_t mapped, algorithms::LevelCriterion criterion) {
+  HierMap m;
+  // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
+  m.overlay = std::make_unique<algorithms::PlaceOverlay>(g.graph, g.place_of, g.num_places,
+                                                         size_t{256} << 20, mapped);
+  m.hierarchy =
+      std::make_unique<algorithms::SlinkHierarchy>(mapped, m.overlay->PlaceEdges(), criterion);
+  m.overlay->SetHierarchy(m.hierarchy.get());
+  m.cells = std::make_unique<algorithms::MultiLevelOverlay>(*m.overlay, *m.hierarchy, 2);
+  m.rhps = std::make_unique<algorithms::RecursiveHierarchicalSearch>(m.overlay.get(),
+                                                                     m.hierarchy.get(), *m.cells);
+  return m;
+}
+
+// Microseconds per step of adding a place, one entry per repetition.
+struct AddPlaceTimes {
+  std::vector<double> total, place_cliques, slink, cells_and_rhps;
+};
+
+// Adds the next place: the place overlay maps it and the new doors of its neighbours, SLINK
+// updates its spanning tree and reports the clusters that changed, the overlay re-customizes
+// only those cells, RHPS takes the new intervals.
+void AddLastPlace(HierMap* map, AddPlaceTimes* times) {
+  auto us = [](exec::Duration from, exec::Duration to) {
+    return static_cast<double>((to - from).count()) / 1000.0;
+  };
+  const exec::Duration t0 = exec::MonotonicNow();
+  const std::vector<algorithms::PlaceEdge> edges = map->overlay->AddPlace();
+  const exec::Duration t1 = exec::MonotonicNow();
+  const std::vector<std::vector<int32_t>> changed = map->hierarchy->AddPlace(edges);
+  const exec::Duration t2 = exec::MonotonicNow();
+  map->cells->Update(changed);
+  map->rhps->Rebuild();
+  const exec::Duration t3 = exec::MonotonicNow();
+  times->total.push_back(us(t0, t3));
+  times->place_cliques.push_back(us(t0, t1));
+  times->slink.push_back(us(t1, t2));
+  times->cells_and_rhps.push_back(us(t2, t3));
+}
+
 }  // namespace
 
 int BenchHierCommand(const HierBenchArgs& args) {
@@ -164,61 +213,25 @@ int BenchHierCommand(const HierBenchArgs& args) {
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
   const double load_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;
   // The hierarchical map is built with every place but the last mapped, then the last place is
-  // added incrementally (section 5.5), as exploration adds places: the PlaceOverlay maps it
-  // and the new doors of its neighbours, SLINK updates its spanning tree and reports the
-  // clusters that changed, the overlay re-customizes only those cells, RHPS takes the new
-  // intervals. The queries run on that incrementally completed map, so their gaps against
-  // Dijkstra also check the update. Small graphs repeat the whole thing 5 times (median).
-  struct HierMap {
-    std::unique_ptr<algorithms::PlaceOverlay> overlay;
-    std::unique_ptr<algorithms::SlinkHierarchy> hierarchy;
-    std::unique_ptr<algorithms::MultiLevelOverlay> cells;
-    std::unique_ptr<algorithms::RecursiveHierarchicalSearch> rhps;
-  };
+  // added incrementally (section 5.5), as exploration adds places. The queries run on that
+  // incrementally completed map, so their gaps against Dijkstra also check the update. Small
+  // graphs repeat build and add 5 times (median).
   const int32_t mapped_first = g.num_places >= 2 ? g.num_places - 1 : g.num_places;
   const algorithms::LevelCriterion criterion =
       args.criterion == "fifth"  ? algorithms::LevelCriterion::kFifth
       : args.criterion == "sqrt" ? algorithms::LevelCriterion::kSqrt
                                  : algorithms::LevelCriterion::kThird;
-  auto build_map = [&] {
-    HierMap m;
-    // The border tables turn both searches' ends into lookups; they are left out past 256 MB.
-    m.overlay = std::make_unique<algorithms::PlaceOverlay>(g.graph, g.place_of, g.num_places,
-                                                           size_t{256} << 20, mapped_first);
-    m.hierarchy = std::make_unique<algorithms::SlinkHierarchy>(mapped_first,
-                                                               m.overlay->PlaceEdges(), criterion);
-    m.overlay->SetHierarchy(m.hierarchy.get());
-    m.cells = std::make_unique<algorithms::MultiLevelOverlay>(*m.overlay, *m.hierarchy, 2);
-    m.rhps = std::make_unique<algorithms::RecursiveHierarchicalSearch>(m.overlay.get(),
-                                                                       m.hierarchy.get(), *m.cells);
-    return m;
-  };
   const int reps = g.graph.num_nodes() <= 200'000 && mapped_first < g.num_places ? 5 : 1;
   HierMap map;
   double build_s = 0.0;
-  std::vector<double> add_place;
-  std::vector<double> add_place_parts[3];  // place cliques, SLINK, overlay cells + RHPS
+  AddPlaceTimes add_place;
   int64_t add_place_cells = 0, total_cells = 0;
   for (int rep = 0; rep < reps; ++rep) {
     const exec::Duration t_build = exec::MonotonicNow();
-    map = build_map();
+    map = BuildHierMap(g, mapped_first, criterion);
     if (rep == 0) build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
     if (mapped_first == g.num_places) break;
-    auto us = [](exec::Duration from, exec::Duration to) {
-      return static_cast<double>((to - from).count()) / 1000.0;
-    };
-    const exec::Duration t0 = exec::MonotonicNow();
-    const std::vector<algorithms::PlaceEdge> edges = map.overlay->AddPlace();
-    const exec::Duration t1 = exec::MonotonicNow();
-    const std::vector<std::vector<int32_t>> changed = map.hierarchy->AddPlace(edges);
-    const exec::Duration t2 = exec::MonotonicNow();
-    map.cells->Update(changed);
-    map.rhps->Rebuild();
-    const exec::Duration t3 = exec::MonotonicNow();
-    add_place.push_back(us(t0, t3));
-    add_place_parts[0].push_back(us(t0, t1));
-    add_place_parts[1].push_back(us(t1, t2));
-    add_place_parts[2].push_back(us(t2, t3));
+    AddLastPlace(&map, &add_place);
     add_place_cells = map.cells->last_customized();
   }
   const double build_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;  // before the baselines
@@ -327,11 +340,11 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"queries", queries.size()},
       {"load_s", load_s},
       {"build_s", build_s},
-      {"add_place_us", Quantile(add_place, 0.5)},
+      {"add_place_us", Quantile(add_place.total, 0.5)},
       {"add_place_parts_us",
-       {{"place_cliques_and_tables", Quantile(add_place_parts[0], 0.5)},
-        {"slink", Quantile(add_place_parts[1], 0.5)},
-        {"cells_and_rhps", Quantile(add_place_parts[2], 0.5)}}},
+       {{"place_cliques_and_tables", Quantile(add_place.place_cliques, 0.5)},
+        {"slink", Quantile(add_place.slink, 0.5)},
+        {"cells_and_rhps", Quantile(add_place.cells_and_rhps, 0.5)}}},
       {"add_place_cells_recustomized", add_place_cells},
       {"rhps_fallbacks", rhps.fallbacks()},
       {"cells_above_places", total_cells},
