@@ -11,5 +11,6 @@ using Duration = std::chrono::nanoseconds;
 constexpr Duration Milliseconds(int64_t ms) { return std::chrono::milliseconds(ms); }
 constexpr Duration Microseconds(int64_t us) { return std::chrono::microseconds(us); }
 constexpr double ToSeconds(Duration d) { return static_cast<double>(d.count()) * 1e-9; }
+constexpr double ToMicroseconds(Duration d) { return static_cast<double>(d.count()) * 1e-3; }
 
 }  // namespace toponav::exec

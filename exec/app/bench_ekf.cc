@@ -1,13 +1,13 @@
 #include "exec/app/bench_ekf.h"
 
 #include <spdlog/spdlog.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "algorithms/localization/pose_ekf.h"
 #include "exec/bag_reader.h"
+#include "exec/clock.h"
 #include "exec/ros_wire.h"
 
 namespace toponav::app {
@@ -58,11 +58,8 @@ bool ParseImu(const std::vector<uint8_t>& data, Sample* s) {
   return c.F64(&s->omega_radps);
 }
 
-double ThreadCpuUs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
+// This thread's CPU time, the clock the executive's statistics use.
+double ThreadCpuUs() { return exec::ToMicroseconds(exec::ThreadCpuNow()); }
 
 }  // namespace
 

@@ -65,7 +65,7 @@ std::vector<double> LatenessAbsolute(int n, double work_ms) {
   for (int k = 1; k <= n; ++k) {
     const exec::Duration release = exec::Milliseconds(20) * k;
     clock.SleepUntil(release);
-    late.push_back(static_cast<double>((clock.Now() - release).count()) / 1000.0);
+    late.push_back(exec::ToMicroseconds(clock.Now() - release));
     BusyFor(work_ms);
   }
   return late;
@@ -77,7 +77,7 @@ std::vector<double> LatenessRelative(int n, double work_ms) {
   for (int k = 1; k <= n; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the naive loop
     const exec::Duration release = exec::Milliseconds(20) * k;
-    late.push_back(static_cast<double>((clock.Now() - release).count()) / 1000.0);
+    late.push_back(exec::ToMicroseconds(clock.Now() - release));
     BusyFor(work_ms);
   }
   return late;

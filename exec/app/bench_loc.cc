@@ -1,7 +1,6 @@
 #include "exec/app/bench_loc.h"
 
 #include <spdlog/spdlog.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +14,7 @@
 #include "exec/app/reference_survey.h"
 #include "exec/app/sample_stats.h"
 #include "exec/app/session.h"
+#include "exec/clock.h"
 #include "exec/rng.h"
 #include "hal/sim/sim_camera.h"
 
@@ -27,11 +27,8 @@ using algorithms::Compose;
 using algorithms::Pose2d;
 using algorithms::WrapAngle;
 
-double CpuUs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
+// This thread's CPU time, the clock the executive's statistics use.
+double CpuUs() { return exec::ToMicroseconds(exec::ThreadCpuNow()); }
 
 }  // namespace
 

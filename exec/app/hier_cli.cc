@@ -183,9 +183,7 @@ struct AddPlaceTimes {
 // updates its spanning tree and reports the clusters that changed, the overlay re-customizes
 // only those cells, RHPS takes the new intervals.
 void AddLastPlace(HierMap* map, AddPlaceTimes* times) {
-  auto us = [](exec::Duration from, exec::Duration to) {
-    return static_cast<double>((to - from).count()) / 1000.0;
-  };
+  auto us = [](exec::Duration from, exec::Duration to) { return exec::ToMicroseconds(to - from); };
   const exec::Duration t0 = exec::MonotonicNow();
   const std::vector<algorithms::PlaceEdge> edges = map->overlay->AddPlace();
   const exec::Duration t1 = exec::MonotonicNow();
@@ -293,7 +291,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
         const auto r = search.AStar(q.s, q.t);
         cost = r.found ? r.cost : -1.0;
       }
-      m.us.push_back(static_cast<double>((exec::MonotonicNow() - t0).count()) / 1000.0);
+      m.us.push_back(exec::ToMicroseconds(exec::MonotonicNow() - t0));
       m.cost.push_back(cost);
     }
   }
