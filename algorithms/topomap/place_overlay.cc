@@ -377,31 +377,43 @@ std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
 
 std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
                                      const std::vector<PlaceInterval>& intervals, int32_t a,
-                                     int32_t b, const std::vector<uint8_t>* allowed) {
-  std::vector<double> dist(arcs.size(), kInf);
-  std::vector<int32_t> pred(arcs.size(), -1);
+                                     int32_t b, const std::vector<uint8_t>* allowed,
+                                     RouteWorkspace* ws) {
+  if (ws->dist.size() != arcs.size()) {
+    ws->dist.assign(arcs.size(), kInf);
+    ws->pred.assign(arcs.size(), -1);
+    ws->touched.clear();
+  }
+  for (int32_t c : ws->touched) {
+    ws->dist[static_cast<size_t>(c)] = kInf;
+    ws->pred[static_cast<size_t>(c)] = -1;
+  }
+  ws->touched.clear();
   MinHeap heap;
-  dist[static_cast<size_t>(a)] = 0.0;
+  ws->dist[static_cast<size_t>(a)] = 0.0;
+  ws->touched.push_back(a);
   heap.push({0.0, a});
   while (!heap.empty()) {
     const auto [d, u] = heap.top();
     heap.pop();
-    if (d > dist[static_cast<size_t>(u)]) continue;
+    if (d > ws->dist[static_cast<size_t>(u)]) continue;
     if (u == b) break;
     const double through = u == a ? 0.0 : intervals[static_cast<size_t>(u)].min;
     for (const auto& [v, c] : arcs[static_cast<size_t>(u)]) {
       if (allowed != nullptr && (*allowed)[static_cast<size_t>(v)] == 0) continue;
       const double nd = d + through + c;
-      if (nd < dist[static_cast<size_t>(v)]) {
-        dist[static_cast<size_t>(v)] = nd;
-        pred[static_cast<size_t>(v)] = u;
+      if (nd < ws->dist[static_cast<size_t>(v)]) {
+        if (!std::isfinite(ws->dist[static_cast<size_t>(v)])) ws->touched.push_back(v);
+        ws->dist[static_cast<size_t>(v)] = nd;
+        ws->pred[static_cast<size_t>(v)] = u;
         heap.push({nd, v});
       }
     }
   }
   std::vector<int32_t> route;
-  if (!std::isfinite(dist[static_cast<size_t>(b)])) return route;
-  for (int32_t v = b; v != -1; v = pred[static_cast<size_t>(v)]) route.push_back(v);
+  if (!std::isfinite(ws->dist[static_cast<size_t>(b)])) return route;
+  for (int32_t v = b; v != -1; v = v == a ? -1 : ws->pred[static_cast<size_t>(v)])
+    route.push_back(v);
   std::reverse(route.begin(), route.end());
   return route;
 }
@@ -417,12 +429,13 @@ std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_h
       for (size_t p = 0; p < allowed.size(); ++p) {
         allowed[p] = level[p] == level[static_cast<size_t>(ps)] ? 1 : 0;
       }
-      std::vector<int32_t> route = OptimisticRoute(place_arcs_, intervals_, ps, pt, &allowed);
+      std::vector<int32_t> route =
+          OptimisticRoute(place_arcs_, intervals_, ps, pt, &allowed, &route_ws_);
       // A cluster of a directed graph need not be strongly connected: then plan over all places.
       if (!route.empty()) return route;
     }
   }
-  return OptimisticRoute(place_arcs_, intervals_, ps, pt, nullptr);
+  return OptimisticRoute(place_arcs_, intervals_, ps, pt, nullptr, &route_ws_);
 }
 
 double PlaceOverlay::RhpsCost(int32_t s, int32_t t) { return RefineCost(s, t, PlaceRoute(s, t)); }

@@ -31,11 +31,18 @@ struct PlaceInterval {
 
 // The optimistic search of figure F.13 on a small graph of places or clusters: Dijkstra with
 // cost = arc + the lower end of each intermediate node's interval, predecessor links (errata).
-// Only nodes with allowed[node] != 0 are entered (null: all). Empty when b is not reached.
+// Only nodes with allowed[node] != 0 are entered (null: all). Empty when b is not reached. The
+// workspace carries the labels between calls, so a call resets only what the last one touched.
 using ClusterArcs = std::vector<std::vector<std::pair<int32_t, double>>>;
+struct RouteWorkspace {
+  std::vector<double> dist;
+  std::vector<int32_t> pred;
+  std::vector<int32_t> touched;
+};
 std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
                                      const std::vector<PlaceInterval>& intervals, int32_t a,
-                                     int32_t b, const std::vector<uint8_t>* allowed);
+                                     int32_t b, const std::vector<uint8_t>* allowed,
+                                     RouteWorkspace* ws);
 
 struct HierPath {
   bool found = false;
@@ -203,6 +210,7 @@ class PlaceOverlay {
     }
   };
   std::vector<PlaceCuts> cuts_;
+  mutable RouteWorkspace route_ws_;  // PlaceRoute's; queries are not thread-safe
   // Refinement workspace.
   std::vector<double> refine_label_, refine_through_, refine_next_;
 };

@@ -3,14 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "algorithms/topomap/min_heap.h"
-
 namespace toponav::algorithms {
-namespace {
-
-constexpr double kInf = kInfiniteCost;
-
-}  // namespace
 
 RecursiveHierarchicalSearch::RecursiveHierarchicalSearch(PlaceOverlay* overlay,
                                                          const SlinkHierarchy* hierarchy,
@@ -47,10 +40,7 @@ void RecursiveHierarchicalSearch::Rebuild() {
     auto& iv = intervals_[static_cast<size_t>(l)];
     iv.resize(k);
     for (size_t c = 0; c < k; ++c) iv[c] = cells.Interval(l + 1, static_cast<int32_t>(c));
-    Workspace& ws = work_[static_cast<size_t>(l)];
-    ws.dist.assign(k, kInfiniteCost);
-    ws.pred.assign(k, -1);
-    ws.allowed.assign(k, 0);
+    work_[static_cast<size_t>(l)].allowed.assign(k, 0);
   }
   // The children of every cluster, one level down.
   children_.resize(static_cast<size_t>(levels));
@@ -72,40 +62,10 @@ std::vector<int32_t> RecursiveHierarchicalSearch::RouteAtLevel(
     int level, int32_t a, int32_t b, const std::vector<int32_t>& allowed) const {
   Workspace& ws = work_[static_cast<size_t>(level)];
   for (int32_t c : allowed) ws.allowed[static_cast<size_t>(c)] = 1;
-  for (int32_t c : ws.touched) {
-    ws.dist[static_cast<size_t>(c)] = kInfiniteCost;
-    ws.pred[static_cast<size_t>(c)] = -1;
-  }
-  ws.touched.clear();
-  const ClusterArcs& arcs = arcs_[static_cast<size_t>(level)];
-  const std::vector<PlaceInterval>& intervals = intervals_[static_cast<size_t>(level)];
-  MinHeap heap;
-  ws.dist[static_cast<size_t>(a)] = 0.0;
-  ws.touched.push_back(a);
-  heap.push({0.0, a});
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > ws.dist[static_cast<size_t>(u)]) continue;
-    if (u == b) break;
-    const double through = u == a ? 0.0 : intervals[static_cast<size_t>(u)].min;
-    for (const auto& [v, c] : arcs[static_cast<size_t>(u)]) {
-      if (ws.allowed[static_cast<size_t>(v)] == 0) continue;
-      const double nd = d + through + c;
-      if (nd < ws.dist[static_cast<size_t>(v)]) {
-        if (!std::isfinite(ws.dist[static_cast<size_t>(v)])) ws.touched.push_back(v);
-        ws.dist[static_cast<size_t>(v)] = nd;
-        ws.pred[static_cast<size_t>(v)] = u;
-        heap.push({nd, v});
-      }
-    }
-  }
+  std::vector<int32_t> route =
+      OptimisticRoute(arcs_[static_cast<size_t>(level)], intervals_[static_cast<size_t>(level)], a,
+                      b, &ws.allowed, &ws.route);
   for (int32_t c : allowed) ws.allowed[static_cast<size_t>(c)] = 0;
-  std::vector<int32_t> route;
-  if (!std::isfinite(ws.dist[static_cast<size_t>(b)])) return route;
-  for (int32_t v = b; v != -1; v = v == a ? -1 : ws.pred[static_cast<size_t>(v)])
-    route.push_back(v);
-  std::reverse(route.begin(), route.end());
   return route;
 }
 

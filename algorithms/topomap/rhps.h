@@ -53,10 +53,8 @@ class RecursiveHierarchicalSearch {
   std::vector<int32_t> RouteAtLevel(int level, int32_t a, int32_t b,
                                     const std::vector<int32_t>& allowed) const;
   struct Workspace {
-    std::vector<double> dist;
-    std::vector<int32_t> pred;
+    RouteWorkspace route;
     std::vector<uint8_t> allowed;
-    std::vector<int32_t> touched;
   };
   mutable std::vector<Workspace> work_;  // per level; queries are not thread-safe
 };
