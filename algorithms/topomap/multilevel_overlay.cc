@@ -11,14 +11,9 @@ constexpr double kInf = kInfiniteCost;
 
 }  // namespace
 
-MultiLevelOverlay::MultiLevelOverlay(const PlaceOverlay& places, const SlinkHierarchy& hierarchy,
+MultiLevelOverlay::MultiLevelOverlay(PlaceOverlay& places, const SlinkHierarchy& hierarchy,
                                      int threads)
-    : places_(places),
-      h_(hierarchy),
-      g_(places.graph()),
-      threads_(std::max(1, threads)),
-      ground_(places.graph()),
-      allowed_(static_cast<size_t>(places.num_places()), 0) {
+    : places_(places), h_(hierarchy), g_(places.graph()), threads_(std::max(1, threads)) {
   Rebuild(nullptr);
 }
 
@@ -332,10 +327,7 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
     // Start from the start place's boundary at d_in(s, a); a path inside the shared place
     // closes at once.
     if (query_ps_ == query_pt_) {
-      allowed_[static_cast<size_t>(query_ps_)] = 1;
-      const PathResult inside =
-          ground_.Dijkstra(s, t, SearchFilter{&places_.place_of(), &allowed_});
-      allowed_[static_cast<size_t>(query_ps_)] = 0;
+      const PathResult inside = places_.PathInside({{s, 0.0}}, t);
       if (inside.found) {
         best = inside.cost;
         *close = -2;
@@ -406,10 +398,7 @@ double MultiLevelOverlay::Cost(int32_t s, int32_t t) {
 }
 
 void MultiLevelOverlay::UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out) {
-  const auto p = static_cast<size_t>(places_.place_of()[static_cast<size_t>(a)]);
-  allowed_[p] = 1;
-  const PathResult piece = ground_.Dijkstra(a, b, SearchFilter{&places_.place_of(), &allowed_});
-  allowed_[p] = 0;
+  const PathResult piece = places_.PathInside({{a, 0.0}}, b);
   if (piece.nodes.size() > 1) out->insert(out->end(), piece.nodes.begin() + 1, piece.nodes.end());
 }
 

@@ -39,7 +39,8 @@ namespace toponav::algorithms {
 class MultiLevelOverlay {
  public:
   // Customizes every cell above the places, `threads` cells at a time (1 or more).
-  MultiLevelOverlay(const PlaceOverlay& places, const SlinkHierarchy& hierarchy, int threads = 1);
+  // Uses `places`' ground search for the ends of its queries (so queries are not const).
+  MultiLevelOverlay(PlaceOverlay& places, const SlinkHierarchy& hierarchy, int threads = 1);
 
   // After PlaceOverlay::AddPlace and SlinkHierarchy::AddPlace (whose per-level report of the
   // clusters that changed is `changed`): re-customizes only those cells and the cells whose
@@ -106,7 +107,7 @@ class MultiLevelOverlay {
   void UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out);  // tids
   void UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out);            // nodes
 
-  const PlaceOverlay& places_;
+  PlaceOverlay& places_;
   const SlinkHierarchy& h_;
   const Graph& g_;
   int threads_ = 1;
@@ -135,8 +136,6 @@ class MultiLevelOverlay {
   std::vector<int32_t> query_cells_s_, query_cells_t_;
   int32_t query_ps_ = -1, query_pt_ = -1;
   int64_t settled_ = 0;
-  ShortestPathSearch ground_;
-  std::vector<uint8_t> allowed_;
 };
 
 }  // namespace toponav::algorithms

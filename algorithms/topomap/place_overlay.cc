@@ -444,9 +444,7 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   if (route.empty()) return kInf;
   const int32_t ps = route.front();
   if (route.size() == 1) {
-    allowed_[static_cast<size_t>(ps)] = 1;
-    const PathResult r = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});
-    allowed_[static_cast<size_t>(ps)] = 0;
+    const PathResult r = PathInside({{s, 0.0}}, t);
     return r.found ? r.cost : kInf;
   }
   // Labels at the transition nodes of the current place (indexed as transition_nodes()).
@@ -455,9 +453,8 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
   if (has_tables()) {
     for (size_t i = 0; i < label.size(); ++i) label[i] = to_border(s, i);
   } else {
-    allowed_[static_cast<size_t>(ps)] = 1;
-    const std::vector<double>& d = search_.DistancesFrom(s, SearchFilter{&place_of_, &allowed_});
-    allowed_[static_cast<size_t>(ps)] = 0;
+    PathInside({{s, 0.0}}, -1);
+    const std::vector<double>& d = search_.distances();
     const auto& tr = transition_[static_cast<size_t>(ps)];
     for (size_t i = 0; i < tr.size(); ++i) label[i] = d[static_cast<size_t>(tr[i])];
   }
@@ -516,10 +513,17 @@ double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>
     if (std::isfinite(label[e])) sources.emplace_back(tt[e], label[e]);
   }
   if (sources.empty()) return kInf;
-  allowed_[static_cast<size_t>(pt)] = 1;
-  const PathResult r = search_.DijkstraFrom(sources, t, SearchFilter{&place_of_, &allowed_});
-  allowed_[static_cast<size_t>(pt)] = 0;
+  const PathResult r = PathInside(sources, t);
   return r.found ? r.cost : kInf;
+}
+
+PathResult PlaceOverlay::PathInside(const std::vector<std::pair<int32_t, double>>& sources,
+                                    int32_t t) {
+  const size_t place = Place(sources.front().first);
+  allowed_[place] = 1;
+  PathResult r = search_.DijkstraFrom(sources, t, SearchFilter{&place_of_, &allowed_});
+  allowed_[place] = 0;
+  return r;
 }
 
 HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {

@@ -90,6 +90,10 @@ class PlaceOverlay {
   // (inside distances + the arcs between consecutive places; cliques in between, the tables or
   // a ground search at the ends).
   double RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& places);
+  // Dijkstra from `sources` (node, start distance; all in one place) over the arcs inside that
+  // place, to t (-1: to all its nodes). The ground searches at the ends of RHPS and of
+  // MultiLevelOverlay.
+  PathResult PathInside(const std::vector<std::pair<int32_t, double>>& sources, int32_t t);
   const std::vector<std::pair<int32_t, double>>& place_arcs(int32_t place) const {
     return place_arcs_[static_cast<size_t>(place)];
   }

@@ -47,6 +47,8 @@ class ShortestPathSearch {
   // computations; returns the dist array (valid until the next query).
   const std::vector<double>& DistancesFrom(int32_t s, const Filter& filter);
 
+  // The labels of the last search (+inf where it did not reach), valid until the next one.
+  const std::vector<double>& distances() const { return dist_; }
   double heuristic_scale() const { return heuristic_scale_; }
 
  private:
