@@ -130,25 +130,32 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
     }
     std::vector<int32_t> rep(cells.size(), -1);  // a place of each cell
     for (int32_t p = num_places - 1; p >= 0; --p) rep[static_cast<size_t>(CellOfPlace(l, p))] = p;
-    for (size_t c = 0; c < cells.size(); ++c) {
-      bool reused = false;
-      if (is_changed[c] == 0 && static_cast<size_t>(l) <= old_levels && rep[c] >= 0 &&
-          static_cast<size_t>(rep[c]) * old_levels < old_ancestors.size()) {
-        const int32_t oc =
-            old_ancestors[static_cast<size_t>(rep[c]) * old_levels + static_cast<size_t>(l - 1)];
-        const Cell& old = old_cells[static_cast<size_t>(l - 1)][static_cast<size_t>(oc)];
-        bool same = oc >= 0 && old.boundary.size() == cells[c].boundary.size();
-        for (size_t i = 0; same && i < old.boundary.size(); ++i) {
-          same = old_tid_node[static_cast<size_t>(old.boundary[i])] ==
-                 tid_node_[static_cast<size_t>(cells[c].boundary[i])];
-        }
-        if (same) {
-          cells[c].clique = old.clique;
-          cells[c].interval = old.interval;
-          reused = true;
-        }
+    // The previous cell with the same places, when SLINK left it alone and its boundary nodes
+    // are the same (then its clique is still right).
+    auto previous = [&](size_t c) -> Cell* {
+      if (is_changed[c] != 0 || static_cast<size_t>(l) > old_levels || rep[c] < 0) return nullptr;
+      const size_t row = static_cast<size_t>(rep[c]) * old_levels;
+      if (row >= old_ancestors.size()) return nullptr;
+      const int32_t oc = old_ancestors[row + static_cast<size_t>(l - 1)];
+      if (oc < 0) return nullptr;  // the place was not mapped before
+      Cell& old = old_cells[static_cast<size_t>(l - 1)][static_cast<size_t>(oc)];
+      const std::vector<int32_t>& now = cells[c].boundary;
+      if (old.boundary.size() != now.size() || old.clique.size() != now.size() * now.size())
+        return nullptr;
+      for (size_t i = 0; i < now.size(); ++i) {
+        if (old_tid_node[static_cast<size_t>(old.boundary[i])] !=
+            tid_node_[static_cast<size_t>(now[i])])
+          return nullptr;
       }
-      if (!reused) todo.push_back(static_cast<int32_t>(c));
+      return &old;
+    };
+    for (size_t c = 0; c < cells.size(); ++c) {
+      if (Cell* old = previous(c)) {
+        cells[c].clique = std::move(old->clique);
+        cells[c].interval = old->interval;
+      } else {
+        todo.push_back(static_cast<int32_t>(c));
+      }
     }
     const auto n_cells = static_cast<int32_t>(todo.size());
     customized_ += n_cells;
