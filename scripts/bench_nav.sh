@@ -24,22 +24,20 @@ while [[ $# -gt 0 ]]; do
 done
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
+# run_all OPTION EXTENSION FILE...: one `bench nav OPTION FILE` per file, with progress.
+run_all() {
+  local option=$1 ext=$2 i=0
+  shift 2
+  for f in "$@"; do
+    i=$((i + 1))
+    printf '\r[%d/%d] %s' "$i" "$#" "$(basename "$f")" >&2
+    "$BIN" bench nav "${CONFIG[@]}" "$option" "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" "$ext").json"
+  done
+}
 if [[ -n $BARN ]]; then
-  files=("$BARN"/world_*.world)
-  i=0
-  for f in "${files[@]}"; do
-    i=$((i + 1))
-    printf '\r[%d/%d] %s' "$i" "${#files[@]}" "$(basename "$f")" >&2
-    "$BIN" bench nav "${CONFIG[@]}" --world "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .world).json"
-  done
+  run_all --world .world "$BARN"/world_*.world
 else
-  files=("$DIR"/*.yaml)
-  i=0
-  for f in "${files[@]}"; do
-    i=$((i + 1))
-    printf '\r[%d/%d] %s' "$i" "${#files[@]}" "$(basename "$f")" >&2
-    "$BIN" bench nav "${CONFIG[@]}" --scenario "$f" --json --out "$TMP/run" > "$TMP/$(basename "$f" .yaml).json"
-  done
+  run_all --scenario .yaml "$DIR"/*.yaml
 fi
 echo >&2
 python3 - "$TMP" "${OUT}" <<'PY'
