@@ -7,6 +7,7 @@
 #include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/rng.h"
+#include "tests/algorithms/path_walk.h"
 
 namespace toponav::algorithms {
 namespace {
@@ -47,18 +48,6 @@ struct OneWayGrid {
   int32_t num_places = 0;
 };
 
-double Walk(const Graph& g, const std::vector<int32_t>& nodes) {
-  double walked = 0;
-  for (size_t i = 1; i < nodes.size(); ++i) {
-    double best = INFINITY;
-    for (int64_t a = g.begin(nodes[i - 1]); a < g.end(nodes[i - 1]); ++a) {
-      if (g.head(a) == nodes[i]) best = std::min(best, g.cost(a));
-    }
-    walked += best;
-  }
-  return walked;
-}
-
 class MultiLevelOverlayTest : public ::testing::TestWithParam<bool> {};
 
 // Exact on every query, with the place tables (GetParam) and without, one-way arcs included;
@@ -89,7 +78,7 @@ TEST_P(MultiLevelOverlayTest, CostAndPathAreOptimal) {
     ASSERT_FALSE(p.nodes.empty());
     EXPECT_EQ(p.nodes.front(), s);
     EXPECT_EQ(p.nodes.back(), t);
-    EXPECT_NEAR(Walk(f.graph, p.nodes), d.cost, 1e-9) << s << " -> " << t;
+    EXPECT_NEAR(WalkCost(f.graph, p.nodes), d.cost, 1e-9) << s << " -> " << t;
   }
   EXPECT_GT(routed, 300);
 }
@@ -297,7 +286,7 @@ TEST(MultiLevelOverlayCells, ExactOnRandomDigraphsWithDisconnectedPlaces) {
         ASSERT_EQ(std::isfinite(cost), d.found) << "seed " << seed << ": " << s << " -> " << t;
         if (d.found) {
           ASSERT_EQ(cost, d.cost) << "seed " << seed << ": " << s << " -> " << t;
-          EXPECT_EQ(Walk(g, overlay.Path(s, t).nodes), d.cost);
+          EXPECT_EQ(WalkCost(g, overlay.Path(s, t).nodes), d.cost);
         }
       }
     }

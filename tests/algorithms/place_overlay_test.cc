@@ -8,6 +8,7 @@
 
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/rng.h"
+#include "tests/algorithms/path_walk.h"
 
 namespace toponav::algorithms {
 namespace {
@@ -68,15 +69,8 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
     ASSERT_FALSE(e.nodes.empty());
     EXPECT_EQ(e.nodes.front(), s);
     EXPECT_EQ(e.nodes.back(), t);
-    double walked = 0;
-    for (size_t i = 1; i < e.nodes.size(); ++i) {
-      double best = INFINITY;
-      for (int64_t arc = f.graph.begin(e.nodes[i - 1]); arc < f.graph.end(e.nodes[i - 1]); ++arc) {
-        if (f.graph.head(arc) == e.nodes[i]) best = std::min(best, f.graph.cost(arc));
-      }
-      ASSERT_TRUE(std::isfinite(best));
-      walked += best;
-    }
+    const double walked = WalkCost(f.graph, e.nodes);
+    ASSERT_TRUE(std::isfinite(walked));
     EXPECT_NEAR(walked, d.cost, 1e-9);
     // RHPS: a valid path, never cheaper than optimal, bounded below by its certificate.
     const HierPath r = overlay.Rhps(s, t);
