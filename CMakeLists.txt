@@ -39,9 +39,17 @@ set(TOPONAV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 include(cmake/LayerView.cmake)
 toponav_layer_view(algorithms DIRS algorithms)
 toponav_layer_view(exec_core FILES_IN exec)
+toponav_layer_view(log FILES_IN exec DIRS exec/log)
 toponav_layer_view(hal FILES_IN exec DIRS hal algorithms)
 toponav_layer_view(hal_interfaces FILES_IN exec FILES_IN hal)
 toponav_layer_view(tasks FILES_IN exec DIRS algorithms tasks FILES_IN hal)
+# The composition root's rooms: the robot's path (config, stack, session, report, datasets) never
+# sees the benchmarks or the command line; the benchmarks see the robot's path; the command line
+# sees everything.
+set(TOPONAV_APP_CORE_DIRS exec/log algorithms hal tasks exec/app/config exec/app/stack
+    exec/app/session exec/app/report exec/app/datasets)
+toponav_layer_view(app_core FILES_IN exec DIRS ${TOPONAV_APP_CORE_DIRS})
+toponav_layer_view(bench FILES_IN exec DIRS ${TOPONAV_APP_CORE_DIRS} exec/app/bench)
 toponav_layer_view(app DIRS exec algorithms hal tasks)
 
 function(toponav_library name view)

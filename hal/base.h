@@ -33,6 +33,7 @@ struct BaseHealth {
   uint64_t checksum_errors = 0;
   uint64_t malformed = 0;
   uint64_t timeouts = 0;
+  uint64_t dropped_bytes = 0;  // read but dropped: the parser's buffer was full
 };
 
 class Base {

@@ -31,7 +31,8 @@ struct LaserHealth {
   uint64_t echo_errors = 0;
   uint64_t status_errors = 0;
   uint64_t timeouts = 0;
-  uint64_t restarts = 0;  // handshakes started after a fault
+  uint64_t restarts = 0;       // handshakes started after a fault
+  uint64_t dropped_bytes = 0;  // read but dropped: the parser's buffer was full
 };
 
 class Laser {

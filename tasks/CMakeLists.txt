@@ -6,7 +6,9 @@ toponav_library(toponav_tasks tasks
   camera/camera_task.cc
   drive/scripted_drive_task.cc
   laser/laser_task.cc
-  localization/localization_tasks.cc
+  localization/camera_loc_task.cc
+  localization/ekf_task.cc
+  localization/laser_loc_task.cc
   monitor/monitor_task.cc
   nav/nav_task.cc
   nav/planner_task.cc

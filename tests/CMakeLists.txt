@@ -8,7 +8,7 @@ function(toponav_test name)
   target_compile_options(${name} PRIVATE ${TOPONAV_WARNINGS})
   target_compile_definitions(${name} PRIVATE TOPONAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              TOPONAV_SHARED_DIR="${TOPONAV_SHARED_DIR}")
-  target_link_libraries(${name} PRIVATE toponav_app toponav_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE toponav_bench toponav_app toponav_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -22,7 +22,7 @@ void MultiLevelOverlay::Update(const std::vector<std::vector<int32_t>>& changed)
 }
 
 void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed) {
-  // What an update may reuse: the previous cells, their places' cells and boundary nodes.
+  // What an update may reuse: the previous cells, their places' cells and transition nodes.
   std::vector<std::vector<Cell>> old_cells;
   std::swap(old_cells, cells_);
   const std::vector<int32_t> old_ancestors = std::move(ancestors_);
@@ -45,7 +45,7 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
     for (size_t l = 0; l < levels; ++l)
       ancestors_[static_cast<size_t>(p) * levels + l] = h_.levels()[l][static_cast<size_t>(p)];
   }
-  // Transition ids, place by place, so a place's boundary is a contiguous run of tids.
+  // Transition ids, place by place, so a place's transition is a contiguous run of tids.
   size_t largest_place = 0;
   for (int32_t p = 0; p < places_.num_places(); ++p) {
     largest_place = std::max(largest_place, places_.members(p).size());
@@ -57,9 +57,9 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
     }
   }
   const size_t k = tid_node_.size();
-  // Arcs between places with their crossing level; a node's boundary level is the highest
+  // Arcs between places with their crossing level; a node's transition level is the highest
   // crossing level of the arcs into or out of it.
-  std::vector<int8_t> boundary_level(k, 0);
+  std::vector<int8_t> transition_level(k, 0);
   cut_begin_.assign(k + 1, 0);
   struct Cut {
     int32_t head;
@@ -81,8 +81,9 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
         ++level;
       const auto l8 = static_cast<int8_t>(level);
       cuts.push_back({v, g_.cost(a), l8});
-      boundary_level[i] = std::max(boundary_level[i], l8);
-      boundary_level[static_cast<size_t>(v)] = std::max(boundary_level[static_cast<size_t>(v)], l8);
+      transition_level[i] = std::max(transition_level[i], l8);
+      transition_level[static_cast<size_t>(v)] =
+          std::max(transition_level[static_cast<size_t>(v)], l8);
     }
     std::stable_sort(cuts.begin() + static_cast<ptrdiff_t>(first), cuts.end(),
                      [](const Cut& x, const Cut& y) { return x.level > y.level; });
@@ -94,31 +95,31 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
     cut_level_.push_back(c.level);
   }
   // Level 1: the places, with PlaceOverlay's cliques (the same node order).
-  boundary_index_.assign(k * levels, -1);
+  transition_index_.assign(k * levels, -1);
   cells_[0].resize(static_cast<size_t>(num_places));
   for (int32_t p = 0; p < num_places; ++p) {
     Cell& cell = cells_[0][static_cast<size_t>(p)];
     cell.interval = places_.interval(p);
     for (int32_t v : places_.transition_nodes(p)) {
       const int32_t t = tid_[static_cast<size_t>(v)];
-      boundary_index_[static_cast<size_t>(t) * levels] = places_.local_index(v);
-      cell.boundary.push_back(t);
+      transition_index_[static_cast<size_t>(t) * levels] = places_.local_index(v);
+      cell.transition.push_back(t);
     }
   }
-  // Levels 2..L: the boundary nodes whose arcs cross that level.
+  // Levels 2..L: the transition nodes whose arcs cross that level.
   for (size_t l = 2; l <= levels; ++l) {
     auto& cells = cells_[l - 1];
     cells.resize(static_cast<size_t>(h_.level_size(static_cast<int>(l) - 1)));
     for (size_t i = 0; i < k; ++i) {
-      if (static_cast<size_t>(boundary_level[i]) < l) continue;
+      if (static_cast<size_t>(transition_level[i]) < l) continue;
       auto& b = cells[static_cast<size_t>(CellOfTid(static_cast<int>(l), static_cast<int32_t>(i)))]
-                    .boundary;
-      boundary_index_[i * levels + l - 1] = static_cast<int32_t>(b.size());
+                    .transition;
+      transition_index_[i * levels + l - 1] = static_cast<int32_t>(b.size());
       b.push_back(static_cast<int32_t>(i));
     }
   }
   // Customization, bottom-up; the cells of one level are independent. After an update a cell
-  // keeps its clique when SLINK left its places alone and its boundary nodes are the same.
+  // keeps its clique when SLINK left its places alone and its transition nodes are the same.
   const int workers = threads_;
   for (int l = 2; l <= static_cast<int>(levels); ++l) {
     auto& cells = cells_[static_cast<size_t>(l - 1)];
@@ -130,7 +131,7 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
     }
     std::vector<int32_t> rep(cells.size(), -1);  // a place of each cell
     for (int32_t p = num_places - 1; p >= 0; --p) rep[static_cast<size_t>(CellOfPlace(l, p))] = p;
-    // The previous cell with the same places, when SLINK left it alone and its boundary nodes
+    // The previous cell with the same places, when SLINK left it alone and its transition nodes
     // are the same (then its clique is still right).
     auto previous = [&](size_t c) -> Cell* {
       if (is_changed[c] != 0 || static_cast<size_t>(l) > old_levels || rep[c] < 0) return nullptr;
@@ -139,11 +140,11 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
       const int32_t oc = old_ancestors[row + static_cast<size_t>(l - 1)];
       if (oc < 0) return nullptr;  // the place was not mapped before
       Cell& old = old_cells[static_cast<size_t>(l - 1)][static_cast<size_t>(oc)];
-      const std::vector<int32_t>& now = cells[c].boundary;
-      if (old.boundary.size() != now.size() || old.clique.size() != now.size() * now.size())
+      const std::vector<int32_t>& now = cells[c].transition;
+      if (old.transition.size() != now.size() || old.clique.size() != now.size() * now.size())
         return nullptr;
       for (size_t i = 0; i < now.size(); ++i) {
-        if (old_tid_node[static_cast<size_t>(old.boundary[i])] !=
+        if (old_tid_node[static_cast<size_t>(old.transition[i])] !=
             tid_node_[static_cast<size_t>(now[i])])
           return nullptr;
       }
@@ -182,9 +183,9 @@ int32_t MultiLevelOverlay::num_cells(int level) const {
   return static_cast<int32_t>(cells_[static_cast<size_t>(level - 1)].size());
 }
 
-std::vector<int32_t> MultiLevelOverlay::BoundaryNodes(int level, int32_t cell) const {
+std::vector<int32_t> MultiLevelOverlay::TransitionNodes(int level, int32_t cell) const {
   std::vector<int32_t> nodes;
-  for (int32_t t : cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)].boundary)
+  for (int32_t t : cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)].transition)
     nodes.push_back(tid_node_[static_cast<size_t>(t)]);
   return nodes;
 }
@@ -196,7 +197,7 @@ PlaceInterval MultiLevelOverlay::Interval(int level, int32_t cell) const {
 const double* MultiLevelOverlay::CliqueRow(int level, int32_t cell, int32_t i) const {
   const Cell& c = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)];
   const std::vector<double>& clique = level == 1 ? places_.clique(cell) : c.clique;
-  return clique.data() + static_cast<size_t>(i) * c.boundary.size();
+  return clique.data() + static_cast<size_t>(i) * c.transition.size();
 }
 
 void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
@@ -237,9 +238,9 @@ void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
     // (not after a clique step: cliques are shortest distances, so a second step in the same
     // clique is never shorter).
     const int32_t cu = CellOfTid(child, u);
-    const int32_t bi = BoundaryIndex(child, u);
+    const int32_t bi = TransitionIndex(child, u);
     if (bi >= 0 && ws->via[static_cast<size_t>(u)] == 0) {
-      const auto& b = cells_[static_cast<size_t>(child - 1)][static_cast<size_t>(cu)].boundary;
+      const auto& b = cells_[static_cast<size_t>(child - 1)][static_cast<size_t>(cu)].transition;
       const double* row = CliqueRow(child, cu, bi);
       for (size_t j = 0; j < b.size(); ++j) {
         if (std::isfinite(row[j]) && b[j] != u)
@@ -257,13 +258,13 @@ void MultiLevelOverlay::SearchInCell(int level, int32_t source, int32_t target,
 
 void MultiLevelOverlay::Customize(int level, int32_t cell, CellSearch* ws) {
   Cell& c = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cell)];
-  const size_t k = c.boundary.size();
+  const size_t k = c.transition.size();
   c.clique.assign(k * k, kInf);
   PlaceInterval iv{kInf, 0.0};
   for (size_t i = 0; i < k; ++i) {
-    SearchInCell(level, c.boundary[i], -1, ws);
+    SearchInCell(level, c.transition[i], -1, ws);
     for (size_t j = 0; j < k; ++j) {
-      const double d = ws->dist[static_cast<size_t>(c.boundary[j])];
+      const double d = ws->dist[static_cast<size_t>(c.transition[j])];
       c.clique[i * k + j] = d;
       if (i != j && std::isfinite(d)) {
         iv.min = std::min(iv.min, d);
@@ -331,7 +332,7 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
   double best = kInf;
   *close = -1;
   if (tables) {
-    // Start from the start place's boundary at d_in(s, a); a path inside the shared place
+    // Start from the start place's transition at d_in(s, a); a path inside the shared place
     // closes at once.
     if (query_ps_ == query_pt_) {
       const PathResult inside = places_.PathInside({{s, 0.0}}, t);
@@ -381,9 +382,9 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
     // seed (d_in(s, .) already holds the start place's inside distances): the triangle
     // inequality makes a second step no shorter.
     const int32_t cu = CellOfPlace(level, pu);
-    const int32_t bi = BoundaryIndex(level, u);
+    const int32_t bi = TransitionIndex(level, u);
     if (bi >= 0 && via_[static_cast<size_t>(u)] == 0) {
-      const auto& b = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cu)].boundary;
+      const auto& b = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cu)].transition;
       const double* row = CliqueRow(level, cu, bi);
       for (size_t j = 0; j < b.size(); ++j) {
         if (std::isfinite(row[j]) && b[j] != u)
@@ -465,9 +466,9 @@ HierPath MultiLevelOverlay::Path(int32_t s, int32_t t) {
 size_t MultiLevelOverlay::memory_bytes() const {
   size_t bytes = (tid_.size() + tid_node_.size() + tid_place_.size() + cut_head_.size()) * 4 +
                  cut_begin_.size() * 8 + cut_cost_.size() * 8 + cut_level_.size() +
-                 dist_.size() * 13 + (boundary_index_.size() + ancestors_.size()) * 4;
+                 dist_.size() * 13 + (transition_index_.size() + ancestors_.size()) * 4;
   for (const auto& level : cells_) {
-    for (const Cell& c : level) bytes += c.boundary.size() * 4 + c.clique.size() * 8;
+    for (const Cell& c : level) bytes += c.transition.size() * 4 + c.clique.size() * 8;
   }
   return bytes;
 }

@@ -2,10 +2,10 @@
 // customizable route planning (Delling et al. 2011), whose nested partition is the thesis's
 // hierarchy (sections 5.2-5.5) instead of a graph partitioner's.
 //
-// Cells: level 1 are the places, level l + 1 the clusters of SLINK level l. A boundary node of a
+// Cells: level 1 are the places, level l + 1 the clusters of SLINK level l. A transition node of a
 // cell has an arc to or from a node outside it (the thesis's transition nodes, 5.2 (i)). Every
 // cell stores its clique: the shortest distances *inside the cell* between all pairs of its
-// boundary nodes. Level 1 uses PlaceOverlay's place cliques; a cell of level l >= 2 is
+// transition nodes. Level 1 uses PlaceOverlay's place cliques; a cell of level l >= 2 is
 // customized by a Dijkstra over the level l - 1 overlay restricted to the cell (its children's
 // cliques plus the arcs between its children). The clique's minimum and maximum over distinct
 // pairs are the cell's interval internal cost [min, max], which RHPS plans with.
@@ -15,7 +15,7 @@
 //     l(v) = max { l : cell_l(v) contains neither s nor t },
 // relaxing the clique row of v in cell_l(v) and the arcs that leave cell_l(v). The places of s
 // and t are searched on the ground; with PlaceOverlay's tables the search instead starts from
-// the start place's boundary at d_in(s, a) and closes with d_in(b, t). A shortest path splits
+// the start place's transition at d_in(s, a) and closes with d_in(b, t). A shortest path splits
 // into pieces on the ground near s and t and maximal pieces inside cells of the query levels,
 // whose costs the cliques hold exactly, so the returned cost is optimal. No interval bound or
 // heuristic is involved. Scanning never takes a second step in the clique it arrived by (the
@@ -44,7 +44,7 @@ class MultiLevelOverlay {
 
   // After PlaceOverlay::AddPlace and SlinkHierarchy::AddPlace (whose per-level report of the
   // clusters that changed is `changed`): re-customizes only those cells and the cells whose
-  // boundary nodes changed (figures F.9-F.12); every other cell keeps its clique.
+  // transition nodes changed (figures F.9-F.12); every other cell keeps its clique.
   void Update(const std::vector<std::vector<int32_t>>& changed);
   int64_t last_customized() const { return customized_; }
 
@@ -59,18 +59,18 @@ class MultiLevelOverlay {
   int num_levels() const { return static_cast<int>(cells_.size()); }
   int32_t num_cells(int level) const;
   // The interval internal cost of a cell (section 5.2): min and max of its clique over distinct
-  // boundary pairs with a finite distance; [0, 0] for a cell with fewer than two.
+  // transition pairs with a finite distance; [0, 0] for a cell with fewer than two.
   PlaceInterval Interval(int level, int32_t cell) const;
-  // The cell's boundary as ground node ids.
-  std::vector<int32_t> BoundaryNodes(int level, int32_t cell) const;
+  // The cell's transition as ground node ids.
+  std::vector<int32_t> TransitionNodes(int level, int32_t cell) const;
   size_t memory_bytes() const;
 
  private:
   // Searches run over transition ids (tids, 0..K-1, the places' transition nodes in order); in
   // a query without tables the internal nodes of the start and goal places follow at K + i.
   struct Cell {
-    std::vector<int32_t> boundary;  // tids
-    std::vector<double> clique;     // boundary.size()^2, row = from (level >= 2 only)
+    std::vector<int32_t> transition;  // tids
+    std::vector<double> clique;       // transition.size()^2, row = from (level >= 2 only)
     PlaceInterval interval;
   };
   // A search over the level `level - 1` overlay inside the level-`level` cell of its source.
@@ -89,11 +89,11 @@ class MultiLevelOverlay {
   int32_t CellOfTid(int level, int32_t tid) const {
     return CellOfPlace(level, tid_place_[static_cast<size_t>(tid)]);
   }
-  int32_t BoundaryIndex(int level, int32_t tid) const {
-    return boundary_index_[static_cast<size_t>(tid) * cells_.size() +
-                           static_cast<size_t>(level - 1)];
+  int32_t TransitionIndex(int level, int32_t tid) const {
+    return transition_index_[static_cast<size_t>(tid) * cells_.size() +
+                             static_cast<size_t>(level - 1)];
   }
-  // Row i (from boundary node i) of a cell's clique.
+  // Row i (from transition node i) of a cell's clique.
   const double* CliqueRow(int level, int32_t cell, int32_t i) const;
   void Customize(int level, int32_t cell, CellSearch* ws);
   void SearchInCell(int level, int32_t source, int32_t target, CellSearch* ws) const;
@@ -102,7 +102,7 @@ class MultiLevelOverlay {
   int32_t SearchId(int32_t node) const;
   int32_t NodeOf(int32_t id) const;
   // The query's Dijkstra; `close` is the search id the optimum was closed at (t, or with
-  // tables a boundary node of t's place, or -2 when the best path stays inside their place).
+  // tables a transition node of t's place, or -2 when the best path stays inside their place).
   double Search(int32_t s, int32_t t, int32_t* close);
   void UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out);  // tids
   void UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out);            // nodes
@@ -123,8 +123,8 @@ class MultiLevelOverlay {
   std::vector<int8_t> cut_level_;
   // cells_[l - 1][c] for overlay levels l = 1..L (level 1: boundaries only).
   std::vector<std::vector<Cell>> cells_;
-  // boundary_index_[tid * L + l - 1]: index in its level-l cell's boundary, -1 when not on it.
-  std::vector<int32_t> boundary_index_;
+  // transition_index_[tid * L + l - 1]: index in its level-l cell's transition, -1 when not on it.
+  std::vector<int32_t> transition_index_;
   std::vector<int32_t> ancestors_;  // [place * L + l - 1]: the place's cell at level l
   CellSearch unpack_ws_;
   // Query workspace, per search id.

@@ -438,7 +438,9 @@ std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_h
   return OptimisticRoute(place_arcs_, intervals_, ps, pt, nullptr, &route_ws_);
 }
 
-double PlaceOverlay::RhpsCost(int32_t s, int32_t t) { return RefineCost(s, t, PlaceRoute(s, t)); }
+double PlaceOverlay::PlaceLevelCost(int32_t s, int32_t t) {
+  return RefineCost(s, t, PlaceRoute(s, t));
+}
 
 double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& route) {
   if (route.empty()) return kInf;
@@ -526,11 +528,11 @@ PathResult PlaceOverlay::PathInside(const std::vector<std::pair<int32_t, double>
   return r;
 }
 
-HierPath PlaceOverlay::Rhps(int32_t s, int32_t t) {
+HierPath PlaceOverlay::RefinePath(int32_t s, int32_t t, std::vector<int32_t> places) {
   HierPath r;
   const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
   const auto n = static_cast<size_t>(num_places_);
-  r.places = PlaceRoute(s, t);
+  r.places = std::move(places);
   if (r.places.empty()) return r;
   // Refinement on the ground, inside the places of the route.
   for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 1;

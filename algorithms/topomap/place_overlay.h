@@ -1,4 +1,4 @@
-// Places over the ground graph (thesis sections 5.2-5.3, 5.6) and RHPS at the place level.
+// Places over the ground graph (thesis sections 5.2-5.3, 5.6) and the place-level search.
 //
 // Every ground node belongs to one place. A transition node of place P has an arc to or from a
 // node of another place (section 5.2 (i)); internal nodes have none. For each place the overlay
@@ -6,7 +6,9 @@
 // P's interval internal cost [min, max] over distinct pairs (the thesis's rho_n).
 //
 // The exact search over these places and the SLINK levels above them is MultiLevelOverlay.
-// Rhps(s, t): the optimistic search of figures F.13-F.14 at the place level, with the errata
+// PlaceLevelSearch(s, t): RHPS with the place level alone (no SLINK level above it; the
+//   recursive search over every level is RecursiveHierarchicalSearch, rhps.h). The optimistic
+//   search of figures F.13-F.14 at the place level, with the errata
 //   fixes: Dijkstra over places with cost = arc cost between places + the lower end of the
 //   intermediate places' internal intervals (predecessor links, not argmin rebuilding); then the
 //   route is refined on the ground inside the places of the place route only. Not exact: its
@@ -47,9 +49,9 @@ std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
 struct HierPath {
   bool found = false;
   double cost = 0.0;         // true ground cost of `nodes`
-  double lower_bound = 0.0;  // Rhps: certified lower bound on the optimum
+  double lower_bound = 0.0;  // certified lower bound on the optimum (RefinePath)
   std::vector<int32_t> nodes;
-  std::vector<int32_t> places;  // Rhps: the place route
+  std::vector<int32_t> places;  // the place route that was refined
 };
 
 class PlaceOverlay {
@@ -80,12 +82,16 @@ class PlaceOverlay {
   double from_border(int32_t node, size_t i) const {
     return from_border_[Place(node)].Get(BorderIndex(node, i));
   }
-  HierPath Rhps(int32_t s, int32_t t);
-  // RHPS's cost from the tables: the same place route, refined by a dynamic programme over the
-  // transition nodes of consecutive places (inside distances + the arcs between them) instead
-  // of a ground search. The route visits the places in order; the cost is that of a real path.
-  // +inf when there is no place route.
-  double RhpsCost(int32_t s, int32_t t);
+  HierPath PlaceLevelSearch(int32_t s, int32_t t) { return RefinePath(s, t, PlaceRoute(s, t)); }
+  // The ground path inside the places of `places` (a place route from s's place to t's), with
+  // the certified lower bound; the whole graph when the route's places do not connect s to t
+  // (a place split inside). Not found when `places` is empty or there is no path at all.
+  HierPath RefinePath(int32_t s, int32_t t, std::vector<int32_t> places);
+  // PlaceLevelSearch's cost from the tables: the same place route, refined by a dynamic programme
+  // over the transition nodes of consecutive places (inside distances + the arcs between them)
+  // instead of a ground search. The route visits the places in order; the cost is that of a real
+  // path. +inf when there is no place route.
+  double PlaceLevelCost(int32_t s, int32_t t);
   // The refinement step alone: the cheapest path from s to t that visits `places` in order
   // (inside distances + the arcs between consecutive places; cliques in between, the tables or
   // a ground search at the ends).

@@ -35,6 +35,9 @@ class RecursiveHierarchicalSearch {
   // through the place route although one exists (a place whose nodes are not all connected
   // inside it), the exact search answers instead and fallbacks() counts it.
   double Cost(int32_t s, int32_t t);
+  // The refined ground path itself, for `toponav route --method rhps` (PlaceOverlay::RefinePath
+  // on PlaceRoute's places).
+  HierPath Path(int32_t s, int32_t t) { return overlay_->RefinePath(s, t, PlaceRoute(s, t)); }
   int64_t fallbacks() const { return fallbacks_; }
   const PlaceInterval& interval(int level, int32_t cluster) const {
     return intervals_[static_cast<size_t>(level)][static_cast<size_t>(cluster)];

@@ -1,41 +1,63 @@
 # The composition root: everything above the layers, and the one binary build/toponav.
-toponav_library(toponav_app app
-  bench_ekf.cc
-  bench_exec.cc
-  bench_hal.cc
-  bench_loc.cc
-  bench_nav.cc
-  bench_scan_match.cc
-  config.cc
-  config_reader.cc
-  decode.cc
-  emulate.cc
-  graph_io.cc
-  hier_cli.cc
-  hier_png.cc
-  laser_logs.cc
-  reference_survey.cc
-  pcl_icp.cc
-  robot_stack.cc
-  scenario_loader.cc
-  ros_messages.cc
-  sample_stats.cc
-  session_common.cc
-  session_replay.cc
-  session_robot.cc
-  session_sim.cc
-  telemetry.cc
-)
-set_source_files_properties(ros_messages.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
-# GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).
-set_source_files_properties(pcl_icp.cc PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
-target_link_libraries(toponav_app PUBLIC
-  toponav_tasks toponav_hal toponav_algorithms toponav_exec
-  yaml-cpp CLI11::CLI11 spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs
-  PkgConfig::PCL_REGISTRATION ZLIB::ZLIB)
+# One folder per reason to change (README, "Layout"): config/ (the YAML config), stack/ (the task
+# table and the wiring), session/ (sim, robot, replay, emulate), report/ (pictures), datasets/
+# (graph and laser-log readers, the graph generator), bench/ (benchmarks and their peers), cli/
+# (one file per subcommand).
 
-add_executable(toponav main.cc)
+# The robot's path: what `toponav run`, `sim` and `replay` need. No PCL, no benchmark.
+toponav_library(toponav_app app_core
+  config/config.cc
+  config/config_reader.cc
+  datasets/graph_io.cc
+  datasets/laser_logs.cc
+  report/hierarchy_png.cc
+  report/run_png.cc
+  session/emulate.cc
+  session/reference_survey.cc
+  session/replay_session.cc
+  session/robot_session.cc
+  session/ros_messages.cc
+  session/session_common.cc
+  session/sim_session.cc
+  session/telemetry.cc
+  stack/robot_stack.cc
+  stack/task_params.cc
+  stack/task_table.cc
+)
+set_source_files_properties(session/ros_messages.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+target_link_libraries(toponav_app PUBLIC
+  toponav_tasks toponav_hal toponav_algorithms toponav_log toponav_exec
+  yaml-cpp spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
+
+# The benchmarks and their peers (PCL's ICP): only the binary and the tests that measure link it.
+toponav_library(toponav_bench bench
+  bench/bench_ekf.cc
+  bench/bench_exec.cc
+  bench/bench_hal.cc
+  bench/bench_hier.cc
+  bench/bench_loc.cc
+  bench/bench_nav.cc
+  bench/bench_scan_match.cc
+  bench/pcl_icp.cc
+  bench/sample_stats.cc
+)
+# GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).
+set_source_files_properties(bench/pcl_icp.cc PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
+target_link_libraries(toponav_bench PUBLIC toponav_app PkgConfig::PCL_REGISTRATION)
+
+add_executable(toponav main.cc
+  cli/bench_commands.cc
+  cli/check_config_command.cc
+  cli/command.cc
+  cli/decode_command.cc
+  cli/emulate_command.cc
+  cli/gen_graph_command.cc
+  cli/replay_command.cc
+  cli/route_command.cc
+  cli/run_command.cc
+  cli/sim_command.cc
+)
 target_include_directories(toponav PRIVATE ${TOPONAV_VIEW_app})
 target_compile_options(toponav PRIVATE ${TOPONAV_WARNINGS})
-target_link_libraries(toponav PRIVATE toponav_app)
+target_link_libraries(toponav PRIVATE toponav_bench toponav_app CLI11::CLI11)
 set_target_properties(toponav PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -9,6 +9,7 @@ bool KobukiBase::Poll(BaseFeedback* latest) {
     if (n == 0) break;
     parser_.Push({read_buf_.data(), n});
   }
+  health_.dropped_bytes = parser_.dropped_bytes();
   bool got = false;
   while (true) {
     const FrameParser::Event event = parser_.Next();
@@ -28,7 +29,7 @@ bool KobukiBase::Poll(BaseFeedback* latest) {
   if (got) {
     empty_polls_ = 0;
     health_.connected = true;
-  } else if (++empty_polls_ == kPollsUntilTimeout) {
+  } else if (++empty_polls_ == timeout_polls_) {
     ++health_.timeouts;
     health_.connected = false;
   }

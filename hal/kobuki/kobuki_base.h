@@ -14,11 +14,10 @@ namespace toponav::hal::kobuki {
 
 class KobukiBase final : public Base {
  public:
-  // With no valid frame in this many consecutive polls the base counts as disconnected
-  // (5 polls at 50 Hz = kobuki_core's 0.1 s).
-  static constexpr int kPollsUntilTimeout = 5;
-
-  explicit KobukiBase(exec::ByteStream* port) : port_(port) {}
+  // With no valid frame in `timeout_polls` consecutive polls the base counts as disconnected
+  // (kobuki_core's 0.1 s: the stack derives the count from its frame length).
+  explicit KobukiBase(exec::ByteStream* port, int timeout_polls = 5)
+      : port_(port), timeout_polls_(timeout_polls) {}
 
   bool Poll(BaseFeedback* latest) override;
   bool SendVelocity(double v_mps, double omega_radps) override;
@@ -34,6 +33,7 @@ class KobukiBase final : public Base {
   FrameParser parser_;
   Feedback feedback_;
   BaseHealth health_;
+  int timeout_polls_;
   int empty_polls_ = 0;
   uint16_t gp_word_ = 0x00F0;
   std::array<uint8_t, 512> read_buf_{};

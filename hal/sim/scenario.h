@@ -1,6 +1,6 @@
 // What a simulation run is made of (issue "HAL ..." item 6): the world, the start pose, the goal
 // sequence, obstacles that appear during the run, device faults, a time limit and a seed.
-// Parsed from a scenario YAML by exec/app/scenario_loader.cc.
+// Parsed from a scenario YAML by hal/sim/scenario_loader.cc.
 #pragma once
 
 #include <cstdint>

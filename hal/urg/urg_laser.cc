@@ -110,6 +110,7 @@ bool UrgLaser::Poll(LaserScan* latest) {
     if (n == 0) break;
     parser_.Push({read_buf_.data(), n});
   }
+  health_.dropped_bytes = parser_.dropped_bytes();
   bool got = false;
   bool any = false;
   while (parser_.Next(&reply_)) {

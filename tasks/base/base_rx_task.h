@@ -1,6 +1,6 @@
 // base_rx: reads the base and integrates odometry.
 //
-//   rate      50 Hz (every frame), critical, budget in the task table
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    hal::Base (feedback frames)
 //   outputs   base_state (BaseStateMsg), odom (OdometryMsg), both stamped with the frame time
 //   missing   no frame this release: nothing is published (so the stamps age and the safety task

@@ -1,7 +1,7 @@
 // base_tx: sends the governed velocity to the base, last in every frame so that a hazard seen
 // by base_rx stops the base in the same frame.
 //
-//   rate      50 Hz, critical
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    safe_cmd (VelocityMsg)
 //   outputs   hal::Base velocity command
 //   missing   no safe_cmd yet, or one older than a frame: sends zero velocity

@@ -1,6 +1,6 @@
 // camera: takes the newest panorama from the camera and publishes it.
 //
-//   rate      10 Hz poll (the camera delivers 2-5 Hz), normal
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    hal::Camera
 //   outputs   panorama (PanoramaMsg), stamped with the frame time of arrival
 //   missing   no new frame: nothing is published (consumers see the stamp age), kNoInput;

@@ -1,11 +1,11 @@
-// drive: the scripted drive of the main job until the navigation issue brings the controller.
+// drive (nav.controller: scripted, or no goals): the scripted drive.
 // With waypoints (in the odom frame) it visits them in order: turn in place towards the next one
 // when it is more than 0.5 rad off, otherwise drive with omega = 1.5 * heading error and
 // v = min(speed, distance); a waypoint within 0.15 m is reached. Without waypoints it drives a
 // square with rounded corners: straight for straight_s, then turn until the heading has advanced
 // by pi/2. The safety task, not this one, keeps the robot off obstacles.
 //
-//   rate      10 Hz, normal
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    odom (OdometryMsg)
 //   outputs   cmd_vel (VelocityMsg)
 //   missing   no odometry yet: publishes zero velocity

@@ -2,7 +2,7 @@
 // scan (10 Hz), publishes the merged 360 degree scan (algorithms/perception/scan_merge.h) with
 // the motion during each scan compensated from odometry.
 //
-//   rate      50 Hz poll (scans arrive at 10 Hz), critical
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    hal::Laser x2, odom (OdometryMsg, for v and omega)
 //   outputs   scan (ScanMsg), stamped with the frame time of the merge
 //   missing   a laser without a scan for stale_after_s is left out (its *_fresh flag false); no

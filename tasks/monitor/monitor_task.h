@@ -1,6 +1,6 @@
 // monitor: a slow health summary (battery, link statistics, distance driven).
 //
-//   rate      1 Hz, background (shed first when the executive is late)
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    base_state (BaseStateMsg), odom (OdometryMsg)
 //   outputs   health (HealthMsg)
 //   missing   no base_state: publishes nothing and returns kNoInput

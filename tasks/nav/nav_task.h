@@ -2,7 +2,7 @@
 // navigator (chapter 2) or the A* + DWA baseline (section 2.5), and publishes the velocity
 // command and the navigation status.
 //
-//   rate      25 Hz (40 ms), normal
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    odom (OdometryMsg), scan (ScanMsg); map_pose (MapPoseMsg) with use_map_pose
 //   frame     the goals' and the controller's: odom, or with use_map_pose the map frame of the
 //             localization EKF (the robot's pose then comes from map_pose, its speeds from odom)

@@ -2,7 +2,7 @@
 // algorithms/topomap/route_planner.h) and hands the goal sequence, with the headings of eq. 5.5,
 // to nav.
 //
-//   rate      1 Hz, normal
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    map_pose (MapPoseMsg)
 //   outputs   route (RouteMsg)
 //   behaviour plans once the localization has a pose; replans at 1 Hz while no route is found

@@ -1,7 +1,7 @@
 // safety: the velocity governor (algorithms/safety/velocity_governor.h) between the controller
 // and the base.
 //
-//   rate      50 Hz, critical
+//   rate      the task table (exec/app/stack/task_table.cc)
 //   inputs    cmd_vel (VelocityMsg), base_state (BaseStateMsg), scan (ScanMsg)
 //   outputs   safe_cmd (VelocityMsg with the stop reason)
 //   missing   no cmd_vel for safety.cmd_timeout_s: ramp to zero; no base_state for

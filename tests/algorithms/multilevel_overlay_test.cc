@@ -124,7 +124,7 @@ TEST(MultiLevelOverlayCells, CliquesAreShortestPathsInsideTheCell) {
       std::vector<uint8_t> allowed(static_cast<size_t>(f.num_places), 0);
       for (int32_t p = 0; p < f.num_places; ++p)
         allowed[static_cast<size_t>(p)] = cell_of_place[p] == c;
-      const std::vector<int32_t> b = overlay.BoundaryNodes(l, c);
+      const std::vector<int32_t> b = overlay.TransitionNodes(l, c);
       const PlaceInterval iv = overlay.Interval(l, c);
       for (int32_t a : b) {
         const std::vector<double>& d = search.DistancesFrom(a, SearchFilter{&f.place_of, &allowed});
@@ -154,7 +154,7 @@ TEST(MultiLevelOverlayCells, RhpsRefinementIsTheSameWithoutTables) {
   for (int q = 0; q < 200; ++q) {
     const auto s = static_cast<int32_t>(rng.NextU64() % 400),
                t = static_cast<int32_t>(rng.NextU64() % 400);
-    const double a = with.RhpsCost(s, t), b = without.RhpsCost(s, t);
+    const double a = with.PlaceLevelCost(s, t), b = without.PlaceLevelCost(s, t);
     if (std::isfinite(a) || std::isfinite(b)) {
       EXPECT_NEAR(a, b, 1e-9) << s << " -> " << t;
     }

@@ -73,13 +73,13 @@ TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
     ASSERT_TRUE(std::isfinite(walked));
     EXPECT_NEAR(walked, d.cost, 1e-9);
     // RHPS: a valid path, never cheaper than optimal, bounded below by its certificate.
-    const HierPath r = overlay.Rhps(s, t);
+    const HierPath r = overlay.PlaceLevelSearch(s, t);
     ASSERT_TRUE(r.found);
     EXPECT_GE(r.cost, d.cost - 1e-9);
     EXPECT_LE(r.lower_bound, d.cost + 1e-9);
     // The table-driven RHPS follows the same place route; its cost is a real path's, so it is
     // never below the optimum and never below the corridor search's.
-    const double fast = overlay.RhpsCost(s, t);
+    const double fast = overlay.PlaceLevelCost(s, t);
     EXPECT_GE(fast, r.cost - 1e-9);
     EXPECT_TRUE(std::isfinite(fast));
   }
@@ -114,7 +114,7 @@ TEST(PlaceOverlayTest, RhpsInsideTheFirstCommonAncestorStaysValid) {
                 hierarchy.levels()[static_cast<size_t>(level)]
                                   [static_cast<size_t>(f.place_of[static_cast<size_t>(s)])]);
     }
-    EXPECT_GE(overlay.RhpsCost(s, t), optimal - 1e-9);
+    EXPECT_GE(overlay.PlaceLevelCost(s, t), optimal - 1e-9);
     // The recursive search through every level: a real path, never below the optimum.
     const double recursive = rhps.Cost(s, t);
     EXPECT_TRUE(std::isfinite(recursive));
@@ -143,7 +143,7 @@ TEST(PlaceOverlayTest, NoRouteIsReported) {
   EXPECT_TRUE(std::isfinite(cells.Cost(0, 1)));
   EXPECT_FALSE(std::isfinite(cells.Cost(1, 0)));
   EXPECT_FALSE(cells.Path(1, 0).found);
-  EXPECT_FALSE(overlay.Rhps(1, 0).found);
+  EXPECT_FALSE(overlay.PlaceLevelSearch(1, 0).found);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
-#include "exec/app/config.h"
+#include "exec/app/config/config.h"
 
 #include <gtest/gtest.h>
 
-#include "exec/app/robot_stack.h"
+#include "exec/app/stack/task_table.h"
 
 namespace toponav::app {
 namespace {
@@ -51,7 +51,7 @@ TEST(ConfigTest, TaskOverridesApplyAndUnknownTaskIsRefused) {
   Config c;
   ASSERT_TRUE(
       ParseConfig("tasks:\n  drive: {budget_us: 777, overload: degrade}\n", "t.yaml", &c).ok());
-  std::vector<exec::TaskSpec> table = DefaultTaskTable();
+  std::vector<exec::TaskSpec> table = TaskTableFor(StackShape{});
   ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
   for (const exec::TaskSpec& t : table) {
     if (t.name == "drive") {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "exec/app/bench_nav.h"
-#include "exec/app/session.h"
+#include "exec/app/bench/bench_nav.h"
+#include "exec/app/session/session.h"
 
 namespace toponav::app {
 namespace {
@@ -36,7 +36,7 @@ TEST(NavSessionTest, GoalCoveredByAnObstacleFailsWithReasonAndTheNextIsReached) 
          "time_limit_s: 90\n";
   for (const char* controller : {"reactive", "astar-dwa"}) {
     SimArgs args;
-    args.config.nav.controller = controller;
+    args.config.nav.controller = *ParseNavController(controller);
     args.config.nav.progress_timeout_s = 10.0;
     args.scenario_path = (dir / "s.yaml").string();
     args.out_dir = (dir / controller).string();
@@ -59,14 +59,14 @@ TEST(NavSessionTest, ShortestTourGoesAroundWalls) {
   // over the wall's end at y = 3 plus the clearance.
   algorithms::OccupancyGrid g(80, 80, 0.05, 0.0, 0.0);
   for (int y = 0; y < 60; ++y) g.Set(40, y, true);
-  const double straight = ShortestTourLength(g, {1.0, 1.0, 0.0}, {{1.0, 3.0, 0.0}}, 0.2);
+  const double straight = bench::ShortestTourLength(g, {1.0, 1.0, 0.0}, {{1.0, 3.0, 0.0}}, 0.2);
   EXPECT_NEAR(straight, 2.0, 0.06);
-  const double around = ShortestTourLength(g, {1.0, 1.0, 0.0}, {{3.0, 1.0, 0.0}}, 0.2);
+  const double around = bench::ShortestTourLength(g, {1.0, 1.0, 0.0}, {{3.0, 1.0, 0.0}}, 0.2);
   EXPECT_GT(around, 2.0 * std::hypot(1.0, 2.2) - 0.1);
   EXPECT_LT(around, 2.0 * (1.3 + 1.0 * M_SQRT2) + 0.1);  // 8-connected: octile, not Euclidean
   // Sealed off: no path.
   for (int y = 60; y < 80; ++y) g.Set(40, y, true);
-  EXPECT_LT(ShortestTourLength(g, {1.0, 1.0, 0.0}, {{3.0, 1.0, 0.0}}, 0.2), 0.0);
+  EXPECT_LT(bench::ShortestTourLength(g, {1.0, 1.0, 0.0}, {{3.0, 1.0, 0.0}}, 0.2), 0.0);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "exec/app/session.h"
+#include "exec/app/session/session.h"
 
 namespace toponav::app {
 namespace {
@@ -147,9 +147,9 @@ TEST(RecordReplayTest, MissingAndGarbageLogsExitTwo) {
 }  // namespace
 }  // namespace toponav::app
 
-#include "exec/app/robot_stack.h"
-#include "exec/app/ros_messages.h"
-#include "exec/replay.h"
+#include "exec/app/session/ros_messages.h"
+#include "exec/app/stack/robot_stack.h"
+#include "exec/log/replay.h"
 #include "hal/sim/sim_environment.h"
 
 namespace toponav::app {
@@ -160,7 +160,7 @@ namespace {
 TEST(RecordReplayTest, DivergenceNamesFrameTaskAndChannel) {
   const fs::path dir = TempDir("diverge");
   ASSERT_EQ(Sim(dir, 5.0, true).exit_code, 0);
-  exec::ReplaySource source;
+  exec::log::ReplaySource source;
   ASSERT_TRUE(source.Open((dir / "run.bag").string()).ok());
   source.ExpectTopic("/odom", OdometryType());
   source.ExpectTopic("/tf", TfType());
@@ -179,7 +179,7 @@ TEST(RecordReplayTest, DivergenceNamesFrameTaskAndChannel) {
                  {}, &executive)
           .ok());
   ASSERT_TRUE(executive.Start().ok());
-  exec::ReplayVerifier verifier(&source, &executive.bus());
+  exec::log::ReplayVerifier verifier(&source, &executive.bus());
   executive.AddObserver(&verifier);
   while (source.LoadNextFrame() && verifier.first_difference().empty()) executive.RunFrame();
   ASSERT_TRUE(source.status().ok()) << source.status().message();

@@ -9,9 +9,9 @@
 #include <memory>
 
 #include "algorithms/safety/velocity_governor.h"
-#include "exec/app/robot_stack.h"
-#include "exec/app/session.h"
-#include "exec/recorder.h"
+#include "exec/app/session/session.h"
+#include "exec/app/stack/robot_stack.h"
+#include "exec/log/recorder.h"
 #include "hal/kobuki/kobuki_base.h"
 #include "hal/serial/serial_stream.h"
 #include "hal/sim/pty_link.h"
@@ -220,7 +220,7 @@ namespace {
 TEST_F(PtyStack, RunWithAnUnplugReplaysBitForBit) {
   const std::string bag = LinkPath("unplug_run.bag");
   exec::Status status = exec::Status::Ok();
-  auto recorder = exec::Recorder::Open(bag, 64, &status);
+  auto recorder = exec::log::Recorder::Open(bag, 64, &status);
   ASSERT_TRUE(recorder) << status.message();
   // A second stack on the same devices, recorded (the fixture's stack stays idle).
   exec::VirtualClock clock;

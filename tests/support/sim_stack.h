@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "exec/app/config.h"
-#include "exec/app/robot_stack.h"
+#include "exec/app/config/config.h"
+#include "exec/app/stack/robot_stack.h"
 #include "exec/byte_stream.h"
 #include "exec/clock.h"
 #include "exec/executive.h"

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "exec/app/reference_survey.h"
+#include "exec/app/session/reference_survey.h"
 #include "tests/support/alloc_counter.h"
 #include "tests/support/sim_stack.h"
 
@@ -51,7 +51,7 @@ algorithms::OccupancyGrid RoomWithPost() {
 TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
   for (const char* controller : {"reactive", "astar-dwa"}) {
     app::Config config;
-    config.nav.controller = controller;
+    config.nav.controller = *app::ParseNavController(controller);
     testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals());
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.nav(), nullptr);

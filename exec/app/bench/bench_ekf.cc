@@ -1,0 +1,169 @@
+#include "exec/app/bench/bench_ekf.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/localization/pose_ekf.h"
+#include "exec/clock.h"
+#include "exec/log/bag_reader.h"
+#include "exec/log/ros_wire.h"
+
+namespace toponav::app::bench {
+
+namespace {
+
+bool SkipHeader(exec::log::RosCursor* c, double* stamp_s) {
+  uint32_t seq, sec, nsec;
+  std::string frame;
+  if (!c->U32(&seq) || !c->U32(&sec) || !c->U32(&nsec) || !c->String(&frame)) return false;
+  *stamp_s = sec + nsec * 1e-9;
+  return true;
+}
+
+struct Sample {
+  double t_s = 0.0;
+  bool imu = false;
+  double v_mps = 0.0;        // odometry
+  double omega_radps = 0.0;  // imu
+  double yaw_rad = 0.0;      // imu orientation
+  double yaw_var = -1.0;     // its variance (< 0: none given)
+  double pitch_rad = 0.0;    // imu orientation
+};
+
+// nav_msgs/Odometry: header, child_frame_id, pose (7 + 36 doubles), twist (6 + 36 doubles).
+bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s) {
+  exec::log::RosCursor c(data.data(), data.size());
+  std::string child;
+  if (!SkipHeader(&c, &s->t_s) || !c.String(&child) || !c.Skip(8 * (7 + 36))) return false;
+  return c.F64(&s->v_mps);
+}
+
+// sensor_msgs/Imu: header, orientation (4) + covariance (9), angular_velocity (3) + ...
+bool ParseImu(const std::vector<uint8_t>& data, Sample* s) {
+  exec::log::RosCursor c(data.data(), data.size());
+  double qx, qy, qz, qw, cov[9], wx, wy;
+  if (!SkipHeader(&c, &s->t_s) || !c.F64(&qx) || !c.F64(&qy) || !c.F64(&qz) || !c.F64(&qw)) {
+    return false;
+  }
+  for (double& v : cov) {
+    if (!c.F64(&v)) return false;
+  }
+  s->yaw_rad = std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz));
+  s->yaw_var = cov[8];
+  s->pitch_rad = std::asin(std::clamp(2.0 * (qw * qy - qz * qx), -1.0, 1.0));
+  if (!c.F64(&wx) || !c.F64(&wy)) return false;
+  s->imu = true;
+  return c.F64(&s->omega_radps);
+}
+
+// This thread's CPU time, the clock the executive's statistics use.
+double ThreadCpuUs() { return exec::ToMicroseconds(exec::ThreadCpuNow()); }
+
+}  // namespace
+
+int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
+  exec::log::BagReader reader;
+  if (exec::Status s = reader.Open(args.bag); !s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
+  std::vector<Sample> samples;
+  std::string odom_topic, imu_topic;
+  exec::log::BagMessage m;
+  size_t bad = 0;
+  while (reader.Next(&m)) {
+    if (m.connection == nullptr) continue;
+    Sample s;
+    if (m.connection->datatype == "nav_msgs/Odometry") {
+      if (odom_topic.empty()) odom_topic = m.topic;
+      if (m.topic != odom_topic) continue;
+      if (!ParseOdometry(m.data, &s)) {
+        ++bad;
+        continue;
+      }
+    } else if (m.connection->datatype == "sensor_msgs/Imu") {
+      if (imu_topic.empty()) imu_topic = m.topic;
+      if (m.topic != imu_topic) continue;
+      if (!ParseImu(m.data, &s)) {
+        ++bad;
+        continue;
+      }
+    } else {
+      continue;
+    }
+    samples.push_back(s);
+  }
+  if (!reader.status().ok()) {
+    spdlog::error("{}", reader.status().message());
+    return 2;
+  }
+  if (odom_topic.empty() || imu_topic.empty()) {
+    spdlog::error("{}: needs a nav_msgs/Odometry and a sensor_msgs/Imu topic", args.bag);
+    return 2;
+  }
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const Sample& a, const Sample& b) { return a.t_s < b.t_s; });
+  algorithms::PoseEkf ekf;
+  ekf.Reset({}, Eigen::Matrix3d::Identity() * 1e-9);
+  double v = 0.0, last_t = -1.0;
+  bool have_v = false;
+  std::vector<double> step_us;
+  size_t steps = 0;
+  bool started = false;
+  size_t yaw_updates = 0;
+  for (const Sample& s : samples) {
+    if (s.imu && !started) {
+      // The IMU's orientation is absolute (robot_localization fuses it so): start from it.
+      ekf.Reset({0.0, 0.0, s.yaw_rad}, Eigen::Matrix3d::Identity() * 1e-9);
+      started = true;
+    }
+    if (!s.imu) {
+      v = s.v_mps;
+      have_v = true;
+      continue;
+    }
+    if (last_t >= 0.0 && have_v) {
+      const double t0 = ThreadCpuUs();
+      // On a slope the wheels' speed is along the ground: its horizontal part drives the 2D
+      // state (the bag's robot climbs about 0.74 m).
+      ekf.Predict(v * std::cos(s.pitch_rad), s.omega_radps, s.t_s - last_t);
+      if (s.yaw_var > 0.0 &&
+          ekf.UpdateYaw(s.yaw_rad, s.yaw_var) == algorithms::EkfInput::kAccepted) {
+        ++yaw_updates;
+      }
+      step_us.push_back(ThreadCpuUs() - t0);
+      ++steps;
+    }
+    last_t = s.t_s;
+  }
+  std::sort(step_us.begin(), step_us.end());
+  const auto q = [&](double f) {
+    return step_us.empty()
+               ? 0.0
+               : step_us[static_cast<size_t>(f * static_cast<double>(step_us.size() - 1))];
+  };
+  const algorithms::Pose2d p = ekf.pose();
+  *out = {{"bag", args.bag},
+          {"odometry_topic", odom_topic},
+          {"imu_topic", imu_topic},
+          {"unreadable_messages", bad},
+          {"final_x_m", p.x_m},
+          {"final_y_m", p.y_m},
+          {"final_yaw_rad", p.yaw_rad},
+          {"steps", steps},
+          {"refused_inputs", ekf.invalid()},
+          {"gated_inputs", ekf.gated()},
+          {"imu_yaw_updates", yaw_updates},
+          {"step_us_p50", q(0.5)},
+          {"step_us_p99", q(0.99)}};
+  if (args.expect.size() >= 2) {
+    (*out)["expect_x_m"] = args.expect[0];
+    (*out)["expect_y_m"] = args.expect[1];
+    (*out)["distance_to_expected_m"] = std::hypot(p.x_m - args.expect[0], p.y_m - args.expect[1]);
+  }
+  return 0;
+}
+
+}  // namespace toponav::app::bench

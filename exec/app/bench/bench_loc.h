@@ -1,0 +1,33 @@
+// `toponav bench loc`: the thesis's localization protocol (section 4.5) in simulation. Reference
+// nodes every 0.2 m along the scenario's tour (start, then each goal), each with its true pose, a
+// 360-degree laser scan and the camera's panorama rendered in the world; test poses halfway
+// between nodes, moved sideways by up to 5 cm and turned by up to 0.3 rad. For each test pose:
+//   camera: position by complete and by local interpolation, heading from the DFC phase against
+//           the most similar node k*;
+//   laser:  the pose in k*'s frame from a guess perturbed by --perturb-m / --perturb-rad, by the
+//           disk matcher with the allocation-free refinement, and by PCL's ICP (the peer);
+//   fused:  the EKF started at the perturbed guess (odometry) and updated with the camera pose
+//           and the laser pose with their covariances.
+// Errors are against ground truth; CPU time per stage is reported as p50 / p99.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "exec/app/config/config.h"
+
+namespace toponav::app::bench {
+
+struct BenchLocArgs {
+  Config config;
+  std::string scenario;  // default: config/scenarios/demo.yaml's tour
+  double spacing_m = 0.2;
+  double perturb_m = 0.3;
+  double perturb_rad = 0.3;
+  uint64_t seed = 1;
+};
+
+int BenchLoc(const BenchLocArgs& args, nlohmann::json* out);
+
+}  // namespace toponav::app::bench

@@ -1,0 +1,208 @@
+#include "exec/app/bench/bench_nav.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <vector>
+
+#include "exec/app/session/session.h"
+
+namespace toponav::app::bench {
+
+namespace {
+
+// The BARN challenge's reference path length for world_<N>.world, from barn_path_lengths.csv
+// beside the world's folder or one level up (as in the shared data); < 0 when unknown.
+double BarnReferenceLength(const std::string& world_path) {
+  const std::string stem = std::filesystem::path(world_path).stem().string();
+  if (!stem.starts_with("world_")) return -1.0;
+  const std::string index = stem.substr(6);
+  for (const std::filesystem::path& csv :
+       {std::filesystem::path(world_path).parent_path() / "barn_path_lengths.csv",
+        std::filesystem::path(world_path).parent_path().parent_path() / "barn_path_lengths.csv"}) {
+    std::ifstream in(csv);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string idx, cells, length;
+      if (std::getline(ss, idx, ',') && std::getline(ss, cells, ',') &&
+          std::getline(ss, length, ',') && idx == index) {
+        char* end = nullptr;
+        const double v = std::strtod(length.c_str(), &end);
+        if (end != length.c_str()) return v;
+      }
+    }
+  }
+  return -1.0;
+}
+
+}  // namespace
+
+double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& start,
+                          const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+  const int w = world.width(), h = world.height();
+  const double res = world.resolution_m();
+  std::vector<uint8_t> free(static_cast<size_t>(w) * h, 0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double cx = world.origin_x_m() + (x + 0.5) * res;
+      const double cy = world.origin_y_m() + (y + 0.5) * res;
+      free[static_cast<size_t>(y) * w + x] = world.DiskOverlaps(cx, cy, clearance_m) ? 0 : 1;
+    }
+  }
+  const auto leg = [&](const algorithms::Pose2d& a, const algorithms::Pose2d& b) {
+    const int ax = world.CellX(a.x_m), ay = world.CellY(a.y_m);
+    const int bx = world.CellX(b.x_m), by = world.CellY(b.y_m);
+    if (!world.InBounds(ax, ay) || !world.InBounds(bx, by)) return -1.0;
+    std::vector<double> dist(free.size(), std::numeric_limits<double>::infinity());
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> q;
+    const int src = ay * w + ax, dst = by * w + bx;
+    dist[src] = 0.0;
+    q.emplace(0.0, src);
+    static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    while (!q.empty()) {
+      const auto [d, i] = q.top();
+      q.pop();
+      if (d > dist[i]) continue;
+      if (i == dst) return d;
+      const int x = i % w, y = i / w;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kDx[k], ny = y + kDy[k];
+        if (!world.InBounds(nx, ny)) continue;
+        const int j = ny * w + nx;
+        // The end cells may sit within the clearance (a goal near a wall); the rest may not.
+        if (!free[j] && j != dst) continue;
+        if (k >= 4 && (!free[y * w + nx] || !free[ny * w + x])) continue;
+        const double nd = d + (k < 4 ? res : res * M_SQRT2);
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          q.emplace(nd, j);
+        }
+      }
+    }
+    return -1.0;
+  };
+  double total = 0.0;
+  algorithms::Pose2d from = start;
+  for (const algorithms::Pose2d& g : goals) {
+    const double l = leg(from, g);
+    if (l < 0.0) return -1.0;
+    total += l;
+    from = g;
+  }
+  return total;
+}
+
+int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
+  SimArgs probe;
+  probe.config = args.config;
+  probe.scenario_path = args.scenario;
+  probe.world_path = args.world;
+  hal::sim::Scenario scenario;
+  hal::sim::World world;
+  if (exec::Status s = PrepareSimWorld(probe, &scenario, &world); !s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
+  if (scenario.goals.empty()) {
+    spdlog::error("{}: no goals to navigate to", scenario.source);
+    return 2;
+  }
+  const bool barn = scenario.world_path.ends_with(".world");
+  // The reference for the normalized path length: the shortest path keeping the robot's radius
+  // from the walls of the world as it is at the start (obstacles that appear later are not in it).
+  const double shortest =
+      ShortestTourLength(world.grid, scenario.start, scenario.goals, args.config.robot.radius_m);
+  std::vector<std::string> planners;
+  if (args.planner == "both" || args.planner == "reactive") planners.push_back("reactive");
+  if (args.planner == "both" || args.planner == "astar-dwa") planners.push_back("astar-dwa");
+  nlohmann::json runs = nlohmann::json::array();
+  for (const std::string& planner : planners) {
+    SimArgs sim = probe;
+    sim.config.nav.controller = *ParseNavController(planner);
+    sim.out_dir = args.out_dir + "/" + planner;
+    sim.quiet = true;
+    const SessionResult r = RunSim(sim);
+    if (r.exit_code == 2) {
+      // The scenario was checked above, so this is the stack refusing the config, for example
+      // a task table that does not fit its frames (A* + DWA's budget with localization on).
+      runs.push_back({{"planner", planner},
+                      {"success", false},
+                      {"error", "the stack refused this config (exit 2, reason on stderr)"}});
+      continue;
+    }
+    size_t arrived = 0;
+    nlohmann::json headings = nlohmann::json::array();
+    nlohmann::json outcomes = nlohmann::json::array();
+    for (const SessionResult::Goal& g : r.goals) {
+      arrived += g.outcome == "arrived" ? 1 : 0;
+      headings.push_back(g.heading_error_rad);
+      outcomes.push_back(g.outcome);
+    }
+    // Means over the goals arrived at: by ground truth (what the thesis measured externally) and
+    // by the robot's odometry (the controller's own error, without odometry drift).
+    double mean_heading = 0.0, mean_heading_odom = 0.0;
+    nlohmann::json headings_odom = nlohmann::json::array();
+    for (const SessionResult::Goal& g : r.goals) {
+      headings_odom.push_back(g.heading_error_odom_rad);
+      if (g.outcome != "arrived") continue;
+      mean_heading += g.heading_error_rad / static_cast<double>(arrived);
+      mean_heading_odom += g.heading_error_odom_rad / static_cast<double>(arrived);
+    }
+    const bool success = arrived == r.goals.size() && r.collisions == 0;
+    nlohmann::json run = {
+        {"planner", planner},
+        {"success", success},
+        {"goals_arrived", arrived},
+        {"goals_total", r.goals.size()},
+        {"goal_outcomes", outcomes},
+        {"collisions", r.collisions},
+        {"time_s", r.nav_time_s},
+        {"path_length_m", r.path_length_m},
+        {"shortest_path_m", shortest},
+        {"normalized_path_length", shortest > 0.0 ? r.path_length_m / shortest : 0.0},
+        {"heading_error_rad", headings},
+        {"heading_error_rad_mean", mean_heading},
+        {"heading_error_odom_rad", headings_odom},
+        {"heading_error_odom_rad_mean", mean_heading_odom},
+        {"controller_us_p50", r.drive_cpu_us_p50},
+        {"controller_us_p99", r.drive_cpu_us_p99},
+        {"run_hash", r.run_hash},
+        {"out", sim.out_dir},
+    };
+    if (barn) {
+      // The challenge's rule: within 1 m of the goal, no collision, under 100 s; score =
+      // success * T_opt / clip(t, 2 T_opt, 8 T_opt) with T_opt = reference length / 2 m/s.
+      const SessionResult::Goal& g = r.goals.back();
+      const bool barn_success =
+          r.collisions == 0 && g.position_error_m <= 1.0 && g.end_s > 0.0 && g.end_s < 100.0;
+      double reference = BarnReferenceLength(scenario.world_path);
+      const bool reference_known = reference > 0.0;
+      if (!reference_known) reference = shortest;
+      const double t_opt = reference / 2.0;
+      const double t = std::clamp(g.end_s, 2.0 * t_opt, 8.0 * t_opt);
+      run["barn"] = {{"success", barn_success},
+                     {"score", barn_success && t > 0.0 ? t_opt / t : 0.0},
+                     {"t_opt_s", t_opt},
+                     {"reference", reference_known ? "barn_path_lengths.csv" : "own shortest path"},
+                     {"kobuki_time_s", g.end_s}};
+    }
+    runs.push_back(run);
+  }
+  *out = {{"scenario", scenario.source},
+          {"world", world.source},
+          {"goals", scenario.goals.size()},
+          {"v_max_mps", args.config.nav.v_max_mps},
+          {"peer", "astar-dwa (thesis section 2.5, appendix A)"},
+          {"runs", runs}};
+  return 0;
+}
+
+}  // namespace toponav::app::bench

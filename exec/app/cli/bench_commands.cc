@@ -1,0 +1,185 @@
+// `toponav bench ...`: the benchmarks (exec, hal, nav, loc, ekf, scan-match, hier), each printing
+// one JSON document (on one line with --json). Their code is in bench/; this file is their
+// options.
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include "exec/app/bench/bench_ekf.h"
+#include "exec/app/bench/bench_exec.h"
+#include "exec/app/bench/bench_hal.h"
+#include "exec/app/bench/bench_hier.h"
+#include "exec/app/bench/bench_loc.h"
+#include "exec/app/bench/bench_nav.h"
+#include "exec/app/bench/bench_scan_match.h"
+#include "exec/app/cli/command.h"
+
+namespace toponav::app::cli {
+namespace {
+
+// A benchmark that fills a JSON document and returns an exit code.
+template <typename Args>
+int RunAndPrint(int (*bench)(const Args&, nlohmann::json*), const Args& args, bool json) {
+  nlohmann::json result;
+  const int code = bench(args, &result);
+  if (code == 0) PrintJson(result, json);
+  return code;
+}
+
+void AddBenchExec(CLI::App* bench, Commands* commands) {
+  struct Options {
+    bench::BenchExecArgs args;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = bench->add_subcommand("exec", "executive: dispatch, wake-up, replay, memory");
+  sub->add_flag("--json", o->json, "print one JSON document");
+  sub->add_option("--wakeups", o->args.wakeups, "wake-ups per sleep method");
+  sub->add_option("--replay-s", o->args.replay_s, "simulated seconds to replay");
+  sub->add_option("--long-run-s", o->args.long_run_s, "simulated seconds of the memory run");
+  commands->Add(sub, [o] {
+    PrintJson(bench::BenchExec(o->args), o->json);
+    return 0;
+  });
+}
+
+void AddBenchHal(CLI::App* bench, Commands* commands) {
+  struct Options {
+    bench::BenchHalArgs args;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = bench->add_subcommand("hal", "device decoders and simulation speed");
+  sub->add_flag("--json", o->json, "print one JSON document");
+  sub->add_option("--scenario", o->args.scenario, "scenario for the simulation speed");
+  sub->add_option("--sim-s", o->args.sim_s, "simulated seconds per run");
+  commands->Add(sub, [o] {
+    PrintJson(bench::BenchHal(o->args), o->json);
+    return 0;
+  });
+}
+
+void AddBenchNav(CLI::App* bench, Commands* commands) {
+  struct Options {
+    bench::BenchNavArgs args;
+    std::string config;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = bench->add_subcommand("nav", "navigation: reactive (chapter 2) vs A* + DWA");
+  sub->add_flag("--json", o->json, "print one JSON document");
+  sub->add_option("--scenario", o->args.scenario, "scenario YAML");
+  sub->add_option("--world", o->args.world, "world (BARN .world: the challenge's start/goal)");
+  sub->add_option("--planner", o->args.planner, "reactive, astar-dwa or both")
+      ->check(CLI::IsMember({"reactive", "astar-dwa", "both"}));
+  sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
+  sub->add_option("--out", o->args.out_dir, "folder for each planner's run");
+  commands->Add(sub, [o] {
+    if (!LoadOrDefault(o->config, &o->args.config)) return 2;
+    if (o->args.scenario.empty() && o->args.world.empty()) {
+      spdlog::error("bench nav: give --scenario or --world");
+      return 2;
+    }
+    return RunAndPrint(bench::BenchNav, o->args, o->json);
+  });
+}
+
+void AddBenchLoc(CLI::App* bench, Commands* commands) {
+  struct Options {
+    bench::BenchLocArgs args;
+    std::string config;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub =
+      bench->add_subcommand("loc", "localization, thesis protocol in simulation (section 4.5)");
+  sub->add_flag("--json", o->json, "print one JSON document");
+  sub->add_option("--scenario", o->args.scenario, "scenario whose tour carries the nodes")
+      ->required();
+  sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
+  sub->add_option("--spacing-m", o->args.spacing_m, "reference node spacing (0.2)");
+  sub->add_option("--perturb-m", o->args.perturb_m, "laser guess perturbation (m)");
+  sub->add_option("--perturb-rad", o->args.perturb_rad, "laser guess perturbation (rad)");
+  sub->add_option("--seed", o->args.seed, "seed");
+  commands->Add(sub, [o] {
+    if (!LoadOrDefault(o->config, &o->args.config)) return 2;
+    return RunAndPrint(bench::BenchLoc, o->args, o->json);
+  });
+}
+
+void AddBenchEkf(CLI::App* bench, Commands* commands) {
+  struct Options {
+    bench::BenchEkfArgs args;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = bench->add_subcommand("ekf", "the pose EKF on a ROS 1 bag (odometry + IMU)");
+  sub->add_flag("--json", o->json, "print one JSON document");
+  sub->add_option("--bag", o->args.bag, "ROS 1 bag")->required();
+  sub->add_option("--expect", o->args.expect, "reference end position X Y")->expected(2);
+  commands->Add(sub, [o] { return RunAndPrint(bench::BenchEkf, o->args, o->json); });
+}
+
+void AddBenchScanMatch(CLI::App* bench, Commands* commands) {
+  struct Options {
+    bench::BenchScanMatchArgs args;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  bench::BenchScanMatchArgs& a = o->args;
+  CLI::App* sub = bench->add_subcommand("scan-match", "laser pose correction vs PCL ICP on logs");
+  sub->add_flag("--json", o->json, "print one JSON document");
+  sub->add_option("--carmen", a.carmen, "CARMEN log (.log or .log.gz)");
+  sub->add_option("--breezyslam", a.breezyslam, "BreezySLAM exp.dat");
+  sub->add_option("--gap", a.gap, "scans between the two of a pair (default 1)");
+  sub->add_option("--perturb-m", a.perturb_m, "translation perturbation of the guess (m)");
+  sub->add_option("--perturb-rad", a.perturb_rad, "heading perturbation of the guess (rad)");
+  sub->add_option("--seed", a.seed, "seed of the perturbations");
+  sub->add_option("--max-pairs", a.max_pairs, "at most this many pairs (0: all)");
+  sub->add_option("--relations", a.relations, "relation file (Kuemmerle et al. 2009)");
+  sub->add_option("--stamps", a.stamps, "JSON with the scans' absolute stamps");
+  commands->Add(sub, [o] {
+    if (o->args.carmen.empty() == o->args.breezyslam.empty()) {
+      spdlog::error("bench scan-match: give one of --carmen or --breezyslam");
+      return 2;
+    }
+    return RunAndPrint(bench::BenchScanMatch, o->args, o->json);
+  });
+}
+
+void AddBenchHier(CLI::App* bench, Commands* commands) {
+  auto a = std::make_shared<bench::HierBenchArgs>();
+  CLI::App* sub =
+      bench->add_subcommand("hier", "hierarchical route search against Dijkstra and A*");
+  sub->add_option("--gr", a->gr, "DIMACS .gr arcs");
+  sub->add_option("--co", a->co, "DIMACS .co coordinates");
+  sub->add_option("--places", a->places, "place file (node_id place_id)");
+  sub->add_option("--queries", a->queries, "query file (FROM TO per line)");
+  sub->add_option("--random", a->random, "random queries (default 100)");
+  sub->add_option("--seed", a->seed, "seed of the random queries and generated graph");
+  sub->add_option("--movingai", a->movingai, "Moving AI .map grid");
+  sub->add_option("--scen", a->scen, "Moving AI .scen problems");
+  sub->add_option("--generate", a->generate, "generate an indoor graph of N nodes");
+  sub->add_flag("--json", a->json, "one-line JSON");
+  sub->add_option("--png", a->png_dir, "folder for dendrogram.png and levels.png");
+  sub->add_option("--criterion", a->criterion,
+                  "SLINK level cut: fifth (|L|/5), third (|L|/3, default), sqrt (sqrt|L|)")
+      ->check(CLI::IsMember({"fifth", "third", "sqrt"}));
+  commands->Add(sub, [a] { return bench::BenchHierCommand(*a); });
+}
+
+}  // namespace
+
+void AddBenchCommands(CLI::App& app, Commands* commands) {
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (JSON with --json)");
+  bench->require_subcommand(1);
+  AddBenchExec(bench, commands);
+  AddBenchHal(bench, commands);
+  AddBenchNav(bench, commands);
+  AddBenchLoc(bench, commands);
+  AddBenchEkf(bench, commands);
+  AddBenchScanMatch(bench, commands);
+  AddBenchHier(bench, commands);
+}
+
+}  // namespace toponav::app::cli

@@ -1,0 +1,44 @@
+#include "exec/app/cli/command.h"
+
+#include <csignal>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace toponav::app::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnStopSignal(int /*signal*/) { g_stop.store(true); }
+
+}  // namespace
+
+void Commands::Add(CLI::App* sub, std::function<int()> run) {
+  entries_.emplace_back(sub, std::move(run));
+}
+
+int Commands::RunParsed() const {
+  for (const auto& [sub, run] : entries_) {
+    if (sub->parsed()) return run();
+  }
+  return 2;
+}
+
+std::atomic<bool>* StopFlag() { return &g_stop; }
+
+void InstallStopSignals() {
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+}
+
+bool LoadOrDefault(const std::string& path, Config* config) {
+  if (path.empty()) return true;
+  const exec::Status s = LoadConfig(path, config);
+  if (!s.ok()) std::cerr << s.message() << "\n";
+  return s.ok();
+}
+
+void PrintJson(const nlohmann::json& result, bool one_line) {
+  std::cout << (one_line ? result.dump() : result.dump(2)) << "\n";
+}
+
+}  // namespace toponav::app::cli

@@ -1,0 +1,53 @@
+// The command line: one file per subcommand under cli/, each with its options, its registration
+// and its run. main.cc only builds the CLI11 app, registers them and dispatches. Exit codes: 0
+// success, 1 the job failed, 2 bad input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <functional>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "exec/app/config/config.h"
+
+namespace toponav::app::cli {
+
+// The parsed subcommand's action.
+class Commands {
+ public:
+  // `run` is called when `sub` was parsed; it returns the exit code.
+  void Add(CLI::App* sub, std::function<int()> run);
+  // Runs the parsed subcommand (2 when none was).
+  int RunParsed() const;
+
+ private:
+  std::vector<std::pair<CLI::App*, std::function<int()>>> entries_;
+};
+
+// The one stop flag of the process: SIGINT and SIGTERM set it once InstallStopSignals ran. The
+// long-running commands (run, sim, emulate) install it and pass the flag down; the others keep
+// the default action, so Ctrl-C ends them at once.
+std::atomic<bool>* StopFlag();
+void InstallStopSignals();
+
+// Loads `path` into *config, or keeps the built-in defaults when `path` is empty. Prints the
+// error; false on failure.
+bool LoadOrDefault(const std::string& path, Config* config);
+// Prints `result` on stdout, on one line when `one_line`.
+void PrintJson(const nlohmann::json& result, bool one_line);
+
+void AddRunCommand(CLI::App& app, Commands* commands);
+void AddSimCommand(CLI::App& app, Commands* commands);
+void AddReplayCommand(CLI::App& app, Commands* commands);
+void AddEmulateCommand(CLI::App& app, Commands* commands);
+void AddCheckConfigCommand(CLI::App& app, Commands* commands);
+void AddDecodeCommand(CLI::App& app, Commands* commands);
+void AddGenGraphCommand(CLI::App& app, Commands* commands);
+void AddRouteCommand(CLI::App& app, Commands* commands);
+// `bench` and its subcommands (exec, hal, nav, loc, ekf, scan-match, hier).
+void AddBenchCommands(CLI::App& app, Commands* commands);
+
+}  // namespace toponav::app::cli

@@ -1,0 +1,32 @@
+// `toponav sim [--config F] [--world W] [--scenario S] --out DIR [--duration-s N] [--record]`:
+// the whole stack on the simulated robot, in virtual time.
+#include "exec/app/cli/command.h"
+#include "exec/app/session/session.h"
+
+namespace toponav::app::cli {
+
+void AddSimCommand(CLI::App& app, Commands* commands) {
+  struct Options {
+    std::string config_path;
+    SimArgs args;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sim = app.add_subcommand("sim", "run the whole stack on the simulated robot");
+  sim->add_option("--config", o->config_path, "config YAML (default: built-in defaults)");
+  sim->add_option("--world", o->args.world_path,
+                  "world: map_server .yaml, Moving AI .map, BARN .world");
+  sim->add_option("--scenario", o->args.scenario_path,
+                  "scenario YAML (start, goals, obstacles, faults)");
+  sim->add_option("--out", o->args.out_dir, "output folder for summary.json, run.png, run.bag");
+  sim->add_option("--duration-s", o->args.duration_s,
+                  "simulated seconds (default: sim.duration_s)");
+  sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
+  commands->Add(sim, [o] {
+    if (!LoadOrDefault(o->config_path, &o->args.config)) return 2;
+    InstallStopSignals();
+    o->args.stop = StopFlag();
+    return RunSim(o->args).exit_code;
+  });
+}
+
+}  // namespace toponav::app::cli

@@ -1,0 +1,179 @@
+#include "exec/app/config/config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "exec/app/config/config_reader.h"
+
+namespace toponav::app {
+namespace {
+
+void ReadTaskOverrides(ConfigReader& r, Config* c) {
+  for (const std::string& name : r.MapKeys("tasks")) {
+    exec::TaskSpec spec;
+    spec.name = name;
+    spec.period_ms = -1;  // -1: keep the built-in value
+    spec.offset_ms = -1;
+    spec.budget_us = -1;
+    const std::string k = "tasks." + name;
+    r.Int(k + ".period_ms", &spec.period_ms, 1, 600000);
+    r.Int(k + ".offset_ms", &spec.offset_ms, 0, 600000);
+    r.Int(k + ".budget_us", &spec.budget_us, 1, 10000000);
+    std::string criticality;
+    std::string overload;
+    r.String(k + ".criticality", &criticality);
+    r.String(k + ".overload", &overload);
+    // Encode "not given" as the name being absent from the text fields below.
+    spec.criticality = exec::Criticality::kNormal;
+    spec.overload = exec::OverloadPolicy::kRunLate;
+    if (!criticality.empty()) {
+      auto parsed = exec::ParseCriticality(criticality);
+      if (!parsed)
+        r.Error(k + ".criticality", "must be one of critical, normal, background");
+      else
+        spec.criticality = *parsed;
+    }
+    if (!overload.empty()) {
+      auto parsed = exec::ParseOverloadPolicy(overload);
+      if (!parsed)
+        r.Error(k + ".overload", "must be one of run_late, skip_next, degrade");
+      else
+        spec.overload = *parsed;
+    }
+    c->task_overrides[name] = spec;
+    c->task_override_text[name] = {criticality, overload};
+  }
+}
+
+}  // namespace
+
+exec::Status ParseConfig(const std::string& text, const std::string& name, Config* c) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return exec::Status::Error(name + ":" + std::to_string(e.mark.line + 1) +
+                               ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) return exec::Status::Error(name + ": the top level must be a map");
+  c->source = name;
+  c->text = text;
+  ConfigReader r(name, root);
+  r.Int("executive.frame_ms", &c->executive.frame_ms, 1, 1000);
+  r.Double("executive.budget_margin", &c->executive.budget_margin, 0.0, 0.9);
+  r.UInt64("executive.seed", &c->executive.seed);
+  r.Bool("executive.realtime.sched_fifo", &c->executive.sched_fifo);
+  r.Int("executive.realtime.priority", &c->executive.priority, 1, 99);
+  r.Bool("executive.realtime.mlockall", &c->executive.mlockall);
+  r.Int("record.chunk_kb", &c->record.chunk_kb, 1, 65536);
+  r.Double("robot.wheel_base_m", &c->robot.wheel_base_m, 0.05, 2.0);
+  r.Double("robot.wheel_radius_m", &c->robot.wheel_radius_m, 0.005, 0.5);
+  r.Double("robot.ticks_per_rev", &c->robot.ticks_per_rev, 1.0, 1e6);
+  r.Double("robot.max_speed_mps", &c->robot.max_speed_mps, 0.0, 2.0);
+  r.Double("robot.max_yaw_rate_radps", &c->robot.max_yaw_rate_radps, 0.0, 10.0);
+  r.Double("robot.max_accel_mps2", &c->robot.max_accel_mps2, 0.01, 10.0);
+  r.Double("robot.max_yaw_accel_radps2", &c->robot.max_yaw_accel_radps2, 0.01, 50.0);
+  r.Bool("robot.use_gyro_heading", &c->robot.use_gyro_heading);
+  r.Double("robot.radius_m", &c->robot.radius_m, 0.05, 1.0);
+  r.Double("robot.laser_front.x_m", &c->robot.laser_front_x_m, -1.0, 1.0);
+  r.Double("robot.laser_front.y_m", &c->robot.laser_front_y_m, -1.0, 1.0);
+  r.Double("robot.laser_front.yaw_rad", &c->robot.laser_front_yaw_rad, -3.15, 3.15);
+  r.Double("robot.laser_rear.x_m", &c->robot.laser_rear_x_m, -1.0, 1.0);
+  r.Double("robot.laser_rear.y_m", &c->robot.laser_rear_y_m, -1.0, 1.0);
+  r.Double("robot.laser_rear.yaw_rad", &c->robot.laser_rear_yaw_rad, -3.15, 3.15);
+  r.Double("safety.cmd_timeout_s", &c->safety.cmd_timeout_s, 0.02, 10.0);
+  r.Double("safety.base_timeout_s", &c->safety.base_timeout_s, 0.02, 10.0);
+  r.Double("safety.laser_timeout_s", &c->safety.laser_timeout_s, 0.05, 10.0);
+  r.Double("safety.stop_distance_m", &c->safety.stop_distance_m, 0.0, 2.0);
+  r.Double("drive.speed_mps", &c->drive.speed_mps, 0.0, 2.0);
+  r.Double("drive.yaw_rate_radps", &c->drive.yaw_rate_radps, 0.0, 10.0);
+  r.Double("drive.straight_s", &c->drive.straight_s, 0.1, 3600.0);
+  std::string controller = ToString(c->nav.controller);
+  r.String("nav.controller", &controller);
+  if (std::optional<NavControllerKind> kind = ParseNavController(controller)) {
+    c->nav.controller = *kind;
+  } else {
+    r.Error("nav.controller", "'" + controller + "' is not one of reactive, astar-dwa, scripted");
+  }
+  NavConfig& n = c->nav;
+  r.Double("nav.v_max_mps", &n.v_max_mps, 0.01, 2.0);
+  r.Double("nav.omega_max_radps", &n.omega_max_radps, 0.05, 10.0);
+  r.Double("nav.tau_c_m", &n.tau_c_m, 0.01, 2.0);
+  r.Double("nav.tau_alpha_rad", &n.tau_alpha_rad, 0.001, 3.2);
+  r.Double("nav.slow_radius_m", &n.slow_radius_m, 0.01, 10.0);
+  r.Double("nav.tau_d", &n.tau_d, 0.001, 1.0);
+  r.Double("nav.rho_max_m", &n.rho_max_m, 0.02, 2.0);
+  r.Double("nav.k", &n.k, 0.1, 100.0);
+  r.Double("nav.eta1", &n.eta1, 0.0, 100.0);
+  r.Double("nav.eta2", &n.eta2, 0.0, 100.0);
+  r.Double("nav.margin_m", &n.margin_m, 0.0, 1.0);
+  r.Double("nav.influence_m", &n.influence_m, 0.01, 5.0);
+  r.Double("nav.delta_p_m", &n.delta_p_m, 0.0, 1.0);
+  r.Int("nav.imagine_steps", &n.imagine_steps, 1, 1000);
+  r.Double("nav.memory_horizon_s", &n.memory_horizon_s, 0.0, 600.0);
+  r.Double("nav.progress_timeout_s", &n.progress_timeout_s, 1.0, 3600.0);
+  r.Double("nav.blocked_timeout_s", &n.blocked_timeout_s, 0.1, 3600.0);
+  r.Double("nav.path_bias", &n.path_bias, 0.0, 1000.0);
+  r.Double("nav.goal_bias", &n.goal_bias, 0.0, 1000.0);
+  r.Int("nav.vx_samples", &n.vx_samples, 1, 100);
+  r.Int("nav.vth_samples", &n.vth_samples, 1, 100);
+  r.Double("nav.sim_time_s", &n.sim_time_s, 0.1, 10.0);
+  r.Double("nav.tau_b", &n.tau_b, 0.0, 100.0);
+  r.Double("nav.costmap_size_m", &n.costmap_size_m, 2.0, 100.0);
+  r.Bool("localization.enabled", &c->localization.enabled);
+  r.Double("localization.node_spacing_m", &c->localization.node_spacing_m, 0.05, 5.0);
+  r.Int("localization.laser_every", &c->localization.laser_every, 1, 100);
+  r.Int("localization.camera_every_frames", &c->localization.camera_every_frames, 1, 1000);
+  r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
+  r.Double("sim.laser_noise_stddev_m", &c->sim.laser_noise_stddev_m, 0.0, 0.5);
+  r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);
+  r.Double("sim.gyro_noise_stddev_dps", &c->sim.gyro_noise_stddev_dps, 0.0, 10.0);
+  r.Double("sim.gyro_bias_dps", &c->sim.gyro_bias_dps, -10.0, 10.0);
+  r.String("devices.base.port", &c->devices.base_port);
+  r.Bool("devices.lasers_enabled", &c->devices.lasers_enabled);
+  r.String("devices.laser_front.port", &c->devices.laser_front_port);
+  r.String("devices.laser_rear.port", &c->devices.laser_rear_port);
+  r.Bool("devices.camera.enabled", &c->devices.camera_enabled);
+  r.Int("devices.camera.index", &c->devices.camera_index, 0, 63);
+  r.Double("devices.camera.center_x_px", &c->devices.camera_center_x_px, -1.0, 10000.0);
+  r.Double("devices.camera.center_y_px", &c->devices.camera_center_y_px, -1.0, 10000.0);
+  r.Double("devices.camera.radius_min_px", &c->devices.camera_radius_min_px, -1.0, 10000.0);
+  r.Double("devices.camera.radius_max_px", &c->devices.camera_radius_max_px, -1.0, 10000.0);
+  ReadTaskOverrides(r, c);
+  r.ReportUnknownKeys();
+  if (r.errors().empty()) return exec::Status::Ok();
+  std::string message;
+  for (const std::string& e : r.errors()) message += (message.empty() ? "" : "\n") + e;
+  return exec::Status::Error(message);
+}
+
+exec::Status LoadConfig(const std::string& path, Config* config) {
+  std::ifstream in(path);
+  if (!in) return exec::Status::Error(path + ": cannot read config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseConfig(text.str(), path, config);
+}
+
+const char* ToString(NavControllerKind kind) {
+  switch (kind) {
+    case NavControllerKind::kReactive:
+      return "reactive";
+    case NavControllerKind::kAstarDwa:
+      return "astar-dwa";
+    case NavControllerKind::kScripted:
+      return "scripted";
+  }
+  return "reactive";
+}
+
+std::optional<NavControllerKind> ParseNavController(std::string_view text) {
+  for (NavControllerKind k :
+       {NavControllerKind::kReactive, NavControllerKind::kAstarDwa, NavControllerKind::kScripted}) {
+    if (text == ToString(k)) return k;
+  }
+  return std::nullopt;
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,154 @@
+// The one typed configuration of toponav (config/kobuki.yaml), loaded with defaults and
+// validated: unknown keys, wrong types and out-of-range values are errors that name the file,
+// line and key (exit 2 at the command line).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exec/status.h"
+#include "exec/task_table.h"
+
+namespace toponav::app {
+
+struct ExecutiveConfig {
+  int frame_ms = 20;
+  double budget_margin = 0.2;
+  uint64_t seed = 1;
+  bool sched_fifo = true;
+  int priority = 80;
+  bool mlockall = true;
+};
+
+struct RecordConfig {
+  int chunk_kb = 64;
+};
+
+struct RobotConfig {
+  double wheel_base_m = 0.230;
+  double wheel_radius_m = 0.035;
+  double ticks_per_rev = 2578.33;
+  double max_speed_mps = 0.7;
+  double max_yaw_rate_radps = 3.14159;
+  double max_accel_mps2 = 0.5;
+  double max_yaw_accel_radps2 = 3.5;
+  bool use_gyro_heading = true;
+  double radius_m = 0.177;
+  double laser_front_x_m = 0.10;  // mounting poses in base_link
+  double laser_front_y_m = 0.0;
+  double laser_front_yaw_rad = 0.0;
+  double laser_rear_x_m = -0.10;
+  double laser_rear_y_m = 0.0;
+  double laser_rear_yaw_rad = 3.14159265358979;
+};
+
+struct SafetyConfig {
+  double cmd_timeout_s = 0.6;
+  double base_timeout_s = 0.1;
+  double laser_timeout_s = 0.3;
+  double stop_distance_m = 0.08;  // margin kept ahead of the robot, plus the braking distance
+};
+
+// The scripted drive (nav.controller: scripted, or no goals): a rounded square.
+struct DriveConfig {
+  double speed_mps = 0.3;
+  double yaw_rate_radps = 0.8;
+  double straight_s = 4.0;
+};
+
+// Navigation to the goal sequence (thesis chapter 2; the README lists every key). The defaults are
+// table 2.2's where it gives one, with the Kobuki's speed and tighter arrival thresholds.
+enum class NavControllerKind { kReactive, kAstarDwa, kScripted };
+// "reactive", "astar-dwa", "scripted": the config's and the summary's words.
+const char* ToString(NavControllerKind kind);
+std::optional<NavControllerKind> ParseNavController(std::string_view text);
+
+struct NavConfig {
+  NavControllerKind controller = NavControllerKind::kReactive;
+  double v_max_mps = 0.4;
+  double omega_max_radps = 1.0;
+  double tau_c_m = 0.10;        // arrival: position
+  double tau_alpha_rad = 0.03;  // arrival: heading
+  double slow_radius_m = 0.5;
+  double tau_d = 0.05;     // segment split at this relative range jump (eq. 2.10)
+  double rho_max_m = 0.2;  // largest covering disk
+  double k = 4.0;          // goal weight against obstacles (eq. 2.3)
+  double eta1 = 1.0;       // eq. 2.4
+  double eta2 = 1.0;
+  double margin_m = 0.05;         // kept beyond robot radius + disk radius by the potential
+  double influence_m = 0.15;      // obstacle influence scale of the potential
+  double delta_p_m = 0.03;        // accessibility margin (eq. 2.8)
+  int imagine_steps = 50;         // k_max
+  double memory_horizon_s = 9.0;  // K dt
+  double progress_timeout_s = 20.0;
+  double blocked_timeout_s = 10.0;
+  // A* + DWA baseline (table 2.2, appendix A)
+  double path_bias = 72.0;
+  double goal_bias = 24.0;
+  int vx_samples = 10;
+  int vth_samples = 20;
+  double sim_time_s = 3.0;
+  double tau_b = 0.5;
+  double costmap_size_m = 24.0;
+};
+
+// Localization against reference nodes (thesis chapter 4). In simulation the nodes come from a
+// survey along the scenario's tour; on the robot there is no map source yet, so it stays off
+// there with a warning.
+struct LocalizationConfig {
+  bool enabled = false;
+  double node_spacing_m = 0.2;   // the thesis's spacing
+  int laser_every = 2;           // every 2nd merged scan: 5 Hz
+  int camera_every_frames = 25;  // at most 2 Hz
+};
+
+struct SimConfig {
+  double duration_s = 60.0;
+  double laser_noise_stddev_m = 0.005;
+  double wheel_slip_stddev = 0.01;     // relative speed noise per wheel
+  double gyro_noise_stddev_dps = 0.1;  // white noise on the rate
+  double gyro_bias_dps = 0.05;
+};
+
+struct DeviceConfig {
+  std::string base_port = "/dev/kobuki";
+  bool lasers_enabled = true;  // false: a base-only robot (the safety task then needs no scan)
+  std::string laser_front_port = "/dev/laser_front";
+  std::string laser_rear_port = "/dev/laser_rear";
+  bool camera_enabled = false;
+  int camera_index = 0;
+  double camera_center_x_px = -1.0;  // mirror centre and radii in the raw image; < 0: automatic
+  double camera_center_y_px = -1.0;
+  double camera_radius_min_px = -1.0;
+  double camera_radius_max_px = -1.0;
+};
+
+struct Config {
+  std::string source = "(defaults)";
+  std::string text;  // the YAML as read, recorded in the log's meta record
+  ExecutiveConfig executive;
+  RecordConfig record;
+  RobotConfig robot;
+  SafetyConfig safety;
+  DriveConfig drive;
+  NavConfig nav;
+  LocalizationConfig localization;
+  SimConfig sim;
+  DeviceConfig devices;
+  // Per-task overrides of the built-in table, by task name.
+  // period/offset/budget of -1 keep the built-in value.
+  std::map<std::string, exec::TaskSpec> task_overrides;
+  // The criticality and overload texts as given ("" = keep the built-in value).
+  std::map<std::string, std::pair<std::string, std::string>> task_override_text;
+};
+
+// Loads `path`; on failure *error lists every problem found, one per line.
+exec::Status LoadConfig(const std::string& path, Config* config);
+// Parses YAML text (`name` is used in messages).
+exec::Status ParseConfig(const std::string& text, const std::string& name, Config* config);
+
+}  // namespace toponav::app

@@ -1,0 +1,81 @@
+// The three ways toponav runs the same stack: on the robot, in simulation, and in replay of a
+// recorded log. Each returns the process exit code: 0 success, 1 the job failed, 2 bad input.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exec/app/config/config.h"
+#include "hal/sim/scenario.h"
+#include "hal/sim/world_loader.h"
+
+namespace toponav::app {
+
+struct SimArgs {
+  Config config;
+  std::string world_path;     // overrides the scenario's world
+  std::string scenario_path;  // empty: an empty 12 m x 12 m room, start at its centre
+  std::string out_dir = "out";
+  double duration_s = -1.0;  // < 0: config sim.duration_s
+  bool record = false;
+  bool quiet = false;                       // no table on stdout (benchmarks)
+  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
+};
+
+struct RunArgs {
+  Config config;
+  std::string out_dir = "out";
+  double duration_s = -1.0;  // < 0: until *stop
+  bool record = false;
+  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run, safe stop
+};
+
+struct ReplayArgs {
+  std::string log_path;
+  bool verify = false;
+  bool quiet = false;
+};
+
+// Results other tools and benchmarks use.
+struct SessionResult {
+  int exit_code = 0;
+  int64_t frames = 0;
+  std::string run_hash;
+  double wall_s = 0.0;
+  long peak_rss_kb = 0;
+  int collisions = 0;
+  size_t goals_reached = 0;
+  size_t goals_total = 0;
+  // Navigation (simulation with goals): per goal, in order.
+  struct Goal {
+    std::string outcome;  // arrived | no progress | blocked | pending
+    double end_s = 0.0;
+    double heading_error_rad = 0.0;       // |truth yaw - goal yaw| when it ended
+    double position_error_m = 0.0;        // truth distance to the goal when it ended
+    double heading_error_odom_rad = 0.0;  // the same by the robot's own odometry
+  };
+  std::vector<Goal> goals;
+  std::string controller;         // reactive | astar-dwa | scripted
+  double nav_time_s = 0.0;        // when the last goal ended (or the run's end)
+  double path_length_m = 0.0;     // ground truth, sampled each frame
+  double loc_error_m_mean = 0.0;  // map-frame estimate against truth (localization.enabled)
+  double loc_error_rad_mean = 0.0;
+  double drive_cpu_us_p50 = 0.0;
+  double drive_cpu_us_p99 = 0.0;
+};
+
+SessionResult RunSim(const SimArgs& args);
+// The world and scenario a sim run would use (the scenario's, --world's, BARN's start and goal,
+// or an empty room), checked against each other.
+exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
+                             hal::sim::World* world);
+SessionResult RunRobot(const RunArgs& args);
+SessionResult RunReplay(const ReplayArgs& args);
+
+std::string HashHex(uint64_t hash);
+long PeakRssKb();
+
+}  // namespace toponav::app

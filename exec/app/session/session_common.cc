@@ -1,0 +1,152 @@
+#include "exec/app/session/session.h"
+#include "exec/app/session/session_internal.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "exec/app/session/ros_messages.h"
+#include "exec/app/session/telemetry.h"
+#include "exec/app/stack/robot_stack.h"
+#include "exec/clock.h"
+#include "exec/executive.h"
+#include "exec/log/recorder.h"
+#include "exec/log/replay.h"
+#include "hal/camera/opencv_camera.h"
+#include "hal/serial/serial_stream.h"
+#include "hal/sim/scenario_loader.h"
+#include "hal/sim/sim_environment.h"
+#include "hal/sim/sim_kobuki.h"
+#include "hal/sim/world_loader.h"
+
+namespace toponav::app {
+namespace internal {
+
+hal::sim::SimKobukiParams SimParamsFrom(const Config& c) {
+  hal::sim::SimKobukiParams p;
+  p.max_speed_mps = c.robot.max_speed_mps;
+  p.max_yaw_rate_radps = c.robot.max_yaw_rate_radps;
+  p.max_accel_mps2 = c.robot.max_accel_mps2;
+  p.max_yaw_accel_radps2 = c.robot.max_yaw_accel_radps2;
+  p.wheel_base_m = c.robot.wheel_base_m;
+  p.wheel_radius_m = c.robot.wheel_radius_m;
+  p.ticks_per_rev = c.robot.ticks_per_rev;
+  p.wheel_slip_stddev = c.sim.wheel_slip_stddev;
+  p.gyro_noise_stddev_dps = c.sim.gyro_noise_stddev_dps;
+  p.gyro_bias_dps = c.sim.gyro_bias_dps;
+  p.frame_s = c.executive.frame_ms * 1e-3;
+  return p;
+}
+
+nlohmann::json MetaJson(const Config& config, const std::string& mode,
+                        const exec::Executive& executive) {
+  nlohmann::json channels = nlohmann::json::array();
+  for (const exec::ChannelBase* c : executive.bus().channels()) {
+    channels.push_back(
+        {{"name", c->name()}, {"producer", executive.bus().endpoints(c->name()).producer}});
+  }
+  return {{"toponav_version", "0.1.0"},
+          {"mode", mode},
+          {"config_source", config.source},
+          {"config_yaml", config.text},
+          {"seed", config.executive.seed},
+          {"frame_ms", config.executive.frame_ms},
+          {"channels", channels},
+          {"task_table", exec::StatsToJson(executive.table(), executive.task_stats())}};
+}
+
+nlohmann::json DeviceHealthJson(RobotStack& stack) {
+  const hal::BaseHealth b = stack.base()->health();
+  nlohmann::json devices = {{"base",
+                             {{"connected", b.connected},
+                              {"frames_ok", b.frames_ok},
+                              {"checksum_errors", b.checksum_errors},
+                              {"malformed", b.malformed},
+                              {"timeouts", b.timeouts},
+                              {"dropped_bytes", b.dropped_bytes}}}};
+  const std::pair<const char*, const hal::urg::UrgLaser*> lasers[] = {
+      {"laser_front", stack.laser_front()}, {"laser_rear", stack.laser_rear()}};
+  for (const auto& [name, laser] : lasers) {
+    if (laser == nullptr) continue;
+    const hal::LaserHealth l = laser->health();
+    devices[name] = {{"connected", l.connected},         {"scans_ok", l.scans_ok},
+                     {"sum_errors", l.sum_errors},       {"echo_errors", l.echo_errors},
+                     {"status_errors", l.status_errors}, {"timeouts", l.timeouts},
+                     {"restarts", l.restarts},           {"dropped_bytes", l.dropped_bytes}};
+  }
+  return devices;
+}
+
+nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
+                           double wall_s) {
+  const exec::FrameStats& f = executive.frame_stats();
+  return {{"mode", mode},
+          {"frames", f.frames},
+          {"missed_frames", f.missed_frames},
+          {"wall_s", wall_s},
+          {"run_hash", HashHex(executive.run_hash())},
+          {"lateness_us_p50", static_cast<double>(f.lateness_ns.Percentile(0.5)) / 1000.0},
+          {"lateness_us_p99", static_cast<double>(f.lateness_ns.Percentile(0.99)) / 1000.0},
+          {"lateness_us_max", static_cast<double>(f.lateness_ns.max()) / 1000.0},
+          {"tasks", exec::StatsToJson(executive.table(), executive.task_stats())}};
+}
+
+bool WriteJson(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  return static_cast<bool>(out);
+}
+
+void Progress(const char* what, double fraction) {
+  if (isatty(STDERR_FILENO) == 0) return;
+  std::fprintf(stderr, "\r%s %5.1f %%", what, 100.0 * fraction);
+  if (fraction >= 1.0) std::fprintf(stderr, "\n");
+}
+
+std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, const Config& config,
+                                                   DevicePorts* ports, exec::Status* status) {
+  std::unique_ptr<exec::log::Recorder> recorder =
+      exec::log::Recorder::Open(path, config.record.chunk_kb, status);
+  if (!recorder) return nullptr;
+  auto tap = [&](const char* name, exec::ByteStream** port, size_t bytes) {
+    if (*port != nullptr) *port = recorder->Tap(name, *port, bytes);
+  };
+  tap("base", &ports->base, kMaxBaseBytesPerFrame);
+  tap("laser_front", &ports->laser_front, kMaxBaseBytesPerFrame);
+  tap("laser_rear", &ports->laser_rear, kMaxBaseBytesPerFrame);
+  tap("camera", &ports->camera, kMaxCameraBytesPerFrame);
+  return recorder;
+}
+
+exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
+                           const std::vector<algorithms::Pose2d>& waypoints, RobotStack* stack,
+                           exec::Executive* executive) {
+  if (exec::Status s = stack->Build(config, ports, waypoints, executive); !s.ok()) return s;
+  if (exec::Status s = executive->Start(); !s.ok()) {
+    return exec::Status::Error(config.source + ": " + s.message());
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace internal
+
+std::string HashHex(uint64_t hash) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+long PeakRssKb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,45 @@
+// Helpers shared by the three session kinds (sim, replay, robot): not part of the interface.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include <memory>
+#include <vector>
+
+#include "exec/app/config/config.h"
+#include "exec/app/stack/robot_stack.h"
+#include "exec/executive.h"
+#include "exec/log/recorder.h"
+#include "hal/sim/sim_kobuki.h"
+
+namespace toponav::app::internal {
+
+inline constexpr size_t kMaxBaseBytesPerFrame = 1 << 16;
+inline constexpr size_t kMaxCameraBytesPerFrame = 1 << 18;  // two encoded panoramas
+
+hal::sim::SimKobukiParams SimParamsFrom(const Config& c);
+// The log's meta record: config, seed, channels and the task table.
+nlohmann::json MetaJson(const Config& config, const std::string& mode,
+                        const exec::Executive& executive);
+// summary.json's common part: frames, missed frames, run hash, lateness, per-task statistics.
+nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
+                           double wall_s);
+bool WriteJson(const std::string& path, const nlohmann::json& j);
+// summary.json's `devices`: each driver's health at the end (frames, errors, timeouts, bytes
+// dropped on a full parser buffer).
+nlohmann::json DeviceHealthJson(RobotStack& stack);
+
+// Opens DIR/run.bag and routes every device stream in *ports through it (null ports stay null).
+std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, const Config& config,
+                                                   DevicePorts* ports, exec::Status* status);
+// Builds the stack on `ports` and starts the executive (wiring and schedule checked).
+exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
+                           const std::vector<algorithms::Pose2d>& waypoints, RobotStack* stack,
+                           exec::Executive* executive);
+// A progress line on stderr when it is a terminal.
+void Progress(const char* what, double fraction);
+
+}  // namespace toponav::app::internal

@@ -1,0 +1,96 @@
+#include "exec/app/stack/robot_stack.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "exec/time.h"
+
+namespace toponav::app {
+
+size_t RobotStack::waypoints_reached() const {
+  if (nav_ != nullptr) return nav_->arrived();
+  return drive_ == nullptr ? 0 : drive_->waypoints_reached();
+}
+
+StackShape RobotStack::ShapeFor(const Config& config, size_t goals) const {
+  StackShape shape;
+  shape.lasers = config.devices.lasers_enabled;
+  shape.camera = config.devices.camera_enabled;
+  shape.drive = DriveKindFor(config, goals);
+  // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
+  // one; on the robot there is no map source yet, so it stays off there (said once).
+  shape.localization =
+      config.localization.enabled && shape.lasers && map_ != nullptr && !map_->empty();
+  if (config.localization.enabled && !shape.localization) {
+    spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
+                 shape.lasers ? "there is no reference map" : "the lasers are disabled");
+  }
+  shape.route = shape.localization && has_route_ && shape.drive != DriveKind::kScripted;
+  if (has_route_ && !shape.route) {
+    spdlog::warn("{}: a route needs localization and a navigation controller: not routing",
+                 config.source);
+  }
+  return shape;
+}
+
+exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
+                               const std::vector<algorithms::Pose2d>& waypoints,
+                               exec::Executive* executive) {
+  const StackShape shape = ShapeFor(config, waypoints.size());
+  if (shape.camera && ports.camera == nullptr) {
+    return exec::Status::Error("the camera is enabled but no camera stream was given");
+  }
+  if (shape.lasers && (ports.laser_front == nullptr || ports.laser_rear == nullptr)) {
+    return exec::Status::Error("lasers are enabled but no laser port was given");
+  }
+  const std::vector<const TaskRow*> rows = PresentRows(shape);
+  std::vector<exec::TaskSpec> table = TaskTableFor(shape);
+  if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
+
+  const int frame_ms = config.executive.frame_ms;
+  base_ = std::make_unique<hal::kobuki::KobukiBase>(
+      ports.base, exec::FramesIn(exec::Milliseconds(100), frame_ms));
+  TaskParts parts;
+  parts.config = &config;
+  parts.shape = shape;
+  parts.base = base_.get();
+  parts.goals = &waypoints;
+  if (shape.lasers) {
+    // Polled every frame: the handshake restarts after 1 s without a reply.
+    const int polls_per_s = exec::FramesIn(exec::Seconds(1.0), frame_ms);
+    const RobotConfig& rc = config.robot;
+    front_ =
+        std::make_unique<hal::urg::UrgLaser>(ports.laser_front, polls_per_s, rc.laser_front_x_m,
+                                             rc.laser_front_y_m, rc.laser_front_yaw_rad);
+    rear_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_rear, polls_per_s, rc.laser_rear_x_m,
+                                                 rc.laser_rear_y_m, rc.laser_rear_yaw_rad);
+    parts.laser_front = front_.get();
+    parts.laser_rear = rear_.get();
+  }
+  if (shape.camera) {
+    camera_ = std::make_unique<hal::camera::StreamCamera>(ports.camera);
+    parts.camera = camera_.get();
+  }
+  if (shape.localization) {
+    parts.map = map_;
+    parts.map_start = map_start_;
+  }
+  if (shape.route) {
+    std::vector<algorithms::Pose2d> nodes;
+    for (const algorithms::ReferenceNode& n : *map_) nodes.push_back(n.pose);
+    planner_ = std::make_unique<algorithms::RoutePlanner>(nodes, 0.3);
+    parts.planner = planner_.get();
+    parts.route_goal = route_goal_;
+  }
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::unique_ptr<exec::Task> task = rows[i]->make(table[i], &parts);
+    executive->AddTask(table[i], task.get());
+    tasks_.push_back(std::move(task));
+  }
+  nav_ = parts.nav;
+  drive_ = parts.scripted;
+  return exec::Status::Ok();
+}
+
+}  // namespace toponav::app

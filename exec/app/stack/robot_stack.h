@@ -1,0 +1,76 @@
+// The composition of the robot stack: the Kobuki driver over a base byte stream and the task
+// table. The same stack runs on the robot, in simulation and in replay; only the stream and the
+// environment differ (exec/app/session/ picks them).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "algorithms/geometry/pose2d.h"
+#include "exec/app/config/config.h"
+#include "exec/app/stack/task_params.h"
+#include "exec/app/stack/task_table.h"
+#include "exec/byte_stream.h"
+#include "exec/executive.h"
+#include "hal/camera/frame_codec.h"
+#include "hal/kobuki/kobuki_base.h"
+#include "hal/urg/urg_laser.h"
+#include "tasks/drive/scripted_drive_task.h"
+#include "tasks/nav/nav_task.h"
+
+namespace toponav::app {
+
+// The device streams the stack drives; lasers may be null when config.devices.lasers_enabled
+// is false.
+struct DevicePorts {
+  exec::ByteStream* base = nullptr;
+  exec::ByteStream* laser_front = nullptr;
+  exec::ByteStream* laser_rear = nullptr;
+  exec::ByteStream* camera = nullptr;  // null when config.devices.camera.enabled is false
+};
+
+class RobotStack {
+ public:
+  // Builds the drivers and the tasks of the present rows of the task table (task_table.h) and
+  // adds them to `executive` in table order (with the config's overrides). `waypoints` (odom frame)
+  // drive the scripted drive. Fails on an unknown task name in the config.
+  exec::Status Build(const Config& config, const DevicePorts& ports,
+                     const std::vector<algorithms::Pose2d>& waypoints, exec::Executive* executive);
+  // The reference map and the start pose in the map frame for localization.enabled (set before
+  // Build; the map must outlive the stack).
+  void SetLocalization(const algorithms::ReferenceMap* map, const algorithms::Pose2d& start) {
+    map_ = map;
+    map_start_ = start;
+  }
+  // Route to `goal` (map frame) over the reference map's nodes instead of driving the given
+  // goals (needs localization; set before Build).
+  void SetRoute(const algorithms::Pose2d& goal) {
+    route_goal_ = goal;
+    has_route_ = true;
+  }
+  hal::kobuki::KobukiBase* base() { return base_.get(); }
+  // The lasers (null without lasers).
+  const hal::urg::UrgLaser* laser_front() const { return front_.get(); }
+  const hal::urg::UrgLaser* laser_rear() const { return rear_.get(); }
+  size_t waypoints_reached() const;
+  // The navigation task when the drive row runs a controller, else null.
+  const tasks::NavTask* nav() const { return nav_; }
+
+ private:
+  std::unique_ptr<hal::kobuki::KobukiBase> base_;
+  std::unique_ptr<hal::urg::UrgLaser> front_;
+  std::unique_ptr<hal::urg::UrgLaser> rear_;
+  std::unique_ptr<hal::camera::StreamCamera> camera_;
+  std::vector<std::unique_ptr<exec::Task>> tasks_;
+  const tasks::ScriptedDriveTask* drive_ = nullptr;
+  const tasks::NavTask* nav_ = nullptr;
+  const algorithms::ReferenceMap* map_ = nullptr;
+  algorithms::Pose2d map_start_;
+  bool has_route_ = false;
+  algorithms::Pose2d route_goal_;
+  std::unique_ptr<algorithms::RoutePlanner> planner_;
+
+  StackShape ShapeFor(const Config& config, size_t goals) const;
+};
+
+}  // namespace toponav::app

@@ -1,0 +1,100 @@
+#include "exec/app/stack/task_params.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::app {
+
+exec::ExecutiveOptions ExecutiveOptionsFrom(const Config& config) {
+  exec::ExecutiveOptions o;
+  o.frame_ms = config.executive.frame_ms;
+  o.budget_margin = config.executive.budget_margin;
+  o.seed = config.executive.seed;
+  return o;
+}
+
+algorithms::WheelOdometryParams OdometryParamsFrom(const Config& config) {
+  const RobotConfig& r = config.robot;
+  algorithms::WheelOdometryParams odo;
+  odo.wheel_base_m = r.wheel_base_m;
+  odo.m_per_tick = 2.0 * M_PI * r.wheel_radius_m / r.ticks_per_rev;
+  odo.use_gyro_heading = r.use_gyro_heading;
+  return odo;
+}
+
+algorithms::GovernorLimits GovernorLimitsFrom(const Config& config) {
+  const RobotConfig& r = config.robot;
+  algorithms::GovernorLimits limits;
+  limits.max_speed_mps = r.max_speed_mps;
+  limits.max_yaw_rate_radps = r.max_yaw_rate_radps;
+  limits.max_accel_mps2 = r.max_accel_mps2;
+  limits.max_yaw_accel_radps2 = r.max_yaw_accel_radps2;
+  limits.cmd_timeout_s = config.safety.cmd_timeout_s;
+  limits.base_timeout_s = config.safety.base_timeout_s;
+  limits.laser_timeout_s = config.safety.laser_timeout_s;
+  limits.stop_distance_m = config.safety.stop_distance_m;
+  limits.require_laser = config.devices.lasers_enabled;
+  return limits;
+}
+
+tasks::ScriptedDriveParams ScriptedDriveParamsFrom(const Config& config,
+                                                   const std::vector<algorithms::Pose2d>& goals) {
+  tasks::ScriptedDriveParams drive;
+  drive.speed_mps = config.drive.speed_mps;
+  drive.yaw_rate_radps = config.drive.yaw_rate_radps;
+  drive.straight_s = config.drive.straight_s;
+  drive.waypoints = goals;
+  return drive;
+}
+
+tasks::NavTaskParams NavParamsFrom(const Config& config,
+                                   const std::vector<algorithms::Pose2d>& goals, DriveKind kind,
+                                   const exec::TaskSpec& row) {
+  const NavConfig& n = config.nav;
+  const RobotConfig& r = config.robot;
+  tasks::NavTaskParams p;
+  p.controller = kind == DriveKind::kAstarDwa ? tasks::NavController::kAstarDwa
+                                              : tasks::NavController::kReactive;
+  p.goals = goals;
+  p.progress_timeout_s = n.progress_timeout_s;
+  p.blocked_timeout_s = n.blocked_timeout_s;
+  algorithms::ArrivalParams arrival;
+  arrival.tau_c_m = n.tau_c_m;
+  arrival.tau_alpha_rad = n.tau_alpha_rad;
+  const double v_max = std::min(n.v_max_mps, r.max_speed_mps);
+  const double w_max = std::min(n.omega_max_radps, r.max_yaw_rate_radps);
+  algorithms::ReactiveParams& re = p.reactive;
+  re.v_max_mps = v_max;
+  re.omega_max_radps = w_max;
+  re.slow_radius_m = n.slow_radius_m;
+  re.arrival = arrival;
+  re.covering.tau_d = n.tau_d;
+  re.covering.rho_max_m = n.rho_max_m;
+  re.potential.k = n.k;
+  re.potential.eta1 = n.eta1;
+  re.potential.eta2 = n.eta2;
+  re.potential.robot_radius_m = r.radius_m;
+  re.potential.margin_m = n.margin_m;
+  re.potential.influence_m = n.influence_m;
+  re.delta_p_m = n.delta_p_m;
+  re.imagine_steps = n.imagine_steps;
+  re.memory_horizon_s = n.memory_horizon_s;
+  algorithms::AstarDwaParams& ad = p.astar_dwa;
+  ad.v_max_mps = v_max;
+  ad.omega_max_radps = w_max;
+  ad.accel_mps2 = r.max_accel_mps2;
+  ad.yaw_accel_radps2 = r.max_yaw_accel_radps2;
+  ad.control_dt_s = row.period_ms * 1e-3;
+  ad.robot_radius_m = r.radius_m;
+  ad.tau_b = n.tau_b;
+  ad.vx_samples = n.vx_samples;
+  ad.vth_samples = n.vth_samples;
+  ad.sim_time_s = n.sim_time_s;
+  ad.path_bias = n.path_bias;
+  ad.goal_bias = n.goal_bias;
+  ad.costmap.size_m = n.costmap_size_m;
+  ad.arrival = arrival;
+  return p;
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,217 @@
+#include "exec/app/stack/task_table.h"
+
+#include <array>
+#include <set>
+#include <string>
+
+#include "exec/app/stack/task_params.h"
+#include "tasks/base/base_rx_task.h"
+#include "tasks/base/base_tx_task.h"
+#include "tasks/camera/camera_task.h"
+#include "tasks/drive/scripted_drive_task.h"
+#include "tasks/laser/laser_task.h"
+#include "tasks/localization/camera_loc_task.h"
+#include "tasks/localization/ekf_task.h"
+#include "tasks/localization/laser_loc_task.h"
+#include "tasks/monitor/monitor_task.h"
+#include "tasks/nav/nav_task.h"
+#include "tasks/nav/planner_task.h"
+#include "tasks/safety/safety_task.h"
+
+namespace toponav::app {
+namespace {
+
+using exec::Criticality;
+using exec::OverloadPolicy;
+using TaskPtr = std::unique_ptr<exec::Task>;
+
+constexpr Criticality kCritical = Criticality::kCritical;
+constexpr Criticality kNormal = Criticality::kNormal;
+constexpr Criticality kBackground = Criticality::kBackground;
+constexpr OverloadPolicy kRunLate = OverloadPolicy::kRunLate;
+constexpr OverloadPolicy kSkipNext = OverloadPolicy::kSkipNext;
+
+double FrameSeconds(const TaskParts& p) { return p.config->executive.frame_ms * 1e-3; }
+
+TaskPtr MakeBaseRx(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::BaseRxTask>(p->base, OdometryParamsFrom(*p->config));
+}
+TaskPtr MakeLaser(const exec::TaskSpec&, TaskParts* p) {
+  tasks::LaserTaskParams laser;
+  laser.stale_after_s = p->config->safety.laser_timeout_s;
+  return std::make_unique<tasks::LaserTask>(p->laser_front, p->laser_rear, laser);
+}
+TaskPtr MakeCamera(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::CameraTask>(p->camera);
+}
+TaskPtr MakeLaserLoc(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::LaserLocTask>(p->map, p->config->localization.laser_every);
+}
+TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::CameraLocTask>(p->map,
+                                                p->config->localization.camera_every_frames);
+}
+TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::EkfTask>(p->map_start, FrameSeconds(*p));
+}
+TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::PlannerTask>(p->planner, p->route_goal);
+}
+TaskPtr MakeScriptedDrive(const exec::TaskSpec&, TaskParts* p) {
+  auto d =
+      std::make_unique<tasks::ScriptedDriveTask>(ScriptedDriveParamsFrom(*p->config, *p->goals));
+  p->scripted = d.get();
+  return d;
+}
+TaskPtr MakeNav(const exec::TaskSpec& spec, TaskParts* p) {
+  tasks::NavTaskParams np = NavParamsFrom(*p->config, *p->goals, p->shape.drive, spec);
+  np.route_input = p->shape.route;
+  if (p->shape.localization) {
+    // Drive on the localized map pose: the goals go from the odom frame (which starts at the
+    // start pose) to the map frame.
+    np.use_map_pose = true;
+    np.origin = p->map_start;
+    for (algorithms::Pose2d& g : np.goals) g = algorithms::Compose(p->map_start, g);
+  }
+  auto n = std::make_unique<tasks::NavTask>(np);
+  p->nav = n.get();
+  return n;
+}
+TaskPtr MakeSafety(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::SafetyTask>(GovernorLimitsFrom(*p->config), FrameSeconds(*p),
+                                             p->config->robot.radius_m);
+}
+TaskPtr MakeMonitor(const exec::TaskSpec&, TaskParts*) {
+  return std::make_unique<tasks::MonitorTask>();
+}
+TaskPtr MakeBaseTx(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::BaseTxTask>(p->base);
+}
+
+bool Always(const StackShape&) { return true; }
+bool WithLasers(const StackShape& s) { return s.lasers; }
+bool WithCamera(const StackShape& s) { return s.camera; }
+bool WithLocalization(const StackShape& s) { return s.localization; }
+bool WithCameraLocalization(const StackShape& s) { return s.localization && s.camera; }
+bool WithRoute(const StackShape& s) { return s.route; }
+bool Scripted(const StackShape& s) { return s.drive == DriveKind::kScripted; }
+bool Reactive(const StackShape& s) { return s.drive == DriveKind::kReactive; }
+bool AstarDwa(const StackShape& s) { return s.drive == DriveKind::kAstarDwa; }
+
+// name, period_ms, offset_ms, budget_us, criticality, overload; reads; writes; present; make.
+// The localization rows come after the sensors and before the drive row; they work only in
+// frames with new data. The controllers run at 25 Hz; A* + DWA replans on the whole grid, hence
+// its budget.
+const std::array<TaskRow, 13> kRows = {{
+    {{"base_rx", 20, 0, 400, kCritical, kRunLate},
+     "Kobuki feedback",
+     "base_state, odom",
+     Always,
+     MakeBaseRx},
+    {{"laser", 20, 0, 1500, kCritical, kRunLate},
+     "two URG-04LX, odom",
+     "scan (360°, motion compensated)",
+     WithLasers,
+     MakeLaser},
+    {{"camera", 100, 60, 500, kNormal, kSkipNext},
+     "camera frames",
+     "panorama",
+     WithCamera,
+     MakeCamera},
+    {{"laser_loc", 20, 0, 3000, kNormal, kSkipNext},
+     "scan, map_pose",
+     "laser_fix",
+     WithLocalization,
+     MakeLaserLoc},
+    {{"camera_loc", 20, 0, 2500, kNormal, kSkipNext},
+     "panorama",
+     "camera_fix",
+     WithCameraLocalization,
+     MakeCameraLoc},
+    {{"ekf", 20, 0, 100, kNormal, kRunLate},
+     "odom, laser_fix, camera_fix",
+     "map_pose",
+     WithLocalization,
+     MakeEkf},
+    {{"planner", 1000, 60, 2000, kNormal, kSkipNext}, "map_pose", "route", WithRoute, MakePlanner},
+    {{"drive", 100, 20, 300, kNormal, kSkipNext}, "odom", "cmd_vel", Scripted, MakeScriptedDrive},
+    {{"drive", 40, 20, 1000, kNormal, kSkipNext}, "odom, scan", "cmd_vel, nav", Reactive, MakeNav},
+    {{"drive", 40, 20, 12000, kNormal, kSkipNext}, "odom, scan", "cmd_vel, nav", AstarDwa, MakeNav},
+    {{"safety", 20, 0, 200, kCritical, kRunLate},
+     "cmd_vel, base_state, scan",
+     "safe_cmd",
+     Always,
+     MakeSafety},
+    {{"monitor", 1000, 40, 300, kBackground, kSkipNext},
+     "base_state, odom",
+     "health",
+     Always,
+     MakeMonitor},
+    {{"base_tx", 20, 0, 300, kCritical, kRunLate},
+     "safe_cmd",
+     "Kobuki command",
+     Always,
+     MakeBaseTx},
+}};
+
+}  // namespace
+
+DriveKind DriveKindFor(const Config& config, size_t goals) {
+  if (goals == 0 || !config.devices.lasers_enabled ||
+      config.nav.controller == NavControllerKind::kScripted) {
+    return DriveKind::kScripted;
+  }
+  return config.nav.controller == NavControllerKind::kAstarDwa ? DriveKind::kAstarDwa
+                                                               : DriveKind::kReactive;
+}
+
+std::span<const TaskRow> TaskRows() { return kRows; }
+
+std::vector<const TaskRow*> PresentRows(const StackShape& shape) {
+  std::vector<const TaskRow*> rows;
+  for (const TaskRow& row : kRows) {
+    if (row.present(shape)) rows.push_back(&row);
+  }
+  return rows;
+}
+
+std::vector<exec::TaskSpec> TaskTableFor(const StackShape& shape) {
+  std::vector<exec::TaskSpec> table;
+  for (const TaskRow* row : PresentRows(shape)) table.push_back(row->spec);
+  return table;
+}
+
+StackShape WidestShape(const Config& config) {
+  StackShape shape;
+  shape.lasers = config.devices.lasers_enabled;
+  shape.camera = config.devices.camera_enabled;
+  shape.drive = DriveKindFor(config, 1);
+  shape.localization = config.localization.enabled && shape.lasers;
+  shape.route = shape.localization && shape.drive != DriveKind::kScripted;
+  return shape;
+}
+
+exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table) {
+  std::set<std::string> known;
+  for (const TaskRow& row : kRows) known.insert(row.spec.name);
+  for (const auto& [name, o] : config.task_overrides) {
+    if (known.count(name) == 0) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      return exec::Status::Error(config.source + ": key 'tasks." + name +
+                                 "': no such task (tasks: " + names + ")");
+    }
+    for (exec::TaskSpec& row : *table) {
+      if (row.name != name) continue;
+      if (o.period_ms >= 0) row.period_ms = o.period_ms;
+      if (o.offset_ms >= 0) row.offset_ms = o.offset_ms;
+      if (o.budget_us >= 0) row.budget_us = o.budget_us;
+      const auto& text = config.task_override_text.at(name);
+      if (!text.first.empty()) row.criticality = o.criticality;
+      if (!text.second.empty()) row.overload = o.overload;
+    }
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace toponav::app

@@ -1,0 +1,86 @@
+// The robot stack's task table, declared once (in the manner of ArduPilot's scheduler_tasks[]):
+// one row per task with its name, period, offset, budget, criticality, overload policy, the
+// condition under which the row is present, and the factory that makes the task. Rows run in
+// table order within a frame: sense, localize, decide, guard, act. The README's task table,
+// `toponav check-config` and RobotStack::Build all read this list; a task's rate is stated here
+// and nowhere else.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "algorithms/geometry/pose2d.h"
+#include "algorithms/localization/reference_map.h"
+#include "algorithms/topomap/route_planner.h"
+#include "exec/app/config/config.h"
+#include "exec/task.h"
+#include "exec/task_table.h"
+#include "hal/base.h"
+#include "hal/camera.h"
+#include "hal/laser.h"
+
+namespace toponav::tasks {
+class NavTask;
+class ScriptedDriveTask;
+}  // namespace toponav::tasks
+
+namespace toponav::app {
+
+// Which task runs in the `drive` row: the navigation controller (reactive or A* + DWA) or, with
+// no goals or no lasers, or with nav.controller: scripted, the scripted drive.
+enum class DriveKind { kScripted, kReactive, kAstarDwa };
+DriveKind DriveKindFor(const Config& config, size_t goals);
+
+// What decides which rows are present: resolved once from the config and the session.
+struct StackShape {
+  bool lasers = true;
+  bool camera = false;
+  bool localization = false;  // needs the lasers and a reference map
+  bool route = false;         // the planner row: needs localization and a controller
+  DriveKind drive = DriveKind::kScripted;
+};
+
+// Everything a row's factory may use. The devices and the map outlive the tasks.
+struct TaskParts {
+  const Config* config = nullptr;
+  StackShape shape;
+  hal::Base* base = nullptr;
+  hal::Laser* laser_front = nullptr;
+  hal::Laser* laser_rear = nullptr;
+  hal::Camera* camera = nullptr;
+  const algorithms::ReferenceMap* map = nullptr;
+  algorithms::Pose2d map_start;  // the start pose in the map frame
+  algorithms::RoutePlanner* planner = nullptr;
+  algorithms::Pose2d route_goal;
+  const std::vector<algorithms::Pose2d>* goals = nullptr;  // odom frame
+  // Set by the drive rows' factories, for the session's meters.
+  const tasks::NavTask* nav = nullptr;
+  const tasks::ScriptedDriveTask* scripted = nullptr;
+};
+
+struct TaskRow {
+  exec::TaskSpec spec;
+  const char* reads;   // channels (or devices) the task reads, for people
+  const char* writes;  // channels (or devices) the task writes
+  bool (*present)(const StackShape& shape);
+  // Makes the task for `spec` (the row after the config's overrides). Null on a wiring error.
+  std::unique_ptr<exec::Task> (*make)(const exec::TaskSpec& spec, TaskParts* parts);
+};
+
+// Every row, in execution order; a name may appear in more than one row when exactly one of
+// them is present for any shape (the three `drive` rows).
+std::span<const TaskRow> TaskRows();
+
+// The present rows' specs, in order (before the config's overrides).
+std::vector<exec::TaskSpec> TaskTableFor(const StackShape& shape);
+// The present rows themselves.
+std::vector<const TaskRow*> PresentRows(const StackShape& shape);
+// The largest table a config can give (goals, a reference map and a route all present): what
+// `check-config` checks for schedulability.
+StackShape WidestShape(const Config& config);
+// The config's `tasks:` overrides applied to `table`; a name that is in no row is refused, one
+// whose row is absent for this shape is ignored.
+exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table);
+
+}  // namespace toponav::app

@@ -1,0 +1,62 @@
+// Writes a run to a ROS 1 bag (design.md, "Logs and replay"): every byte each driver read
+// (toponav_msgs/DeviceBytes), every frame's channel hashes (toponav_msgs/FrameHashes), the run's
+// meta data and statistics (toponav_msgs/RunInfo), and telemetry in standard message types that
+// the composition root serializes, for RViz, Foxglove and PlotJuggler.
+//
+// Chunks are written uncompressed and small (`chunk_kb`), so a log cut short by a crash or power
+// loss keeps every complete chunk. I/O errors never reach the tasks: the recorder stops, keeps
+// what it wrote, and reports through status().
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exec/byte_stream.h"
+#include "exec/executive.h"
+#include "exec/log/bag_writer.h"
+#include "exec/log/log_messages.h"
+#include "exec/status.h"
+
+namespace toponav::exec::log {
+
+class Recorder final : public FrameObserver {
+ public:
+  static std::unique_ptr<Recorder> Open(const std::string& path, int chunk_kb, Status* status);
+  ~Recorder() override;
+
+  // Returns a stream that forwards to `inner` and records what each Read returned under
+  // `name`. Buffers for `max_bytes_per_frame` are allocated here, not in the frame loop.
+  ByteStream* Tap(const std::string& name, ByteStream* inner, size_t max_bytes_per_frame);
+
+  void WriteMeta(const std::string& json);
+  // One serialized telemetry message, stamped with the frame time and covered by the frame's
+  // record digest. Call from a FrameObserver registered before the recorder.
+  void WriteTelemetry(const std::string& topic, const RosMessageType& type, Duration now,
+                      const std::vector<uint8_t>& serialized);
+
+  void OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_t>& hashes) override;
+  // Writes the summary and the index, and closes the bag.
+  void Close(const std::string& summary_json, Duration now);
+
+  const Status& status() const { return status_; }
+  // Bag stamps are frame times from a fixed epoch of 1 s, so identical runs give identical logs.
+  static int64_t BagTimeNs(Duration now) { return now.count() + 1'000'000'000; }
+
+ private:
+  class TapStream;
+  explicit Recorder(std::unique_ptr<BagWriter> bag);
+  void Write(const std::string& topic, const RosMessageType& type, Duration now,
+             const std::vector<uint8_t>& bytes, bool digest);
+
+  std::unique_ptr<BagWriter> bag_;
+  std::vector<std::unique_ptr<TapStream>> taps_;
+  std::vector<uint8_t> scratch_;
+  std::string topic_scratch_;
+  Hasher frame_digest_;
+  log::FrameHashes frame_msg_;
+  Status status_ = Status::Ok();
+  bool closed_ = false;
+};
+
+}  // namespace toponav::exec::log

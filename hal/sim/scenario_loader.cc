@@ -1,0 +1,233 @@
+#include "hal/sim/scenario_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace toponav::hal::sim {
+namespace {
+
+struct Ctx {
+  std::string file;
+  std::string error;
+  bool Fail(const YAML::Node& n, const std::string& key, const std::string& what) {
+    if (error.empty()) {
+      error = file + ":" + std::to_string(n.Mark().line + 1) + ": key '" + key + "' " + what;
+    }
+    return false;
+  }
+  bool Keys(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed) {
+    if (!n.IsMap()) return Fail(n, key, "must be a map");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (allowed.count(k) == 0)
+        return Fail(kv.first, key.empty() ? k : key + "." + k, "is unknown");
+    }
+    return true;
+  }
+  bool Number(const YAML::Node& n, const std::string& key, double* v, double lo, double hi) {
+    double d = 0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, d) || !std::isfinite(d)) {
+      return Fail(n, key, "must be a number");
+    }
+    if (d < lo || d > hi) {
+      return Fail(n, key,
+                  "= " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+    }
+    *v = d;
+    return true;
+  }
+  bool Pose(const YAML::Node& n, const std::string& key, algorithms::Pose2d* p) {
+    if (!Keys(n, key, {"x", "y", "yaw"})) return false;
+    if (!n["x"] || !n["y"]) return Fail(n, key, "needs x and y");
+    if (!Number(n["x"], key + ".x", &p->x_m, -1e5, 1e5)) return false;
+    if (!Number(n["y"], key + ".y", &p->y_m, -1e5, 1e5)) return false;
+    p->yaw_rad = 0.0;
+    return !n["yaw"] || Number(n["yaw"], key + ".yaw", &p->yaw_rad, -10.0, 10.0);
+  }
+};
+
+bool ReadObstacle(Ctx& c, const YAML::Node& n, const std::string& key, SimObstacle* o) {
+  if (!c.Keys(n, key, {"appear_s", "circle", "polygon"})) return false;
+  if (n["appear_s"] && !c.Number(n["appear_s"], key + ".appear_s", &o->appear_s, 0, 1e6))
+    return false;
+  if (n["circle"]) {
+    const YAML::Node ci = n["circle"];
+    if (!c.Keys(ci, key + ".circle", {"x", "y", "r"}) || !ci["x"] || !ci["y"] || !ci["r"]) {
+      return c.Fail(ci, key + ".circle", "needs x, y and r");
+    }
+    o->circle = true;
+    return c.Number(ci["x"], key + ".circle.x", &o->x_m, -1e5, 1e5) &&
+           c.Number(ci["y"], key + ".circle.y", &o->y_m, -1e5, 1e5) &&
+           c.Number(ci["r"], key + ".circle.r", &o->r_m, 0.01, 100);
+  }
+  if (n["polygon"]) {
+    const YAML::Node pg = n["polygon"];
+    if (!pg.IsSequence() || pg.size() < 3)
+      return c.Fail(pg, key + ".polygon", "needs 3 or more [x, y]");
+    o->circle = false;
+    for (size_t i = 0; i < pg.size(); ++i) {
+      const std::string k = key + ".polygon[" + std::to_string(i) + "]";
+      if (!pg[i].IsSequence() || pg[i].size() != 2) return c.Fail(pg[i], k, "must be [x, y]");
+      algorithms::Pose2d v;
+      if (!c.Number(pg[i][0], k, &v.x_m, -1e5, 1e5) || !c.Number(pg[i][1], k, &v.y_m, -1e5, 1e5)) {
+        return false;
+      }
+      o->polygon.push_back(v);
+    }
+    return true;
+  }
+  return c.Fail(n, key, "needs a circle or a polygon");
+}
+
+bool ReadFault(Ctx& c, const YAML::Node& n, const std::string& key, SimFault* f) {
+  if (!c.Keys(n, key, {"at_s", "device", "kind", "duration_s", "bytes"})) return false;
+  if (!n["at_s"] || !n["device"] || !n["kind"])
+    return c.Fail(n, key, "needs at_s, device and kind");
+  if (!c.Number(n["at_s"], key + ".at_s", &f->at_s, 0, 1e6)) return false;
+  const std::string device = n["device"].Scalar();
+  if (device == "base")
+    f->device = SimFault::Device::kBase;
+  else if (device == "laser_front")
+    f->device = SimFault::Device::kLaserFront;
+  else if (device == "laser_rear")
+    f->device = SimFault::Device::kLaserRear;
+  else
+    return c.Fail(n["device"], key + ".device", "must be base, laser_front or laser_rear");
+  const std::string kind = n["kind"].Scalar();
+  if (kind == "dropout")
+    f->kind = SimFault::Kind::kDropout;
+  else if (kind == "unplug")
+    f->kind = SimFault::Kind::kUnplug;
+  else if (kind == "corrupt")
+    f->kind = SimFault::Kind::kCorrupt;
+  else
+    return c.Fail(n["kind"], key + ".kind", "must be dropout, unplug or corrupt");
+  if (f->kind == SimFault::Kind::kCorrupt) {
+    double bytes = 0;
+    if (!n["bytes"] || !c.Number(n["bytes"], key + ".bytes", &bytes, 1, 65536)) {
+      return c.Fail(n, key + ".bytes", "is required for corrupt (1..65536)");
+    }
+    f->bytes = static_cast<int>(bytes);
+    return true;
+  }
+  if (!n["duration_s"]) return c.Fail(n, key + ".duration_s", "is required for " + kind);
+  return c.Number(n["duration_s"], key + ".duration_s", &f->duration_s, 0.0, 1e6);
+}
+
+}  // namespace
+
+exec::Status LoadScenario(const std::string& path, Scenario* s) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return exec::Status::Error(path + ": cannot read scenario");
+  } catch (const YAML::Exception& e) {
+    return exec::Status::Error(path + ":" + std::to_string(e.mark.line + 1) +
+                               ": YAML syntax error: " + e.msg);
+  }
+  Ctx c{path, ""};
+  *s = Scenario{};
+  s->source = path;
+  if (!c.Keys(root, "",
+              {"world", "resolution_m", "start", "goals", "obstacles", "faults", "time_limit_s",
+               "seed", "route_to"})) {
+    return exec::Status::Error(c.error);
+  }
+  if (!root["world"] || !root["world"].IsScalar()) {
+    c.Fail(root, "world", "is required (a .yaml, .map or .world path)");
+    return exec::Status::Error(c.error);
+  }
+  const std::filesystem::path w(root["world"].Scalar());
+  s->world_path = (w.is_absolute() ? w : std::filesystem::path(path).parent_path() / w).string();
+  bool ok = true;
+  if (root["resolution_m"])
+    ok = ok && c.Number(root["resolution_m"], "resolution_m", &s->resolution_m, 0.001, 10);
+  if (root["start"]) ok = ok && c.Pose(root["start"], "start", &s->start);
+  if (root["route_to"]) {
+    ok = ok && c.Pose(root["route_to"], "route_to", &s->route_to);
+    s->has_route_to = true;
+  }
+  if (root["time_limit_s"])
+    ok = ok && c.Number(root["time_limit_s"], "time_limit_s", &s->time_limit_s, 0.1, 1e6);
+  if (root["seed"]) {
+    unsigned long long seed = 0;
+    if (!root["seed"].IsScalar() ||
+        !YAML::convert<unsigned long long>::decode(root["seed"], seed) ||
+        root["seed"].Scalar().find('-') != std::string::npos) {
+      ok = c.Fail(root["seed"], "seed", "must be an unsigned integer");
+    }
+    s->seed = seed;
+    s->has_seed = true;
+  }
+  auto seq = [&](const char* key) {
+    const YAML::Node n = root[key];
+    if (n && !n.IsSequence()) return c.Fail(n, key, "must be a list"), YAML::Node();
+    return n;
+  };
+  if (const YAML::Node g = seq("goals"); ok && g) {
+    for (size_t i = 0; ok && i < g.size(); ++i) {
+      algorithms::Pose2d p;
+      ok = c.Pose(g[i], "goals[" + std::to_string(i) + "]", &p);
+      s->goals.push_back(p);
+    }
+  }
+  if (const YAML::Node o = seq("obstacles"); ok && o) {
+    for (size_t i = 0; ok && i < o.size(); ++i) {
+      SimObstacle ob;
+      ok = ReadObstacle(c, o[i], "obstacles[" + std::to_string(i) + "]", &ob);
+      s->obstacles.push_back(ob);
+    }
+  }
+  if (const YAML::Node f = seq("faults"); ok && f) {
+    for (size_t i = 0; ok && i < f.size(); ++i) {
+      SimFault fault;
+      ok = ReadFault(c, f[i], "faults[" + std::to_string(i) + "]", &fault);
+      s->faults.push_back(fault);
+    }
+  }
+  if (!c.error.empty()) return exec::Status::Error(c.error);
+  return exec::Status::Ok();
+}
+
+exec::Status CheckScenarioAgainstWorld(const Scenario& s, const hal::sim::World& world,
+                                       double robot_radius_m) {
+  // Obstacles there from the start count as walls; later ones may cover a goal on purpose (the
+  // goal then fails at run time with its reason).
+  algorithms::OccupancyGrid g = world.grid;
+  for (const hal::sim::SimObstacle& o : s.obstacles) {
+    if (o.appear_s > 0.0) continue;
+    if (o.circle) {
+      g.FillDisk(o.x_m, o.y_m, o.r_m);
+    } else {
+      g.FillPolygon(o.polygon);
+    }
+  }
+  auto check = [&](const algorithms::Pose2d& p, const std::string& what) -> exec::Status {
+    if (!g.InBounds(g.CellX(p.x_m), g.CellY(p.y_m))) {
+      return exec::Status::Error(s.source + ": " + what + " (" + std::to_string(p.x_m) + ", " +
+                                 std::to_string(p.y_m) + ") is outside the world " + world.source);
+    }
+    if (g.DiskOverlaps(p.x_m, p.y_m, robot_radius_m)) {
+      return exec::Status::Error(s.source + ": " + what + " (" + std::to_string(p.x_m) + ", " +
+                                 std::to_string(p.y_m) + ") is inside an obstacle of " +
+                                 world.source + " or of the scenario");
+    }
+    return exec::Status::Ok();
+  };
+  if (exec::Status st = check(s.start, "start"); !st.ok()) return st;
+  if (s.has_route_to) {
+    if (exec::Status st = check(s.route_to, "route_to"); !st.ok()) return st;
+  }
+  for (size_t i = 0; i < s.goals.size(); ++i) {
+    if (exec::Status st = check(s.goals[i], "goals[" + std::to_string(i) + "]"); !st.ok())
+      return st;
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace toponav::hal::sim

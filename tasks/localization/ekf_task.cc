@@ -1,0 +1,68 @@
+#include "tasks/localization/ekf_task.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::tasks {
+
+using algorithms::Between;
+using algorithms::Compose;
+using algorithms::Pose2d;
+using algorithms::WrapAngle;
+
+EkfTask::EkfTask(const Pose2d& start, double frame_s) : frame_s_(frame_s) {
+  ekf_.Reset(start, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
+}
+
+exec::Status EkfTask::Wire(exec::ChannelBus& bus) {
+  odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
+  laser_in_ = bus.Subscribe<PoseFixMsg>(kChannelLaserFix);
+  camera_in_ = bus.Subscribe<PoseFixMsg>(kChannelCameraFix);
+  pose_out_ = bus.Provide<MapPoseMsg>(kChannelMapPose);
+  return exec::Status::Ok();
+}
+
+exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
+  if (odom_in_.has_value()) {
+    const OdometryMsg& o = odom_in_.value();
+    if (have_odom_) {
+      // The odometry increment since the last frame, as speed and yaw rate over the frame.
+      const Pose2d d =
+          Between({last_odom_.x_m, last_odom_.y_m, last_odom_.yaw_rad}, {o.x_m, o.y_m, o.yaw_rad});
+      const double ds = std::copysign(std::hypot(d.x_m, d.y_m), d.x_m);
+      ekf_.Predict(ds / frame_s_, d.yaw_rad / frame_s_, frame_s_);
+    }
+    last_odom_ = o;
+    have_odom_ = true;
+  }
+  const auto fuse = [&](const exec::Reader<PoseFixMsg>& in, uint64_t* seq) {
+    if (!in.has_value() || in.seq() == *seq) return;
+    *seq = in.seq();
+    const PoseFixMsg& f = in.value();
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = f.covariance[static_cast<size_t>(3 * i + j)];
+    if (ekf_.UpdatePose({f.x_m, f.y_m, f.yaw_rad}, r) == algorithms::EkfInput::kAccepted) {
+      last_fused_ = ctx.now;
+    }
+  };
+  fuse(laser_in_, &laser_seq_);
+  fuse(camera_in_, &camera_seq_);
+  MapPoseMsg msg;
+  const Pose2d p = ekf_.pose();
+  msg.x_m = p.x_m;
+  msg.y_m = p.y_m;
+  msg.yaw_rad = p.yaw_rad;
+  msg.var_x = ekf_.covariance()(0, 0);
+  msg.var_y = ekf_.covariance()(1, 1);
+  msg.var_yaw = ekf_.covariance()(2, 2);
+  msg.fused = ekf_.fused();
+  msg.gated = ekf_.gated();
+  msg.invalid = ekf_.invalid();
+  msg.degraded = exec::ToSeconds(ctx.now - last_fused_) > 5.0;
+  pose_out_.Publish(msg, ctx.now);
+  return msg.degraded ? exec::StepStatus::kDegraded : exec::StepStatus::kOk;
+}
+
+}  // namespace toponav::tasks

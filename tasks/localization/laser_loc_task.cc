@@ -1,0 +1,86 @@
+#include "tasks/localization/laser_loc_task.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::tasks {
+
+using algorithms::Between;
+using algorithms::Compose;
+using algorithms::Pose2d;
+using algorithms::WrapAngle;
+
+namespace {
+
+algorithms::ScanMatchParams TaskMatchParams() {
+  algorithms::ScanMatchParams p;
+  p.heading_window_rad = 0.6;  // the EKF's prior is trusted to this
+  return p;
+}
+
+}  // namespace
+
+LaserLocTask::LaserLocTask(const algorithms::ReferenceMap* map, int laser_every)
+    : map_(map),
+      every_(std::max(1, laser_every)),
+      matcher_(TaskMatchParams()),
+      xs_(ScanMsg::kMaxPoints),
+      ys_(ScanMsg::kMaxPoints) {}
+
+exec::Status LaserLocTask::Wire(exec::ChannelBus& bus) {
+  scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
+  pose_in_ = bus.Subscribe<MapPoseMsg>(kChannelMapPose);
+  fix_out_ = bus.Provide<PoseFixMsg>(kChannelLaserFix);
+  return exec::Status::Ok();
+}
+
+exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
+  if (!scan_in_.has_value() || scan_in_.seq() == last_scan_seq_ || scan_in_.stamp() != ctx.now) {
+    return exec::StepStatus::kOk;  // no new scan this frame
+  }
+  last_scan_seq_ = scan_in_.seq();
+  if (scans_++ % static_cast<uint64_t>(every_) != 0) return exec::StepStatus::kOk;
+  if (!pose_in_.has_value() || map_ == nullptr || map_->empty()) return exec::StepStatus::kNoInput;
+  const MapPoseMsg& prior_msg = pose_in_.value();
+  const Pose2d prior{prior_msg.x_m, prior_msg.y_m, prior_msg.yaw_rad};
+  const int k = algorithms::NearestNode(*map_, prior.x_m, prior.y_m, 1.0);
+  if (k < 0) return exec::StepStatus::kDegraded;
+  const algorithms::ReferenceNode& node = (*map_)[static_cast<size_t>(k)];
+  const ScanMsg& scan = scan_in_.value();
+  const size_t n = std::min<size_t>(scan.count, xs_.size());
+  for (size_t i = 0; i < n; ++i) {
+    xs_[i] = scan.x_m[i];
+    ys_[i] = scan.y_m[i];
+  }
+  if (!matcher_.SetReference(node.xs, node.ys) ||
+      !matcher_.SetCurrent({xs_.data(), n}, {ys_.data(), n})) {
+    return exec::StepStatus::kDegraded;
+  }
+  const algorithms::MatchResult m = matcher_.Match(Between(node.pose, prior));
+  if (!m.ok || !m.covariance.allFinite()) return exec::StepStatus::kDegraded;
+  const Pose2d fix = Compose(node.pose, m.pose);
+  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
+  const double c = std::cos(node.pose.yaw_rad), s = std::sin(node.pose.yaw_rad);
+  rot(0, 0) = c;
+  rot(0, 1) = -s;
+  rot(1, 0) = s;
+  rot(1, 1) = c;
+  Eigen::Matrix3d r = rot * m.covariance * rot.transpose();
+  r(0, 0) += 1e-4;
+  r(1, 1) += 1e-4;
+  r(2, 2) += 2.5e-5;
+  PoseFixMsg msg;
+  msg.x_m = fix.x_m;
+  msg.y_m = fix.y_m;
+  msg.yaw_rad = fix.yaw_rad;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) msg.covariance[static_cast<size_t>(3 * i + j)] = r(i, j);
+  msg.node = static_cast<uint32_t>(k);
+  msg.quality = static_cast<uint32_t>(m.disks_matched);
+  fix_out_.Publish(msg, ctx.now);
+  ++fixes_;
+  return exec::StepStatus::kOk;
+}
+
+}  // namespace toponav::tasks

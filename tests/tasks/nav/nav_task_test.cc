@@ -1,0 +1,98 @@
+// nav alone: zero until odometry and a scan arrive, drives towards the goal, ends a goal it has
+// reached, fails one it makes no progress on, and takes its goals from a route when routed.
+#include "tasks/nav/nav_task.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/task_harness.h"
+
+namespace toponav::tasks {
+namespace {
+
+using testing::TaskHarness;
+
+struct NavRig {
+  explicit NavRig(NavTaskParams p) : task(p) {}
+  NavTask task;
+  TaskHarness h{&task, "drive"};
+  exec::Writer<OdometryMsg> odom = h.Input<OdometryMsg>(kChannelOdom);
+  exec::Writer<ScanMsg> scan = h.Input<ScanMsg>(kChannelScan);
+  void Feed(int64_t frame, const OdometryMsg& o) {
+    odom.Publish(o, TaskHarness::At(frame, 40));
+    scan.Publish(ScanMsg{}, TaskHarness::At(frame, 40));  // open space: no returns
+  }
+  exec::StepStatus Step(int64_t frame) { return h.Step(frame, 40); }
+  const VelocityMsg& cmd() const { return h.Output<VelocityMsg>(kChannelCmdVel).value(); }
+  const NavStatusMsg& status() const { return h.Output<NavStatusMsg>(kChannelNav).value(); }
+};
+
+NavTaskParams OneGoal(double x_m, double y_m, double yaw_rad) {
+  NavTaskParams p;
+  p.goals = {{x_m, y_m, yaw_rad}};
+  p.progress_timeout_s = 2.0;
+  return p;
+}
+
+TEST(NavTask, ZeroUntilOdometryAndScan) {
+  NavRig r(OneGoal(1.0, 0.0, 0.0));
+  EXPECT_EQ(r.Step(0), exec::StepStatus::kNoInput);
+  EXPECT_EQ(r.cmd().v_mps, 0.0);
+  EXPECT_EQ(r.status().goals_total, 1U);
+}
+
+TEST(NavTask, DrivesTowardsAGoalAhead) {
+  NavRig r(OneGoal(2.0, 0.0, 0.0));
+  r.Feed(0, {});
+  EXPECT_EQ(r.Step(0), exec::StepStatus::kOk);
+  EXPECT_GT(r.cmd().v_mps, 0.0);
+  EXPECT_EQ(r.status().goal_index, 0U);
+}
+
+TEST(NavTask, AGoalReachedEndsArrivedAndTheRobotStops) {
+  NavRig r(OneGoal(0.02, 0.0, 0.0));
+  for (int64_t f = 0; f < 5; ++f) {
+    r.Feed(f, {});
+    (void)r.Step(f);
+  }
+  EXPECT_EQ(r.task.arrived(), 1U);
+  EXPECT_TRUE(r.status().done);
+  EXPECT_EQ(r.cmd().v_mps, 0.0);
+  EXPECT_EQ(r.task.results()[0].outcome, GoalOutcome::kArrived);
+}
+
+TEST(NavTask, NoProgressForTheTimeoutFailsTheGoal) {
+  NavRig r(OneGoal(2.0, 0.0, 0.0));
+  for (int64_t f = 0; f < 100; ++f) {  // 4 s, the robot never moves
+    r.Feed(f, {});
+    (void)r.Step(f);
+  }
+  EXPECT_EQ(r.task.failed(), 1U);
+  EXPECT_EQ(r.task.results()[0].outcome, GoalOutcome::kNoProgress);
+  EXPECT_NEAR(r.task.results()[0].end_s, 2.04, 0.05);
+  EXPECT_EQ(r.cmd().v_mps, 0.0);
+}
+
+TEST(NavTask, RoutedTaskWaitsForARouteAndTakesItsGoals) {
+  NavTaskParams p;
+  p.route_input = true;
+  p.use_map_pose = true;
+  NavRig r(p);
+  auto pose = r.h.Input<MapPoseMsg>(kChannelMapPose);
+  auto route = r.h.Input<RouteMsg>(kChannelRoute);
+  r.Feed(0, {});
+  pose.Publish(MapPoseMsg{}, exec::Duration(0));
+  EXPECT_EQ(r.Step(0), exec::StepStatus::kNoInput);
+  RouteMsg m;
+  m.id = 1;
+  m.count = 2;
+  m.x_m[0] = 1.0;
+  m.x_m[1] = 2.0;
+  route.Publish(m, TaskHarness::At(1, 40));
+  r.Feed(1, {});
+  EXPECT_EQ(r.Step(1), exec::StepStatus::kOk);
+  EXPECT_EQ(r.task.goals_total(), 2U);
+  EXPECT_GT(r.cmd().v_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace toponav::tasks
