@@ -29,6 +29,8 @@ struct TaskSpec {
   int budget_us = 1000;
   Criticality criticality = Criticality::kNormal;
   OverloadPolicy overload = OverloadPolicy::kRunLate;
+
+  bool operator==(const TaskSpec&) const = default;
 };
 
 const char* ToString(Criticality c);

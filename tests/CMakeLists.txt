@@ -2,28 +2,43 @@
 add_library(toponav_test_support STATIC support/alloc_counter.cc)
 target_include_directories(toponav_test_support PUBLIC ${CMAKE_SOURCE_DIR})
 
+# toponav_test(NAME LIBS lib... SOURCES file...): one GoogleTest binary. Most link the robot's
+# path only (toponav_app or below); the benchmark tests link toponav_bench (and so PCL).
 function(toponav_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${TOPONAV_VIEW_app} ${CMAKE_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${TOPONAV_WARNINGS})
   target_compile_definitions(${name} PRIVATE TOPONAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              TOPONAV_SHARED_DIR="${TOPONAV_SHARED_DIR}")
-  target_link_libraries(${name} PRIVATE toponav_bench toponav_app toponav_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} toponav_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 include(GoogleTest)
-toponav_test(exec_test exec/executive_test.cc exec/histogram_test.cc exec/task_table_test.cc
-             exec/byte_stream_test.cc)
-toponav_test(hal_test hal/kobuki_protocol_test.cc hal/scip_protocol_test.cc hal/pty_test.cc
-             hal/camera_test.cc)
-toponav_test(algorithms_test algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
+toponav_test(exec_test LIBS toponav_log SOURCES exec/executive_test.cc exec/histogram_test.cc
+             exec/task_table_test.cc exec/byte_stream_test.cc)
+toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki_protocol_test.cc
+             hal/scip_protocol_test.cc hal/pty_test.cc hal/camera_test.cc)
+toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
+             algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
              algorithms/place_overlay_test.cc algorithms/multilevel_overlay_test.cc
              algorithms/slink_hierarchy_test.cc
              algorithms/navigation_test.cc algorithms/localization_test.cc
              algorithms/appearance_test.cc algorithms/route_planner_test.cc)
-toponav_test(tasks_test tasks/safety_stack_test.cc tasks/realtime_test.cc)
-toponav_test(app_test app/config_test.cc app/record_replay_test.cc app/nav_session_test.cc)
+# Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
+toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
+             tasks/base/base_rx_task_test.cc tasks/base/base_tx_task_test.cc
+             tasks/camera/camera_task_test.cc tasks/drive/scripted_drive_task_test.cc
+             tasks/laser/laser_task_test.cc tasks/localization/camera_loc_task_test.cc
+             tasks/localization/ekf_task_test.cc tasks/localization/laser_loc_task_test.cc
+             tasks/monitor/monitor_task_test.cc tasks/nav/nav_task_test.cc
+             tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc)
+# The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
+toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
+             app/stack/task_table_test.cc)
+toponav_test(app_test LIBS toponav_app SOURCES app/config_test.cc app/record_replay_test.cc)
+toponav_test(bench_test LIBS toponav_bench SOURCES app/nav_session_test.cc)
 
 # Layering: a wrong-direction include must not build (WILL_FAIL), the control must.
 function(toponav_layering_test name view file expect_fail)
@@ -36,6 +51,8 @@ toponav_layering_test(algorithms_cannot_include_exec algorithms algorithms_inclu
 toponav_layering_test(tasks_cannot_include_hal_backend tasks tasks_includes_hal_backend.cc TRUE)
 toponav_layering_test(exec_cannot_include_tasks exec_core exec_includes_tasks.cc TRUE)
 toponav_layering_test(tasks_may_include_their_layers tasks tasks_includes_allowed.cc FALSE)
+toponav_layering_test(session_cannot_include_bench app_core session_includes_bench.cc TRUE)
+toponav_layering_test(exec_core_cannot_include_log exec_core exec_includes_log.cc TRUE)
 
 # The command line: contracts other tools rely on.
 set(TOPONAV_BIN $<TARGET_FILE:toponav>)

@@ -11,39 +11,12 @@
 #include "algorithms/localization/pose_ekf.h"
 #include "algorithms/localization/scan_matcher.h"
 #include "tests/support/alloc_counter.h"
+#include "tests/support/room_scan.h"
 
 namespace toponav::algorithms {
 namespace {
 
-// A 360-degree scan of an L-shaped room with a pillar, from `pose` (world), in the robot frame.
-void RoomScan(const Pose2d& pose, std::vector<double>* xs, std::vector<double>* ys) {
-  xs->clear();
-  ys->clear();
-  // Walls as segments (x0, y0, x1, y1).
-  const double walls[][4] = {{-2, -2, 6, -2}, {6, -2, 6, 1}, {6, 1, 2, 1},
-                             {2, 1, 2, 4},    {2, 4, -2, 4}, {-2, 4, -2, -2}};
-  for (int i = 0; i < 720; ++i) {
-    const double a = pose.yaw_rad + i * M_PI / 360.0;
-    const double ux = std::cos(a), uy = std::sin(a);
-    double best = 30.0;
-    for (const auto& w : walls) {
-      const double ex = w[2] - w[0], ey = w[3] - w[1];
-      const double den = ux * ey - uy * ex;
-      if (std::abs(den) < 1e-12) continue;
-      const double t = ((w[0] - pose.x_m) * ey - (w[1] - pose.y_m) * ex) / den;
-      const double s = ((w[0] - pose.x_m) * uy - (w[1] - pose.y_m) * ux) / den;
-      if (t > 0.02 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
-    }
-    // A pillar of radius 0.2 at (4, -1).
-    const double ox = pose.x_m - 4.0, oy = pose.y_m + 1.0;
-    const double b = ox * ux + oy * uy, disc = b * b - (ox * ox + oy * oy - 0.04);
-    if (disc >= 0.0 && -b - std::sqrt(disc) > 0.02) best = std::min(best, -b - std::sqrt(disc));
-    if (best >= 30.0) continue;
-    const double la = i * M_PI / 360.0;
-    xs->push_back(best * std::cos(la));
-    ys->push_back(best * std::sin(la));
-  }
-}
+using testing::RoomScan;
 
 struct Pair {
   std::vector<double> rx, ry, cx, cy;

@@ -20,8 +20,7 @@ namespace toponav::testing {
 class TaskHarness {
  public:
   // Wires `task` (which must outlive the harness) under `name`.
-  explicit TaskHarness(exec::Task* task, const std::string& name = "task")
-      : task_(task), rng_(1) {
+  explicit TaskHarness(exec::Task* task, const std::string& name = "task") : task_(task), rng_(1) {
     bus_.BeginTask(name);
     wire_status = task_->Wire(bus_);
     bus_.BeginTask("test");
@@ -60,7 +59,7 @@ class TaskHarness {
 // A base that returns queued feedback frames and records the commands it was sent.
 class FakeBase final : public hal::Base {
  public:
-  std::deque<hal::BaseFeedback> feedback;  // one per Poll, oldest first
+  std::deque<hal::BaseFeedback> feedback;       // one per Poll, oldest first
   std::vector<std::pair<double, double>> sent;  // (v, omega) per SendVelocity
   hal::BaseHealth health_value;
 

@@ -62,7 +62,7 @@ nlohmann::json MetaJson(const Config& config, const std::string& mode,
           {"task_table", exec::StatsToJson(executive.table(), executive.task_stats())}};
 }
 
-nlohmann::json DeviceHealthJson(RobotStack& stack) {
+nlohmann::json DeviceHealthJson(const RobotStack& stack) {
   const hal::BaseHealth b = stack.base()->health();
   nlohmann::json devices = {{"base",
                              {{"connected", b.connected},

@@ -30,7 +30,7 @@ nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& 
 bool WriteJson(const std::string& path, const nlohmann::json& j);
 // summary.json's `devices`: each driver's health at the end (frames, errors, timeouts, bytes
 // dropped on a full parser buffer).
-nlohmann::json DeviceHealthJson(RobotStack& stack);
+nlohmann::json DeviceHealthJson(const RobotStack& stack);
 
 // Opens DIR/run.bag and routes every device stream in *ports through it (null ports stay null).
 std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, const Config& config,

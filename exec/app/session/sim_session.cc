@@ -14,6 +14,7 @@
 
 #include "exec/app/session/reference_survey.h"
 #include "exec/app/session/ros_messages.h"
+#include "exec/app/session/sim_meters.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
 #include "exec/clock.h"
@@ -109,335 +110,268 @@ hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
   return p;
 }
 
-// Watches the navigation from outside the stack, against ground truth: the path driven and each
-// goal's end pose.
-class NavMeter final : public exec::FrameObserver {
- public:
-  NavMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim,
-           const std::vector<algorithms::Pose2d>& goals_world,
-           const std::vector<algorithms::Pose2d>& goals_odom)
-      : nav_(bus.Peek<tasks::NavStatusMsg>(tasks::kChannelNav)),
-        odom_(bus.Peek<tasks::OdometryMsg>(tasks::kChannelOdom)),
-        sim_(sim),
-        goals_(goals_world),
-        goals_odom_(goals_odom) {
-    results_.resize(goals_.size());
-    last_x_ = sim->pose().x_m;
-    last_y_ = sim->pose().y_m;
-  }
-  void OnFrameEnd(int64_t, exec::Duration now, const std::vector<uint64_t>&) override {
-    const hal::sim::SimPose& p = sim_->pose();
-    path_m_ += std::hypot(p.x_m - last_x_, p.y_m - last_y_);
-    last_x_ = p.x_m;
-    last_y_ = p.y_m;
-    if (!nav_.has_value()) return;
-    const tasks::NavStatusMsg& st = nav_.value();
-    while (ended_ < st.goal_index && ended_ < goals_.size()) {
-      const algorithms::Pose2d& g = goals_[ended_];
-      results_[ended_].end_s = exec::ToSeconds(now);
-      results_[ended_].heading_error_rad = std::abs(algorithms::WrapAngle(p.yaw_rad - g.yaw_rad));
-      results_[ended_].position_error_m = std::hypot(p.x_m - g.x_m, p.y_m - g.y_m);
-      if (odom_.has_value()) {
-        results_[ended_].heading_error_odom_rad =
-            std::abs(algorithms::WrapAngle(odom_.value().yaw_rad - goals_odom_[ended_].yaw_rad));
-      }
-      last_end_s_ = exec::ToSeconds(now);
-      ++ended_;
-    }
-  }
-  std::vector<SessionResult::Goal> results_;
-  double path_m_ = 0.0;
-  double last_end_s_ = 0.0;
-  size_t ended_ = 0;
-
- private:
-  exec::Reader<tasks::NavStatusMsg> nav_;
-  exec::Reader<tasks::OdometryMsg> odom_;
-  const hal::sim::SimEnvironment* sim_;
-  std::vector<algorithms::Pose2d> goals_;
-  std::vector<algorithms::Pose2d> goals_odom_;
-  double last_x_ = 0.0, last_y_ = 0.0;
-};
-
-// The map-frame estimate against ground truth, every frame once the EKF publishes.
-class LocMeter final : public exec::FrameObserver {
- public:
-  LocMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim)
-      : pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)), sim_(sim) {}
-  void OnFrameEnd(int64_t, exec::Duration, const std::vector<uint64_t>&) override {
-    if (!pose_.has_value()) return;
-    const tasks::MapPoseMsg& m = pose_.value();
-    const hal::sim::SimPose& p = sim_->pose();
-    error_m_.Add(std::hypot(m.x_m - p.x_m, m.y_m - p.y_m));
-    error_rad_.Add(std::abs(algorithms::WrapAngle(m.yaw_rad - p.yaw_rad)));
-    last_ = m;
-  }
-  struct Series {
-    double sum = 0.0, max = 0.0;
-    int64_t n = 0;
-    void Add(double v) {
-      sum += v;
-      max = std::max(max, v);
-      ++n;
-    }
-    double Mean() const { return n > 0 ? sum / static_cast<double>(n) : 0.0; }
-  };
-  nlohmann::json Json() const {
-    return {{"error_m_mean", error_m_.Mean()},
-            {"error_m_max", error_m_.max},
-            {"error_rad_mean", error_rad_.Mean()},
-            {"error_rad_max", error_rad_.max},
-            {"fused", last_.fused},
-            {"gated", last_.gated},
-            {"invalid", last_.invalid},
-            {"degraded_at_end", last_.degraded}};
-  }
-  Series error_m_, error_rad_;
-
- private:
-  exec::Reader<tasks::MapPoseMsg> pose_;
-  const hal::sim::SimEnvironment* sim_;
-  tasks::MapPoseMsg last_;
-};
-
-}  // namespace
-
-SessionResult RunSim(const SimArgs& args) {
-  SessionResult result;
-  Config config = args.config;
-  std::error_code ec;
-  std::filesystem::create_directories(args.out_dir, ec);
-  if (ec) {
-    spdlog::error("{}: cannot create output folder: {}", args.out_dir, ec.message());
-    result.exit_code = 2;
-    return result;
-  }
+// Everything one simulated run holds, in the order it is built.
+struct SimRun {
+  Config config;
   hal::sim::Scenario scenario;
   hal::sim::World world;
-  if (exec::Status s = PrepareSimWorld(args, &scenario, &world); !s.ok()) {
-    spdlog::error("{}", s.message());
-    result.exit_code = 2;
-    return result;
-  }
-  if (scenario.has_seed) config.executive.seed = scenario.seed;
   exec::VirtualClock clock;
   exec::ThreadTimeMeter meter;
-  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
-  hal::sim::SimEnvironment sim(EnvironmentParamsFrom(config), world.grid, scenario,
-                               config.executive.seed);
-  executive.SetEnvironment(&sim);
-
+  std::unique_ptr<exec::Executive> executive;
+  std::unique_ptr<hal::sim::SimEnvironment> sim;
   std::unique_ptr<exec::log::Recorder> recorder;
+  std::string bag_path;
+  std::vector<algorithms::Pose2d> waypoints;  // odom frame
+  RobotStack stack;
+  algorithms::ReferenceMap map;  // localization's reference nodes (empty: no localization)
+  std::unique_ptr<Telemetry> telemetry;
+  std::unique_ptr<LocMeter> loc_meter;
+  std::unique_ptr<NavMeter> nav_meter;
+  int frame_ms = 20;
+  int64_t frames = 0;  // the time limit in frames
+
+  double Seconds(int64_t n) const { return static_cast<double>(n) * frame_ms * 1e-3; }
+};
+
+// The world, the simulated robot, the recording and the stack; the executive started.
+exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
+  run->config = args.config;
+  if (exec::Status s = PrepareSimWorld(args, &run->scenario, &run->world); !s.ok()) return s;
+  Config& config = run->config;
+  if (run->scenario.has_seed) config.executive.seed = run->scenario.seed;
+  run->executive =
+      std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run->clock, &run->meter);
+  run->sim = std::make_unique<hal::sim::SimEnvironment>(
+      EnvironmentParamsFrom(config), run->world.grid, run->scenario, config.executive.seed);
+  run->executive->SetEnvironment(run->sim.get());
+  hal::sim::SimEnvironment& sim = *run->sim;
   DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port(),
                     sim.camera_port()};
-  const std::string bag_path = args.out_dir + "/run.bag";
+  run->bag_path = args.out_dir + "/run.bag";
   if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
   if (!config.devices.camera_enabled) ports.camera = nullptr;
   if (args.record) {
     exec::Status s = exec::Status::Ok();
-    recorder = internal::OpenRecording(bag_path, config, &ports, &s);
-    if (!recorder) {
-      spdlog::error("{}", s.message());
-      result.exit_code = 2;
-      return result;
-    }
+    run->recorder = internal::OpenRecording(run->bag_path, config, &ports, &s);
+    if (!run->recorder) return s;
   }
-  const std::vector<algorithms::Pose2d> waypoints = GoalsInOdom(scenario);
-  RobotStack stack;
+  run->waypoints = GoalsInOdom(run->scenario);
   // Localization's reference nodes: a survey along the tour (the map frame is the world's).
-  algorithms::ReferenceMap map;
-  if (config.localization.enabled && !scenario.goals.empty()) {
-    map = SurveyReferenceMap(world.grid, scenario, config.localization.node_spacing_m,
-                             config.robot.radius_m, config.executive.seed);
-    stack.SetLocalization(&map, scenario.start);
-    if (scenario.has_route_to) stack.SetRoute(scenario.route_to);
+  if (config.localization.enabled && !run->scenario.goals.empty()) {
+    run->map =
+        SurveyReferenceMap(run->world.grid, run->scenario, config.localization.node_spacing_m,
+                           config.robot.radius_m, config.executive.seed);
+    run->stack.SetLocalization(&run->map, run->scenario.start);
+    if (run->scenario.has_route_to) run->stack.SetRoute(run->scenario.route_to);
   }
-  if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
+  if (exec::Status s =
+          internal::BuildAndStart(config, ports, run->waypoints, &run->stack, run->executive.get());
       !s.ok()) {
-    spdlog::error("{}", s.message());
-    result.exit_code = 2;
-    return result;
+    return s;
   }
   const double duration_s = args.duration_s > 0           ? args.duration_s
-                            : !args.scenario_path.empty() ? scenario.time_limit_s
+                            : !args.scenario_path.empty() ? run->scenario.time_limit_s
                                                           : config.sim.duration_s;
-  const int frame_ms = config.executive.frame_ms;
-  const auto frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / frame_ms));
-  const int every = exec::FramesIn(exec::Milliseconds(100), frame_ms);  // 10 Hz telemetry
-  Telemetry telemetry(executive.bus(), recorder.get(), &sim, scenario.start, every,
-                      static_cast<size_t>(frames / every + 2));
-  executive.AddObserver(&telemetry);
-  std::unique_ptr<LocMeter> loc_meter;
-  if (!map.empty()) {
-    loc_meter = std::make_unique<LocMeter>(executive.bus(), &sim);
-    executive.AddObserver(loc_meter.get());
-  }
-  std::unique_ptr<NavMeter> nav_meter;
-  if (stack.nav() != nullptr) {
-    // A routed run's goals come from the planner at run time; its outcome is summarised apart.
-    const bool routed = stack.nav()->routed();
-    nav_meter = std::make_unique<NavMeter>(
-        executive.bus(), &sim, routed ? std::vector<algorithms::Pose2d>{} : scenario.goals,
-        routed ? std::vector<algorithms::Pose2d>{} : waypoints);
-    executive.AddObserver(nav_meter.get());
-  }
-  if (recorder) {
-    executive.AddObserver(recorder.get());
-    nlohmann::json meta = internal::MetaJson(config, "sim", executive);
-    meta["waypoints_odom"] = PosesJson(waypoints);
-    if (!map.empty()) {
-      meta["reference_map"] = ReferenceMapJson(map);
-      meta["map_start"] = {scenario.start.x_m, scenario.start.y_m, scenario.start.yaw_rad};
-      if (scenario.has_route_to) {
-        meta["route_to"] = {scenario.route_to.x_m, scenario.route_to.y_m,
-                            scenario.route_to.yaw_rad};
-      }
-    }
-    meta["scenario"] = scenario.source;
-    meta["world"] = world.source;
-    recorder->WriteMeta(meta.dump());
-  }
-  if (!args.quiet) std::cout << exec::FormatTaskTable(executive.table()) << "\n";
+  run->frame_ms = config.executive.frame_ms;
+  run->frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / run->frame_ms));
+  return exec::Status::Ok();
+}
 
-  const exec::Duration t0 = exec::MonotonicNow();
-  // Runs to the time limit, or 1 s past the last goal.
-  const int64_t step = std::max<int64_t>(1, frames / 50);
+// The observers: telemetry (and the log), the meters, the recorder with its meta record.
+void AttachObservers(SimRun* run) {
+  exec::Executive& executive = *run->executive;
+  const int every = exec::FramesIn(exec::Milliseconds(100), run->frame_ms);  // 10 Hz telemetry
+  run->telemetry = std::make_unique<Telemetry>(executive.bus(), run->recorder.get(), run->sim.get(),
+                                               run->scenario.start, every,
+                                               static_cast<size_t>(run->frames / every + 2));
+  executive.AddObserver(run->telemetry.get());
+  if (!run->map.empty()) {
+    run->loc_meter = std::make_unique<LocMeter>(executive.bus(), run->sim.get());
+    executive.AddObserver(run->loc_meter.get());
+  }
+  if (const tasks::NavTask* nav = run->stack.nav(); nav != nullptr) {
+    // A routed run's goals come from the planner at run time; its outcome is summarised apart.
+    const bool routed = nav->routed();
+    run->nav_meter =
+        std::make_unique<NavMeter>(executive.bus(), run->sim.get(),
+                                   routed ? std::vector<algorithms::Pose2d>{} : run->scenario.goals,
+                                   routed ? std::vector<algorithms::Pose2d>{} : run->waypoints);
+    executive.AddObserver(run->nav_meter.get());
+  }
+  if (!run->recorder) return;
+  executive.AddObserver(run->recorder.get());
+  const hal::sim::Scenario& sc = run->scenario;
+  nlohmann::json meta = internal::MetaJson(run->config, "sim", executive);
+  meta["waypoints_odom"] = PosesJson(run->waypoints);
+  if (!run->map.empty()) {
+    meta["reference_map"] = ReferenceMapJson(run->map);
+    meta["map_start"] = {sc.start.x_m, sc.start.y_m, sc.start.yaw_rad};
+    if (sc.has_route_to) meta["route_to"] = {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad};
+  }
+  meta["scenario"] = sc.source;
+  meta["world"] = run->world.source;
+  run->recorder->WriteMeta(meta.dump());
+}
+
+// True once every goal has ended (arrived or failed).
+bool AllGoalsEnded(const SimRun& run) {
+  const tasks::NavTask* nt = run.stack.nav();
+  if (nt == nullptr) return run.stack.waypoints_reached() == run.waypoints.size();
+  const size_t total = nt->routed() ? nt->goals_total() : run.waypoints.size();
+  return total > 0 && nt->arrived() + nt->failed() == total;
+}
+
+// Runs to the time limit, or 1 s past the last goal, or until *stop; progress on stderr.
+void RunFrames(const SimArgs& args, SimRun* run) {
+  const int64_t step = std::max<int64_t>(1, run->frames / 50);
   int64_t done = 0;
   int64_t settle = -1;
-  while (done < frames && (args.stop == nullptr || !args.stop->load())) {
-    const int64_t n = std::min(step, frames - done);
+  while (done < run->frames && (args.stop == nullptr || !args.stop->load())) {
+    const int64_t n = std::min(step, run->frames - done);
     for (int64_t i = 0; i < n && settle != 0; ++i) {
-      executive.RunFrame();
+      run->executive->RunFrame();
       if (settle > 0) --settle;
-      const tasks::NavTask* nt = stack.nav();
-      const size_t total = nt == nullptr ? 0 : nt->routed() ? nt->goals_total() : waypoints.size();
-      const bool all_ended = nt != nullptr ? total > 0 && nt->arrived() + nt->failed() == total
-                                           : stack.waypoints_reached() == waypoints.size();
-      if (settle < 0 && !waypoints.empty() && all_ended) {
-        settle = exec::FramesIn(exec::Seconds(1.0), frame_ms);
+      if (settle < 0 && !run->waypoints.empty() && AllGoalsEnded(*run)) {
+        settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
       }
     }
     done += n;
-    if (!args.quiet)
-      internal::Progress("sim", static_cast<double>(done) / static_cast<double>(frames));
+    if (!args.quiet) {
+      internal::Progress("sim", static_cast<double>(done) / static_cast<double>(run->frames));
+    }
     if (settle == 0) break;
   }
-  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
-  result.frames = executive.frame_stats().frames;
-  result.run_hash = HashHex(executive.run_hash());
-  result.collisions = sim.collisions();
-  result.goals_total = waypoints.size();
-  result.goals_reached = stack.waypoints_reached();
+}
 
-  nlohmann::json summary = internal::SummaryJson(executive, "sim", result.wall_s);
-  summary["devices"] = internal::DeviceHealthJson(stack);
-  summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
-  summary["seed"] = config.executive.seed;
-  summary["config"] = config.source;
-  summary["world"] = world.source;
-  summary["scenario"] = scenario.source;
-  summary["collisions"] = result.collisions;
-  summary["goals_total"] = result.goals_total;
-  summary["goals_reached"] = result.goals_reached;
+// summary.json's `route`: a routed run's goals and where it ended against route_to.
+nlohmann::json RouteJson(const SimRun& run) {
+  const tasks::NavTask* nt = run.stack.nav();
+  const hal::sim::Scenario& sc = run.scenario;
+  nlohmann::json outcomes = nlohmann::json::array();
+  for (const tasks::GoalResult& g : nt->results()) outcomes.push_back(GoalOutcomeName(g.outcome));
+  const auto& p = run.sim->pose();
+  return {
+      {"route_to", {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad}},
+      {"goals_planned", nt->goals_total()},
+      {"goals_arrived", nt->arrived()},
+      {"outcomes", outcomes},
+      {"final_position_error_m", std::hypot(p.x_m - sc.route_to.x_m, p.y_m - sc.route_to.y_m)},
+      {"final_heading_error_rad", std::abs(algorithms::WrapAngle(p.yaw_rad - sc.route_to.yaw_rad))},
+      {"path_length_m", run.nav_meter ? run.nav_meter->path_m_ : 0.0}};
+}
+
+// summary.json's `navigation` and the result's per-goal outcomes and controller CPU.
+nlohmann::json NavigationJson(const SimRun& run, SessionResult* result) {
+  const tasks::NavTask* nav = run.stack.nav();
+  result->goals = run.nav_meter->results_;
+  for (size_t i = 0; i < result->goals.size(); ++i) {
+    result->goals[i].outcome = tasks::GoalOutcomeName(nav->results()[i].outcome);
+  }
+  result->nav_time_s = run.nav_meter->ended_ == run.waypoints.size() ? run.nav_meter->last_end_s_
+                                                                     : run.Seconds(result->frames);
+  const exec::Executive& executive = *run.executive;
+  for (size_t i = 0; i < executive.table().size(); ++i) {
+    if (executive.table()[i].name != "drive") continue;
+    const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
+    result->drive_cpu_us_p50 = static_cast<double>(h.Percentile(0.5)) / 1000.0;
+    result->drive_cpu_us_p99 = static_cast<double>(h.Percentile(0.99)) / 1000.0;
+  }
+  nlohmann::json goals = nlohmann::json::array();
+  for (const SessionResult::Goal& g : result->goals) {
+    goals.push_back({{"outcome", g.outcome},
+                     {"end_s", g.end_s},
+                     {"heading_error_rad", g.heading_error_rad},
+                     {"heading_error_odom_rad", g.heading_error_odom_rad},
+                     {"position_error_m", g.position_error_m}});
+  }
+  return {{"controller", result->controller},
+          {"time_s", result->nav_time_s},
+          {"path_length_m", result->path_length_m},
+          {"goals", goals}};
+}
+
+// The result and summary.json's content (without the log's name).
+nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
+  const hal::sim::SimEnvironment& sim = *run.sim;
+  result->frames = run.executive->frame_stats().frames;
+  result->run_hash = HashHex(run.executive->run_hash());
+  result->collisions = sim.collisions();
+  result->goals_total = run.waypoints.size();
+  result->goals_reached = run.stack.waypoints_reached();
+  nlohmann::json summary = internal::SummaryJson(*run.executive, "sim", result->wall_s);
+  summary["devices"] = internal::DeviceHealthJson(run.stack);
+  summary["duration_s"] = run.Seconds(result->frames);
+  summary["seed"] = run.config.executive.seed;
+  summary["config"] = run.config.source;
+  summary["world"] = run.world.source;
+  summary["scenario"] = run.scenario.source;
+  summary["collisions"] = result->collisions;
+  summary["goals_total"] = result->goals_total;
+  summary["goals_reached"] = result->goals_reached;
   summary["obstacles_appeared"] = sim.obstacles_appeared();
-  if (loc_meter) {
-    summary["localization"] = loc_meter->Json();
-    result.loc_error_m_mean = loc_meter->error_m_.Mean();
-    result.loc_error_rad_mean = loc_meter->error_rad_.Mean();
+  if (run.loc_meter) {
+    summary["localization"] = run.loc_meter->Json();
+    result->loc_error_m_mean = run.loc_meter->error_m_.Mean();
+    result->loc_error_rad_mean = run.loc_meter->error_rad_.Mean();
   }
-  if (stack.nav() != nullptr && stack.nav()->routed()) {
-    const tasks::NavTask* nt = stack.nav();
-    nlohmann::json outcomes = nlohmann::json::array();
-    for (const tasks::GoalResult& g : nt->results())
-      outcomes.push_back(tasks::GoalOutcomeName(g.outcome));
-    const auto& p = sim.pose();
-    summary["route"] = {
-        {"route_to", {scenario.route_to.x_m, scenario.route_to.y_m, scenario.route_to.yaw_rad}},
-        {"goals_planned", nt->goals_total()},
-        {"goals_arrived", nt->arrived()},
-        {"outcomes", outcomes},
-        {"final_position_error_m",
-         std::hypot(p.x_m - scenario.route_to.x_m, p.y_m - scenario.route_to.y_m)},
-        {"final_heading_error_rad",
-         std::abs(algorithms::WrapAngle(p.yaw_rad - scenario.route_to.yaw_rad))},
-        {"path_length_m", nav_meter ? nav_meter->path_m_ : 0.0}};
-    result.goals_total = nt->goals_total();
-    result.goals_reached = nt->arrived();
+  const tasks::NavTask* nav = run.stack.nav();
+  if (nav != nullptr && nav->routed()) {
+    summary["route"] = RouteJson(run);
+    result->goals_total = nav->goals_total();
+    result->goals_reached = nav->arrived();
   }
-  result.controller = ToString(config.nav.controller);
-  result.path_length_m = nav_meter ? nav_meter->path_m_ : 0.0;
-  if (stack.nav() != nullptr) {
-    result.goals = nav_meter->results_;
-    for (size_t i = 0; i < result.goals.size(); ++i) {
-      result.goals[i].outcome = tasks::GoalOutcomeName(stack.nav()->results()[i].outcome);
-    }
-    result.nav_time_s = nav_meter->ended_ == waypoints.size()
-                            ? nav_meter->last_end_s_
-                            : static_cast<double>(result.frames) * frame_ms * 1e-3;
-    for (size_t i = 0; i < executive.table().size(); ++i) {
-      if (executive.table()[i].name != "drive") continue;
-      const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
-      result.drive_cpu_us_p50 = static_cast<double>(h.Percentile(0.5)) / 1000.0;
-      result.drive_cpu_us_p99 = static_cast<double>(h.Percentile(0.99)) / 1000.0;
-    }
-    nlohmann::json goals = nlohmann::json::array();
-    for (const SessionResult::Goal& g : result.goals) {
-      goals.push_back({{"outcome", g.outcome},
-                       {"end_s", g.end_s},
-                       {"heading_error_rad", g.heading_error_rad},
-                       {"heading_error_odom_rad", g.heading_error_odom_rad},
-                       {"position_error_m", g.position_error_m}});
-    }
-    summary["navigation"] = {{"controller", result.controller},
-                             {"time_s", result.nav_time_s},
-                             {"path_length_m", result.path_length_m},
-                             {"goals", goals}};
-  }
-  const auto& track = telemetry.track();
+  result->controller = ToString(run.config.nav.controller);
+  result->path_length_m = run.nav_meter ? run.nav_meter->path_m_ : 0.0;
+  if (nav != nullptr) summary["navigation"] = NavigationJson(run, result);
+  const auto& track = run.telemetry->track();
   if (!track.empty()) {
     summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
     summary["truth_final"] = {
         {"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m}, {"yaw_rad", sim.pose().yaw_rad}};
   }
-  summary["safety_stop_frames"] = telemetry.stop_frames();
-  result.peak_rss_kb = PeakRssKb();
-  summary["peak_rss_kb"] = result.peak_rss_kb;
-  if (recorder) {
-    recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));
-    summary["log"] = bag_path;
-    if (!recorder->status().ok()) {
-      summary["log_error"] = recorder->status().message();
-      spdlog::error("{}", recorder->status().message());
-      result.exit_code = 1;
-    }
-  }
-  report::PictureInput picture;
-  picture.title = "toponav sim: " + world.source + ", " + std::to_string(result.frames) +
-                  " frames, " + std::to_string(result.goals_reached) + "/" +
-                  std::to_string(result.goals_total) + " goals, " +
-                  std::to_string(result.collisions) + " collisions";
-  picture.world = &sim.world();
-  picture.track = &track;
-  picture.laser_points = &telemetry.laser_points();
-  picture.goals = scenario.goals;
-  picture.has_truth = true;
-  for (const hal::sim::SimObstacle& o : scenario.obstacles) {
-    if (o.appear_s > static_cast<double>(result.frames) * frame_ms * 1e-3) continue;
+  summary["safety_stop_frames"] = run.telemetry->stop_frames();
+  result->peak_rss_kb = PeakRssKb();
+  summary["peak_rss_kb"] = result->peak_rss_kb;
+  return summary;
+}
+
+// The obstacles that appeared by the end, as circles (a polygon's bounding circle).
+std::vector<std::array<double, 3>> AppearedObstacles(const SimRun& run, double end_s) {
+  std::vector<std::array<double, 3>> out;
+  for (const hal::sim::SimObstacle& o : run.scenario.obstacles) {
+    if (o.appear_s > end_s) continue;
     if (o.circle) {
-      picture.appeared.push_back({o.x_m, o.y_m, o.r_m});
+      out.push_back({o.x_m, o.y_m, o.r_m});
     } else if (!o.polygon.empty()) {
       double cx = 0.0, cy = 0.0, r = 0.0;
       for (const auto& v : o.polygon) cx += v.x_m, cy += v.y_m;
       cx /= static_cast<double>(o.polygon.size());
       cy /= static_cast<double>(o.polygon.size());
       for (const auto& v : o.polygon) r = std::max(r, std::hypot(v.x_m - cx, v.y_m - cy));
-      picture.appeared.push_back({cx, cy, r});
+      out.push_back({cx, cy, r});
     }
   }
-  if (const tasks::NavTask* nav = stack.nav(); nav != nullptr) {
+  return out;
+}
+
+// run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
+void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
+  report::PictureInput picture;
+  picture.title = "toponav sim: " + run.world.source + ", " + std::to_string(result.frames) +
+                  " frames, " + std::to_string(result.goals_reached) + "/" +
+                  std::to_string(result.goals_total) + " goals, " +
+                  std::to_string(result.collisions) + " collisions";
+  picture.world = &run.sim->world();
+  picture.track = &run.telemetry->track();
+  picture.laser_points = &run.telemetry->laser_points();
+  picture.goals = run.scenario.goals;
+  picture.has_truth = true;
+  picture.appeared = AppearedObstacles(run, run.Seconds(result.frames));
+  if (const tasks::NavTask* nav = run.stack.nav(); nav != nullptr) {
     // The controller's frame -> world: through the start pose from odom; the map frame is the
     // world's.
-    const algorithms::Pose2d origin = nav->use_map_pose() ? algorithms::Pose2d{} : scenario.start;
+    const algorithms::Pose2d origin =
+        nav->use_map_pose() ? algorithms::Pose2d{} : run.scenario.start;
     if (nav->reactive() != nullptr) {
       for (const algorithms::Disk& d : nav->reactive()->obstacles()) {
         const algorithms::Pose2d w = algorithms::Compose(origin, {d.x_m, d.y_m, 0.0});
@@ -452,24 +386,63 @@ SessionResult RunSim(const SimArgs& args) {
   }
   std::string error;
   if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
-  if (auto pano = executive.bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
+  if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
       pano.has_value()) {
     if (!report::WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), &error))
       spdlog::warn("{}", error);
   }
+}
+
+void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result) {
+  const exec::Executive& executive = *run.executive;
+  std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
+                                      executive.frame_stats());
+  std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
+            << result.collisions << "\n";
+  std::cout << "run_hash " << result.run_hash << "\n";
+  std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
+            << (run.recorder ? ", " + run.bag_path : std::string()) << "\n";
+}
+
+}  // namespace
+
+// Prepare, run, summarize, draw.
+SessionResult RunSim(const SimArgs& args) {
+  SessionResult result;
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  if (ec) {
+    spdlog::error("{}: cannot create output folder: {}", args.out_dir, ec.message());
+    result.exit_code = 2;
+    return result;
+  }
+  SimRun run;
+  if (exec::Status s = PrepareSimRun(args, &run); !s.ok()) {
+    spdlog::error("{}", s.message());
+    result.exit_code = 2;
+    return result;
+  }
+  AttachObservers(&run);
+  if (!args.quiet) std::cout << exec::FormatTaskTable(run.executive->table()) << "\n";
+  const exec::Duration t0 = exec::MonotonicNow();
+  RunFrames(args, &run);
+  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  nlohmann::json summary = Summarize(run, &result);
+  if (run.recorder) {
+    run.recorder->Close(summary.dump(), exec::Milliseconds(result.frames * run.frame_ms));
+    summary["log"] = run.bag_path;
+    if (!run.recorder->status().ok()) {
+      summary["log_error"] = run.recorder->status().message();
+      spdlog::error("{}", run.recorder->status().message());
+      result.exit_code = 1;
+    }
+  }
+  Draw(args, run, result);
   if (!internal::WriteJson(args.out_dir + "/summary.json", summary)) {
     spdlog::error("{}/summary.json: cannot write", args.out_dir);
     result.exit_code = 1;
   }
-  if (!args.quiet) {
-    std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
-                                        executive.frame_stats());
-    std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
-              << result.collisions << "\n";
-    std::cout << "run_hash " << result.run_hash << "\n";
-    std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
-              << (recorder ? ", " + bag_path : std::string()) << "\n";
-  }
+  if (!args.quiet) PrintResult(args, run, result);
   return result;
 }
 

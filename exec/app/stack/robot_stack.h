@@ -49,6 +49,7 @@ class RobotStack {
     has_route_ = true;
   }
   hal::kobuki::KobukiBase* base() { return base_.get(); }
+  const hal::kobuki::KobukiBase* base() const { return base_.get(); }
   // The lasers (null without lasers).
   const hal::urg::UrgLaser* laser_front() const { return front_.get(); }
   const hal::urg::UrgLaser* laser_rear() const { return rear_.get(); }

@@ -1,0 +1,132 @@
+// The declarative task table: which rows a shape gives, in which order, the overrides, and the
+// README's task table, which must say exactly what the rows say.
+#include "exec/app/stack/task_table.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace toponav::app {
+namespace {
+
+std::vector<std::string> Names(const std::vector<exec::TaskSpec>& table) {
+  std::vector<std::string> names;
+  for (const exec::TaskSpec& t : table) names.push_back(t.name);
+  return names;
+}
+
+StackShape Full() {
+  StackShape s;
+  s.lasers = s.camera = s.localization = s.route = true;
+  s.drive = DriveKind::kReactive;
+  return s;
+}
+
+TEST(TaskTable, ShapesGiveTheirRowsInExecutionOrder) {
+  EXPECT_EQ(Names(TaskTableFor(Full())),
+            (std::vector<std::string>{"base_rx", "laser", "camera", "laser_loc", "camera_loc",
+                                      "ekf", "planner", "drive", "safety", "monitor", "base_tx"}));
+  StackShape blind;
+  blind.lasers = false;
+  EXPECT_EQ(Names(TaskTableFor(blind)),
+            (std::vector<std::string>{"base_rx", "drive", "safety", "monitor", "base_tx"}));
+}
+
+TEST(TaskTable, EveryShapeHasOneRowPerNameAndOneDriveRow) {
+  for (int mask = 0; mask < 32; ++mask) {
+    StackShape s;
+    s.lasers = mask & 1;
+    s.camera = mask & 2;
+    s.localization = s.lasers && (mask & 4);
+    s.route = s.localization && (mask & 8);
+    s.drive = (mask & 16) ? DriveKind::kAstarDwa : DriveKind::kScripted;
+    const std::vector<std::string> names = Names(TaskTableFor(s));
+    EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+    EXPECT_EQ(std::count(names.begin(), names.end(), "drive"), 1);
+  }
+}
+
+TEST(TaskTable, DriveRowFollowsTheController) {
+  StackShape s;
+  s.drive = DriveKind::kScripted;
+  EXPECT_EQ(TaskTableFor(s)[2].budget_us, 300);
+  s.drive = DriveKind::kAstarDwa;
+  EXPECT_EQ(TaskTableFor(s)[2].budget_us, 12000);
+  EXPECT_EQ(TaskTableFor(s)[2].period_ms, 40);
+}
+
+TEST(TaskTable, OverrideOfAnAbsentRowIsIgnoredAndAnUnknownNameRefused) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("tasks:\n  planner: {budget_us: 1500}\n", "t.yaml", &c).ok());
+  std::vector<exec::TaskSpec> table = TaskTableFor(StackShape{});
+  EXPECT_TRUE(ApplyTaskOverrides(c, &table).ok());
+  EXPECT_EQ(table, TaskTableFor(StackShape{}));
+  Config bad;
+  ASSERT_TRUE(ParseConfig("tasks:\n  plannr: {budget_us: 1}\n", "t.yaml", &bad).ok());
+  const exec::Status s = ApplyTaskOverrides(bad, &table);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("planner"), std::string::npos) << s.message();  // lists the names
+}
+
+TEST(TaskTable, ShippedConfigsWidestTableIsSchedulable) {
+  Config c;
+  ASSERT_TRUE(LoadConfig(TOPONAV_SOURCE_DIR "/config/kobuki.yaml", &c).ok());
+  std::vector<exec::TaskSpec> table = TaskTableFor(WidestShape(c));
+  ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
+  const exec::Status s =
+      exec::CheckSchedulable(table, c.executive.frame_ms, c.executive.budget_margin);
+  EXPECT_TRUE(s.ok()) << s.message();
+}
+
+// "20 ms", "1 s", "0", "400 µs (...)": the leading number in milliseconds or microseconds.
+int LeadingNumber(const std::string& cell, bool seconds_to_ms) {
+  std::istringstream in(cell);
+  int value = 0;
+  std::string unit;
+  in >> value >> unit;
+  return seconds_to_ms && unit == "s" ? value * 1000 : value;
+}
+
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line.substr(1));
+  while (std::getline(in, cell, '|')) {
+    const size_t b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  return cells;
+}
+
+TEST(TaskTable, ReadmeTableSaysWhatTheRowsSay) {
+  std::ifstream readme(TOPONAV_SOURCE_DIR "/README.md");
+  ASSERT_TRUE(readme.good());
+  std::string line;
+  while (std::getline(readme, line) && line.rfind("| task | period |", 0) != 0) {
+  }
+  std::getline(readme, line);  // |---|
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(readme, line) && line.rfind("| ", 0) == 0) rows.push_back(Cells(line));
+  std::vector<const TaskRow*> present = PresentRows(Full());
+  ASSERT_EQ(rows.size(), present.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const exec::TaskSpec& spec = present[i]->spec;
+    ASSERT_GE(rows[i].size(), 8U);
+    EXPECT_EQ(rows[i][0].substr(0, rows[i][0].find(' ')), spec.name);
+    EXPECT_EQ(LeadingNumber(rows[i][1], true), spec.period_ms) << spec.name;
+    EXPECT_EQ(LeadingNumber(rows[i][2], true), spec.offset_ms) << spec.name;
+    EXPECT_EQ(LeadingNumber(rows[i][3], false), spec.budget_us) << spec.name;
+    EXPECT_EQ(rows[i][4], exec::ToString(spec.criticality)) << spec.name;
+    EXPECT_EQ(rows[i][5], exec::ToString(spec.overload)) << spec.name;
+    EXPECT_EQ(rows[i][6], present[i]->reads) << spec.name;
+    EXPECT_EQ(rows[i][7], present[i]->writes) << spec.name;
+  }
+}
+
+}  // namespace
+}  // namespace toponav::app

@@ -1,0 +1,2 @@
+// Must NOT compile: the robot's path (session/, stack/, ...) never sees the benchmarks.
+#include "exec/app/bench/bench_nav.h"
