@@ -75,81 +75,79 @@ void NavTask::EndGoal(GoalOutcome outcome, exec::Duration now) {
   StartGoal(status_.goal_index + 1, now);
 }
 
-exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
-  if (!odom_in_.has_value() || !scan_in_.has_value() ||
-      (params_.use_map_pose && !map_pose_in_.has_value())) {
-    cmd_out_.Publish(VelocityMsg{}, ctx.now);
-    status_out_.Publish(status_, ctx.now);
-    return exec::StepStatus::kNoInput;
-  }
-  const OdometryMsg& odom = odom_in_.value();
-  Pose2d robot{odom.x_m, odom.y_m, odom.yaw_rad};
+Pose2d NavTask::RobotPose() const {
   if (params_.use_map_pose) {
     const MapPoseMsg& m = map_pose_in_.value();
-    robot = {m.x_m, m.y_m, m.yaw_rad};
+    return {m.x_m, m.y_m, m.yaw_rad};
   }
-  const int64_t now_ns = ctx.now.count();
-  if (scan_in_.seq() != last_scan_seq_) {
-    last_scan_seq_ = scan_in_.seq();
-    const ScanMsg& scan = scan_in_.value();
-    const std::span<const float> xs(scan.x_m.data(), scan.count);
-    const std::span<const float> ys(scan.y_m.data(), scan.count);
-    const size_t breaks[1] = {scan.front_count};
-    if (reactive_) reactive_->OnScan(robot, xs, ys, breaks, now_ns);
-    if (astar_) astar_->OnScan(robot, xs, ys, now_ns);
-  }
-  if (params_.route_input) {
-    if (!route_in_.has_value() || route_in_.value().count == 0) {
-      cmd_out_.Publish(VelocityMsg{}, ctx.now);
-      status_out_.Publish(status_, ctx.now);
-      return exec::StepStatus::kNoInput;  // waiting for a route
-    }
-    const RouteMsg& r = route_in_.value();
-    if (r.id != route_id_) {
-      route_id_ = r.id;
-      const size_t n = std::min<size_t>(r.count, RouteMsg::kMaxGoals);
-      params_.goals.resize(n);
-      for (size_t i = 0; i < n; ++i) params_.goals[i] = {r.x_m[i], r.y_m[i], r.yaw_rad[i]};
-      results_.assign(n, GoalResult{});
-      status_ = NavStatusMsg{};
-      status_.goals_total = static_cast<uint32_t>(n);
-      started_ = false;
-    }
-  }
-  if (!started_) {
-    started_ = true;
-    StartGoal(0, ctx.now);
-  }
+  const OdometryMsg& odom = odom_in_.value();
+  return {odom.x_m, odom.y_m, odom.yaw_rad};
+}
+
+void NavTask::FeedScan(const Pose2d& robot, int64_t now_ns) {
+  if (scan_in_.seq() == last_scan_seq_) return;
+  last_scan_seq_ = scan_in_.seq();
+  const ScanMsg& scan = scan_in_.value();
+  const std::span<const float> xs(scan.x_m.data(), scan.count);
+  const std::span<const float> ys(scan.y_m.data(), scan.count);
+  const size_t breaks[1] = {scan.front_count};
+  if (reactive_) reactive_->OnScan(robot, xs, ys, breaks, now_ns);
+  if (astar_) astar_->OnScan(robot, xs, ys, now_ns);
+}
+
+bool NavTask::TakeRoute() {
+  if (!route_in_.has_value() || route_in_.value().count == 0) return false;
+  const RouteMsg& r = route_in_.value();
+  if (r.id == route_id_) return true;
+  route_id_ = r.id;
+  const size_t n = std::min<size_t>(r.count, RouteMsg::kMaxGoals);
+  params_.goals.resize(n);  // reserved at construction: no allocation
+  for (size_t i = 0; i < n; ++i) params_.goals[i] = {r.x_m[i], r.y_m[i], r.yaw_rad[i]};
+  results_.assign(n, GoalResult{});
+  status_ = NavStatusMsg{};
+  status_.goals_total = static_cast<uint32_t>(n);
+  started_ = false;
+  return true;
+}
+
+VelocityMsg NavTask::DriveGoal(const Pose2d& robot, const OdometryMsg& odom, exec::Duration now) {
+  const int64_t now_ns = now.count();
+  const NavCommand c = reactive_ ? reactive_->Step(robot, now_ns)
+                                 : astar_->Step(robot, odom.v_mps, odom.omega_radps, now_ns);
   VelocityMsg cmd;
-  if (!status_.done) {
-    const NavCommand c = reactive_ ? reactive_->Step(robot, now_ns)
-                                   : astar_->Step(robot, odom.v_mps, odom.omega_radps, now_ns);
-    cmd.v_mps = c.v_mps;
-    cmd.omega_radps = c.omega_radps;
-    status_.state = static_cast<uint8_t>(c.state);
-    const Pose2d& g = params_.goals[status_.goal_index];
-    const double dist = std::hypot(g.x_m - robot.x_m, g.y_m - robot.y_m);
-    if (dist < best_dist_m_ - params_.progress_m || c.state == NavState::kAligning) {
-      best_dist_m_ = std::min(best_dist_m_, dist);
-      progress_at_ = ctx.now;
-    }
-    if (c.state == NavState::kBlocked) {
-      if (blocked_since_.count() < 0) blocked_since_ = ctx.now;
-    } else {
-      blocked_since_ = exec::Duration(-1);
-    }
-    if (c.state == NavState::kArrived) {
-      cmd = VelocityMsg{};
-      EndGoal(GoalOutcome::kArrived, ctx.now);
-    } else if (exec::ToSeconds(ctx.now - progress_at_) > params_.progress_timeout_s) {
-      cmd = VelocityMsg{};
-      EndGoal(GoalOutcome::kNoProgress, ctx.now);
-    } else if (blocked_since_.count() >= 0 &&
-               exec::ToSeconds(ctx.now - blocked_since_) > params_.blocked_timeout_s) {
-      cmd = VelocityMsg{};
-      EndGoal(GoalOutcome::kBlocked, ctx.now);
-    }
+  cmd.v_mps = c.v_mps;
+  cmd.omega_radps = c.omega_radps;
+  status_.state = static_cast<uint8_t>(c.state);
+  const Pose2d& g = params_.goals[status_.goal_index];
+  const double dist = std::hypot(g.x_m - robot.x_m, g.y_m - robot.y_m);
+  if (dist < best_dist_m_ - params_.progress_m || c.state == NavState::kAligning) {
+    best_dist_m_ = std::min(best_dist_m_, dist);
+    progress_at_ = now;
   }
+  if (c.state == NavState::kBlocked) {
+    if (blocked_since_.count() < 0) blocked_since_ = now;
+  } else {
+    blocked_since_ = exec::Duration(-1);
+  }
+  // The goal ends: arrived, no progress for progress_timeout_s, or blocked for
+  // blocked_timeout_s. The robot stops in this release either way.
+  if (c.state == NavState::kArrived) {
+    EndGoal(GoalOutcome::kArrived, now);
+    return VelocityMsg{};
+  }
+  if (exec::ToSeconds(now - progress_at_) > params_.progress_timeout_s) {
+    EndGoal(GoalOutcome::kNoProgress, now);
+    return VelocityMsg{};
+  }
+  if (blocked_since_.count() >= 0 &&
+      exec::ToSeconds(now - blocked_since_) > params_.blocked_timeout_s) {
+    EndGoal(GoalOutcome::kBlocked, now);
+    return VelocityMsg{};
+  }
+  return cmd;
+}
+
+void NavTask::UpdateStatusFromController() {
   if (status_.done) status_.state = static_cast<uint8_t>(NavState::kIdle);
   if (reactive_) {
     status_.waypoint_x_m = reactive_->waypoint().x_m;
@@ -159,6 +157,30 @@ exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
   } else {
     status_.obstacles = static_cast<uint32_t>(astar_->path().size());
   }
+}
+
+exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
+  const bool inputs = odom_in_.has_value() && scan_in_.has_value() &&
+                      (!params_.use_map_pose || map_pose_in_.has_value());
+  if (!inputs) {
+    cmd_out_.Publish(VelocityMsg{}, ctx.now);
+    status_out_.Publish(status_, ctx.now);
+    return exec::StepStatus::kNoInput;
+  }
+  const Pose2d robot = RobotPose();
+  FeedScan(robot, ctx.now.count());
+  if (params_.route_input && !TakeRoute()) {
+    cmd_out_.Publish(VelocityMsg{}, ctx.now);
+    status_out_.Publish(status_, ctx.now);
+    return exec::StepStatus::kNoInput;  // waiting for a route
+  }
+  if (!started_) {
+    started_ = true;
+    StartGoal(0, ctx.now);
+  }
+  const VelocityMsg cmd =
+      status_.done ? VelocityMsg{} : DriveGoal(robot, odom_in_.value(), ctx.now);
+  UpdateStatusFromController();
   cmd_out_.Publish(cmd, ctx.now);
   status_out_.Publish(status_, ctx.now);
   return exec::StepStatus::kOk;

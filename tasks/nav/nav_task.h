@@ -98,6 +98,16 @@ class NavTask final : public exec::Task {
  private:
   void StartGoal(size_t index, exec::Duration now);
   void EndGoal(GoalOutcome outcome, exec::Duration now);
+  // The robot's pose in the goals' frame: odometry, or the localized map pose.
+  algorithms::Pose2d RobotPose() const;
+  // Hands a new merged scan to the controller.
+  void FeedScan(const algorithms::Pose2d& robot, int64_t now_ns);
+  // Takes a new route's goals; false while there is none.
+  bool TakeRoute();
+  // One controller step towards the current goal, and the goal's end when it comes.
+  VelocityMsg DriveGoal(const algorithms::Pose2d& robot, const OdometryMsg& odom,
+                        exec::Duration now);
+  void UpdateStatusFromController();
 
   NavTaskParams params_;
   std::unique_ptr<algorithms::ReactiveNavigator> reactive_;

@@ -41,31 +41,96 @@ bool PoseFromJson(const nlohmann::json& j, algorithms::Pose2d* out) {
   return true;
 }
 
+// The config the run recorded in its meta record.
+exec::Status RecordedConfig(const nlohmann::json& meta, const std::string& log_path,
+                            Config* config) {
+  if (meta.is_discarded() || !meta.contains("config_yaml") || !meta["config_yaml"].is_string()) {
+    return exec::Status::Error(log_path + ": meta record holds no recorded config");
+  }
+  return ParseConfig(meta["config_yaml"].get<std::string>(), log_path + " (recorded config)",
+                     config);
+}
+
+// The scripted drive's or the controller's goals (odom frame) the run was given.
+exec::Status RecordedWaypoints(const nlohmann::json& meta, const std::string& log_path,
+                               std::vector<algorithms::Pose2d>* waypoints) {
+  if (!meta.contains("waypoints_odom") || !meta["waypoints_odom"].is_array()) {
+    return exec::Status::Ok();
+  }
+  for (const auto& w : meta["waypoints_odom"]) {
+    algorithms::Pose2d p;
+    if (!PoseFromJson(w, &p)) {
+      return exec::Status::Error(log_path + ": meta record has a malformed waypoint");
+    }
+    waypoints->push_back(p);
+  }
+  return exec::Status::Ok();
+}
+
+// The reference map and start pose the run localized against, and its route_to, if any.
+exec::Status RecordedLocalization(const nlohmann::json& meta, const std::string& log_path,
+                                  algorithms::ReferenceMap* map, RobotStack* stack) {
+  algorithms::Pose2d start;
+  if (!meta.contains("map_start") || !PoseFromJson(meta["map_start"], &start) ||
+      !meta.contains("reference_map")) {
+    return exec::Status::Error(log_path + ": localization was on but the meta record has no map");
+  }
+  if (exec::Status s = ReferenceMapFromJson(meta["reference_map"], map); !s.ok()) {
+    return exec::Status::Error(log_path + ": meta record: " + s.message());
+  }
+  stack->SetLocalization(map, start);
+  if (meta.contains("route_to")) {
+    algorithms::Pose2d route_to;
+    if (!PoseFromJson(meta["route_to"], &route_to)) {
+      return exec::Status::Error(log_path + ": meta record has a malformed route_to");
+    }
+    stack->SetRoute(route_to);
+  }
+  return exec::Status::Ok();
+}
+
+// The replayed device streams, as the config had them.
+DevicePorts ReplayPorts(const Config& config, exec::log::ReplaySource* source) {
+  DevicePorts ports{source->Stream("base"), nullptr, nullptr};
+  if (config.devices.lasers_enabled) {
+    ports.laser_front = source->Stream("laser_front");
+    ports.laser_rear = source->Stream("laser_rear");
+  }
+  if (config.devices.camera_enabled) ports.camera = source->Stream("camera");
+  return ports;
+}
+
+// With --verify, the recorded run hash must match the replayed one. Exit code 0 or 1.
+int CheckRecordedHash(const exec::log::ReplaySource& source, const std::string& run_hash,
+                      std::ostream& out) {
+  const std::optional<std::string> summary = source.summary_json();
+  if (!summary) return 0;
+  const nlohmann::json s = nlohmann::json::parse(*summary, nullptr, false);
+  if (!s.is_discarded() && s.contains("run_hash") && s["run_hash"] != run_hash) {
+    out << "replay run_hash " << run_hash << " differs from the recorded " << s["run_hash"] << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+SessionResult Fail(int exit_code, const std::string& message) {
+  std::cerr << message << "\n";
+  SessionResult result;
+  result.exit_code = exit_code;
+  return result;
+}
+
 }  // namespace
 
 SessionResult RunReplay(const ReplayArgs& args) {
-  SessionResult result;
   std::ostream null_stream(nullptr);
   std::ostream& out = args.quiet ? null_stream : std::cout;
   exec::log::ReplaySource source;
-  if (exec::Status s = source.Open(args.log_path); !s.ok()) {
-    std::cerr << s.message() << "\n";
-    result.exit_code = 2;
-    return result;
-  }
-  nlohmann::json meta = nlohmann::json::parse(source.meta_json(), nullptr, false);
-  if (meta.is_discarded() || !meta.contains("config_yaml") || !meta["config_yaml"].is_string()) {
-    std::cerr << args.log_path << ": meta record holds no recorded config\n";
-    result.exit_code = 2;
-    return result;
-  }
+  if (exec::Status s = source.Open(args.log_path); !s.ok()) return Fail(2, s.message());
+  const nlohmann::json meta = nlohmann::json::parse(source.meta_json(), nullptr, false);
   Config config;
-  if (exec::Status s = ParseConfig(meta["config_yaml"].get<std::string>(),
-                                   args.log_path + " (recorded config)", &config);
-      !s.ok()) {
-    std::cerr << s.message() << "\n";
-    result.exit_code = 2;
-    return result;
+  if (exec::Status s = RecordedConfig(meta, args.log_path, &config); !s.ok()) {
+    return Fail(2, s.message());
   }
   source.ExpectTopic("/odom", OdometryType());
   source.ExpectTopic("/tf", TfType());
@@ -75,55 +140,20 @@ SessionResult RunReplay(const ReplayArgs& args) {
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
   executive.SetEnvironment(&source);
   std::vector<algorithms::Pose2d> waypoints;
-  if (meta.contains("waypoints_odom") && meta["waypoints_odom"].is_array()) {
-    for (const auto& w : meta["waypoints_odom"]) {
-      algorithms::Pose2d p;
-      if (!PoseFromJson(w, &p)) {
-        std::cerr << args.log_path << ": meta record has a malformed waypoint\n";
-        result.exit_code = 2;
-        return result;
-      }
-      waypoints.push_back(p);
-    }
+  if (exec::Status s = RecordedWaypoints(meta, args.log_path, &waypoints); !s.ok()) {
+    return Fail(2, s.message());
   }
-  DevicePorts ports{source.Stream("base"), nullptr, nullptr};
-  if (config.devices.lasers_enabled) {
-    ports.laser_front = source.Stream("laser_front");
-    ports.laser_rear = source.Stream("laser_rear");
-  }
-  if (config.devices.camera_enabled) ports.camera = source.Stream("camera");
+  const DevicePorts ports = ReplayPorts(config, &source);
   RobotStack stack;
-  // The reference map the run localized against is in the meta record.
   algorithms::ReferenceMap map;
   if (config.localization.enabled) {
-    algorithms::Pose2d start;
-    if (!meta.contains("map_start") || !PoseFromJson(meta["map_start"], &start) ||
-        !meta.contains("reference_map")) {
-      std::cerr << args.log_path << ": localization was on but the meta record has no map\n";
-      result.exit_code = 2;
-      return result;
-    }
-    if (exec::Status s = ReferenceMapFromJson(meta["reference_map"], &map); !s.ok()) {
-      std::cerr << args.log_path << ": meta record: " << s.message() << "\n";
-      result.exit_code = 2;
-      return result;
-    }
-    stack.SetLocalization(&map, start);
-    if (meta.contains("route_to")) {
-      algorithms::Pose2d route_to;
-      if (!PoseFromJson(meta["route_to"], &route_to)) {
-        std::cerr << args.log_path << ": meta record has a malformed route_to\n";
-        result.exit_code = 2;
-        return result;
-      }
-      stack.SetRoute(route_to);
+    if (exec::Status s = RecordedLocalization(meta, args.log_path, &map, &stack); !s.ok()) {
+      return Fail(2, s.message());
     }
   }
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {
-    std::cerr << s.message() << "\n";
-    result.exit_code = 2;
-    return result;
+    return Fail(2, s.message());
   }
   exec::log::ReplayVerifier verifier(&source, &executive.bus());
   executive.AddObserver(&verifier);
@@ -135,16 +165,13 @@ SessionResult RunReplay(const ReplayArgs& args) {
     if (++shown % 500 == 0) internal::Progress("replay", source.progress());
   }
   internal::Progress("replay", 1.0);
+  SessionResult result;
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   result.frames = executive.frame_stats().frames;
   result.run_hash = HashHex(executive.run_hash());
-  {
-    out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
-        << (result.wall_s > 0 ? static_cast<double>(result.frames) * config.executive.frame_ms *
-                                    1e-3 / result.wall_s
-                              : 0.0)
-        << "x real time)\n";
-  }
+  const double simulated_s = static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3;
+  out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
+      << (result.wall_s > 0 ? simulated_s / result.wall_s : 0.0) << "x real time)\n";
   if (args.verify && !verifier.first_difference().empty()) {
     out << "replay differs from the log at " << verifier.first_difference() << "\n";
     result.exit_code = 1;
@@ -157,16 +184,8 @@ SessionResult RunReplay(const ReplayArgs& args) {
     return result;
   }
   if (args.verify) {
-    std::optional<std::string> summary = source.summary_json();
-    if (summary) {
-      nlohmann::json s = nlohmann::json::parse(*summary, nullptr, false);
-      if (!s.is_discarded() && s.contains("run_hash") && s["run_hash"] != result.run_hash) {
-        out << "replay run_hash " << result.run_hash << " differs from the recorded "
-            << s["run_hash"] << "\n";
-        result.exit_code = 1;
-        return result;
-      }
-    }
+    result.exit_code = CheckRecordedHash(source, result.run_hash, out);
+    if (result.exit_code != 0) return result;
     out << "verified " << verifier.frames_verified() << " frames: every channel hash matches\n";
   }
   out << "run_hash " << result.run_hash << "\n";

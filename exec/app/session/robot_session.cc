@@ -28,52 +28,81 @@
 
 namespace toponav::app {
 
-SessionResult RunRobot(const RunArgs& args) {
+namespace {
+
+hal::camera::UnwrapParams UnwrapFrom(const DeviceConfig& d) {
+  return {d.camera_center_x_px, d.camera_center_y_px, d.camera_radius_min_px,
+          d.camera_radius_max_px};
+}
+
+// The robot's devices: the Kobuki and the two lasers on serial ports, the camera through OpenCV.
+struct RobotDevices {
+  explicit RobotDevices(const DeviceConfig& d)
+      : base(d.base_port, LibSerial::BaudRate::BAUD_115200),
+        // USB CDC-ACM ignores the baud rate; 115200 also suits an RS-232 adapter set to it.
+        front(d.laser_front_port, LibSerial::BaudRate::BAUD_115200, 25),
+        rear(d.laser_rear_port, LibSerial::BaudRate::BAUD_115200, 25),
+        camera(d.camera_index, UnwrapFrom(d)) {}
+  hal::SerialStream base, front, rear;
+  hal::camera::OpenCvCameraSource camera;
+
+  // Opens the sensors the config enables (the base is opened first, on its own); the message
+  // names the device and its config key.
+  exec::Status OpenSensors(const Config& config, DevicePorts* ports) {
+    std::string error;
+    *ports = DevicePorts{&base, nullptr, nullptr};
+    if (config.devices.lasers_enabled) {
+      for (hal::SerialStream* laser : {&front, &rear}) {
+        if (!laser->Open(&error)) {
+          return exec::Status::Error("laser: " + error + " (devices.laser_*.port in " +
+                                     config.source + ")");
+        }
+      }
+      ports->laser_front = &front;
+      ports->laser_rear = &rear;
+    }
+    if (config.devices.camera_enabled) {
+      if (!camera.Start(&error)) {
+        return exec::Status::Error(error + " (devices.camera in " + config.source +
+                                   "; set enabled: false to run without it)");
+      }
+      ports->camera = &camera;
+    }
+    return exec::Status::Ok();
+  }
+};
+
+// SCHED_FIFO and mlockall as the config asks; the reason when refused (empty when granted).
+std::string RequestRealtime(const ExecutiveConfig& e) {
+  const std::string refused = e.sched_fifo
+                                  ? exec::RequestRealtime(e.priority, e.mlockall)
+                                  : std::string("real-time scheduling disabled in the config");
+  if (!refused.empty()) spdlog::warn("running without real-time guarantees: {}", refused);
+  return refused;
+}
+
+SessionResult Fail(const std::string& message) {
+  spdlog::error("{}", message);
   SessionResult result;
+  result.exit_code = 2;
+  return result;
+}
+
+}  // namespace
+
+SessionResult RunRobot(const RunArgs& args) {
   const Config& config = args.config;
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
-  hal::SerialStream serial(config.devices.base_port, LibSerial::BaudRate::BAUD_115200);
+  RobotDevices devices(config.devices);
+  DevicePorts ports;
+  // The base first: without it nothing else is worth starting.
   std::string error;
-  if (!serial.Open(&error)) {
-    spdlog::error("base: {} (devices.base.port in {})", error, config.source);
-    result.exit_code = 2;
-    return result;
+  if (!devices.base.Open(&error)) {
+    return Fail("base: " + error + " (devices.base.port in " + config.source + ")");
   }
-  const std::string refused =
-      config.executive.sched_fifo
-          ? exec::RequestRealtime(config.executive.priority, config.executive.mlockall)
-          : std::string("real-time scheduling disabled in the config");
-  if (!refused.empty()) spdlog::warn("running without real-time guarantees: {}", refused);
-
-  // USB CDC-ACM ignores the baud rate; 115200 also suits an RS-232 adapter set to it.
-  hal::SerialStream front(config.devices.laser_front_port, LibSerial::BaudRate::BAUD_115200, 25);
-  hal::SerialStream rear(config.devices.laser_rear_port, LibSerial::BaudRate::BAUD_115200, 25);
-  DevicePorts ports{&serial, nullptr, nullptr};
-  if (config.devices.lasers_enabled) {
-    for (hal::SerialStream* laser : {&front, &rear}) {
-      if (!laser->Open(&error)) {
-        spdlog::error("laser: {} (devices.laser_*.port in {})", error, config.source);
-        result.exit_code = 2;
-        return result;
-      }
-    }
-    ports.laser_front = &front;
-    ports.laser_rear = &rear;
-  }
-  hal::camera::UnwrapParams unwrap{
-      config.devices.camera_center_x_px, config.devices.camera_center_y_px,
-      config.devices.camera_radius_min_px, config.devices.camera_radius_max_px};
-  hal::camera::OpenCvCameraSource camera(config.devices.camera_index, unwrap);
-  if (config.devices.camera_enabled) {
-    if (!camera.Start(&error)) {
-      spdlog::error("{} (devices.camera in {}; set enabled: false to run without it)", error,
-                    config.source);
-      result.exit_code = 2;
-      return result;
-    }
-    ports.camera = &camera;
-  }
+  const std::string refused = RequestRealtime(config.executive);
+  if (exec::Status s = devices.OpenSensors(config, &ports); !s.ok()) return Fail(s.message());
   exec::MonotonicClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
@@ -81,20 +110,15 @@ SessionResult RunRobot(const RunArgs& args) {
   if (args.record) {
     exec::Status s = exec::Status::Ok();
     recorder = internal::OpenRecording(args.out_dir + "/run.bag", config, &ports, &s);
-    if (!recorder) {
-      spdlog::error("{}", s.message());
-      result.exit_code = 2;
-      return result;
-    }
+    if (!recorder) return Fail(s.message());
   }
   RobotStack stack;
   if (exec::Status s = internal::BuildAndStart(config, ports, {}, &stack, &executive); !s.ok()) {
-    spdlog::error("{}", s.message());
-    result.exit_code = 2;
-    return result;
+    return Fail(s.message());
   }
-  const int telemetry_every = exec::FramesIn(exec::Milliseconds(100), config.executive.frame_ms);
-  Telemetry telemetry(executive.bus(), recorder.get(), nullptr, {}, telemetry_every, 1 << 16);
+  const int frame_ms = config.executive.frame_ms;
+  Telemetry telemetry(executive.bus(), recorder.get(), nullptr, {},
+                      exec::FramesIn(exec::Milliseconds(100), frame_ms), 1 << 16);
   executive.AddObserver(&telemetry);
   if (recorder) {
     executive.AddObserver(recorder.get());
@@ -102,22 +126,20 @@ SessionResult RunRobot(const RunArgs& args) {
   }
   std::cout << exec::FormatTaskTable(executive.table()) << "\n";
   const int64_t frames =
-      args.duration_s > 0
-          ? static_cast<int64_t>(args.duration_s * 1000.0 / config.executive.frame_ms)
-          : INT64_MAX;
+      args.duration_s > 0 ? static_cast<int64_t>(args.duration_s * 1000.0 / frame_ms) : INT64_MAX;
   const exec::Duration t0 = exec::MonotonicNow();
   clock.Restart();  // frame 0 is now, not when the clock was built before start-up
   executive.Run(frames, args.stop);
   // Safe stop: whatever ended the run, the base gets a zero velocity.
   stack.base()->SendVelocity(0.0, 0.0);
+  SessionResult result;
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   result.frames = executive.frame_stats().frames;
   nlohmann::json summary = internal::SummaryJson(executive, "robot", result.wall_s);
   summary["devices"] = internal::DeviceHealthJson(stack);
-  summary["duration_s"] = static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3;
+  summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
   summary["realtime_refused"] = refused;
-  if (recorder)
-    recorder->Close(summary.dump(), exec::Milliseconds(result.frames * config.executive.frame_ms));
+  if (recorder) recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));
   internal::WriteJson(args.out_dir + "/summary.json", summary);
   report::PictureInput picture;
   picture.title = "toponav run: " + std::to_string(result.frames) + " frames";
