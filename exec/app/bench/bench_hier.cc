@@ -139,8 +139,147 @@ void AddLastPlace(HierMap* map, AddPlaceTimes* times) {
   times->cells_and_rhps.push_back(us(t2, t3));
 }
 
+algorithms::LevelCriterion CriterionFrom(const std::string& name) {
+  return name == "fifth"  ? algorithms::LevelCriterion::kFifth
+         : name == "sqrt" ? algorithms::LevelCriterion::kSqrt
+                          : algorithms::LevelCriterion::kThird;
+}
+
+// The hierarchical map is built with every place but the last mapped, then the last place is
+// added incrementally (section 5.5), as exploration adds places. The queries run on that
+// incrementally completed map, so their gaps against Dijkstra also check the update. Small
+// graphs repeat build and add 5 times (median).
+struct BuildReport {
+  double build_s = 0.0;
+  AddPlaceTimes add_place;
+  int64_t add_place_cells = 0;
+};
+HierMap BuildAndAddLastPlace(const PlaceGraph& g, algorithms::LevelCriterion criterion,
+                             BuildReport* report) {
+  const int32_t mapped_first = g.num_places >= 2 ? g.num_places - 1 : g.num_places;
+  const int reps = g.graph.num_nodes() <= 200'000 && mapped_first < g.num_places ? 5 : 1;
+  HierMap map;
+  for (int rep = 0; rep < reps; ++rep) {
+    const exec::Duration t_build = exec::MonotonicNow();
+    map = BuildHierMap(g, mapped_first, criterion);
+    if (rep == 0) report->build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
+    if (mapped_first == g.num_places) break;
+    AddLastPlace(&map, &report->add_place);
+    report->add_place_cells = map.cells->last_customized();
+  }
+  return map;
+}
+
+// Per SLINK level: clusters, cut height, mean transition nodes per cell.
+nlohmann::json LevelsJson(const algorithms::SlinkHierarchy& hierarchy,
+                          const algorithms::MultiLevelOverlay& cells) {
+  nlohmann::json sizes = nlohmann::json::array(), heights = nlohmann::json::array();
+  nlohmann::json transition_mean = nlohmann::json::array();
+  for (int l = 0; l < hierarchy.num_levels(); ++l) {
+    sizes.push_back(hierarchy.level_size(l));
+    heights.push_back(hierarchy.level_height(l));
+    size_t total = 0;
+    for (int32_t c = 0; c < cells.num_cells(l + 1); ++c)
+      total += cells.TransitionNodes(l + 1, c).size();
+    transition_mean.push_back(static_cast<double>(total) / std::max(1, cells.num_cells(l + 1)));
+  }
+  return {
+      {"levels", sizes}, {"level_heights", heights}, {"transition_nodes_mean", transition_mean}};
+}
+
+struct Method {
+  const char* name;
+  std::vector<double> us;
+  std::vector<double> cost;  // -1: no route
+};
+
+// Times each method over all queries in turn (as route-planning papers time them), so one
+// method's sweep over the whole graph does not evict another's tables between its queries.
+std::vector<Method> TimeMethods(const std::vector<Query>& queries, HierMap* map,
+                                const algorithms::Graph& graph, int64_t* exact_settled) {
+  algorithms::ShortestPathSearch search(graph);
+  std::vector<Method> methods = {
+      {"rhps", {}, {}}, {"exact", {}, {}}, {"dijkstra", {}, {}}, {"astar", {}, {}}};
+  const auto finite = [](double c) { return std::isfinite(c) ? c : -1.0; };
+  for (Method& m : methods) {
+    const std::string name = m.name;
+    for (const Query& q : queries) {
+      const exec::Duration t0 = exec::MonotonicNow();
+      double cost = -1.0;
+      if (name == "rhps") {
+        cost = finite(map->rhps->Cost(q.s, q.t));
+      } else if (name == "exact") {
+        cost = finite(map->cells->Cost(q.s, q.t));
+        *exact_settled += map->cells->last_settled();
+      } else {
+        const algorithms::PathResult r =
+            name == "dijkstra" ? search.Dijkstra(q.s, q.t) : search.AStar(q.s, q.t);
+        cost = r.found ? r.cost : -1.0;
+      }
+      m.us.push_back(exec::ToMicroseconds(exec::MonotonicNow() - t0));
+      m.cost.push_back(cost);
+    }
+  }
+  return methods;
+}
+
+// Queries whose exact cost matches the Moving AI optimal length. Some .scen files carry lengths
+// summed in single precision (arena2: up to 5e-4 off over a 100-step path, 4.8e-6 relative), so
+// the match allows the larger of 1e-4 absolute and 1e-5 relative.
+std::pair<int, int> ReferenceMatches(const std::vector<Query>& queries,
+                                     const std::vector<double>& exact) {
+  int matches = 0, total = 0;
+  for (size_t i = 0; i < queries.size(); ++i) {
+    if (queries[i].reference < 0) continue;
+    ++total;
+    if (exact[i] >= 0 &&
+        std::abs(exact[i] - queries[i].reference) <= std::max(1e-4, 1e-5 * queries[i].reference))
+      ++matches;
+  }
+  return {matches, total};
+}
+
+// Per method: query time and the gap relative to Dijkstra (the exact oracle), over the queries
+// with a route.
+nlohmann::json MethodsJson(const std::vector<Method>& methods, size_t queries) {
+  nlohmann::json out = nlohmann::json::array();
+  const std::vector<double>& reference = methods[2].cost;
+  for (const Method& m : methods) {
+    std::vector<double> gaps;
+    int exact_count = 0, routed = 0;
+    for (size_t i = 0; i < queries; ++i) {
+      const double ref = reference[i];
+      if (ref < 0) continue;
+      ++routed;
+      gaps.push_back(ref > 0 ? (m.cost[i] - ref) / ref : (m.cost[i] == ref ? 0.0 : 1.0));
+      if (std::abs(m.cost[i] - ref) <= 1e-9 * std::max(1.0, ref)) ++exact_count;
+    }
+    out.push_back(
+        {{"name", m.name},
+         {"query_us_p50", Quantile(m.us, 0.5)},
+         {"query_us_p99", Quantile(m.us, 0.99)},
+         {"gap_mean", Mean(gaps)},
+         {"gap_p99", Quantile(gaps, 0.99)},
+         {"gap_max", gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end())},
+         {"exact_fraction", routed == 0 ? 1.0 : static_cast<double>(exact_count) / routed}});
+  }
+  return out;
+}
+
+void WritePictures(const std::string& dir, const PlaceGraph& g, const HierMap& map) {
+  std::string error;
+  if (!WriteDendrogramPng(dir + "/dendrogram.png", *map.hierarchy, &error) ||
+      (g.graph.has_coordinates() && !WriteLevelsPng(dir + "/levels.png", g, *map.hierarchy,
+                                                    map.overlay->PlaceEdges(), &error))) {
+    std::cerr << error << "\n";
+  }
+}
+
+double MegaBytes(long kb) { return static_cast<double>(kb) / 1024.0; }
+
 }  // namespace
 
+// Load, build (and add the last place), time every method on the same queries, report.
 int BenchHierCommand(const HierBenchArgs& args) {
   PlaceGraph g;
   std::vector<Query> queries;
@@ -150,127 +289,17 @@ int BenchHierCommand(const HierBenchArgs& args) {
     return 2;
   }
   const double load_s = exec::ToSeconds(exec::MonotonicNow() - t_load);
-  const double load_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;
-  // The hierarchical map is built with every place but the last mapped, then the last place is
-  // added incrementally (section 5.5), as exploration adds places. The queries run on that
-  // incrementally completed map, so their gaps against Dijkstra also check the update. Small
-  // graphs repeat build and add 5 times (median).
-  const int32_t mapped_first = g.num_places >= 2 ? g.num_places - 1 : g.num_places;
-  const algorithms::LevelCriterion criterion =
-      args.criterion == "fifth"  ? algorithms::LevelCriterion::kFifth
-      : args.criterion == "sqrt" ? algorithms::LevelCriterion::kSqrt
-                                 : algorithms::LevelCriterion::kThird;
-  const int reps = g.graph.num_nodes() <= 200'000 && mapped_first < g.num_places ? 5 : 1;
-  HierMap map;
-  double build_s = 0.0;
-  AddPlaceTimes add_place;
-  int64_t add_place_cells = 0, total_cells = 0;
-  for (int rep = 0; rep < reps; ++rep) {
-    const exec::Duration t_build = exec::MonotonicNow();
-    map = BuildHierMap(g, mapped_first, criterion);
-    if (rep == 0) build_s = exec::ToSeconds(exec::MonotonicNow() - t_build);
-    if (mapped_first == g.num_places) break;
-    AddLastPlace(&map, &add_place);
-    add_place_cells = map.cells->last_customized();
-  }
-  const double build_rss_mb = static_cast<double>(PeakRssKb()) / 1024.0;  // before the baselines
-  algorithms::PlaceOverlay& overlay = *map.overlay;
-  const algorithms::SlinkHierarchy& hierarchy = *map.hierarchy;
-  algorithms::MultiLevelOverlay& cells = *map.cells;
-  algorithms::RecursiveHierarchicalSearch& rhps = *map.rhps;
-  const bool tables = overlay.has_tables();
-  const std::vector<algorithms::PlaceEdge> place_edges = overlay.PlaceEdges();
-  for (int l = 2; l <= cells.num_levels(); ++l) total_cells += cells.num_cells(l);
-  if (!args.png_dir.empty()) {
-    std::string error;
-    if (!WriteDendrogramPng(args.png_dir + "/dendrogram.png", hierarchy, &error) ||
-        (g.graph.has_coordinates() &&
-         !WriteLevelsPng(args.png_dir + "/levels.png", g, hierarchy, place_edges, &error))) {
-      std::cerr << error << "\n";
-    }
-  }
-  nlohmann::json level_sizes = nlohmann::json::array();
-  nlohmann::json transition_mean = nlohmann::json::array();
-  nlohmann::json level_heights = nlohmann::json::array();
-  for (int l = 0; l < hierarchy.num_levels(); ++l) {
-    level_sizes.push_back(hierarchy.level_size(l));
-    level_heights.push_back(hierarchy.level_height(l));
-    size_t total = 0;
-    for (int32_t c = 0; c < cells.num_cells(l + 1); ++c)
-      total += cells.TransitionNodes(l + 1, c).size();
-    transition_mean.push_back(static_cast<double>(total) / std::max(1, cells.num_cells(l + 1)));
-  }
-  algorithms::ShortestPathSearch search(g.graph);
-
-  struct Method {
-    const char* name;
-    std::vector<double> us;
-    std::vector<double> cost;
-  };
-  std::vector<Method> methods = {
-      {"rhps", {}, {}}, {"exact", {}, {}}, {"dijkstra", {}, {}}, {"astar", {}, {}}};
-  int reference_matches = 0, reference_total = 0;
+  const double load_rss_mb = MegaBytes(PeakRssKb());
+  BuildReport build;
+  HierMap map = BuildAndAddLastPlace(g, CriterionFrom(args.criterion), &build);
+  const double build_rss_mb = MegaBytes(PeakRssKb());  // before the baselines
+  int64_t total_cells = 0;
+  for (int l = 2; l <= map.cells->num_levels(); ++l) total_cells += map.cells->num_cells(l);
+  if (!args.png_dir.empty()) WritePictures(args.png_dir, g, map);
   int64_t exact_settled = 0;
-  // Method by method over all queries (as route-planning papers time them), so one method's
-  // sweep over the whole graph does not evict another's tables between its queries.
-  for (Method& m : methods) {
-    const std::string name = m.name;
-    for (const Query& q : queries) {
-      const exec::Duration t0 = exec::MonotonicNow();
-      double cost = -1.0;
-      if (name == "rhps") {
-        const double c = rhps.Cost(q.s, q.t);
-        cost = std::isfinite(c) ? c : -1.0;
-      } else if (name == "exact") {
-        const double c = cells.Cost(q.s, q.t);
-        exact_settled += cells.last_settled();
-        cost = std::isfinite(c) ? c : -1.0;
-      } else if (name == "dijkstra") {
-        const auto r = search.Dijkstra(q.s, q.t);
-        cost = r.found ? r.cost : -1.0;
-      } else {
-        const auto r = search.AStar(q.s, q.t);
-        cost = r.found ? r.cost : -1.0;
-      }
-      m.us.push_back(exec::ToMicroseconds(exec::MonotonicNow() - t0));
-      m.cost.push_back(cost);
-    }
-  }
-  for (size_t i = 0; i < queries.size(); ++i) {
-    if (queries[i].reference < 0) continue;
-    ++reference_total;
-    const double exact = methods[1].cost[i];
-    // Some .scen files carry lengths summed in single precision (arena2: up to 5e-4 off over
-    // a 100-step path, 4.8e-6 relative), so the match allows the larger of 1e-4 absolute and
-    // 1e-5 relative.
-    if (exact >= 0 &&
-        std::abs(exact - queries[i].reference) <= std::max(1e-4, 1e-5 * queries[i].reference))
-      ++reference_matches;
-  }
-  // Gaps relative to Dijkstra (the exact oracle), over the queries with a route.
-  nlohmann::json out_methods = nlohmann::json::array();
-  for (const Method& m : methods) {
-    std::vector<double> gaps;
-    int exact_count = 0, routed = 0;
-    for (size_t i = 0; i < queries.size(); ++i) {
-      const double ref = methods[2].cost[i];
-      if (ref < 0) continue;
-      ++routed;
-      const double gap = ref > 0 ? (m.cost[i] - ref) / ref : (m.cost[i] == ref ? 0.0 : 1.0);
-      gaps.push_back(gap);
-      if (std::abs(m.cost[i] - ref) <= 1e-9 * std::max(1.0, ref)) ++exact_count;
-    }
-    double mean = 0;
-    for (double x : gaps) mean += x;
-    out_methods.push_back(
-        {{"name", m.name},
-         {"query_us_p50", Quantile(m.us, 0.5)},
-         {"query_us_p99", Quantile(m.us, 0.99)},
-         {"gap_mean", gaps.empty() ? 0.0 : mean / static_cast<double>(gaps.size())},
-         {"gap_p99", Quantile(gaps, 0.99)},
-         {"gap_max", gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end())},
-         {"exact_fraction", routed == 0 ? 1.0 : static_cast<double>(exact_count) / routed}});
-  }
+  const std::vector<Method> methods = TimeMethods(queries, &map, g.graph, &exact_settled);
+  const auto [reference_matches, reference_total] = ReferenceMatches(queries, methods[1].cost);
+  const double n_queries = static_cast<double>(queries.size());
   nlohmann::json out = {
       {"graph", g.name},
       {"nodes", g.graph.num_nodes()},
@@ -278,30 +307,27 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"places", g.num_places},
       {"queries", queries.size()},
       {"load_s", load_s},
-      {"build_s", build_s},
-      {"add_place_us", Quantile(add_place.total, 0.5)},
+      {"build_s", build.build_s},
+      {"add_place_us", Quantile(build.add_place.total, 0.5)},
       {"add_place_parts_us",
-       {{"place_cliques_and_tables", Quantile(add_place.place_cliques, 0.5)},
-        {"slink", Quantile(add_place.slink, 0.5)},
-        {"cells_and_rhps", Quantile(add_place.cells_and_rhps, 0.5)}}},
-      {"add_place_cells_recustomized", add_place_cells},
-      {"rhps_fallbacks", rhps.fallbacks()},
+       {{"place_cliques_and_tables", Quantile(build.add_place.place_cliques, 0.5)},
+        {"slink", Quantile(build.add_place.slink, 0.5)},
+        {"cells_and_rhps", Quantile(build.add_place.cells_and_rhps, 0.5)}}},
+      {"add_place_cells_recustomized", build.add_place_cells},
+      {"rhps_fallbacks", map.rhps->fallbacks()},
       {"cells_above_places", total_cells},
-      {"levels", level_sizes},
-      {"level_heights", level_heights},
       {"criterion", args.criterion},
-      {"transition_nodes_mean", transition_mean},
-      {"place_tables", tables},
+      {"place_tables", map.overlay->has_tables()},
       {"exact_settled_mean",
-       queries.empty() ? 0.0
-                       : static_cast<double>(exact_settled) / static_cast<double>(queries.size())},
-      {"memory_mb",
-       static_cast<double>(g.graph.memory_bytes() + overlay.memory_bytes() + cells.memory_bytes()) /
-           1e6},
+       queries.empty() ? 0.0 : static_cast<double>(exact_settled) / n_queries},
+      {"memory_mb", static_cast<double>(g.graph.memory_bytes() + map.overlay->memory_bytes() +
+                                        map.cells->memory_bytes()) /
+                        1e6},
       {"peak_rss_after_load_mb", load_rss_mb},
       {"peak_rss_after_build_mb", build_rss_mb},
-      {"peak_rss_mb", static_cast<double>(PeakRssKb()) / 1024.0},
-      {"methods", out_methods}};
+      {"peak_rss_mb", MegaBytes(PeakRssKb())},
+      {"methods", MethodsJson(methods, queries.size())}};
+  out.update(LevelsJson(*map.hierarchy, *map.cells));
   if (reference_total > 0) {
     out["movingai_exact_matches"] = reference_matches;
     out["movingai_problems"] = reference_total;
