@@ -7,7 +7,49 @@
 
 namespace toponav::app::report {
 
-bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error) {
+namespace {
+
+// The drawing area: metres to pixels, y up, with a margin and a strip for the legend.
+class Canvas {
+ public:
+  static constexpr int kSizePx = 900, kMarginPx = 40, kLegendPx = 30;
+
+  Canvas(double min_x, double max_x, double min_y, double max_y)
+      : min_x_(min_x), max_x_(max_x), min_y_(min_y), max_y_(max_y) {
+    const double span = std::max({max_x - min_x, max_y - min_y, 1.0});
+    ppm_ = (kSizePx - 2 * kMarginPx) / span;
+    const int w = static_cast<int>((max_x - min_x) * ppm_) + 2 * kMarginPx;
+    const int h = static_cast<int>((max_y - min_y) * ppm_) + 2 * kMarginPx + kLegendPx;
+    img_ = cv::Mat(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  }
+  cv::Point Px(double x, double y) const {
+    return cv::Point(kMarginPx + static_cast<int>((x - min_x_) * ppm_),
+                     img_.rows - kLegendPx - kMarginPx - static_cast<int>((y - min_y_) * ppm_));
+  }
+  void Line(double x0, double y0, double x1, double y1, const cv::Scalar& c, int width) {
+    cv::line(img_, Px(x0, y0), Px(x1, y1), c, width, cv::LINE_AA);
+  }
+  void Ring(const std::array<double, 3>& c, const cv::Scalar& colour, int width) {
+    cv::circle(img_, Px(c[0], c[1]), std::max(1, static_cast<int>(c[2] * ppm_)), colour, width,
+               cv::LINE_AA);
+  }
+  void Grid() {
+    const cv::Scalar grey(232, 232, 232);
+    for (double gx = std::floor(min_x_); gx <= max_x_; gx += 1.0)
+      cv::line(img_, Px(gx, min_y_), Px(gx, max_y_), grey, 1);
+    for (double gy = std::floor(min_y_); gy <= max_y_; gy += 1.0)
+      cv::line(img_, Px(min_x_, gy), Px(max_x_, gy), grey, 1);
+  }
+  cv::Mat& img() { return img_; }
+
+ private:
+  double min_x_, max_x_, min_y_, max_y_;
+  double ppm_ = 1.0;
+  cv::Mat img_;
+};
+
+// The world's extent and everything drawn in it; a 2 m square when there is nothing.
+Canvas CanvasFor(const PictureInput& in) {
   double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
   auto grow = [&](double x, double y) {
     min_x = std::min(min_x, x);
@@ -27,92 +69,86 @@ bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* e
     }
   }
   for (const auto& g : in.goals) grow(g.x_m, g.y_m);
-  if (min_x > max_x) {
-    min_x = min_y = -1;
-    max_x = max_y = 1;
-  }
-  const int size_px = 900, margin_px = 40;
-  const double span = std::max({max_x - min_x, max_y - min_y, 1.0});
-  const double ppm = (size_px - 2 * margin_px) / span;
-  const int w = static_cast<int>((max_x - min_x) * ppm) + 2 * margin_px;
-  const int h = static_cast<int>((max_y - min_y) * ppm) + 2 * margin_px + 30;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto px = [&](double x, double y) {
-    return cv::Point(margin_px + static_cast<int>((x - min_x) * ppm),
-                     h - 30 - margin_px - static_cast<int>((y - min_y) * ppm));
-  };
-  if (in.world != nullptr) {
-    const auto& g = *in.world;
-    for (int cy = 0; cy < g.height(); ++cy) {
-      for (int cx = 0; cx < g.width(); ++cx) {
-        if (!g.Occupied(cx, cy)) continue;
-        const double x = g.origin_x_m() + cx * g.resolution_m();
-        const double y = g.origin_y_m() + cy * g.resolution_m();
-        cv::rectangle(img, px(x, y + g.resolution_m()), px(x + g.resolution_m(), y),
-                      cv::Scalar(70, 70, 70), cv::FILLED);
-      }
+  if (min_x > max_x) return Canvas(-1, 1, -1, 1);
+  return Canvas(min_x, max_x, min_y, max_y);
+}
+
+void DrawWalls(const algorithms::OccupancyGrid& g, Canvas* c) {
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 0; cx < g.width(); ++cx) {
+      if (!g.Occupied(cx, cy)) continue;
+      const double x = g.origin_x_m() + cx * g.resolution_m();
+      const double y = g.origin_y_m() + cy * g.resolution_m();
+      cv::rectangle(c->img(), c->Px(x, y + g.resolution_m()), c->Px(x + g.resolution_m(), y),
+                    cv::Scalar(70, 70, 70), cv::FILLED);
     }
   }
-  for (double gx = std::floor(min_x); gx <= max_x; gx += 1.0) {
-    cv::line(img, px(gx, min_y), px(gx, max_y), cv::Scalar(232, 232, 232), 1);
-  }
-  for (double gy = std::floor(min_y); gy <= max_y; gy += 1.0) {
-    cv::line(img, px(min_x, gy), px(max_x, gy), cv::Scalar(232, 232, 232), 1);
-  }
-  if (in.laser_points != nullptr) {
-    for (const auto& [x, y] : *in.laser_points) {
-      cv::circle(img, px(x, y), 1, cv::Scalar(60, 60, 230), cv::FILLED);
+}
+
+// Ground truth (green) and odometry (blue, dark red where the safety task held the robot).
+void DrawTrack(const std::vector<TrackPoint>& t, bool has_truth, Canvas* c) {
+  for (size_t i = 1; i < t.size(); ++i) {
+    if (has_truth) {
+      c->Line(t[i - 1].truth_x_m, t[i - 1].truth_y_m, t[i].truth_x_m, t[i].truth_y_m,
+              cv::Scalar(60, 170, 60), 3);
     }
+    c->Line(t[i - 1].odom_x_m, t[i - 1].odom_y_m, t[i].odom_x_m, t[i].odom_y_m,
+            t[i].stop_reason != 0 ? cv::Scalar(30, 30, 150) : cv::Scalar(200, 90, 30), 1);
   }
-  if (in.track != nullptr) {
-    const auto& t = *in.track;
-    for (size_t i = 1; i < t.size(); ++i) {
-      if (in.has_truth) {
-        cv::line(img, px(t[i - 1].truth_x_m, t[i - 1].truth_y_m),
-                 px(t[i].truth_x_m, t[i].truth_y_m), cv::Scalar(60, 170, 60), 3, cv::LINE_AA);
-      }
-      cv::line(img, px(t[i - 1].odom_x_m, t[i - 1].odom_y_m), px(t[i].odom_x_m, t[i].odom_y_m),
-               t[i].stop_reason != 0 ? cv::Scalar(30, 30, 150) : cv::Scalar(200, 90, 30), 1,
-               cv::LINE_AA);
-    }
-    if (!t.empty())
-      cv::circle(img, px(t.front().odom_x_m, t.front().odom_y_m), 6, cv::Scalar(0, 0, 0), 2);
+  if (!t.empty()) {
+    cv::circle(c->img(), c->Px(t.front().odom_x_m, t.front().odom_y_m), 6, cv::Scalar(0, 0, 0), 2);
   }
-  const auto ring = [&](const std::array<double, 3>& c, const cv::Scalar& colour, int width) {
-    cv::circle(img, px(c[0], c[1]), std::max(1, static_cast<int>(c[2] * ppm)), colour, width,
-               cv::LINE_AA);
-  };
-  for (const auto& d : in.disks) ring(d, cv::Scalar(200, 60, 160), 1);
-  for (const auto& o : in.appeared) ring(o, cv::Scalar(30, 30, 220), 2);
-  for (size_t i = 1; i < in.path.size(); ++i) {
-    cv::line(img, px(in.path[i - 1].x_m, in.path[i - 1].y_m), px(in.path[i].x_m, in.path[i].y_m),
-             cv::Scalar(160, 160, 0), 1, cv::LINE_AA);
+}
+
+void DrawGoals(const std::vector<algorithms::Pose2d>& goals, Canvas* c) {
+  for (size_t i = 0; i < goals.size(); ++i) {
+    const auto& g = goals[i];
+    const cv::Point a = c->Px(g.x_m, g.y_m);
+    const cv::Point b =
+        c->Px(g.x_m + 0.35 * std::cos(g.yaw_rad), g.y_m + 0.35 * std::sin(g.yaw_rad));
+    cv::arrowedLine(c->img(), a, b, cv::Scalar(0, 140, 255), 2, cv::LINE_AA, 0, 0.3);
+    cv::putText(c->img(), std::to_string(i + 1), a + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX,
+                0.45, cv::Scalar(0, 110, 230), 1, cv::LINE_AA);
   }
-  for (size_t i = 0; i < in.goals.size(); ++i) {
-    const auto& g = in.goals[i];
-    const cv::Point a = px(g.x_m, g.y_m);
-    const cv::Point b = px(g.x_m + 0.35 * std::cos(g.yaw_rad), g.y_m + 0.35 * std::sin(g.yaw_rad));
-    cv::arrowedLine(img, a, b, cv::Scalar(0, 140, 255), 2, cv::LINE_AA, 0, 0.3);
-    cv::putText(img, std::to_string(i + 1), a + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                cv::Scalar(0, 110, 230), 1, cv::LINE_AA);
-  }
-  cv::putText(img, in.title, cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0),
-              1, cv::LINE_AA);
-  cv::putText(img,
-              "walls dark, laser red, truth green, odometry blue (dark red: safety hold), goals "
-              "orange, appeared obstacles red rings, disks purple, A* path teal, grid 1 m",
-              cv::Point(10, h - 10), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1,
-              cv::LINE_AA);
+}
+
+bool SavePng(const std::string& path, const cv::Mat& img, std::string* error) {
   try {
-    if (!cv::imwrite(path, img)) {
-      *error = path + ": cannot write PNG";
-      return false;
-    }
+    if (cv::imwrite(path, img)) return true;
+    *error = path + ": cannot write PNG";
   } catch (const cv::Exception& e) {
     *error = path + ": " + e.what();
-    return false;
   }
-  return true;
+  return false;
+}
+
+}  // namespace
+
+bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error) {
+  Canvas c = CanvasFor(in);
+  if (in.world != nullptr) DrawWalls(*in.world, &c);
+  c.Grid();
+  if (in.laser_points != nullptr) {
+    for (const auto& [x, y] : *in.laser_points) {
+      cv::circle(c.img(), c.Px(x, y), 1, cv::Scalar(60, 60, 230), cv::FILLED);
+    }
+  }
+  if (in.track != nullptr) DrawTrack(*in.track, in.has_truth, &c);
+  for (const auto& d : in.disks) c.Ring(d, cv::Scalar(200, 60, 160), 1);
+  for (const auto& o : in.appeared) c.Ring(o, cv::Scalar(30, 30, 220), 2);
+  for (size_t i = 1; i < in.path.size(); ++i) {
+    c.Line(in.path[i - 1].x_m, in.path[i - 1].y_m, in.path[i].x_m, in.path[i].y_m,
+           cv::Scalar(160, 160, 0), 1);
+  }
+  DrawGoals(in.goals, &c);
+  cv::putText(c.img(), in.title, cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(c.img(),
+              "walls dark, laser red, truth green, odometry blue (dark red: safety hold), goals "
+              "orange, appeared obstacles red rings, disks purple, A* path teal, grid 1 m",
+              cv::Point(10, c.img().rows - 10), cv::FONT_HERSHEY_SIMPLEX, 0.42,
+              cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  return SavePng(path, c.img(), error);
 }
 
 bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano, std::string* error) {
@@ -120,14 +156,7 @@ bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano, s
                      const_cast<uint8_t*>(pano.gray.data()));
   cv::Mat big;
   cv::resize(gray, big, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
-  try {
-    if (cv::imwrite(path, big)) return true;
-  } catch (const cv::Exception& e) {
-    *error = path + ": " + e.what();
-    return false;
-  }
-  *error = path + ": cannot write PNG";
-  return false;
+  return SavePng(path, big, error);
 }
 
 }  // namespace toponav::app::report
