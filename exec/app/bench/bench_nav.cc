@@ -100,6 +100,72 @@ double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorith
   return total;
 }
 
+namespace {
+
+// One controller's run as bench nav reports it: goals, collisions, time, path against the
+// shortest, arrival headings (by ground truth and by odometry), controller CPU.
+nlohmann::json RunJson(const std::string& planner, const SessionResult& r, double shortest,
+                       const std::string& out_dir) {
+  size_t arrived = 0;
+  nlohmann::json headings = nlohmann::json::array();
+  nlohmann::json headings_odom = nlohmann::json::array();
+  nlohmann::json outcomes = nlohmann::json::array();
+  for (const SessionResult::Goal& g : r.goals) {
+    arrived += g.outcome == "arrived" ? 1 : 0;
+    headings.push_back(g.heading_error_rad);
+    headings_odom.push_back(g.heading_error_odom_rad);
+    outcomes.push_back(g.outcome);
+  }
+  // Means over the goals arrived at: by ground truth (what the thesis measured externally) and
+  // by the robot's odometry (the controller's own error, without odometry drift).
+  double mean_heading = 0.0, mean_heading_odom = 0.0;
+  for (const SessionResult::Goal& g : r.goals) {
+    if (g.outcome != "arrived") continue;
+    mean_heading += g.heading_error_rad / static_cast<double>(arrived);
+    mean_heading_odom += g.heading_error_odom_rad / static_cast<double>(arrived);
+  }
+  return {
+      {"planner", planner},
+      {"success", arrived == r.goals.size() && r.collisions == 0},
+      {"goals_arrived", arrived},
+      {"goals_total", r.goals.size()},
+      {"goal_outcomes", outcomes},
+      {"collisions", r.collisions},
+      {"time_s", r.nav_time_s},
+      {"path_length_m", r.path_length_m},
+      {"shortest_path_m", shortest},
+      {"normalized_path_length", shortest > 0.0 ? r.path_length_m / shortest : 0.0},
+      {"heading_error_rad", headings},
+      {"heading_error_rad_mean", mean_heading},
+      {"heading_error_odom_rad", headings_odom},
+      {"heading_error_odom_rad_mean", mean_heading_odom},
+      {"controller_us_p50", r.drive_cpu_us_p50},
+      {"controller_us_p99", r.drive_cpu_us_p99},
+      {"run_hash", r.run_hash},
+      {"out", out_dir},
+  };
+}
+
+// The BARN challenge's rule: within 1 m of the goal, no collision, under 100 s; score =
+// success * T_opt / clip(t, 2 T_opt, 8 T_opt) with T_opt = reference length / 2 m/s.
+nlohmann::json BarnJson(const SessionResult& r, const std::string& world_path, double shortest) {
+  const SessionResult::Goal& g = r.goals.back();
+  const bool success =
+      r.collisions == 0 && g.position_error_m <= 1.0 && g.end_s > 0.0 && g.end_s < 100.0;
+  double reference = BarnReferenceLength(world_path);
+  const bool reference_known = reference > 0.0;
+  if (!reference_known) reference = shortest;
+  const double t_opt = reference / 2.0;
+  const double t = std::clamp(g.end_s, 2.0 * t_opt, 8.0 * t_opt);
+  return {{"success", success},
+          {"score", success && t > 0.0 ? t_opt / t : 0.0},
+          {"t_opt_s", t_opt},
+          {"reference", reference_known ? "barn_path_lengths.csv" : "own shortest path"},
+          {"kobuki_time_s", g.end_s}};
+}
+
+}  // namespace
+
 int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
   SimArgs probe;
   probe.config = args.config;
@@ -138,62 +204,8 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
                       {"error", "the stack refused this config (exit 2, reason on stderr)"}});
       continue;
     }
-    size_t arrived = 0;
-    nlohmann::json headings = nlohmann::json::array();
-    nlohmann::json outcomes = nlohmann::json::array();
-    for (const SessionResult::Goal& g : r.goals) {
-      arrived += g.outcome == "arrived" ? 1 : 0;
-      headings.push_back(g.heading_error_rad);
-      outcomes.push_back(g.outcome);
-    }
-    // Means over the goals arrived at: by ground truth (what the thesis measured externally) and
-    // by the robot's odometry (the controller's own error, without odometry drift).
-    double mean_heading = 0.0, mean_heading_odom = 0.0;
-    nlohmann::json headings_odom = nlohmann::json::array();
-    for (const SessionResult::Goal& g : r.goals) {
-      headings_odom.push_back(g.heading_error_odom_rad);
-      if (g.outcome != "arrived") continue;
-      mean_heading += g.heading_error_rad / static_cast<double>(arrived);
-      mean_heading_odom += g.heading_error_odom_rad / static_cast<double>(arrived);
-    }
-    const bool success = arrived == r.goals.size() && r.collisions == 0;
-    nlohmann::json run = {
-        {"planner", planner},
-        {"success", success},
-        {"goals_arrived", arrived},
-        {"goals_total", r.goals.size()},
-        {"goal_outcomes", outcomes},
-        {"collisions", r.collisions},
-        {"time_s", r.nav_time_s},
-        {"path_length_m", r.path_length_m},
-        {"shortest_path_m", shortest},
-        {"normalized_path_length", shortest > 0.0 ? r.path_length_m / shortest : 0.0},
-        {"heading_error_rad", headings},
-        {"heading_error_rad_mean", mean_heading},
-        {"heading_error_odom_rad", headings_odom},
-        {"heading_error_odom_rad_mean", mean_heading_odom},
-        {"controller_us_p50", r.drive_cpu_us_p50},
-        {"controller_us_p99", r.drive_cpu_us_p99},
-        {"run_hash", r.run_hash},
-        {"out", sim.out_dir},
-    };
-    if (barn) {
-      // The challenge's rule: within 1 m of the goal, no collision, under 100 s; score =
-      // success * T_opt / clip(t, 2 T_opt, 8 T_opt) with T_opt = reference length / 2 m/s.
-      const SessionResult::Goal& g = r.goals.back();
-      const bool barn_success =
-          r.collisions == 0 && g.position_error_m <= 1.0 && g.end_s > 0.0 && g.end_s < 100.0;
-      double reference = BarnReferenceLength(scenario.world_path);
-      const bool reference_known = reference > 0.0;
-      if (!reference_known) reference = shortest;
-      const double t_opt = reference / 2.0;
-      const double t = std::clamp(g.end_s, 2.0 * t_opt, 8.0 * t_opt);
-      run["barn"] = {{"success", barn_success},
-                     {"score", barn_success && t > 0.0 ? t_opt / t : 0.0},
-                     {"t_opt_s", t_opt},
-                     {"reference", reference_known ? "barn_path_lengths.csv" : "own shortest path"},
-                     {"kobuki_time_s", g.end_s}};
-    }
+    nlohmann::json run = RunJson(planner, r, shortest, sim.out_dir);
+    if (barn) run["barn"] = BarnJson(r, scenario.world_path, shortest);
     runs.push_back(run);
   }
   *out = {{"scenario", scenario.source},

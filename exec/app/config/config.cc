@@ -45,21 +45,8 @@ void ReadTaskOverrides(ConfigReader& r, Config* c) {
   }
 }
 
-}  // namespace
-
-exec::Status ParseConfig(const std::string& text, const std::string& name, Config* c) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return exec::Status::Error(name + ":" + std::to_string(e.mark.line + 1) +
-                               ": YAML syntax error: " + e.msg);
-  }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) return exec::Status::Error(name + ": the top level must be a map");
-  c->source = name;
-  c->text = text;
-  ConfigReader r(name, root);
+// executive.* and record.*
+void ReadExecutive(ConfigReader& r, Config* c) {
   r.Int("executive.frame_ms", &c->executive.frame_ms, 1, 1000);
   r.Double("executive.budget_margin", &c->executive.budget_margin, 0.0, 0.9);
   r.UInt64("executive.seed", &c->executive.seed);
@@ -67,6 +54,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Int("executive.realtime.priority", &c->executive.priority, 1, 99);
   r.Bool("executive.realtime.mlockall", &c->executive.mlockall);
   r.Int("record.chunk_kb", &c->record.chunk_kb, 1, 65536);
+}
+
+// robot.*: the base's geometry and limits, the lasers' mounts
+void ReadRobot(ConfigReader& r, Config* c) {
   r.Double("robot.wheel_base_m", &c->robot.wheel_base_m, 0.05, 2.0);
   r.Double("robot.wheel_radius_m", &c->robot.wheel_radius_m, 0.005, 0.5);
   r.Double("robot.ticks_per_rev", &c->robot.ticks_per_rev, 1.0, 1e6);
@@ -82,6 +73,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("robot.laser_rear.x_m", &c->robot.laser_rear_x_m, -1.0, 1.0);
   r.Double("robot.laser_rear.y_m", &c->robot.laser_rear_y_m, -1.0, 1.0);
   r.Double("robot.laser_rear.yaw_rad", &c->robot.laser_rear_yaw_rad, -3.15, 3.15);
+}
+
+// safety.* and drive.* (the scripted drive)
+void ReadSafetyAndDrive(ConfigReader& r, Config* c) {
   r.Double("safety.cmd_timeout_s", &c->safety.cmd_timeout_s, 0.02, 10.0);
   r.Double("safety.base_timeout_s", &c->safety.base_timeout_s, 0.02, 10.0);
   r.Double("safety.laser_timeout_s", &c->safety.laser_timeout_s, 0.05, 10.0);
@@ -89,6 +84,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("drive.speed_mps", &c->drive.speed_mps, 0.0, 2.0);
   r.Double("drive.yaw_rate_radps", &c->drive.yaw_rate_radps, 0.0, 10.0);
   r.Double("drive.straight_s", &c->drive.straight_s, 0.1, 3600.0);
+}
+
+// nav.*: the controllers (thesis chapter 2, table 2.2)
+void ReadNav(ConfigReader& r, Config* c) {
   std::string controller = ToString(c->nav.controller);
   r.String("nav.controller", &controller);
   if (std::optional<NavControllerKind> kind = ParseNavController(controller)) {
@@ -121,6 +120,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("nav.sim_time_s", &n.sim_time_s, 0.1, 10.0);
   r.Double("nav.tau_b", &n.tau_b, 0.0, 100.0);
   r.Double("nav.costmap_size_m", &n.costmap_size_m, 2.0, 100.0);
+}
+
+// localization.* and sim.*
+void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Bool("localization.enabled", &c->localization.enabled);
   r.Double("localization.node_spacing_m", &c->localization.node_spacing_m, 0.05, 5.0);
   r.Int("localization.laser_every", &c->localization.laser_every, 1, 100);
@@ -130,6 +133,10 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);
   r.Double("sim.gyro_noise_stddev_dps", &c->sim.gyro_noise_stddev_dps, 0.0, 10.0);
   r.Double("sim.gyro_bias_dps", &c->sim.gyro_bias_dps, -10.0, 10.0);
+}
+
+// devices.*: ports and the camera
+void ReadDevices(ConfigReader& r, Config* c) {
   r.String("devices.base.port", &c->devices.base_port);
   r.Bool("devices.lasers_enabled", &c->devices.lasers_enabled);
   r.String("devices.laser_front.port", &c->devices.laser_front_port);
@@ -140,6 +147,29 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   r.Double("devices.camera.center_y_px", &c->devices.camera_center_y_px, -1.0, 10000.0);
   r.Double("devices.camera.radius_min_px", &c->devices.camera_radius_min_px, -1.0, 10000.0);
   r.Double("devices.camera.radius_max_px", &c->devices.camera_radius_max_px, -1.0, 10000.0);
+}
+
+}  // namespace
+
+exec::Status ParseConfig(const std::string& text, const std::string& name, Config* c) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return exec::Status::Error(name + ":" + std::to_string(e.mark.line + 1) +
+                               ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) return exec::Status::Error(name + ": the top level must be a map");
+  c->source = name;
+  c->text = text;
+  ConfigReader r(name, root);
+  ReadExecutive(r, c);
+  ReadRobot(r, c);
+  ReadSafetyAndDrive(r, c);
+  ReadNav(r, c);
+  ReadLocalizationAndSim(r, c);
+  ReadDevices(r, c);
   ReadTaskOverrides(r, c);
   r.ReportUnknownKeys();
   if (r.errors().empty()) return exec::Status::Ok();
