@@ -61,58 +61,53 @@ bool ParseImu(const std::vector<uint8_t>& data, Sample* s) {
 // This thread's CPU time, the clock the executive's statistics use.
 double ThreadCpuUs() { return exec::ToMicroseconds(exec::ThreadCpuNow()); }
 
-}  // namespace
-
-int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
-  exec::log::BagReader reader;
-  if (exec::Status s = reader.Open(args.bag); !s.ok()) {
-    spdlog::error("{}", s.message());
-    return 2;
-  }
+// The odometry and IMU samples of the bag's first topic of each type, in time order.
+struct BagSamples {
   std::vector<Sample> samples;
   std::string odom_topic, imu_topic;
+  size_t bad = 0;  // messages of those topics that did not parse
+};
+exec::Status ReadSamples(const std::string& bag, BagSamples* out) {
+  exec::log::BagReader reader;
+  if (exec::Status s = reader.Open(bag); !s.ok()) return s;
   exec::log::BagMessage m;
-  size_t bad = 0;
   while (reader.Next(&m)) {
     if (m.connection == nullptr) continue;
+    const bool odom = m.connection->datatype == "nav_msgs/Odometry";
+    const bool imu = m.connection->datatype == "sensor_msgs/Imu";
+    if (!odom && !imu) continue;
+    std::string& topic = odom ? out->odom_topic : out->imu_topic;
+    if (topic.empty()) topic = m.topic;
+    if (m.topic != topic) continue;
     Sample s;
-    if (m.connection->datatype == "nav_msgs/Odometry") {
-      if (odom_topic.empty()) odom_topic = m.topic;
-      if (m.topic != odom_topic) continue;
-      if (!ParseOdometry(m.data, &s)) {
-        ++bad;
-        continue;
-      }
-    } else if (m.connection->datatype == "sensor_msgs/Imu") {
-      if (imu_topic.empty()) imu_topic = m.topic;
-      if (m.topic != imu_topic) continue;
-      if (!ParseImu(m.data, &s)) {
-        ++bad;
-        continue;
-      }
-    } else {
+    if (!(odom ? ParseOdometry(m.data, &s) : ParseImu(m.data, &s))) {
+      ++out->bad;
       continue;
     }
-    samples.push_back(s);
+    out->samples.push_back(s);
   }
-  if (!reader.status().ok()) {
-    spdlog::error("{}", reader.status().message());
-    return 2;
+  if (!reader.status().ok()) return reader.status();
+  if (out->odom_topic.empty() || out->imu_topic.empty()) {
+    return exec::Status::Error(bag + ": needs a nav_msgs/Odometry and a sensor_msgs/Imu topic");
   }
-  if (odom_topic.empty() || imu_topic.empty()) {
-    spdlog::error("{}: needs a nav_msgs/Odometry and a sensor_msgs/Imu topic", args.bag);
-    return 2;
-  }
-  std::stable_sort(samples.begin(), samples.end(),
+  std::stable_sort(out->samples.begin(), out->samples.end(),
                    [](const Sample& a, const Sample& b) { return a.t_s < b.t_s; });
+  return exec::Status::Ok();
+}
+
+// The EKF over the samples: predicted at each IMU sample with the latest odometry speed, the
+// IMU's absolute yaw fused when it carries a variance.
+struct EkfRun {
   algorithms::PoseEkf ekf;
-  ekf.Reset({}, Eigen::Matrix3d::Identity() * 1e-9);
-  double v = 0.0, last_t = -1.0;
-  bool have_v = false;
   std::vector<double> step_us;
   size_t steps = 0;
-  bool started = false;
   size_t yaw_updates = 0;
+};
+void RunEkf(const std::vector<Sample>& samples, EkfRun* run) {
+  algorithms::PoseEkf& ekf = run->ekf;
+  ekf.Reset({}, Eigen::Matrix3d::Identity() * 1e-9);
+  double v = 0.0, last_t = -1.0;
+  bool have_v = false, started = false;
   for (const Sample& s : samples) {
     if (s.imu && !started) {
       // The IMU's orientation is absolute (robot_localization fuses it so): start from it.
@@ -131,31 +126,44 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
       ekf.Predict(v * std::cos(s.pitch_rad), s.omega_radps, s.t_s - last_t);
       if (s.yaw_var > 0.0 &&
           ekf.UpdateYaw(s.yaw_rad, s.yaw_var) == algorithms::EkfInput::kAccepted) {
-        ++yaw_updates;
+        ++run->yaw_updates;
       }
-      step_us.push_back(ThreadCpuUs() - t0);
-      ++steps;
+      run->step_us.push_back(ThreadCpuUs() - t0);
+      ++run->steps;
     }
     last_t = s.t_s;
   }
+}
+
+}  // namespace
+
+int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
+  BagSamples in;
+  if (exec::Status s = ReadSamples(args.bag, &in); !s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
+  EkfRun run;
+  RunEkf(in.samples, &run);
+  std::vector<double>& step_us = run.step_us;
   std::sort(step_us.begin(), step_us.end());
   const auto q = [&](double f) {
     return step_us.empty()
                ? 0.0
                : step_us[static_cast<size_t>(f * static_cast<double>(step_us.size() - 1))];
   };
-  const algorithms::Pose2d p = ekf.pose();
+  const algorithms::Pose2d p = run.ekf.pose();
   *out = {{"bag", args.bag},
-          {"odometry_topic", odom_topic},
-          {"imu_topic", imu_topic},
-          {"unreadable_messages", bad},
+          {"odometry_topic", in.odom_topic},
+          {"imu_topic", in.imu_topic},
+          {"unreadable_messages", in.bad},
           {"final_x_m", p.x_m},
           {"final_y_m", p.y_m},
           {"final_yaw_rad", p.yaw_rad},
-          {"steps", steps},
-          {"refused_inputs", ekf.invalid()},
-          {"gated_inputs", ekf.gated()},
-          {"imu_yaw_updates", yaw_updates},
+          {"steps", run.steps},
+          {"refused_inputs", run.ekf.invalid()},
+          {"gated_inputs", run.ekf.gated()},
+          {"imu_yaw_updates", run.yaw_updates},
           {"step_us_p50", q(0.5)},
           {"step_us_p99", q(0.99)}};
   if (args.expect.size() >= 2) {

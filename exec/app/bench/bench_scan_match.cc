@@ -133,42 +133,24 @@ nlohmann::json ScoreRelations(const std::vector<Pose2d>& traj, const std::vector
           {"relation_rot_deg_mean", Mean(er)}};
 }
 
-}  // namespace
+// The relations and the scans' absolute stamps, when --relations is given.
+exec::Status LoadRelationInputs(const BenchScanMatchArgs& args, const std::vector<LogScan>& scans,
+                                std::vector<Relation>* relations, std::vector<double>* abs) {
+  if (args.relations.empty()) return exec::Status::Ok();
+  if (exec::Status r = LoadRelations(args.relations, relations); !r.ok()) return r;
+  if (args.stamps.empty()) {
+    return exec::Status::Error("--relations needs --stamps (absolute stamps of the scans)");
+  }
+  return LoadStamps(args.stamps, scans, abs);
+}
 
-int BenchScanMatch(const BenchScanMatchArgs& args, nlohmann::json* out) {
-  std::vector<LogScan> scans;
-  const std::string log = args.carmen.empty() ? args.breezyslam : args.carmen;
-  exec::Status s = args.carmen.empty() ? datasets::LoadBreezySlamLog(args.breezyslam, &scans)
-                                       : datasets::LoadCarmenLog(args.carmen, &scans);
-  if (!s.ok()) {
-    spdlog::error("{}", s.message());
-    return 2;
-  }
-  if (args.gap < 1 || static_cast<size_t>(args.gap) >= scans.size()) {
-    spdlog::error("--gap {} must be in [1, {})", args.gap, scans.size());
-    return 2;
-  }
-  std::vector<Relation> relations;
-  std::vector<double> abs;
-  if (!args.relations.empty()) {
-    if (exec::Status r = LoadRelations(args.relations, &relations); !r.ok()) {
-      spdlog::error("{}", r.message());
-      return 2;
-    }
-    if (args.stamps.empty()) {
-      spdlog::error("--relations needs --stamps (absolute stamps of the scans)");
-      return 2;
-    }
-    if (exec::Status r = LoadStamps(args.stamps, scans, &abs); !r.ok()) {
-      spdlog::error("{}", r.message());
-      return 2;
-    }
-  }
+// Every method on the same perturbed pairs (scan i against scan i + gap); progress on stderr.
+void MatchPairs(const BenchScanMatchArgs& args, const std::vector<LogScan>& scans,
+                Stats (&stats)[kMethodCount]) {
   algorithms::ScanMatcher matcher;
   std::mt19937_64 rng(args.seed);
   std::uniform_real_distribution<double> dir(0.0, 2.0 * M_PI);
   std::bernoulli_distribution sign(0.5);
-  Stats stats[kMethodCount];
   size_t pairs = scans.size() - static_cast<size_t>(args.gap);
   if (args.max_pairs > 0) pairs = std::min(pairs, static_cast<size_t>(args.max_pairs));
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -197,39 +179,68 @@ int BenchScanMatch(const BenchScanMatchArgs& args, nlohmann::json* out) {
     }
   }
   if (tty) std::fprintf(stderr, "\n");
+}
+
+// Chains method m's sequential matches from the first corrected pose; each guess is the previous
+// step's motion (constant velocity), as a scan-matching odometry would. Consecutive scans of
+// these logs are up to a metre apart: the disks start wide.
+std::vector<Pose2d> ChainedTrajectory(int m, const std::vector<LogScan>& scans) {
+  algorithms::ScanMatchParams wide;
+  wide.match_start_m = 1.2;
+  wide.heading_window_rad = 0.6;  // the constant-velocity guess's heading is within this
+  algorithms::ScanMatcher chain_matcher(wide);
+  std::vector<Pose2d> traj(scans.size());
+  traj[0] = scans[0].pose;
+  Pose2d motion{};
+  for (size_t k = 0; k + 1 < scans.size(); ++k) {
+    const Pose2d step = RunMethod(m, &chain_matcher, scans[k], scans[k + 1], motion);
+    motion = step;
+    traj[k + 1] = Compose(traj[k], step);
+  }
+  return traj;
+}
+
+nlohmann::json MethodJson(int m, const Stats& st) {
+  return {{"name", kMethods[m]},
+          {"pairs", st.trans.size()},
+          {"success_rate", st.trans.empty() ? 0.0
+                                            : static_cast<double>(st.success) /
+                                                  static_cast<double>(st.trans.size())},
+          {"trans_error_m_mean", Mean(st.trans)},
+          {"trans_error_m_median", Quantile(st.trans, 0.5)},
+          {"rot_error_rad_mean", Mean(st.rot)},
+          {"rot_error_rad_median", Quantile(st.rot, 0.5)},
+          {"time_ms_p50", Quantile(st.ms, 0.5)},
+          {"time_ms_p99", Quantile(st.ms, 0.99)}};
+}
+
+}  // namespace
+
+int BenchScanMatch(const BenchScanMatchArgs& args, nlohmann::json* out) {
+  std::vector<LogScan> scans;
+  const std::string log = args.carmen.empty() ? args.breezyslam : args.carmen;
+  exec::Status s = args.carmen.empty() ? datasets::LoadBreezySlamLog(args.breezyslam, &scans)
+                                       : datasets::LoadCarmenLog(args.carmen, &scans);
+  if (!s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
+  if (args.gap < 1 || static_cast<size_t>(args.gap) >= scans.size()) {
+    spdlog::error("--gap {} must be in [1, {})", args.gap, scans.size());
+    return 2;
+  }
+  std::vector<Relation> relations;
+  std::vector<double> abs;
+  if (exec::Status r = LoadRelationInputs(args, scans, &relations, &abs); !r.ok()) {
+    spdlog::error("{}", r.message());
+    return 2;
+  }
+  Stats stats[kMethodCount];
+  MatchPairs(args, scans, stats);
   nlohmann::json methods = nlohmann::json::array();
   for (int m = 0; m < kMethodCount; ++m) {
-    const Stats& st = stats[m];
-    nlohmann::json j = {
-        {"name", kMethods[m]},
-        {"pairs", st.trans.size()},
-        {"success_rate",
-         st.trans.empty() ? 0.0
-                          : static_cast<double>(st.success) / static_cast<double>(st.trans.size())},
-        {"trans_error_m_mean", Mean(st.trans)},
-        {"trans_error_m_median", Quantile(st.trans, 0.5)},
-        {"rot_error_rad_mean", Mean(st.rot)},
-        {"rot_error_rad_median", Quantile(st.rot, 0.5)},
-        {"time_ms_p50", Quantile(st.ms, 0.5)},
-        {"time_ms_p99", Quantile(st.ms, 0.99)}};
-    if (!relations.empty()) {
-      // Chain the method's sequential matches from the first corrected pose; each guess is the
-      // previous step's motion (constant velocity), as a scan-matching odometry would.
-      // Consecutive scans of these logs are up to a metre apart: the disks start wide.
-      algorithms::ScanMatchParams wide;
-      wide.match_start_m = 1.2;
-      wide.heading_window_rad = 0.6;  // the constant-velocity guess's heading is within this
-      algorithms::ScanMatcher chain_matcher(wide);
-      std::vector<Pose2d> traj(scans.size());
-      traj[0] = scans[0].pose;
-      Pose2d motion{};
-      for (size_t k = 0; k + 1 < scans.size(); ++k) {
-        const Pose2d step = RunMethod(m, &chain_matcher, scans[k], scans[k + 1], motion);
-        motion = step;
-        traj[k + 1] = Compose(traj[k], step);
-      }
-      j.update(ScoreRelations(traj, abs, relations));
-    }
+    nlohmann::json j = MethodJson(m, stats[m]);
+    if (!relations.empty()) j.update(ScoreRelations(ChainedTrajectory(m, scans), abs, relations));
     methods.push_back(j);
   }
   *out = {{"log", log},
