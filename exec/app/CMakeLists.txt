@@ -8,7 +8,9 @@
 toponav_library(toponav_app app_core
   config/config.cc
   config/config_reader.cc
-  datasets/graph_io.cc
+  datasets/dimacs.cc
+  datasets/indoor_graph.cc
+  datasets/movingai.cc
   datasets/laser_logs.cc
   report/hierarchy_png.cc
   report/run_png.cc

@@ -3,7 +3,8 @@
 #include <iostream>
 
 #include "exec/app/cli/command.h"
-#include "exec/app/datasets/graph_io.h"
+#include "exec/app/datasets/dimacs.h"
+#include "exec/app/datasets/indoor_graph.h"
 
 namespace toponav::app::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/app/cli/command.h"
-#include "exec/app/datasets/graph_io.h"
+#include "exec/app/datasets/dimacs.h"
 
 namespace toponav::app::cli {
 namespace {

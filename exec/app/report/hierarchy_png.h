@@ -6,7 +6,7 @@
 
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/slink_hierarchy.h"
-#include "exec/app/datasets/graph_io.h"
+#include "exec/app/datasets/place_graph.h"
 
 namespace toponav::app::report {
 
