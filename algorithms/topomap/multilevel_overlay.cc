@@ -21,21 +21,35 @@ void MultiLevelOverlay::Update(const std::vector<std::vector<int32_t>>& changed)
   Rebuild(&changed);
 }
 
+// The rebuild in steps: number the transition nodes, find the arcs between places and the
+// level each crosses, lay out the cells, customize them bottom-up (keeping what an update left
+// alone), size the query workspace.
 void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed) {
   // What an update may reuse: the previous cells, their places' cells and transition nodes.
-  std::vector<std::vector<Cell>> old_cells;
-  std::swap(old_cells, cells_);
-  const std::vector<int32_t> old_ancestors = std::move(ancestors_);
-  const std::vector<int32_t> old_tid_node = std::move(tid_node_);
-  const size_t old_levels = old_cells.size();
+  Previous old;
+  std::swap(old.cells, cells_);
+  old.ancestors = std::move(ancestors_);
+  old.tid_node = std::move(tid_node_);
+  old.levels = old.cells.size();
+  customized_ = 0;
+  const size_t largest_place = NumberTransitions();
+  const std::vector<int8_t> transition_level = BuildCuts();
+  LayOutCells(transition_level);
+  for (int l = 2; l <= h_.num_levels(); ++l) CustomizeLevel(l, changed, &old);
+  const size_t ids = tid_node_.size() + 2 * largest_place;
+  dist_.assign(ids, kInf);
+  parent_.assign(ids, -1);
+  via_.assign(ids, 0);
+  heap_.Reset(ids, dist_.data());
+  query_cells_s_.resize(cells_.size());
+  query_cells_t_.resize(cells_.size());
+}
+
+size_t MultiLevelOverlay::NumberTransitions() {
   tid_node_.clear();
   tid_place_.clear();
-  cut_head_.clear();
-  cut_cost_.clear();
-  cut_level_.clear();
   tid_.assign(static_cast<size_t>(g_.num_nodes()), -1);
   touched_.clear();
-  customized_ = 0;
   const auto levels = static_cast<size_t>(h_.num_levels());
   const int32_t num_places = h_.num_places();  // the mapped places (PlaceOverlay::num_active)
   cells_.resize(levels);
@@ -45,7 +59,7 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
     for (size_t l = 0; l < levels; ++l)
       ancestors_[static_cast<size_t>(p) * levels + l] = h_.levels()[l][static_cast<size_t>(p)];
   }
-  // Transition ids, place by place, so a place's transition is a contiguous run of tids.
+  // Transition ids, place by place, so a place's transition nodes are a contiguous run of tids.
   size_t largest_place = 0;
   for (int32_t p = 0; p < places_.num_places(); ++p) {
     largest_place = std::max(largest_place, places_.members(p).size());
@@ -56,7 +70,12 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
       tid_place_.push_back(p);
     }
   }
+  return largest_place;
+}
+
+std::vector<int8_t> MultiLevelOverlay::BuildCuts() {
   const size_t k = tid_node_.size();
+  const auto levels = static_cast<int>(cells_.size());
   // Arcs between places with their crossing level; a node's transition level is the highest
   // crossing level of the arcs into or out of it.
   std::vector<int8_t> transition_level(k, 0);
@@ -76,9 +95,7 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
       if (v < 0 || tid_place_[static_cast<size_t>(v)] == pu) continue;
       const int32_t pv = tid_place_[static_cast<size_t>(v)];
       int level = 1;
-      while (level < static_cast<int>(levels) &&
-             CellOfPlace(level + 1, pu) != CellOfPlace(level + 1, pv))
-        ++level;
+      while (level < levels && CellOfPlace(level + 1, pu) != CellOfPlace(level + 1, pv)) ++level;
       const auto l8 = static_cast<int8_t>(level);
       cuts.push_back({v, g_.cost(a), l8});
       transition_level[i] = std::max(transition_level[i], l8);
@@ -89,11 +106,21 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
                      [](const Cut& x, const Cut& y) { return x.level > y.level; });
     cut_begin_[i + 1] = static_cast<int64_t>(cuts.size());
   }
+  cut_head_.clear();
+  cut_cost_.clear();
+  cut_level_.clear();
   for (const Cut& c : cuts) {
     cut_head_.push_back(c.head);
     cut_cost_.push_back(c.cost);
     cut_level_.push_back(c.level);
   }
+  return transition_level;
+}
+
+void MultiLevelOverlay::LayOutCells(const std::vector<int8_t>& transition_level) {
+  const size_t k = tid_node_.size();
+  const size_t levels = cells_.size();
+  const int32_t num_places = h_.num_places();
   // Level 1: the places, with PlaceOverlay's cliques (the same node order).
   transition_index_.assign(k * levels, -1);
   cells_[0].resize(static_cast<size_t>(num_places));
@@ -118,65 +145,61 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
       b.push_back(static_cast<int32_t>(i));
     }
   }
-  // Customization, bottom-up; the cells of one level are independent. After an update a cell
-  // keeps its clique when SLINK left its places alone and its transition nodes are the same.
-  const int workers = threads_;
-  for (int l = 2; l <= static_cast<int>(levels); ++l) {
-    auto& cells = cells_[static_cast<size_t>(l - 1)];
-    std::vector<int32_t> todo;
-    std::vector<uint8_t> is_changed(cells.size(), changed == nullptr ? 1 : 0);
-    if (changed != nullptr && static_cast<size_t>(l - 1) < changed->size()) {
-      for (int32_t c : (*changed)[static_cast<size_t>(l - 1)])
-        is_changed[static_cast<size_t>(c)] = 1;
-    }
-    std::vector<int32_t> rep(cells.size(), -1);  // a place of each cell
-    for (int32_t p = num_places - 1; p >= 0; --p) rep[static_cast<size_t>(CellOfPlace(l, p))] = p;
-    // The previous cell with the same places, when SLINK left it alone and its transition nodes
-    // are the same (then its clique is still right).
-    auto previous = [&](size_t c) -> Cell* {
-      if (is_changed[c] != 0 || static_cast<size_t>(l) > old_levels || rep[c] < 0) return nullptr;
-      const size_t row = static_cast<size_t>(rep[c]) * old_levels;
-      if (row >= old_ancestors.size()) return nullptr;
-      const int32_t oc = old_ancestors[row + static_cast<size_t>(l - 1)];
-      if (oc < 0) return nullptr;  // the place was not mapped before
-      Cell& old = old_cells[static_cast<size_t>(l - 1)][static_cast<size_t>(oc)];
-      const std::vector<int32_t>& now = cells[c].transition;
-      if (old.transition.size() != now.size() || old.clique.size() != now.size() * now.size())
-        return nullptr;
-      for (size_t i = 0; i < now.size(); ++i) {
-        if (old_tid_node[static_cast<size_t>(old.transition[i])] !=
-            tid_node_[static_cast<size_t>(now[i])])
-          return nullptr;
-      }
-      return &old;
-    };
-    for (size_t c = 0; c < cells.size(); ++c) {
-      if (Cell* old = previous(c)) {
-        cells[c].clique = std::move(old->clique);
-        cells[c].interval = old->interval;
-      } else {
-        todo.push_back(static_cast<int32_t>(c));
-      }
-    }
-    const auto n_cells = static_cast<int32_t>(todo.size());
-    customized_ += n_cells;
-    auto run = [&](int worker) {
-      CellSearch ws;
-      for (int32_t i = worker; i < n_cells; i += workers)
-        Customize(l, todo[static_cast<size_t>(i)], &ws);
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < std::min(workers, n_cells); ++w) pool.emplace_back(run, w);
-    run(0);
-    for (std::thread& t : pool) t.join();
+}
+
+MultiLevelOverlay::Cell* MultiLevelOverlay::Reusable(int l, size_t c, int32_t rep,
+                                                     Previous* old) const {
+  if (static_cast<size_t>(l) > old->levels || rep < 0) return nullptr;
+  const size_t row = static_cast<size_t>(rep) * old->levels;
+  if (row >= old->ancestors.size()) return nullptr;
+  const int32_t oc = old->ancestors[row + static_cast<size_t>(l - 1)];
+  if (oc < 0) return nullptr;  // the place was not mapped before
+  Cell& prev = old->cells[static_cast<size_t>(l - 1)][static_cast<size_t>(oc)];
+  const std::vector<int32_t>& now = cells_[static_cast<size_t>(l - 1)][c].transition;
+  if (prev.transition.size() != now.size() || prev.clique.size() != now.size() * now.size())
+    return nullptr;
+  for (size_t i = 0; i < now.size(); ++i) {
+    if (old->tid_node[static_cast<size_t>(prev.transition[i])] !=
+        tid_node_[static_cast<size_t>(now[i])])
+      return nullptr;
   }
-  const size_t ids = k + 2 * largest_place;
-  dist_.assign(ids, kInf);
-  parent_.assign(ids, -1);
-  via_.assign(ids, 0);
-  heap_.Reset(ids, dist_.data());
-  query_cells_s_.resize(levels);
-  query_cells_t_.resize(levels);
+  return &prev;
+}
+
+void MultiLevelOverlay::CustomizeLevel(int l, const std::vector<std::vector<int32_t>>* changed,
+                                       Previous* old) {
+  // The cells of one level are independent. After an update a cell keeps its clique when SLINK
+  // left its places alone and its transition nodes are the same.
+  auto& cells = cells_[static_cast<size_t>(l - 1)];
+  std::vector<uint8_t> is_changed(cells.size(), changed == nullptr ? 1 : 0);
+  if (changed != nullptr && static_cast<size_t>(l - 1) < changed->size()) {
+    for (int32_t c : (*changed)[static_cast<size_t>(l - 1)]) is_changed[static_cast<size_t>(c)] = 1;
+  }
+  std::vector<int32_t> rep(cells.size(), -1);  // a place of each cell
+  for (int32_t p = h_.num_places() - 1; p >= 0; --p)
+    rep[static_cast<size_t>(CellOfPlace(l, p))] = p;
+  std::vector<int32_t> todo;
+  for (size_t c = 0; c < cells.size(); ++c) {
+    Cell* prev = is_changed[c] != 0 ? nullptr : Reusable(l, c, rep[c], old);
+    if (prev != nullptr) {
+      cells[c].clique = std::move(prev->clique);
+      cells[c].interval = prev->interval;
+    } else {
+      todo.push_back(static_cast<int32_t>(c));
+    }
+  }
+  const auto n_cells = static_cast<int32_t>(todo.size());
+  customized_ += n_cells;
+  const int workers = threads_;
+  auto run = [&](int worker) {
+    CellSearch ws;
+    for (int32_t i = worker; i < n_cells; i += workers)
+      Customize(l, todo[static_cast<size_t>(i)], &ws);
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < std::min(workers, n_cells); ++w) pool.emplace_back(run, w);
+  run(0);
+  for (std::thread& t : pool) t.join();
 }
 
 int32_t MultiLevelOverlay::num_cells(int level) const {

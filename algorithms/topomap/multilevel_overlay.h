@@ -82,7 +82,24 @@ class MultiLevelOverlay {
     IndexedMinHeap heap;
   };
 
+  // What a rebuild after an update may reuse from the map before it.
+  struct Previous {
+    std::vector<std::vector<Cell>> cells;
+    std::vector<int32_t> ancestors;
+    std::vector<int32_t> tid_node;
+    size_t levels = 0;
+  };
   void Rebuild(const std::vector<std::vector<int32_t>>* changed);
+  // Ancestors and transition ids; returns the largest place's node count.
+  size_t NumberTransitions();
+  // The arcs between places (CSR per tid) and each tid's highest crossing level.
+  std::vector<int8_t> BuildCuts();
+  // Every level's cells and their transition nodes.
+  void LayOutCells(const std::vector<int8_t>& transition_level);
+  // The previous map's cell c of level l (whose place `rep` it holds), when its clique still
+  // holds: the same transition nodes, in the same order. Null otherwise.
+  Cell* Reusable(int l, size_t c, int32_t rep, Previous* old) const;
+  void CustomizeLevel(int l, const std::vector<std::vector<int32_t>>* changed, Previous* old);
   int32_t CellOfPlace(int level, int32_t place) const {
     return ancestors_[static_cast<size_t>(place) * cells_.size() + static_cast<size_t>(level - 1)];
   }
