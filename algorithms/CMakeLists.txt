@@ -18,6 +18,8 @@ toponav_library(toponav_algorithms algorithms
   topomap/graph.cc
   topomap/multilevel_overlay.cc
   topomap/place_overlay.cc
+  topomap/place_refine.cc
+  topomap/place_route.cc
   topomap/rhps.cc
   topomap/route_planner.cc
   topomap/shortest_path.cc

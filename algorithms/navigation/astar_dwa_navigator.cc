@@ -122,6 +122,48 @@ bool AstarDwaNavigator::PathBlocked() const {
   return false;
 }
 
+void AstarDwaNavigator::LocalGoal(const Pose2d& robot, size_t* nearest, size_t* local) const {
+  // The path point nearest the robot, and the local goal lookahead_m further along.
+  *nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < path_len_; ++k) {
+    const double d = std::hypot(path_[k].x_m - robot.x_m, path_[k].y_m - robot.y_m);
+    if (d < best) best = d, *nearest = k;
+  }
+  *local = *nearest;
+  double along = 0.0;
+  while (*local + 1 < path_len_ && along < params_.lookahead_m) {
+    along += std::hypot(path_[*local + 1].x_m - path_[*local].x_m,
+                        path_[*local + 1].y_m - path_[*local].y_m);
+    ++*local;
+  }
+}
+
+double AstarDwaNavigator::RolloutCost(const Pose2d& robot, double v, double w, size_t nearest,
+                                      size_t local) const {
+  const int steps =
+      std::max(1, static_cast<int>(std::lround(params_.sim_time_s / params_.sim_dt_s)));
+  double x = robot.x_m, y = robot.y_m, a = robot.yaw_rad;
+  double occ = 0.0;
+  for (int s = 0; s < steps; ++s) {
+    x += v * std::cos(a) * params_.sim_dt_s;
+    y += v * std::sin(a) * params_.sim_dt_s;
+    a += w * params_.sim_dt_s;
+    const double d = costmap_.DistanceAt(x, y);
+    if (d < params_.robot_radius_m) return std::numeric_limits<double>::infinity();
+    occ = std::max(occ,
+                   254.0 * std::max(0.0, 1.0 - (d - params_.robot_radius_m) / params_.inflation_m));
+  }
+  const size_t window_end = std::min(path_len_, local + 1);
+  double path_dist = std::numeric_limits<double>::infinity();
+  for (size_t k = nearest; k < window_end; ++k) {
+    path_dist = std::min(path_dist, std::hypot(path_[k].x_m - x, path_[k].y_m - y));
+  }
+  const double goal_dist = std::hypot(path_[local].x_m - x, path_[local].y_m - y);
+  return params_.path_bias * path_dist + params_.goal_bias * goal_dist +
+         params_.occdist_scale * occ;
+}
+
 NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double omega_now_radps,
                                    int64_t now_ns) {
   NavCommand cmd;
@@ -136,22 +178,10 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
     cmd.state = NavState::kBlocked;
     return cmd;
   }
-  // The path point nearest the robot, and the local goal lookahead_m further along.
-  size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < path_len_; ++k) {
-    const double d = std::hypot(path_[k].x_m - robot.x_m, path_[k].y_m - robot.y_m);
-    if (d < best) best = d, nearest = k;
-  }
-  size_t local = nearest;
-  double along = 0.0;
-  while (local + 1 < path_len_ && along < params_.lookahead_m) {
-    along += std::hypot(path_[local + 1].x_m - path_[local].x_m,
-                        path_[local + 1].y_m - path_[local].y_m);
-    ++local;
-  }
-  const size_t window_end = std::min(path_len_, local + 1);
-  // The dynamic window.
+  size_t nearest = 0, local = 0;
+  LocalGoal(robot, &nearest, &local);
+  // The dynamic window, sampled vx_samples x vth_samples; the cheapest rollout that does not
+  // collide wins.
   const double dt = params_.control_dt_s;
   const double v_lo = std::max(0.0, v_now_mps - params_.accel_mps2 * dt);
   const double v_hi = std::min(params_.v_max_mps, v_now_mps + params_.accel_mps2 * dt);
@@ -160,37 +190,13 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
   const double w_hi =
       std::min(params_.omega_max_radps, omega_now_radps + params_.yaw_accel_radps2 * dt);
   double best_cost = std::numeric_limits<double>::infinity();
-  const int steps =
-      std::max(1, static_cast<int>(std::lround(params_.sim_time_s / params_.sim_dt_s)));
   for (int iv = 0; iv < params_.vx_samples; ++iv) {
     const double v =
         params_.vx_samples > 1 ? v_lo + (v_hi - v_lo) * iv / (params_.vx_samples - 1) : v_hi;
     for (int iw = 0; iw < params_.vth_samples; ++iw) {
       const double w =
           params_.vth_samples > 1 ? w_lo + (w_hi - w_lo) * iw / (params_.vth_samples - 1) : 0.0;
-      double x = robot.x_m, y = robot.y_m, a = robot.yaw_rad;
-      double occ = 0.0;
-      bool hit = false;
-      for (int s = 0; s < steps; ++s) {
-        x += v * std::cos(a) * params_.sim_dt_s;
-        y += v * std::sin(a) * params_.sim_dt_s;
-        a += w * params_.sim_dt_s;
-        const double d = costmap_.DistanceAt(x, y);
-        if (d < params_.robot_radius_m) {
-          hit = true;
-          break;
-        }
-        occ = std::max(
-            occ, 254.0 * std::max(0.0, 1.0 - (d - params_.robot_radius_m) / params_.inflation_m));
-      }
-      if (hit) continue;
-      double path_dist = std::numeric_limits<double>::infinity();
-      for (size_t k = nearest; k < window_end; ++k) {
-        path_dist = std::min(path_dist, std::hypot(path_[k].x_m - x, path_[k].y_m - y));
-      }
-      const double goal_dist = std::hypot(path_[local].x_m - x, path_[local].y_m - y);
-      const double cost = params_.path_bias * path_dist + params_.goal_bias * goal_dist +
-                          params_.occdist_scale * occ;
+      const double cost = RolloutCost(robot, v, w, nearest, local);
       if (cost < best_cost) {
         best_cost = cost;
         cmd.v_mps = v;

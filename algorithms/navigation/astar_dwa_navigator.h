@@ -73,6 +73,11 @@ class AstarDwaNavigator {
 
  private:
   bool PathBlocked() const;
+  // The path point nearest the robot and the local goal lookahead_m further along the path.
+  void LocalGoal(const Pose2d& robot, size_t* nearest, size_t* local) const;
+  // The DWA cost of driving (v, w) for sim_time_s from `robot`: path and local-goal distance
+  // and occupancy (Base Local Planner's weights); +inf when the rollout collides.
+  double RolloutCost(const Pose2d& robot, double v, double w, size_t nearest, size_t local) const;
   bool Free(int cx, int cy) const;
   double StepCost(int cx, int cy, double length_m) const;
 

@@ -103,14 +103,14 @@ void ReactiveNavigator::Remember(const Pose2d& robot, int64_t now_ns) {
   visited_count_ = std::min(kVisited, visited_count_ + 1);
 }
 
-bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
+void ReactiveNavigator::MarkBlockedCells(double x0, double y0) {
+  // The wavefront's window: n x n cells of escape_cell_m from (x0, y0); a cell is blocked when
+  // its centre is within a remembered disk grown by the robot's radius and margin.
   const int n = wave_n_;
   const double cell = params_.escape_cell_m;
-  const double x0 = robot.x_m - 0.5 * n * cell, y0 = robot.y_m - 0.5 * n * cell;
   const auto cell_of = [&](double x, double y, int* cx, int* cy) {
     *cx = static_cast<int>(std::floor((x - x0) / cell));
     *cy = static_cast<int>(std::floor((y - y0) / cell));
-    return *cx >= 0 && *cy >= 0 && *cx < n && *cy < n;
   };
   std::fill(wave_blocked_.begin(), wave_blocked_.end(), 0);
   const double grow = params_.potential.robot_radius_m + params_.potential.margin_m;
@@ -126,6 +126,18 @@ bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
       }
     }
   }
+}
+
+bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
+  const int n = wave_n_;
+  const double cell = params_.escape_cell_m;
+  const double x0 = robot.x_m - 0.5 * n * cell, y0 = robot.y_m - 0.5 * n * cell;
+  const auto cell_of = [&](double x, double y, int* cx, int* cy) {
+    *cx = static_cast<int>(std::floor((x - x0) / cell));
+    *cy = static_cast<int>(std::floor((y - y0) / cell));
+    return *cx >= 0 && *cy >= 0 && *cx < n && *cy < n;
+  };
+  MarkBlockedCells(x0, y0);
   // The goal, or the window's edge point nearest to it when it lies outside.
   const double half = 0.5 * n * cell - 0.5 * cell;
   const double gx = std::clamp(goal_.x_m, robot.x_m - half, robot.x_m + half);

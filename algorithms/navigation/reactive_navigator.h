@@ -80,6 +80,7 @@ class ReactiveNavigator {
  private:
   void UpdateWaypoint(const Pose2d& robot);
   bool WavefrontWaypoint(const Pose2d& robot);
+  void MarkBlockedCells(double x0_m, double y0_m);
   double VisitedCount(double x_m, double y_m) const;
   void Remember(const Pose2d& robot, int64_t now_ns);
 

@@ -326,7 +326,16 @@ int32_t MultiLevelOverlay::NodeOf(int32_t id) const {
   return places_.members(query_pt_)[static_cast<size_t>(id - k) - ms.size()];
 }
 
-double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
+void MultiLevelOverlay::Relax(int32_t from, int32_t to, double nd, int8_t via) {
+  if (nd >= dist_[static_cast<size_t>(to)]) return;
+  if (!std::isfinite(dist_[static_cast<size_t>(to)])) touched_.push_back(to);
+  dist_[static_cast<size_t>(to)] = nd;
+  parent_[static_cast<size_t>(to)] = from;
+  via_[static_cast<size_t>(to)] = via;
+  heap_.Update(to);
+}
+
+void MultiLevelOverlay::StartQuery(int32_t s, int32_t t) {
   for (int32_t v : touched_) {
     dist_[static_cast<size_t>(v)] = kInf;
     parent_[static_cast<size_t>(v)] = -1;
@@ -340,38 +349,65 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
     query_cells_s_[static_cast<size_t>(l - 1)] = CellOfPlace(l, query_ps_);
     query_cells_t_[static_cast<size_t>(l - 1)] = CellOfPlace(l, query_pt_);
   }
-  auto relax = [&](int32_t from, int32_t to, double nd, int8_t via) {
-    if (nd < dist_[static_cast<size_t>(to)]) {
-      if (!std::isfinite(dist_[static_cast<size_t>(to)])) touched_.push_back(to);
-      dist_[static_cast<size_t>(to)] = nd;
-      parent_[static_cast<size_t>(to)] = from;
-      via_[static_cast<size_t>(to)] = via;
-      heap_.Update(to);
+}
+
+double MultiLevelOverlay::Seed(int32_t s, int32_t t, int32_t* close) {
+  double best = kInf;
+  *close = -1;
+  if (!places_.has_tables()) {
+    Relax(-1, SearchId(s), 0.0, 0);
+    return best;
+  }
+  // Start from the start place's transition nodes at d_in(s, a); a path inside the shared
+  // place closes at once.
+  if (query_ps_ == query_pt_) {
+    const PathResult inside = places_.PathInside({{s, 0.0}}, t);
+    if (inside.found) {
+      best = inside.cost;
+      *close = -2;
     }
-  };
+  }
+  const auto& tr = places_.transition_nodes(query_ps_);
+  for (size_t i = 0; i < tr.size(); ++i) {
+    const double d = places_.to_border(s, i);
+    if (std::isfinite(d)) Relax(-1, tid_[static_cast<size_t>(tr[i])], d, -1);
+  }
+  return best;
+}
+
+void MultiLevelOverlay::Expand(int32_t u, double d, int level, int32_t pu) {
+  if (level == 0) {
+    const int32_t node = NodeOf(u);
+    for (int64_t a = g_.begin(node); a < g_.end(node); ++a)
+      Relax(u, SearchId(g_.head(a)), d + g_.cost(a), 0);
+    return;
+  }
+  // The clique of u's cell, unless u was reached by a clique step in that same cell or is a
+  // seed (d_in(s, .) already holds the start place's inside distances): the triangle
+  // inequality makes a second step no shorter.
+  const int32_t cu = CellOfPlace(level, pu);
+  const int32_t bi = TransitionIndex(level, u);
+  if (bi >= 0 && via_[static_cast<size_t>(u)] == 0) {
+    const auto& b = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cu)].transition;
+    const double* row = CliqueRow(level, cu, bi);
+    for (size_t j = 0; j < b.size(); ++j) {
+      if (std::isfinite(row[j]) && b[j] != u)
+        Relax(u, b[j], d + row[j], static_cast<int8_t>(level));
+    }
+  }
+  for (int64_t a = cut_begin_[static_cast<size_t>(u)]; a < cut_begin_[static_cast<size_t>(u) + 1];
+       ++a) {
+    if (cut_level_[static_cast<size_t>(a)] < level) break;  // sorted, highest level first
+    Relax(u, cut_head_[static_cast<size_t>(a)], d + cut_cost_[static_cast<size_t>(a)], 0);
+  }
+}
+
+double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
+  StartQuery(s, t);
   const auto k = static_cast<int32_t>(tid_node_.size());
   const bool tables = places_.has_tables();
   const int32_t target = SearchId(t);
-  double best = kInf;
-  *close = -1;
-  if (tables) {
-    // Start from the start place's transition at d_in(s, a); a path inside the shared place
-    // closes at once.
-    if (query_ps_ == query_pt_) {
-      const PathResult inside = places_.PathInside({{s, 0.0}}, t);
-      if (inside.found) {
-        best = inside.cost;
-        *close = -2;
-      }
-    }
-    const auto& tr = places_.transition_nodes(query_ps_);
-    for (size_t i = 0; i < tr.size(); ++i) {
-      const double d = places_.to_border(s, i);
-      if (std::isfinite(d)) relax(-1, tid_[static_cast<size_t>(tr[i])], d, -1);
-    }
-  } else {
-    relax(-1, SearchId(s), 0.0, 0);
-  }
+  double best = Seed(s, t, close);
   settled_ = 0;
   while (!heap_.empty()) {
     const int32_t u = heap_.Pop();
@@ -395,30 +431,7 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
       *close = u;
       break;
     }
-    if (level == 0) {
-      const int32_t node = NodeOf(u);
-      for (int64_t a = g_.begin(node); a < g_.end(node); ++a)
-        relax(u, SearchId(g_.head(a)), d + g_.cost(a), 0);
-      continue;
-    }
-    // The clique of u's cell, unless u was reached by a clique step in that same cell or is a
-    // seed (d_in(s, .) already holds the start place's inside distances): the triangle
-    // inequality makes a second step no shorter.
-    const int32_t cu = CellOfPlace(level, pu);
-    const int32_t bi = TransitionIndex(level, u);
-    if (bi >= 0 && via_[static_cast<size_t>(u)] == 0) {
-      const auto& b = cells_[static_cast<size_t>(level - 1)][static_cast<size_t>(cu)].transition;
-      const double* row = CliqueRow(level, cu, bi);
-      for (size_t j = 0; j < b.size(); ++j) {
-        if (std::isfinite(row[j]) && b[j] != u)
-          relax(u, b[j], d + row[j], static_cast<int8_t>(level));
-      }
-    }
-    for (int64_t a = cut_begin_[static_cast<size_t>(u)]; a < cut_begin_[static_cast<size_t>(u) + 1];
-         ++a) {
-      if (cut_level_[static_cast<size_t>(a)] < level) break;  // sorted, highest level first
-      relax(u, cut_head_[static_cast<size_t>(a)], d + cut_cost_[static_cast<size_t>(a)], 0);
-    }
+    Expand(u, d, level, pu);
   }
   return best;
 }

@@ -121,6 +121,13 @@ class MultiLevelOverlay {
   // The query's Dijkstra; `close` is the search id the optimum was closed at (t, or with
   // tables a transition node of t's place, or -2 when the best path stays inside their place).
   double Search(int32_t s, int32_t t, int32_t* close);
+  // The query's steps: reset the workspace and note s's and t's cells; seed the queue (with
+  // tables, the start place's transition nodes and a path inside a shared place; the best cost
+  // so far is returned); relax u's arcs, clique and cut arcs at its query level.
+  void StartQuery(int32_t s, int32_t t);
+  double Seed(int32_t s, int32_t t, int32_t* close);
+  void Expand(int32_t u, double d, int level, int32_t pu);
+  void Relax(int32_t from, int32_t to, double nd, int8_t via);
   void UnpackClique(int level, int32_t a, int32_t b, std::vector<int32_t>* out);  // tids
   void UnpackInPlace(int32_t a, int32_t b, std::vector<int32_t>* out);            // nodes
 

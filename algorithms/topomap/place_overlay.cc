@@ -34,21 +34,41 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
       from_border_(static_cast<size_t>(num_places)),
       cuts_(static_cast<size_t>(num_places)) {
   for (int32_t p = 0; p < num_active_; ++p) active_[static_cast<size_t>(p)] = 1;
+  IndexMembers();
+  const std::vector<uint8_t> crosses = ScanArcs();
+  symmetric_ = IsSymmetric();
+  size_t entries = 0;
+  for (int32_t p = 0; p < num_active_; ++p) {
+    std::vector<int32_t> nodes;
+    for (int32_t v : members_[static_cast<size_t>(p)]) {
+      if (crosses[static_cast<size_t>(v)] != 0) nodes.push_back(v);
+    }
+    entries += members_[static_cast<size_t>(p)].size() * nodes.size();
+    SetTransitions(p, std::move(nodes));
+  }
+  tables_ =
+      (symmetric_ ? 1 : 2) * entries * (single_ ? sizeof(float) : sizeof(double)) <= table_bytes;
+  for (int32_t p = 0; p < num_active_; ++p) UpdatePlace(p, {}, {});
+}
+
+void PlaceOverlay::IndexMembers() {
   index_in_place_.assign(static_cast<size_t>(g_.num_nodes()), -1);
   for (int32_t v = 0; v < g_.num_nodes(); ++v) {
     auto& m = members_[Place(v)];
     index_in_place_[static_cast<size_t>(v)] = static_cast<int32_t>(m.size());
     m.push_back(v);
   }
-  if (g_.has_coordinates()) {
-    for (int32_t p = 0; p < num_places_; ++p) {
-      const auto& m = members_[static_cast<size_t>(p)];
-      for (int32_t v : m) {
-        cx_[static_cast<size_t>(p)] += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
-        cy_[static_cast<size_t>(p)] += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
-      }
+  if (!g_.has_coordinates()) return;
+  for (int32_t p = 0; p < num_places_; ++p) {
+    const auto& m = members_[static_cast<size_t>(p)];
+    for (int32_t v : m) {
+      cx_[static_cast<size_t>(p)] += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
+      cy_[static_cast<size_t>(p)] += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
     }
   }
+}
+
+std::vector<uint8_t> PlaceOverlay::ScanArcs() {
   // One pass over the arcs: the places' adjacency, the transition nodes of the mapped places
   // (a tail or a head of an arc between two of them: one-way arcs count at both ends, so a
   // search entering a place always lands on a node of its clique), and whether single
@@ -74,32 +94,24 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
     }
   }
   for (double sum : place_arc_sum) single_ = single_ && sum < 16'777'216.0;
-  symmetric_ = true;
-  for (int32_t u = 0; u < g_.num_nodes() && symmetric_; ++u) {
-    for (int64_t a = g_.begin(u); a < g_.end(u) && symmetric_; ++a) {
-      const int32_t v = g_.head(a);
-      bool reverse = false;
-      for (int64_t b = g_.begin(v); b < g_.end(v) && !reverse; ++b)
-        reverse = g_.head(b) == u && g_.cost(b) == g_.cost(a);
-      symmetric_ = reverse;
-    }
-  }
   for (auto& adj : adjacent_) {
     std::sort(adj.begin(), adj.end());
     adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
   }
-  size_t entries = 0;
-  for (int32_t p = 0; p < num_active_; ++p) {
-    std::vector<int32_t> nodes;
-    for (int32_t v : members_[static_cast<size_t>(p)]) {
-      if (crosses[static_cast<size_t>(v)] != 0) nodes.push_back(v);
+  return crosses;
+}
+
+bool PlaceOverlay::IsSymmetric() const {
+  for (int32_t u = 0; u < g_.num_nodes(); ++u) {
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+      const int32_t v = g_.head(a);
+      bool reverse = false;
+      for (int64_t b = g_.begin(v); b < g_.end(v) && !reverse; ++b)
+        reverse = g_.head(b) == u && g_.cost(b) == g_.cost(a);
+      if (!reverse) return false;
     }
-    entries += members_[static_cast<size_t>(p)].size() * nodes.size();
-    SetTransitions(p, std::move(nodes));
   }
-  tables_ =
-      (symmetric_ ? 1 : 2) * entries * (single_ ? sizeof(float) : sizeof(double)) <= table_bytes;
-  for (int32_t p = 0; p < num_active_; ++p) UpdatePlace(p, {}, {});
+  return true;
 }
 
 void PlaceOverlay::SetTransitions(int32_t place, std::vector<int32_t> nodes) {
@@ -369,202 +381,6 @@ std::vector<PlaceEdge> PlaceOverlay::PlaceEdges() const {
     }
   }
   return edges;
-}
-
-std::vector<int32_t> PlaceOverlay::PlaceRoute(int32_t s, int32_t t) const {
-  return PlaceRouteIn(s, t, true);
-}
-
-std::vector<int32_t> OptimisticRoute(const ClusterArcs& arcs,
-                                     const std::vector<PlaceInterval>& intervals, int32_t a,
-                                     int32_t b, const std::vector<uint8_t>* allowed,
-                                     RouteWorkspace* ws) {
-  if (ws->dist.size() != arcs.size()) {
-    ws->dist.assign(arcs.size(), kInf);
-    ws->pred.assign(arcs.size(), -1);
-    ws->touched.clear();
-  }
-  for (int32_t c : ws->touched) {
-    ws->dist[static_cast<size_t>(c)] = kInf;
-    ws->pred[static_cast<size_t>(c)] = -1;
-  }
-  ws->touched.clear();
-  MinHeap heap;
-  ws->dist[static_cast<size_t>(a)] = 0.0;
-  ws->touched.push_back(a);
-  heap.push({0.0, a});
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > ws->dist[static_cast<size_t>(u)]) continue;
-    if (u == b) break;
-    const double through = u == a ? 0.0 : intervals[static_cast<size_t>(u)].min;
-    for (const auto& [v, c] : arcs[static_cast<size_t>(u)]) {
-      if (allowed != nullptr && (*allowed)[static_cast<size_t>(v)] == 0) continue;
-      const double nd = d + through + c;
-      if (nd < ws->dist[static_cast<size_t>(v)]) {
-        if (!std::isfinite(ws->dist[static_cast<size_t>(v)])) ws->touched.push_back(v);
-        ws->dist[static_cast<size_t>(v)] = nd;
-        ws->pred[static_cast<size_t>(v)] = u;
-        heap.push({nd, v});
-      }
-    }
-  }
-  std::vector<int32_t> route;
-  if (!std::isfinite(ws->dist[static_cast<size_t>(b)])) return route;
-  for (int32_t v = b; v != -1; v = v == a ? -1 : ws->pred[static_cast<size_t>(v)])
-    route.push_back(v);
-  std::reverse(route.begin(), route.end());
-  return route;
-}
-
-std::vector<int32_t> PlaceOverlay::PlaceRouteIn(int32_t s, int32_t t, bool use_hierarchy) const {
-  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
-  // The first common ancestor bounds the search (section 5.6): only its places are entered.
-  if (use_hierarchy && hierarchy_ != nullptr && hierarchy_->num_places() == num_active_) {
-    const int l = hierarchy_->CommonAncestorLevel(ps, pt);
-    if (l >= 0) {
-      const std::vector<int32_t>& level = hierarchy_->levels()[static_cast<size_t>(l)];
-      std::vector<uint8_t> allowed(static_cast<size_t>(num_places_), 0);
-      for (size_t p = 0; p < allowed.size(); ++p) {
-        allowed[p] = level[p] == level[static_cast<size_t>(ps)] ? 1 : 0;
-      }
-      std::vector<int32_t> route =
-          OptimisticRoute(place_arcs_, intervals_, ps, pt, &allowed, &route_ws_);
-      // A cluster of a directed graph need not be strongly connected: then plan over all places.
-      if (!route.empty()) return route;
-    }
-  }
-  return OptimisticRoute(place_arcs_, intervals_, ps, pt, nullptr, &route_ws_);
-}
-
-double PlaceOverlay::PlaceLevelCost(int32_t s, int32_t t) {
-  return RefineCost(s, t, PlaceRoute(s, t));
-}
-
-double PlaceOverlay::RefineCost(int32_t s, int32_t t, const std::vector<int32_t>& route) {
-  if (route.empty()) return kInf;
-  const int32_t ps = route.front();
-  if (route.size() == 1) {
-    const PathResult r = PathInside({{s, 0.0}}, t);
-    return r.found ? r.cost : kInf;
-  }
-  // Labels at the transition nodes of the current place (indexed as transition_nodes()).
-  std::vector<double>& label = refine_label_;
-  label.assign(transition_[static_cast<size_t>(ps)].size(), kInf);
-  if (has_tables()) {
-    for (size_t i = 0; i < label.size(); ++i) label[i] = to_border(s, i);
-  } else {
-    PathInside({{s, 0.0}}, -1);
-    const std::vector<double>& d = search_.distances();
-    const auto& tr = transition_[static_cast<size_t>(ps)];
-    for (size_t i = 0; i < tr.size(); ++i) label[i] = d[static_cast<size_t>(tr[i])];
-  }
-  std::vector<double>& through = refine_through_;
-  std::vector<double>& next = refine_next_;
-  std::vector<int32_t> entries;
-  for (size_t i = 0; i + 1 < route.size(); ++i) {
-    const int32_t p = route[i], q = route[i + 1];
-    const size_t kp = transition_[static_cast<size_t>(p)].size();
-    const PlaceCuts& cuts = cuts_[static_cast<size_t>(p)];
-    const std::vector<int32_t>* exits = cuts.ExitsTo(q);
-    next.assign(transition_[static_cast<size_t>(q)].size(), kInf);
-    if (exits == nullptr) return kInf;  // the route steps between places with no arc
-    // Inside an intermediate place, from its entries to its exits towards q by the clique.
-    if (i > 0) {
-      entries.clear();
-      for (size_t e = 0; e < kp; ++e) {
-        if (std::isfinite(label[e])) entries.push_back(static_cast<int32_t>(e));
-      }
-      const double* c = clique_[static_cast<size_t>(p)].data();
-      through.assign(kp, kInf);
-      for (int32_t a : *exits) {
-        double best = kInf;
-        for (int32_t e : entries) {
-          best = std::min(best, label[static_cast<size_t>(e)] +
-                                    c[static_cast<size_t>(e) * kp + static_cast<size_t>(a)]);
-        }
-        through[static_cast<size_t>(a)] = best;
-      }
-      label.swap(through);
-    }
-    // Across the arcs from p to q.
-    for (int32_t ai : *exits) {
-      const double from = label[static_cast<size_t>(ai)];
-      if (!std::isfinite(from)) continue;
-      for (int32_t a = cuts.begin[static_cast<size_t>(ai)];
-           a < cuts.begin[static_cast<size_t>(ai) + 1]; ++a) {
-        if (cuts.head_place[static_cast<size_t>(a)] != q) continue;
-        const int32_t b = local_index_[static_cast<size_t>(cuts.head[static_cast<size_t>(a)])];
-        auto& slot = next[static_cast<size_t>(b)];
-        slot = std::min(slot, from + cuts.cost[static_cast<size_t>(a)]);
-      }
-    }
-    label.swap(next);
-  }
-  // Inside the goal's place, from its entries to t.
-  const int32_t pt = route.back();
-  const auto& tt = transition_[static_cast<size_t>(pt)];
-  double best = kInf;
-  if (has_tables()) {
-    for (size_t e = 0; e < tt.size(); ++e) best = std::min(best, label[e] + from_border(t, e));
-    return best;
-  }
-  std::vector<std::pair<int32_t, double>> sources;
-  for (size_t e = 0; e < tt.size(); ++e) {
-    if (std::isfinite(label[e])) sources.emplace_back(tt[e], label[e]);
-  }
-  if (sources.empty()) return kInf;
-  const PathResult r = PathInside(sources, t);
-  return r.found ? r.cost : kInf;
-}
-
-PathResult PlaceOverlay::PathInside(const std::vector<std::pair<int32_t, double>>& sources,
-                                    int32_t t) {
-  const size_t place = Place(sources.front().first);
-  allowed_[place] = 1;
-  PathResult r = search_.DijkstraFrom(sources, t, SearchFilter{&place_of_, &allowed_});
-  allowed_[place] = 0;
-  return r;
-}
-
-HierPath PlaceOverlay::RefinePath(int32_t s, int32_t t, std::vector<int32_t> places) {
-  HierPath r;
-  const int32_t ps = place_of_[static_cast<size_t>(s)], pt = place_of_[static_cast<size_t>(t)];
-  const auto n = static_cast<size_t>(num_places_);
-  r.places = std::move(places);
-  if (r.places.empty()) return r;
-  // Refinement on the ground, inside the places of the route.
-  for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 1;
-  PathResult ground = search_.Dijkstra(s, t, SearchFilter{&place_of_, &allowed_});
-  for (int32_t p : r.places) allowed_[static_cast<size_t>(p)] = 0;
-  if (!ground.found) {
-    // A place split inside (its nodes not all connected): fall back to the whole graph.
-    ground = search_.Dijkstra(s, t);
-    if (!ground.found) return r;
-  }
-  r.found = true;
-  r.cost = ground.cost;
-  r.nodes = std::move(ground.nodes);
-  // Certified lower bound: the cheapest place walk counting only the arcs between places.
-  std::vector<double> zero(n, kInf);
-  MinHeap h2;
-  zero[static_cast<size_t>(ps)] = 0.0;
-  h2.push({0.0, ps});
-  while (!h2.empty()) {
-    const auto [d, p] = h2.top();
-    h2.pop();
-    if (d > zero[static_cast<size_t>(p)]) continue;
-    for (const auto& [q, c] : place_arcs_[static_cast<size_t>(p)]) {
-      if (d + c < zero[static_cast<size_t>(q)]) {
-        zero[static_cast<size_t>(q)] = d + c;
-        h2.push({d + c, q});
-      }
-    }
-  }
-  r.lower_bound = ps == pt ? 0.0 : zero[static_cast<size_t>(pt)];
-  r.lower_bound = std::min(r.lower_bound, r.cost);
-  return r;
 }
 
 size_t PlaceOverlay::memory_bytes() const {
