@@ -20,6 +20,7 @@ toponav_library(toponav_app app_core
   session/robot_session.cc
   session/ros_messages.cc
   session/session_common.cc
+  session/sim_report.cc
   session/sim_session.cc
   session/telemetry.cc
   stack/robot_stack.cc

@@ -14,7 +14,7 @@
 
 #include "exec/app/session/reference_survey.h"
 #include "exec/app/session/ros_messages.h"
-#include "exec/app/session/sim_meters.h"
+#include "exec/app/session/sim_run.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
 #include "exec/clock.h"
@@ -85,6 +85,11 @@ exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
 
 namespace {
 
+using internal::Draw;
+using internal::PrintResult;
+using internal::SimRun;
+using internal::Summarize;
+
 // Goals are given in the world frame; the drive works in the odom frame, which starts at the
 // start pose.
 std::vector<algorithms::Pose2d> GoalsInOdom(const hal::sim::Scenario& s) {
@@ -110,30 +115,6 @@ hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
   return p;
 }
 
-// Everything one simulated run holds, in the order it is built.
-struct SimRun {
-  Config config;
-  hal::sim::Scenario scenario;
-  hal::sim::World world;
-  exec::VirtualClock clock;
-  exec::ThreadTimeMeter meter;
-  std::unique_ptr<exec::Executive> executive;
-  std::unique_ptr<hal::sim::SimEnvironment> sim;
-  std::unique_ptr<exec::log::Recorder> recorder;
-  std::string bag_path;
-  std::vector<algorithms::Pose2d> waypoints;  // odom frame
-  RobotStack stack;
-  algorithms::ReferenceMap map;  // localization's reference nodes (empty: no localization)
-  std::unique_ptr<Telemetry> telemetry;
-  std::unique_ptr<LocMeter> loc_meter;
-  std::unique_ptr<NavMeter> nav_meter;
-  int frame_ms = 20;
-  int64_t frames = 0;  // the time limit in frames
-
-  double Seconds(int64_t n) const { return static_cast<double>(n) * frame_ms * 1e-3; }
-};
-
-// The world, the simulated robot, the recording and the stack; the executive started.
 exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->config = args.config;
   if (exec::Status s = PrepareSimWorld(args, &run->scenario, &run->world); !s.ok()) return s;
@@ -244,166 +225,6 @@ void RunFrames(const SimArgs& args, SimRun* run) {
 }
 
 // summary.json's `route`: a routed run's goals and where it ended against route_to.
-nlohmann::json RouteJson(const SimRun& run) {
-  const tasks::NavTask* nt = run.stack.nav();
-  const hal::sim::Scenario& sc = run.scenario;
-  nlohmann::json outcomes = nlohmann::json::array();
-  for (const tasks::GoalResult& g : nt->results()) outcomes.push_back(GoalOutcomeName(g.outcome));
-  const auto& p = run.sim->pose();
-  return {
-      {"route_to", {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad}},
-      {"goals_planned", nt->goals_total()},
-      {"goals_arrived", nt->arrived()},
-      {"outcomes", outcomes},
-      {"final_position_error_m", std::hypot(p.x_m - sc.route_to.x_m, p.y_m - sc.route_to.y_m)},
-      {"final_heading_error_rad", std::abs(algorithms::WrapAngle(p.yaw_rad - sc.route_to.yaw_rad))},
-      {"path_length_m", run.nav_meter ? run.nav_meter->path_m_ : 0.0}};
-}
-
-// summary.json's `navigation` and the result's per-goal outcomes and controller CPU.
-nlohmann::json NavigationJson(const SimRun& run, SessionResult* result) {
-  const tasks::NavTask* nav = run.stack.nav();
-  result->goals = run.nav_meter->results_;
-  for (size_t i = 0; i < result->goals.size(); ++i) {
-    result->goals[i].outcome = tasks::GoalOutcomeName(nav->results()[i].outcome);
-  }
-  result->nav_time_s = run.nav_meter->ended_ == run.waypoints.size() ? run.nav_meter->last_end_s_
-                                                                     : run.Seconds(result->frames);
-  const exec::Executive& executive = *run.executive;
-  for (size_t i = 0; i < executive.table().size(); ++i) {
-    if (executive.table()[i].name != "drive") continue;
-    const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
-    result->drive_cpu_us_p50 = static_cast<double>(h.Percentile(0.5)) / 1000.0;
-    result->drive_cpu_us_p99 = static_cast<double>(h.Percentile(0.99)) / 1000.0;
-  }
-  nlohmann::json goals = nlohmann::json::array();
-  for (const SessionResult::Goal& g : result->goals) {
-    goals.push_back({{"outcome", g.outcome},
-                     {"end_s", g.end_s},
-                     {"heading_error_rad", g.heading_error_rad},
-                     {"heading_error_odom_rad", g.heading_error_odom_rad},
-                     {"position_error_m", g.position_error_m}});
-  }
-  return {{"controller", result->controller},
-          {"time_s", result->nav_time_s},
-          {"path_length_m", result->path_length_m},
-          {"goals", goals}};
-}
-
-// The result and summary.json's content (without the log's name).
-nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
-  const hal::sim::SimEnvironment& sim = *run.sim;
-  result->frames = run.executive->frame_stats().frames;
-  result->run_hash = HashHex(run.executive->run_hash());
-  result->collisions = sim.collisions();
-  result->goals_total = run.waypoints.size();
-  result->goals_reached = run.stack.waypoints_reached();
-  nlohmann::json summary = internal::SummaryJson(*run.executive, "sim", result->wall_s);
-  summary["devices"] = internal::DeviceHealthJson(run.stack);
-  summary["duration_s"] = run.Seconds(result->frames);
-  summary["seed"] = run.config.executive.seed;
-  summary["config"] = run.config.source;
-  summary["world"] = run.world.source;
-  summary["scenario"] = run.scenario.source;
-  summary["collisions"] = result->collisions;
-  summary["goals_total"] = result->goals_total;
-  summary["goals_reached"] = result->goals_reached;
-  summary["obstacles_appeared"] = sim.obstacles_appeared();
-  if (run.loc_meter) {
-    summary["localization"] = run.loc_meter->Json();
-    result->loc_error_m_mean = run.loc_meter->error_m_.Mean();
-    result->loc_error_rad_mean = run.loc_meter->error_rad_.Mean();
-  }
-  const tasks::NavTask* nav = run.stack.nav();
-  if (nav != nullptr && nav->routed()) {
-    summary["route"] = RouteJson(run);
-    result->goals_total = nav->goals_total();
-    result->goals_reached = nav->arrived();
-  }
-  result->controller = ToString(run.config.nav.controller);
-  result->path_length_m = run.nav_meter ? run.nav_meter->path_m_ : 0.0;
-  if (nav != nullptr) summary["navigation"] = NavigationJson(run, result);
-  const auto& track = run.telemetry->track();
-  if (!track.empty()) {
-    summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
-    summary["truth_final"] = {
-        {"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m}, {"yaw_rad", sim.pose().yaw_rad}};
-  }
-  summary["safety_stop_frames"] = run.telemetry->stop_frames();
-  result->peak_rss_kb = PeakRssKb();
-  summary["peak_rss_kb"] = result->peak_rss_kb;
-  return summary;
-}
-
-// The obstacles that appeared by the end, as circles (a polygon's bounding circle).
-std::vector<std::array<double, 3>> AppearedObstacles(const SimRun& run, double end_s) {
-  std::vector<std::array<double, 3>> out;
-  for (const hal::sim::SimObstacle& o : run.scenario.obstacles) {
-    if (o.appear_s > end_s) continue;
-    if (o.circle) {
-      out.push_back({o.x_m, o.y_m, o.r_m});
-    } else if (!o.polygon.empty()) {
-      double cx = 0.0, cy = 0.0, r = 0.0;
-      for (const auto& v : o.polygon) cx += v.x_m, cy += v.y_m;
-      cx /= static_cast<double>(o.polygon.size());
-      cy /= static_cast<double>(o.polygon.size());
-      for (const auto& v : o.polygon) r = std::max(r, std::hypot(v.x_m - cx, v.y_m - cy));
-      out.push_back({cx, cy, r});
-    }
-  }
-  return out;
-}
-
-// run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
-void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
-  report::PictureInput picture;
-  picture.title = "toponav sim: " + run.world.source + ", " + std::to_string(result.frames) +
-                  " frames, " + std::to_string(result.goals_reached) + "/" +
-                  std::to_string(result.goals_total) + " goals, " +
-                  std::to_string(result.collisions) + " collisions";
-  picture.world = &run.sim->world();
-  picture.track = &run.telemetry->track();
-  picture.laser_points = &run.telemetry->laser_points();
-  picture.goals = run.scenario.goals;
-  picture.has_truth = true;
-  picture.appeared = AppearedObstacles(run, run.Seconds(result.frames));
-  if (const tasks::NavTask* nav = run.stack.nav(); nav != nullptr) {
-    // The controller's frame -> world: through the start pose from odom; the map frame is the
-    // world's.
-    const algorithms::Pose2d origin =
-        nav->use_map_pose() ? algorithms::Pose2d{} : run.scenario.start;
-    if (nav->reactive() != nullptr) {
-      for (const algorithms::Disk& d : nav->reactive()->obstacles()) {
-        const algorithms::Pose2d w = algorithms::Compose(origin, {d.x_m, d.y_m, 0.0});
-        picture.disks.push_back({w.x_m, w.y_m, d.r_m});
-      }
-    }
-    if (nav->astar_dwa() != nullptr) {
-      for (const algorithms::Pose2d& q : nav->astar_dwa()->path()) {
-        picture.path.push_back(algorithms::Compose(origin, {q.x_m, q.y_m, 0.0}));
-      }
-    }
-  }
-  std::string error;
-  if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
-  if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
-      pano.has_value()) {
-    if (!report::WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), &error))
-      spdlog::warn("{}", error);
-  }
-}
-
-void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result) {
-  const exec::Executive& executive = *run.executive;
-  std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
-                                      executive.frame_stats());
-  std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
-            << result.collisions << "\n";
-  std::cout << "run_hash " << result.run_hash << "\n";
-  std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
-            << (run.recorder ? ", " + run.bag_path : std::string()) << "\n";
-}
-
 }  // namespace
 
 // Prepare, run, summarize, draw.

@@ -1,0 +1,57 @@
+// One simulated run (`toponav sim`) as the steps of RunSim see it: what is built, in order, and
+// the reporting steps (sim_report.cc) that turn it into summary.json, run.png and the stdout
+// table. Internal to session/.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "algorithms/localization/reference_map.h"
+#include "exec/app/config/config.h"
+#include "exec/app/session/session.h"
+#include "exec/app/session/sim_meters.h"
+#include "exec/app/session/telemetry.h"
+#include "exec/app/stack/robot_stack.h"
+#include "exec/clock.h"
+#include "exec/executive.h"
+#include "exec/log/recorder.h"
+#include "hal/sim/sim_environment.h"
+
+namespace toponav::app::internal {
+
+// Everything one simulated run holds, in the order it is built.
+struct SimRun {
+  Config config;
+  hal::sim::Scenario scenario;
+  hal::sim::World world;
+  exec::VirtualClock clock;
+  exec::ThreadTimeMeter meter;
+  std::unique_ptr<exec::Executive> executive;
+  std::unique_ptr<hal::sim::SimEnvironment> sim;
+  std::unique_ptr<exec::log::Recorder> recorder;
+  std::string bag_path;
+  std::vector<algorithms::Pose2d> waypoints;  // odom frame
+  RobotStack stack;
+  algorithms::ReferenceMap map;  // localization's reference nodes (empty: no localization)
+  std::unique_ptr<Telemetry> telemetry;
+  std::unique_ptr<LocMeter> loc_meter;
+  std::unique_ptr<NavMeter> nav_meter;
+  int frame_ms = 20;
+  int64_t frames = 0;  // the time limit in frames
+
+  double Seconds(int64_t n) const { return static_cast<double>(n) * frame_ms * 1e-3; }
+};
+
+// The world, the simulated robot, the recording and the stack; the executive started.
+
+// The result and summary.json's content (without the log's name).
+nlohmann::json Summarize(const SimRun& run, SessionResult* result);
+// run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
+void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result);
+// The statistics table, goals, run hash and outputs on stdout.
+void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result);
+
+}  // namespace toponav::app::internal
