@@ -23,6 +23,19 @@ class ByteStream {
   virtual uint64_t connection_id() const { return 0; }
 };
 
+// Drains what `port` has into `parser` (anything with Push(span) and dropped_bytes()), at most
+// `max_reads` reads of `buffer`, so a flooding device cannot hold up the frame; returns the
+// parser's count of bytes dropped on a full buffer, for the driver's health.
+template <typename Parser>
+uint64_t ReadInto(ByteStream* port, std::span<uint8_t> buffer, int max_reads, Parser* parser) {
+  for (int i = 0; i < max_reads; ++i) {
+    const size_t n = port->Read(buffer);
+    if (n == 0) break;
+    parser->Push(buffer.first(n));
+  }
+  return parser->dropped_bytes();
+}
+
 // A bounded FIFO of bytes with a fixed capacity allocated at construction (no allocation when
 // used). Writes past the capacity drop the excess, as a UART's buffer would.
 class BytePipe {

@@ -90,7 +90,6 @@ class Executive {
   int64_t next_frame() const { return frame_; }
   // FNV-1a over every frame's channel hashes so far.
   uint64_t run_hash() const { return run_hash_.digest(); }
-  const std::vector<uint64_t>& last_hashes() const { return hashes_; }
 
  private:
   void RunTask(size_t i, bool frame_late);

@@ -18,14 +18,19 @@ endfunction()
 include(GoogleTest)
 toponav_test(exec_test LIBS toponav_log SOURCES exec/executive_test.cc exec/histogram_test.cc
              exec/task_table_test.cc exec/byte_stream_test.cc)
-toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki_protocol_test.cc
-             hal/scip_protocol_test.cc hal/pty_test.cc hal/camera_test.cc)
+toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki/kobuki_protocol_test.cc
+             hal/kobuki/kobuki_base_test.cc hal/urg/scip_protocol_test.cc hal/sim/pty_test.cc
+             hal/camera/camera_test.cc)
 toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
-             algorithms/wheel_odometry_test.cc algorithms/velocity_governor_test.cc
-             algorithms/place_overlay_test.cc algorithms/multilevel_overlay_test.cc
-             algorithms/slink_hierarchy_test.cc
-             algorithms/navigation_test.cc algorithms/localization_test.cc
-             algorithms/appearance_test.cc algorithms/route_planner_test.cc)
+             algorithms/odometry/wheel_odometry_test.cc algorithms/safety/velocity_governor_test.cc
+             algorithms/topomap/place_overlay_test.cc algorithms/topomap/multilevel_overlay_test.cc
+             algorithms/topomap/slink_hierarchy_test.cc algorithms/topomap/route_planner_test.cc
+             algorithms/navigation/covering_disks_test.cc algorithms/navigation/potential_test.cc
+             algorithms/navigation/obstacle_memory_test.cc
+             algorithms/navigation/reactive_navigator_test.cc
+             algorithms/navigation/astar_dwa_navigator_test.cc
+             algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
+             algorithms/localization/appearance_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
 toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/base/base_rx_task_test.cc tasks/base/base_tx_task_test.cc
@@ -37,8 +42,9 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
 toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)
-toponav_test(app_test LIBS toponav_app SOURCES app/config_test.cc app/record_replay_test.cc)
-toponav_test(bench_test LIBS toponav_bench SOURCES app/nav_session_test.cc)
+toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc
+             app/session/record_replay_test.cc)
+toponav_test(bench_test LIBS toponav_bench SOURCES app/session/nav_session_test.cc)
 
 # Layering: a wrong-direction include must not build (WILL_FAIL), the control must.
 function(toponav_layering_test name view file expect_fail)

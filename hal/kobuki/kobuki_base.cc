@@ -4,12 +4,7 @@ namespace toponav::hal::kobuki {
 
 bool KobukiBase::Poll(BaseFeedback* latest) {
   // Bounded: at most 8 reads (4 KB, 50 frames) per poll.
-  for (int i = 0; i < 8; ++i) {
-    const size_t n = port_->Read(read_buf_);
-    if (n == 0) break;
-    parser_.Push({read_buf_.data(), n});
-  }
-  health_.dropped_bytes = parser_.dropped_bytes();
+  health_.dropped_bytes = exec::ReadInto(port_, read_buf_, 8, &parser_);
   bool got = false;
   while (true) {
     const FrameParser::Event event = parser_.Next();

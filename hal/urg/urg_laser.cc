@@ -105,12 +105,7 @@ bool UrgLaser::Poll(LaserScan* latest) {
     state_ = State::kWaitScip;
     idle_polls_ = 0;
   }
-  for (int i = 0; i < 8; ++i) {
-    const size_t n = port_->Read(read_buf_);
-    if (n == 0) break;
-    parser_.Push({read_buf_.data(), n});
-  }
-  health_.dropped_bytes = parser_.dropped_bytes();
+  health_.dropped_bytes = exec::ReadInto(port_, read_buf_, 8, &parser_);
   bool got = false;
   bool any = false;
   while (parser_.Next(&reply_)) {

@@ -78,30 +78,20 @@ class FakeBase final : public hal::Base {
   hal::BaseHealth health() const override { return health_value; }
 };
 
-// A laser that returns queued scans.
-class FakeLaser final : public hal::Laser {
+// A device that returns queued items, one per Poll, oldest first.
+template <typename Interface, typename Item, typename Health>
+class QueuedDevice final : public Interface {
  public:
-  std::deque<hal::LaserScan> scans;
-  bool Poll(hal::LaserScan* latest) override {
-    if (scans.empty()) return false;
-    *latest = scans.front();
-    scans.pop_front();
+  std::deque<Item> items;
+  bool Poll(Item* latest) override {
+    if (items.empty()) return false;
+    *latest = items.front();
+    items.pop_front();
     return true;
   }
-  hal::LaserHealth health() const override { return {}; }
+  Health health() const override { return {}; }
 };
-
-// A camera that returns queued panoramas.
-class FakeCamera final : public hal::Camera {
- public:
-  std::deque<hal::Panorama> frames;
-  bool Poll(hal::Panorama* latest) override {
-    if (frames.empty()) return false;
-    *latest = frames.front();
-    frames.pop_front();
-    return true;
-  }
-  hal::CameraHealth health() const override { return {}; }
-};
+using FakeLaser = QueuedDevice<hal::Laser, hal::LaserScan, hal::LaserHealth>;
+using FakeCamera = QueuedDevice<hal::Camera, hal::Panorama, hal::CameraHealth>;
 
 }  // namespace toponav::testing

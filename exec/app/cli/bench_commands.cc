@@ -26,14 +26,26 @@ int RunAndPrint(int (*bench)(const Args&, nlohmann::json*), const Args& args, bo
   return code;
 }
 
-void AddBenchExec(CLI::App* bench, Commands* commands) {
-  struct Options {
-    bench::BenchExecArgs args;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* sub = bench->add_subcommand("exec", "executive: dispatch, wake-up, replay, memory");
+// A benchmark's options: its arguments, --json, and --config for those that run the stack.
+template <typename Args>
+struct BenchOptions {
+  Args args;
+  std::string config;
+  bool json = false;
+};
+
+// Adds the subcommand with its --json flag.
+template <typename Args>
+CLI::App* AddBench(CLI::App* bench, const char* name, const char* what,
+                   const std::shared_ptr<BenchOptions<Args>>& o) {
+  CLI::App* sub = bench->add_subcommand(name, what);
   sub->add_flag("--json", o->json, "print one JSON document");
+  return sub;
+}
+
+void AddBenchExec(CLI::App* bench, Commands* commands) {
+  auto o = std::make_shared<BenchOptions<bench::BenchExecArgs>>();
+  CLI::App* sub = AddBench(bench, "exec", "executive: dispatch, wake-up, replay, memory", o);
   sub->add_option("--wakeups", o->args.wakeups, "wake-ups per sleep method");
   sub->add_option("--replay-s", o->args.replay_s, "simulated seconds to replay");
   sub->add_option("--long-run-s", o->args.long_run_s, "simulated seconds of the memory run");
@@ -44,13 +56,8 @@ void AddBenchExec(CLI::App* bench, Commands* commands) {
 }
 
 void AddBenchHal(CLI::App* bench, Commands* commands) {
-  struct Options {
-    bench::BenchHalArgs args;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* sub = bench->add_subcommand("hal", "device decoders and simulation speed");
-  sub->add_flag("--json", o->json, "print one JSON document");
+  auto o = std::make_shared<BenchOptions<bench::BenchHalArgs>>();
+  CLI::App* sub = AddBench(bench, "hal", "device decoders and simulation speed", o);
   sub->add_option("--scenario", o->args.scenario, "scenario for the simulation speed");
   sub->add_option("--sim-s", o->args.sim_s, "simulated seconds per run");
   commands->Add(sub, [o] {
@@ -60,14 +67,8 @@ void AddBenchHal(CLI::App* bench, Commands* commands) {
 }
 
 void AddBenchNav(CLI::App* bench, Commands* commands) {
-  struct Options {
-    bench::BenchNavArgs args;
-    std::string config;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* sub = bench->add_subcommand("nav", "navigation: reactive (chapter 2) vs A* + DWA");
-  sub->add_flag("--json", o->json, "print one JSON document");
+  auto o = std::make_shared<BenchOptions<bench::BenchNavArgs>>();
+  CLI::App* sub = AddBench(bench, "nav", "navigation: reactive (chapter 2) vs A* + DWA", o);
   sub->add_option("--scenario", o->args.scenario, "scenario YAML");
   sub->add_option("--world", o->args.world, "world (BARN .world: the challenge's start/goal)");
   sub->add_option("--planner", o->args.planner, "reactive, astar-dwa or both")
@@ -85,15 +86,9 @@ void AddBenchNav(CLI::App* bench, Commands* commands) {
 }
 
 void AddBenchLoc(CLI::App* bench, Commands* commands) {
-  struct Options {
-    bench::BenchLocArgs args;
-    std::string config;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<BenchOptions<bench::BenchLocArgs>>();
   CLI::App* sub =
-      bench->add_subcommand("loc", "localization, thesis protocol in simulation (section 4.5)");
-  sub->add_flag("--json", o->json, "print one JSON document");
+      AddBench(bench, "loc", "localization, thesis protocol in simulation (section 4.5)", o);
   sub->add_option("--scenario", o->args.scenario, "scenario whose tour carries the nodes")
       ->required();
   sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
@@ -108,27 +103,17 @@ void AddBenchLoc(CLI::App* bench, Commands* commands) {
 }
 
 void AddBenchEkf(CLI::App* bench, Commands* commands) {
-  struct Options {
-    bench::BenchEkfArgs args;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* sub = bench->add_subcommand("ekf", "the pose EKF on a ROS 1 bag (odometry + IMU)");
-  sub->add_flag("--json", o->json, "print one JSON document");
+  auto o = std::make_shared<BenchOptions<bench::BenchEkfArgs>>();
+  CLI::App* sub = AddBench(bench, "ekf", "the pose EKF on a ROS 1 bag (odometry + IMU)", o);
   sub->add_option("--bag", o->args.bag, "ROS 1 bag")->required();
   sub->add_option("--expect", o->args.expect, "reference end position X Y")->expected(2);
   commands->Add(sub, [o] { return RunAndPrint(bench::BenchEkf, o->args, o->json); });
 }
 
 void AddBenchScanMatch(CLI::App* bench, Commands* commands) {
-  struct Options {
-    bench::BenchScanMatchArgs args;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<BenchOptions<bench::BenchScanMatchArgs>>();
   bench::BenchScanMatchArgs& a = o->args;
-  CLI::App* sub = bench->add_subcommand("scan-match", "laser pose correction vs PCL ICP on logs");
-  sub->add_flag("--json", o->json, "print one JSON document");
+  CLI::App* sub = AddBench(bench, "scan-match", "laser pose correction vs PCL ICP on logs", o);
   sub->add_option("--carmen", a.carmen, "CARMEN log (.log or .log.gz)");
   sub->add_option("--breezyslam", a.breezyslam, "BreezySLAM exp.dat");
   sub->add_option("--gap", a.gap, "scans between the two of a pair (default 1)");

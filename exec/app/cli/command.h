@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <utility>
@@ -38,6 +39,24 @@ void InstallStopSignals();
 bool LoadOrDefault(const std::string& path, Config* config);
 // Prints `result` on stdout, on one line when `one_line`.
 void PrintJson(const nlohmann::json& result, bool one_line);
+
+// A long-running command's options: --config and the session's arguments. RunConfigured loads
+// the config (the defaults when none is given), installs the stop signals and hands the flag to
+// the arguments before `run`.
+template <typename Args>
+struct Configured {
+  std::string config_path;
+  Args args;
+};
+template <typename Args, typename Run>
+std::function<int()> RunConfigured(std::shared_ptr<Configured<Args>> o, Run run) {
+  return [o, run] {
+    if (!LoadOrDefault(o->config_path, &o->args.config)) return 2;
+    InstallStopSignals();
+    o->args.stop = StopFlag();
+    return run(o->args);
+  };
+}
 
 void AddRunCommand(CLI::App& app, Commands* commands);
 void AddSimCommand(CLI::App& app, Commands* commands);

@@ -6,11 +6,7 @@
 namespace toponav::app::cli {
 
 void AddEmulateCommand(CLI::App& app, Commands* commands) {
-  struct Options {
-    std::string config_path;
-    EmulateArgs args;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<Configured<EmulateArgs>>();
   CLI::App* emulate =
       app.add_subcommand("emulate", "the simulated robot behind pseudo-terminals, in real time");
   emulate->add_option("--dir", o->args.dir,
@@ -19,12 +15,7 @@ void AddEmulateCommand(CLI::App& app, Commands* commands) {
                       "scenario YAML (default: an empty room)");
   emulate->add_option("--duration-s", o->args.duration_s, "seconds to run");
   emulate->add_option("--config", o->config_path, "config YAML (seed, frame)");
-  commands->Add(emulate, [o] {
-    if (!LoadOrDefault(o->config_path, &o->args.config)) return 2;
-    InstallStopSignals();
-    o->args.stop = StopFlag();
-    return RunEmulator(o->args);
-  });
+  commands->Add(emulate, RunConfigured(o, [](const EmulateArgs& a) { return RunEmulator(a); }));
 }
 
 }  // namespace toponav::app::cli

@@ -5,23 +5,14 @@
 namespace toponav::app::cli {
 
 void AddRunCommand(CLI::App& app, Commands* commands) {
-  struct Options {
-    std::string config_path;
-    RunArgs args;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<Configured<RunArgs>>();
   CLI::App* run = app.add_subcommand("run", "run the robot (devices from the config)");
   run->add_option("--config", o->config_path, "robot config YAML")->required();
   run->add_option("--duration-s", o->args.duration_s,
                   "stop after N seconds (default: until Ctrl-C)");
   run->add_option("--out", o->args.out_dir, "output folder for summary.json, run.png, run.bag");
   run->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
-  commands->Add(run, [o] {
-    if (!LoadOrDefault(o->config_path, &o->args.config)) return 2;
-    InstallStopSignals();
-    o->args.stop = StopFlag();
-    return RunRobot(o->args).exit_code;
-  });
+  commands->Add(run, RunConfigured(o, [](const RunArgs& a) { return RunRobot(a).exit_code; }));
 }
 
 }  // namespace toponav::app::cli

@@ -6,11 +6,7 @@
 namespace toponav::app::cli {
 
 void AddSimCommand(CLI::App& app, Commands* commands) {
-  struct Options {
-    std::string config_path;
-    SimArgs args;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<Configured<SimArgs>>();
   CLI::App* sim = app.add_subcommand("sim", "run the whole stack on the simulated robot");
   sim->add_option("--config", o->config_path, "config YAML (default: built-in defaults)");
   sim->add_option("--world", o->args.world_path,
@@ -21,12 +17,7 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--duration-s", o->args.duration_s,
                   "simulated seconds (default: sim.duration_s)");
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
-  commands->Add(sim, [o] {
-    if (!LoadOrDefault(o->config_path, &o->args.config)) return 2;
-    InstallStopSignals();
-    o->args.stop = StopFlag();
-    return RunSim(o->args).exit_code;
-  });
+  commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));
 }
 
 }  // namespace toponav::app::cli

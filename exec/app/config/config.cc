@@ -186,17 +186,12 @@ exec::Status LoadConfig(const std::string& path, Config* config) {
   return ParseConfig(text.str(), path, config);
 }
 
-const char* ToString(NavControllerKind kind) {
-  switch (kind) {
-    case NavControllerKind::kReactive:
-      return "reactive";
-    case NavControllerKind::kAstarDwa:
-      return "astar-dwa";
-    case NavControllerKind::kScripted:
-      return "scripted";
-  }
-  return "reactive";
-}
+namespace {
+// Indexed by NavControllerKind.
+constexpr const char* kControllerNames[] = {"reactive", "astar-dwa", "scripted"};
+}  // namespace
+
+const char* ToString(NavControllerKind kind) { return kControllerNames[static_cast<size_t>(kind)]; }
 
 std::optional<NavControllerKind> ParseNavController(std::string_view text) {
   for (NavControllerKind k :

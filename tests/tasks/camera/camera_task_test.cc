@@ -13,7 +13,7 @@ TEST(CameraTask, PublishesEachNewPanoramaOnce) {
   hal::Panorama p;
   p.device_seq = 41;
   p.gray[123] = 200;
-  camera.frames.push_back(p);
+  camera.items.push_back(p);
   CameraTask task(&camera);
   testing::TaskHarness h(&task, "camera");
   EXPECT_EQ(h.Step(3), exec::StepStatus::kOk);

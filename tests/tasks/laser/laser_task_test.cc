@@ -30,8 +30,8 @@ hal::LaserScan Scan(double mount_x_m, double mount_yaw_rad, float range_m) {
 
 TEST(LaserTask, MergesBothLasersInBaseLink) {
   testing::FakeLaser front, rear;
-  front.scans.push_back(Scan(0.1, 0.0, 1.0f));
-  rear.scans.push_back(Scan(-0.1, M_PI, 2.0f));
+  front.items.push_back(Scan(0.1, 0.0, 1.0f));
+  rear.items.push_back(Scan(-0.1, M_PI, 2.0f));
   LaserTask task(&front, &rear, {});
   TaskHarness h(&task, "laser");
   EXPECT_EQ(h.Step(0), exec::StepStatus::kOk);
@@ -52,10 +52,10 @@ TEST(LaserTask, StaleRearIsLeftOutAndNothingWithoutScans) {
   TaskHarness h(&task, "laser");
   EXPECT_EQ(h.Step(0), exec::StepStatus::kNoInput);
   EXPECT_FALSE(h.Output<ScanMsg>(kChannelScan).has_value());
-  rear.scans.push_back(Scan(-0.1, M_PI, 2.0f));
-  front.scans.push_back(Scan(0.1, 0.0, 1.0f));
+  rear.items.push_back(Scan(-0.1, M_PI, 2.0f));
+  front.items.push_back(Scan(0.1, 0.0, 1.0f));
   (void)h.Step(1);
-  front.scans.push_back(Scan(0.1, 0.0, 1.0f));
+  front.items.push_back(Scan(0.1, 0.0, 1.0f));
   EXPECT_EQ(h.Step(30), exec::StepStatus::kDegraded);  // rear scan 0.58 s old
   const ScanMsg& m = h.Output<ScanMsg>(kChannelScan).value();
   EXPECT_FALSE(m.rear_fresh);
@@ -66,7 +66,7 @@ TEST(LaserTask, RearLeadsWhenTheFrontIsGone) {
   testing::FakeLaser front, rear;
   LaserTask task(&front, &rear, {});
   TaskHarness h(&task, "laser");
-  rear.scans.push_back(Scan(-0.1, M_PI, 2.0f));
+  rear.items.push_back(Scan(-0.1, M_PI, 2.0f));
   EXPECT_EQ(h.Step(0), exec::StepStatus::kDegraded);
   const auto out = h.Output<ScanMsg>(kChannelScan);
   ASSERT_TRUE(out.has_value());

@@ -7,13 +7,14 @@
 #include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/rng.h"
-#include "tests/algorithms/path_walk.h"
+#include "tests/support/path_walk.h"
+#include "tests/support/place_grids.h"
 
 namespace toponav::algorithms {
 namespace {
 
 // A w x h grid with random asymmetric costs and some one-way streets, cut into 3 x 3 places.
-struct OneWayGrid {
+struct OneWayGrid : testing::PlaceGrid {
   OneWayGrid(int w, int h, uint64_t seed, bool integer_costs = false, bool symmetric = false) {
     exec::Rng rng(seed);
     std::vector<Arc> arcs;
@@ -33,19 +34,8 @@ struct OneWayGrid {
         }
       }
     }
-    graph = Graph(w * h, arcs);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        graph.x.push_back(x);
-        graph.y.push_back(y);
-        place_of.push_back((y / 3) * ((w + 2) / 3) + x / 3);
-      }
-    }
-    num_places = ((w + 2) / 3) * ((h + 2) / 3);
+    static_cast<testing::PlaceGrid&>(*this) = testing::GridWithPlaces(w, h, 3, arcs);
   }
-  Graph graph;
-  std::vector<int32_t> place_of;
-  int32_t num_places = 0;
 };
 
 class MultiLevelOverlayTest : public ::testing::TestWithParam<bool> {};

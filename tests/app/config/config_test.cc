@@ -77,3 +77,25 @@ TEST(ConfigTest, ShippedConfigLoads) {
 
 }  // namespace
 }  // namespace toponav::app
+
+namespace toponav::app {
+namespace {
+
+TEST(ConfigTest, ControllerIsParsedIntoItsKindAndAnUnknownOneIsRefusedWithItsLine) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("nav:\n  controller: astar-dwa\n", "t.yaml", &c).ok());
+  EXPECT_EQ(c.nav.controller, NavControllerKind::kAstarDwa);
+  EXPECT_STREQ(ToString(c.nav.controller), "astar-dwa");
+  for (NavControllerKind k :
+       {NavControllerKind::kReactive, NavControllerKind::kAstarDwa, NavControllerKind::kScripted}) {
+    EXPECT_EQ(ParseNavController(ToString(k)), k);
+  }
+  Config bad;
+  const exec::Status s = ParseConfig("nav:\n  controller: fast\n", "t.yaml", &bad);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("t.yaml:2"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("fast"), std::string::npos) << s.message();
+}
+
+}  // namespace
+}  // namespace toponav::app

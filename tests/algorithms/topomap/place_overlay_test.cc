@@ -8,13 +8,14 @@
 
 #include "algorithms/topomap/shortest_path.h"
 #include "exec/rng.h"
-#include "tests/algorithms/path_walk.h"
+#include "tests/support/path_walk.h"
+#include "tests/support/place_grids.h"
 
 namespace toponav::algorithms {
 namespace {
 
 // A w x h 4-connected grid with random costs in [1, 3], cut into 4 x 4 blocks as places.
-struct GridFixture {
+struct GridFixture : testing::PlaceGrid {
   GridFixture(int w, int h, uint64_t seed) {
     exec::Rng rng(seed);
     std::vector<Arc> arcs;
@@ -33,19 +34,8 @@ struct GridFixture {
         }
       }
     }
-    graph = Graph(w * h, arcs);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        graph.x.push_back(x);
-        graph.y.push_back(y);
-        place_of.push_back((y / 4) * ((w + 3) / 4) + x / 4);
-      }
-    }
-    num_places = ((w + 3) / 4) * ((h + 3) / 4);
+    static_cast<testing::PlaceGrid&>(*this) = testing::GridWithPlaces(w, h, 4, arcs);
   }
-  Graph graph;
-  std::vector<int32_t> place_of;
-  int32_t num_places = 0;
 };
 
 TEST(PlaceOverlayTest, ExactModesMatchDijkstraOnEveryQuery) {
