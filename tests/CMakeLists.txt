@@ -75,6 +75,15 @@ add_test(NAME cli.unknown_option_exits_2
 set_tests_properties(cli.check_config_bad_exits_2 cli.over_budget_table_exits_2
   cli.sim_record_replay_verify cli.unknown_option_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# Every subcommand against every class of bad input (docs/bad_inputs.md): exit 2, the file named.
+add_test(NAME cli.bad_inputs_exit_2_naming_the_file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.bad_inputs_exit_2_naming_the_file PROPERTIES TIMEOUT 300)
+# check-config checks the table sim runs: an unwired or unschedulable one is refused by both.
+add_test(NAME cli.check_config_as_sim_with_a_scenario
+         COMMAND sh -c "${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/route.yaml | grep -q '^planner ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -q '^ekf '")
+set_tests_properties(cli.check_config_as_sim_with_a_scenario PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
 # Formatting is part of the build's contract (.clang-format at the root).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

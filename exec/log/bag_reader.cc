@@ -1,5 +1,7 @@
 #include "exec/log/bag_reader.h"
 
+#include "exec/input_file.h"
+
 #include <bzlib.h>
 #include <roslz4/lz4s.h>
 
@@ -102,6 +104,7 @@ bool BagReader::CutShort(uint64_t offset, const std::string& what) {
 
 Status BagReader::Open(const std::string& path) {
   path_ = path;
+  if (Status s = CheckInputFile(path, "log"); !s.ok()) return s;
   file_.open(path, std::ios::binary);
   if (!file_) return Status::Error(path + ": cannot open log");
   file_.seekg(0, std::ios::end);

@@ -1,9 +1,11 @@
 #include "hal/serial/serial_stream.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 
 namespace toponav::hal {
 
@@ -14,6 +16,21 @@ SerialStream::~SerialStream() { Drop(); }
 
 bool SerialStream::Open(std::string* error) {
   try {
+    // libserial throws from its destructor when its setup fails on a file that is not a
+    // terminal (/dev/null, a regular file), which would terminate the process: look first.
+    const int probe = ::open(device_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+    if (probe < 0) {
+      if (error != nullptr) *error = device_ + ": " + std::strerror(errno);
+      fd_ = -1;
+      return false;
+    }
+    const bool tty = ::isatty(probe) != 0;
+    ::close(probe);
+    if (!tty) {
+      if (error != nullptr) *error = device_ + ": not a serial device (not a terminal)";
+      fd_ = -1;
+      return false;
+    }
     auto port = std::make_unique<LibSerial::SerialPort>();
     port->Open(device_);
     port->SetBaudRate(baud_);

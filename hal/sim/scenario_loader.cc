@@ -1,5 +1,7 @@
 #include "hal/sim/scenario_loader.h"
 
+#include "exec/input_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -121,6 +123,7 @@ bool ReadFault(Ctx& c, const YAML::Node& n, const std::string& key, SimFault* f)
 }  // namespace
 
 exec::Status LoadScenario(const std::string& path, Scenario* s) {
+  if (exec::Status st = exec::CheckInputFile(path, "scenario"); !st.ok()) return st;
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

@@ -1,5 +1,7 @@
 #include "hal/sim/world_loader.h"
 
+#include "exec/input_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace toponav::hal::sim {
@@ -19,6 +22,7 @@ exec::Status Error(const std::string& where, const std::string& what) {
 }
 
 bool ReadText(const std::string& path, std::string* text) {
+  if (!exec::CheckInputFile(path, "file").ok()) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::stringstream ss;
@@ -112,22 +116,33 @@ exec::Status LoadMapServer(const std::string& yaml_path, World* world) {
   double resolution = 0, occupied = 0.65, free_t = 0.196;
   int negate = 0;
   std::vector<double> origin;
-  try {
-    if (!y["image"] || !y["resolution"] || !y["origin"]) {
-      return Error(yaml_path, "keys 'image', 'resolution' and 'origin' are required");
-    }
-    image = y["image"].as<std::string>();
-    resolution = y["resolution"].as<double>();
-    origin = y["origin"].as<std::vector<double>>();
-    if (y["negate"]) negate = y["negate"].as<int>();
-    if (y["occupied_thresh"]) occupied = y["occupied_thresh"].as<double>();
-    if (y["free_thresh"]) free_t = y["free_thresh"].as<double>();
-  } catch (const YAML::Exception& e) {
-    return Error(yaml_path + ":" + std::to_string(e.mark.line + 1), "bad value: " + e.msg);
+  if (!y["image"] || !y["resolution"] || !y["origin"]) {
+    return Error(yaml_path, "keys 'image', 'resolution' and 'origin' are required");
   }
+  // Each key's value, or an error naming the key and its line.
+  std::string bad;
+  const auto read = [&](const char* key, auto* value) {
+    if (!bad.empty() || !y[key]) return;
+    try {
+      *value = y[key].template as<std::remove_pointer_t<decltype(value)>>();
+    } catch (const YAML::Exception& e) {
+      bad = yaml_path + ":" + std::to_string(y[key].Mark().line + 1) + ": key '" + key +
+            "': bad value";
+    }
+  };
+  read("image", &image);
+  read("resolution", &resolution);
+  read("origin", &origin);
+  read("negate", &negate);
+  read("occupied_thresh", &occupied);
+  read("free_thresh", &free_t);
+  if (!bad.empty()) return exec::Status::Error(bad);
   if (!(resolution > 0 && resolution < 10))
     return Error(yaml_path, "key 'resolution' must be in (0, 10) m");
-  if (origin.size() < 2) return Error(yaml_path, "key 'origin' must be [x, y, yaw]");
+  if (origin.size() != 3 || !std::isfinite(origin[0]) || !std::isfinite(origin[1]) ||
+      !std::isfinite(origin[2])) {
+    return Error(yaml_path, "key 'origin' must be [x, y, yaw] (three finite numbers)");
+  }
   if (!(occupied > 0 && occupied <= 1 && free_t >= 0 && free_t < occupied)) {
     return Error(yaml_path, "need 0 <= free_thresh < occupied_thresh <= 1");
   }
@@ -259,6 +274,7 @@ World EmptyRoom(double side_m, double resolution_m) {
 }
 
 exec::Status LoadWorld(const std::string& path, double movingai_resolution_m, World* world) {
+  if (exec::Status s = exec::CheckInputFile(path, "world"); !s.ok()) return s;
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".yaml" || ext == ".yml") return LoadMapServer(path, world);
   if (ext == ".map") return LoadMovingAi(path, movingai_resolution_m, world);

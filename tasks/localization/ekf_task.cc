@@ -11,14 +11,15 @@ using algorithms::Compose;
 using algorithms::Pose2d;
 using algorithms::WrapAngle;
 
-EkfTask::EkfTask(const Pose2d& start, double frame_s) : frame_s_(frame_s) {
+EkfTask::EkfTask(const Pose2d& start, double frame_s, bool camera_fix)
+    : frame_s_(frame_s), camera_fix_(camera_fix) {
   ekf_.Reset(start, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
 }
 
 exec::Status EkfTask::Wire(exec::ChannelBus& bus) {
   odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
   laser_in_ = bus.Subscribe<PoseFixMsg>(kChannelLaserFix);
-  camera_in_ = bus.Subscribe<PoseFixMsg>(kChannelCameraFix);
+  if (camera_fix_) camera_in_ = bus.Subscribe<PoseFixMsg>(kChannelCameraFix);
   pose_out_ = bus.Provide<MapPoseMsg>(kChannelMapPose);
   return exec::Status::Ok();
 }

@@ -15,13 +15,15 @@ namespace toponav::tasks {
 
 class EkfTask final : public exec::Task {
  public:
-  EkfTask(const algorithms::Pose2d& start, double frame_s);
+  // `camera_fix`: fuse the camera's fixes too (only when a camera_loc task writes them).
+  EkfTask(const algorithms::Pose2d& start, double frame_s, bool camera_fix = true);
   exec::Status Wire(exec::ChannelBus& bus) override;
   exec::StepStatus Step(const exec::StepContext& ctx) override;
 
  private:
   algorithms::PoseEkf ekf_;
   double frame_s_;
+  bool camera_fix_;
   exec::Reader<OdometryMsg> odom_in_;
   exec::Reader<PoseFixMsg> laser_in_;
   exec::Reader<PoseFixMsg> camera_in_;

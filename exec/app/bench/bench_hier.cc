@@ -41,6 +41,10 @@ namespace {
 // The benchmark's graph (generated, Moving AI or DIMACS) and its queries (.scen problems, a
 // query file, or random pairs).
 exec::Status LoadBenchInput(const HierBenchArgs& args, PlaceGraph* g, std::vector<Query>* queries) {
+  if (args.generate <= 0 && args.movingai.empty() && args.gr.empty()) {
+    return exec::Status::Error(
+        "bench hier: give --gr (with --co, --places), --movingai or --generate");
+  }
   if (args.generate > 0) {
     *g = datasets::GenerateIndoorGraph(args.generate, args.seed);
   } else if (!args.movingai.empty()) {

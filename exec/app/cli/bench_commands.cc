@@ -144,7 +144,8 @@ void AddBenchHier(CLI::App* bench, Commands* commands) {
   sub->add_option("--seed", a->seed, "seed of the random queries and generated graph");
   sub->add_option("--movingai", a->movingai, "Moving AI .map grid");
   sub->add_option("--scen", a->scen, "Moving AI .scen problems");
-  sub->add_option("--generate", a->generate, "generate an indoor graph of N nodes");
+  sub->add_option("--generate", a->generate, "generate an indoor graph of N nodes")
+      ->check(CLI::Range(100, 20'000'000));
   sub->add_flag("--json", a->json, "one-line JSON");
   sub->add_option("--png", a->png_dir, "folder for dendrogram.png and levels.png");
   sub->add_option("--criterion", a->criterion,

@@ -1,41 +1,73 @@
-// `toponav check-config F`: validates a config file and the widest task table it can give (the
-// controller it names, localization and the route planner when enabled), schedulability included.
+// `toponav check-config F [--scenario S]`: validates a config file and the very task table the
+// stack will run with it, as `run` (no scenario) or as `sim --scenario S` builds it: the rows
+// present for that shape, the config's overrides, the schedulability of every frame and the
+// wiring (every channel read has a writer).
 #include <iostream>
 
 #include "exec/app/cli/command.h"
+#include "exec/app/session/session.h"
 #include "exec/app/stack/task_table.h"
 #include "exec/task_stats.h"
 
 namespace toponav::app::cli {
 namespace {
 
-int CheckConfig(const std::string& path) {
+int CheckConfig(const std::string& path, const std::string& scenario_path) {
   Config config;
   exec::Status s = LoadConfig(path, &config);
   if (!s.ok()) {
     std::cerr << s.message() << "\n";
     return 2;
   }
-  std::vector<exec::TaskSpec> table = TaskTableFor(WidestShape(config));
-  s = ApplyTaskOverrides(config, &table);
-  if (s.ok()) {
-    s = exec::CheckSchedulable(table, config.executive.frame_ms, config.executive.budget_margin);
+  // `run` has no goals and no map; `sim` drives the scenario's goals over a map surveyed along
+  // them, routed when the scenario has route_to.
+  StackShape shape = ShapeFor(config, 0, false, false);
+  if (!scenario_path.empty()) {
+    // The world and scenario exactly as `sim` prepares them (and refuses them).
+    SimArgs sim;
+    sim.config = config;
+    sim.scenario_path = scenario_path;
+    hal::sim::Scenario scenario;
+    hal::sim::World world;
+    if (s = PrepareSimWorld(sim, &scenario, &world); !s.ok()) {
+      std::cerr << s.message() << "\n";
+      return 2;
+    }
+    const size_t goals = scenario.goals.size();
+    shape =
+        ShapeFor(config, goals, config.localization.enabled && goals > 0, scenario.has_route_to);
   }
+  std::vector<exec::TaskSpec> table = TaskTableFor(shape);
+  // An override names its own file and line.
+  if (s = ApplyTaskOverrides(config, &table); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  s = exec::CheckSchedulable(table, config.executive.frame_ms, config.executive.budget_margin);
+  if (s.ok()) s = CheckWiring(config, shape);
   if (!s.ok()) {
     std::cerr << path << ": " << s.message() << "\n";
     return 2;
   }
-  std::cout << path << ": ok\n" << exec::FormatTaskTable(table);
+  std::cout << path << ": ok"
+            << (scenario_path.empty() ? " (as run)" : " (as sim with " + scenario_path + ")")
+            << "\n"
+            << exec::FormatTaskTable(table);
   return 0;
 }
 
 }  // namespace
 
 void AddCheckConfigCommand(CLI::App& app, Commands* commands) {
-  auto path = std::make_shared<std::string>();
+  struct Options {
+    std::string path, scenario;
+  };
+  auto o = std::make_shared<Options>();
   CLI::App* check = app.add_subcommand("check-config", "validate a config file and its task table");
-  check->add_option("file", *path, "config YAML")->required();
-  commands->Add(check, [path] { return CheckConfig(*path); });
+  check->add_option("file", o->path, "config YAML")->required();
+  check->add_option("--scenario", o->scenario,
+                    "check the table `sim --scenario S` runs (default: the table `run` runs)");
+  commands->Add(check, [o] { return CheckConfig(o->path, o->scenario); });
 }
 
 }  // namespace toponav::app::cli

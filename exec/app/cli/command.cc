@@ -1,5 +1,6 @@
 #include "exec/app/cli/command.h"
 
+#include <cmath>
 #include <csignal>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,26 @@ int Commands::RunParsed() const {
 }
 
 std::atomic<bool>* StopFlag() { return &g_stop; }
+
+CLI::Validator Seconds(double max_s) {
+  return CLI::Validator(
+      [max_s](std::string& text) -> std::string {
+        double v = 0.0;
+        try {
+          size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number of seconds";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number of seconds";
+        }
+        if (!std::isfinite(v) || v <= 0.0 || v > max_s) {
+          return "'" + text + "' must be a finite number of seconds in (0, " +
+                 std::to_string(static_cast<int64_t>(max_s)) + "]";
+        }
+        return "";
+      },
+      "SECONDS");
+}
 
 void InstallStopSignals() {
   std::signal(SIGINT, OnStopSignal);

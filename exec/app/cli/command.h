@@ -34,6 +34,9 @@ class Commands {
 std::atomic<bool>* StopFlag();
 void InstallStopSignals();
 
+// A duration option: a finite number of seconds in (0, max_s] (CLI11's Range lets NaN through).
+CLI::Validator Seconds(double max_s);
+
 // Loads `path` into *config, or keeps the built-in defaults when `path` is empty. Prints the
 // error; false on failure.
 bool LoadOrDefault(const std::string& path, Config* config);

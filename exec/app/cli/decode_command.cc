@@ -1,4 +1,6 @@
 // `toponav decode kobuki|scip FILE`: one JSON object per line for every frame or reply in a raw
+
+#include "exec/input_file.h"
 // byte capture, with its byte offset; bad frames are reported as {"offset":N,"error":...}. Exit
 // code 0 (even when frames were bad), 2 when the file cannot be read.
 #include "exec/app/cli/command.h"
@@ -17,6 +19,7 @@ namespace toponav::app::cli {
 namespace {
 
 bool ReadBytes(const std::string& path, std::vector<uint8_t>* bytes) {
+  if (!exec::CheckInputFile(path, "capture").ok()) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -63,6 +66,10 @@ int DecodeKobukiFile(const std::string& path, std::ostream& out) {
   std::vector<uint8_t> bytes;
   if (!ReadBytes(path, &bytes)) {
     std::cerr << path << ": cannot read capture\n";
+    return 2;
+  }
+  if (bytes.empty()) {
+    std::cerr << path << ": empty capture: no bytes to decode\n";
     return 2;
   }
   hal::kobuki::FrameParser parser;
@@ -121,6 +128,10 @@ int DecodeScipFile(const std::string& path, std::ostream& out) {
   std::vector<uint8_t> bytes;
   if (!ReadBytes(path, &bytes)) {
     std::cerr << path << ": cannot read capture\n";
+    return 2;
+  }
+  if (bytes.empty()) {
+    std::cerr << path << ": empty capture: no bytes to decode\n";
     return 2;
   }
   hal::urg::ReplyParser parser;

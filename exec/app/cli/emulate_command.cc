@@ -13,7 +13,7 @@ void AddEmulateCommand(CLI::App& app, Commands* commands) {
                       "folder for the device links (kobuki, laser_front, laser_rear)");
   emulate->add_option("--scenario", o->args.scenario_path,
                       "scenario YAML (default: an empty room)");
-  emulate->add_option("--duration-s", o->args.duration_s, "seconds to run");
+  emulate->add_option("--duration-s", o->args.duration_s, "seconds to run")->check(Seconds(1e7));
   emulate->add_option("--config", o->config_path, "config YAML (seed, frame)");
   commands->Add(emulate, RunConfigured(o, [](const EmulateArgs& a) { return RunEmulator(a); }));
 }

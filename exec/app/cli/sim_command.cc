@@ -14,8 +14,8 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--scenario", o->args.scenario_path,
                   "scenario YAML (start, goals, obstacles, faults)");
   sim->add_option("--out", o->args.out_dir, "output folder for summary.json, run.png, run.bag");
-  sim->add_option("--duration-s", o->args.duration_s,
-                  "simulated seconds (default: sim.duration_s)");
+  sim->add_option("--duration-s", o->args.duration_s, "simulated seconds (default: sim.duration_s)")
+      ->check(Seconds(1e6));
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));
 }

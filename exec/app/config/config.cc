@@ -1,5 +1,7 @@
 #include "exec/app/config/config.h"
 
+#include "exec/input_file.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -42,6 +44,7 @@ void ReadTaskOverrides(ConfigReader& r, Config* c) {
     }
     c->task_overrides[name] = spec;
     c->task_override_text[name] = {criticality, overload};
+    c->task_override_where[name] = r.Where(k);
   }
 }
 
@@ -179,6 +182,7 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
 }
 
 exec::Status LoadConfig(const std::string& path, Config* config) {
+  if (exec::Status s = exec::CheckInputFile(path, "config"); !s.ok()) return s;
   std::ifstream in(path);
   if (!in) return exec::Status::Error(path + ": cannot read config file");
   std::stringstream text;

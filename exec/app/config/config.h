@@ -144,6 +144,8 @@ struct Config {
   std::map<std::string, exec::TaskSpec> task_overrides;
   // The criticality and overload texts as given ("" = keep the built-in value).
   std::map<std::string, std::pair<std::string, std::string>> task_override_text;
+  // Where each override is: "file:line: key 'tasks.NAME'", for messages about it.
+  std::map<std::string, std::string> task_override_where;
 };
 
 // Loads `path`; on failure *error lists every problem found, one per line.

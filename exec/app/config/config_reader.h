@@ -24,6 +24,8 @@ class ConfigReader {
   // Keys of the map at `key` (empty when absent), marking the map itself as known.
   std::vector<std::string> MapKeys(const std::string& key);
   void Error(const std::string& key, const std::string& what);
+  // "file:line: key 'a.b'" (the line when the key is present).
+  std::string Where(const std::string& key);
 
   // Adds an error for every key present in the file but never read.
   void ReportUnknownKeys();
@@ -32,7 +34,6 @@ class ConfigReader {
  private:
   YAML::Node Find(const std::string& key);
   void CollectKeys(const YAML::Node& node, const std::string& prefix);
-  std::string Where(const std::string& key);
 
   std::string file_;
   YAML::Node root_;

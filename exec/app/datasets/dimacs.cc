@@ -1,5 +1,7 @@
 #include "exec/app/datasets/dimacs.h"
 
+#include "exec/input_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -13,6 +15,7 @@ namespace {
 // The .gr file: the node count and the arcs (ids from 0).
 exec::Status ReadArcs(const std::string& gr, int64_t* nodes,
                       std::vector<algorithms::Arc>* out_arcs) {
+  if (exec::Status s = exec::CheckInputFile(gr, "graph"); !s.ok()) return s;
   std::ifstream in(gr);
   if (!in) return exec::Status::Error(gr + ": cannot read graph");
   int64_t n = -1, m = -1;
@@ -39,10 +42,12 @@ exec::Status ReadArcs(const std::string& gr, int64_t* nodes,
       if (u < 1 || u > n || v < 1 || v > n) {
         return LineError(gr, no, "node id out of range 1.." + std::to_string(n));
       }
-      if (!(w >= 0) || !std::isfinite(w)) return LineError(gr, no, "negative or invalid arc cost");
+      // DIMACS costs are integers; below 2^53 they are exact in the searches' doubles.
+      if (!(w >= 0) || !std::isfinite(w) || w != std::floor(w) || w > 9.0e15)
+        return LineError(gr, no, "arc cost must be an integer in [0, 9e15]");
       arcs.push_back({static_cast<int32_t>(u - 1), static_cast<int32_t>(v - 1), w});
     } else {
-      return LineError(gr, no, "unknown line type '" + std::string(kind) + "'");
+      return LineError(gr, no, "unknown line type '" + Printable(kind) + "'");
     }
   }
   if (n < 0) return exec::Status::Error(gr + ": no 'p sp' line");
@@ -57,6 +62,7 @@ exec::Status ReadArcs(const std::string& gr, int64_t* nodes,
 // The .co file: every node's coordinates.
 exec::Status ReadCoordinates(const std::string& co, int64_t n, algorithms::Graph* graph) {
   std::string line;
+  if (exec::Status s = exec::CheckInputFile(co, "coordinates"); !s.ok()) return s;
   std::ifstream cin(co);
   if (!cin) return exec::Status::Error(co + ": cannot read coordinates");
   graph->x.assign(static_cast<size_t>(n), 0.0);
@@ -87,6 +93,7 @@ exec::Status ReadCoordinates(const std::string& co, int64_t n, algorithms::Graph
 // The place file: a place id for every node (made dense, in order of first appearance).
 exec::Status ReadPlaces(const std::string& places, int64_t n, PlaceGraph* out) {
   std::string line;
+  if (exec::Status s = exec::CheckInputFile(places, "places"); !s.ok()) return s;
   std::ifstream pin(places);
   if (!pin) return exec::Status::Error(places + ": cannot read places");
   std::map<int64_t, int32_t> dense;

@@ -1,5 +1,7 @@
 #include "exec/app/datasets/laser_logs.h"
 
+#include "exec/input_file.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@ namespace {
 
 // Reads a whole file, inflating it when it is gzip (zlib reads plain files as they are).
 bool ReadMaybeGzip(const std::string& path, std::string* text) {
+  if (!exec::CheckInputFile(path, "log").ok()) return false;
   gzFile f = gzopen(path.c_str(), "rb");
   if (f == nullptr) return false;
   char buf[1 << 16];

@@ -10,6 +10,25 @@
 
 namespace toponav::app::datasets {
 
+// `text` fit for a message: at most 24 characters, anything but printable ASCII as \xNN (a
+// binary file given as a text file must not write raw bytes to the terminal).
+inline std::string Printable(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < text.size() && i < 24; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+    }
+  }
+  if (text.size() > 24) out += "...";
+  return out;
+}
+
 inline exec::Status LineError(const std::string& file, int line, const std::string& what) {
   return exec::Status::Error(file + ":" + std::to_string(line) + ": " + what);
 }

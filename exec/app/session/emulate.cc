@@ -21,7 +21,7 @@ int RunEmulator(const EmulateArgs& args) {
     }
     if (exec::Status s = hal::sim::LoadWorld(scenario.world_path, scenario.resolution_m, &world);
         !s.ok()) {
-      spdlog::error("{}", s.message());
+      spdlog::error("{}: key 'world': {}", scenario.source, s.message());
       return 2;
     }
   } else {

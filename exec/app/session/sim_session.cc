@@ -69,7 +69,9 @@ exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
   }
   if (exec::Status s = hal::sim::LoadWorld(scenario->world_path, scenario->resolution_m, world);
       !s.ok()) {
-    return s;
+    // Name the scenario that referred to the world, unless --world gave it.
+    if (!args.world_path.empty()) return s;
+    return exec::Status::Error(scenario->source + ": key 'world': " + s.message());
   }
   if (args.scenario_path.empty() && scenario->world_path.ends_with(".world")) {
     scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start and goal

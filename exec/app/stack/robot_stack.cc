@@ -14,19 +14,14 @@ size_t RobotStack::waypoints_reached() const {
 }
 
 StackShape RobotStack::ShapeFor(const Config& config, size_t goals) const {
-  StackShape shape;
-  shape.lasers = config.devices.lasers_enabled;
-  shape.camera = config.devices.camera_enabled;
-  shape.drive = DriveKindFor(config, goals);
   // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
   // one; on the robot there is no map source yet, so it stays off there (said once).
-  shape.localization =
-      config.localization.enabled && shape.lasers && map_ != nullptr && !map_->empty();
+  const StackShape shape =
+      app::ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_);
   if (config.localization.enabled && !shape.localization) {
     spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
                  shape.lasers ? "there is no reference map" : "the lasers are disabled");
   }
-  shape.route = shape.localization && has_route_ && shape.drive != DriveKind::kScripted;
   if (has_route_ && !shape.route) {
     spdlog::warn("{}: a route needs localization and a navigation controller: not routing",
                  config.source);

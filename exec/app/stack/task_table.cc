@@ -31,6 +31,8 @@ constexpr Criticality kBackground = Criticality::kBackground;
 constexpr OverloadPolicy kRunLate = OverloadPolicy::kRunLate;
 constexpr OverloadPolicy kSkipNext = OverloadPolicy::kSkipNext;
 
+bool WithCameraLocalization(const StackShape& s);
+
 double FrameSeconds(const TaskParts& p) { return p.config->executive.frame_ms * 1e-3; }
 
 TaskPtr MakeBaseRx(const exec::TaskSpec&, TaskParts* p) {
@@ -52,7 +54,8 @@ TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
                                                 p->config->localization.camera_every_frames);
 }
 TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
-  return std::make_unique<tasks::EkfTask>(p->map_start, FrameSeconds(*p));
+  return std::make_unique<tasks::EkfTask>(p->map_start, FrameSeconds(*p),
+                                          WithCameraLocalization(p->shape));
 }
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::PlannerTask>(p->planner, p->route_goal);
@@ -181,14 +184,34 @@ std::vector<exec::TaskSpec> TaskTableFor(const StackShape& shape) {
   return table;
 }
 
-StackShape WidestShape(const Config& config) {
+StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested) {
   StackShape shape;
   shape.lasers = config.devices.lasers_enabled;
   shape.camera = config.devices.camera_enabled;
-  shape.drive = DriveKindFor(config, 1);
-  shape.localization = config.localization.enabled && shape.lasers;
-  shape.route = shape.localization && shape.drive != DriveKind::kScripted;
+  shape.drive = DriveKindFor(config, goals);
+  shape.localization = config.localization.enabled && shape.lasers && have_map;
+  shape.route = shape.localization && route_requested && shape.drive != DriveKind::kScripted;
   return shape;
+}
+
+exec::Status CheckWiring(const Config& config, const StackShape& shape) {
+  std::vector<exec::TaskSpec> table = TaskTableFor(shape);
+  if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
+  const std::vector<algorithms::Pose2d> goals(shape.drive == DriveKind::kScripted ? 0 : 1);
+  const algorithms::ReferenceMap map;
+  TaskParts parts;
+  parts.config = &config;
+  parts.shape = shape;
+  parts.goals = &goals;
+  parts.map = &map;
+  exec::ChannelBus bus;
+  const std::vector<const TaskRow*> rows = PresentRows(shape);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::unique_ptr<exec::Task> task = rows[i]->make(table[i], &parts);
+    bus.BeginTask(table[i].name);
+    if (exec::Status s = task->Wire(bus); !s.ok()) return s;
+  }
+  return bus.Validate();
 }
 
 exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table) {
@@ -198,8 +221,11 @@ exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec
     if (known.count(name) == 0) {
       std::string names;
       for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
-      return exec::Status::Error(config.source + ": key 'tasks." + name +
-                                 "': no such task (tasks: " + names + ")");
+      const auto where = config.task_override_where.find(name);
+      return exec::Status::Error((where != config.task_override_where.end()
+                                      ? where->second
+                                      : config.source + ": key 'tasks." + name + "'") +
+                                 ": no such task (tasks: " + names + ")");
     }
     for (exec::TaskSpec& row : *table) {
       if (row.name != name) continue;

@@ -76,9 +76,14 @@ std::span<const TaskRow> TaskRows();
 std::vector<exec::TaskSpec> TaskTableFor(const StackShape& shape);
 // The present rows themselves.
 std::vector<const TaskRow*> PresentRows(const StackShape& shape);
-// The largest table a config can give (goals, a reference map and a route all present): what
-// `check-config` checks for schedulability.
-StackShape WidestShape(const Config& config);
+// The shape a session gives the stack: `goals` to drive to, whether there is a reference map
+// (simulation surveys one along a scenario's tour; the robot has none yet), whether a route was
+// asked for (a scenario's route_to). RobotStack::Build and `check-config` both use it, so that
+// check-config checks the very table the session will run.
+StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested);
+// Makes every present row's task (placeholder devices, an empty map) and wires them on a bus of
+// their own: the wiring error the executive would refuse at start, before any device is opened.
+exec::Status CheckWiring(const Config& config, const StackShape& shape);
 // The config's `tasks:` overrides applied to `table`; a name that is in no row is refused, one
 // whose row is absent for this shape is ignored.
 exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table);

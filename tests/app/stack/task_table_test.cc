@@ -73,14 +73,42 @@ TEST(TaskTable, OverrideOfAnAbsentRowIsIgnoredAndAnUnknownNameRefused) {
   EXPECT_NE(s.message().find("planner"), std::string::npos) << s.message();  // lists the names
 }
 
-TEST(TaskTable, ShippedConfigsWidestTableIsSchedulable) {
+TEST(TaskTable, ShippedConfigsTablesAreSchedulableAndWired) {
   Config c;
   ASSERT_TRUE(LoadConfig(TOPONAV_SOURCE_DIR "/config/kobuki.yaml", &c).ok());
-  std::vector<exec::TaskSpec> table = TaskTableFor(WidestShape(c));
-  ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
-  const exec::Status s =
-      exec::CheckSchedulable(table, c.executive.frame_ms, c.executive.budget_margin);
-  EXPECT_TRUE(s.ok()) << s.message();
+  // As `run` (no goals, no map) and as `sim` with a routed scenario (goals, map, route).
+  for (const StackShape& shape : {ShapeFor(c, 0, false, false), ShapeFor(c, 5, true, true)}) {
+    std::vector<exec::TaskSpec> table = TaskTableFor(shape);
+    ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
+    const exec::Status s =
+        exec::CheckSchedulable(table, c.executive.frame_ms, c.executive.budget_margin);
+    EXPECT_TRUE(s.ok()) << s.message();
+    const exec::Status w = CheckWiring(c, shape);
+    EXPECT_TRUE(w.ok()) << w.message();
+  }
+}
+
+TEST(TaskTable, LocalizationWithoutACameraIsWired) {
+  // The EKF reads camera_fix only when a camera_loc row writes it.
+  Config c;
+  ASSERT_TRUE(ParseConfig("localization: {enabled: true}\ndevices:\n  camera: {enabled: false}\n",
+                          "t.yaml", &c)
+                  .ok());
+  const StackShape shape = ShapeFor(c, 3, true, false);
+  ASSERT_TRUE(shape.localization);
+  ASSERT_FALSE(shape.camera);
+  const exec::Status w = CheckWiring(c, shape);
+  EXPECT_TRUE(w.ok()) << w.message();
+}
+
+TEST(TaskTable, UnknownOverrideNamesItsFileAndLine) {
+  Config c;
+  ASSERT_TRUE(
+      ParseConfig("executive:\n  seed: 3\ntasks:\n  plannr: {budget_us: 1}\n", "t.yaml", &c).ok());
+  std::vector<exec::TaskSpec> table = TaskTableFor(StackShape{});
+  const exec::Status s = ApplyTaskOverrides(c, &table);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message().rfind("t.yaml:4: key 'tasks.plannr'", 0), 0U) << s.message();
 }
 
 // "20 ms", "1 s", "0", "400 µs (...)": the leading number in milliseconds or microseconds.

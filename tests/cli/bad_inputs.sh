@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Every subcommand against every class of bad input (docs/bad_inputs.md): each must exit 2 with
+# a message on stderr that names the file (or the option), never die on a signal. Usage:
+#   bad_inputs.sh TOPONAV_BINARY SOURCE_DIR
+set -u
+bin="$1"
+src="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+total=0
+
+# expect2 NAME NEEDLE CMD...: exit code 2 and NEEDLE in stderr.
+expect2() {
+  local name="$1" needle="$2"
+  shift 2
+  total=$((total + 1))
+  "$@" > out.txt 2> err.txt < /dev/null
+  local rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -qF -- "$needle" err.txt; then
+    failures=$((failures + 1))
+    echo "FAIL $name: exit $rc (want 2), stderr: $(head -c 300 err.txt | tr '\n' ' ')"
+  fi
+}
+
+# The classes of bad file.
+mkdir dir.yaml dir.gr dir.bag dir.log dir.bin
+: > empty.yaml
+: > empty.gr
+: > empty.bag
+: > empty.log
+: > empty.bin
+head -c 4096 /dev/urandom > random.yaml
+cp random.yaml random.gr
+cp random.yaml random.bag
+cp random.yaml random.log
+cp random.yaml random.map
+cp random.yaml random.world
+printf 'robot:\n  max_speed_mps: fast\n' > wrong_type.yaml
+printf 'robot:\n  max_speed_mps: .nan\n' > nan.yaml
+printf 'executive:\n  frame_ms: 1e400\n' > huge.yaml
+printf 'image: x.pgm\nresolution: 0.05\norigin: [0.0, 0.0]\n' > origin2.yaml
+printf 'image: x.pgm\nresolution: fine\norigin: [0.0, 0.0, 0.0]\n' > resolution_word.yaml
+printf 'world: nowhere.yaml\nstart: {x: 1, y: 1}\n' > missing_world.yaml
+printf 'p sp 2 1\na 1 2 99999999999999999999\n' > huge_cost.gr
+printf 'p sp 2 1\na 1 2 3.5\n' > fraction_cost.gr
+printf 'p sp 2 1\na 1 2\n' > truncated.gr
+printf 'devices:\n  base: {port: /dev/null}\n  camera: {enabled: false}\n' > devnull_port.yaml
+printf 'devices:\n  base: {port: %s/no_such_port}\n  camera: {enabled: false}\n' "$work" > missing_port.yaml
+"$bin" sim --out rec --duration-s 1 --record > /dev/null 2>&1
+head -c 3000 rec/run.bag > truncated.bag
+
+for f in missing.yaml dir.yaml random.yaml wrong_type.yaml nan.yaml huge.yaml; do
+  expect2 "check-config $f" "$f" "$bin" check-config "$f"
+  expect2 "sim --config $f" "$f" "$bin" sim --config "$f" --out o --duration-s 1
+  expect2 "run --config $f" "$f" "$bin" run --config "$f" --duration-s 1 --out o
+done
+for f in missing.yaml dir.yaml random.yaml missing_world.yaml; do
+  expect2 "sim --scenario $f" "$f" "$bin" sim --scenario "$f" --out o
+  expect2 "emulate --scenario $f" "$f" "$bin" emulate --scenario "$f" --dir emu --duration-s 1
+  expect2 "bench nav --scenario $f" "$f" "$bin" bench nav --scenario "$f" --out o
+  expect2 "bench loc --scenario $f" "$f" "$bin" bench loc --scenario "$f"
+  expect2 "check-config --scenario $f" "$f" "$bin" check-config "$src/config/kobuki.yaml" --scenario "$f"
+done
+for f in missing.yaml dir.yaml empty.yaml random.yaml origin2.yaml resolution_word.yaml random.map random.world; do
+  expect2 "sim --world $f" "$f" "$bin" sim --world "$f" --out o --duration-s 1
+done
+for d in 1e12 inf nan -1 0 abc; do
+  expect2 "sim --duration-s $d" "duration" "$bin" sim --out o --duration-s "$d"
+done
+for f in missing.bag dir.bag empty.bag random.bag truncated.bag; do
+  expect2 "replay $f" "$f" "$bin" replay "$f" --verify
+  expect2 "bench ekf --bag $f" "$f" "$bin" bench ekf --bag "$f"
+done
+for f in missing.bin dir.bin empty.bin; do
+  expect2 "decode kobuki $f" "$f" "$bin" decode kobuki "$f"
+  expect2 "decode scip $f" "$f" "$bin" decode scip "$f"
+done
+for f in missing.gr dir.gr empty.gr random.gr huge_cost.gr fraction_cost.gr truncated.gr; do
+  expect2 "route --gr $f" "$f" "$bin" route --gr "$f" --from 1 --to 2
+  expect2 "bench hier --gr $f" "$f" "$bin" bench hier --gr "$f"
+done
+expect2 "bench hier --generate 0" "generate" "$bin" bench hier --generate 0
+for f in missing.log dir.log empty.log random.log; do
+  expect2 "bench scan-match --carmen $f" "$f" "$bin" bench scan-match --carmen "$f"
+  expect2 "bench scan-match --breezyslam $f" "$f" "$bin" bench scan-match --breezyslam "$f"
+done
+expect2 "run with a port that is not a tty" "/dev/null" "$bin" run --config devnull_port.yaml --duration-s 1 --out o
+expect2 "run with a missing port" "no_such_port" "$bin" run --config missing_port.yaml --duration-s 1 --out o
+# A binary graph file must not echo raw bytes: the message is printable ASCII.
+"$bin" route --gr random.gr --from 1 --to 2 2> err.txt > /dev/null
+total=$((total + 1))
+if LC_ALL=C grep -q '[^[:print:][:space:]]' err.txt; then
+  failures=$((failures + 1))
+  echo "FAIL route --gr random.gr: the message holds raw bytes"
+fi
+
+echo "bad_inputs: $((total - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
