@@ -24,6 +24,15 @@ if goals:
     h = sum(g["heading_error_rad"] for g in goals if g["outcome"] == "arrived") / max(1, ok)
     print(f"navigation: {ok}/{len(goals)} goals in {n['time_s']:.1f} s, path {n['path_length_m']:.1f} m,"
           f" mean arrival heading error {h:.3f} rad, collisions {s['collisions']}")
+# The real-time budgets: say every overrun and missed frame the run saw.
+late = [t for t in s.get("tasks", []) if t.get("overruns", 0) > 0]
+for t in late:
+    print(f"budget: {t['name']} overran {t['overruns']} of {t['releases']} releases"
+          f" (cpu p99 {t['cpu_us_p99']:.0f} us, max {t['cpu_us_max']:.0f} us, budget {t['budget_us']} us)")
+if s.get("missed_frames", 0) > 0:
+    print(f"budget: {s['missed_frames']} missed frames")
+if not late and s.get("missed_frames", 0) == 0:
+    print("budget: no overrun, no missed frame")
 l = s.get("localization")
 if l:
     print(f"localization: map-pose error mean {l['error_m_mean']:.3f} m / {l['error_rad_mean']:.4f} rad"

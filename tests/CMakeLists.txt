@@ -121,12 +121,13 @@ add_test(NAME decode.scip_real_capture
 add_test(NAME decode.unreadable_file_exits_2 COMMAND sh -c "${TOPONAV_BIN} decode scip /nonexistent/capture; test $? -eq 2")
 set_tests_properties(decode.kobuki_vectors PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-# Fuzzing both decoders for a bounded time (clang-14 libFuzzer, ASan + UBSan).
+# Fuzzing the decoders and the file loaders (config, scenario and worlds, bags) for a bounded
+# time each (clang-14 libFuzzer, ASan + UBSan).
 find_program(CLANGXX_14 clang++-14)
 if(CLANGXX_14)
-  add_test(NAME fuzz.decoders COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 20 ${CMAKE_BINARY_DIR}/fuzz
+  add_test(NAME fuzz.decoders_and_loaders COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 12 ${CMAKE_BINARY_DIR}/fuzz
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(fuzz.decoders PROPERTIES TIMEOUT 300)
+  set_tests_properties(fuzz.decoders_and_loaders PROPERTIES TIMEOUT 420)
 endif()
 
 # Hardware in the loop: `toponav run` (monotonic clock, libserial, real-time path) against the

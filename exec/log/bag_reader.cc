@@ -1,12 +1,12 @@
 #include "exec/log/bag_reader.h"
 
-#include "exec/input_file.h"
-
 #include <bzlib.h>
 #include <roslz4/lz4s.h>
 
 #include <algorithm>
 #include <cstring>
+
+#include "exec/input_file.h"
 
 namespace toponav::exec::log {
 namespace {

@@ -1,12 +1,12 @@
 #include "hal/sim/scenario_loader.h"
 
-#include "exec/input_file.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
 #include <set>
+
+#include "exec/input_file.h"
 
 namespace toponav::hal::sim {
 namespace {

@@ -1,7 +1,5 @@
 #include "hal/sim/world_loader.h"
 
-#include "exec/input_file.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -13,6 +11,8 @@
 #include <sstream>
 #include <type_traits>
 #include <vector>
+
+#include "exec/input_file.h"
 
 namespace toponav::hal::sim {
 namespace {

@@ -1,6 +1,4 @@
 // `toponav decode kobuki|scip FILE`: one JSON object per line for every frame or reply in a raw
-
-#include "exec/input_file.h"
 // byte capture, with its byte offset; bad frames are reported as {"offset":N,"error":...}. Exit
 // code 0 (even when frames were bad), 2 when the file cannot be read.
 #include "exec/app/cli/command.h"
@@ -12,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "exec/input_file.h"
 #include "hal/kobuki/kobuki_protocol.h"
 #include "hal/urg/scip_protocol.h"
 

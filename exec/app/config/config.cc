@@ -1,11 +1,10 @@
 #include "exec/app/config/config.h"
 
-#include "exec/input_file.h"
-
 #include <fstream>
 #include <sstream>
 
 #include "exec/app/config/config_reader.h"
+#include "exec/input_file.h"
 
 namespace toponav::app {
 namespace {

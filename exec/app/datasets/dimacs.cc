@@ -1,13 +1,12 @@
 #include "exec/app/datasets/dimacs.h"
 
-#include "exec/input_file.h"
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 
 #include "exec/app/datasets/line_fields.h"
+#include "exec/input_file.h"
 
 namespace toponav::app::datasets {
 namespace {

@@ -1,12 +1,12 @@
 #include "exec/app/datasets/laser_logs.h"
 
-#include "exec/input_file.h"
-
 #include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "exec/input_file.h"
 
 namespace toponav::app::datasets {
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/alloc_counter.h"
 #include "tests/support/task_harness.h"
 
 namespace toponav::tasks {
@@ -92,6 +93,44 @@ TEST(NavTask, RoutedTaskWaitsForARouteAndTakesItsGoals) {
   EXPECT_EQ(r.Step(1), exec::StepStatus::kOk);
   EXPECT_EQ(r.task.goals_total(), 2U);
   EXPECT_GT(r.cmd().v_mps, 0.0);
+}
+
+// The rare paths allocate nothing either: a new route replacing the goals, a goal that fails,
+// the last goal ending.
+TEST(NavTask, NewRoutesAndFailingGoalsAllocateNothing) {
+  NavTaskParams p;
+  p.route_input = true;
+  p.use_map_pose = true;
+  p.progress_timeout_s = 0.5;
+  NavRig r(p);
+  auto pose = r.h.Input<MapPoseMsg>(kChannelMapPose);
+  auto route = r.h.Input<RouteMsg>(kChannelRoute);
+  RouteMsg m;
+  m.id = 1;
+  m.count = 3;
+  for (uint32_t i = 0; i < m.count; ++i) m.x_m[i] = 1.0 + i;
+  route.Publish(m, exec::Duration(0));
+  pose.Publish(MapPoseMsg{}, exec::Duration(0));
+  r.Feed(0, {});
+  (void)r.Step(0);  // the first route: the controller warms up
+  int64_t allocations = 0;
+  {
+    testing::ScopedAllocationCount count;
+    for (int64_t f = 1; f < 60; ++f) {  // goals fail for no progress, one after the other
+      if (f == 20) {
+        m.id = 2;  // a longer route replaces the sequence
+        m.count = RouteMsg::kMaxGoals;
+        route.Publish(m, TaskHarness::At(f, 40));
+      }
+      pose.Publish(MapPoseMsg{}, TaskHarness::At(f, 40));
+      r.Feed(f, {});
+      (void)r.Step(f);
+    }
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(r.task.goals_total(), RouteMsg::kMaxGoals);
+  EXPECT_GT(r.task.failed(), 0U);
 }
 
 }  // namespace

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Prints the run hash of every shipped scenario and of each world format's short run, one
+# "name hash" line each: run it before and after a change that must not change behaviour (a
+# refactor) and compare. Usage: scripts/run_hashes.sh [OUTDIR] (needs build/toponav and
+# ../shared beside the checkout).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-out/run_hashes}"
+bin=build/toponav
+shared=../shared/data
+hash() { grep -o 'run_hash [0-9a-f]*' | head -1 | cut -d' ' -f2; }
+sim() {
+  local name="$1"
+  shift
+  echo "$name $("$bin" sim "$@" --out "$out/$name" | hash)"
+}
+sim demo --config config/kobuki.yaml --scenario config/scenarios/demo.yaml --record
+sim route --config config/kobuki.yaml --scenario config/scenarios/route.yaml --record
+sim plain --duration-s 5 --record
+sim world_map_server --world config/worlds/two_rooms.yaml --duration-s 10
+sim world_movingai --world "$shared/movingai/arena.map" --duration-s 10
+sim world_barn --world "$shared/barn/worlds_sample/world_0.world" --duration-s 10
+for s in config/scenarios/nav/*.yaml; do
+  sim "$(basename "$s" .yaml)" --config config/kobuki.yaml --scenario "$s"
+done
