@@ -16,4 +16,4 @@ toponav_library(toponav_hal hal
   sim/world_loader.cc
   sim/scenario_loader.cc
 )
-target_link_libraries(toponav_hal PUBLIC toponav_exec toponav_algorithms PkgConfig::LIBSERIAL yaml-cpp util opencv_core opencv_imgproc opencv_videoio)
+target_link_libraries(toponav_hal PUBLIC toponav_exec toponav_algorithms PkgConfig::LIBSERIAL yaml-cpp util opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

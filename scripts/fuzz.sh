@@ -17,7 +17,8 @@ flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
 "$cxx" "${flags[@]}" tests/fuzz/config_fuzz.cc exec/app/config/config.cc \
   exec/app/config/config_reader.cc exec/task_table.cc -lyaml-cpp -o "$out/config_fuzz"
 "$cxx" "${flags[@]}" tests/fuzz/scenario_world_fuzz.cc hal/sim/scenario_loader.cc \
-  hal/sim/world_loader.cc algorithms/geometry/occupancy_grid.cc -lyaml-cpp -o "$out/world_fuzz"
+  hal/sim/world_loader.cc algorithms/geometry/occupancy_grid.cc -I/usr/include/opencv4 -lyaml-cpp \
+  -lopencv_imgcodecs -lopencv_core -o "$out/world_fuzz"
 "$cxx" "${flags[@]}" tests/fuzz/bag_fuzz.cc exec/log/bag_reader.cc exec/log/ros_wire.cc \
   -lbz2 -lroslz4 -o "$out/bag_fuzz"
 # Seed corpora: the real URG-04LX capture and the protocol test vectors.

@@ -103,13 +103,16 @@ add_test(NAME sim.world_movingai
          COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --out w_mai --duration-s 10)
 add_test(NAME sim.world_barn
          COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/barn/worlds_sample/world_0.world --out w_barn --duration-s 10)
+# A real building: a COLD floor, whose map_server image is an 8-bit PNG (100 m x 100 m at 2 cm).
+add_test(NAME sim.world_cold_png
+         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/floorplans/cold/Freiburg/seq1/map.yaml --out w_cold --duration-s 5)
 add_test(NAME sim.demo_scenario_reaches_every_goal_without_collision
          COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_demo --record | grep -q 'goals 10/10, collisions 0' && ${TOPONAV_BIN} replay w_demo/run.bag --verify >/dev/null")
 add_test(NAME sim.goal_inside_obstacle_exits_2
          COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad 2>err.txt; rc=$?; grep -q 'goals\\[0\\]' err.txt && test $rc -eq 2")
 add_test(NAME sim.bad_scenario_key_exits_2
          COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
-set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn
+set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn sim.world_cold_png
   sim.demo_scenario_reaches_every_goal_without_collision sim.goal_inside_obstacle_exits_2
   sim.bad_scenario_key_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

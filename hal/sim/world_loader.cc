@@ -2,8 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -104,6 +107,31 @@ exec::Status LoadPgm(const std::string& path, int* width, int* height,
   return exec::Status::Ok();
 }
 
+// Any other image format map_server reads (the COLD floors are 8-bit PNG): decoded by OpenCV
+// as 8-bit grey.
+exec::Status LoadImage(const std::string& path, int* width, int* height,
+                       std::vector<uint8_t>* pixels) {
+  if (exec::Status s = exec::CheckInputFile(path, "image"); !s.ok()) return s;
+  cv::Mat img;
+  try {
+    img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    return Error(path, std::string("cannot decode image: ") + e.what());
+  }
+  if (img.empty())
+    return Error(path, "cannot decode image (PGM, PNG or another format OpenCV reads)");
+  if (static_cast<int64_t>(img.cols) * img.rows > 100'000'000)
+    return Error(path, "image too large");
+  *width = img.cols;
+  *height = img.rows;
+  pixels->resize(static_cast<size_t>(img.cols) * img.rows);
+  for (int r = 0; r < img.rows; ++r) {
+    std::memcpy(pixels->data() + static_cast<size_t>(r) * img.cols, img.ptr<uint8_t>(r),
+                static_cast<size_t>(img.cols));
+  }
+  return exec::Status::Ok();
+}
+
 exec::Status LoadMapServer(const std::string& yaml_path, World* world) {
   YAML::Node y;
   try {
@@ -151,7 +179,12 @@ exec::Status LoadMapServer(const std::string& yaml_path, World* world) {
                                         : std::filesystem::path(yaml_path).parent_path() / image;
   int w = 0, h = 0;
   std::vector<uint8_t> px;
-  if (exec::Status s = LoadPgm(img.string(), &w, &h, &px); !s.ok()) return s;
+  const std::string ext = img.extension().string();
+  if (exec::Status s =
+          ext == ".pgm" ? LoadPgm(img.string(), &w, &h, &px) : LoadImage(img.string(), &w, &h, &px);
+      !s.ok()) {
+    return Error(yaml_path, "key 'image': " + s.message());
+  }
   world->grid = algorithms::OccupancyGrid(w, h, resolution, origin[0], origin[1]);
   for (int row = 0; row < h; ++row) {
     for (int col = 0; col < w; ++col) {

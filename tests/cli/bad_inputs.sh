@@ -43,6 +43,8 @@ printf 'executive:\n  frame_ms: 1e400\n' > huge.yaml
 printf 'image: x.pgm\nresolution: 0.05\norigin: [0.0, 0.0]\n' > origin2.yaml
 printf 'image: x.pgm\nresolution: fine\norigin: [0.0, 0.0, 0.0]\n' > resolution_word.yaml
 printf 'world: nowhere.yaml\nstart: {x: 1, y: 1}\n' > missing_world.yaml
+cp random.yaml random_image.png
+printf 'image: random_image.png\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\n' > bad_png.yaml
 printf 'p sp 2 1\na 1 2 99999999999999999999\n' > huge_cost.gr
 printf 'p sp 2 1\na 1 2 3.5\n' > fraction_cost.gr
 printf 'p sp 2 1\na 1 2\n' > truncated.gr
@@ -63,7 +65,7 @@ for f in missing.yaml dir.yaml random.yaml missing_world.yaml; do
   expect2 "bench loc --scenario $f" "$f" "$bin" bench loc --scenario "$f"
   expect2 "check-config --scenario $f" "$f" "$bin" check-config "$src/config/kobuki.yaml" --scenario "$f"
 done
-for f in missing.yaml dir.yaml empty.yaml random.yaml origin2.yaml resolution_word.yaml random.map random.world; do
+for f in missing.yaml dir.yaml empty.yaml random.yaml origin2.yaml resolution_word.yaml bad_png.yaml random.map random.world; do
   expect2 "sim --world $f" "$f" "$bin" sim --world "$f" --out o --duration-s 1
 done
 for d in 1e12 inf nan -1 0 abc; do
