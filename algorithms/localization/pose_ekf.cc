@@ -22,6 +22,21 @@ bool PoseEkf::ValidCovariance(const Eigen::Matrix3d& r) const {
   return llt.info() == Eigen::Success;
 }
 
+bool PoseEkf::Gate(bool outside) {
+  if (!outside) {
+    gated_run_ = 0;
+    return false;
+  }
+  if (params_.reacquire_after > 0 && gated_run_ >= params_.reacquire_after) {
+    gated_run_ = 0;
+    ++reacquisitions_;
+    return false;
+  }
+  ++gated_run_;
+  ++gated_;
+  return true;
+}
+
 EkfInput PoseEkf::Predict(double v_mps, double omega_radps, double dt_s) {
   if (!std::isfinite(v_mps) || !std::isfinite(omega_radps) || !std::isfinite(dt_s) || dt_s <= 0.0 ||
       dt_s > params_.max_dt_s) {
@@ -50,12 +65,13 @@ EkfInput PoseEkf::UpdatePose(const Pose2d& z, const Eigen::Matrix3d& r) {
     return EkfInput::kInvalid;
   }
   Eigen::Vector3d y(z.x_m - x_[0], z.y_m - x_[1], WrapAngle(z.yaw_rad - x_[2]));
-  const Eigen::Matrix3d s = p_ + r;
-  const Eigen::LDLT<Eigen::Matrix3d> s_ldlt(s);
+  Eigen::LDLT<Eigen::Matrix3d> s_ldlt(p_ + r);
   const double d2 = y.dot(s_ldlt.solve(y));
-  if (!std::isfinite(d2) || d2 > params_.gate_chi2) {
-    ++gated_;
-    return EkfInput::kGated;
+  const uint64_t reacquired = reacquisitions_;
+  if (Gate(!std::isfinite(d2) || d2 > params_.gate_chi2)) return EkfInput::kGated;
+  if (reacquisitions_ != reacquired) {
+    for (int i = 0; i < 3; ++i) p_(i, i) += y[i] * y[i];
+    s_ldlt.compute(p_ + r);
   }
   // K = P S^-1 (S symmetric): K^T = S^-1 P.
   const Eigen::Matrix3d k = s_ldlt.solve(p_).transpose();
@@ -74,11 +90,10 @@ EkfInput PoseEkf::UpdateYaw(double z_rad, double variance) {
     return EkfInput::kInvalid;
   }
   const double y = WrapAngle(z_rad - x_[2]);
+  const uint64_t reacquired = reacquisitions_;
+  if (Gate(y * y / (p_(2, 2) + variance) > 10.83)) return EkfInput::kGated;  // 1 dof, 99.9 %
+  if (reacquisitions_ != reacquired) p_(2, 2) += y * y;
   const double s = p_(2, 2) + variance;
-  if (y * y / s > 10.83) {  // 1 dof, 99.9 %
-    ++gated_;
-    return EkfInput::kGated;
-  }
   const Eigen::Vector3d k = p_.col(2) / s;
   x_ += k * y;
   x_[2] = WrapAngle(x_[2]);

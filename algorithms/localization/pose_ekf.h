@@ -15,6 +15,11 @@
 // freedom) is counted and not fused. Inputs that are not finite, covariances that are not
 // positive definite or absurdly large (the Kobuki's ROS driver publishes 1e308) and dt outside
 // (0, max_dt] are refused and counted; the state is never poisoned.
+//
+// Beyond the thesis, re-acquisition: once the estimate has drifted, the gate would reject every
+// absolute measurement for ever. After `reacquire_after` consecutive gated absolute measurements
+// (0: never) the next one inflates P by its innovation (P_ii += y_i^2 for the components it
+// measures), which brings it inside the gate, and is fused; reacquisitions() counts it.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,6 +37,7 @@ struct PoseEkfParams {
   double gate_chi2 = 16.27;      // 3 dof, 99.9 %
   double max_variance = 1e6;     // a measurement variance above this is "unknown": refused
   double max_dt_s = 1.0;
+  int reacquire_after = 0;  // consecutive gated absolute measurements before re-acquiring
 };
 
 enum class EkfInput : uint8_t { kAccepted, kGated, kInvalid };
@@ -51,6 +57,7 @@ class PoseEkf {
   uint64_t gated() const { return gated_; }
   uint64_t invalid() const { return invalid_; }
   uint64_t fused() const { return fused_; }
+  uint64_t reacquisitions() const { return reacquisitions_; }
 
  private:
   bool ValidCovariance(const Eigen::Matrix3d& r) const;
@@ -58,7 +65,11 @@ class PoseEkf {
   PoseEkfParams params_;
   Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d p_ = Eigen::Matrix3d::Identity() * 1e-6;
-  uint64_t gated_ = 0, invalid_ = 0, fused_ = 0;
+  uint64_t gated_ = 0, invalid_ = 0, fused_ = 0, reacquisitions_ = 0;
+  int gated_run_ = 0;  // consecutive gated absolute measurements
+  // True when the measurement is gated; false when it may be fused (inside the gate, or the run
+  // of gated ones is long enough to re-acquire, after which P has been inflated).
+  bool Gate(bool outside);
 };
 
 }  // namespace toponav::algorithms

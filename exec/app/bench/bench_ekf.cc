@@ -98,6 +98,7 @@ exec::Status ReadSamples(const std::string& bag, BagSamples* out) {
 // The EKF over the samples: predicted at each IMU sample with the latest odometry speed, the
 // IMU's absolute yaw fused when it carries a variance.
 struct EkfRun {
+  explicit EkfRun(const algorithms::PoseEkfParams& params) : ekf(params) {}
   algorithms::PoseEkf ekf;
   std::vector<double> step_us;
   size_t steps = 0;
@@ -110,8 +111,11 @@ void RunEkf(const std::vector<Sample>& samples, EkfRun* run) {
   bool have_v = false, started = false;
   for (const Sample& s : samples) {
     if (s.imu && !started) {
-      // The IMU's orientation is absolute (robot_localization fuses it so): start from it.
-      ekf.Reset({0.0, 0.0, s.yaw_rad}, Eigen::Matrix3d::Identity() * 1e-9);
+      // The IMU's orientation is absolute (robot_localization fuses it so): start from it, with
+      // its own variance when it gives one.
+      Eigen::Matrix3d p0 = Eigen::Matrix3d::Identity() * 1e-9;
+      if (s.yaw_var > 0.0) p0(2, 2) = s.yaw_var;
+      ekf.Reset({0.0, 0.0, s.yaw_rad}, p0);
       started = true;
     }
     if (!s.imu) {
@@ -143,7 +147,9 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  EkfRun run;
+  algorithms::PoseEkfParams params;
+  params.reacquire_after = args.reacquire_after;
+  EkfRun run(params);
   RunEkf(in.samples, &run);
   std::vector<double>& step_us = run.step_us;
   std::sort(step_us.begin(), step_us.end());
@@ -164,6 +170,8 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
           {"refused_inputs", run.ekf.invalid()},
           {"gated_inputs", run.ekf.gated()},
           {"imu_yaw_updates", run.yaw_updates},
+          {"reacquire_after", args.reacquire_after},
+          {"reacquisitions", run.ekf.reacquisitions()},
           {"step_us_p50", q(0.5)},
           {"step_us_p99", q(0.99)}};
   if (args.expect.size() >= 2) {

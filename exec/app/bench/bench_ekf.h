@@ -15,6 +15,8 @@ namespace toponav::app::bench {
 struct BenchEkfArgs {
   std::string bag;
   std::vector<double> expect;  // x, y (optional)
+  // Consecutive gated absolute headings before the filter re-acquires (0: never).
+  int reacquire_after = 25;
 };
 
 int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out);

@@ -107,6 +107,9 @@ void AddBenchEkf(CLI::App* bench, Commands* commands) {
   CLI::App* sub = AddBench(bench, "ekf", "the pose EKF on a ROS 1 bag (odometry + IMU)", o);
   sub->add_option("--bag", o->args.bag, "ROS 1 bag")->required();
   sub->add_option("--expect", o->args.expect, "reference end position X Y")->expected(2);
+  sub->add_option("--reacquire-after", o->args.reacquire_after,
+                  "consecutive gated absolute headings before re-acquiring (0: never; 25)")
+      ->check(CLI::Range(0, 100000));
   commands->Add(sub, [o] { return RunAndPrint(bench::BenchEkf, o->args, o->json); });
 }
 

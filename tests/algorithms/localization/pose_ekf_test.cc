@@ -74,3 +74,51 @@ TEST(PoseEkfTest, OutliersAreGatedAndAbsurdInputsRefusedWithoutPoisoningTheState
 
 }  // namespace
 }  // namespace toponav::algorithms
+
+namespace toponav::algorithms {
+namespace {
+
+// An absolute heading that starts far from the estimate (an IMU whose yaw is 2 rad off the
+// odometry's): without re-acquisition the gate rejects it for ever; with it, the filter follows
+// after `reacquire_after` gated ones, once, and then fuses normally.
+TEST(PoseEkfTest, ReacquiresAfterARunOfGatedHeadingsAndCountsIt) {
+  for (const int after : {0, 10}) {
+    PoseEkfParams p;
+    p.reacquire_after = after;
+    PoseEkf ekf(p);
+    ekf.Reset({0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity() * 1e-6);
+    int gated = 0;
+    for (int i = 0; i < 50; ++i) {
+      (void)ekf.Predict(0.2, 0.0, 0.02);
+      if (ekf.UpdateYaw(2.0, 1e-4) == EkfInput::kGated) ++gated;
+    }
+    if (after == 0) {
+      EXPECT_EQ(gated, 50);
+      EXPECT_NEAR(ekf.pose().yaw_rad, 0.0, 1e-9);
+      EXPECT_EQ(ekf.reacquisitions(), 0U);
+    } else {
+      EXPECT_EQ(gated, 10);
+      EXPECT_EQ(ekf.reacquisitions(), 1U);
+      EXPECT_NEAR(ekf.pose().yaw_rad, 2.0, 0.02);
+      EXPECT_LT(ekf.covariance()(2, 2), 1e-3);  // settled again, not left inflated
+    }
+  }
+}
+
+TEST(PoseEkfTest, ReacquiresAPoseAndAnAcceptedFixResetsTheRun) {
+  PoseEkfParams p;
+  p.reacquire_after = 3;
+  PoseEkf ekf(p);
+  ekf.Reset({0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity() * 1e-6);
+  const Eigen::Matrix3d r = Eigen::Matrix3d::Identity() * 1e-4;
+  EXPECT_EQ(ekf.UpdatePose({5.0, 0.0, 0.0}, r), EkfInput::kGated);
+  EXPECT_EQ(ekf.UpdatePose({5.0, 0.0, 0.0}, r), EkfInput::kGated);
+  EXPECT_EQ(ekf.UpdatePose({0.0, 0.0, 0.0}, r), EkfInput::kAccepted);  // the run starts over
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(ekf.UpdatePose({5.0, 0.0, 0.0}, r), EkfInput::kGated);
+  EXPECT_EQ(ekf.UpdatePose({5.0, 0.0, 0.0}, r), EkfInput::kAccepted);
+  EXPECT_EQ(ekf.reacquisitions(), 1U);
+  EXPECT_NEAR(ekf.pose().x_m, 5.0, 0.05);
+}
+
+}  // namespace
+}  // namespace toponav::algorithms
