@@ -43,6 +43,7 @@ toponav_library(toponav_bench bench
   bench/bench_scan_match.cc
   bench/pcl_icp.cc
   bench/sample_stats.cc
+  bench/sim_probe.cc
 )
 # GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).
 set_source_files_properties(bench/pcl_icp.cc PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")

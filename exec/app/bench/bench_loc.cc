@@ -1,4 +1,5 @@
 #include "exec/app/bench/bench_loc.h"
+#include "exec/app/bench/sim_probe.h"
 
 #include <spdlog/spdlog.h>
 
@@ -213,14 +214,7 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
   probe.scenario_path = args.scenario;
   hal::sim::Scenario scenario;
   hal::sim::World world;
-  if (exec::Status s = PrepareSimWorld(probe, &scenario, &world); !s.ok()) {
-    spdlog::error("{}", s.message());
-    return 2;
-  }
-  if (scenario.goals.empty()) {
-    spdlog::error("{}: the tour needs goals", scenario.source);
-    return 2;
-  }
+  if (!ProbeSimWorld(probe, "the tour needs goals", &scenario, &world)) return 2;
   // Reference nodes along the tour: the survey the stack's localization uses.
   const algorithms::ReferenceMap nodes = SurveyReferenceMap(world.grid, scenario, args.spacing_m,
                                                             args.config.robot.radius_m, args.seed);

@@ -1,4 +1,5 @@
 #include "exec/app/bench/bench_nav.h"
+#include "exec/app/bench/sim_probe.h"
 
 #include <spdlog/spdlog.h>
 
@@ -173,14 +174,7 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
   probe.world_path = args.world;
   hal::sim::Scenario scenario;
   hal::sim::World world;
-  if (exec::Status s = PrepareSimWorld(probe, &scenario, &world); !s.ok()) {
-    spdlog::error("{}", s.message());
-    return 2;
-  }
-  if (scenario.goals.empty()) {
-    spdlog::error("{}: no goals to navigate to", scenario.source);
-    return 2;
-  }
+  if (!ProbeSimWorld(probe, "no goals to navigate to", &scenario, &world)) return 2;
   const bool barn = scenario.world_path.ends_with(".world");
   // The reference for the normalized path length: the shortest path keeping the robot's radius
   // from the walls of the world as it is at the start (obstacles that appear later are not in it).

@@ -25,6 +25,19 @@ bool ReadBytes(const std::string& path, std::vector<uint8_t>* bytes) {
   return !in.bad();
 }
 
+// The capture's bytes; false (the reason on stderr) when it cannot be read or is empty.
+bool LoadCapture(const std::string& path, std::vector<uint8_t>* bytes) {
+  if (!ReadBytes(path, bytes)) {
+    std::cerr << path << ": cannot read capture\n";
+    return false;
+  }
+  if (bytes->empty()) {
+    std::cerr << path << ": empty capture: no bytes to decode\n";
+    return false;
+  }
+  return true;
+}
+
 nlohmann::json FeedbackJson(const hal::kobuki::Feedback& f) {
   nlohmann::json j;
   const hal::BaseFeedback& b = f.base;
@@ -63,14 +76,7 @@ nlohmann::json FeedbackJson(const hal::kobuki::Feedback& f) {
 
 int DecodeKobukiFile(const std::string& path, std::ostream& out) {
   std::vector<uint8_t> bytes;
-  if (!ReadBytes(path, &bytes)) {
-    std::cerr << path << ": cannot read capture\n";
-    return 2;
-  }
-  if (bytes.empty()) {
-    std::cerr << path << ": empty capture: no bytes to decode\n";
-    return 2;
-  }
+  if (!LoadCapture(path, &bytes)) return 2;
   hal::kobuki::FrameParser parser;
   size_t fed = 0;
   std::vector<hal::kobuki::Command> commands;
@@ -125,14 +131,7 @@ int DecodeKobukiFile(const std::string& path, std::ostream& out) {
 
 int DecodeScipFile(const std::string& path, std::ostream& out) {
   std::vector<uint8_t> bytes;
-  if (!ReadBytes(path, &bytes)) {
-    std::cerr << path << ": cannot read capture\n";
-    return 2;
-  }
-  if (bytes.empty()) {
-    std::cerr << path << ": empty capture: no bytes to decode\n";
-    return 2;
-  }
+  if (!LoadCapture(path, &bytes)) return 2;
   hal::urg::ReplyParser parser;
   parser.Push(bytes);
   const uint8_t lf = '\n';
