@@ -3,6 +3,7 @@
 # each for a bounded time: both device decoders, the YAML config reader, the scenario and world
 # loaders, and the ROS bag reader. Usage: scripts/fuzz.sh [seconds] [outdir]
 # Exits non-zero on the first crash, leak or sanitizer report (the reproducer is left in outdir).
+# A fixed seed (-seed=1) keeps the runs repeatable: a longer run explores a superset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-20}"
@@ -39,6 +40,6 @@ if [ -x build/toponav ]; then
 fi
 for target in kobuki scip config world bag; do
   echo "fuzz: $target for ${seconds} s"
-  (cd "$out" && "./${target}_fuzz" -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=1024 \
+  (cd "$out" && "./${target}_fuzz" -seed=1 -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=1024 \
      -print_final_stats=1 "corpus_${target}" 2>&1 | tail -n 12)
 done

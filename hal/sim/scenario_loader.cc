@@ -23,7 +23,8 @@ struct Ctx {
   bool Keys(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed) {
     if (!n.IsMap()) return Fail(n, key, "must be a map");
     for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) return Fail(kv.first, key, "has a key that is not a name");
+      const std::string k = kv.first.Scalar();
       if (allowed.count(k) == 0)
         return Fail(kv.first, key.empty() ? k : key + "." + k, "is unknown");
     }

@@ -166,14 +166,20 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
   c->source = name;
   c->text = text;
   ConfigReader r(name, root);
-  ReadExecutive(r, c);
-  ReadRobot(r, c);
-  ReadSafetyAndDrive(r, c);
-  ReadNav(r, c);
-  ReadLocalizationAndSim(r, c);
-  ReadDevices(r, c);
-  ReadTaskOverrides(r, c);
-  r.ReportUnknownKeys();
+  try {
+    ReadExecutive(r, c);
+    ReadRobot(r, c);
+    ReadSafetyAndDrive(r, c);
+    ReadNav(r, c);
+    ReadLocalizationAndSim(r, c);
+    ReadDevices(r, c);
+    ReadTaskOverrides(r, c);
+    r.ReportUnknownKeys();
+  } catch (const YAML::Exception& e) {
+    // The readers check types before converting; this is the net under them (found by
+    // fuzzing: a complex key once got here).
+    return exec::Status::Error(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
   if (r.errors().empty()) return exec::Status::Ok();
   std::string message;
   for (const std::string& e : r.errors()) message += (message.empty() ? "" : "\n") + e;

@@ -101,14 +101,28 @@ std::vector<std::string> ConfigReader::MapKeys(const std::string& key) {
     Error(key, "must be a map");
     return keys;
   }
-  for (const auto& kv : node) keys.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node) {
+    // A key that is not a scalar (YAML's "? [a, b]" complex keys) names no setting.
+    if (!kv.first.IsScalar()) {
+      errors_.push_back(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": key under '" +
+                        key + "' is not a name");
+      continue;
+    }
+    keys.push_back(kv.first.Scalar());
+  }
   return keys;
 }
 
 void ConfigReader::CollectKeys(const YAML::Node& node, const std::string& prefix) {
   if (!node.IsMap()) return;
   for (const auto& kv : node) {
-    const std::string key = (prefix.empty() ? "" : prefix + ".") + kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      errors_.push_back(file_ + ":" + std::to_string(kv.first.Mark().line + 1) +
+                        ": a key that is not a name" +
+                        (prefix.empty() ? "" : " under '" + prefix + "'"));
+      continue;
+    }
+    const std::string key = (prefix.empty() ? "" : prefix + ".") + kv.first.Scalar();
     if (used_.count(key) == 0) {
       errors_.push_back(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
                         key + "'");

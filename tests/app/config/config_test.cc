@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "exec/app/stack/task_table.h"
 
 namespace toponav::app {
@@ -95,6 +98,23 @@ TEST(ConfigTest, ControllerIsParsedIntoItsKindAndAnUnknownOneIsRefusedWithItsLin
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("t.yaml:2"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("fast"), std::string::npos) << s.message();
+}
+
+TEST(ConfigTest, KeysThatAreNotNamesAreRefusedNotThrown) {
+  // YAML complex keys ("? ..."), at the top level and inside a section (found by fuzzing).
+  for (const char* text : {"? [a, b]\n: 1\n", "nav:\n  ? tau_c_m: 1.0\n    # x\n",
+                           "tasks:\n  ? [drive]\n  : {budget_us: 1}\n"}) {
+    Config c;
+    const exec::Status s = ParseConfig(text, "t.yaml", &c);
+    EXPECT_FALSE(s.ok()) << text;
+    EXPECT_NE(s.message().find("t.yaml:"), std::string::npos) << s.message();
+  }
+  Config c;
+  std::ifstream crash(TOPONAV_SOURCE_DIR "/tests/data/fuzz_config_complex_key.yaml");
+  std::stringstream text;
+  text << crash.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  EXPECT_FALSE(ParseConfig(text.str(), "crash.yaml", &c).ok());
 }
 
 }  // namespace
