@@ -1,14 +1,10 @@
 #include "tasks/localization/camera_loc_task.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
 namespace toponav::tasks {
 
-using algorithms::Between;
-using algorithms::Compose;
-using algorithms::Pose2d;
 using algorithms::WrapAngle;
 
 CameraLocTask::CameraLocTask(const algorithms::ReferenceMap* map, int camera_every)

@@ -7,9 +7,7 @@
 namespace toponav::tasks {
 
 using algorithms::Between;
-using algorithms::Compose;
 using algorithms::Pose2d;
-using algorithms::WrapAngle;
 
 EkfTask::EkfTask(const Pose2d& start, double frame_s, bool camera_fix)
     : frame_s_(frame_s), camera_fix_(camera_fix) {

@@ -9,7 +9,6 @@ namespace toponav::tasks {
 using algorithms::Between;
 using algorithms::Compose;
 using algorithms::Pose2d;
-using algorithms::WrapAngle;
 
 namespace {
 

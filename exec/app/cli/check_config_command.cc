@@ -44,7 +44,7 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
     return 2;
   }
   s = exec::CheckSchedulable(table, config.executive.frame_ms, config.executive.budget_margin);
-  if (s.ok()) s = CheckWiring(config, shape);
+  if (s.ok()) s = CheckWiring(config, shape, table);
   if (!s.ok()) {
     std::cerr << path << ": " << s.message() << "\n";
     return 2;

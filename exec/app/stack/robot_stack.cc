@@ -13,11 +13,10 @@ size_t RobotStack::waypoints_reached() const {
   return drive_ == nullptr ? 0 : drive_->waypoints_reached();
 }
 
-StackShape RobotStack::ShapeFor(const Config& config, size_t goals) const {
+StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
   // one; on the robot there is no map source yet, so it stays off there (said once).
-  const StackShape shape =
-      app::ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_);
+  const StackShape shape = ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_);
   if (config.localization.enabled && !shape.localization) {
     spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
                  shape.lasers ? "there is no reference map" : "the lasers are disabled");
@@ -32,7 +31,7 @@ StackShape RobotStack::ShapeFor(const Config& config, size_t goals) const {
 exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
                                const std::vector<algorithms::Pose2d>& waypoints,
                                exec::Executive* executive) {
-  const StackShape shape = ShapeFor(config, waypoints.size());
+  const StackShape shape = ResolveShape(config, waypoints.size());
   if (shape.camera && ports.camera == nullptr) {
     return exec::Status::Error("the camera is enabled but no camera stream was given");
   }

@@ -71,7 +71,9 @@ class RobotStack {
   algorithms::Pose2d route_goal_;
   std::unique_ptr<algorithms::RoutePlanner> planner_;
 
-  StackShape ShapeFor(const Config& config, size_t goals) const;
+  // app::ShapeFor for this stack's map and route, warning about what the config asked for but
+  // will not get.
+  StackShape ResolveShape(const Config& config, size_t goals) const;
 };
 
 }  // namespace toponav::app

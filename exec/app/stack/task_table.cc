@@ -174,9 +174,8 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   return shape;
 }
 
-exec::Status CheckWiring(const Config& config, const StackShape& shape) {
-  std::vector<exec::TaskSpec> table = TaskTableFor(shape);
-  if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
+exec::Status CheckWiring(const Config& config, const StackShape& shape,
+                         const std::vector<exec::TaskSpec>& table) {
   const std::vector<algorithms::Pose2d> goals(shape.drive == DriveKind::kScripted ? 0 : 1);
   const algorithms::ReferenceMap map;
   TaskParts parts;

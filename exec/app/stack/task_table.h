@@ -83,7 +83,9 @@ std::vector<const TaskRow*> PresentRows(const StackShape& shape);
 StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested);
 // Makes every present row's task (placeholder devices, an empty map) and wires them on a bus of
 // their own: the wiring error the executive would refuse at start, before any device is opened.
-exec::Status CheckWiring(const Config& config, const StackShape& shape);
+// `table` is TaskTableFor(shape) with the config's overrides applied.
+exec::Status CheckWiring(const Config& config, const StackShape& shape,
+                         const std::vector<exec::TaskSpec>& table);
 // The config's `tasks:` overrides applied to `table`; a name that is in no row is refused, one
 // whose row is absent for this shape is ignored.
 exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table);

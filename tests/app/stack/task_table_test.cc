@@ -83,7 +83,7 @@ TEST(TaskTable, ShippedConfigsTablesAreSchedulableAndWired) {
     const exec::Status s =
         exec::CheckSchedulable(table, c.executive.frame_ms, c.executive.budget_margin);
     EXPECT_TRUE(s.ok()) << s.message();
-    const exec::Status w = CheckWiring(c, shape);
+    const exec::Status w = CheckWiring(c, shape, table);
     EXPECT_TRUE(w.ok()) << w.message();
   }
 }
@@ -97,7 +97,9 @@ TEST(TaskTable, LocalizationWithoutACameraIsWired) {
   const StackShape shape = ShapeFor(c, 3, true, false);
   ASSERT_TRUE(shape.localization);
   ASSERT_FALSE(shape.camera);
-  const exec::Status w = CheckWiring(c, shape);
+  std::vector<exec::TaskSpec> table = TaskTableFor(shape);
+  ASSERT_TRUE(ApplyTaskOverrides(c, &table).ok());
+  const exec::Status w = CheckWiring(c, shape, table);
   EXPECT_TRUE(w.ok()) << w.message();
 }
 
