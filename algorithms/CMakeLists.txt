@@ -12,6 +12,7 @@ toponav_library(toponav_algorithms algorithms
   navigation/obstacle_memory.cc
   navigation/potential.cc
   navigation/reactive_navigator.cc
+  navigation/route_grid.cc
   odometry/wheel_odometry.cc
   perception/scan_merge.cc
   safety/velocity_governor.cc

@@ -10,6 +10,7 @@ toponav_library(toponav_tasks tasks
   localization/ekf_task.cc
   localization/laser_loc_task.cc
   monitor/monitor_task.cc
+  nav/guide_task.cc
   nav/nav_task.cc
   nav/planner_task.cc
   safety/safety_task.cc

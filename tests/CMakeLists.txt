@@ -29,6 +29,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/navigation/obstacle_memory_test.cc
              algorithms/navigation/reactive_navigator_test.cc
              algorithms/navigation/astar_dwa_navigator_test.cc
+             algorithms/navigation/route_grid_test.cc
              algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
              algorithms/localization/appearance_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
@@ -38,7 +39,7 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/laser/laser_task_test.cc tasks/localization/camera_loc_task_test.cc
              tasks/localization/ekf_task_test.cc tasks/localization/laser_loc_task_test.cc
              tasks/monitor/monitor_task_test.cc tasks/nav/nav_task_test.cc
-             tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc)
+             tasks/nav/guide_task_test.cc tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc)
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
 toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)

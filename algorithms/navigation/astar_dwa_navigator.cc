@@ -16,7 +16,9 @@ double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, do
 }
 
 AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin)
-    : params_(params), costmap_(params.costmap, origin.x_m, origin.y_m) {
+    : params_(params),
+      costmap_(params.costmap, origin.x_m, origin.y_m),
+      guide_(std::max<size_t>(1, params.max_guide_points)) {
   const size_t cells = static_cast<size_t>(costmap_.size()) * costmap_.size();
   g_.assign(cells, 0.0f);
   parent_.assign(cells, -1);
@@ -31,11 +33,47 @@ void AstarDwaNavigator::SetGoal(const Pose2d& goal) {
   arrival_.Reset();
   planned_ = false;
   path_len_ = 0;
+  guide_len_ = 0;
+}
+
+void AstarDwaNavigator::SetGuide(std::span<const Pose2d> route) {
+  guide_len_ = std::min(route.size(), guide_.size());
+  std::copy_n(route.begin(), guide_len_, guide_.begin());
+  planned_ = false;
+}
+
+Pose2d AstarDwaNavigator::PlanTarget(const Pose2d& robot) const {
+  if (guide_len_ == 0) return goal_;
+  size_t k = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < guide_len_; ++i) {
+    const double d = std::hypot(guide_[i].x_m - robot.x_m, guide_[i].y_m - robot.y_m);
+    if (d < best) best = d, k = i;
+  }
+  // Along the route while inside the horizon and a metre inside the window.
+  const double half = 0.5 * costmap_.size() * costmap_.resolution_m() - 1.0;
+  const auto inside = [&](const Pose2d& p) {
+    return std::abs(p.x_m - costmap_.CentreX()) < half &&
+           std::abs(p.y_m - costmap_.CentreY()) < half;
+  };
+  double along = 0.0;
+  while (k + 1 < guide_len_ && inside(guide_[k + 1])) {
+    along += std::hypot(guide_[k + 1].x_m - guide_[k].x_m, guide_[k + 1].y_m - guide_[k].y_m);
+    if (along > params_.guide_horizon_m) break;
+    ++k;
+  }
+  return k + 1 == guide_len_ ? goal_ : guide_[k];
 }
 
 void AstarDwaNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
                                std::span<const float> ys, int64_t now_ns) {
   (void)now_ns;
+  const double edge = 0.5 * costmap_.size() * costmap_.resolution_m() - params_.recentre_margin_m;
+  if (std::abs(robot.x_m - costmap_.CentreX()) > edge ||
+      std::abs(robot.y_m - costmap_.CentreY()) > edge) {
+    costmap_.Recentre(robot.x_m, robot.y_m);
+    planned_ = false;
+  }
   costmap_.AddScan(robot, xs, ys);
 }
 
@@ -51,10 +89,11 @@ double AstarDwaNavigator::StepCost(int cx, int cy, double length_m) const {
 
 bool AstarDwaNavigator::Plan(const Pose2d& start) {
   path_len_ = 0;
+  const Pose2d target = PlanTarget(start);
   const int n = costmap_.size();
   const double res = costmap_.resolution_m();
   int sx = costmap_.CellX(start.x_m), sy = costmap_.CellY(start.y_m);
-  const int gx = costmap_.CellX(goal_.x_m), gy = costmap_.CellY(goal_.y_m);
+  const int gx = costmap_.CellX(target.x_m), gy = costmap_.CellY(target.y_m);
   if (!costmap_.InBounds(sx, sy) || !costmap_.InBounds(gx, gy)) return false;
   if (++generation_ == 0) {
     std::fill(visit_.begin(), visit_.end(), 0);
@@ -85,7 +124,7 @@ bool AstarDwaNavigator::Plan(const Pose2d& start) {
     const int x = idx % n, y = idx / n;
     const float g_here = g_[idx];
     const double h_here = TargetOrientationHeuristic(
-        costmap_.CellCentreX(x), costmap_.CellCentreY(y), goal_, params_.tau_b, res);
+        costmap_.CellCentreX(x), costmap_.CellCentreY(y), target, params_.tau_b, res);
     if (f > g_here + static_cast<float>(h_here) + 1e-4f) continue;  // stale entry
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
@@ -99,7 +138,7 @@ bool AstarDwaNavigator::Plan(const Pose2d& start) {
       g_[nidx] = ng;
       parent_[nidx] = idx;
       const double h = TargetOrientationHeuristic(
-          costmap_.CellCentreX(nx), costmap_.CellCentreY(ny), goal_, params_.tau_b, res);
+          costmap_.CellCentreX(nx), costmap_.CellCentreY(ny), target, params_.tau_b, res);
       if (heap_.size() + 1 > heap_.capacity()) return false;  // never grow in a task
       push(ng + static_cast<float>(h), nidx);
     }
@@ -111,7 +150,7 @@ bool AstarDwaNavigator::Plan(const Pose2d& start) {
     if (idx == start_idx) break;
   }
   std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
-  path_[path_len_ - 1] = goal_;
+  path_[path_len_ - 1] = target;
   return true;
 }
 

@@ -14,6 +14,10 @@
 //   path_bias * (distance of its end to the path) + goal_bias * (distance of its end to the local
 //   goal, the path point lookahead_m ahead) + occdist_scale * (max obstacle cost along it),
 // the smallest wins. Arrival and the final turn to the goal heading are the shared ArrivalParams.
+// With a guide (SetGuide: a route over what the lasers have mapped, route_grid.h, as Nav2's global
+// planner gives its controller), A* plans to the route point guide_horizon_m along it instead of
+// the goal, and the costmap window follows the robot (recentred when the robot comes within
+// recentre_margin_m of its edge): the baseline's A* then stays bounded on building-sized maps.
 // Buffers are sized at construction; Step and OnScan do not allocate.
 #pragma once
 
@@ -46,6 +50,9 @@ struct AstarDwaParams {
   double goal_bias = 24.0;
   double occdist_scale = 0.01;
   double lookahead_m = 1.0;
+  double guide_horizon_m = 8.0;
+  double recentre_margin_m = 4.0;
+  size_t max_guide_points = 512;
   CostmapParams costmap;
   ArrivalParams arrival;
 };
@@ -59,7 +66,9 @@ class AstarDwaNavigator {
   // The costmap window is centred on `origin` (odom frame), normally the start pose.
   AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin);
 
-  void SetGoal(const Pose2d& goal);
+  void SetGoal(const Pose2d& goal);  // drops the guide
+  // A route to the goal (start to goal, same frame); empty: none.
+  void SetGuide(std::span<const Pose2d> route);
   void OnScan(const Pose2d& robot, std::span<const float> xs, std::span<const float> ys,
               int64_t now_ns);
   // `v_now`, `omega_now`: the robot's current speeds (for the dynamic window).
@@ -73,6 +82,8 @@ class AstarDwaNavigator {
 
  private:
   bool PathBlocked() const;
+  // What A* plans to: the goal, or with a guide the route point guide_horizon_m ahead.
+  Pose2d PlanTarget(const Pose2d& robot) const;
   // The path point nearest the robot and the local goal lookahead_m further along the path.
   void LocalGoal(const Pose2d& robot, size_t* nearest, size_t* local) const;
   // The DWA cost of driving (v, w) for sim_time_s from `robot`: path and local-goal distance
@@ -85,6 +96,8 @@ class AstarDwaNavigator {
   LocalCostmap costmap_;
   Pose2d goal_;
   bool has_goal_ = false;
+  std::vector<Pose2d> guide_;  // sized at construction
+  size_t guide_len_ = 0;
   ArrivalTracker arrival_;
   int64_t last_plan_ns_ = 0;
   bool planned_ = false;

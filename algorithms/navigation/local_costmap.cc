@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algorithms/geometry/grid_traversal.h"
+
 namespace toponav::algorithms {
 
 LocalCostmap::LocalCostmap(const CostmapParams& params, double centre_x_m, double centre_y_m)
@@ -11,6 +13,7 @@ LocalCostmap::LocalCostmap(const CostmapParams& params, double centre_x_m, doubl
       origin_x_m_(centre_x_m - 0.5 * n_ * params.resolution_m),
       origin_y_m_(centre_y_m - 0.5 * n_ * params.resolution_m),
       evidence_(static_cast<size_t>(n_) * n_, 0),
+      shifted_(static_cast<size_t>(n_) * n_, 0),
       dist_m_(static_cast<size_t>(n_) * n_, static_cast<float>(params.max_distance_m)) {}
 
 int LocalCostmap::CellX(double x_m) const {
@@ -25,32 +28,13 @@ float LocalCostmap::DistanceAt(double x_m, double y_m) const {
 }
 
 void LocalCostmap::Clear(double x0, double y0, double x1, double y1) {
-  // Amanatides-Woo traversal from (x0, y0) to the cell before (x1, y1).
-  const double res = params_.resolution_m;
-  int cx = CellX(x0), cy = CellY(y0);
-  const int ex = CellX(x1), ey = CellY(y1);
-  const double dx = x1 - x0, dy = y1 - y0;
-  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-  const double inv_dx = dx != 0.0 ? std::abs(1.0 / dx) : 1e30;
-  const double inv_dy = dy != 0.0 ? std::abs(1.0 / dy) : 1e30;
-  const double bx = origin_x_m_ + (cx + (sx > 0 ? 1 : 0)) * res;
-  const double by = origin_y_m_ + (cy + (sy > 0 ? 1 : 0)) * res;
-  double tx = dx != 0.0 ? (bx - x0) * (1.0 / dx) : 1e30;
-  double ty = dy != 0.0 ? (by - y0) * (1.0 / dy) : 1e30;
-  const double step_tx = res * inv_dx, step_ty = res * inv_dy;
-  for (int guard = 0; guard < 4 * n_; ++guard) {
-    if (cx == ex && cy == ey) return;
-    if (!InBounds(cx, cy)) return;
-    uint8_t& e = evidence_[Index(cx, cy)];
-    if (e > 0) --e;
-    if (tx < ty) {
-      tx += step_tx;
-      cx += sx;
-    } else {
-      ty += step_ty;
-      cy += sy;
-    }
-  }
+  ForEachCellBefore(x0, y0, x1, y1, origin_x_m_, origin_y_m_, params_.resolution_m, 4 * n_,
+                    [&](int cx, int cy) {
+                      if (!InBounds(cx, cy)) return false;
+                      uint8_t& e = evidence_[Index(cx, cy)];
+                      if (e > 0) --e;
+                      return true;
+                    });
 }
 
 void LocalCostmap::AddScan(const Pose2d& robot, std::span<const float> xs,
@@ -66,6 +50,22 @@ void LocalCostmap::AddScan(const Pose2d& robot, std::span<const float> xs,
     uint8_t& e = evidence_[Index(cx, cy)];
     e = static_cast<uint8_t>(std::min<int>(kMaxEvidence, e + kHit + 1));  // +1 undoes its clear
   }
+  DistanceTransform();
+}
+
+void LocalCostmap::Recentre(double x_m, double y_m) {
+  const int dx = static_cast<int>(std::lround((x_m - CentreX()) / params_.resolution_m));
+  const int dy = static_cast<int>(std::lround((y_m - CentreY()) / params_.resolution_m));
+  if (dx == 0 && dy == 0) return;
+  std::fill(shifted_.begin(), shifted_.end(), 0);
+  for (int y = 0; y < n_; ++y) {
+    for (int x = 0; x < n_; ++x) {
+      if (InBounds(x + dx, y + dy)) shifted_[Index(x, y)] = evidence_[Index(x + dx, y + dy)];
+    }
+  }
+  evidence_.swap(shifted_);
+  origin_x_m_ += dx * params_.resolution_m;
+  origin_y_m_ += dy * params_.resolution_m;
   DistanceTransform();
 }
 

@@ -1,5 +1,6 @@
 // The baseline's occupancy grid (thesis section 2.5: "A* on an occupancy grid built from the
-// lasers"), a fixed window of the odom frame centred on where the robot started.
+// lasers"), a window of the odom frame centred on where the robot started; Recentre moves it
+// (whole cells, what it still covers is kept), so that it can follow the robot through a building.
 //
 // Each scan: cells along each beam lose one unit of evidence (ray clearing, Amanatides-Woo
 // traversal) and the beam's end cell gains kHit; a cell is occupied at >= kOccupied. After
@@ -33,6 +34,11 @@ class LocalCostmap {
 
   // Marks a scan (base_link points, `robot` in odom) and refreshes the distance transform.
   void AddScan(const Pose2d& robot, std::span<const float> xs, std::span<const float> ys);
+  // Moves the window's centre to the cell boundary nearest (x, y); cells that come into the
+  // window are unknown (free).
+  void Recentre(double x_m, double y_m);
+  double CentreX() const { return origin_x_m_ + 0.5 * n_ * params_.resolution_m; }
+  double CentreY() const { return origin_y_m_ + 0.5 * n_ * params_.resolution_m; }
 
   int size() const { return n_; }
   double resolution_m() const { return params_.resolution_m; }
@@ -57,6 +63,7 @@ class LocalCostmap {
   int n_;
   double origin_x_m_, origin_y_m_;
   std::vector<uint8_t> evidence_;
+  std::vector<uint8_t> shifted_;  // Recentre's scratch
   std::vector<float> dist_m_;
 };
 

@@ -35,7 +35,8 @@ NavCommand PotentialControl(double alpha_rad, double alpha_nu_rad, double dist_t
 ReactiveNavigator::ReactiveNavigator(const ReactiveParams& params)
     : params_(params),
       memory_(params.max_disks, params.memory_horizon_s),
-      scan_disks_(params.max_disks) {
+      scan_disks_(params.max_disks),
+      guide_(std::max<size_t>(1, params.max_guide_points)) {
   wave_n_ =
       std::max(8, static_cast<int>(std::lround(params.escape_window_m / params.escape_cell_m)));
   const size_t cells = static_cast<size_t>(wave_n_) * wave_n_;
@@ -50,6 +51,38 @@ void ReactiveNavigator::SetGoal(const Pose2d& goal) {
   arrival_.Reset();
   escaping_ = false;
   waypoint_ = goal;
+  guide_len_ = 0;
+}
+
+void ReactiveNavigator::SetGuide(std::span<const Pose2d> route) {
+  guide_len_ = std::min(route.size(), guide_.size());
+  std::copy_n(route.begin(), guide_len_, guide_.begin());
+}
+
+bool ReactiveNavigator::GuideWaypoint(const Pose2d& robot) {
+  if (guide_len_ == 0) return false;
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < guide_len_; ++k) {
+    const double d = Dist(guide_[k].x_m, guide_[k].y_m, robot.x_m, robot.y_m);
+    if (d < best) best = d, nearest = k;
+  }
+  // Forward from the nearest point: the last one seen and reachable before the first that is
+  // not (once one was found).
+  size_t chosen = guide_len_;
+  for (size_t k = nearest; k < guide_len_; ++k) {
+    const Pose2d& p = guide_[k];
+    if (Visible(robot, p.x_m, p.y_m) && Accessible(robot, p.x_m, p.y_m)) {
+      chosen = k;
+    } else if (chosen < guide_len_) {
+      break;
+    }
+  }
+  if (chosen == guide_len_) return false;
+  const Pose2d& p = guide_[chosen];
+  if (chosen + 1 < guide_len_ && Dist(p.x_m, p.y_m, robot.x_m, robot.y_m) < 0.2) return false;
+  waypoint_ = chosen + 1 == guide_len_ ? goal_ : p;
+  return true;
 }
 
 void ReactiveNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
@@ -199,6 +232,7 @@ bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
 
 void ReactiveNavigator::UpdateWaypoint(const Pose2d& robot) {
   waypoint_is_goal_ = false;
+  guided_ = false;
   if (escaping_) {
     // Keep the escape waypoint until it is reached or the goal comes into reach.
     if (Dist(robot.x_m, robot.y_m, waypoint_.x_m, waypoint_.y_m) > 0.25 &&
@@ -210,6 +244,12 @@ void ReactiveNavigator::UpdateWaypoint(const Pose2d& robot) {
   if (Visible(robot, goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m)) {
     waypoint_ = goal_;
     waypoint_is_goal_ = true;
+    escaping_ = false;
+    return;
+  }
+  if (GuideWaypoint(robot)) {
+    guided_ = true;
+    escaping_ = false;
     return;
   }
   // Imagine the motion towards g over the known disks.

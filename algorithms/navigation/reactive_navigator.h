@@ -16,6 +16,10 @@
 //     remembered disks, grown by rho + margin, are blocked and unknown space is free; the
 //     waypoint is the furthest point of the wavefront path to g that is visible and accessible.
 //     This is what gets the robot out of traps the potential cannot leave.
+//     Beyond the thesis, with a guide (SetGuide: a route over what the lasers have mapped, from
+//     route_grid.h) and the goal out of reach: the waypoint is the furthest route point, from the
+//     one nearest the robot on, that is visible and accessible; imagination and the wavefront
+//     take over only when no route point is.
 //  2. Control (eq. 2.6 with the errata fix): alpha_nu is the bearing of -grad phi_{w, theta, O};
 //       v = v_max min(1, |c - g| / slow_radius) max(0, cos(alpha_nu - alpha))
 //       omega = omega_max sin(alpha_nu - alpha), or +-omega_max beyond 90 degrees (the printed
@@ -55,13 +59,16 @@ struct ReactiveParams {
   double escape_window_m = 12.0;  // its side, centred on the robot
   double visited_radius_m = 0.4;  // a place counts as visited within this radius
   double stall_visits = 6.0;      // this many 1 s samples near one place: stalled
+  size_t max_guide_points = 512;  // SetGuide keeps at most this many
 };
 
 class ReactiveNavigator {
  public:
   explicit ReactiveNavigator(const ReactiveParams& params);
 
-  void SetGoal(const Pose2d& goal);  // odom frame
+  void SetGoal(const Pose2d& goal);  // odom frame; drops the guide
+  // A route to the goal (start to goal, same frame) whose points become waypoints; empty: none.
+  void SetGuide(std::span<const Pose2d> route);
   // A new merged scan (base_link points, `breaks` = index where each laser's points start) taken
   // at `robot` (odom frame).
   void OnScan(const Pose2d& robot, std::span<const float> xs, std::span<const float> ys,
@@ -72,6 +79,7 @@ class ReactiveNavigator {
   std::span<const Disk> obstacles() const { return memory_.disks(); }
   bool waypoint_is_goal() const { return waypoint_is_goal_; }
   bool escaping() const { return escaping_; }
+  bool guided() const { return guided_; }  // the waypoint came from the guide this cycle
 
   // Eq. 2.7 / 2.8 from `robot` to the odom-frame point p, against the current scan and disks.
   bool Visible(const Pose2d& robot, double px_m, double py_m) const;
@@ -80,6 +88,7 @@ class ReactiveNavigator {
  private:
   void UpdateWaypoint(const Pose2d& robot);
   bool WavefrontWaypoint(const Pose2d& robot);
+  bool GuideWaypoint(const Pose2d& robot);
   void MarkBlockedCells(double x0_m, double y0_m);
   double VisitedCount(double x_m, double y_m) const;
   void Remember(const Pose2d& robot, int64_t now_ns);
@@ -96,6 +105,9 @@ class ReactiveNavigator {
   Pose2d waypoint_;
   bool waypoint_is_goal_ = false;
   bool escaping_ = false;
+  std::vector<Pose2d> guide_;  // sized at construction
+  size_t guide_len_ = 0;
+  bool guided_ = false;
   static constexpr size_t kVisited = 256;
   std::array<Pose2d, kVisited> visited_{};
   size_t visited_count_ = 0;

@@ -23,7 +23,8 @@ const char* GoalOutcomeName(GoalOutcome o) {
   return "?";
 }
 
-NavTask::NavTask(const NavTaskParams& params) : params_(params), results_(params.goals.size()) {
+NavTask::NavTask(const NavTaskParams& params)
+    : params_(params), results_(params.goals.size()), guide_(GuideMsg::kMaxPoints) {
   if (params_.route_input) {
     // Room for any route, so that taking one does not allocate.
     params_.goals.clear();
@@ -44,6 +45,7 @@ exec::Status NavTask::Wire(exec::ChannelBus& bus) {
   if (params_.use_map_pose) map_pose_in_ = bus.Subscribe<MapPoseMsg>(kChannelMapPose);
   if (params_.route_input) route_in_ = bus.Subscribe<RouteMsg>(kChannelRoute);
   scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
+  if (params_.guide) guide_in_ = bus.Subscribe<GuideMsg>(kChannelGuide);
   cmd_out_ = bus.Provide<VelocityMsg>(kChannelCmdVel);
   status_out_ = bus.Provide<NavStatusMsg>(kChannelNav);
   return exec::Status::Ok();
@@ -56,8 +58,13 @@ void NavTask::StartGoal(size_t index, exec::Duration now) {
     return;
   }
   const Pose2d& g = params_.goals[index];
-  if (reactive_) reactive_->SetGoal(g);
+  status_.goal_x_m = g.x_m;
+  status_.goal_y_m = g.y_m;
+  if (reactive_) reactive_->SetGoal(g);  // drops the guide
   if (astar_) astar_->SetGoal(g);
+  guide_len_ = 0;
+  best_route_m_ = 1e300;
+  straight_progress_at_ = now;
   best_dist_m_ = 1e300;
   progress_at_ = now;
   blocked_since_ = exec::Duration(-1);
@@ -95,6 +102,41 @@ void NavTask::FeedScan(const Pose2d& robot, int64_t now_ns) {
   if (astar_) astar_->OnScan(robot, xs, ys, now_ns);
 }
 
+void NavTask::TakeGuide(const Pose2d& robot) {
+  if (!guide_in_.has_value() || guide_in_.value().route_id == guide_route_id_) return;
+  const GuideMsg& m = guide_in_.value();
+  guide_route_id_ = m.route_id;
+  if (status_.done || m.goal_index != status_.goal_index) return;
+  const size_t n = std::min<size_t>(m.count, GuideMsg::kMaxPoints);
+  const Pose2d& goal = params_.goals[status_.goal_index];
+  const bool leads_to_goal =
+      n > 0 && std::abs(m.x_m[n - 1] - goal.x_m) < 1e-3 && std::abs(m.y_m[n - 1] - goal.y_m) < 1e-3;
+  guide_len_ = leads_to_goal ? n : 0;  // a route for an earlier goal sequence is not this one
+  for (size_t i = 0; i < guide_len_; ++i) guide_[i] = {m.x_m[i], m.y_m[i], m.yaw_rad[i]};
+  const std::span<const Pose2d> route(guide_.data(), guide_len_);
+  if (reactive_) reactive_->SetGuide(route);
+  if (astar_) astar_->SetGuide(route);
+  if (guide_len_ == 0) return;
+  // A new route: progress is measured along it. A route over a metre longer than the best so far
+  // (a detour found) restarts the measure; a route's arrival never counts as progress itself.
+  const double remaining = RemainingAlongGuide(robot);
+  if (remaining > best_route_m_ + 1.0) best_route_m_ = remaining;
+}
+
+double NavTask::RemainingAlongGuide(const Pose2d& robot) const {
+  size_t nearest = 0;
+  double best = 1e300;
+  for (size_t k = 0; k < guide_len_; ++k) {
+    const double d = std::hypot(guide_[k].x_m - robot.x_m, guide_[k].y_m - robot.y_m);
+    if (d < best) best = d, nearest = k;
+  }
+  double along = best;
+  for (size_t k = nearest; k + 1 < guide_len_; ++k) {
+    along += std::hypot(guide_[k + 1].x_m - guide_[k].x_m, guide_[k + 1].y_m - guide_[k].y_m);
+  }
+  return along;
+}
+
 bool NavTask::TakeRoute() {
   if (!route_in_.has_value() || route_in_.value().count == 0) return false;
   const RouteMsg& r = route_in_.value();
@@ -123,6 +165,15 @@ VelocityMsg NavTask::DriveGoal(const Pose2d& robot, const OdometryMsg& odom, exe
   if (dist < best_dist_m_ - params_.progress_m || c.state == NavState::kAligning) {
     best_dist_m_ = std::min(best_dist_m_, dist);
     progress_at_ = now;
+    straight_progress_at_ = now;
+  }
+  if (guide_len_ > 0 && exec::ToSeconds(now - straight_progress_at_) <
+                            kGuidedProgressFactor * params_.progress_timeout_s) {
+    const double remaining = RemainingAlongGuide(robot);
+    if (remaining < best_route_m_ - params_.progress_m) {
+      best_route_m_ = remaining;
+      progress_at_ = now;
+    }
   }
   if (c.state == NavState::kBlocked) {
     if (blocked_since_.count() < 0) blocked_since_ = now;
@@ -178,6 +229,7 @@ exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
     started_ = true;
     StartGoal(0, ctx.now);
   }
+  if (params_.guide && !status_.done) TakeGuide(robot);
   const VelocityMsg cmd =
       status_.done ? VelocityMsg{} : DriveGoal(robot, odom_in_.value(), ctx.now);
   UpdateStatusFromController();

@@ -3,14 +3,18 @@
 // command and the navigation status.
 //
 //   rate      the task table (exec/app/stack/task_table.cc)
-//   inputs    odom (OdometryMsg), scan (ScanMsg); map_pose (MapPoseMsg) with use_map_pose
+//   inputs    odom (OdometryMsg), scan (ScanMsg); map_pose (MapPoseMsg) with use_map_pose;
+//             guide (GuideMsg) with guide: a route to the current goal, whose points the
+//             controller takes as waypoints (a route that does not end at the goal is ignored)
 //   frame     the goals' and the controller's: odom, or with use_map_pose the map frame of the
 //             localization EKF (the robot's pose then comes from map_pose, its speeds from odom)
 //   outputs   cmd_vel (VelocityMsg), nav (NavStatusMsg)
 //   goals     odom frame, in order; each ends arrived or failed. A goal fails when the distance
-//             to it has not shrunk by progress_m for progress_timeout_s (alignment counts as
-//             progress), or when the controller reports no way forward for blocked_timeout_s;
-//             the reason is kept and the next goal is taken. After the last goal: zero velocity.
+//             to it, or with a guide the length left along its route, has not shrunk by
+//             progress_m for progress_timeout_s (alignment counts as progress; the route's
+//             counts for 4 progress timeouts after the distance last shrank), or when the
+//             controller reports no way forward for blocked_timeout_s; the reason is kept and the
+//             next goal is taken. After the last goal: zero velocity.
 //   missing   no odometry or no scan yet: zero velocity, state idle.
 // The controllers are built at construction; Step does not allocate.
 #pragma once
@@ -24,38 +28,11 @@
 #include "algorithms/navigation/reactive_navigator.h"
 #include "exec/task.h"
 #include "tasks/messages.h"
+#include "tasks/nav/nav_messages.h"
 
 namespace toponav::tasks {
 
 enum class NavController : uint8_t { kReactive = 0, kAstarDwa = 1 };
-
-// nav -> telemetry, benchmarks: where the goal sequence stands.
-struct NavStatusMsg {
-  uint32_t goal_index = 0;  // the goal being driven to (== goals total when done)
-  uint32_t goals_total = 0;
-  uint32_t arrived = 0;
-  uint32_t failed = 0;
-  uint8_t state = 0;  // algorithms::NavState
-  bool done = false;
-  double waypoint_x_m = 0.0;  // odom frame
-  double waypoint_y_m = 0.0;
-  double waypoint_yaw_rad = 0.0;
-  uint32_t obstacles = 0;  // disks (reactive) or path cells (A* + DWA)
-
-  void HashInto(exec::Hasher& h) const {
-    h.Add(goal_index);
-    h.Add(goals_total);
-    h.Add(arrived);
-    h.Add(failed);
-    h.Add(state);
-    h.Add(done);
-    h.Add(waypoint_x_m);
-    h.Add(waypoint_y_m);
-    h.Add(waypoint_yaw_rad);
-    h.Add(obstacles);
-  }
-};
-inline constexpr const char* kChannelNav = "nav";
 
 struct NavTaskParams {
   NavController controller = NavController::kReactive;
@@ -67,6 +44,7 @@ struct NavTaskParams {
   // replaces the sequence. Needs use_map_pose (routes are in the map frame).
   bool route_input = false;
   algorithms::Pose2d origin;  // where the robot starts in the goals' frame (A* grid centre)
+  bool guide = false;         // read the guide channel
   double progress_m = 0.1;
   double progress_timeout_s = 20.0;
   double blocked_timeout_s = 10.0;
@@ -108,6 +86,10 @@ class NavTask final : public exec::Task {
   VelocityMsg DriveGoal(const algorithms::Pose2d& robot, const OdometryMsg& odom,
                         exec::Duration now);
   void UpdateStatusFromController();
+  // Hands a new guide route for the current goal to the controller.
+  void TakeGuide(const algorithms::Pose2d& robot);
+  // The length left along the guide route from `robot`: to its nearest point, then along it.
+  double RemainingAlongGuide(const algorithms::Pose2d& robot) const;
 
   NavTaskParams params_;
   std::unique_ptr<algorithms::ReactiveNavigator> reactive_;
@@ -118,6 +100,15 @@ class NavTask final : public exec::Task {
   exec::Reader<RouteMsg> route_in_;
   uint32_t route_id_ = 0;
   exec::Reader<ScanMsg> scan_in_;
+  exec::Reader<GuideMsg> guide_in_;
+  uint32_t guide_route_id_ = 0;
+  std::vector<algorithms::Pose2d> guide_;  // sized at construction
+  size_t guide_len_ = 0;
+  double best_route_m_ = 0.0;
+  exec::Duration straight_progress_at_{0};  // the distance to the goal last shrank
+  // Progress along a guide route counts for this many progress timeouts after the distance to
+  // the goal last shrank: a detour, not a robot circling between two routes.
+  static constexpr double kGuidedProgressFactor = 4.0;
   exec::Writer<VelocityMsg> cmd_out_;
   exec::Writer<NavStatusMsg> status_out_;
   NavStatusMsg status_;

@@ -134,7 +134,18 @@ TEST(MessageHash, NavStatus) {
            [](auto& m) { m.arrived = 1; }, [](auto& m) { m.failed = 1; },
            [](auto& m) { m.state = 1; }, [](auto& m) { m.done = true; },
            [](auto& m) { m.waypoint_x_m = 1; }, [](auto& m) { m.waypoint_y_m = 1; },
-           [](auto& m) { m.waypoint_yaw_rad = 1; }, [](auto& m) { m.obstacles = 1; }});
+           [](auto& m) { m.waypoint_yaw_rad = 1; }, [](auto& m) { m.obstacles = 1; },
+           [](auto& m) { m.goal_x_m = 1; }, [](auto& m) { m.goal_y_m = 1; }});
+}
+
+TEST(MessageHash, Guide) {
+  GuideMsg base;
+  base.count = 1;  // the points hashed are the route's
+  ExpectEveryFieldHashed<GuideMsg>(
+      base,
+      {[](auto& m) { m.goal_index = 1; }, [](auto& m) { m.route_id = 1; },
+       [](auto& m) { m.search = 1; }, [](auto& m) { m.count = 2; }, [](auto& m) { m.x_m[0] = 1; },
+       [](auto& m) { m.y_m[0] = 1; }, [](auto& m) { m.yaw_rad[0] = 1; }});
 }
 
 }  // namespace

@@ -122,6 +122,16 @@ void ReadNav(ConfigReader& r, Config* c) {
   r.Double("nav.sim_time_s", &n.sim_time_s, 0.1, 10.0);
   r.Double("nav.tau_b", &n.tau_b, 0.0, 100.0);
   r.Double("nav.costmap_size_m", &n.costmap_size_m, 2.0, 100.0);
+  r.Bool("nav.guide", &n.guide);
+  r.Double("nav.guide_size_m", &n.guide_size_m, 4.0, 400.0);
+  r.Double("nav.guide_cell_m", &n.guide_cell_m, 0.02, 1.0);
+  r.Double("nav.guide_replan_s", &n.guide_replan_s, 0.1, 60.0);
+  r.Int("nav.guide_expansions", &n.guide_expansions, 100, 10000000);
+  if (n.guide_size_m / n.guide_cell_m > 2000.0) {
+    // 34 bytes a cell: 2000 x 2000 cells is 136 MB.
+    r.Error("nav.guide_size_m", "over 2000 cells of nav.guide_cell_m a side (" +
+                                    std::to_string(n.guide_size_m / n.guide_cell_m) + ")");
+  }
 }
 
 // localization.* and sim.*

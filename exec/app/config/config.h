@@ -94,6 +94,13 @@ struct NavConfig {
   double sim_time_s = 3.0;
   double tau_b = 0.5;
   double costmap_size_m = 24.0;
+  // The guide (beyond the thesis): a route over what the lasers have mapped, for both
+  // controllers (algorithms/navigation/route_grid.h).
+  bool guide = true;
+  double guide_size_m = 100.0;  // its grid's side, centred on the start
+  double guide_cell_m = 0.1;
+  double guide_replan_s = 1.0;
+  int guide_expansions = 6000;  // per 200 ms step
 };
 
 // Localization against reference nodes (thesis chapter 4). In simulation the nodes come from a

@@ -48,7 +48,8 @@ class Canvas {
   cv::Mat img_;
 };
 
-// The world's extent and everything drawn in it; a 2 m square when there is nothing.
+// The world's extent and everything drawn in it; a 2 m square when there is nothing. A world over
+// 40 m a side (a building's SLAM map) is cut to the track and the goals, 4 m around them.
 Canvas CanvasFor(const PictureInput& in) {
   double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
   auto grow = [&](double x, double y) {
@@ -57,7 +58,11 @@ Canvas CanvasFor(const PictureInput& in) {
     min_y = std::min(min_y, y);
     max_y = std::max(max_y, y);
   };
-  if (in.world != nullptr && !in.world->empty()) {
+  const bool large =
+      in.world != nullptr && !in.world->empty() &&
+      std::max(in.world->width(), in.world->height()) * in.world->resolution_m() > 40.0 &&
+      (!in.goals.empty() || (in.track != nullptr && !in.track->empty()));
+  if (in.world != nullptr && !in.world->empty() && !large) {
     grow(in.world->origin_x_m(), in.world->origin_y_m());
     grow(in.world->origin_x_m() + in.world->width() * in.world->resolution_m(),
          in.world->origin_y_m() + in.world->height() * in.world->resolution_m());
@@ -70,6 +75,7 @@ Canvas CanvasFor(const PictureInput& in) {
   }
   for (const auto& g : in.goals) grow(g.x_m, g.y_m);
   if (min_x > max_x) return Canvas(-1, 1, -1, 1);
+  if (large) return Canvas(min_x - 4.0, max_x + 4.0, min_y - 4.0, max_y + 4.0);
   return Canvas(min_x, max_x, min_y, max_y);
 }
 

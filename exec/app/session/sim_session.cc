@@ -33,6 +33,11 @@ namespace toponav::app {
 namespace {
 
 // Spirals out from the grid's centre to the nearest cell with `clearance_m` free around it.
+// A BARN world given alone (--world *.world): the challenge's start, goal and 100 s.
+bool IsBarnRun(const SimArgs& args, const hal::sim::Scenario& scenario) {
+  return args.scenario_path.empty() && scenario.world_path.ends_with(".world");
+}
+
 bool FindFreeSpot(const algorithms::OccupancyGrid& g, double clearance_m, algorithms::Pose2d* out) {
   const int cx = g.width() / 2, cy = g.height() / 2;
   const int max_r = std::max(g.width(), g.height());
@@ -73,9 +78,10 @@ exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
     if (!args.world_path.empty()) return s;
     return exec::Status::Error(scenario->source + ": key 'world': " + s.message());
   }
-  if (args.scenario_path.empty() && scenario->world_path.ends_with(".world")) {
-    scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start and goal
+  if (IsBarnRun(args, *scenario)) {
+    scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start, goal and limit
     scenario->goals = {{-2.25, 13.0, M_PI / 2}};
+    scenario->time_limit_s = 100.0;
   } else if (args.scenario_path.empty()) {
     // A world without a scenario: start at the free spot nearest the world's centre.
     if (!FindFreeSpot(world->grid, args.config.robot.radius_m + 0.1, &scenario->start)) {
@@ -152,9 +158,10 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
       !s.ok()) {
     return s;
   }
-  const double duration_s = args.duration_s > 0           ? args.duration_s
-                            : !args.scenario_path.empty() ? run->scenario.time_limit_s
-                                                          : config.sim.duration_s;
+  const bool limited = !args.scenario_path.empty() || IsBarnRun(args, run->scenario);
+  const double duration_s = args.duration_s > 0 ? args.duration_s
+                            : limited           ? run->scenario.time_limit_s
+                                                : config.sim.duration_s;
   run->frame_ms = config.executive.frame_ms;
   run->frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / run->frame_ms));
   return exec::Status::Ok();

@@ -94,6 +94,19 @@ tasks::NavTaskParams NavParamsFrom(const Config& config,
   ad.goal_bias = n.goal_bias;
   ad.costmap.size_m = n.costmap_size_m;
   ad.arrival = arrival;
+  p.guide = n.guide;
+  return p;
+}
+
+tasks::GuideTaskParams GuideParamsFrom(const Config& config) {
+  const NavConfig& n = config.nav;
+  tasks::GuideTaskParams p;
+  p.grid.size_m = n.guide_size_m;
+  p.grid.cell_m = n.guide_cell_m;
+  p.grid.block_radius_m = config.robot.radius_m + config.nav.margin_m;  // as the potential keeps
+  p.grid.max_expansions = n.guide_expansions;
+  p.grid.max_points = tasks::GuideMsg::kMaxPoints;
+  p.replan_s = n.guide_replan_s;
   return p;
 }
 

@@ -11,6 +11,7 @@
 #include "exec/app/stack/task_table.h"
 #include "exec/executive.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/nav/guide_task.h"
 #include "tasks/nav/nav_task.h"
 
 namespace toponav::app {
@@ -22,6 +23,8 @@ tasks::ScriptedDriveParams ScriptedDriveParamsFrom(const Config& config,
                                                    const std::vector<algorithms::Pose2d>& goals);
 // The navigation task's parameters (speeds capped by the robot's limits); `row` is the drive
 // row after the config's overrides (A* + DWA's control period is the row's).
+// The guide's grid and search, from nav.guide_* and the robot's radius.
+tasks::GuideTaskParams GuideParamsFrom(const Config& config);
 tasks::NavTaskParams NavParamsFrom(const Config& config,
                                    const std::vector<algorithms::Pose2d>& goals, DriveKind kind,
                                    const exec::TaskSpec& row);

@@ -14,6 +14,7 @@
 #include "tasks/localization/ekf_task.h"
 #include "tasks/localization/laser_loc_task.h"
 #include "tasks/monitor/monitor_task.h"
+#include "tasks/nav/guide_task.h"
 #include "tasks/nav/nav_task.h"
 #include "tasks/nav/planner_task.h"
 #include "tasks/safety/safety_task.h"
@@ -80,6 +81,13 @@ TaskPtr MakeNav(const exec::TaskSpec& spec, TaskParts* p) {
   p->nav = n.get();
   return n;
 }
+TaskPtr MakeGuide(const exec::TaskSpec&, TaskParts* p) {
+  tasks::GuideTaskParams gp = GuideParamsFrom(*p->config);
+  // The frame and origin of nav's goals (see MakeNav).
+  gp.use_map_pose = p->shape.localization;
+  if (gp.use_map_pose) gp.origin = p->map_start;
+  return std::make_unique<tasks::GuideTask>(gp);
+}
 TaskPtr MakeSafety(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::SafetyTask>(GovernorLimitsFrom(*p->config), FrameSeconds(*p),
                                              p->config->robot.radius_m);
@@ -100,14 +108,15 @@ bool WithRoute(const StackShape& s) { return s.route; }
 bool Scripted(const StackShape& s) { return s.drive == DriveKind::kScripted; }
 bool Reactive(const StackShape& s) { return s.drive == DriveKind::kReactive; }
 bool AstarDwa(const StackShape& s) { return s.drive == DriveKind::kAstarDwa; }
+bool Guided(const StackShape& s) { return s.guide && s.drive != DriveKind::kScripted; }
 
 // One row per task, two lines each: {name, period_ms, offset_ms, budget_us, criticality,
 // overload}, then reads, writes, the presence condition and the factory.
 // The localization rows come after the sensors and before the drive row; they work only in
 // frames with new data. The controllers run at 25 Hz; A* + DWA replans on the whole grid, hence
-// its budget.
+// its budget. guide runs at 5 Hz in frames the controllers do not use (80 mod 40 = 0).
 // clang-format off
-const std::array<TaskRow, 13> kRows = {{
+const std::array<TaskRow, 14> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
      "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
     {{"laser",         20,    0,   1500, kCritical,   kRunLate},
@@ -122,12 +131,14 @@ const std::array<TaskRow, 13> kRows = {{
      "odom, laser_fix, camera_fix", "map_pose", WithLocalization, MakeEkf},
     {{"planner",     1000,   60,   2000, kNormal,     kSkipNext},
      "map_pose", "route", WithRoute, MakePlanner},
+    {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
+     "odom, scan, nav", "guide", Guided, MakeGuide},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
      "odom", "cmd_vel", Scripted, MakeScriptedDrive},
     {{"drive",         40,   20,   1000, kNormal,     kSkipNext},
-     "odom, scan", "cmd_vel, nav", Reactive, MakeNav},
+     "odom, scan, guide", "cmd_vel, nav", Reactive, MakeNav},
     {{"drive",         40,   20,  12000, kNormal,     kSkipNext},
-     "odom, scan", "cmd_vel, nav", AstarDwa, MakeNav},
+     "odom, scan, guide", "cmd_vel, nav", AstarDwa, MakeNav},
     {{"safety",        20,    0,    200, kCritical,   kRunLate},
      "cmd_vel, base_state, scan", "safe_cmd", Always, MakeSafety},
     {{"monitor",     1000,   40,    300, kBackground, kSkipNext},
@@ -171,6 +182,7 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   shape.drive = DriveKindFor(config, goals);
   shape.localization = config.localization.enabled && shape.lasers && have_map;
   shape.route = shape.localization && route_requested && shape.drive != DriveKind::kScripted;
+  shape.guide = config.nav.guide;
   return shape;
 }
 

@@ -38,6 +38,7 @@ struct StackShape {
   bool camera = false;
   bool localization = false;  // needs the lasers and a reference map
   bool route = false;         // the planner row: needs localization and a controller
+  bool guide = false;         // the guide row (nav.guide): with a controller
   DriveKind drive = DriveKind::kScripted;
 };
 

@@ -22,15 +22,16 @@ std::vector<std::string> Names(const std::vector<exec::TaskSpec>& table) {
 
 StackShape Full() {
   StackShape s;
-  s.lasers = s.camera = s.localization = s.route = true;
+  s.lasers = s.camera = s.localization = s.route = s.guide = true;
   s.drive = DriveKind::kReactive;
   return s;
 }
 
 TEST(TaskTable, ShapesGiveTheirRowsInExecutionOrder) {
-  EXPECT_EQ(Names(TaskTableFor(Full())),
-            (std::vector<std::string>{"base_rx", "laser", "camera", "laser_loc", "camera_loc",
-                                      "ekf", "planner", "drive", "safety", "monitor", "base_tx"}));
+  EXPECT_EQ(
+      Names(TaskTableFor(Full())),
+      (std::vector<std::string>{"base_rx", "laser", "camera", "laser_loc", "camera_loc", "ekf",
+                                "planner", "guide", "drive", "safety", "monitor", "base_tx"}));
   StackShape blind;
   blind.lasers = false;
   EXPECT_EQ(Names(TaskTableFor(blind)),
