@@ -9,8 +9,9 @@ namespace toponav::tasks {
 using algorithms::Between;
 using algorithms::Pose2d;
 
-EkfTask::EkfTask(const Pose2d& start, double frame_s, bool camera_fix)
-    : frame_s_(frame_s), camera_fix_(camera_fix) {
+EkfTask::EkfTask(const Pose2d& start, double frame_s, bool camera_fix,
+                 const algorithms::PoseEkfParams& params)
+    : ekf_(params), frame_s_(frame_s), camera_fix_(camera_fix) {
   ekf_.Reset(start, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
 }
 

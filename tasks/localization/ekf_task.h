@@ -16,7 +16,8 @@ namespace toponav::tasks {
 class EkfTask final : public exec::Task {
  public:
   // `camera_fix`: fuse the camera's fixes too (only when a camera_loc task writes them).
-  EkfTask(const algorithms::Pose2d& start, double frame_s, bool camera_fix = true);
+  EkfTask(const algorithms::Pose2d& start, double frame_s, bool camera_fix = true,
+          const algorithms::PoseEkfParams& params = {});
   exec::Status Wire(exec::ChannelBus& bus) override;
   exec::StepStatus Step(const exec::StepContext& ctx) override;
 

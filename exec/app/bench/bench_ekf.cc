@@ -147,7 +147,7 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  algorithms::PoseEkfParams params;
+  algorithms::PoseEkfParams params = args.ekf;
   params.reacquire_after = args.reacquire_after;
   EkfRun run(params);
   RunEkf(in.samples, &run);
@@ -171,6 +171,12 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
           {"gated_inputs", run.ekf.gated()},
           {"imu_yaw_updates", run.yaw_updates},
           {"reacquire_after", args.reacquire_after},
+          {"process_noise",
+           {{"q_xy_per_m", params.q_xy_per_m},
+            {"q_xy_per_s", params.q_xy_per_s},
+            {"q_yaw_per_rad", params.q_yaw_per_rad},
+            {"q_yaw_per_s", params.q_yaw_per_s},
+            {"gate_chi2", params.gate_chi2}}},
           {"reacquisitions", run.ekf.reacquisitions()},
           {"step_us_p50", q(0.5)},
           {"step_us_p99", q(0.99)}};

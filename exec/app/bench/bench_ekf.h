@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/localization/pose_ekf.h"
+
 namespace toponav::app::bench {
 
 struct BenchEkfArgs {
@@ -17,6 +19,8 @@ struct BenchEkfArgs {
   std::vector<double> expect;  // x, y (optional)
   // Consecutive gated absolute headings before the filter re-acquires (0: never).
   int reacquire_after = 25;
+  // Process noise and gate: the config's localization.ekf_* keys (--config), else the defaults.
+  algorithms::PoseEkfParams ekf;
 };
 
 int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out);

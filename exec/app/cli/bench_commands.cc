@@ -13,6 +13,7 @@
 #include "exec/app/bench/bench_nav.h"
 #include "exec/app/bench/bench_scan_match.h"
 #include "exec/app/cli/command.h"
+#include "exec/app/stack/task_params.h"
 
 namespace toponav::app::cli {
 namespace {
@@ -110,7 +111,13 @@ void AddBenchEkf(CLI::App* bench, Commands* commands) {
   sub->add_option("--reacquire-after", o->args.reacquire_after,
                   "consecutive gated absolute headings before re-acquiring (0: never; 25)")
       ->check(CLI::Range(0, 100000));
-  commands->Add(sub, [o] { return RunAndPrint(bench::BenchEkf, o->args, o->json); });
+  sub->add_option("--config", o->config, "config YAML: localization.ekf_* (default: built-in)");
+  commands->Add(sub, [o] {
+    Config config;
+    if (!LoadOrDefault(o->config, &config)) return 2;
+    o->args.ekf = EkfParamsFrom(config);
+    return RunAndPrint(bench::BenchEkf, o->args, o->json);
+  });
 }
 
 void AddBenchScanMatch(CLI::App* bench, Commands* commands) {

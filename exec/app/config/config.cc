@@ -140,6 +140,13 @@ void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Double("localization.node_spacing_m", &c->localization.node_spacing_m, 0.05, 5.0);
   r.Int("localization.laser_every", &c->localization.laser_every, 1, 100);
   r.Int("localization.camera_every_frames", &c->localization.camera_every_frames, 1, 1000);
+  LocalizationConfig& l = c->localization;
+  r.Double("localization.ekf_q_xy_per_m", &l.ekf_q_xy_per_m, 0.0, 100.0);
+  r.Double("localization.ekf_q_xy_per_s", &l.ekf_q_xy_per_s, 0.0, 100.0);
+  r.Double("localization.ekf_q_yaw_per_rad", &l.ekf_q_yaw_per_rad, 0.0, 100.0);
+  r.Double("localization.ekf_q_yaw_per_s", &l.ekf_q_yaw_per_s, 0.0, 100.0);
+  r.Double("localization.ekf_gate_chi2", &l.ekf_gate_chi2, 0.1, 1e6);
+  r.Int("localization.ekf_reacquire_after", &l.ekf_reacquire_after, 0, 100000);
   r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
   r.Double("sim.laser_noise_stddev_m", &c->sim.laser_noise_stddev_m, 0.0, 0.5);
   r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);

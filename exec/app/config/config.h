@@ -111,6 +111,14 @@ struct LocalizationConfig {
   double node_spacing_m = 0.2;   // the thesis's spacing
   int laser_every = 2;           // every 2nd merged scan: 5 Hz
   int camera_every_frames = 25;  // at most 2 Hz
+  // The EKF's process noise and gate (algorithms/localization/pose_ekf.h); these defaults are
+  // the Kobuki's, tuned on nothing but its datasheet's odometry error.
+  double ekf_q_xy_per_m = 0.01;      // position variance per metre driven (m^2/m)
+  double ekf_q_xy_per_s = 1e-6;      // and per second (m^2/s)
+  double ekf_q_yaw_per_rad = 0.001;  // heading variance per radian turned (rad^2/rad)
+  double ekf_q_yaw_per_s = 1e-6;     // and per second (rad^2/s)
+  double ekf_gate_chi2 = 16.27;      // 3 dof, 99.9 %
+  int ekf_reacquire_after = 0;       // gated absolute fixes in a row before re-acquiring (0: never)
 };
 
 struct SimConfig {

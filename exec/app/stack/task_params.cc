@@ -98,6 +98,18 @@ tasks::NavTaskParams NavParamsFrom(const Config& config,
   return p;
 }
 
+algorithms::PoseEkfParams EkfParamsFrom(const Config& config) {
+  const LocalizationConfig& l = config.localization;
+  algorithms::PoseEkfParams p;
+  p.q_xy_per_m = l.ekf_q_xy_per_m;
+  p.q_xy_per_s = l.ekf_q_xy_per_s;
+  p.q_yaw_per_rad = l.ekf_q_yaw_per_rad;
+  p.q_yaw_per_s = l.ekf_q_yaw_per_s;
+  p.gate_chi2 = l.ekf_gate_chi2;
+  p.reacquire_after = l.ekf_reacquire_after;
+  return p;
+}
+
 tasks::GuideTaskParams GuideParamsFrom(const Config& config) {
   const NavConfig& n = config.nav;
   tasks::GuideTaskParams p;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/localization/pose_ekf.h"
 #include "algorithms/odometry/wheel_odometry.h"
 #include "algorithms/safety/velocity_governor.h"
 #include "exec/app/config/config.h"
@@ -23,6 +24,8 @@ tasks::ScriptedDriveParams ScriptedDriveParamsFrom(const Config& config,
                                                    const std::vector<algorithms::Pose2d>& goals);
 // The navigation task's parameters (speeds capped by the robot's limits); `row` is the drive
 // row after the config's overrides (A* + DWA's control period is the row's).
+// The EKF's process noise, gate and re-acquisition, from localization.ekf_*.
+algorithms::PoseEkfParams EkfParamsFrom(const Config& config);
 // The guide's grid and search, from nav.guide_* and the robot's radius.
 tasks::GuideTaskParams GuideParamsFrom(const Config& config);
 tasks::NavTaskParams NavParamsFrom(const Config& config,

@@ -55,8 +55,8 @@ TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
                                                 p->config->localization.camera_every_frames);
 }
 TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
-  return std::make_unique<tasks::EkfTask>(p->map_start, FrameSeconds(*p),
-                                          WithCameraLocalization(p->shape));
+  return std::make_unique<tasks::EkfTask>(
+      p->map_start, FrameSeconds(*p), WithCameraLocalization(p->shape), EkfParamsFrom(*p->config));
 }
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::PlannerTask>(p->planner, p->route_goal);

@@ -25,6 +25,23 @@ TEST(ConfigTest, ReadsValues) {
   EXPECT_DOUBLE_EQ(c.robot.max_speed_mps, 0.5);
 }
 
+TEST(ConfigTest, ReadsTheEkfsProcessNoiseAndTheGuide) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("localization:\n  ekf_q_yaw_per_rad: 0.02\n  ekf_reacquire_after: 9\n"
+                          "nav:\n  guide: false\n  guide_cell_m: 0.2\n",
+                          "t.yaml", &c)
+                  .ok());
+  EXPECT_DOUBLE_EQ(c.localization.ekf_q_yaw_per_rad, 0.02);
+  EXPECT_EQ(c.localization.ekf_reacquire_after, 9);
+  EXPECT_FALSE(c.nav.guide);
+  EXPECT_DOUBLE_EQ(c.nav.guide_cell_m, 0.2);
+  // A guide grid too large for memory names its key.
+  const exec::Status s =
+      ParseConfig("nav:\n  guide_size_m: 400\n  guide_cell_m: 0.05\n", "t.yaml", &c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("t.yaml:2: key 'nav.guide_size_m'"), std::string::npos) << s.message();
+}
+
 TEST(ConfigTest, UnknownKeyNamesKeyAndLine) {
   Config c;
   const exec::Status s = ParseConfig("robot:\n  max_sped_mps: 0.5\n", "t.yaml", &c);

@@ -133,5 +133,43 @@ TEST(NavTask, NewRoutesAndFailingGoalsAllocateNothing) {
   EXPECT_GT(r.task.failed(), 0U);
 }
 
+// With a guide, nav reports its goal for the guide, and progress along the guide's route keeps a
+// goal alive while the straight distance to it grows (a detour); without allocating.
+TEST(NavTask, ProgressAlongTheGuidesRouteKeepsAGoalAlive) {
+  NavTaskParams p = OneGoal(0.0, 3.0, 0.0);
+  p.guide = true;
+  p.progress_timeout_s = 1.0;
+  NavRig r(p);
+  auto guide = r.h.Input<GuideMsg>(kChannelGuide);
+  r.Feed(0, {});
+  (void)r.Step(0);
+  EXPECT_DOUBLE_EQ(r.status().goal_y_m, 3.0);
+  // A detour: out along x and back; the robot moves along it, away from the goal at first.
+  GuideMsg m;
+  m.route_id = 2;
+  for (int i = 0; i <= 20; ++i) {
+    m.x_m[m.count] = 0.2f * static_cast<float>(i), m.y_m[m.count++] = 0.0f;
+  }
+  for (int i = 1; i <= 15; ++i) {
+    m.x_m[m.count] = 4.0f - 0.27f * static_cast<float>(i),
+    m.y_m[m.count++] = 0.2f * static_cast<float>(i);
+  }
+  m.x_m[m.count - 1] = 0.0f, m.y_m[m.count - 1] = 3.0f;
+  guide.Publish(m, TaskHarness::At(2, 40));
+  int64_t allocations = 0;
+  {
+    testing::ScopedAllocationCount count;
+    for (int64_t f = 2; f < 100; ++f) {  // 4 s along x: the goal gets further away
+      OdometryMsg o;
+      o.x_m = 0.04 * static_cast<double>(f - 2);
+      r.Feed(f, o);
+      (void)r.Step(f);
+    }
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(r.task.failed(), 0U) << "progress along the route counts";
+}
+
 }  // namespace
 }  // namespace toponav::tasks
