@@ -39,11 +39,9 @@ void AstarDwaNavigator::SetGoal(const Pose2d& goal) {
 void AstarDwaNavigator::SetGuide(std::span<const Pose2d> route) {
   guide_len_ = std::min(route.size(), guide_.size());
   std::copy_n(route.begin(), guide_len_, guide_.begin());
-  planned_ = false;
 }
 
 Pose2d AstarDwaNavigator::PlanTarget(const Pose2d& robot) const {
-  if (guide_len_ == 0) return goal_;
   size_t k = 0;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < guide_len_; ++i) {
@@ -56,6 +54,8 @@ Pose2d AstarDwaNavigator::PlanTarget(const Pose2d& robot) const {
     return std::abs(p.x_m - costmap_.CentreX()) < half &&
            std::abs(p.y_m - costmap_.CentreY()) < half;
   };
+  // A goal in the window is the baseline's own to plan to (thesis section 2.5).
+  if (guide_len_ == 0 || inside(goal_)) return goal_;
   double along = 0.0;
   while (k + 1 < guide_len_ && inside(guide_[k + 1])) {
     along += std::hypot(guide_[k + 1].x_m - guide_[k].x_m, guide_[k + 1].y_m - guide_[k].y_m);

@@ -15,8 +15,9 @@
 //   goal, the path point lookahead_m ahead) + occdist_scale * (max obstacle cost along it),
 // the smallest wins. Arrival and the final turn to the goal heading are the shared ArrivalParams.
 // With a guide (SetGuide: a route over what the lasers have mapped, route_grid.h, as Nav2's global
-// planner gives its controller), A* plans to the route point guide_horizon_m along it instead of
-// the goal, and the costmap window follows the robot (recentred when the robot comes within
+// planner gives its controller) and the goal outside the costmap window, A* plans to the route
+// point guide_horizon_m along it instead of the goal (picked up at the next replan), and the
+// costmap window follows the robot (recentred when the robot comes within
 // recentre_margin_m of its edge): the baseline's A* then stays bounded on building-sized maps.
 // Buffers are sized at construction; Step and OnScan do not allocate.
 #pragma once
