@@ -37,7 +37,8 @@ void ObstacleMemory::Update(const Pose2d& robot, std::span<const Disk> scan_disk
     if (std::isfinite(reading) && reading >= dist - d.r_m - kToleranceM) continue;
     bool covered = false;
     for (size_t j = 0; j < fresh && !covered; ++j) {
-      covered = std::hypot(scratch_[j].x_m - d.x_m, scratch_[j].y_m - d.y_m) < scratch_[j].r_m;
+      const double ex = scratch_[j].x_m - d.x_m, ey = scratch_[j].y_m - d.y_m;
+      covered = ex * ex + ey * ey < scratch_[j].r_m * scratch_[j].r_m;
     }
     if (covered) continue;
     scratch_[n++] = d;

@@ -59,6 +59,21 @@ void ReactiveNavigator::SetGuide(std::span<const Pose2d> route) {
   std::copy_n(route.begin(), guide_len_, guide_.begin());
 }
 
+size_t ReactiveNavigator::NearVisibleGuidePoint(const Pose2d& robot, size_t nearest) const {
+  // No route point is both visible and accessible (a gap the disks' margins close but the
+  // guide's grid keeps open): the furthest visible one within guide_near_m along the route,
+  // and the potential's repulsion keeps the robot off the disks on the way.
+  size_t chosen = guide_len_;
+  double along = 0.0;
+  for (size_t k = nearest; k < guide_len_ && along <= params_.guide_near_m; ++k) {
+    if (k > nearest) {
+      along += Dist(guide_[k].x_m, guide_[k].y_m, guide_[k - 1].x_m, guide_[k - 1].y_m);
+    }
+    if (Visible(robot, guide_[k].x_m, guide_[k].y_m)) chosen = k;
+  }
+  return chosen;
+}
+
 bool ReactiveNavigator::GuideWaypoint(const Pose2d& robot) {
   if (guide_len_ == 0) return false;
   size_t nearest = 0;
@@ -77,6 +92,11 @@ bool ReactiveNavigator::GuideWaypoint(const Pose2d& robot) {
     } else if (chosen < guide_len_) {
       break;
     }
+  }
+  // The near point only while it moves the robot: stalled there, imagination and the wavefront
+  // get their turn.
+  if (chosen == guide_len_ && VisitedCount(robot.x_m, robot.y_m) < params_.stall_visits) {
+    chosen = NearVisibleGuidePoint(robot, nearest);
   }
   if (chosen == guide_len_) return false;
   const Pose2d& p = guide_[chosen];
@@ -109,7 +129,8 @@ bool ReactiveNavigator::Accessible(const Pose2d& robot, double px_m, double py_m
   const double clearance = params_.potential.robot_radius_m + params_.delta_p_m;
   const double stand = params_.potential.robot_radius_m + params_.delta_p_m;
   for (const Disk& o : memory_.disks()) {
-    if (Dist(o.x_m, o.y_m, px_m, py_m) < stand + o.r_m) return false;  // cannot stand at p
+    const double sx = o.x_m - px_m, sy = o.y_m - py_m, sr = stand + o.r_m;
+    if (sx * sx + sy * sy < sr * sr) return false;  // cannot stand at p
     if (len < 1e-6) continue;
     const double ox = o.x_m - robot.x_m, oy = o.y_m - robot.y_m;
     const double t = (ox * ux + oy * uy) / len;
@@ -123,7 +144,8 @@ bool ReactiveNavigator::Accessible(const Pose2d& robot, double px_m, double py_m
 double ReactiveNavigator::VisitedCount(double x_m, double y_m) const {
   double n = 0.0;
   for (size_t k = 0; k < visited_count_; ++k) {
-    if (Dist(visited_[k].x_m, visited_[k].y_m, x_m, y_m) < params_.visited_radius_m) n += 1.0;
+    const double dx = visited_[k].x_m - x_m, dy = visited_[k].y_m - y_m;
+    if (dx * dx + dy * dy < params_.visited_radius_m * params_.visited_radius_m) n += 1.0;
   }
   return n;
 }
@@ -154,8 +176,8 @@ void ReactiveNavigator::MarkBlockedCells(double x0, double y0) {
     cell_of(o.x_m + r, o.y_m + r, &bx, &by);
     for (int cy = std::max(0, ay); cy <= std::min(n - 1, by); ++cy) {
       for (int cx = std::max(0, ax); cx <= std::min(n - 1, bx); ++cx) {
-        const double px = x0 + (cx + 0.5) * cell, py = y0 + (cy + 0.5) * cell;
-        if (Dist(px, py, o.x_m, o.y_m) < r) wave_blocked_[static_cast<size_t>(cy) * n + cx] = 1;
+        const double dx = x0 + (cx + 0.5) * cell - o.x_m, dy = y0 + (cy + 0.5) * cell - o.y_m;
+        if (dx * dx + dy * dy < r * r) wave_blocked_[static_cast<size_t>(cy) * n + cx] = 1;
       }
     }
   }

@@ -18,8 +18,10 @@
 //     This is what gets the robot out of traps the potential cannot leave.
 //     Beyond the thesis, with a guide (SetGuide: a route over what the lasers have mapped, from
 //     route_grid.h) and the goal out of reach: the waypoint is the furthest route point, from the
-//     one nearest the robot on, that is visible and accessible; imagination and the wavefront
-//     take over only when no route point is.
+//     one nearest the robot on, that is visible and accessible; failing that, the furthest
+//     visible one within guide_near_m along the route (the potential keeps the robot off the
+//     disks) unless the robot has stalled there; imagination and the wavefront take over when
+//     neither gives a waypoint.
 //  2. Control (eq. 2.6 with the errata fix): alpha_nu is the bearing of -grad phi_{w, theta, O};
 //       v = v_max min(1, |c - g| / slow_radius) max(0, cos(alpha_nu - alpha))
 //       omega = omega_max sin(alpha_nu - alpha), or +-omega_max beyond 90 degrees (the printed
@@ -60,6 +62,7 @@ struct ReactiveParams {
   double visited_radius_m = 0.4;  // a place counts as visited within this radius
   double stall_visits = 6.0;      // this many 1 s samples near one place: stalled
   size_t max_guide_points = 512;  // SetGuide keeps at most this many
+  double guide_near_m = 0.8;      // no route point accessible: a visible one this far along at most
 };
 
 class ReactiveNavigator {
@@ -89,6 +92,7 @@ class ReactiveNavigator {
   void UpdateWaypoint(const Pose2d& robot);
   bool WavefrontWaypoint(const Pose2d& robot);
   bool GuideWaypoint(const Pose2d& robot);
+  size_t NearVisibleGuidePoint(const Pose2d& robot, size_t nearest) const;
   void MarkBlockedCells(double x0_m, double y0_m);
   double VisitedCount(double x_m, double y_m) const;
   void Remember(const Pose2d& robot, int64_t now_ns);

@@ -37,7 +37,7 @@ struct RouteGridParams {
   double cost_scale = 2.0;
   double start_escape_m = 0.35;
   double goal_tolerance_m = 0.2;
-  int max_expansions = 6000;     // per Step
+  int max_expansions = 2500;     // per Step
   double point_spacing_m = 0.3;  // between route points
   size_t max_points = 512;
 };

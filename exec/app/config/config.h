@@ -100,7 +100,7 @@ struct NavConfig {
   double guide_size_m = 100.0;  // its grid's side, centred on the start
   double guide_cell_m = 0.1;
   double guide_replan_s = 1.0;
-  int guide_expansions = 6000;  // per 200 ms step
+  int guide_expansions = 2500;  // per 200 ms step: about 1 ms
 };
 
 // Localization against reference nodes (thesis chapter 4). In simulation the nodes come from a
