@@ -20,12 +20,7 @@ exec::Status GuideTask::Wire(exec::ChannelBus& bus) {
 }
 
 Pose2d GuideTask::RobotPose() const {
-  if (params_.use_map_pose) {
-    const MapPoseMsg& m = map_pose_in_.value();
-    return {m.x_m, m.y_m, m.yaw_rad};
-  }
-  const OdometryMsg& odom = odom_in_.value();
-  return {odom.x_m, odom.y_m, odom.yaw_rad};
+  return NavFramePose(odom_in_, map_pose_in_, params_.use_map_pose);
 }
 
 void GuideTask::Publish(exec::Duration now) {

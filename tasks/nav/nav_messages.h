@@ -6,7 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "algorithms/geometry/pose2d.h"
+#include "exec/channel.h"
 #include "exec/hash.h"
+#include "tasks/messages.h"
 
 namespace toponav::tasks {
 
@@ -63,5 +66,17 @@ struct GuideMsg {
   }
 };
 inline constexpr const char* kChannelGuide = "guide";
+
+// nav's and guide's frame: the localized map pose when `map_pose` is wired, else odometry.
+inline algorithms::Pose2d NavFramePose(const exec::Reader<OdometryMsg>& odom,
+                                       const exec::Reader<MapPoseMsg>& map_pose,
+                                       bool use_map_pose) {
+  if (use_map_pose) {
+    const MapPoseMsg& m = map_pose.value();
+    return {m.x_m, m.y_m, m.yaw_rad};
+  }
+  const OdometryMsg& o = odom.value();
+  return {o.x_m, o.y_m, o.yaw_rad};
+}
 
 }  // namespace toponav::tasks
