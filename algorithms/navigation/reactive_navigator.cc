@@ -93,11 +93,7 @@ bool ReactiveNavigator::GuideWaypoint(const Pose2d& robot) {
       break;
     }
   }
-  // The near point only while it moves the robot: stalled there, imagination and the wavefront
-  // get their turn.
-  if (chosen == guide_len_ && VisitedCount(robot.x_m, robot.y_m) < params_.stall_visits) {
-    chosen = NearVisibleGuidePoint(robot, nearest);
-  }
+  if (chosen == guide_len_) chosen = NearVisibleGuidePoint(robot, nearest);
   if (chosen == guide_len_) return false;
   const Pose2d& p = guide_[chosen];
   if (chosen + 1 < guide_len_ && Dist(p.x_m, p.y_m, robot.x_m, robot.y_m) < 0.2) return false;

@@ -20,8 +20,7 @@
 //     route_grid.h) and the goal out of reach: the waypoint is the furthest route point, from the
 //     one nearest the robot on, that is visible and accessible; failing that, the furthest
 //     visible one within guide_near_m along the route (the potential keeps the robot off the
-//     disks) unless the robot has stalled there; imagination and the wavefront take over when
-//     neither gives a waypoint.
+//     disks); imagination and the wavefront take over when neither gives a waypoint.
 //  2. Control (eq. 2.6 with the errata fix): alpha_nu is the bearing of -grad phi_{w, theta, O};
 //       v = v_max min(1, |c - g| / slow_radius) max(0, cos(alpha_nu - alpha))
 //       omega = omega_max sin(alpha_nu - alpha), or +-omega_max beyond 90 degrees (the printed
