@@ -113,6 +113,11 @@ add_test(NAME sim.goal_inside_obstacle_exits_2
          COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad 2>err.txt; rc=$?; grep -q 'goals\\[0\\]' err.txt && test $rc -eq 2")
 add_test(NAME sim.bad_scenario_key_exits_2
          COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
+# A building the robot has not mapped (COLD Saarbrücken seq1, 4 goals in other rooms): the guide's
+# route gets it to at least 3 (without the guide: 1), with no collision.
+add_test(NAME nav.building_tour_with_guide
+         COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_saarbrucken_seq1.yaml --out w_building | grep -Eq 'goals [34]/4, collisions 0'")
+set_tests_properties(nav.building_tour_with_guide PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn sim.world_cold_png
   sim.demo_scenario_reaches_every_goal_without_collision sim.goal_inside_obstacle_exits_2
   sim.bad_scenario_key_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
