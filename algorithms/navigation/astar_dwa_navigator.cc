@@ -18,7 +18,7 @@ double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, do
 AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin)
     : params_(params),
       costmap_(params.costmap, origin.x_m, origin.y_m),
-      guide_(std::max<size_t>(1, params.max_guide_points)) {
+      guide_(params.max_guide_points) {
   const size_t cells = static_cast<size_t>(costmap_.size()) * costmap_.size();
   g_.assign(cells, 0.0f);
   parent_.assign(cells, -1);
@@ -33,21 +33,13 @@ void AstarDwaNavigator::SetGoal(const Pose2d& goal) {
   arrival_.Reset();
   planned_ = false;
   path_len_ = 0;
-  guide_len_ = 0;
+  guide_.Clear();
 }
 
-void AstarDwaNavigator::SetGuide(std::span<const Pose2d> route) {
-  guide_len_ = std::min(route.size(), guide_.size());
-  std::copy_n(route.begin(), guide_len_, guide_.begin());
-}
+void AstarDwaNavigator::SetGuide(std::span<const Pose2d> route) { guide_.Set(route); }
 
 Pose2d AstarDwaNavigator::PlanTarget(const Pose2d& robot) const {
-  size_t k = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < guide_len_; ++i) {
-    const double d = std::hypot(guide_[i].x_m - robot.x_m, guide_[i].y_m - robot.y_m);
-    if (d < best) best = d, k = i;
-  }
+  size_t k = guide_.Nearest(robot.x_m, robot.y_m);
   // Along the route while inside the horizon and a metre inside the window.
   const double half = 0.5 * costmap_.size() * costmap_.resolution_m() - 1.0;
   const auto inside = [&](const Pose2d& p) {
@@ -55,14 +47,14 @@ Pose2d AstarDwaNavigator::PlanTarget(const Pose2d& robot) const {
            std::abs(p.y_m - costmap_.CentreY()) < half;
   };
   // A goal in the window is the baseline's own to plan to (thesis section 2.5).
-  if (guide_len_ == 0 || inside(goal_)) return goal_;
+  if (guide_.size() == 0 || inside(goal_)) return goal_;
   double along = 0.0;
-  while (k + 1 < guide_len_ && inside(guide_[k + 1])) {
+  while (k + 1 < guide_.size() && inside(guide_[k + 1])) {
     along += std::hypot(guide_[k + 1].x_m - guide_[k].x_m, guide_[k + 1].y_m - guide_[k].y_m);
     if (along > params_.guide_horizon_m) break;
     ++k;
   }
-  return k + 1 == guide_len_ ? goal_ : guide_[k];
+  return k + 1 == guide_.size() ? goal_ : guide_[k];
 }
 
 void AstarDwaNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,

@@ -29,6 +29,7 @@
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/navigation/local_costmap.h"
 #include "algorithms/navigation/nav_types.h"
+#include "algorithms/navigation/route_points.h"
 
 namespace toponav::algorithms {
 
@@ -97,8 +98,7 @@ class AstarDwaNavigator {
   LocalCostmap costmap_;
   Pose2d goal_;
   bool has_goal_ = false;
-  std::vector<Pose2d> guide_;  // sized at construction
-  size_t guide_len_ = 0;
+  RoutePoints guide_;
   ArrivalTracker arrival_;
   int64_t last_plan_ns_ = 0;
   bool planned_ = false;

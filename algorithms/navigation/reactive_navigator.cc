@@ -36,7 +36,7 @@ ReactiveNavigator::ReactiveNavigator(const ReactiveParams& params)
     : params_(params),
       memory_(params.max_disks, params.memory_horizon_s),
       scan_disks_(params.max_disks),
-      guide_(std::max<size_t>(1, params.max_guide_points)) {
+      guide_(params.max_guide_points) {
   wave_n_ =
       std::max(8, static_cast<int>(std::lround(params.escape_window_m / params.escape_cell_m)));
   const size_t cells = static_cast<size_t>(wave_n_) * wave_n_;
@@ -51,21 +51,18 @@ void ReactiveNavigator::SetGoal(const Pose2d& goal) {
   arrival_.Reset();
   escaping_ = false;
   waypoint_ = goal;
-  guide_len_ = 0;
+  guide_.Clear();
 }
 
-void ReactiveNavigator::SetGuide(std::span<const Pose2d> route) {
-  guide_len_ = std::min(route.size(), guide_.size());
-  std::copy_n(route.begin(), guide_len_, guide_.begin());
-}
+void ReactiveNavigator::SetGuide(std::span<const Pose2d> route) { guide_.Set(route); }
 
 size_t ReactiveNavigator::NearVisibleGuidePoint(const Pose2d& robot, size_t nearest) const {
   // No route point is both visible and accessible (a gap the disks' margins close but the
   // guide's grid keeps open): the furthest visible one within guide_near_m along the route,
   // and the potential's repulsion keeps the robot off the disks on the way.
-  size_t chosen = guide_len_;
+  size_t chosen = guide_.size();
   double along = 0.0;
-  for (size_t k = nearest; k < guide_len_ && along <= params_.guide_near_m; ++k) {
+  for (size_t k = nearest; k < guide_.size() && along <= params_.guide_near_m; ++k) {
     if (k > nearest) {
       along += Dist(guide_[k].x_m, guide_[k].y_m, guide_[k - 1].x_m, guide_[k - 1].y_m);
     }
@@ -75,29 +72,24 @@ size_t ReactiveNavigator::NearVisibleGuidePoint(const Pose2d& robot, size_t near
 }
 
 bool ReactiveNavigator::GuideWaypoint(const Pose2d& robot) {
-  if (guide_len_ == 0) return false;
-  size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < guide_len_; ++k) {
-    const double d = Dist(guide_[k].x_m, guide_[k].y_m, robot.x_m, robot.y_m);
-    if (d < best) best = d, nearest = k;
-  }
+  if (guide_.empty()) return false;
+  const size_t nearest = guide_.Nearest(robot.x_m, robot.y_m);
   // Forward from the nearest point: the last one seen and reachable before the first that is
   // not (once one was found).
-  size_t chosen = guide_len_;
-  for (size_t k = nearest; k < guide_len_; ++k) {
+  size_t chosen = guide_.size();
+  for (size_t k = nearest; k < guide_.size(); ++k) {
     const Pose2d& p = guide_[k];
     if (Visible(robot, p.x_m, p.y_m) && Accessible(robot, p.x_m, p.y_m)) {
       chosen = k;
-    } else if (chosen < guide_len_) {
+    } else if (chosen < guide_.size()) {
       break;
     }
   }
-  if (chosen == guide_len_) chosen = NearVisibleGuidePoint(robot, nearest);
-  if (chosen == guide_len_) return false;
+  if (chosen == guide_.size()) chosen = NearVisibleGuidePoint(robot, nearest);
+  if (chosen == guide_.size()) return false;
   const Pose2d& p = guide_[chosen];
-  if (chosen + 1 < guide_len_ && Dist(p.x_m, p.y_m, robot.x_m, robot.y_m) < 0.2) return false;
-  waypoint_ = chosen + 1 == guide_len_ ? goal_ : p;
+  if (chosen + 1 < guide_.size() && Dist(p.x_m, p.y_m, robot.x_m, robot.y_m) < 0.2) return false;
+  waypoint_ = chosen + 1 == guide_.size() ? goal_ : p;
   return true;
 }
 

@@ -41,6 +41,7 @@
 #include "algorithms/navigation/nav_types.h"
 #include "algorithms/navigation/obstacle_memory.h"
 #include "algorithms/navigation/potential.h"
+#include "algorithms/navigation/route_points.h"
 
 namespace toponav::algorithms {
 
@@ -108,8 +109,7 @@ class ReactiveNavigator {
   Pose2d waypoint_;
   bool waypoint_is_goal_ = false;
   bool escaping_ = false;
-  std::vector<Pose2d> guide_;  // sized at construction
-  size_t guide_len_ = 0;
+  RoutePoints guide_;
   bool guided_ = false;
   static constexpr size_t kVisited = 256;
   std::array<Pose2d, kVisited> visited_{};

@@ -62,7 +62,7 @@ void NavTask::StartGoal(size_t index, exec::Duration now) {
   status_.goal_y_m = g.y_m;
   if (reactive_) reactive_->SetGoal(g);  // drops the guide
   if (astar_) astar_->SetGoal(g);
-  guide_len_ = 0;
+  guide_.Clear();
   best_route_m_ = 1e300;
   straight_progress_at_ = now;
   best_dist_m_ = 1e300;
@@ -106,30 +106,15 @@ void NavTask::TakeGuide(const Pose2d& robot) {
   const Pose2d& goal = params_.goals[status_.goal_index];
   const bool leads_to_goal =
       n > 0 && std::abs(m.x_m[n - 1] - goal.x_m) < 1e-3 && std::abs(m.y_m[n - 1] - goal.y_m) < 1e-3;
-  guide_len_ = leads_to_goal ? n : 0;  // a route for an earlier goal sequence is not this one
-  for (size_t i = 0; i < guide_len_; ++i) guide_[i] = {m.x_m[i], m.y_m[i], m.yaw_rad[i]};
-  const std::span<const Pose2d> route(guide_.data(), guide_len_);
-  if (reactive_) reactive_->SetGuide(route);
-  if (astar_) astar_->SetGuide(route);
-  if (guide_len_ == 0) return;
+  const size_t len = leads_to_goal ? n : 0;  // a route for an earlier goal sequence is not this one
+  guide_.Assign(len, [&m](size_t i) { return Pose2d{m.x_m[i], m.y_m[i], m.yaw_rad[i]}; });
+  if (reactive_) reactive_->SetGuide(guide_.view());
+  if (astar_) astar_->SetGuide(guide_.view());
+  if (guide_.empty()) return;
   // A new route: progress is measured along it. A route over a metre longer than the best so far
   // (a detour found) restarts the measure; a route's arrival never counts as progress itself.
-  const double remaining = RemainingAlongGuide(robot);
+  const double remaining = guide_.Remaining(robot.x_m, robot.y_m);
   if (remaining > best_route_m_ + 1.0) best_route_m_ = remaining;
-}
-
-double NavTask::RemainingAlongGuide(const Pose2d& robot) const {
-  size_t nearest = 0;
-  double best = 1e300;
-  for (size_t k = 0; k < guide_len_; ++k) {
-    const double d = std::hypot(guide_[k].x_m - robot.x_m, guide_[k].y_m - robot.y_m);
-    if (d < best) best = d, nearest = k;
-  }
-  double along = best;
-  for (size_t k = nearest; k + 1 < guide_len_; ++k) {
-    along += std::hypot(guide_[k + 1].x_m - guide_[k].x_m, guide_[k + 1].y_m - guide_[k].y_m);
-  }
-  return along;
 }
 
 bool NavTask::TakeRoute() {
@@ -162,9 +147,9 @@ VelocityMsg NavTask::DriveGoal(const Pose2d& robot, const OdometryMsg& odom, exe
     progress_at_ = now;
     straight_progress_at_ = now;
   }
-  if (guide_len_ > 0 && exec::ToSeconds(now - straight_progress_at_) <
-                            kGuidedProgressFactor * params_.progress_timeout_s) {
-    const double remaining = RemainingAlongGuide(robot);
+  if (!guide_.empty() && exec::ToSeconds(now - straight_progress_at_) <
+                             kGuidedProgressFactor * params_.progress_timeout_s) {
+    const double remaining = guide_.Remaining(robot.x_m, robot.y_m);
     if (remaining < best_route_m_ - params_.progress_m) {
       best_route_m_ = remaining;
       progress_at_ = now;

@@ -88,8 +88,6 @@ class NavTask final : public exec::Task {
   void UpdateStatusFromController();
   // Hands a new guide route for the current goal to the controller.
   void TakeGuide(const algorithms::Pose2d& robot);
-  // The length left along the guide route from `robot`: to its nearest point, then along it.
-  double RemainingAlongGuide(const algorithms::Pose2d& robot) const;
 
   NavTaskParams params_;
   std::unique_ptr<algorithms::ReactiveNavigator> reactive_;
@@ -102,8 +100,7 @@ class NavTask final : public exec::Task {
   exec::Reader<ScanMsg> scan_in_;
   exec::Reader<GuideMsg> guide_in_;
   uint32_t guide_route_id_ = 0;
-  std::vector<algorithms::Pose2d> guide_;  // sized at construction
-  size_t guide_len_ = 0;
+  algorithms::RoutePoints guide_;  // the route for the current goal, sized at construction
   double best_route_m_ = 0.0;
   exec::Duration straight_progress_at_{0};  // the distance to the goal last shrank
   // Progress along a guide route counts for this many progress timeouts after the distance to
