@@ -43,11 +43,11 @@ RouteGrid::RouteGrid(const RouteGridParams& params, double centre_x_m, double ce
   block_disk_ = DiskOffsets(params.block_radius_m, params.cell_m);
   cost_disk_ = DiskOffsets(params.cost_radius_m, params.cell_m);
   g_.assign(cells, 0.0f);
-  f_.assign(cells, 0.0f);
+  f_.assign(cells, 0.0);
   parent_.assign(cells, -1);
-  stamp_.assign(cells, 0);
-  heap_pos_.assign(cells, -1);
-  heap_.reserve(cells);
+  touched_.reserve(cells);
+  heap_.Reset(cells, f_.data());
+  heap_.Reserve(cells);
   cells_.reserve(cells);
   route_.resize(std::max<size_t>(2, params.max_points));
 }
@@ -115,47 +115,6 @@ float RouteGrid::Heuristic(int cx, int cy) const {
          ((kSqrt2 - 1.0f) * static_cast<float>(lo) + static_cast<float>(hi));
 }
 
-void RouteGrid::PushOrLower(int32_t cell, float f) {
-  // A binary heap over cells keyed by f_, each cell at most once (heap_pos_ is its slot).
-  f_[cell] = f;
-  int32_t i = heap_pos_[cell];
-  if (i < 0) {
-    i = static_cast<int32_t>(heap_.size());
-    heap_.push_back(cell);
-  }
-  while (i > 0) {
-    const int32_t up = (i - 1) / 2;
-    if (f_[heap_[up]] <= f) break;
-    heap_[i] = heap_[up];
-    heap_pos_[heap_[i]] = i;
-    i = up;
-  }
-  heap_[i] = cell;
-  heap_pos_[cell] = i;
-}
-
-int32_t RouteGrid::PopMin() {
-  const int32_t top = heap_.front();
-  heap_pos_[top] = -2;
-  const int32_t last = heap_.back();
-  heap_.pop_back();
-  const auto size = static_cast<int32_t>(heap_.size());
-  if (size == 0) return top;
-  int32_t i = 0;
-  while (true) {
-    int32_t child = 2 * i + 1;
-    if (child >= size) break;
-    if (child + 1 < size && f_[heap_[child + 1]] < f_[heap_[child]]) ++child;
-    if (f_[heap_[child]] >= f_[last]) break;
-    heap_[i] = heap_[child];
-    heap_pos_[heap_[i]] = i;
-    i = child;
-  }
-  heap_[i] = last;
-  heap_pos_[last] = i;
-  return top;
-}
-
 void RouteGrid::Search(const Pose2d& start, const Pose2d& goal) {
   start_ = start;
   goal_ = goal;
@@ -163,23 +122,19 @@ void RouteGrid::Search(const Pose2d& start, const Pose2d& goal) {
   start_cy_ = CellY(start.y_m);
   goal_cx_ = CellX(goal.x_m);
   goal_cy_ = CellY(goal.y_m);
-  for (int32_t cell : heap_) heap_pos_[cell] = -1;
-  heap_.clear();
+  heap_.Forget(touched_);
+  touched_.clear();
   expansions_ = 0;
   if (!InBounds(start_cx_, start_cy_) || !InBounds(goal_cx_, goal_cy_)) {
     state_ = RouteSearch::kUnreachable;
     return;
   }
-  if (++search_id_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    search_id_ = 1;
-  }
   const auto start_cell = static_cast<int32_t>(Index(start_cx_, start_cy_));
-  stamp_[start_cell] = search_id_;
   g_[start_cell] = 0.0f;
   parent_[start_cell] = -1;
-  heap_pos_[start_cell] = -1;
-  PushOrLower(start_cell, Heuristic(start_cx_, start_cy_));
+  f_[start_cell] = Heuristic(start_cx_, start_cy_);
+  touched_.push_back(start_cell);
+  heap_.Update(start_cell);
   state_ = RouteSearch::kSearching;
 }
 
@@ -193,7 +148,7 @@ RouteSearch RouteGrid::Step() {
       last_expansions_ = expansions_;
       return state_;
     }
-    const int32_t at = PopMin();
+    const int32_t at = heap_.Pop();
     ++expansions_;
     const int x = at % n_, y = at / n_;
     if (std::hypot(x - goal_cx_, y - goal_cy_) <= tolerance_cells) {
@@ -207,21 +162,19 @@ RouteSearch RouteGrid::Step() {
       if (!Passable(nx, ny)) continue;
       if (k >= 4 && (!Passable(x + kDx[k], y) || !Passable(x, y + kDy[k]))) continue;
       const auto next = static_cast<int32_t>(Index(nx, ny));
-      const bool fresh = stamp_[next] != search_id_;
-      if (!fresh && heap_pos_[next] == -2) continue;  // closed (the heuristic is consistent)
+      const bool fresh = !heap_.Seen(next);
+      if (heap_.Settled(next)) continue;  // closed (the heuristic is consistent)
       const float near =
           std::min(1.0f, static_cast<float>(near_[next]) / static_cast<float>(kNearFull));
       const float step =
           (k < 4 ? cell : cell * kSqrt2) * (1.0f + static_cast<float>(params_.cost_scale) * near);
       const float g = g_[at] + step;
       if (!fresh && g >= g_[next]) continue;
-      if (fresh) {
-        stamp_[next] = search_id_;
-        heap_pos_[next] = -1;
-      }
+      if (fresh) touched_.push_back(next);
       g_[next] = g;
       parent_[next] = at;
-      PushOrLower(next, g + Heuristic(nx, ny));
+      f_[next] = g + Heuristic(nx, ny);
+      heap_.Update(next);
     }
   }
   return state_;

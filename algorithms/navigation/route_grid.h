@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/topomap/min_heap.h"
 
 namespace toponav::algorithms {
 
@@ -90,8 +91,6 @@ class RouteGrid {
   void Stamp(int cx, int cy, int sign);
   bool Passable(int cx, int cy) const;
   float Heuristic(int cx, int cy) const;
-  void PushOrLower(int32_t cell, float f);
-  int32_t PopMin();
   void ExtractRoute(int32_t end_cell);
 
   RouteGridParams params_;
@@ -106,13 +105,11 @@ class RouteGrid {
   RouteSearch state_ = RouteSearch::kIdle;
   Pose2d start_, goal_;
   int start_cx_ = 0, start_cy_ = 0, goal_cx_ = 0, goal_cy_ = 0;
-  std::vector<float> g_;
-  std::vector<float> f_;
+  std::vector<float> g_;   // valid for the cells the heap has seen this search
+  std::vector<double> f_;  // the heap's keys: g + heuristic
   std::vector<int32_t> parent_;
-  std::vector<uint32_t> stamp_;    // g_/parent_ belong to this search when == search_id_
-  std::vector<int32_t> heap_pos_;  // -1 not queued, -2 closed (valid with stamp_)
-  std::vector<int32_t> heap_;
-  uint32_t search_id_ = 0;
+  std::vector<int32_t> touched_;  // cells the heap has seen this search, forgotten by the next
+  IndexedMinHeap heap_;
   size_t expansions_ = 0, last_expansions_ = 0;
   std::vector<int32_t> cells_;  // route cells, goal first (extraction scratch)
   std::vector<Pose2d> route_;

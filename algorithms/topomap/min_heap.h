@@ -29,7 +29,12 @@ class IndexedMinHeap {
     for (int32_t v : touched) pos_[static_cast<size_t>(v)] = -1;
     heap_.clear();
   }
+  // Room for `n` queued nodes, so that Update never allocates (a fixed-rate task's search).
+  void Reserve(size_t n) { heap_.reserve(n); }
   bool empty() const { return heap_.empty(); }
+  // Inserted since the last Reset/Forget (queued or popped), and popped.
+  bool Seen(int32_t node) const { return pos_[static_cast<size_t>(node)] != -1; }
+  bool Settled(int32_t node) const { return pos_[static_cast<size_t>(node)] == -2; }
   // Inserts `node`, or restores the order after its key was lowered.
   void Update(int32_t node) {
     int32_t i = pos_[static_cast<size_t>(node)];

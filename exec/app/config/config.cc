@@ -128,7 +128,7 @@ void ReadNav(ConfigReader& r, Config* c) {
   r.Double("nav.guide_replan_s", &n.guide_replan_s, 0.1, 60.0);
   r.Int("nav.guide_expansions", &n.guide_expansions, 100, 10000000);
   if (n.guide_size_m / n.guide_cell_m > 2000.0) {
-    // 34 bytes a cell: 2000 x 2000 cells is 136 MB.
+    // 38 bytes a cell: 2000 x 2000 cells is 152 MB.
     r.Error("nav.guide_size_m", "over 2000 cells of nav.guide_cell_m a side (" +
                                     std::to_string(n.guide_size_m / n.guide_cell_m) + ")");
   }
