@@ -40,6 +40,9 @@ cp random.yaml random.world
 printf 'robot:\n  max_speed_mps: fast\n' > wrong_type.yaml
 printf 'robot:\n  max_speed_mps: .nan\n' > nan.yaml
 printf 'executive:\n  frame_ms: 1e400\n' > huge.yaml
+printf 'nav:\n  guide_cell_m: inf\n' > guide_inf.yaml
+printf 'nav:\n  guide_size_m: 400\n  guide_cell_m: 0.05\n' > guide_huge.yaml
+printf 'localization:\n  ekf_q_yaw_per_rad: .nan\n' > ekf_nan.yaml
 printf 'image: x.pgm\nresolution: 0.05\norigin: [0.0, 0.0]\n' > origin2.yaml
 printf 'image: x.pgm\nresolution: fine\norigin: [0.0, 0.0, 0.0]\n' > resolution_word.yaml
 printf 'world: nowhere.yaml\nstart: {x: 1, y: 1}\n' > missing_world.yaml
@@ -53,8 +56,10 @@ printf 'devices:\n  base: {port: %s/no_such_port}\n  camera: {enabled: false}\n'
 "$bin" sim --out rec --duration-s 1 --record > /dev/null 2>&1
 head -c 3000 rec/run.bag > truncated.bag
 
-for f in missing.yaml dir.yaml random.yaml wrong_type.yaml nan.yaml huge.yaml; do
+for f in missing.yaml dir.yaml random.yaml wrong_type.yaml nan.yaml huge.yaml guide_inf.yaml \
+  guide_huge.yaml ekf_nan.yaml; do
   expect2 "check-config $f" "$f" "$bin" check-config "$f"
+  expect2 "bench ekf --config $f" "$f" "$bin" bench ekf --config "$f" --bag "$src/../shared/data/ekf_odom_imu_bags/robot_localization_test2_jackal.bag"
   expect2 "sim --config $f" "$f" "$bin" sim --config "$f" --out o --duration-s 1
   expect2 "run --config $f" "$f" "$bin" run --config "$f" --duration-s 1 --out o
 done
