@@ -1,5 +1,12 @@
 # Pure algorithms: no I/O, no clock, no executive.
 toponav_library(toponav_algorithms algorithms
+  exploration/explored_map.cc
+  exploration/frontier_explorer.cc
+  exploration/laser_bubble.cc
+  exploration/local_decisions.cc
+  exploration/scan_grid.cc
+  exploration/vantage_explorer.cc
+  exploration/view_directions.cc
   geometry/occupancy_grid.cc
   localization/appearance.cc
   localization/ceres_refine.cc

@@ -5,6 +5,7 @@ toponav_library(toponav_tasks tasks
   base/base_tx_task.cc
   camera/camera_task.cc
   drive/scripted_drive_task.cc
+  explore/explore_task.cc
   laser/laser_task.cc
   localization/camera_loc_task.cc
   localization/ekf_task.cc

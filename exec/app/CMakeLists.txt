@@ -15,6 +15,7 @@ toponav_library(toponav_app app_core
   report/hierarchy_png.cc
   report/run_png.cc
   session/emulate.cc
+  session/explore_meter.cc
   session/reference_survey.cc
   session/replay_session.cc
   session/robot_session.cc

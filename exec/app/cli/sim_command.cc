@@ -1,4 +1,5 @@
-// `toponav sim [--config F] [--world W] [--scenario S] --out DIR [--duration-s N] [--record]`:
+// `toponav sim [--config F] [--world W] [--scenario S] [--mission explore] --out DIR
+// [--duration-s N] [--record]`:
 // the whole stack on the simulated robot, in virtual time.
 #include "exec/app/cli/command.h"
 #include "exec/app/session/session.h"
@@ -16,6 +17,9 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--out", o->args.out_dir, "output folder for summary.json, run.png, run.bag");
   sim->add_option("--duration-s", o->args.duration_s, "simulated seconds (default: sim.duration_s)")
       ->check(Seconds(1e6));
+  sim->add_option("--mission", o->args.mission,
+                  "explore: explore from nothing and write the map (explored_map.json, map.png)")
+      ->check(CLI::IsMember({"explore"}));
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));
 }

@@ -154,6 +154,51 @@ void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Double("sim.gyro_bias_dps", &c->sim.gyro_bias_dps, -10.0, 10.0);
 }
 
+// explore.*: exploration and its frontier peer (thesis chapter 3)
+void ReadExplore(ConfigReader& r, Config* c) {
+  ExploreConfig& e = c->explore;
+  r.String("explore.method", &e.method);
+  if (e.method != "vantage" && e.method != "frontier") {
+    r.Error("explore.method", "'" + e.method + "' is not one of vantage, frontier");
+  }
+  r.Double("explore.tau_max_m", &e.tau_max_m, 0.5, 60.0);
+  r.Int("explore.bins", &e.bins, 36, 3600);
+  r.Double("explore.tau_d_deg", &e.tau_d_deg, 1.0, 180.0);
+  r.Double("explore.tau_s_m", &e.tau_s_m, 0.1, 20.0);
+  r.Double("explore.tau_p_m", &e.tau_p_m, 0.01, 20.0);
+  if (e.tau_p_m >= e.tau_s_m) {
+    r.Error("explore.tau_p_m",
+            "must be below explore.tau_s_m (section 3.5.1: else no direction "
+            "is feasible)");
+  }
+  r.Double("explore.eps_minus_deg", &e.eps_minus_deg, 0.0, 90.0);
+  r.Double("explore.eps_plus_deg", &e.eps_plus_deg, 0.0, 90.0);
+  if (e.eps_minus_deg > e.eps_plus_deg) {
+    r.Error("explore.eps_minus_deg", "must not exceed explore.eps_plus_deg");
+  }
+  r.Double("explore.tau_l_deg", &e.tau_l_deg, 0.1, 180.0);
+  r.Double("explore.tau_u_deg", &e.tau_u_deg, 1.0, 360.0);
+  if (e.tau_l_deg > e.tau_u_deg) r.Error("explore.tau_l_deg", "must not exceed explore.tau_u_deg");
+  r.Double("explore.min_move_m", &e.min_move_m, 0.05, 20.0);
+  r.Double("explore.settle_s", &e.settle_s, 0.0, 10.0);
+  r.Double("explore.timeout_s", &e.timeout_s, 1.0, 1e6);
+  r.Double("explore.fault_timeout_s", &e.fault_timeout_s, 0.1, 3600.0);
+  r.Int("explore.max_nodes", &e.max_nodes, 1, 5000);
+  r.Double("explore.sim_duration_s", &e.sim_duration_s, 1.0, 1e6);
+  r.Double("explore.potential_scale", &e.potential_scale, 0.0, 1e6);
+  r.Double("explore.gain_scale", &e.gain_scale, 0.0, 1e6);
+  r.Double("explore.min_frontier_size_m", &e.min_frontier_size_m, 0.0, 100.0);
+  r.Double("explore.progress_timeout_s", &e.progress_timeout_s, 1.0, 3600.0);
+  r.Double("explore.planner_frequency_hz", &e.planner_frequency_hz, 0.01, 50.0);
+  r.Bool("explore.source_scaling", &e.source_scaling);
+  r.Double("explore.grid_size_m", &e.grid_size_m, 4.0, 400.0);
+  r.Double("explore.grid_cell_m", &e.grid_cell_m, 0.02, 1.0);
+  if (e.grid_size_m / e.grid_cell_m > 4000.0) {
+    r.Error("explore.grid_size_m", "over 4000 cells of explore.grid_cell_m a side (" +
+                                       std::to_string(e.grid_size_m / e.grid_cell_m) + ")");
+  }
+}
+
 // devices.*: ports and the camera
 void ReadDevices(ConfigReader& r, Config* c) {
   r.String("devices.base.port", &c->devices.base_port);
@@ -189,6 +234,7 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
     ReadSafetyAndDrive(r, c);
     ReadNav(r, c);
     ReadLocalizationAndSim(r, c);
+    ReadExplore(r, c);
     ReadDevices(r, c);
     ReadTaskOverrides(r, c);
     r.ReportUnknownKeys();

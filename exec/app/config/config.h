@@ -121,6 +121,37 @@ struct LocalizationConfig {
   int ekf_reacquire_after = 0;       // gated absolute fixes in a row before re-acquiring (0: never)
 };
 
+// Exploration (thesis chapter 3; the README lists every key): the thesis's parameters of
+// section 3.7 scaled from its 30 m outdoor laser to the URG-04LX indoors, and explore_lite's
+// explore.launch values for the frontier peer.
+struct ExploreConfig {
+  std::string method = "vantage";  // vantage | frontier
+  double tau_max_m = 5.6;          // the laser's range
+  int bins = 360;                  // bubble pan bins
+  double tau_d_deg = 45.0;         // widest open segment (eq. 3.4)
+  double tau_s_m = 1.0;            // step (thesis 2 m at 30 m range)
+  double tau_p_m = 0.9;            // overlap threshold (< tau_s; thesis 1.9 m)
+  double eps_minus_deg = 0.0;
+  double eps_plus_deg = 90.0;
+  double tau_l_deg = 5.0;
+  double tau_u_deg = 45.0;
+  double min_move_m = 0.5;
+  double settle_s = 0.5;
+  double timeout_s = 180.0;  // no new vantage point (or frontier goal) for this long: the end
+  double fault_timeout_s = 10.0;
+  int max_nodes = 400;
+  double sim_duration_s = 1800.0;  // sim --mission explore: the run's limit
+  // The frontier peer (explore_lite's explore.launch)
+  double potential_scale = 3.0;
+  double gain_scale = 1.0;
+  double min_frontier_size_m = 0.75;
+  double progress_timeout_s = 30.0;
+  double planner_frequency_hz = 0.33;
+  bool source_scaling = true;  // the source's second multiplication by the cell size
+  double grid_size_m = 60.0;   // the peer's occupancy grid, centred on the start
+  double grid_cell_m = 0.1;
+};
+
 struct SimConfig {
   double duration_s = 60.0;
   double laser_noise_stddev_m = 0.005;
@@ -152,6 +183,7 @@ struct Config {
   DriveConfig drive;
   NavConfig nav;
   LocalizationConfig localization;
+  ExploreConfig explore;
   SimConfig sim;
   DeviceConfig devices;
   // Per-task overrides of the built-in table, by task name.

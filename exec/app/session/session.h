@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +22,8 @@ struct SimArgs {
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: config sim.duration_s
   bool record = false;
-  bool quiet = false;                       // no table on stdout (benchmarks)
+  bool quiet = false;   // no table on stdout (benchmarks)
+  std::string mission;  // "" (the scenario's goals) or "explore" (explore from nothing)
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
 };
 
@@ -65,6 +67,8 @@ struct SessionResult {
   double loc_error_rad_mean = 0.0;
   double drive_cpu_us_p50 = 0.0;
   double drive_cpu_us_p99 = 0.0;
+  // An explore mission's figures (summary.json's `exploration`); null otherwise.
+  nlohmann::json exploration;
 };
 
 SessionResult RunSim(const SimArgs& args);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "exec/app/report/run_png.h"
+#include "exec/app/session/reference_survey.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/sim_run.h"
 #include "exec/task_stats.h"
@@ -55,6 +56,59 @@ nlohmann::json NavigationJson(const SimRun& run, SessionResult* result) {
           {"time_s", result->nav_time_s},
           {"path_length_m", result->path_length_m},
           {"goals", goals}};
+}
+
+// summary.json's `exploration`: the explorer's own account and the meter's figures against truth.
+nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
+  const tasks::ExploreTask& ex = *run.stack.explore();
+  const tasks::ExploreStatusMsg& st = ex.status();
+  const bool vantage = ex.vantage() != nullptr;
+  nlohmann::json j = run.explore_meter->Finish(vantage ? &ex.map() : nullptr);
+  j["method"] = vantage ? "vantage" : "frontier";
+  j["finished"] = st.finished;
+  j["end"] = algorithms::ExploreEndName(static_cast<algorithms::ExploreEnd>(st.end));
+  j["nodes"] = vantage ? ex.map().nodes().size() : ex.frontier()->goals().size();
+  j["base_points"] = st.bases;
+  j["nodes_scan_matched"] = vantage ? ex.map().matched() : 0;
+  j["unexplored_left"] = st.unexplored;
+  j["fault_steps"] = st.fault_steps;
+  j["collisions"] = run.sim->collisions();
+  if (!vantage) j["blacklisted"] = ex.frontier()->blacklisted();
+  const exec::Executive& executive = *run.executive;
+  for (size_t i = 0; i < executive.table().size(); ++i) {
+    if (executive.table()[i].name != "explore") continue;
+    const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
+    j["explore_us_p50"] = static_cast<double>(h.Percentile(0.5)) / 1000.0;
+    j["explore_us_p99"] = static_cast<double>(h.Percentile(0.99)) / 1000.0;
+    j["explore_budget_us"] = executive.table()[i].budget_us;
+  }
+  result->exploration = j;
+  return j;
+}
+
+// The explored map (odom frame: the start pose is its origin) as localization's reference nodes,
+// with the edges.
+nlohmann::json ExploredMapJson(const SimRun& run) {
+  const algorithms::ExploredMap& m = run.stack.explore()->map();
+  algorithms::ReferenceMap ref;
+  for (size_t i = 0; i < m.nodes().size(); ++i) {
+    algorithms::ReferenceNode n;
+    n.pose = m.nodes()[i].pose;
+    n.xs.assign(m.xs(i).begin(), m.xs(i).end());
+    n.ys.assign(m.ys(i).begin(), m.ys(i).end());
+    ref.push_back(std::move(n));
+  }
+  nlohmann::json edges = nlohmann::json::array();
+  for (const algorithms::ExploredEdge& e : m.edges()) {
+    edges.push_back({{"from", e.from},
+                     {"to", e.to},
+                     {"relative", {e.relative.x_m, e.relative.y_m, e.relative.yaw_rad}},
+                     {"cost_m", e.cost_m}});
+  }
+  const algorithms::Pose2d& s = run.scenario.start;
+  return {{"format", "toponav explored map"},  {"version", 1},
+          {"frame", "odom at the start pose"}, {"start_in_world", {s.x_m, s.y_m, s.yaw_rad}},
+          {"nodes", ReferenceMapJson(ref)},    {"edges", edges}};
 }
 
 // The obstacles that appeared by the end, as circles (a polygon's bounding circle).
@@ -111,6 +165,7 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
   result->controller = ToString(run.config.nav.controller);
   result->path_length_m = run.nav_meter ? run.nav_meter->path_m_ : 0.0;
   if (nav != nullptr) summary["navigation"] = NavigationJson(run, result);
+  if (run.explore_meter) summary["exploration"] = ExplorationJson(run, result);
   const auto& track = run.telemetry->track();
   if (!track.empty()) {
     summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
@@ -155,6 +210,12 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   }
   std::string error;
   if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
+  if (const tasks::ExploreTask* ex = run.stack.explore(); ex != nullptr) {
+    if (ex->vantage() != nullptr &&
+        !internal::WriteJson(args.out_dir + "/explored_map.json", ExploredMapJson(run))) {
+      spdlog::error("{}/explored_map.json: cannot write", args.out_dir);
+    }
+  }
   if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
       pano.has_value()) {
     if (!report::WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), &error))
@@ -168,6 +229,14 @@ void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& re
                                       executive.frame_stats());
   std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
             << result.collisions << "\n";
+  if (!result.exploration.is_null()) {
+    const nlohmann::json& e = result.exploration;
+    std::cout << "exploration (" << e["method"].get<std::string>() << "): coverage "
+              << e["coverage"].get<double>() << ", overlap " << e["overlap"].get<double>()
+              << ", nodes " << e["nodes"] << ", path " << e["path_length_m"].get<double>() << " m, "
+              << (e["finished"].get<bool>() ? "finished: " : "not finished: ")
+              << e["end"].get<std::string>() << "\n";
+  }
   std::cout << "run_hash " << result.run_hash << "\n";
   std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
             << (run.recorder ? ", " + run.bag_path : std::string()) << "\n";

@@ -11,6 +11,7 @@
 
 #include "algorithms/localization/reference_map.h"
 #include "exec/app/config/config.h"
+#include "exec/app/session/explore_meter.h"
 #include "exec/app/session/session.h"
 #include "exec/app/session/sim_meters.h"
 #include "exec/app/session/telemetry.h"
@@ -39,6 +40,7 @@ struct SimRun {
   std::unique_ptr<Telemetry> telemetry;
   std::unique_ptr<LocMeter> loc_meter;
   std::unique_ptr<NavMeter> nav_meter;
+  std::unique_ptr<ExploreMeter> explore_meter;
   int frame_ms = 20;
   int64_t frames = 0;  // the time limit in frames
 

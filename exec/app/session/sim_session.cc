@@ -144,6 +144,18 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     run->recorder = internal::OpenRecording(run->bag_path, config, &ports, &s);
     if (!run->recorder) return s;
   }
+  const bool explore = args.mission == "explore";
+  if (explore) {
+    // Explore from nothing: no goals, no map, nothing from ground truth.
+    run->scenario.goals.clear();
+    run->scenario.has_route_to = false;
+    if (!config.devices.lasers_enabled || config.nav.controller == NavControllerKind::kScripted) {
+      return exec::Status::Error(config.source +
+                                 ": --mission explore needs the lasers and nav.controller reactive "
+                                 "or astar-dwa");
+    }
+    run->stack.SetExplore(true);
+  }
   run->waypoints = GoalsInOdom(run->scenario);
   // Localization's reference nodes: a survey along the tour (the map frame is the world's).
   if (config.localization.enabled && !run->scenario.goals.empty()) {
@@ -158,9 +170,10 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
       !s.ok()) {
     return s;
   }
-  const bool limited = !args.scenario_path.empty() || IsBarnRun(args, run->scenario);
+  const bool limited = !explore && (!args.scenario_path.empty() || IsBarnRun(args, run->scenario));
   const double duration_s = args.duration_s > 0 ? args.duration_s
                             : limited           ? run->scenario.time_limit_s
+                            : explore           ? config.explore.sim_duration_s
                                                 : config.sim.duration_s;
   run->frame_ms = config.executive.frame_ms;
   run->frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / run->frame_ms));
@@ -187,6 +200,12 @@ void AttachObservers(SimRun* run) {
                                    routed ? std::vector<algorithms::Pose2d>{} : run->scenario.goals,
                                    routed ? std::vector<algorithms::Pose2d>{} : run->waypoints);
     executive.AddObserver(run->nav_meter.get());
+  }
+  if (run->stack.explore() != nullptr) {
+    run->explore_meter = std::make_unique<ExploreMeter>(
+        executive.bus(), run->sim.get(), run->world.grid, run->scenario.start,
+        run->config.explore.tau_max_m, run->config.robot.radius_m, run->frame_ms);
+    executive.AddObserver(run->explore_meter.get());
   }
   if (!run->recorder) return;
   executive.AddObserver(run->recorder.get());
@@ -221,7 +240,10 @@ void RunFrames(const SimArgs& args, SimRun* run) {
     for (int64_t i = 0; i < n && settle != 0; ++i) {
       run->executive->RunFrame();
       if (settle > 0) --settle;
-      if (settle < 0 && !run->waypoints.empty() && AllGoalsEnded(*run)) {
+      const tasks::ExploreTask* ex = run->stack.explore();
+      const bool ended =
+          ex != nullptr ? ex->status().finished : !run->waypoints.empty() && AllGoalsEnded(*run);
+      if (settle < 0 && ended) {
         settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
       }
     }

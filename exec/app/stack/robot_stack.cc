@@ -16,7 +16,12 @@ size_t RobotStack::waypoints_reached() const {
 StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
   // one; on the robot there is no map source yet, so it stays off there (said once).
-  const StackShape shape = ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_);
+  const StackShape shape =
+      ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_, explore_requested_);
+  if (explore_requested_ && !shape.explore) {
+    spdlog::warn("{}: exploring needs the lasers and a navigation controller: not exploring",
+                 config.source);
+  }
   if (config.localization.enabled && !shape.localization) {
     spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
                  shape.lasers ? "there is no reference map" : "the lasers are disabled");
@@ -83,6 +88,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
     tasks_.push_back(std::move(task));
   }
   nav_ = parts.nav;
+  explore_ = parts.explore;
   drive_ = parts.scripted;
   return exec::Status::Ok();
 }

@@ -16,6 +16,7 @@
 #include "hal/kobuki/kobuki_base.h"
 #include "hal/urg/urg_laser.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/explore/explore_task.h"
 #include "tasks/nav/nav_task.h"
 
 namespace toponav::app {
@@ -48,6 +49,9 @@ class RobotStack {
     route_goal_ = goal;
     has_route_ = true;
   }
+  // Explore from nothing (thesis chapter 3) instead of driving goals: the explore row hands nav
+  // its goals (set before Build; needs the lasers and a controller).
+  void SetExplore(bool explore) { explore_requested_ = explore; }
   hal::kobuki::KobukiBase* base() { return base_.get(); }
   const hal::kobuki::KobukiBase* base() const { return base_.get(); }
   // The lasers (null without lasers).
@@ -56,6 +60,8 @@ class RobotStack {
   size_t waypoints_reached() const;
   // The navigation task when the drive row runs a controller, else null.
   const tasks::NavTask* nav() const { return nav_; }
+  // The exploration task on an explore mission, else null.
+  const tasks::ExploreTask* explore() const { return explore_; }
 
  private:
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
@@ -65,6 +71,8 @@ class RobotStack {
   std::vector<std::unique_ptr<exec::Task>> tasks_;
   const tasks::ScriptedDriveTask* drive_ = nullptr;
   const tasks::NavTask* nav_ = nullptr;
+  const tasks::ExploreTask* explore_ = nullptr;
+  bool explore_requested_ = false;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;
   bool has_route_ = false;

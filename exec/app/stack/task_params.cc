@@ -123,3 +123,47 @@ tasks::GuideTaskParams GuideParamsFrom(const Config& config) {
 }
 
 }  // namespace toponav::app
+
+namespace toponav::app {
+
+tasks::ExploreTaskParams ExploreParamsFrom(const Config& config) {
+  const ExploreConfig& e = config.explore;
+  constexpr double kDeg = M_PI / 180.0;
+  tasks::ExploreTaskParams p;
+  p.method =
+      e.method == "frontier" ? tasks::ExploreMethod::kFrontier : tasks::ExploreMethod::kVantage;
+  algorithms::BubbleParams bubble;
+  bubble.bins = e.bins;
+  bubble.max_range_m = e.tau_max_m;
+  algorithms::VantageParams& v = p.vantage;
+  v.bubble = bubble;
+  v.views.robot_radius_m = config.robot.radius_m;
+  v.views.tau_d_rad = e.tau_d_deg * kDeg;
+  v.local.eps_minus_rad = e.eps_minus_deg * kDeg;
+  v.local.eps_plus_rad = e.eps_plus_deg * kDeg;
+  v.local.tau_s_m = e.tau_s_m;
+  v.local.tau_p_m = e.tau_p_m;
+  v.local.tau_l_rad = e.tau_l_deg * kDeg;
+  v.local.tau_u_rad = e.tau_u_deg * kDeg;
+  v.local.robot_radius_m = config.robot.radius_m;
+  v.min_move_m = e.min_move_m;
+  v.settle_s = e.settle_s;
+  v.no_progress_s = e.timeout_s;
+  v.max_bases = static_cast<size_t>(e.max_nodes);
+  algorithms::FrontierParams& f = p.frontier;
+  f.bubble = bubble;
+  f.grid_side_m = e.grid_size_m;
+  f.cell_m = e.grid_cell_m;
+  f.potential_scale = e.potential_scale;
+  f.gain_scale = e.gain_scale;
+  f.min_frontier_size_m = e.min_frontier_size_m;
+  f.progress_timeout_s = e.progress_timeout_s;
+  f.planner_period_s = 1.0 / e.planner_frequency_hz;
+  f.source_scaling = e.source_scaling;
+  f.no_progress_s = e.timeout_s;
+  p.map.max_nodes = static_cast<size_t>(e.max_nodes);
+  p.fault_timeout_s = e.fault_timeout_s;
+  return p;
+}
+
+}  // namespace toponav::app

@@ -12,6 +12,7 @@
 #include "exec/app/stack/task_table.h"
 #include "exec/executive.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/explore/explore_task.h"
 #include "tasks/nav/guide_task.h"
 #include "tasks/nav/nav_task.h"
 
@@ -28,6 +29,8 @@ tasks::ScriptedDriveParams ScriptedDriveParamsFrom(const Config& config,
 algorithms::PoseEkfParams EkfParamsFrom(const Config& config);
 // The guide's grid and search, from nav.guide_* and the robot's radius.
 tasks::GuideTaskParams GuideParamsFrom(const Config& config);
+// The exploration task's parameters, from explore.* and the robot's radius.
+tasks::ExploreTaskParams ExploreParamsFrom(const Config& config);
 tasks::NavTaskParams NavParamsFrom(const Config& config,
                                    const std::vector<algorithms::Pose2d>& goals, DriveKind kind,
                                    const exec::TaskSpec& row);

@@ -9,6 +9,7 @@
 #include "tasks/base/base_tx_task.h"
 #include "tasks/camera/camera_task.h"
 #include "tasks/drive/scripted_drive_task.h"
+#include "tasks/explore/explore_task.h"
 #include "tasks/laser/laser_task.h"
 #include "tasks/localization/camera_loc_task.h"
 #include "tasks/localization/ekf_task.h"
@@ -61,6 +62,11 @@ TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::PlannerTask>(p->planner, p->route_goal);
 }
+TaskPtr MakeExplore(const exec::TaskSpec&, TaskParts* p) {
+  auto e = std::make_unique<tasks::ExploreTask>(ExploreParamsFrom(*p->config));
+  p->explore = e.get();
+  return e;
+}
 TaskPtr MakeScriptedDrive(const exec::TaskSpec&, TaskParts* p) {
   auto d =
       std::make_unique<tasks::ScriptedDriveTask>(ScriptedDriveParamsFrom(*p->config, *p->goals));
@@ -69,7 +75,7 @@ TaskPtr MakeScriptedDrive(const exec::TaskSpec&, TaskParts* p) {
 }
 TaskPtr MakeNav(const exec::TaskSpec& spec, TaskParts* p) {
   tasks::NavTaskParams np = NavParamsFrom(*p->config, *p->goals, p->shape.drive, spec);
-  np.route_input = p->shape.route;
+  np.route_input = p->shape.route || p->shape.explore;
   if (p->shape.localization) {
     // Drive on the localized map pose: the goals go from the odom frame (which starts at the
     // start pose) to the map frame.
@@ -105,6 +111,7 @@ bool WithCamera(const StackShape& s) { return s.camera; }
 bool WithLocalization(const StackShape& s) { return s.localization; }
 bool WithCameraLocalization(const StackShape& s) { return s.localization && s.camera; }
 bool WithRoute(const StackShape& s) { return s.route; }
+bool Exploring(const StackShape& s) { return s.explore; }
 bool Scripted(const StackShape& s) { return s.drive == DriveKind::kScripted; }
 bool Reactive(const StackShape& s) { return s.drive == DriveKind::kReactive; }
 bool AstarDwa(const StackShape& s) { return s.drive == DriveKind::kAstarDwa; }
@@ -114,9 +121,11 @@ bool Guided(const StackShape& s) { return s.guide && s.drive != DriveKind::kScri
 // overload}, then reads, writes, the presence condition and the factory.
 // The localization rows come after the sensors and before the drive row; they work only in
 // frames with new data. The controllers run at 25 Hz; A* + DWA replans on the whole grid, hence
-// its budget. guide runs at 5 Hz in frames the controllers do not use (80 mod 40 = 0).
+// its budget. guide runs at 5 Hz in frames the controllers do not use (80 mod 40 = 0); explore
+// too, in others (120 mod 40 = 0, 120 mod 200 != 80), before the drive row so that nav takes a
+// new goal in the frame it is given.
 // clang-format off
-const std::array<TaskRow, 14> kRows = {{
+const std::array<TaskRow, 15> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
      "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
     {{"laser",         20,    0,   1500, kCritical,   kRunLate},
@@ -133,6 +142,8 @@ const std::array<TaskRow, 14> kRows = {{
      "map_pose", "route", WithRoute, MakePlanner},
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
      "odom, scan, nav", "guide", Guided, MakeGuide},
+    {{"explore",      200,  120,   5000, kNormal,     kSkipNext},
+     "odom, scan, nav", "route, explore", Exploring, MakeExplore},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
      "odom", "cmd_vel", Scripted, MakeScriptedDrive},
     {{"drive",         40,   20,   1000, kNormal,     kSkipNext},
@@ -175,12 +186,15 @@ std::vector<exec::TaskSpec> TaskTableFor(const StackShape& shape) {
   return table;
 }
 
-StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested) {
+StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested,
+                    bool explore) {
   StackShape shape;
   shape.lasers = config.devices.lasers_enabled;
   shape.camera = config.devices.camera_enabled;
-  shape.drive = DriveKindFor(config, goals);
-  shape.localization = config.localization.enabled && shape.lasers && have_map;
+  shape.explore = explore && shape.lasers;
+  shape.drive = DriveKindFor(config, shape.explore ? 1 : goals);
+  if (shape.drive == DriveKind::kScripted) shape.explore = false;
+  shape.localization = config.localization.enabled && shape.lasers && have_map && !shape.explore;
   shape.route = shape.localization && route_requested && shape.drive != DriveKind::kScripted;
   shape.guide = config.nav.guide;
   return shape;

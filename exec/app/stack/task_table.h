@@ -21,6 +21,7 @@
 #include "hal/laser.h"
 
 namespace toponav::tasks {
+class ExploreTask;
 class NavTask;
 class ScriptedDriveTask;
 }  // namespace toponav::tasks
@@ -39,6 +40,7 @@ struct StackShape {
   bool localization = false;  // needs the lasers and a reference map
   bool route = false;         // the planner row: needs localization and a controller
   bool guide = false;         // the guide row (nav.guide): with a controller
+  bool explore = false;       // the explore row: a mission to explore (nav takes its goals)
   DriveKind drive = DriveKind::kScripted;
 };
 
@@ -58,6 +60,7 @@ struct TaskParts {
   // Set by the drive rows' factories, for the session's meters.
   const tasks::NavTask* nav = nullptr;
   const tasks::ScriptedDriveTask* scripted = nullptr;
+  const tasks::ExploreTask* explore = nullptr;
 };
 
 struct TaskRow {
@@ -81,7 +84,10 @@ std::vector<const TaskRow*> PresentRows(const StackShape& shape);
 // (simulation surveys one along a scenario's tour; the robot has none yet), whether a route was
 // asked for (a scenario's route_to). RobotStack::Build and `check-config` both use it, so that
 // check-config checks the very table the session will run.
-StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested);
+// `explore`: the mission is exploration (a controller drives, localization is off: the map is
+// being made).
+StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested,
+                    bool explore = false);
 // Makes every present row's task (placeholder devices, an empty map) and wires them on a bus of
 // their own: the wiring error the executive would refuse at start, before any device is opened.
 // `table` is TaskTableFor(shape) with the config's overrides applied.

@@ -1,0 +1,68 @@
+// The topological map exploration builds (thesis section 3.3: G^0(k), the vantage points and
+// their relative odometry): one node per canonical appearance, each with its pose estimate, its
+// 360 degree scan (and, with the camera, its panorama descriptor), i.e. the reference map that
+// localization (chapter 4) uses; edges carry the relative pose and the cost (its length).
+//
+// A node's pose: the parent node's estimate composed with the odometry between the two, then
+// corrected by laser pose correction (scan_matcher.h, section 4.3) of the node's scan against
+// the parent's. The correction is kept when the match is good (ok, at least min_inliers of the
+// points within reach, and within max_correction of odometry); otherwise odometry stands.
+// Never ground truth. (Loop closure over earlier nodes, with a pose graph, is not done yet.)
+// Buffers are sized at construction; Add does not allocate.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "algorithms/geometry/pose2d.h"
+#include "algorithms/localization/scan_matcher.h"
+
+namespace toponav::algorithms {
+
+struct ExploredMapParams {
+  size_t max_nodes = 400;
+  size_t max_points = 1400;  // per node scan
+  ScanMatchParams match;
+  double min_inliers = 0.5;  // fraction of the scan's points
+  double max_correction_m = 0.5;
+  double max_correction_rad = 0.25;
+};
+
+struct ExploredNode {
+  Pose2d odom;  // odometry when it was recorded
+  Pose2d pose;  // the estimate, in the frame of the first node's odometry
+  int32_t parent = -1;
+  uint32_t base = 0;  // the explorer's base point
+  uint32_t points = 0;
+  bool matched = false;  // the estimate used laser pose correction
+};
+
+struct ExploredEdge {
+  uint32_t from = 0, to = 0;
+  Pose2d relative;  // `to` in the frame of `from`
+  double cost_m = 0.0;
+};
+
+class ExploredMap {
+ public:
+  explicit ExploredMap(const ExploredMapParams& params);
+  // Adds a node; returns its index, or -1 when the map is full.
+  int Add(const Pose2d& odom, std::span<const float> xs, std::span<const float> ys, int32_t parent,
+          uint32_t base);
+  const std::vector<ExploredNode>& nodes() const { return nodes_; }
+  const std::vector<ExploredEdge>& edges() const { return edges_; }
+  std::span<const double> xs(size_t node) const;
+  std::span<const double> ys(size_t node) const;
+  size_t matched() const { return matched_; }
+
+ private:
+  ExploredMapParams params_;
+  std::vector<ExploredNode> nodes_;
+  std::vector<ExploredEdge> edges_;
+  std::vector<double> xs_, ys_;  // max_nodes * max_points each
+  ScanMatcher matcher_;
+  size_t matched_ = 0;
+};
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,146 @@
+#include "algorithms/exploration/local_decisions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::algorithms {
+
+LocalDecider::LocalDecider(const BubbleParams& bubble, const LocalParams& params)
+    : bubble_params_(bubble),
+      params_(params),
+      kappa_(static_cast<size_t>(std::max(8, bubble.bins))),
+      moved_(bubble) {}
+
+void LocalDecider::MarkRange(const LaserBubble& b, double from_rad, double to_rad) {
+  const double bin_rad = 2.0 * M_PI / b.bins();
+  const int count =
+      std::min(b.bins(), static_cast<int>(std::ceil((to_rad - from_rad) / bin_rad)) + 1);
+  const int first = b.BinOf(from_rad);
+  for (int i = 0; i < count; ++i) kappa_[static_cast<size_t>(b.Wrap(first + i))] = 1;
+}
+
+void LocalDecider::MarkCandidates(const LaserBubble& b, const Pose2d& x, uint32_t base,
+                                  std::span<const ViewDirection> unexplored) {
+  std::fill(kappa_.begin(), kappa_.end(), 0);
+  for (const ViewDirection& e : unexplored) {
+    if (e.base != base) {
+      const double f = std::atan2(e.cy_m - x.y_m, e.cx_m - x.x_m) - x.yaw_rad;
+      MarkRange(b, f - 0.5 * params_.tau_u_rad, f + 0.5 * params_.tau_u_rad);
+      continue;
+    }
+    const double f = e.bearing_rad - x.yaw_rad;
+    if (e.kind == ViewKind::kOpen) {
+      MarkRange(b, f - e.half_width_rad, f + e.half_width_rad);
+    } else if (e.far_side > 0) {
+      MarkRange(b, f + params_.eps_minus_rad, f + params_.eps_plus_rad);
+    } else {
+      MarkRange(b, f - params_.eps_plus_rad, f - params_.eps_minus_rad);
+    }
+  }
+}
+
+bool LocalDecider::Explored(const LaserBubble& b, const Pose2d& x, uint32_t base, int bin,
+                            std::span<const Pose2d> bases, std::span<const double> taken) const {
+  if (b.range_m(bin) < params_.robot_radius_m + params_.tau_s_m) return true;
+  const double f = x.yaw_rad + b.BinBearing(bin);
+  for (double t : taken) {
+    if (std::abs(WrapAngle(f - t)) < 0.5 * params_.tau_u_rad) return true;
+  }
+  const double ux = std::cos(f), uy = std::sin(f);
+  const int steps = std::max(1, static_cast<int>(std::floor(b.max_range_m() / params_.tau_s_m)));
+  for (size_t j = 0; j < bases.size(); ++j) {
+    if (j == base) continue;
+    const Pose2d& c = bases[j];
+    if (std::hypot(c.x_m - x.x_m, c.y_m - x.y_m) > b.max_range_m() + steps * params_.tau_p_m) {
+      continue;
+    }
+    for (int n = 1; n <= steps; ++n) {
+      const double px = x.x_m + n * params_.tau_s_m * ux, py = x.y_m + n * params_.tau_s_m * uy;
+      if (std::hypot(px - c.x_m, py - c.y_m) < n * params_.tau_p_m) return true;
+    }
+  }
+  return false;
+}
+
+bool LocalDecider::PassageClear(const LaserBubble& b, double bearing_robot_rad) const {
+  const double ux = std::cos(bearing_robot_rad), uy = std::sin(bearing_robot_rad);
+  const double length = params_.tau_s_m + 2.0 * params_.robot_radius_m;
+  const double half = params_.robot_radius_m + params_.clearance_m;
+  for (int i = 0; i < b.bins(); ++i) {
+    if (b.open(i)) continue;
+    const double a = b.BinBearing(i), r = b.range_m(i);
+    const double px = r * std::cos(a), py = r * std::sin(a);
+    const double along = px * ux + py * uy;
+    if (along < 0.0 || along > length) continue;
+    if (std::abs(px * uy - py * ux) < half) return false;
+  }
+  return true;
+}
+
+double LocalDecider::Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
+                             std::span<const ViewDirection> unexplored) {
+  const Pose2d moved{x.x_m + params_.tau_s_m * std::cos(bearing_rad),
+                     x.y_m + params_.tau_s_m * std::sin(bearing_rad), bearing_rad};
+  b.TransformOptimistic(x, moved, &moved_);
+  double xi = 0.0;
+  for (const ViewDirection& e : unexplored) {
+    if (Visible(moved_, moved, e.cx_m, e.cy_m)) xi += e.extent_m;
+  }
+  return xi;
+}
+
+void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
+                                std::span<const ViewDirection> unexplored,
+                                std::vector<MoveDirection>* out) {
+  const double bin_rad = 2.0 * M_PI / b.bins();
+  if (len * bin_rad < params_.tau_l_rad) return;  // too narrow for a passage
+  const int pieces = std::max(1, static_cast<int>(std::ceil(len * bin_rad / params_.tau_u_rad)));
+  for (int p = 0; p < pieces && out->size() < out->capacity(); ++p) {
+    const int lo = first + p * len / pieces, hi = first + (p + 1) * len / pieces;
+    const double robot_bearing = WrapAngle((lo + 0.5 * (hi - lo)) * bin_rad);
+    if (!PassageClear(b, robot_bearing)) continue;
+    MoveDirection d;
+    d.bearing_rad = WrapAngle(x.yaw_rad + robot_bearing);
+    d.free_m = b.RangeAlong(robot_bearing);
+    d.utility = Utility(b, x, d.bearing_rad, unexplored);
+    if (d.utility > 0.0) out->push_back(d);
+  }
+}
+
+size_t LocalDecider::Decide(const LaserBubble& b, const Pose2d& x, uint32_t base,
+                            std::span<const ViewDirection> unexplored,
+                            std::span<const Pose2d> bases, std::span<const double> taken,
+                            std::vector<MoveDirection>* out) {
+  out->clear();
+  MarkCandidates(b, x, base, unexplored);
+  const int n = b.bins();
+  for (int i = 0; i < n; ++i) {
+    if (kappa_[static_cast<size_t>(i)] && Explored(b, x, base, i, bases, taken)) {
+      kappa_[static_cast<size_t>(i)] = 0;
+    }
+  }
+  // Components on the ring, starting after a zero bin so that none is split at bin 0.
+  int start = 0;
+  while (start < n && kappa_[static_cast<size_t>(start)]) ++start;
+  if (start == n) {
+    AddComponent(b, x, 0, n, unexplored, out);
+  } else {
+    int i = 0;
+    while (i < n) {
+      if (!kappa_[static_cast<size_t>(b.Wrap(start + i))]) {
+        ++i;
+        continue;
+      }
+      int len = 0;
+      while (i + len < n && kappa_[static_cast<size_t>(b.Wrap(start + i + len))]) ++len;
+      AddComponent(b, x, start + i, len, unexplored, out);
+      i += len;
+    }
+  }
+  std::sort(out->begin(), out->end(), [](const MoveDirection& a, const MoveDirection& c) {
+    return a.utility > c.utility || (a.utility == c.utility && a.bearing_rad < c.bearing_rad);
+  });
+  return out->size();
+}
+
+}  // namespace toponav::algorithms

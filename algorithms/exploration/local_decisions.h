@@ -1,0 +1,86 @@
+// Local decisions (thesis section 3.5): the movement directions of a base point x_k and their
+// utilities.
+//
+// 1. Candidates (3.5.1). For each unexplored direction b_m in U_k seen from x_k: an obstructed
+//    one gives f_1 in [f_m1 + eps_-, f_m1 + eps_+] when its far side is counter-clockwise
+//    (rho(b^-) < rho(b^+)), else [f_m1 - eps_+, f_m1 - eps_-]; an open one gives its segment.
+//    An entry seen from another base point gives the directions within tau_u / 2 of the bearing
+//    to its centre.
+// 2. Exploredness: a candidate f_1 is explored (kappa = 0) when
+//    - its depth is too short to take one step: rho_l(b) < rho_r + tau_s. (The thesis says "depth
+//      closer than rho_0 + tau_max", which would leave only open directions; indoors nearly every
+//      depth is below tau_max, so we read it as "no room for a step".)
+//    - the overlap test (the errata's reading of Upsilon): for some n in 1..floor(tau_max/tau_s),
+//      the point c_k + n tau_s (cos, sin)(f_1) lies within n tau_p of an earlier base point, i.e.
+//      (1/n) min_x' |c_k + n tau_s u - c'| < tau_p, with tau_p < tau_s.
+//    - it lies within tau_u / 2 of a direction already taken from this base point (beyond the
+//      thesis: a move that ended where it began must not be chosen again).
+//    What is left is the binarized bubble surface B'(x_k) of eq. 3.8.
+// 3. Connected components A_ki of B' (circular); a component narrower than tau_l is dropped (no
+//    passage), one wider than tau_u is cut into equal parts no wider than tau_u; each gives the
+//    direction u(A) = the mean of its bins' directions. A direction whose first step tau_s + rho_r
+//    is not clear of every return by rho_r + clearance is dropped (the passage check).
+// 4. Utility (3.5.2, eqs. 3.9-3.10): xi(A) = sum of psi(b_m) over the entries of U_k whose
+//    centre is visible from x' = x_k + tau_s u(A), in the optimistic bubble at x'. A direction of
+//    zero utility is not a movement direction.
+// Buffers are sized at construction; Decide does not allocate.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "algorithms/exploration/laser_bubble.h"
+#include "algorithms/exploration/view_directions.h"
+
+namespace toponav::algorithms {
+
+struct LocalParams {
+  double eps_minus_rad = 0.0;        // eps_-
+  double eps_plus_rad = M_PI / 2.0;  // eps_+ (<= pi / 2)
+  double tau_s_m = 1.0;              // step
+  double tau_p_m = 0.9;              // overlap threshold, < tau_s
+  double tau_l_rad = 5.0 * M_PI / 180.0;
+  double tau_u_rad = 45.0 * M_PI / 180.0;
+  double robot_radius_m = 0.18;
+  double clearance_m = 0.08;  // kept from every return by the passage check
+};
+
+struct MoveDirection {
+  double bearing_rad = 0.0;  // u(A), place frame
+  double utility = 0.0;      // xi(A)
+  double free_m = 0.0;       // the depth along it
+};
+
+class LocalDecider {
+ public:
+  LocalDecider(const BubbleParams& bubble, const LocalParams& params);
+  // The movement directions of base point `base` (pose `x`, bubble `b`), best first, into *out
+  // (cleared; at most its capacity). `unexplored` is U_k, `bases` every base point so far (the
+  // overlap test skips `base` itself), `taken` the directions already taken from it.
+  size_t Decide(const LaserBubble& b, const Pose2d& x, uint32_t base,
+                std::span<const ViewDirection> unexplored, std::span<const Pose2d> bases,
+                std::span<const double> taken, std::vector<MoveDirection>* out);
+  // xi for a move from `x` (bubble `b`) along `bearing_rad`, as in step 4.
+  double Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
+                 std::span<const ViewDirection> unexplored);
+  // The binarized surface of the last Decide (eq. 3.8), for tests and pictures.
+  const std::vector<uint8_t>& kappa() const { return kappa_; }
+  const LocalParams& params() const { return params_; }
+
+ private:
+  void MarkCandidates(const LaserBubble& b, const Pose2d& x, uint32_t base,
+                      std::span<const ViewDirection> unexplored);
+  void MarkRange(const LaserBubble& b, double from_rad, double to_rad);
+  bool Explored(const LaserBubble& b, const Pose2d& x, uint32_t base, int bin,
+                std::span<const Pose2d> bases, std::span<const double> taken) const;
+  bool PassageClear(const LaserBubble& b, double bearing_robot_rad) const;
+  void AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
+                    std::span<const ViewDirection> unexplored, std::vector<MoveDirection>* out);
+
+  BubbleParams bubble_params_;
+  LocalParams params_;
+  std::vector<uint8_t> kappa_;
+  LaserBubble moved_;  // the optimistic bubble at x'
+};
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,205 @@
+#include "algorithms/exploration/vantage_explorer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::algorithms {
+namespace {
+
+constexpr size_t kMaxTakenPerBase = 32;
+constexpr double kStillMps = 0.02;
+constexpr double kStillRadps = 0.05;
+// A move's end is believed only this long after its goal was handed over (nav's status of the
+// previous goal may still be on its channel).
+constexpr double kNavLatencyS = 0.5;
+
+double Distance(const Pose2d& a, const Pose2d& b) {
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+}
+
+}  // namespace
+
+const char* ExploreEndName(ExploreEnd e) {
+  switch (e) {
+    case ExploreEnd::kNone:
+      return "none";
+    case ExploreEnd::kCovered:
+      return "covered";
+    case ExploreEnd::kNoDirection:
+      return "no movement direction left";
+    case ExploreEnd::kTimeout:
+      return "no new vantage point before the timeout";
+    case ExploreEnd::kCapacity:
+      return "base-point memory full";
+    case ExploreEnd::kFault:
+      return "sensor fault";
+  }
+  return "?";
+}
+
+VantageExplorer::VantageExplorer(const VantageParams& params)
+    : params_(params),
+      decider_(params.bubble, params.local),
+      current_bubble_(params.bubble),
+      moved_bubble_(params.bubble) {
+  bases_.reserve(params_.max_bases);
+  parents_.reserve(params_.max_bases);
+  taken_.resize(params_.max_bases);
+  for (auto& t : taken_) t.reserve(kMaxTakenPerBase);
+  unexplored_.reserve(params_.max_views);
+  fresh_.reserve(2 * static_cast<size_t>(params_.bubble.bins) + 8);
+  directions_.reserve(64);
+  // Every bubble a base point will hold, made now: base point k uses bubbles_[k].
+  bubbles_.assign(params_.max_bases, LaserBubble(params_.bubble));
+}
+
+void VantageExplorer::AddBase(const Pose2d& pose, std::span<const float> xs,
+                              std::span<const float> ys) {
+  const uint32_t k = static_cast<uint32_t>(bases_.size());
+  bases_.push_back(pose);
+  parents_.push_back(current_);
+  LaserBubble& bubble = bubbles_[k];
+  bubble.Build(xs, ys);
+  // V_k: earlier entries whose centre x_k now sees (eq. 3.5).
+  const size_t before = unexplored_.size();
+  unexplored_.erase(
+      std::remove_if(unexplored_.begin(), unexplored_.end(),
+                     [&](const ViewDirection& e) { return Visible(bubble, pose, e.cx_m, e.cy_m); }),
+      unexplored_.end());
+  explored_count_ += before - unexplored_.size();
+  // O_k and O_k^inf, less what an earlier base point has seen.
+  fresh_.clear();
+  ExtractViews(bubble, pose, k, params_.views, &fresh_);
+  for (const ViewDirection& e : fresh_) {
+    bool seen = false;
+    for (size_t j = 0; j < k && !seen; ++j) {
+      if (Distance(bases_[j], pose) > 2.0 * params_.bubble.max_range_m) continue;
+      seen = Visible(bubbles_[j], bases_[j], e.cx_m, e.cy_m);
+    }
+    if (seen) {
+      ++explored_count_;
+    } else if (unexplored_.size() < unexplored_.capacity()) {
+      unexplored_.push_back(e);
+    }
+  }
+  current_ = static_cast<int32_t>(k);
+}
+
+void VantageExplorer::Finish(ExploreEnd end, ExploreOutput* out) {
+  state_ = ExploreState::kFinished;
+  end_ = end;
+  out->publish = true;
+  out->has_goal = false;
+}
+
+void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* out) {
+  if (unexplored_.empty()) return Finish(ExploreEnd::kCovered, out);
+  const size_t k = static_cast<size_t>(current_);
+  std::vector<double>& taken = taken_[k];
+  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken,
+                  &directions_);
+  state_since_s_ = now_s;
+  out->publish = true;
+  if (!directions_.empty() && taken.size() < taken.capacity()) {
+    const MoveDirection& best = directions_.front();  // A* = argmax xi (section 3.6)
+    taken.push_back(best.bearing_rad);
+    move_bearing_rad_ = best.bearing_rad;
+    move_start_ = robot;
+    const double length = std::clamp(best.free_m - params_.goal_margin_m, params_.local.tau_s_m,
+                                     params_.bubble.max_range_m);
+    const Pose2d& b = bases_[k];
+    out->has_goal = true;
+    out->goal = {b.x_m + length * std::cos(best.bearing_rad),
+                 b.y_m + length * std::sin(best.bearing_rad), best.bearing_rad};
+    state_ = ExploreState::kMoving;
+    return;
+  }
+  // No movement direction left: back-trace to x_{k-1}.
+  const int32_t parent = parents_[k];
+  if (parent < 0) return Finish(ExploreEnd::kNoDirection, out);
+  target_ = parent;
+  const Pose2d& p = bases_[static_cast<size_t>(parent)];
+  out->has_goal = true;
+  out->goal = p;
+  state_ = ExploreState::kReturning;
+}
+
+bool VantageExplorer::IsVantagePoint(const ExploreInput& in) {
+  const double since = in.now_s - state_since_s_;
+  if (in.nav_ended && since > kNavLatencyS) return true;  // (b) blocked or at the end
+  if (!in.scan_new) return false;
+  const double travelled = Distance(in.pose, move_start_);
+  if (travelled < params_.min_move_m) return false;
+  const size_t k = static_cast<size_t>(current_);
+  // (a) visual connectivity to x_k lost.
+  if (!Visible(bubbles_[k], bases_[k], in.pose.x_m, in.pose.y_m)) return true;
+  if (!SamePlace(in.pose)) return true;
+  if (travelled < params_.local.tau_s_m) return false;
+  // (c) no coverage expected from going on.
+  current_bubble_.Build(in.xs, in.ys);
+  if (current_bubble_.open(current_bubble_.BinOf(move_bearing_rad_ - in.pose.yaw_rad))) {
+    return false;
+  }
+  const double s = params_.local.tau_s_m;
+  const Pose2d ahead{in.pose.x_m + s * std::cos(move_bearing_rad_),
+                     in.pose.y_m + s * std::sin(move_bearing_rad_), move_bearing_rad_};
+  current_bubble_.TransformOptimistic(in.pose, ahead, &moved_bubble_);
+  for (const ViewDirection& e : unexplored_) {
+    if (!Visible(current_bubble_, in.pose, e.cx_m, e.cy_m) &&
+        Visible(moved_bubble_, ahead, e.cx_m, e.cy_m)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+ExploreOutput VantageExplorer::Step(const ExploreInput& in) {
+  ExploreOutput out;
+  if (!started_) {
+    started_ = true;
+    state_since_s_ = last_base_s_ = in.now_s;
+  }
+  if (state_ == ExploreState::kFinished) return out;
+  if (in.now_s - last_base_s_ > params_.no_progress_s) {
+    Finish(ExploreEnd::kTimeout, &out);
+    return out;
+  }
+  switch (state_) {
+    case ExploreState::kSettling: {
+      const bool still = std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps;
+      if (!still || !in.scan_new || in.now_s - state_since_s_ < params_.settle_s) break;
+      const bool moved_away =
+          current_ < 0 ||
+          Distance(in.pose, bases_[static_cast<size_t>(current_)]) >= params_.min_move_m;
+      if (moved_away) {
+        if (bases_.size() >= params_.max_bases) {
+          Finish(ExploreEnd::kCapacity, &out);
+          break;
+        }
+        AddBase(in.pose, in.xs, in.ys);
+        last_base_s_ = in.now_s;
+        out.new_base = true;
+      }
+      Decide(in.pose, in.now_s, &out);
+      break;
+    }
+    case ExploreState::kMoving:
+      if (IsVantagePoint(in)) {
+        state_ = ExploreState::kSettling;
+        state_since_s_ = in.now_s;
+        out.publish = true;  // stop
+      }
+      break;
+    case ExploreState::kReturning:
+      if (in.nav_ended && in.now_s - state_since_s_ > kNavLatencyS) {
+        current_ = target_;
+        Decide(in.pose, in.now_s, &out);
+      }
+      break;
+    case ExploreState::kFinished:
+      break;
+  }
+  return out;
+}
+
+}  // namespace toponav::algorithms

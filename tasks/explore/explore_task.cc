@@ -1,0 +1,127 @@
+#include "tasks/explore/explore_task.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::tasks {
+
+using algorithms::ExploreEnd;
+using algorithms::ExploreInput;
+using algorithms::ExploreOutput;
+using algorithms::Pose2d;
+
+ExploreTask::ExploreTask(const ExploreTaskParams& params)
+    : params_(params), map_(params.map), node_of_base_(params.vantage.max_bases, -1) {
+  if (params_.method == ExploreMethod::kVantage) {
+    vantage_ = std::make_unique<algorithms::VantageExplorer>(params_.vantage);
+  } else {
+    frontier_ = std::make_unique<algorithms::FrontierExplorer>(params_.frontier, Pose2d{});
+  }
+  status_.method = static_cast<uint8_t>(params_.method);
+}
+
+exec::Status ExploreTask::Wire(exec::ChannelBus& bus) {
+  odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
+  scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
+  nav_in_ = bus.Subscribe<NavStatusMsg>(kChannelNav);
+  route_out_ = bus.Provide<RouteMsg>(kChannelRoute);
+  status_out_ = bus.Provide<ExploreStatusMsg>(kChannelExplore);
+  return exec::Status::Ok();
+}
+
+void ExploreTask::Publish(const ExploreOutput& out, exec::Duration now) {
+  if (!out.publish) return;
+  ++route_.id;
+  route_.count = out.has_goal ? 1 : 0;
+  route_.x_m[0] = out.goal.x_m;
+  route_.y_m[0] = out.goal.y_m;
+  route_.yaw_rad[0] = out.goal.yaw_rad;
+  status_.route_id = route_.id;
+  status_.goal_x_m = out.goal.x_m;
+  status_.goal_y_m = out.goal.y_m;
+  route_out_.Publish(route_, now);
+}
+
+void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan) {
+  const auto& bases = vantage_->bases();
+  const size_t base = bases.size() - 1;
+  // The parent node: the nearest base point up the tree that has one.
+  int32_t parent = -1;
+  for (int32_t b = vantage_->parents()[base]; b >= 0;
+       b = vantage_->parents()[static_cast<size_t>(b)]) {
+    if (node_of_base_[static_cast<size_t>(b)] >= 0) {
+      parent = node_of_base_[static_cast<size_t>(b)];
+      break;
+    }
+  }
+  const std::span<const float> xs(scan.x_m.data(), scan.count), ys(scan.y_m.data(), scan.count);
+  const int node = map_.Add(odom, xs, ys, parent, static_cast<uint32_t>(base));
+  if (base < node_of_base_.size()) node_of_base_[base] = node;
+  if (node < 0) return;
+  const algorithms::ExploredNode& n = map_.nodes()[static_cast<size_t>(node)];
+  status_.nodes = static_cast<uint32_t>(map_.nodes().size());
+  status_.node_x_m = n.pose.x_m;
+  status_.node_y_m = n.pose.y_m;
+  status_.node_yaw_rad = n.pose.yaw_rad;
+}
+
+exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
+  if (!odom_in_.has_value() || !scan_in_.has_value()) {
+    status_out_.Publish(status_, ctx.now);
+    return exec::StepStatus::kNoInput;
+  }
+  const double now_s = exec::ToSeconds(ctx.now);
+  const ScanMsg& scan = scan_in_.value();
+  const OdometryMsg& odom = odom_in_.value();
+  if (status_.finished) {
+    status_out_.Publish(status_, ctx.now);
+    return exec::StepStatus::kOk;
+  }
+  // A stale scan (a laser dropped): hold, the safety task stops the robot; end after the timeout.
+  if (!scan.front_fresh || !scan.rear_fresh) {
+    if (stale_since_s_ < 0.0) stale_since_s_ = now_s;
+    ++status_.fault_steps;
+    if (now_s - stale_since_s_ > params_.fault_timeout_s) {
+      status_.finished = true;
+      status_.end = static_cast<uint8_t>(ExploreEnd::kFault);
+      ExploreOutput stop;
+      stop.publish = true;
+      Publish(stop, ctx.now);
+    }
+    status_out_.Publish(status_, ctx.now);
+    return exec::StepStatus::kDegraded;
+  }
+  stale_since_s_ = -1.0;
+  ExploreInput in;
+  in.pose = {odom.x_m, odom.y_m, odom.yaw_rad};
+  in.v_mps = odom.v_mps;
+  in.omega_radps = odom.omega_radps;
+  in.xs = std::span<const float>(scan.x_m.data(), scan.count);
+  in.ys = std::span<const float>(scan.y_m.data(), scan.count);
+  in.scan_new = scan_in_.seq() != last_scan_seq_;
+  last_scan_seq_ = scan_in_.seq();
+  in.now_s = now_s;
+  in.nav_ended = nav_in_.has_value() && nav_in_.value().done;
+  ExploreOutput out;
+  if (vantage_) {
+    out = vantage_->Step(in);
+    if (out.new_base) AddNode(in.pose, scan);
+    status_.state = static_cast<uint8_t>(vantage_->state());
+    status_.end = static_cast<uint8_t>(vantage_->end());
+    status_.bases = static_cast<uint32_t>(vantage_->bases().size());
+    status_.unexplored = static_cast<uint32_t>(vantage_->unexplored().size());
+    status_.finished = vantage_->state() == algorithms::ExploreState::kFinished;
+  } else {
+    out = frontier_->Step(in);
+    status_.state = static_cast<uint8_t>(frontier_->state());
+    status_.end = static_cast<uint8_t>(frontier_->end());
+    status_.bases = static_cast<uint32_t>(frontier_->goals().size());
+    status_.unexplored = static_cast<uint32_t>(frontier_->frontiers().size());
+    status_.finished = frontier_->state() == algorithms::ExploreState::kFinished;
+  }
+  Publish(out, ctx.now);
+  status_out_.Publish(status_, ctx.now);
+  return exec::StepStatus::kOk;
+}
+
+}  // namespace toponav::tasks

@@ -1,0 +1,71 @@
+// explore: explores the place from nothing (thesis chapter 3) and records the topological map
+// it builds (algorithms/exploration/): with method vantage, the thesis's vantage points
+// (vantage_explorer.h) and a map node at each (explored_map.h); with method frontier, the peer,
+// explore_lite's frontier explorer (frontier_explorer.h). Either hands nav one goal pose at a
+// time on the route channel; the reactive navigator (or A* + DWA) drives there.
+//
+//   rate      the task table (exec/app/stack/task_table.cc)
+//   inputs    odom (OdometryMsg), scan (ScanMsg), nav (NavStatusMsg: the goal's end)
+//   frame     odom (the place's frame: the robot's own odometry, never ground truth)
+//   outputs   route (RouteMsg: one goal, or none to stop), explore (ExploreStatusMsg)
+//   faults    while the merged scan is stale (a laser dropped) the explorer is held and the
+//             safety task stops the robot; it resumes with the scan, and ends (end kFault) after
+//             fault_timeout_s. Nothing moves before odometry and a scan.
+// Everything is sized at construction; Step does not allocate.
+#pragma once
+
+#include <memory>
+
+#include "algorithms/exploration/explored_map.h"
+#include "algorithms/exploration/frontier_explorer.h"
+#include "algorithms/exploration/vantage_explorer.h"
+#include "exec/task.h"
+#include "tasks/explore/explore_messages.h"
+#include "tasks/messages.h"
+#include "tasks/nav/nav_messages.h"
+
+namespace toponav::tasks {
+
+enum class ExploreMethod : uint8_t { kVantage = 0, kFrontier = 1 };
+
+struct ExploreTaskParams {
+  ExploreMethod method = ExploreMethod::kVantage;
+  algorithms::VantageParams vantage;
+  algorithms::FrontierParams frontier;
+  algorithms::ExploredMapParams map;
+  double fault_timeout_s = 10.0;
+};
+
+class ExploreTask final : public exec::Task {
+ public:
+  explicit ExploreTask(const ExploreTaskParams& params);
+  exec::Status Wire(exec::ChannelBus& bus) override;
+  exec::StepStatus Step(const exec::StepContext& ctx) override;
+
+  const ExploreTaskParams& params() const { return params_; }
+  const algorithms::ExploredMap& map() const { return map_; }
+  const algorithms::VantageExplorer* vantage() const { return vantage_.get(); }
+  const algorithms::FrontierExplorer* frontier() const { return frontier_.get(); }
+  const ExploreStatusMsg& status() const { return status_; }
+
+ private:
+  void Publish(const algorithms::ExploreOutput& out, exec::Duration now);
+  void AddNode(const algorithms::Pose2d& odom, const ScanMsg& scan);
+
+  ExploreTaskParams params_;
+  std::unique_ptr<algorithms::VantageExplorer> vantage_;
+  std::unique_ptr<algorithms::FrontierExplorer> frontier_;
+  algorithms::ExploredMap map_;
+  std::vector<int32_t> node_of_base_;  // -1: no node
+  exec::Reader<OdometryMsg> odom_in_;
+  exec::Reader<ScanMsg> scan_in_;
+  exec::Reader<NavStatusMsg> nav_in_;
+  exec::Writer<RouteMsg> route_out_;
+  exec::Writer<ExploreStatusMsg> status_out_;
+  RouteMsg route_;
+  ExploreStatusMsg status_;
+  uint64_t last_scan_seq_ = 0;
+  double stale_since_s_ = -1.0;
+};
+
+}  // namespace toponav::tasks
