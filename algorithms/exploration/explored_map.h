@@ -3,12 +3,17 @@
 // 360 degree scan (and, with the camera, its panorama descriptor), i.e. the reference map that
 // localization (chapter 4) uses; edges carry the relative pose and the cost (its length).
 //
-// A node's pose: the parent node's estimate composed with the odometry between the two, then
+// A node's pose: the anchor's estimate composed with the odometry since the anchor, then
 // corrected by laser pose correction (scan_matcher.h, section 4.3) of the node's scan against
-// the parent's. The correction is kept when the match is good (ok, at least min_inliers of the
-// points within reach, and within max_correction of odometry); otherwise odometry stands.
-// Never ground truth. (Loop closure over earlier nodes, with a pose graph, is not done yet.)
-// Buffers are sized at construction; Add does not allocate.
+// the parent's and against the nearest other node within near_m (where the robot comes back to
+// a place it mapped before); the better match (more inliers) places the node, so drift does not
+// grow along the chain. The anchor is the last node added, or the node the robot went back to
+// (Reanchor: its scan matched against the node's, so that the odometry of an excursion does not
+// enter the next edge), or the nearest node while the robot drives (Track). A correction is kept
+// when the match is good (ok, at least min_inliers of the points within reach, and within
+// max_correction of odometry); otherwise odometry stands. Never ground truth. (Loop closure over
+// earlier nodes, with a pose graph, is not done yet.) Buffers are sized at construction; Add does
+// not allocate.
 #pragma once
 
 #include <cstdint>
@@ -24,9 +29,10 @@ struct ExploredMapParams {
   size_t max_nodes = 400;
   size_t max_points = 1400;  // per node scan
   ScanMatchParams match;
-  double min_inliers = 0.5;  // fraction of the scan's points
+  double min_inliers = 0.3;  // fraction of the scan's points
   double max_correction_m = 0.5;
-  double max_correction_rad = 0.25;
+  double max_correction_rad = 0.08;
+  double near_m = 3.0;  // a node this close (by estimate) is matched against too
 };
 
 struct ExploredNode {
@@ -52,6 +58,19 @@ class ExploredMap {
           uint32_t base);
   const std::vector<ExploredNode>& nodes() const { return nodes_; }
   const std::vector<ExploredEdge>& edges() const { return edges_; }
+  // The robot is back at `node` (odometry `odom`, scan xs/ys): the next node's odometry counts
+  // from here, after matching this scan against the node's. False (anchor unchanged but for the
+  // odometry) when the match is not good.
+  bool Reanchor(int32_t node, const Pose2d& odom, std::span<const float> xs,
+                std::span<const float> ys);
+  // Keeps the anchor fresh while the robot drives: the current scan matched against the node
+  // nearest the current estimate (Reanchor with that node). False when there is none in reach
+  // or the match is not good.
+  bool Track(const Pose2d& odom, std::span<const float> xs, std::span<const float> ys);
+  // The current estimate of the robot's pose from the anchor and odometry.
+  Pose2d Estimate(const Pose2d& odom) const {
+    return Compose(anchor_pose_, Between(anchor_odom_, odom));
+  }
   std::span<const double> xs(size_t node) const;
   std::span<const double> ys(size_t node) const;
   size_t matched() const { return matched_; }
@@ -63,6 +82,13 @@ class ExploredMap {
   std::vector<double> xs_, ys_;  // max_nodes * max_points each
   ScanMatcher matcher_;
   size_t matched_ = 0;
+  Pose2d anchor_pose_, anchor_odom_;           // an estimate and the odometry at that moment
+  std::vector<double> scratch_x_, scratch_y_;  // Reanchor's current scan
+  // Matches the current points (already set) against `reference`'s scan from `guess`; true and
+  // *out when good.
+  bool GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers);
+  // The node nearest `estimate` within near_m other than `parent` and `self`, or -1.
+  int32_t NearestOther(const Pose2d& estimate, int32_t parent, int32_t self) const;
 };
 
 }  // namespace toponav::algorithms

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace toponav::algorithms {
 namespace {
@@ -170,10 +171,10 @@ void FrontierExplorer::Plan(const ExploreInput& in, ExploreOutput* out) {
   }
   if (same_goal) return;
   has_goal_ = true;
-  goal_ = {target->centroid_x_m, target->centroid_y_m,
-           std::atan2(target->centroid_y_m - in.pose.y_m, target->centroid_x_m - in.pose.x_m)};
+  goal_ = {target->centroid_x_m, target->centroid_y_m, std::numeric_limits<double>::quiet_NaN()};
   goal_sent_s_ = in.now_s;
   last_gain_s_ = in.now_s;
+  awaiting_end_ = true;
   if (goals_.size() < goals_.capacity()) goals_.push_back(goal_);
   out->publish = true;
   out->has_goal = true;
@@ -191,15 +192,17 @@ ExploreOutput FrontierExplorer::Step(const ExploreInput& in) {
     out.publish = true;
     return out;
   }
-  const bool ended = has_goal_ && in.nav_ended && in.now_s - goal_sent_s_ > kNavLatencyS;
+  const bool ended = awaiting_end_ && in.nav_ended && in.now_s - goal_sent_s_ > kNavLatencyS;
   if (ended) {
-    // reachedGoal: an aborted goal is blacklisted; either way a new plan at once. Our navigator
-    // reports an arrival as the goal's end too: a frontier reached is gone from the next search.
+    // reachedGoal: an aborted goal is blacklisted (and forgotten); either way a new plan at once.
+    // A goal reached whose frontier is still there stays the goal (same_goal), and the progress
+    // timeout blacklists it, as in the source.
+    awaiting_end_ = false;
     const double d = std::hypot(in.pose.x_m - goal_.x_m, in.pose.y_m - goal_.y_m);
     if (d > 0.5 && blacklist_.size() < blacklist_.capacity()) {
       blacklist_.push_back(goal_);
+      has_goal_ = false;
     }
-    has_goal_ = false;
     Plan(in, &out);
   } else if (in.now_s - last_plan_s_ >= params_.planner_period_s) {
     Plan(in, &out);

@@ -15,9 +15,9 @@
 //             blacklisted when its min_distance has not shrunk for progress_timeout_s, or when the
 //             navigator fails it (move_base's ABORTED); a new plan follows at once.
 //   end       no frontier left (ExploreEnd::kCovered).
-// The goal's heading is the bearing from the robot to it (explore_lite sends the identity
-// orientation; our navigator aligns on arrival, and a turn to yaw 0 at every goal would charge
-// the peer for an artefact). Buffers are sized at construction; Step does not allocate.
+// The goal carries no heading (NaN: nav arrives on position, nav_types.h), as the vantage
+// explorer's: explore_lite sends the identity orientation, and a turn to yaw 0 at every goal
+// would charge the peer for an artefact. Buffers are sized at construction; Step does not allocate.
 #pragma once
 
 #include <cstdint>
@@ -83,6 +83,7 @@ class FrontierExplorer {
   ExploreState state_ = ExploreState::kMoving;
   ExploreEnd end_ = ExploreEnd::kNone;
   bool has_goal_ = false;
+  bool awaiting_end_ = false;  // nav has the goal and has not ended it
   Pose2d goal_;
   double prev_distance_m_ = 0.0;
   double last_progress_s_ = 0.0;

@@ -97,13 +97,30 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
   const int pieces = std::max(1, static_cast<int>(std::ceil(len * bin_rad / params_.tau_u_rad)));
   for (int p = 0; p < pieces && out->size() < out->capacity(); ++p) {
     const int lo = first + p * len / pieces, hi = first + (p + 1) * len / pieces;
-    const double robot_bearing = WrapAngle((lo + 0.5 * (hi - lo)) * bin_rad);
-    if (!PassageClear(b, robot_bearing)) continue;
+    // u(A): the piece's mean direction, or when the robot cannot pass there, the passable
+    // direction of the piece nearest to it (a door seen at an angle).
+    const double centre = lo + 0.5 * (hi - lo);
+    double robot_bearing = 0.0;
+    bool clear = false;
+    for (int off = 0; off <= (hi - lo) / 2 && !clear; ++off) {
+      for (int sign : {1, -1}) {
+        const double bin = centre + sign * off;
+        if (bin < lo || bin > hi) continue;
+        robot_bearing = WrapAngle(bin * bin_rad);
+        if (PassageClear(b, robot_bearing) &&
+            b.RangeAlong(robot_bearing) >= params_.robot_radius_m + params_.tau_s_m) {
+          clear = true;
+          break;
+        }
+        if (off == 0) break;
+      }
+    }
+    if (!clear) continue;
     MoveDirection d;
     d.bearing_rad = WrapAngle(x.yaw_rad + robot_bearing);
     d.free_m = b.RangeAlong(robot_bearing);
     d.utility = Utility(b, x, d.bearing_rad, unexplored);
-    if (d.utility > 0.0) out->push_back(d);
+    if (d.utility > 0.0 && d.utility >= params_.min_utility_m) out->push_back(d);
   }
 }
 

@@ -22,7 +22,7 @@
 //    is not clear of every return by rho_r + clearance is dropped (the passage check).
 // 4. Utility (3.5.2, eqs. 3.9-3.10): xi(A) = sum of psi(b_m) over the entries of U_k whose
 //    centre is visible from x' = x_k + tau_s u(A), in the optimistic bubble at x'. A direction of
-//    zero utility is not a movement direction.
+//    zero utility (below min_utility_m) is not a movement direction.
 // Buffers are sized at construction; Decide does not allocate.
 #pragma once
 
@@ -37,12 +37,15 @@ namespace toponav::algorithms {
 struct LocalParams {
   double eps_minus_rad = 0.0;        // eps_-
   double eps_plus_rad = M_PI / 2.0;  // eps_+ (<= pi / 2)
-  double tau_s_m = 1.0;              // step
-  double tau_p_m = 0.9;              // overlap threshold, < tau_s
+  double tau_s_m = 2.0;              // step
+  double tau_p_m = 1.8;              // overlap threshold, < tau_s
   double tau_l_rad = 5.0 * M_PI / 180.0;
   double tau_u_rad = 45.0 * M_PI / 180.0;
   double robot_radius_m = 0.18;
   double clearance_m = 0.08;  // kept from every return by the passage check
+  // Beyond the thesis: a direction whose utility is below this (metres of psi) is not a
+  // movement direction (the thesis keeps any xi > 0; a sliver of a gap is not worth a node).
+  double min_utility_m = 2.0;
 };
 
 struct MoveDirection {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace toponav::algorithms {
 namespace {
@@ -12,6 +13,8 @@ constexpr double kStillRadps = 0.05;
 // A move's end is believed only this long after its goal was handed over (nav's status of the
 // previous goal may still be on its channel).
 constexpr double kNavLatencyS = 0.5;
+// Goals carry no heading: the lasers see all around (nav_types.h).
+constexpr double kAnyHeading = std::numeric_limits<double>::quiet_NaN();
 
 double Distance(const Pose2d& a, const Pose2d& b) {
   return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
@@ -49,6 +52,7 @@ VantageExplorer::VantageExplorer(const VantageParams& params)
   unexplored_.reserve(params_.max_views);
   fresh_.reserve(2 * static_cast<size_t>(params_.bubble.bins) + 8);
   directions_.reserve(64);
+  order_.reserve(params_.max_bases);
   // Every bubble a base point will hold, made now: base point k uses bubbles_[k].
   bubbles_.assign(params_.max_bases, LaserBubble(params_.bubble));
 }
@@ -110,18 +114,41 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
     const Pose2d& b = bases_[k];
     out->has_goal = true;
     out->goal = {b.x_m + length * std::cos(best.bearing_rad),
-                 b.y_m + length * std::sin(best.bearing_rad), best.bearing_rad};
+                 b.y_m + length * std::sin(best.bearing_rad), kAnyHeading};
     state_ = ExploreState::kMoving;
     return;
   }
-  // No movement direction left: back-trace to x_{k-1}.
-  const int32_t parent = parents_[k];
+  // No movement direction left: back-trace. The thesis goes back to x_{k-1}; we go back to the
+  // nearest base point that still has a movement direction (x_{k-1} when it has one), rather
+  // than walking the whole chain back one base point at a time.
+  const int32_t parent = NearestBaseWithDirection(robot, static_cast<int32_t>(k));
   if (parent < 0) return Finish(ExploreEnd::kNoDirection, out);
   target_ = parent;
   const Pose2d& p = bases_[static_cast<size_t>(parent)];
   out->has_goal = true;
-  out->goal = p;
+  out->goal = {p.x_m, p.y_m, kAnyHeading};
   state_ = ExploreState::kReturning;
+}
+
+int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t except) {
+  const int32_t parent = parents_[static_cast<size_t>(except)];
+  order_.clear();
+  for (size_t j = 0; j < bases_.size(); ++j) {
+    if (static_cast<int32_t>(j) == except) continue;
+    // x_{k-1} first, then by distance.
+    const double d = static_cast<int32_t>(j) == parent ? -1.0 : Distance(robot, bases_[j]);
+    order_.push_back({d, static_cast<int32_t>(j)});
+  }
+  std::sort(order_.begin(), order_.end());
+  for (const auto& [d, j] : order_) {
+    const size_t b = static_cast<size_t>(j);
+    if (taken_[b].size() >= taken_[b].capacity()) continue;
+    if (decider_.Decide(bubbles_[b], bases_[b], static_cast<uint32_t>(b), unexplored_, bases_,
+                        taken_[b], &directions_) > 0) {
+      return j;
+    }
+  }
+  return -1;
 }
 
 bool VantageExplorer::IsVantagePoint(const ExploreInput& in) {
@@ -136,7 +163,6 @@ bool VantageExplorer::IsVantagePoint(const ExploreInput& in) {
   if (!SamePlace(in.pose)) return true;
   if (travelled < params_.local.tau_s_m) return false;
   // (c) no coverage expected from going on.
-  current_bubble_.Build(in.xs, in.ys);
   if (current_bubble_.open(current_bubble_.BinOf(move_bearing_rad_ - in.pose.yaw_rad))) {
     return false;
   }
@@ -164,6 +190,7 @@ ExploreOutput VantageExplorer::Step(const ExploreInput& in) {
     Finish(ExploreEnd::kTimeout, &out);
     return out;
   }
+  if (in.scan_new && state_ == ExploreState::kMoving) current_bubble_.Build(in.xs, in.ys);
   switch (state_) {
     case ExploreState::kSettling: {
       const bool still = std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps;
@@ -193,6 +220,7 @@ ExploreOutput VantageExplorer::Step(const ExploreInput& in) {
     case ExploreState::kReturning:
       if (in.nav_ended && in.now_s - state_since_s_ > kNavLatencyS) {
         current_ = target_;
+        out.returned_to = target_;
         Decide(in.pose, in.now_s, &out);
       }
       break;

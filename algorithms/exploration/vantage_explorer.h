@@ -5,7 +5,9 @@
 // unexplored directions U_k = (U_{k-1} minus V_k) + O_k + O_k^inf (section 3.4): an earlier
 // entry whose centre is visible from x_k (eq. 3.7) is explored (V_k, eq. 3.5); a new entry
 // whose centre an earlier base point already saw is explored at once (beyond the thesis, which
-// would otherwise chase what it has seen). Then, in the thesis's order (section 3.6):
+// would otherwise chase what it has seen). Only base points explore entries: one seen from the
+// track alone would leave what lies beyond it with no entry of its own (we tried: exploration
+// then ended early, U_k empty with rooms unseen). Then, in the thesis's order (section 3.6):
 //   - U_k empty: full coverage, the mission ends (ExploreEnd::kCovered);
 //   - else the movement direction of maximal utility xi (eq. 3.9) is taken: the robot drives
 //     along u(A*) until a new vantage point, which is where
@@ -17,8 +19,9 @@
 //     it stops, settles, and x(t) becomes x_{k+1} (unless it is within min_move_m of x_k: then
 //     the direction is spent and the robot decides again at x_k);
 //   - no movement direction left: back-trace to the base point it came from (x_{k-1}) and
-//     decide there again; at the first base point with none left, it ends
-//     (ExploreEnd::kNoDirection, with U_k's entries counted as unreachable).
+//     decide there again. Beyond the thesis: when x_{k-1} has none either, to the nearest base
+//     point that has one (not the whole chain back, one base point at a time); when no base
+//     point has one, it ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
 // Two more ends, beyond the thesis: no new base point for no_progress_s (a closed door, a blocked
 // corridor: ExploreEnd::kTimeout) and the base-point memory full (ExploreEnd::kCapacity).
 // "Still in the same place?" (section 3.6, place detection) is the seam SamePlace(), true until
@@ -29,6 +32,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "algorithms/exploration/laser_bubble.h"
@@ -74,7 +78,8 @@ struct ExploreOutput {
   bool publish = false;  // a new goal (has_goal) or a stop
   bool has_goal = false;
   Pose2d goal;
-  bool new_base = false;  // this step added base point bases().size() - 1
+  bool new_base = false;     // this step added base point bases().size() - 1
+  int32_t returned_to = -1;  // this step ended a back-trace at this base point
 };
 
 class VantageExplorer {
@@ -99,6 +104,9 @@ class VantageExplorer {
   // Local then global decisions at base point current_; fills *out with the goal or the end.
   void Decide(const Pose2d& robot, double now_s, ExploreOutput* out);
   bool IsVantagePoint(const ExploreInput& in);
+  // x_{k-1} of base point `except` if it has a movement direction, else the nearest base point
+  // that has one; -1 when none has.
+  int32_t NearestBaseWithDirection(const Pose2d& robot, int32_t except);
   void Finish(ExploreEnd end, ExploreOutput* out);
 
   VantageParams params_;
@@ -110,6 +118,7 @@ class VantageExplorer {
   std::vector<ViewDirection> unexplored_;
   std::vector<ViewDirection> fresh_;  // the new base point's directions, before filtering
   std::vector<MoveDirection> directions_;
+  std::vector<std::pair<double, int32_t>> order_;  // NearestBaseWithDirection's
   LaserBubble current_bubble_;
   LaserBubble moved_bubble_;
   size_t explored_count_ = 0;

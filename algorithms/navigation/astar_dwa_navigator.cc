@@ -27,10 +27,10 @@ AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d&
   path_.resize(cells);
 }
 
-void AstarDwaNavigator::SetGoal(const Pose2d& goal) {
+void AstarDwaNavigator::SetGoal(const Pose2d& goal, bool any_heading) {
   goal_ = goal;
   has_goal_ = true;
-  arrival_.Reset();
+  arrival_.Reset(any_heading);
   planned_ = false;
   path_len_ = 0;
   guide_.Clear();

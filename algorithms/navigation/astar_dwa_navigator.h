@@ -68,7 +68,8 @@ class AstarDwaNavigator {
   // The costmap window is centred on `origin` (odom frame), normally the start pose.
   AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin);
 
-  void SetGoal(const Pose2d& goal);  // drops the guide
+  // Drops the guide; `any_heading`: arrival on position alone (nav_types.h).
+  void SetGoal(const Pose2d& goal, bool any_heading = false);
   // A route to the goal (start to goal, same frame); empty: none.
   void SetGuide(std::span<const Pose2d> route);
   void OnScan(const Pose2d& robot, std::span<const float> xs, std::span<const float> ys,

@@ -24,7 +24,8 @@ struct NavCommand {
 };
 
 // Arrival (section 2.2): position within tau_c, then turn in place to the goal heading until
-// within tau_alpha. Shared by both controllers so that they are judged by the same rule.
+// within tau_alpha. Shared by both controllers so that they are judged by the same rule. A goal
+// of any heading (exploration's: the lasers see all around) arrives on its position alone.
 struct ArrivalParams {
   double tau_c_m = 0.10;
   double tau_alpha_rad = 0.03;
@@ -36,7 +37,10 @@ struct ArrivalParams {
 // Step then returns true with the command: turn in place, or arrived.
 class ArrivalTracker {
  public:
-  void Reset() { aligning_ = false; }
+  void Reset(bool any_heading = false) {
+    aligning_ = false;
+    any_heading_ = any_heading;
+  }
   bool Step(const Pose2d& robot, const Pose2d& goal, const ArrivalParams& p, double omega_max,
             NavCommand* cmd) {
     const double dg = std::hypot(goal.x_m - robot.x_m, goal.y_m - robot.y_m);
@@ -44,6 +48,10 @@ class ArrivalTracker {
     if (aligning_ && dg > 2.0 * p.tau_c_m) aligning_ = false;
     if (!aligning_) return false;
     *cmd = NavCommand{};
+    if (any_heading_) {
+      cmd->state = NavState::kArrived;
+      return true;
+    }
     const double err = WrapAngle(goal.yaw_rad - robot.yaw_rad);
     if (std::abs(err) < p.tau_alpha_rad) {
       cmd->state = NavState::kArrived;
@@ -58,6 +66,7 @@ class ArrivalTracker {
 
  private:
   bool aligning_ = false;
+  bool any_heading_ = false;
 };
 
 }  // namespace toponav::algorithms

@@ -45,10 +45,10 @@ ReactiveNavigator::ReactiveNavigator(const ReactiveParams& params)
   wave_heap_.reserve(8 * cells);
 }
 
-void ReactiveNavigator::SetGoal(const Pose2d& goal) {
+void ReactiveNavigator::SetGoal(const Pose2d& goal, bool any_heading) {
   goal_ = goal;
   has_goal_ = true;
-  arrival_.Reset();
+  arrival_.Reset(any_heading);
   escaping_ = false;
   waypoint_ = goal;
   guide_.Clear();

@@ -69,7 +69,8 @@ class ReactiveNavigator {
  public:
   explicit ReactiveNavigator(const ReactiveParams& params);
 
-  void SetGoal(const Pose2d& goal);  // odom frame; drops the guide
+  // Odom frame; drops the guide; `any_heading`: arrival on position alone (nav_types.h).
+  void SetGoal(const Pose2d& goal, bool any_heading = false);
   // A route to the goal (start to goal, same frame) whose points become waypoints; empty: none.
   void SetGuide(std::span<const Pose2d> route);
   // A new merged scan (base_link points, `breaks` = index where each laser's points start) taken

@@ -12,6 +12,8 @@ toponav_library(toponav_app app_core
   datasets/indoor_graph.cc
   datasets/movingai.cc
   datasets/laser_logs.cc
+  report/canvas.cc
+  report/explore_png.cc
   report/hierarchy_png.cc
   report/run_png.cc
   session/emulate.cc
@@ -37,6 +39,7 @@ target_link_libraries(toponav_app PUBLIC
 toponav_library(toponav_bench bench
   bench/bench_ekf.cc
   bench/bench_exec.cc
+  bench/bench_explore.cc
   bench/bench_hal.cc
   bench/bench_hier.cc
   bench/bench_loc.cc

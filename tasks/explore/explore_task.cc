@@ -105,7 +105,20 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   ExploreOutput out;
   if (vantage_) {
     out = vantage_->Step(in);
-    if (out.new_base) AddNode(in.pose, scan);
+    if (out.new_base) {
+      AddNode(in.pose, scan);
+      steps_since_track_ = 0;
+    } else if (in.scan_new && ++steps_since_track_ >= kTrackEverySteps && !map_.nodes().empty() &&
+               std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps) {
+      // Laser pose correction against the nearest node when the robot is still (a scan taken
+      // while driving is stamped apart from the odometry read here).
+      map_.Track(in.pose, in.xs, in.ys);
+      steps_since_track_ = 0;
+    }
+    if (out.returned_to >= 0 && static_cast<size_t>(out.returned_to) < node_of_base_.size() &&
+        node_of_base_[static_cast<size_t>(out.returned_to)] >= 0) {
+      map_.Reanchor(node_of_base_[static_cast<size_t>(out.returned_to)], in.pose, in.xs, in.ys);
+    }
     status_.state = static_cast<uint8_t>(vantage_->state());
     status_.end = static_cast<uint8_t>(vantage_->end());
     status_.bases = static_cast<uint32_t>(vantage_->bases().size());

@@ -8,6 +8,9 @@
 //   inputs    odom (OdometryMsg), scan (ScanMsg), nav (NavStatusMsg: the goal's end)
 //   frame     odom (the place's frame: the robot's own odometry, never ground truth)
 //   outputs   route (RouteMsg: one goal, or none to stop), explore (ExploreStatusMsg)
+//   map       a node at each new vantage point; every kTrackEverySteps steps that the robot is
+//             still, the scan is matched against the nearest node, so that a node's pose never
+//             rests on a long stretch of odometry (explored_map.h).
 //   faults    while the merged scan is stale (a laser dropped) the explorer is held and the
 //             safety task stops the robot; it resumes with the scan, and ends (end kFault) after
 //             fault_timeout_s. Nothing moves before odometry and a scan.
@@ -65,6 +68,9 @@ class ExploreTask final : public exec::Task {
   RouteMsg route_;
   ExploreStatusMsg status_;
   uint64_t last_scan_seq_ = 0;
+  int steps_since_track_ = 0;
+  static constexpr int kTrackEverySteps = 5;  // 1 s at 5 Hz
+  static constexpr double kStillMps = 0.03, kStillRadps = 0.05;
   double stale_since_s_ = -1.0;
 };
 

@@ -57,11 +57,17 @@ void NavTask::StartGoal(size_t index, exec::Duration now) {
     status_.done = true;
     return;
   }
-  const Pose2d& g = params_.goals[index];
+  Pose2d g = params_.goals[index];
   status_.goal_x_m = g.x_m;
   status_.goal_y_m = g.y_m;
-  if (reactive_) reactive_->SetGoal(g);  // drops the guide
-  if (astar_) astar_->SetGoal(g);
+  // A goal of any heading (NaN): approached straight from here, arrived on position alone.
+  const bool any_heading = std::isnan(g.yaw_rad);
+  if (any_heading) {
+    const Pose2d robot = RobotPose();
+    g.yaw_rad = std::atan2(g.y_m - robot.y_m, g.x_m - robot.x_m);
+  }
+  if (reactive_) reactive_->SetGoal(g, any_heading);  // drops the guide
+  if (astar_) astar_->SetGoal(g, any_heading);
   guide_.Clear();
   best_route_m_ = 1e300;
   straight_progress_at_ = now;

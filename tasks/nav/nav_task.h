@@ -9,10 +9,11 @@
 //   frame     the goals' and the controller's: odom, or with use_map_pose the map frame of the
 //             localization EKF (the robot's pose then comes from map_pose, its speeds from odom)
 //   outputs   cmd_vel (VelocityMsg), nav (NavStatusMsg)
-//   goals     odom frame, in order; each ends arrived or failed. A goal fails when the distance
-//             to it, or with a guide the length left along its route, has not shrunk by
-//             progress_m for progress_timeout_s (alignment counts as progress; the route's
-//             counts for 4 progress timeouts after the distance last shrank), or when the
+//   goals     odom frame, in order; each ends arrived or failed. A goal whose heading is NaN
+//             (exploration's) is approached straight and arrives on its position alone. A goal
+//             fails when the distance to it, or with a guide the length left along its route, has
+//             not shrunk by progress_m for progress_timeout_s (alignment counts as progress; the
+//             route's counts for 4 progress timeouts after the distance last shrank), or when the
 //             controller reports no way forward for blocked_timeout_s; the reason is kept and the
 //             next goal is taken. After the last goal: zero velocity.
 //   missing   no odometry or no scan yet: zero velocity, state idle.

@@ -5,11 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include "exec/app/bench/bench_ekf.h"
 #include "exec/app/bench/bench_exec.h"
 #include "exec/app/bench/bench_hal.h"
 #include "exec/app/bench/bench_hier.h"
 #include "exec/app/bench/bench_loc.h"
+
+#include "exec/app/bench/bench_explore.h"
 #include "exec/app/bench/bench_nav.h"
 #include "exec/app/bench/bench_scan_match.h"
 #include "exec/app/cli/command.h"
@@ -83,6 +86,40 @@ void AddBenchNav(CLI::App* bench, Commands* commands) {
       return 2;
     }
     return RunAndPrint(bench::BenchNav, o->args, o->json);
+  });
+}
+
+void AddBenchExplore(CLI::App* bench, Commands* commands) {
+  auto o = std::make_shared<BenchOptions<bench::BenchExploreArgs>>();
+  auto start = std::make_shared<std::vector<double>>();
+  CLI::App* sub = AddBench(bench, "explore",
+                           "exploration from nothing: vantage points (chapter 3) vs frontiers", o);
+  sub->add_option("--scenario", o->args.scenario, "scenario YAML (its world and start)");
+  sub->add_option("--world", o->args.world, "world: map_server .yaml, Moving AI .map, BARN .world");
+  sub->add_option("--start", *start, "start pose X,Y,YAW (world frame)")
+      ->delimiter(',')
+      ->expected(3);
+  sub->add_option("--method", o->args.method, "vantage, frontier or both")
+      ->check(CLI::IsMember({"vantage", "frontier", "both"}));
+  sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
+  sub->add_option("--out", o->args.out_dir, "folder for each method's run");
+  commands->Add(sub, [o, start] {
+    if (!LoadOrDefault(o->config, &o->args.config)) return 2;
+    if (o->args.scenario.empty() && o->args.world.empty()) {
+      spdlog::error("bench explore: give --scenario or --world");
+      return 2;
+    }
+    if (start->size() == 3) {
+      for (double v : *start) {
+        if (!std::isfinite(v)) {
+          spdlog::error("bench explore: --start: not a finite number");
+          return 2;
+        }
+      }
+      o->args.has_start = true;
+      o->args.start = {(*start)[0], (*start)[1], (*start)[2]};
+    }
+    return RunAndPrint(bench::BenchExplore, o->args, o->json);
   });
 }
 
@@ -172,6 +209,7 @@ void AddBenchCommands(CLI::App& app, Commands* commands) {
   AddBenchExec(bench, commands);
   AddBenchHal(bench, commands);
   AddBenchNav(bench, commands);
+  AddBenchExplore(bench, commands);
   AddBenchLoc(bench, commands);
   AddBenchEkf(bench, commands);
   AddBenchScanMatch(bench, commands);

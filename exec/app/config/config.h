@@ -129,12 +129,13 @@ struct ExploreConfig {
   double tau_max_m = 5.6;          // the laser's range
   int bins = 360;                  // bubble pan bins
   double tau_d_deg = 45.0;         // widest open segment (eq. 3.4)
-  double tau_s_m = 1.0;            // step (thesis 2 m at 30 m range)
-  double tau_p_m = 0.9;            // overlap threshold (< tau_s; thesis 1.9 m)
+  double tau_s_m = 2.0;            // step (the thesis's)
+  double tau_p_m = 1.8;            // overlap threshold (< tau_s; thesis 1.9 m)
   double eps_minus_deg = 0.0;
   double eps_plus_deg = 90.0;
   double tau_l_deg = 5.0;
   double tau_u_deg = 45.0;
+  double min_utility_m = 2.0;  // beyond the thesis: xi below this is no movement direction
   double min_move_m = 0.5;
   double settle_s = 0.5;
   double timeout_s = 180.0;  // no new vantage point (or frontier goal) for this long: the end

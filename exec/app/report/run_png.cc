@@ -1,5 +1,7 @@
 #include "exec/app/report/run_png.h"
 
+#include "exec/app/report/canvas.h"
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
@@ -8,45 +10,6 @@
 namespace toponav::app::report {
 
 namespace {
-
-// The drawing area: metres to pixels, y up, with a margin and a strip for the legend.
-class Canvas {
- public:
-  static constexpr int kSizePx = 900, kMarginPx = 40, kLegendPx = 30;
-
-  Canvas(double min_x, double max_x, double min_y, double max_y)
-      : min_x_(min_x), max_x_(max_x), min_y_(min_y), max_y_(max_y) {
-    const double span = std::max({max_x - min_x, max_y - min_y, 1.0});
-    ppm_ = (kSizePx - 2 * kMarginPx) / span;
-    const int w = static_cast<int>((max_x - min_x) * ppm_) + 2 * kMarginPx;
-    const int h = static_cast<int>((max_y - min_y) * ppm_) + 2 * kMarginPx + kLegendPx;
-    img_ = cv::Mat(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  }
-  cv::Point Px(double x, double y) const {
-    return cv::Point(kMarginPx + static_cast<int>((x - min_x_) * ppm_),
-                     img_.rows - kLegendPx - kMarginPx - static_cast<int>((y - min_y_) * ppm_));
-  }
-  void Line(double x0, double y0, double x1, double y1, const cv::Scalar& c, int width) {
-    cv::line(img_, Px(x0, y0), Px(x1, y1), c, width, cv::LINE_AA);
-  }
-  void Ring(const std::array<double, 3>& c, const cv::Scalar& colour, int width) {
-    cv::circle(img_, Px(c[0], c[1]), std::max(1, static_cast<int>(c[2] * ppm_)), colour, width,
-               cv::LINE_AA);
-  }
-  void Grid() {
-    const cv::Scalar grey(232, 232, 232);
-    for (double gx = std::floor(min_x_); gx <= max_x_; gx += 1.0)
-      cv::line(img_, Px(gx, min_y_), Px(gx, max_y_), grey, 1);
-    for (double gy = std::floor(min_y_); gy <= max_y_; gy += 1.0)
-      cv::line(img_, Px(min_x_, gy), Px(max_x_, gy), grey, 1);
-  }
-  cv::Mat& img() { return img_; }
-
- private:
-  double min_x_, max_x_, min_y_, max_y_;
-  double ppm_ = 1.0;
-  cv::Mat img_;
-};
 
 // The world's extent and everything drawn in it; a 2 m square when there is nothing. A world over
 // 40 m a side (a building's SLAM map) is cut to the track and the goals, 4 m around them.
@@ -118,16 +81,6 @@ void DrawGoals(const std::vector<algorithms::Pose2d>& goals, Canvas* c) {
   }
 }
 
-bool SavePng(const std::string& path, const cv::Mat& img, std::string* error) {
-  try {
-    if (cv::imwrite(path, img)) return true;
-    *error = path + ": cannot write PNG";
-  } catch (const cv::Exception& e) {
-    *error = path + ": " + e.what();
-  }
-  return false;
-}
-
 }  // namespace
 
 bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error) {
@@ -147,13 +100,11 @@ bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* e
            cv::Scalar(160, 160, 0), 1);
   }
   DrawGoals(in.goals, &c);
-  cv::putText(c.img(), in.title, cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(c.img(),
-              "walls dark, laser red, truth green, odometry blue (dark red: safety hold), goals "
-              "orange, appeared obstacles red rings, disks purple, A* path teal, grid 1 m",
-              cv::Point(10, c.img().rows - 10), cv::FONT_HERSHEY_SIMPLEX, 0.42,
-              cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  c.Axes();
+  c.Title(in.title);
+  c.Legend(
+      "walls dark, laser red, truth green, odometry blue (dark red: safety hold), goals orange, "
+      "appeared obstacles red rings, disks purple, A* path teal, grid 1 m");
   return SavePng(path, c.img(), error);
 }
 

@@ -131,9 +131,11 @@ nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
   // Overlap: the nodes' views summed.
   double view_cells = 0.0;
   std::vector<uint8_t> one(n, 0);
+  overlap_.assign(n, 0);
   for (const algorithms::Pose2d& t : node_truth_) {
     std::fill(one.begin(), one.end(), 0);
     view_cells += static_cast<double>(MarkView(t.x_m, t.y_m, 360, &one, 1));
+    for (size_t j = 0; j < n; ++j) overlap_[j] = static_cast<uint16_t>(overlap_[j] + one[j]);
   }
   nlohmann::json t90 = nullptr, t99 = nullptr, path95 = nullptr;
   for (const Sample& s : samples_) {
@@ -143,7 +145,7 @@ nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
     if (t99.is_null() && c >= 0.99) t99 = s.t_s;
   }
   // Node error after aligning the first node.
-  double err_sum = 0.0, err_max = 0.0;
+  double err_sum = 0.0, err_max = 0.0, odom_sum = 0.0, odom_max = 0.0;
   size_t err_n = 0;
   if (map != nullptr && !map->nodes().empty() && !node_truth_.empty()) {
     const auto& nodes = map->nodes();
@@ -155,9 +157,19 @@ nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
       err_sum += d;
       err_max = std::max(err_max, d);
       ++err_n;
+      // The same for odometry alone: what laser pose correction is measured against.
+      const algorithms::Pose2d o = algorithms::Compose(
+          algorithms::Compose(node_truth_[0], algorithms::Between(nodes[0].odom, {})),
+          nodes[i].odom);
+      const double od = std::hypot(o.x_m - node_truth_[i].x_m, o.y_m - node_truth_[i].y_m);
+      odom_sum += od;
+      odom_max = std::max(odom_max, od);
     }
   }
-  return {{"free_area_m2", area * cell_m_ * cell_m_},
+  nlohmann::json truth = nlohmann::json::array();
+  for (const algorithms::Pose2d& t : node_truth_) truth.push_back({t.x_m, t.y_m, t.yaw_rad});
+  return {{"nodes_truth", truth},
+          {"free_area_m2", area * cell_m_ * cell_m_},
           {"seen_area_m2", static_cast<double>(seen_count_) * cell_m_ * cell_m_},
           {"coverage", coverage},
           {"overlap", area > 0 ? view_cells / area : 0.0},
@@ -166,7 +178,9 @@ nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
           {"path_to_95_m", path95},
           {"path_length_m", path_m_},
           {"node_error_m_mean", err_n > 0 ? err_sum / static_cast<double>(err_n) : 0.0},
-          {"node_error_m_max", err_max}};
+          {"node_error_m_max", err_max},
+          {"node_error_odom_m_mean", err_n > 0 ? odom_sum / static_cast<double>(err_n) : 0.0},
+          {"node_error_odom_m_max", odom_max}};
 }
 
 }  // namespace toponav::app

@@ -39,6 +39,8 @@ class ExploreMeter final : public exec::FrameObserver {
   // The coverage grid (0.1 m) for pictures: 0 unseeable, 1 seeable not seen, 2 seen; and its
   // frame. Valid after Finish.
   const std::vector<uint8_t>& coverage_cells() const { return cover_; }
+  // How many nodes' views hold each cell (valid after Finish).
+  const std::vector<uint16_t>& overlap_cells() const { return overlap_; }
   int cover_width() const { return width_; }
   int cover_height() const { return height_; }
   double cover_cell_m() const { return cell_m_; }
@@ -70,6 +72,7 @@ class ExploreMeter final : public exec::FrameObserver {
   std::vector<uint8_t> free_;  // coarse cell free in the world
   std::vector<uint8_t> seen_;
   std::vector<uint8_t> cover_;
+  std::vector<uint16_t> overlap_;
   size_t seen_count_ = 0;
   struct Sample {
     double t_s, path_m;

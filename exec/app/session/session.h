@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/geometry/pose2d.h"
 #include "exec/app/config/config.h"
 #include "hal/sim/scenario.h"
 #include "hal/sim/world_loader.h"
@@ -22,7 +23,9 @@ struct SimArgs {
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: config sim.duration_s
   bool record = false;
-  bool quiet = false;   // no table on stdout (benchmarks)
+  bool quiet = false;      // no table on stdout (benchmarks)
+  bool has_start = false;  // --start: overrides the scenario's (or the free spot's) start
+  algorithms::Pose2d start;
   std::string mission;  // "" (the scenario's goals) or "explore" (explore from nothing)
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
 };

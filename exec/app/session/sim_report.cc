@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "exec/app/report/explore_png.h"
 #include "exec/app/report/run_png.h"
 #include "exec/app/session/reference_survey.h"
 #include "exec/app/session/session_internal.h"
@@ -65,6 +66,8 @@ nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
   const bool vantage = ex.vantage() != nullptr;
   nlohmann::json j = run.explore_meter->Finish(vantage ? &ex.map() : nullptr);
   j["method"] = vantage ? "vantage" : "frontier";
+  const algorithms::Pose2d& s = run.scenario.start;
+  j["start"] = {s.x_m, s.y_m, s.yaw_rad};
   j["finished"] = st.finished;
   j["end"] = algorithms::ExploreEndName(static_cast<algorithms::ExploreEnd>(st.end));
   j["nodes"] = vantage ? ex.map().nodes().size() : ex.frontier()->goals().size();
@@ -215,6 +218,35 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
         !internal::WriteJson(args.out_dir + "/explored_map.json", ExploredMapJson(run))) {
       spdlog::error("{}/explored_map.json: cannot write", args.out_dir);
     }
+    const ExploreMeter& m = *run.explore_meter;
+    report::ExplorePicture map;
+    const nlohmann::json& e = result.exploration;
+    map.title = "toponav explore (" + e.value("method", std::string()) + "): " + run.world.source +
+                ", " + std::to_string(e.value("nodes", 0)) + " nodes, coverage " +
+                std::to_string(e.value("coverage", 0.0)).substr(0, 5) + ", overlap " +
+                std::to_string(e.value("overlap", 0.0)).substr(0, 4);
+    map.world = &run.sim->world();
+    map.cover = &m.coverage_cells();
+    map.overlap = &m.overlap_cells();
+    map.width = m.cover_width();
+    map.height = m.cover_height();
+    map.cell_m = m.cover_cell_m();
+    map.origin_x_m = m.cover_origin_x_m();
+    map.origin_y_m = m.cover_origin_y_m();
+    map.track = m.track();
+    if (ex->vantage() != nullptr) {
+      // The estimates live in the odom frame, which starts at the start pose.
+      for (const algorithms::ExploredNode& n : ex->map().nodes()) {
+        map.nodes.push_back(algorithms::Compose(run.scenario.start, n.pose));
+      }
+      for (const algorithms::ExploredEdge& ed : ex->map().edges())
+        map.edges.push_back({ed.from, ed.to});
+    } else {
+      for (const algorithms::Pose2d& g : ex->frontier()->goals()) {
+        map.nodes.push_back(algorithms::Compose(run.scenario.start, g));
+      }
+    }
+    if (!report::WriteExplorePng(args.out_dir + "/map.png", map, &error)) spdlog::warn("{}", error);
   }
   if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
       pano.has_value()) {

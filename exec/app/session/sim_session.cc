@@ -88,6 +88,10 @@ exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
       return exec::Status::Error(scenario->world_path + ": no free spot for the robot");
     }
   }
+  if (args.has_start) {
+    scenario->start = args.start;
+    if (args.scenario_path.empty()) scenario->source = "--start";
+  }
   return hal::sim::CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
 }
 

@@ -142,7 +142,7 @@ const std::array<TaskRow, 15> kRows = {{
      "map_pose", "route", WithRoute, MakePlanner},
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
      "odom, scan, nav", "guide", Guided, MakeGuide},
-    {{"explore",      200,  120,   5000, kNormal,     kSkipNext},
+    {{"explore",      200,  120,   8000, kNormal,     kSkipNext},
      "odom, scan, nav", "route, explore", Exploring, MakeExplore},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
      "odom", "cmd_vel", Scripted, MakeScriptedDrive},

@@ -1,0 +1,42 @@
+// A drawing area in metres for the run pictures (run.png, map.png): metres to pixels with y up,
+// a margin with the axes' labels in metres, a strip for the legend, and a 1 m grid.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace toponav::app::report {
+
+class Canvas {
+ public:
+  static constexpr int kSizePx = 900, kMarginPx = 40, kLegendPx = 30;
+
+  Canvas(double min_x, double max_x, double min_y, double max_y);
+  cv::Point Px(double x, double y) const {
+    return cv::Point(kMarginPx + static_cast<int>((x - min_x_) * ppm_),
+                     img_.rows - kLegendPx - kMarginPx - static_cast<int>((y - min_y_) * ppm_));
+  }
+  double ppm() const { return ppm_; }
+  void Line(double x0, double y0, double x1, double y1, const cv::Scalar& c, int width);
+  void Ring(const std::array<double, 3>& c, const cv::Scalar& colour, int width);
+  // Grey lines every metre.
+  void Grid();
+  // Tick labels in metres along the bottom and the left edge, every `step_m` (0: chosen).
+  void Axes(double step_m = 0.0);
+  void Title(const std::string& text);
+  void Legend(const std::string& text);
+  cv::Mat& img() { return img_; }
+
+ private:
+  double min_x_, max_x_, min_y_, max_y_;
+  double ppm_ = 1.0;
+  cv::Mat img_;
+};
+
+// Writes `img` as PNG; false with *error naming the file.
+bool SavePng(const std::string& path, const cv::Mat& img, std::string* error);
+
+}  // namespace toponav::app::report
