@@ -97,30 +97,37 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
   const int pieces = std::max(1, static_cast<int>(std::ceil(len * bin_rad / params_.tau_u_rad)));
   for (int p = 0; p < pieces && out->size() < out->capacity(); ++p) {
     const int lo = first + p * len / pieces, hi = first + (p + 1) * len / pieces;
-    // u(A): the piece's mean direction, or when the robot cannot pass there, the passable
-    // direction of the piece nearest to it (a door seen at an angle).
+    // u(A): the piece's mean direction when the robot can pass there and nothing better is in
+    // the piece; we also try every sample_step_rad of the piece and keep the passable direction
+    // of the highest utility (ties: the one nearest the mean). A wide component that holds a
+    // door is otherwise cut into pieces whose means all point at walls.
     const double centre = lo + 0.5 * (hi - lo);
-    double robot_bearing = 0.0;
-    bool clear = false;
-    for (int off = 0; off <= (hi - lo) / 2 && !clear; ++off) {
+    const int step = std::max(1, static_cast<int>(std::lround(params_.sample_step_rad / bin_rad)));
+    MoveDirection best;
+    double best_offset = 1e9;
+    bool found = false;
+    for (int off = 0; off <= (hi - lo) / 2 + step; off += step) {
       for (int sign : {1, -1}) {
         const double bin = centre + sign * off;
-        if (bin < lo || bin > hi) continue;
-        robot_bearing = WrapAngle(bin * bin_rad);
-        if (PassageClear(b, robot_bearing) &&
-            b.RangeAlong(robot_bearing) >= params_.robot_radius_m + params_.tau_s_m) {
-          clear = true;
-          break;
+        if (bin < lo || bin > hi || (off == 0 && sign < 0)) continue;
+        const double robot_bearing = WrapAngle(bin * bin_rad);
+        if (b.RangeAlong(robot_bearing) < params_.robot_radius_m + params_.tau_s_m ||
+            !PassageClear(b, robot_bearing)) {
+          continue;
         }
-        if (off == 0) break;
+        MoveDirection d;
+        d.bearing_rad = WrapAngle(x.yaw_rad + robot_bearing);
+        d.free_m = b.RangeAlong(robot_bearing);
+        d.utility = Utility(b, x, d.bearing_rad, unexplored);
+        if (!found || d.utility > best.utility ||
+            (d.utility == best.utility && off < best_offset)) {
+          best = d;
+          best_offset = off;
+          found = true;
+        }
       }
     }
-    if (!clear) continue;
-    MoveDirection d;
-    d.bearing_rad = WrapAngle(x.yaw_rad + robot_bearing);
-    d.free_m = b.RangeAlong(robot_bearing);
-    d.utility = Utility(b, x, d.bearing_rad, unexplored);
-    if (d.utility > 0.0 && d.utility >= params_.min_utility_m) out->push_back(d);
+    if (found && best.utility > 0.0 && best.utility >= params_.min_utility_m) out->push_back(best);
   }
 }
 

@@ -19,7 +19,9 @@
 // 3. Connected components A_ki of B' (circular); a component narrower than tau_l is dropped (no
 //    passage), one wider than tau_u is cut into equal parts no wider than tau_u; each gives the
 //    direction u(A) = the mean of its bins' directions. A direction whose first step tau_s + rho_r
-//    is not clear of every return by rho_r + clearance is dropped (the passage check).
+//    is not clear of every return by rho_r + clearance is dropped (the passage check). Beyond the
+//    thesis: the piece's directions every sample_step_rad are tried too, and u(A) is the passable
+//    one of highest utility (the mean of a wide piece that holds a door points at a wall).
 // 4. Utility (3.5.2, eqs. 3.9-3.10): xi(A) = sum of psi(b_m) over the entries of U_k whose
 //    centre is visible from x' = x_k + tau_s u(A), in the optimistic bubble at x'. A direction of
 //    zero utility (below min_utility_m) is not a movement direction.
@@ -45,7 +47,9 @@ struct LocalParams {
   double clearance_m = 0.08;  // kept from every return by the passage check
   // Beyond the thesis: a direction whose utility is below this (metres of psi) is not a
   // movement direction (the thesis keeps any xi > 0; a sliver of a gap is not worth a node).
-  double min_utility_m = 2.0;
+  double min_utility_m = 1.0;
+  // Beyond the thesis: directions of a piece tried for u(A) besides its mean.
+  double sample_step_rad = 3.0 * M_PI / 180.0;
 };
 
 struct MoveDirection {

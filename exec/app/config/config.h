@@ -135,7 +135,7 @@ struct ExploreConfig {
   double eps_plus_deg = 90.0;
   double tau_l_deg = 5.0;
   double tau_u_deg = 45.0;
-  double min_utility_m = 2.0;  // beyond the thesis: xi below this is no movement direction
+  double min_utility_m = 1.0;  // beyond the thesis: xi below this is no movement direction
   double min_move_m = 0.5;
   double settle_s = 0.5;
   double timeout_s = 180.0;  // no new vantage point (or frontier goal) for this long: the end

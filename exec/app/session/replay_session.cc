@@ -151,6 +151,7 @@ SessionResult RunReplay(const ReplayArgs& args) {
       return Fail(2, s.message());
     }
   }
+  stack.SetExplore(meta.value("mission", std::string()) == "explore");
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {
     return Fail(2, s.message());

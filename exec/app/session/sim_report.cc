@@ -89,8 +89,27 @@ nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
   return j;
 }
 
-// The explored map (odom frame: the start pose is its origin) as localization's reference nodes,
-// with the edges.
+// The obstacles that appeared by the end, as circles (a polygon's bounding circle).
+std::vector<std::array<double, 3>> AppearedObstacles(const SimRun& run, double end_s) {
+  std::vector<std::array<double, 3>> out;
+  for (const hal::sim::SimObstacle& o : run.scenario.obstacles) {
+    if (o.appear_s > end_s) continue;
+    if (o.circle) {
+      out.push_back({o.x_m, o.y_m, o.r_m});
+    } else if (!o.polygon.empty()) {
+      double cx = 0.0, cy = 0.0, r = 0.0;
+      for (const auto& v : o.polygon) cx += v.x_m, cy += v.y_m;
+      cx /= static_cast<double>(o.polygon.size());
+      cy /= static_cast<double>(o.polygon.size());
+      for (const auto& v : o.polygon) r = std::max(r, std::hypot(v.x_m - cx, v.y_m - cy));
+      out.push_back({cx, cy, r});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json ExploredMapJson(const SimRun& run) {
   const algorithms::ExploredMap& m = run.stack.explore()->map();
   algorithms::ReferenceMap ref;
@@ -113,27 +132,6 @@ nlohmann::json ExploredMapJson(const SimRun& run) {
           {"frame", "odom at the start pose"}, {"start_in_world", {s.x_m, s.y_m, s.yaw_rad}},
           {"nodes", ReferenceMapJson(ref)},    {"edges", edges}};
 }
-
-// The obstacles that appeared by the end, as circles (a polygon's bounding circle).
-std::vector<std::array<double, 3>> AppearedObstacles(const SimRun& run, double end_s) {
-  std::vector<std::array<double, 3>> out;
-  for (const hal::sim::SimObstacle& o : run.scenario.obstacles) {
-    if (o.appear_s > end_s) continue;
-    if (o.circle) {
-      out.push_back({o.x_m, o.y_m, o.r_m});
-    } else if (!o.polygon.empty()) {
-      double cx = 0.0, cy = 0.0, r = 0.0;
-      for (const auto& v : o.polygon) cx += v.x_m, cy += v.y_m;
-      cx /= static_cast<double>(o.polygon.size());
-      cy /= static_cast<double>(o.polygon.size());
-      for (const auto& v : o.polygon) r = std::max(r, std::hypot(v.x_m - cx, v.y_m - cy));
-      out.push_back({cx, cy, r});
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 // The result and summary.json's content (without the log's name).
 nlohmann::json Summarize(const SimRun& run, SessionResult* result) {

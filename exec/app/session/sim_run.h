@@ -51,6 +51,9 @@ struct SimRun {
 
 // The result and summary.json's content (without the log's name).
 nlohmann::json Summarize(const SimRun& run, SessionResult* result);
+// An explore mission's map (explored_map.json): nodes as localization's reference nodes (odom
+// frame, which starts at the start pose) and edges.
+nlohmann::json ExploredMapJson(const SimRun& run);
 // run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
 void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result);
 // The statistics table, goals, run hash and outputs on stdout.

@@ -221,6 +221,7 @@ void AttachObservers(SimRun* run) {
     meta["map_start"] = {sc.start.x_m, sc.start.y_m, sc.start.yaw_rad};
     if (sc.has_route_to) meta["route_to"] = {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad};
   }
+  if (run->stack.explore() != nullptr) meta["mission"] = "explore";
   meta["scenario"] = sc.source;
   meta["world"] = run->world.source;
   run->recorder->WriteMeta(meta.dump());
@@ -285,7 +286,10 @@ SessionResult RunSim(const SimArgs& args) {
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   nlohmann::json summary = Summarize(run, &result);
   if (run.recorder) {
-    run.recorder->Close(summary.dump(), exec::Milliseconds(result.frames * run.frame_ms));
+    // The log's closing record also holds the explored map, so the log alone carries it.
+    nlohmann::json closing = summary;
+    if (run.stack.explore() != nullptr) closing["explored_map"] = internal::ExploredMapJson(run);
+    run.recorder->Close(closing.dump(), exec::Milliseconds(result.frames * run.frame_ms));
     summary["log"] = run.bag_path;
     if (!run.recorder->status().ok()) {
       summary["log_error"] = run.recorder->status().message();
