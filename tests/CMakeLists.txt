@@ -119,6 +119,14 @@ add_test(NAME sim.bad_scenario_key_exits_2
 add_test(NAME nav.building_tour_with_guide
          COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_saarbrucken_seq1.yaml --out w_building | grep -Eq 'goals [34]/4, collisions 0'")
 set_tests_properties(nav.building_tour_with_guide PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Exploration from nothing (thesis chapter 3) with each method, recorded and replayed.
+foreach(method vantage frontier)
+  add_test(NAME explore.two_rooms_${method}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/explore_mission.sh ${TOPONAV_BIN}
+                   ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml ${method} w_explore_${method})
+  set_tests_properties(explore.two_rooms_${method} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
 set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn sim.world_cold_png
   sim.demo_scenario_reaches_every_goal_without_collision sim.goal_inside_obstacle_exits_2
   sim.bad_scenario_key_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -40,12 +40,14 @@ void LocalDecider::MarkCandidates(const LaserBubble& b, const Pose2d& x, uint32_
 }
 
 bool LocalDecider::Explored(const LaserBubble& b, const Pose2d& x, uint32_t base, int bin,
-                            std::span<const Pose2d> bases, std::span<const double> taken) const {
+                            std::span<const Pose2d> bases, std::span<const double> taken,
+                            bool overlap_test) const {
   if (b.range_m(bin) < params_.robot_radius_m + params_.tau_s_m) return true;
   const double f = x.yaw_rad + b.BinBearing(bin);
   for (double t : taken) {
     if (std::abs(WrapAngle(f - t)) < 0.5 * params_.tau_u_rad) return true;
   }
+  if (!overlap_test) return false;
   const double ux = std::cos(f), uy = std::sin(f);
   const int steps = std::max(1, static_cast<int>(std::floor(b.max_range_m() / params_.tau_s_m)));
   for (size_t j = 0; j < bases.size(); ++j) {
@@ -87,6 +89,16 @@ double LocalDecider::Utility(const LaserBubble& b, const Pose2d& x, double beari
     if (Visible(moved_, moved, e.cx_m, e.cy_m)) xi += e.extent_m;
   }
   return xi;
+}
+
+void LocalDecider::CountAttempts(const LaserBubble& b, const Pose2d& x, double bearing_rad,
+                                 std::span<ViewDirection> unexplored) {
+  const Pose2d moved{x.x_m + params_.tau_s_m * std::cos(bearing_rad),
+                     x.y_m + params_.tau_s_m * std::sin(bearing_rad), bearing_rad};
+  b.TransformOptimistic(x, moved, &moved_);
+  for (ViewDirection& e : unexplored) {
+    if (Visible(moved_, moved, e.cx_m, e.cy_m) && e.attempts < 255) ++e.attempts;
+  }
 }
 
 void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
@@ -134,12 +146,12 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
 size_t LocalDecider::Decide(const LaserBubble& b, const Pose2d& x, uint32_t base,
                             std::span<const ViewDirection> unexplored,
                             std::span<const Pose2d> bases, std::span<const double> taken,
-                            std::vector<MoveDirection>* out) {
+                            std::vector<MoveDirection>* out, bool overlap_test) {
   out->clear();
   MarkCandidates(b, x, base, unexplored);
   const int n = b.bins();
   for (int i = 0; i < n; ++i) {
-    if (kappa_[static_cast<size_t>(i)] && Explored(b, x, base, i, bases, taken)) {
+    if (kappa_[static_cast<size_t>(i)] && Explored(b, x, base, i, bases, taken, overlap_test)) {
       kappa_[static_cast<size_t>(i)] = 0;
     }
   }

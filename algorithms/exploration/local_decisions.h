@@ -63,13 +63,19 @@ class LocalDecider {
   LocalDecider(const BubbleParams& bubble, const LocalParams& params);
   // The movement directions of base point `base` (pose `x`, bubble `b`), best first, into *out
   // (cleared; at most its capacity). `unexplored` is U_k, `bases` every base point so far (the
-  // overlap test skips `base` itself), `taken` the directions already taken from it.
+  // overlap test skips `base` itself), `taken` the directions already taken from it. Without
+  // `overlap_test` the Upsilon test is skipped (the explorer's second pass, vantage_explorer.h).
   size_t Decide(const LaserBubble& b, const Pose2d& x, uint32_t base,
                 std::span<const ViewDirection> unexplored, std::span<const Pose2d> bases,
-                std::span<const double> taken, std::vector<MoveDirection>* out);
+                std::span<const double> taken, std::vector<MoveDirection>* out,
+                bool overlap_test = true);
   // xi for a move from `x` (bubble `b`) along `bearing_rad`, as in step 4.
   double Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
                  std::span<const ViewDirection> unexplored);
+  // Counts a move along `bearing_rad` as an attempt at every entry it expects to see (S(A, x) of
+  // eq. 3.10).
+  void CountAttempts(const LaserBubble& b, const Pose2d& x, double bearing_rad,
+                     std::span<ViewDirection> unexplored);
   // The binarized surface of the last Decide (eq. 3.8), for tests and pictures.
   const std::vector<uint8_t>& kappa() const { return kappa_; }
   const LocalParams& params() const { return params_; }
@@ -79,7 +85,8 @@ class LocalDecider {
                       std::span<const ViewDirection> unexplored);
   void MarkRange(const LaserBubble& b, double from_rad, double to_rad);
   bool Explored(const LaserBubble& b, const Pose2d& x, uint32_t base, int bin,
-                std::span<const Pose2d> bases, std::span<const double> taken) const;
+                std::span<const Pose2d> bases, std::span<const double> taken,
+                bool overlap_test) const;
   bool PassageClear(const LaserBubble& b, double bearing_robot_rad) const;
   void AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
                     std::span<const ViewDirection> unexplored, std::vector<MoveDirection>* out);

@@ -97,16 +97,36 @@ void VantageExplorer::Finish(ExploreEnd end, ExploreOutput* out) {
 }
 
 void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* out) {
+  // An entry that max_attempts moves were chosen for and that is still unexplored is given up
+  // (a sliver behind a wall, a gap the robot cannot reach): counted, not chased for ever.
+  const size_t before = unexplored_.size();
+  unexplored_.erase(
+      std::remove_if(unexplored_.begin(), unexplored_.end(),
+                     [&](const ViewDirection& e) { return e.attempts >= params_.max_attempts; }),
+      unexplored_.end());
+  given_up_ += before - unexplored_.size();
   if (unexplored_.empty()) return Finish(ExploreEnd::kCovered, out);
   const size_t k = static_cast<size_t>(current_);
   std::vector<double>& taken = taken_[k];
   decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken,
                   &directions_);
+  int32_t elsewhere = -1;
+  if (directions_.empty())
+    elsewhere = NearestBaseWithDirection(robot, static_cast<int32_t>(k), true);
+  if (directions_.empty() && elsewhere < 0) {
+    // Second pass (beyond the thesis): the overlap test can exclude the only way to what is left
+    // (a corridor opening beyond an earlier base point); try again without it, here first.
+    decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken,
+                    &directions_, false);
+    if (directions_.empty())
+      elsewhere = NearestBaseWithDirection(robot, static_cast<int32_t>(k), false);
+  }
   state_since_s_ = now_s;
   out->publish = true;
   if (!directions_.empty() && taken.size() < taken.capacity()) {
     const MoveDirection& best = directions_.front();  // A* = argmax xi (section 3.6)
     taken.push_back(best.bearing_rad);
+    decider_.CountAttempts(bubbles_[k], bases_[k], best.bearing_rad, unexplored_);
     move_bearing_rad_ = best.bearing_rad;
     move_start_ = robot;
     const double length = std::clamp(best.free_m - params_.goal_margin_m, params_.local.tau_s_m,
@@ -121,7 +141,7 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
   // No movement direction left: back-trace. The thesis goes back to x_{k-1}; we go back to the
   // nearest base point that still has a movement direction (x_{k-1} when it has one), rather
   // than walking the whole chain back one base point at a time.
-  const int32_t parent = NearestBaseWithDirection(robot, static_cast<int32_t>(k));
+  const int32_t parent = elsewhere;
   if (parent < 0) return Finish(ExploreEnd::kNoDirection, out);
   target_ = parent;
   const Pose2d& p = bases_[static_cast<size_t>(parent)];
@@ -130,7 +150,8 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
   state_ = ExploreState::kReturning;
 }
 
-int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t except) {
+int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t except,
+                                                  bool overlap_test) {
   const int32_t parent = parents_[static_cast<size_t>(except)];
   order_.clear();
   for (size_t j = 0; j < bases_.size(); ++j) {
@@ -144,7 +165,7 @@ int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t e
     const size_t b = static_cast<size_t>(j);
     if (taken_[b].size() >= taken_[b].capacity()) continue;
     if (decider_.Decide(bubbles_[b], bases_[b], static_cast<uint32_t>(b), unexplored_, bases_,
-                        taken_[b], &directions_) > 0) {
+                        taken_[b], &directions_, overlap_test) > 0) {
       return j;
     }
   }

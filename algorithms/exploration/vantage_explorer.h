@@ -20,8 +20,10 @@
 //     the direction is spent and the robot decides again at x_k);
 //   - no movement direction left: back-trace to the base point it came from (x_{k-1}) and
 //     decide there again. Beyond the thesis: when x_{k-1} has none either, to the nearest base
-//     point that has one (not the whole chain back, one base point at a time); when no base
-//     point has one, it ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
+//     point that has one (not the whole chain back, one base point at a time). When none has, a
+//     second pass drops the overlap test (it can exclude the only way to what is left: a
+//     corridor opening beyond an earlier base point); when no base point has one even then, it
+//     ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
 // Two more ends, beyond the thesis: no new base point for no_progress_s (a closed door, a blocked
 // corridor: ExploreEnd::kTimeout) and the base-point memory full (ExploreEnd::kCapacity).
 // "Still in the same place?" (section 3.6, place detection) is the seam SamePlace(), true until
@@ -51,6 +53,8 @@ struct VantageParams {
   double no_progress_s = 180.0;  // no new base point for this long: the end (kTimeout)
   size_t max_bases = 400;
   size_t max_views = 16384;
+  // Beyond the thesis: an entry still unexplored after this many moves chosen for it is given up.
+  uint8_t max_attempts = 3;
 };
 
 enum class ExploreState : uint8_t { kSettling = 0, kMoving = 1, kReturning = 2, kFinished = 3 };
@@ -94,6 +98,7 @@ class VantageExplorer {
   const std::vector<int32_t>& parents() const { return parents_; }
   const std::vector<ViewDirection>& unexplored() const { return unexplored_; }
   size_t explored_count() const { return explored_count_; }
+  size_t given_up() const { return given_up_; }
   int32_t current() const { return current_; }
   const LaserBubble& bubble(size_t base) const { return bubbles_[base]; }
   // The seam for place detection (issue 14): true while x(t) is in the place being explored.
@@ -106,7 +111,7 @@ class VantageExplorer {
   bool IsVantagePoint(const ExploreInput& in);
   // x_{k-1} of base point `except` if it has a movement direction, else the nearest base point
   // that has one; -1 when none has.
-  int32_t NearestBaseWithDirection(const Pose2d& robot, int32_t except);
+  int32_t NearestBaseWithDirection(const Pose2d& robot, int32_t except, bool overlap_test);
   void Finish(ExploreEnd end, ExploreOutput* out);
 
   VantageParams params_;
@@ -122,6 +127,7 @@ class VantageExplorer {
   LaserBubble current_bubble_;
   LaserBubble moved_bubble_;
   size_t explored_count_ = 0;
+  size_t given_up_ = 0;
   ExploreState state_ = ExploreState::kSettling;
   ExploreEnd end_ = ExploreEnd::kNone;
   int32_t current_ = -1;  // the base point the robot is at or moved from

@@ -36,6 +36,7 @@ struct ViewDirection {
   double extent_m = 0.0;        // psi (eq. 3.11)
   double half_width_rad = 0.0;  // open: half the segment's width
   int8_t far_side = 0;          // obstructed: +1 far side counter-clockwise, -1 clockwise
+  uint8_t attempts = 0;         // moves chosen for it (vantage_explorer.h gives up after a few)
 };
 
 struct ViewParams {

@@ -43,6 +43,11 @@ printf 'executive:\n  frame_ms: 1e400\n' > huge.yaml
 printf 'nav:\n  guide_cell_m: inf\n' > guide_inf.yaml
 printf 'nav:\n  guide_size_m: 400\n  guide_cell_m: 0.05\n' > guide_huge.yaml
 printf 'localization:\n  ekf_q_yaw_per_rad: .nan\n' > ekf_nan.yaml
+printf 'explore:\n  method: spiral\n' > explore_method.yaml
+printf 'explore:\n  tau_s_m: 1.0\n  tau_p_m: 1.5\n' > explore_tau_p.yaml
+printf 'explore:\n  eps_minus_deg: 80\n  eps_plus_deg: 10\n' > explore_eps.yaml
+printf 'explore:\n  grid_size_m: 400\n  grid_cell_m: 0.02\n' > explore_grid_huge.yaml
+printf 'explore:\n  tau_max_m: .inf\n' > explore_inf.yaml
 printf 'image: x.pgm\nresolution: 0.05\norigin: [0.0, 0.0]\n' > origin2.yaml
 printf 'image: x.pgm\nresolution: fine\norigin: [0.0, 0.0, 0.0]\n' > resolution_word.yaml
 printf 'world: nowhere.yaml\nstart: {x: 1, y: 1}\n' > missing_world.yaml
@@ -102,6 +107,20 @@ if LC_ALL=C grep -q '[^[:print:][:space:]]' err.txt; then
   failures=$((failures + 1))
   echo "FAIL route --gr random.gr: the message holds raw bytes"
 fi
+
+# Exploration: bad explore.* keys name the key; a start in a wall or off the map names it.
+for k in explore_method:explore.method explore_tau_p:explore.tau_p_m explore_eps:explore.eps_minus_deg \
+  explore_grid_huge:explore.grid_size_m explore_inf:explore.tau_max_m; do
+  f="${k%%:*}.yaml" key="${k#*:}"
+  expect2 "sim --mission explore --config $f" "$key" "$bin" sim --mission explore --config "$f" --duration-s 1 --out o
+  expect2 "bench explore --config $f" "$f" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --config "$f" --out o
+done
+expect2 "bench explore with a start inside a wall" "inside an obstacle" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --start 5.0,1.0,0 --out o
+expect2 "bench explore with a start off the map" "outside the world" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --start 50,1,0 --out o
+expect2 "bench explore with a start that is not a number" "--start" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --start nan,1,0 --out o
+expect2 "bench explore without a world" "--world" "$bin" bench explore --out o
+expect2 "bench explore with a bad world" "random.world" "$bin" bench explore --world random.world --out o
+expect2 "sim --mission with an unknown mission" "--mission" "$bin" sim --mission wander --duration-s 1 --out o
 
 echo "bad_inputs: $((total - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

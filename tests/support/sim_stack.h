@@ -35,7 +35,7 @@ struct SimStack {
                     algorithms::OccupancyGrid world = EmptyRoom(),
                     const std::vector<algorithms::Pose2d>& goals = {},
                     const algorithms::ReferenceMap* map = nullptr,
-                    const algorithms::Pose2d* route_to = nullptr)
+                    const algorithms::Pose2d* route_to = nullptr, bool explore = false)
       : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
         base_gate(sim.base_port()),
         front_gate(sim.front_laser_port()),
@@ -44,6 +44,7 @@ struct SimStack {
     executive.SetEnvironment(&sim);
     if (map != nullptr) stack.SetLocalization(map, scenario.start);
     if (route_to != nullptr) stack.SetRoute(*route_to);
+    stack.SetExplore(explore);
     build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()},
                                goals, &executive);
     if (build_status.ok()) build_status = executive.Start();

@@ -102,6 +102,43 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   EXPECT_EQ(s.stack.nav()->arrived(), s.stack.nav()->goals_total());
 }
 
+// Exploration from nothing (the explore row handing nav its goals), with each method: the
+// explorer, its map (scans, laser pose correction) and the frontier grid and search are sized at
+// construction. The explore row's CPU p99 stays inside its budget there too.
+algorithms::OccupancyGrid RoomWithWall() {
+  algorithms::OccupancyGrid g = testing::EmptyRoom();
+  for (double y = -6.0; y < 1.0; y += 0.05) g.FillDisk(1.5, y, 0.1);  // a wall with a way round
+  return g;
+}
+
+TEST(RealtimeTest, ExplorationAllocatesNothingAfterStartAndKeepsItsBudget) {
+  for (const char* method : {"vantage", "frontier"}) {
+    app::Config config;
+    config.explore.method = method;
+    testing::SimStack s(config, {}, RoomWithWall(), {}, nullptr, nullptr, true);
+    ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
+    ASSERT_NE(s.stack.explore(), nullptr);
+    s.executive.Run(100);
+    int64_t allocations = 0;
+    {
+      toponav::testing::ScopedAllocationCount count;
+      s.executive.Run(6000);
+      allocations = count.count();
+    }
+    EXPECT_EQ(allocations, 0) << method;
+    const tasks::ExploreStatusMsg& st = s.stack.explore()->status();
+    EXPECT_GE(st.bases, 2u) << method;  // it did explore: goals were handed to nav
+    EXPECT_GT(std::hypot(s.sim.pose().x_m, s.sim.pose().y_m), 0.5) << method;  // and drove
+    const auto& specs = s.executive.table();
+    for (size_t i = 0; i < specs.size(); ++i) {
+      if (specs[i].name != "explore") continue;
+      const double p99_us =
+          static_cast<double>(s.executive.task_stats()[i].cpu_ns.Percentile(0.99)) / 1000.0;
+      EXPECT_LE(p99_us, specs[i].budget_us) << method;
+    }
+  }
+}
+
 TEST(RealtimeTest, AllocationCounterCountsAllocations) {
   int64_t n = 0;
   {

@@ -99,6 +99,9 @@ void AddBenchExplore(CLI::App* bench, Commands* commands) {
   sub->add_option("--start", *start, "start pose X,Y,YAW (world frame)")
       ->delimiter(',')
       ->expected(3);
+  sub->add_option("--starts", o->args.starts,
+                  "with --world: this many starts spread over the world (1-4), each run")
+      ->check(CLI::Range(1, 4));
   sub->add_option("--method", o->args.method, "vantage, frontier or both")
       ->check(CLI::IsMember({"vantage", "frontier", "both"}));
   sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");

@@ -1,4 +1,5 @@
 #include "exec/app/config/config.h"
+#include "exec/app/stack/task_params.h"
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,27 @@ TEST(ConfigTest, ReadsTheEkfsProcessNoiseAndTheGuide) {
       ParseConfig("nav:\n  guide_size_m: 400\n  guide_cell_m: 0.05\n", "t.yaml", &c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("t.yaml:2: key 'nav.guide_size_m'"), std::string::npos) << s.message();
+}
+
+TEST(ConfigTest, ReadsExplorationAndItsPeer) {
+  Config c;
+  ASSERT_TRUE(ParseConfig("explore:\n  method: frontier\n  tau_s_m: 3.0\n  tau_p_m: 1.2\n"
+                          "  source_scaling: false\n  planner_frequency_hz: 1.0\n",
+                          "t.yaml", &c)
+                  .ok());
+  EXPECT_EQ(c.explore.method, "frontier");
+  EXPECT_DOUBLE_EQ(c.explore.tau_s_m, 3.0);
+  EXPECT_DOUBLE_EQ(c.explore.tau_p_m, 1.2);
+  EXPECT_FALSE(c.explore.source_scaling);
+  const tasks::ExploreTaskParams p = ExploreParamsFrom(c);
+  EXPECT_EQ(p.method, tasks::ExploreMethod::kFrontier);
+  EXPECT_DOUBLE_EQ(p.frontier.planner_period_s, 1.0);
+  EXPECT_DOUBLE_EQ(p.vantage.local.tau_s_m, 3.0);
+  EXPECT_DOUBLE_EQ(p.vantage.local.robot_radius_m, c.robot.radius_m);
+  // tau_p must stay below tau_s (section 3.5.1), naming the key.
+  const exec::Status s = ParseConfig("explore:\n  tau_s_m: 1.0\n  tau_p_m: 1.0\n", "t.yaml", &c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("explore.tau_p_m"), std::string::npos) << s.message();
 }
 
 TEST(ConfigTest, UnknownKeyNamesKeyAndLine) {

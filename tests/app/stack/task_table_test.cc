@@ -27,6 +27,29 @@ StackShape Full() {
   return s;
 }
 
+// Every row at once, for the README's table (explore and planner never run together: both write
+// `route`).
+StackShape EveryRow() {
+  StackShape s = Full();
+  s.explore = true;
+  return s;
+}
+
+TEST(TaskTable, AnExploreMissionHasTheExploreRowAndNeitherLocalizationNorPlanner) {
+  Config config;
+  config.localization.enabled = true;
+  const StackShape s = ShapeFor(config, 0, true, true, true);
+  EXPECT_TRUE(s.explore);
+  EXPECT_FALSE(s.localization);
+  EXPECT_FALSE(s.route);
+  EXPECT_EQ(s.drive, DriveKind::kReactive);  // a controller drives, though no goal was given
+  EXPECT_EQ(Names(TaskTableFor(s)),
+            (std::vector<std::string>{"base_rx", "laser", "guide", "explore", "drive", "safety",
+                                      "monitor", "base_tx"}));
+  config.nav.controller = NavControllerKind::kScripted;  // nothing to hand goals to
+  EXPECT_FALSE(ShapeFor(config, 0, false, false, true).explore);
+}
+
 TEST(TaskTable, ShapesGiveTheirRowsInExecutionOrder) {
   EXPECT_EQ(
       Names(TaskTableFor(Full())),
@@ -143,7 +166,7 @@ TEST(TaskTable, ReadmeTableSaysWhatTheRowsSay) {
   std::getline(readme, line);  // |---|
   std::vector<std::vector<std::string>> rows;
   while (std::getline(readme, line) && line.rfind("| ", 0) == 0) rows.push_back(Cells(line));
-  std::vector<const TaskRow*> present = PresentRows(Full());
+  std::vector<const TaskRow*> present = PresentRows(EveryRow());
   ASSERT_EQ(rows.size(), present.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     const exec::TaskSpec& spec = present[i]->spec;
