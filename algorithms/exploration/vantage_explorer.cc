@@ -129,8 +129,11 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
     decider_.CountAttempts(bubbles_[k], bases_[k], best.bearing_rad, unexplored_);
     move_bearing_rad_ = best.bearing_rad;
     move_start_ = robot;
-    const double length = std::clamp(best.free_m - params_.goal_margin_m, params_.local.tau_s_m,
-                                     params_.bubble.max_range_m);
+    // Along u(A*) to goal_margin short of the depth there (the move ends earlier at a vantage
+    // point, section 3.6).
+    const double length =
+        std::min(std::max(best.free_m - params_.goal_margin_m, params_.min_move_m),
+                 params_.bubble.max_range_m);
     const Pose2d& b = bases_[k];
     out->has_goal = true;
     out->goal = {b.x_m + length * std::cos(best.bearing_rad),

@@ -228,7 +228,15 @@ std::vector<Pose2d> ExploreByTeleport(const OccupancyGrid& world, Pose2d robot, 
     const ExploreOutput out = ex->Step(in);
     nav_ended = false;
     if (out.publish && out.has_goal) {
-      robot = {out.goal.x_m, out.goal.y_m, 0.0};  // arrived: the navigator is not under test
+      // A straight-line navigator: to the goal, or until the robot's disk would touch a wall.
+      const double dx = out.goal.x_m - robot.x_m, dy = out.goal.y_m - robot.y_m;
+      const double d = std::hypot(dx, dy);
+      for (double s = 0.05; s <= d; s += 0.05) {
+        const double x = robot.x_m + dx * s / d, y = robot.y_m + dy * s / d;
+        if (world.DiskOverlaps(x, y, 0.2)) break;
+        robot.x_m = x;
+        robot.y_m = y;
+      }
       nav_ended = true;
       t += 1.0;
     }
