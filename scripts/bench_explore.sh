@@ -30,7 +30,7 @@ if [[ ${#WORLDS[@]} -eq 0 ]]; then
           "$FP"/cold/*/*/map.yaml)
 fi
 mkdir -p "$OUT"
-name() { local p=${1%.yaml}; p=${p#"$FP"/}; echo "${p//\//_}"; }
+name() { local p=${1%.yaml}; p=${p##*floorplans/}; p=${p##*/config/}; p=${p#config/}; echo "${p//\//_}"; }
 i=0
 for w in "${WORLDS[@]}"; do
   i=$((i + 1))
@@ -53,7 +53,7 @@ for path in sorted(glob.glob(out + "/*.json")):
         d = json.load(open(path))
     except ValueError:
         continue
-    split = "tuning" if name in TUNING else "report"
+    split = "tuning" if any(name.endswith(t) for t in TUNING) else "report"
     print(f"\n## {name} ({split})")
     for method in ("vantage", "frontier"):
         print(f"\n{method}: start | nodes | path m | coverage with overlap % | without % | T90 s | path to 95 % m | end | node error m")

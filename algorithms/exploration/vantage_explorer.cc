@@ -53,6 +53,7 @@ VantageExplorer::VantageExplorer(const VantageParams& params)
   fresh_.reserve(2 * static_cast<size_t>(params_.bubble.bins) + 8);
   directions_.reserve(64);
   order_.reserve(params_.max_bases);
+  given_up_views_.reserve(params_.max_views);
   // Every bubble a base point will hold, made now: base point k uses bubbles_[k].
   bubbles_.assign(params_.max_bases, LaserBubble(params_.bubble));
 }
@@ -80,9 +81,17 @@ void VantageExplorer::AddBase(const Pose2d& pose, std::span<const float> xs,
       if (Distance(bases_[j], pose) > 2.0 * params_.bubble.max_range_m) continue;
       seen = Visible(bubbles_[j], bases_[j], e.cx_m, e.cy_m);
     }
+    // The same unexplored thing seen again from a new base point is not a new entry, nor is
+    // one that was given up (beyond the thesis: else a robot that cannot get there would make
+    // base point after base point chasing it).
+    const auto near = [&](const ViewDirection& o) {
+      return std::hypot(o.cx_m - e.cx_m, o.cy_m - e.cy_m) < params_.duplicate_m;
+    };
     if (seen) {
       ++explored_count_;
-    } else if (unexplored_.size() < unexplored_.capacity()) {
+    } else if (std::none_of(unexplored_.begin(), unexplored_.end(), near) &&
+               std::none_of(given_up_views_.begin(), given_up_views_.end(), near) &&
+               unexplored_.size() < unexplored_.capacity()) {
       unexplored_.push_back(e);
     }
   }
@@ -100,6 +109,11 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
   // An entry that max_attempts moves were chosen for and that is still unexplored is given up
   // (a sliver behind a wall, a gap the robot cannot reach): counted, not chased for ever.
   const size_t before = unexplored_.size();
+  for (const ViewDirection& e : unexplored_) {
+    if (e.attempts >= params_.max_attempts && given_up_views_.size() < given_up_views_.capacity()) {
+      given_up_views_.push_back(e);
+    }
+  }
   unexplored_.erase(
       std::remove_if(unexplored_.begin(), unexplored_.end(),
                      [&](const ViewDirection& e) { return e.attempts >= params_.max_attempts; }),

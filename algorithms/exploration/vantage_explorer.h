@@ -24,12 +24,14 @@
 //     second pass drops the overlap test (it can exclude the only way to what is left: a
 //     corridor opening beyond an earlier base point); when no base point has one even then, it
 //     ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
-// Two more ends, beyond the thesis: no new base point for no_progress_s (a closed door, a blocked
-// corridor: ExploreEnd::kTimeout) and the base-point memory full (ExploreEnd::kCapacity).
-// "Still in the same place?" (section 3.6, place detection) is the seam SamePlace(), true until
-// place detection plugs in; a vantage point that fails it would send the robot back to x_k.
-// Everything is in one frame, the place's (odometry). Buffers are sized at construction; Step
-// does not allocate.
+// Beyond the thesis, an entry that two moves were chosen for and that is still unexplored is
+// given up, and an entry seen again from a new base point (its centre within duplicate_m of one
+// in U_k or given up) is not added twice. Two more ends, beyond the thesis: no new base point for
+// no_progress_s (a closed door, a blocked corridor: ExploreEnd::kTimeout) and the base-point memory
+// full (ExploreEnd::kCapacity). "Still in the same place?" (section 3.6, place detection) is the
+// seam SamePlace(), true until place detection plugs in; a vantage point that fails it would send
+// the robot back to x_k. Everything is in one frame, the place's (odometry). Buffers are sized at
+// construction; Step does not allocate.
 #pragma once
 
 #include <cstdint>
@@ -54,7 +56,9 @@ struct VantageParams {
   size_t max_bases = 400;
   size_t max_views = 16384;
   // Beyond the thesis: an entry still unexplored after this many moves chosen for it is given up.
-  uint8_t max_attempts = 3;
+  uint8_t max_attempts = 2;
+  // A new entry whose centre is this close to one in U_k, or to one given up, is the same one.
+  double duplicate_m = 0.5;
 };
 
 enum class ExploreState : uint8_t { kSettling = 0, kMoving = 1, kReturning = 2, kFinished = 3 };
@@ -121,7 +125,8 @@ class VantageExplorer {
   std::vector<LaserBubble> bubbles_;
   std::vector<std::vector<double>> taken_;  // per base point, directions taken from it
   std::vector<ViewDirection> unexplored_;
-  std::vector<ViewDirection> fresh_;  // the new base point's directions, before filtering
+  std::vector<ViewDirection> fresh_;
+  std::vector<ViewDirection> given_up_views_;
   std::vector<MoveDirection> directions_;
   std::vector<std::pair<double, int32_t>> order_;  // NearestBaseWithDirection's
   LaserBubble current_bubble_;
