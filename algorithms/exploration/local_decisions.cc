@@ -139,10 +139,7 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
         }
       }
     }
-    // Without the overlap test (the explorer's second pass) only a direction worth
-    // relaxed_utility_factor times more is taken: it may lead back past earlier base points.
-    const double least = min_utility_now_;
-    if (found && best.utility > 0.0 && best.utility >= least) out->push_back(best);
+    if (found && best.utility > 0.0 && best.utility >= params_.min_utility_m) out->push_back(best);
   }
 }
 
@@ -151,8 +148,6 @@ size_t LocalDecider::Decide(const LaserBubble& b, const Pose2d& x, uint32_t base
                             std::span<const Pose2d> bases, std::span<const double> taken,
                             std::vector<MoveDirection>* out, bool overlap_test) {
   out->clear();
-  min_utility_now_ =
-      overlap_test ? params_.min_utility_m : params_.min_utility_m * params_.relaxed_utility_factor;
   MarkCandidates(b, x, base, unexplored);
   const int n = b.bins();
   for (int i = 0; i < n; ++i) {

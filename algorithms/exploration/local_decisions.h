@@ -50,8 +50,6 @@ struct LocalParams {
   double min_utility_m = 1.0;
   // Beyond the thesis: directions of a piece tried for u(A) besides its mean.
   double sample_step_rad = 3.0 * M_PI / 180.0;
-  // Without the overlap test, a direction needs this many times min_utility_m.
-  double relaxed_utility_factor = 3.0;
 };
 
 struct MoveDirection {
@@ -96,8 +94,7 @@ class LocalDecider {
   BubbleParams bubble_params_;
   LocalParams params_;
   std::vector<uint8_t> kappa_;
-  LaserBubble moved_;             // the optimistic bubble at x'
-  double min_utility_now_ = 0.0;  // the last Decide's threshold
+  LaserBubble moved_;  // the optimistic bubble at x'
 };
 
 }  // namespace toponav::algorithms

@@ -36,6 +36,8 @@ const char* ExploreEndName(ExploreEnd e) {
       return "base-point memory full";
     case ExploreEnd::kFault:
       return "sensor fault";
+    case ExploreEnd::kStalled:
+      return "no coverage expected from further vantage points";
   }
   return "?";
 }
@@ -53,7 +55,6 @@ VantageExplorer::VantageExplorer(const VantageParams& params)
   fresh_.reserve(2 * static_cast<size_t>(params_.bubble.bins) + 8);
   directions_.reserve(64);
   order_.reserve(params_.max_bases);
-  given_up_views_.reserve(params_.max_views);
   // Every bubble a base point will hold, made now: base point k uses bubbles_[k].
   bubbles_.assign(params_.max_bases, LaserBubble(params_.bubble));
 }
@@ -72,6 +73,8 @@ void VantageExplorer::AddBase(const Pose2d& pose, std::span<const float> xs,
                      [&](const ViewDirection& e) { return Visible(bubble, pose, e.cx_m, e.cy_m); }),
       unexplored_.end());
   explored_count_ += before - unexplored_.size();
+  // Stall: base points in a row that explored nothing pending.
+  stalled_bases_ = before == unexplored_.size() ? stalled_bases_ + 1 : 0;
   // O_k and O_k^inf, less what an earlier base point has seen.
   fresh_.clear();
   ExtractViews(bubble, pose, k, params_.views, &fresh_);
@@ -81,17 +84,9 @@ void VantageExplorer::AddBase(const Pose2d& pose, std::span<const float> xs,
       if (Distance(bases_[j], pose) > 2.0 * params_.bubble.max_range_m) continue;
       seen = Visible(bubbles_[j], bases_[j], e.cx_m, e.cy_m);
     }
-    // The same unexplored thing seen again from a new base point is not a new entry, nor is
-    // one that was given up (beyond the thesis: else a robot that cannot get there would make
-    // base point after base point chasing it).
-    const auto near = [&](const ViewDirection& o) {
-      return std::hypot(o.cx_m - e.cx_m, o.cy_m - e.cy_m) < params_.duplicate_m;
-    };
     if (seen) {
       ++explored_count_;
-    } else if (std::none_of(unexplored_.begin(), unexplored_.end(), near) &&
-               std::none_of(given_up_views_.begin(), given_up_views_.end(), near) &&
-               unexplored_.size() < unexplored_.capacity()) {
+    } else if (unexplored_.size() < unexplored_.capacity()) {
       unexplored_.push_back(e);
     }
   }
@@ -109,11 +104,6 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
   // An entry that max_attempts moves were chosen for and that is still unexplored is given up
   // (a sliver behind a wall, a gap the robot cannot reach): counted, not chased for ever.
   const size_t before = unexplored_.size();
-  for (const ViewDirection& e : unexplored_) {
-    if (e.attempts >= params_.max_attempts && given_up_views_.size() < given_up_views_.capacity()) {
-      given_up_views_.push_back(e);
-    }
-  }
   unexplored_.erase(
       std::remove_if(unexplored_.begin(), unexplored_.end(),
                      [&](const ViewDirection& e) { return e.attempts >= params_.max_attempts; }),
@@ -244,6 +234,10 @@ ExploreOutput VantageExplorer::Step(const ExploreInput& in) {
         AddBase(in.pose, in.xs, in.ys);
         last_base_s_ = in.now_s;
         out.new_base = true;
+        if (stalled_bases_ >= params_.stall_bases) {
+          Finish(ExploreEnd::kStalled, &out);
+          break;
+        }
       }
       Decide(in.pose, in.now_s, &out);
       break;

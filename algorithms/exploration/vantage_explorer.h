@@ -24,14 +24,14 @@
 //     second pass drops the overlap test (it can exclude the only way to what is left: a
 //     corridor opening beyond an earlier base point); when no base point has one even then, it
 //     ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
-// Beyond the thesis, an entry that two moves were chosen for and that is still unexplored is
-// given up, and an entry seen again from a new base point (its centre within duplicate_m of one
-// in U_k or given up) is not added twice. Two more ends, beyond the thesis: no new base point for
-// no_progress_s (a closed door, a blocked corridor: ExploreEnd::kTimeout) and the base-point memory
-// full (ExploreEnd::kCapacity). "Still in the same place?" (section 3.6, place detection) is the
-// seam SamePlace(), true until place detection plugs in; a vantage point that fails it would send
-// the robot back to x_k. Everything is in one frame, the place's (odometry). Buffers are sized at
-// construction; Step does not allocate.
+// Three more ends, beyond the thesis: stall_bases base points in a row that explored nothing of
+// U_k (kStalled: what is left cannot be seen from where the robot can go), no new base point for
+// no_progress_s (a closed door, a blocked
+// corridor: ExploreEnd::kTimeout) and the base-point memory full (ExploreEnd::kCapacity).
+// "Still in the same place?" (section 3.6, place detection) is the seam SamePlace(), true until
+// place detection plugs in; a vantage point that fails it would send the robot back to x_k.
+// Everything is in one frame, the place's (odometry). Buffers are sized at construction; Step
+// does not allocate.
 #pragma once
 
 #include <cstdint>
@@ -56,9 +56,10 @@ struct VantageParams {
   size_t max_bases = 400;
   size_t max_views = 16384;
   // Beyond the thesis: an entry still unexplored after this many moves chosen for it is given up.
-  uint8_t max_attempts = 2;
-  // A new entry whose centre is this close to one in U_k, or to one given up, is the same one.
-  double duplicate_m = 0.5;
+  uint8_t max_attempts = 3;
+  // Beyond the thesis: this many base points in a row that explored nothing of U_k end the
+  // mission (section 3.6's "no coverage expected", for the whole place).
+  int stall_bases = 12;
 };
 
 enum class ExploreState : uint8_t { kSettling = 0, kMoving = 1, kReturning = 2, kFinished = 3 };
@@ -69,6 +70,7 @@ enum class ExploreEnd : uint8_t {
   kTimeout = 3,      // no new base point for no_progress_s
   kCapacity = 4,     // max_bases reached
   kFault = 5,        // set by the task: a sensor fault ended it
+  kStalled = 6,      // stall_bases base points in a row explored nothing of U_k
 };
 const char* ExploreEndName(ExploreEnd e);
 
@@ -125,13 +127,13 @@ class VantageExplorer {
   std::vector<LaserBubble> bubbles_;
   std::vector<std::vector<double>> taken_;  // per base point, directions taken from it
   std::vector<ViewDirection> unexplored_;
-  std::vector<ViewDirection> fresh_;
-  std::vector<ViewDirection> given_up_views_;
+  std::vector<ViewDirection> fresh_;  // the new base point's directions, before filtering
   std::vector<MoveDirection> directions_;
   std::vector<std::pair<double, int32_t>> order_;  // NearestBaseWithDirection's
   LaserBubble current_bubble_;
   LaserBubble moved_bubble_;
   size_t explored_count_ = 0;
+  int stalled_bases_ = 0;
   size_t given_up_ = 0;
   ExploreState state_ = ExploreState::kSettling;
   ExploreEnd end_ = ExploreEnd::kNone;
