@@ -20,6 +20,8 @@ sim plain --duration-s 5 --record
 sim world_map_server --world config/worlds/two_rooms.yaml --duration-s 10
 sim world_movingai --world "$shared/movingai/arena.map" --duration-s 10
 sim world_barn --world "$shared/barn/worlds_sample/world_0.world" --duration-s 10
+sim explore_vantage --world config/worlds/two_rooms.yaml --mission explore
+sim explore_frontier --world config/worlds/two_rooms.yaml --mission explore --config config/explore_frontier.yaml
 for s in config/scenarios/nav/*.yaml; do
   sim "$(basename "$s" .yaml)" --config config/kobuki.yaml --scenario "$s"
 done
