@@ -10,6 +10,18 @@
 
 namespace toponav::app::report {
 
+// The extent of what a picture draws, grown point by point.
+struct Bounds {
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  void Grow(double x, double y) {
+    min_x = std::min(min_x, x);
+    max_x = std::max(max_x, x);
+    min_y = std::min(min_y, y);
+    max_y = std::max(max_y, y);
+  }
+  bool empty() const { return min_x > max_x; }
+};
+
 class Canvas {
  public:
   static constexpr int kSizePx = 900, kMarginPx = 40, kLegendPx = 30;

@@ -9,13 +9,8 @@
 namespace toponav::app::report {
 
 bool WriteExplorePng(const std::string& path, const ExplorePicture& in, std::string* error) {
-  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
-  auto grow = [&](double x, double y) {
-    min_x = std::min(min_x, x);
-    max_x = std::max(max_x, x);
-    min_y = std::min(min_y, y);
-    max_y = std::max(max_y, y);
-  };
+  Bounds box;
+  auto grow = [&](double x, double y) { box.Grow(x, y); };
   const auto cell_x = [&](int cx) { return in.origin_x_m + cx * in.cell_m; };
   const auto cell_y = [&](int cy) { return in.origin_y_m + cy * in.cell_m; };
   if (in.cover != nullptr) {
@@ -25,8 +20,8 @@ bool WriteExplorePng(const std::string& path, const ExplorePicture& in, std::str
   }
   for (const auto& p : in.track) grow(p.x_m, p.y_m);
   for (const auto& p : in.nodes) grow(p.x_m, p.y_m);
-  if (min_x > max_x) min_x = min_y = -1.0, max_x = max_y = 1.0;
-  Canvas c(min_x - 1.0, max_x + 1.0, min_y - 1.0, max_y + 1.0);
+  if (box.min_x > box.max_x) box.min_x = box.min_y = -1.0, box.max_x = box.max_y = 1.0;
+  Canvas c(box.min_x - 1.0, box.max_x + 1.0, box.min_y - 1.0, box.max_y + 1.0);
   uint16_t most = 1;
   if (in.overlap != nullptr) {
     for (uint16_t v : *in.overlap) most = std::max(most, v);
@@ -58,7 +53,9 @@ bool WriteExplorePng(const std::string& path, const ExplorePicture& in, std::str
         if (!g.Occupied(cx, cy)) continue;
         const double x = g.origin_x_m() + cx * g.resolution_m();
         const double y = g.origin_y_m() + cy * g.resolution_m();
-        if (x < min_x - 1.0 || x > max_x + 1.0 || y < min_y - 1.0 || y > max_y + 1.0) continue;
+        if (x < box.min_x - 1.0 || x > box.max_x + 1.0 || y < box.min_y - 1.0 ||
+            y > box.max_y + 1.0)
+          continue;
         cv::rectangle(c.img(), c.Px(x, y + g.resolution_m()), c.Px(x + g.resolution_m(), y),
                       cv::Scalar(70, 70, 70), cv::FILLED);
       }

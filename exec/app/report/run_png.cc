@@ -14,13 +14,8 @@ namespace {
 // The world's extent and everything drawn in it; a 2 m square when there is nothing. A world over
 // 40 m a side (a building's SLAM map) is cut to the track and the goals, 4 m around them.
 Canvas CanvasFor(const PictureInput& in) {
-  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
-  auto grow = [&](double x, double y) {
-    min_x = std::min(min_x, x);
-    max_x = std::max(max_x, x);
-    min_y = std::min(min_y, y);
-    max_y = std::max(max_y, y);
-  };
+  Bounds box;
+  auto grow = [&](double x, double y) { box.Grow(x, y); };
   const bool large =
       in.world != nullptr && !in.world->empty() &&
       std::max(in.world->width(), in.world->height()) * in.world->resolution_m() > 40.0 &&
@@ -37,9 +32,9 @@ Canvas CanvasFor(const PictureInput& in) {
     }
   }
   for (const auto& g : in.goals) grow(g.x_m, g.y_m);
-  if (min_x > max_x) return Canvas(-1, 1, -1, 1);
-  if (large) return Canvas(min_x - 4.0, max_x + 4.0, min_y - 4.0, max_y + 4.0);
-  return Canvas(min_x, max_x, min_y, max_y);
+  if (box.min_x > box.max_x) return Canvas(-1, 1, -1, 1);
+  if (large) return Canvas(box.min_x - 4.0, box.max_x + 4.0, box.min_y - 4.0, box.max_y + 4.0);
+  return Canvas(box.min_x, box.max_x, box.min_y, box.max_y);
 }
 
 void DrawWalls(const algorithms::OccupancyGrid& g, Canvas* c) {
