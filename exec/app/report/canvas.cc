@@ -40,12 +40,12 @@ void Canvas::Axes(double step_m) {
   const cv::Scalar ink(90, 90, 90);
   char text[32];
   for (double x = std::ceil(min_x_ / step_m) * step_m; x <= max_x_; x += step_m) {
-    std::snprintf(text, sizeof(text), "%g", x);
+    std::snprintf(text, sizeof(text), "%g", std::abs(x) < 1e-9 ? 0.0 : x);
     cv::putText(img_, text, Px(x, min_y_) + cv::Point(-8, 16), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink,
                 1, cv::LINE_AA);
   }
   for (double y = std::ceil(min_y_ / step_m) * step_m; y <= max_y_; y += step_m) {
-    std::snprintf(text, sizeof(text), "%g", y);
+    std::snprintf(text, sizeof(text), "%g", std::abs(y) < 1e-9 ? 0.0 : y);
     cv::putText(img_, text, Px(min_x_, y) + cv::Point(-36, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink,
                 1, cv::LINE_AA);
   }
