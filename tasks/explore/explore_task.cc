@@ -78,7 +78,8 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
     return exec::StepStatus::kOk;
   }
   // A stale scan (a laser dropped): hold, the safety task stops the robot; end after the timeout.
-  if (!scan.front_fresh || !scan.rear_fresh) {
+  if (!scan.front_fresh || !scan.rear_fresh ||
+      !scan_in_.IsFresh(ctx.now, exec::Seconds(params_.scan_timeout_s))) {
     if (stale_since_s_ < 0.0) stale_since_s_ = now_s;
     ++status_.fault_steps;
     if (now_s - stale_since_s_ > params_.fault_timeout_s) {

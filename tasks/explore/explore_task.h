@@ -11,7 +11,8 @@
 //   map       a node at each new vantage point; every kTrackEverySteps steps that the robot is
 //             still, the scan is matched against the nearest node, so that a node's pose never
 //             rests on a long stretch of odometry (explored_map.h).
-//   faults    while the merged scan is stale (a laser dropped) the explorer is held and the
+//   faults    while the merged scan is stale (a laser dropped, or none for scan_timeout_s) the
+//   explorer is held and the
 //             safety task stops the robot; it resumes with the scan, and ends (end kFault) after
 //             fault_timeout_s. Nothing moves before odometry and a scan.
 // Everything is sized at construction; Step does not allocate.
@@ -37,6 +38,7 @@ struct ExploreTaskParams {
   algorithms::FrontierParams frontier;
   algorithms::ExploredMapParams map;
   double fault_timeout_s = 10.0;
+  double scan_timeout_s = 0.3;  // a merged scan older than this is stale (safety's rule)
 };
 
 class ExploreTask final : public exec::Task {

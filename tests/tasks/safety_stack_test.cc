@@ -72,6 +72,30 @@ TEST(SafetyStackTest, StaleLaserStops) {
   EXPECT_LE(frames, 16);
 }
 
+// Exploration with both lasers unplugged: the safety task stops the robot, the explorer holds,
+// and after explore.fault_timeout_s it ends with the reason.
+TEST(SafetyStackTest, ExplorationStopsOnADroppedLaserAndEndsWithTheReason) {
+  app::Config config;
+  config.explore.fault_timeout_s = 5.0;
+  testing::SimStack s(config, {}, testing::EmptyRoom(), {}, nullptr, nullptr, true);
+  ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
+  ASSERT_NE(s.stack.explore(), nullptr);
+  s.executive.Run(250);  // 5 s: exploring
+  s.front_gate.open = false;
+  s.rear_gate.open = false;
+  s.executive.Run(50);  // 1 s: stopped
+  auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
+  EXPECT_EQ(safe.value().v_mps, 0.0);
+  EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(StopReason::kStaleLaser));
+  EXPECT_FALSE(s.stack.explore()->status().finished);  // held, not yet given up
+  s.executive.Run(300);                                // 6 s more
+  const ExploreStatusMsg& st = s.stack.explore()->status();
+  EXPECT_TRUE(st.finished);
+  EXPECT_EQ(st.end, static_cast<uint8_t>(algorithms::ExploreEnd::kFault));
+  EXPECT_GT(st.fault_steps, 0u);
+  EXPECT_EQ(safe.value().v_mps, 0.0);
+}
+
 TEST(SafetyStackTest, WallAheadHoldsForwardSpeedWithoutCollision) {
   app::Config config;
   config.drive.straight_s = 60.0;  // drive straight at the wall 6 m away

@@ -164,6 +164,7 @@ tasks::ExploreTaskParams ExploreParamsFrom(const Config& config) {
   f.no_progress_s = e.timeout_s;
   p.map.max_nodes = static_cast<size_t>(e.max_nodes);
   p.fault_timeout_s = e.fault_timeout_s;
+  p.scan_timeout_s = config.safety.laser_timeout_s;
   return p;
 }
 
