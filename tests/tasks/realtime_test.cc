@@ -13,6 +13,13 @@
 namespace toponav::tasks {
 namespace {
 
+// Heap allocations while the executive runs `frames` frames.
+int64_t AllocationsIn(exec::Executive* executive, int frames) {
+  toponav::testing::ScopedAllocationCount count;
+  executive->Run(frames);
+  return count.count();
+}
+
 app::Config WithCamera() {
   app::Config c;
   c.devices.camera_enabled = true;
@@ -23,12 +30,7 @@ TEST(RealtimeTest, FramesAllocateNothingAfterStart) {
   testing::SimStack s(WithCamera());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(100);  // warm-up: first feedback, first commands
-  int64_t allocations = 0;
-  {
-    toponav::testing::ScopedAllocationCount count;
-    s.executive.Run(3000);
-    allocations = count.count();
-  }
+  const int64_t allocations = AllocationsIn(&s.executive, 3000);
   EXPECT_EQ(allocations, 0);
 }
 
@@ -56,12 +58,7 @@ TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.nav(), nullptr);
     s.executive.Run(100);
-    int64_t allocations = 0;
-    {
-      toponav::testing::ScopedAllocationCount count;
-      s.executive.Run(3000);
-      allocations = count.count();
-    }
+    const int64_t allocations = AllocationsIn(&s.executive, 3000);
     EXPECT_EQ(allocations, 0) << controller;
     EXPECT_GE(s.stack.nav()->arrived(), 2u) << controller;  // it did drive
   }
@@ -83,12 +80,7 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   testing::SimStack s(config, tour, world, ShuttleGoals(), &map, &route_to);
   ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
   s.executive.Run(100);
-  int64_t allocations = 0;
-  {
-    toponav::testing::ScopedAllocationCount count;
-    s.executive.Run(3000);
-    allocations = count.count();
-  }
+  const int64_t allocations = AllocationsIn(&s.executive, 3000);
   EXPECT_EQ(allocations, 0);
   // And it localized: the map pose follows the truth.
   const auto pose = s.executive.bus().Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose);
@@ -119,12 +111,7 @@ TEST(RealtimeTest, ExplorationAllocatesNothingAfterStartAndKeepsItsBudget) {
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.explore(), nullptr);
     s.executive.Run(100);
-    int64_t allocations = 0;
-    {
-      toponav::testing::ScopedAllocationCount count;
-      s.executive.Run(6000);
-      allocations = count.count();
-    }
+    const int64_t allocations = AllocationsIn(&s.executive, 6000);
     EXPECT_EQ(allocations, 0) << method;
     const tasks::ExploreStatusMsg& st = s.stack.explore()->status();
     EXPECT_GE(st.bases, 2u) << method;  // it did explore: goals were handed to nav
