@@ -81,8 +81,7 @@ bool LocalDecider::PassageClear(const LaserBubble& b, double bearing_robot_rad) 
 
 double LocalDecider::Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
                              std::span<const ViewDirection> unexplored) {
-  const Pose2d moved{x.x_m + params_.tau_s_m * std::cos(bearing_rad),
-                     x.y_m + params_.tau_s_m * std::sin(bearing_rad), bearing_rad};
+  const Pose2d moved = StepFrom(x, bearing_rad);
   b.TransformOptimistic(x, moved, &moved_);
   double xi = 0.0;
   for (const ViewDirection& e : unexplored) {
@@ -93,8 +92,7 @@ double LocalDecider::Utility(const LaserBubble& b, const Pose2d& x, double beari
 
 void LocalDecider::CountAttempts(const LaserBubble& b, const Pose2d& x, double bearing_rad,
                                  std::span<ViewDirection> unexplored) {
-  const Pose2d moved{x.x_m + params_.tau_s_m * std::cos(bearing_rad),
-                     x.y_m + params_.tau_s_m * std::sin(bearing_rad), bearing_rad};
+  const Pose2d moved = StepFrom(x, bearing_rad);
   b.TransformOptimistic(x, moved, &moved_);
   for (ViewDirection& e : unexplored) {
     if (Visible(moved_, moved, e.cx_m, e.cy_m) && e.attempts < 255) ++e.attempts;

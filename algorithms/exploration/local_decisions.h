@@ -72,6 +72,12 @@ class LocalDecider {
   // xi for a move from `x` (bubble `b`) along `bearing_rad`, as in step 4.
   double Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
                  std::span<const ViewDirection> unexplored);
+  // The hypothetical base point x' = x + tau_s (cos, sin)(bearing), heading the bearing
+  // (eq. 3.10).
+  Pose2d StepFrom(const Pose2d& x, double bearing_rad) const {
+    return {x.x_m + params_.tau_s_m * std::cos(bearing_rad),
+            x.y_m + params_.tau_s_m * std::sin(bearing_rad), bearing_rad};
+  }
   // Counts a move along `bearing_rad` as an attempt at every entry it expects to see (S(A, x) of
   // eq. 3.10).
   void CountAttempts(const LaserBubble& b, const Pose2d& x, double bearing_rad,

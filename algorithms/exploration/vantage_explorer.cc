@@ -194,9 +194,7 @@ bool VantageExplorer::IsVantagePoint(const ExploreInput& in) {
   if (current_bubble_.open(current_bubble_.BinOf(move_bearing_rad_ - in.pose.yaw_rad))) {
     return false;
   }
-  const double s = params_.local.tau_s_m;
-  const Pose2d ahead{in.pose.x_m + s * std::cos(move_bearing_rad_),
-                     in.pose.y_m + s * std::sin(move_bearing_rad_), move_bearing_rad_};
+  const Pose2d ahead = decider_.StepFrom(in.pose, move_bearing_rad_);
   current_bubble_.TransformOptimistic(in.pose, ahead, &moved_bubble_);
   for (const ViewDirection& e : unexplored_) {
     if (!Visible(current_bubble_, in.pose, e.cx_m, e.cy_m) &&
