@@ -119,6 +119,13 @@ expect2 "bench explore with a start inside a wall" "inside an obstacle" "$bin" b
 expect2 "bench explore with a start off the map" "outside the world" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --start 50,1,0 --out o
 expect2 "bench explore with a start that is not a number" "--start" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --start nan,1,0 --out o
 expect2 "bench explore without a world" "--world" "$bin" bench explore --out o
+for f in missing.yaml dir.yaml empty.yaml random.yaml; do
+  expect2 "bench explore --world $f" "$f" "$bin" bench explore --world "$f" --out o
+  # An empty config is the defaults (as for every command), so only the world must refuse it.
+  [ "$f" = empty.yaml ] || expect2 "bench explore --config $f" "$f" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --config "$f" --out o
+  expect2 "sim --mission explore --world $f" "$f" "$bin" sim --mission explore --world "$f" --duration-s 1 --out o
+done
+expect2 "bench explore --start inf" "--start" "$bin" bench explore --world "$src/config/worlds/two_rooms.yaml" --start inf,1,0 --out o
 expect2 "bench explore with a bad world" "random.world" "$bin" bench explore --world random.world --out o
 expect2 "sim --mission with an unknown mission" "--mission" "$bin" sim --mission wander --duration-s 1 --out o
 
