@@ -64,19 +64,21 @@ bool LocalDecider::Explored(const LaserBubble& b, const Pose2d& x, uint32_t base
   return false;
 }
 
-bool LocalDecider::PassageClear(const LaserBubble& b, double bearing_robot_rad) const {
+double LocalDecider::ClearLength(const LaserBubble& b, double bearing_robot_rad) const {
   const double ux = std::cos(bearing_robot_rad), uy = std::sin(bearing_robot_rad);
-  const double length = params_.tau_s_m + 2.0 * params_.robot_radius_m;
   const double half = params_.robot_radius_m + params_.clearance_m;
+  double clear = b.RangeAlong(bearing_robot_rad);
   for (int i = 0; i < b.bins(); ++i) {
     if (b.open(i)) continue;
     const double a = b.BinBearing(i), r = b.range_m(i);
     const double px = r * std::cos(a), py = r * std::sin(a);
     const double along = px * ux + py * uy;
-    if (along < 0.0 || along > length) continue;
-    if (std::abs(px * uy - py * ux) < half) return false;
+    const double lateral = std::abs(px * uy - py * ux);
+    if (along < 0.0 || lateral >= half) continue;
+    // The disk touches the return when its centre is this far along.
+    clear = std::min(clear, along - std::sqrt(half * half - lateral * lateral) + half);
   }
-  return true;
+  return std::max(0.0, clear);
 }
 
 double LocalDecider::Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
@@ -121,13 +123,12 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
         const double bin = centre + sign * off;
         if (bin < lo || bin > hi || (off == 0 && sign < 0)) continue;
         const double robot_bearing = WrapAngle(bin * bin_rad);
-        if (b.RangeAlong(robot_bearing) < params_.robot_radius_m + params_.tau_s_m ||
-            !PassageClear(b, robot_bearing)) {
-          continue;
-        }
+        // The passage check: the first step tau_s + 2 rho_r clear of every return.
+        const double clear_m = ClearLength(b, robot_bearing);
+        if (clear_m < params_.tau_s_m + 2.0 * params_.robot_radius_m) continue;
         MoveDirection d;
         d.bearing_rad = WrapAngle(x.yaw_rad + robot_bearing);
-        d.free_m = b.RangeAlong(robot_bearing);
+        d.free_m = clear_m;
         d.utility = Utility(b, x, d.bearing_rad, unexplored);
         if (!found || d.utility > best.utility ||
             (d.utility == best.utility && off < best_offset)) {

@@ -19,7 +19,9 @@
 // 3. Connected components A_ki of B' (circular); a component narrower than tau_l is dropped (no
 //    passage), one wider than tau_u is cut into equal parts no wider than tau_u; each gives the
 //    direction u(A) = the mean of its bins' directions. A direction whose first step tau_s + rho_r
-//    is not clear of every return by rho_r + clearance is dropped (the passage check). Beyond the
+//    is not clear of every return by rho_r + clearance is dropped (the passage check); the
+//    direction's free depth is the length of that clear passage, so a move never runs past a
+//    door jamb that the ray itself grazes by. Beyond the
 //    thesis: the piece's directions every sample_step_rad are tried too, and u(A) is the passable
 //    one of highest utility (the mean of a wide piece that holds a door points at a wall).
 // 4. Utility (3.5.2, eqs. 3.9-3.10): xi(A) = sum of psi(b_m) over the entries of U_k whose
@@ -55,7 +57,8 @@ struct LocalParams {
 struct MoveDirection {
   double bearing_rad = 0.0;  // u(A), place frame
   double utility = 0.0;      // xi(A)
-  double free_m = 0.0;       // the depth along it
+  double free_m = 0.0;  // the depth of the clear passage along it (a wall-distance: centre travel +
+                        // rho_r + clearance)
 };
 
 class LocalDecider {
@@ -93,7 +96,9 @@ class LocalDecider {
   bool Explored(const LaserBubble& b, const Pose2d& x, uint32_t base, int bin,
                 std::span<const Pose2d> bases, std::span<const double> taken,
                 bool overlap_test) const;
-  bool PassageClear(const LaserBubble& b, double bearing_robot_rad) const;
+  // How far along the bearing a disk of radius rho_r + clearance can go before it touches a
+  // return (the free depth of the passage, not of the ray).
+  double ClearLength(const LaserBubble& b, double bearing_robot_rad) const;
   void AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
                     std::span<const ViewDirection> unexplored, std::vector<MoveDirection>* out);
 

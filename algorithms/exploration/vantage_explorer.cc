@@ -51,9 +51,11 @@ VantageExplorer::VantageExplorer(const VantageParams& params)
   parents_.reserve(params_.max_bases);
   taken_.resize(params_.max_bases);
   for (auto& t : taken_) t.reserve(kMaxTakenPerBase);
+  failed_returns_.assign(params_.max_bases, 0);
   unexplored_.reserve(params_.max_views);
   fresh_.reserve(2 * static_cast<size_t>(params_.bubble.bins) + 8);
   directions_.reserve(64);
+  elsewhere_directions_.reserve(64);
   order_.reserve(params_.max_bases);
   // Every bubble a base point will hold, made now: base point k uses bubbles_[k].
   bubbles_.assign(params_.max_bases, LaserBubble(params_.bubble));
@@ -171,8 +173,9 @@ int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t e
   for (const auto& [d, j] : order_) {
     const size_t b = static_cast<size_t>(j);
     if (taken_[b].size() >= taken_[b].capacity()) continue;
+    if (failed_returns_[b] >= params_.max_attempts) continue;
     if (decider_.Decide(bubbles_[b], bases_[b], static_cast<uint32_t>(b), unexplored_, bases_,
-                        taken_[b], &directions_, overlap_test) > 0) {
+                        taken_[b], &elsewhere_directions_, overlap_test) > 0) {
       return j;
     }
   }
@@ -249,9 +252,18 @@ ExploreOutput VantageExplorer::Step(const ExploreInput& in) {
       break;
     case ExploreState::kReturning:
       if (in.nav_ended && in.now_s - state_since_s_ > kNavLatencyS) {
-        current_ = target_;
-        out.returned_to = target_;
-        Decide(in.pose, in.now_s, &out);
+        const size_t t = static_cast<size_t>(target_);
+        if (Distance(in.pose, bases_[t]) < params_.min_move_m) {
+          current_ = target_;
+          out.returned_to = target_;
+          Decide(in.pose, in.now_s, &out);
+        } else {
+          // The navigator gave up on the way back: look around here instead.
+          ++failed_returns_[t];
+          state_ = ExploreState::kSettling;
+          state_since_s_ = in.now_s;
+          out.publish = true;
+        }
       }
       break;
     case ExploreState::kFinished:

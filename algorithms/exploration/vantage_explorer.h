@@ -24,6 +24,9 @@
 //     second pass drops the overlap test (it can exclude the only way to what is left: a
 //     corridor opening beyond an earlier base point); when no base point has one even then, it
 //     ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
+// A return that ends away from its base point (the navigator gave up) settles where the robot
+// is, so that the next decision is made from a bubble the robot stands in; a base point that
+// max_attempts returns did not reach is no longer a back-trace target.
 // Three more ends, beyond the thesis: stall_bases base points in a row that explored nothing of
 // U_k (kStalled: what is left cannot be seen from where the robot can go), no new base point for
 // no_progress_s (a closed door, a blocked
@@ -126,9 +129,13 @@ class VantageExplorer {
   std::vector<int32_t> parents_;
   std::vector<LaserBubble> bubbles_;
   std::vector<std::vector<double>> taken_;  // per base point, directions taken from it
+  std::vector<uint8_t> failed_returns_;     // per base point, returns that did not get there
   std::vector<ViewDirection> unexplored_;
   std::vector<ViewDirection> fresh_;  // the new base point's directions, before filtering
   std::vector<MoveDirection> directions_;
+  // Scratch for NearestBaseWithDirection: another base point's directions are decided again
+  // when the robot is back there, never taken from here.
+  std::vector<MoveDirection> elsewhere_directions_;
   std::vector<std::pair<double, int32_t>> order_;  // NearestBaseWithDirection's
   LaserBubble current_bubble_;
   LaserBubble moved_bubble_;

@@ -209,9 +209,10 @@ TEST(LocalDecisionsTest, ObstructedDirectionGivesMovesTowardsItsFarSideOnly) {
 }
 
 // Drives a VantageExplorer on `world` with a robot that reaches every goal at once, until it
-// ends; returns the base points.
+// ends; returns the base points. `blind_moves` counts moves whose goal is behind a wall as seen
+// from where the robot decided (a move must follow a direction of the bubble it stands in).
 std::vector<Pose2d> ExploreByTeleport(const OccupancyGrid& world, Pose2d robot, VantageExplorer* ex,
-                                      int max_steps) {
+                                      int max_steps, int* blind_moves = nullptr) {
   std::vector<float> xs, ys;
   double t = 0.0;
   bool nav_ended = false;
@@ -227,12 +228,17 @@ std::vector<Pose2d> ExploreByTeleport(const OccupancyGrid& world, Pose2d robot, 
     in.nav_ended = nav_ended;
     const ExploreOutput out = ex->Step(in);
     nav_ended = false;
+    if (out.publish && out.has_goal && ex->state() == ExploreState::kMoving && blind_moves) {
+      const double d = std::hypot(out.goal.x_m - robot.x_m, out.goal.y_m - robot.y_m);
+      const double a = std::atan2(out.goal.y_m - robot.y_m, out.goal.x_m - robot.x_m);
+      if (world.CastRay(robot.x_m, robot.y_m, a, d) < d - 0.1) ++*blind_moves;
+    }
     if (out.publish && out.has_goal) {
       // A straight-line navigator: to the goal, or until the robot's disk would touch a wall.
       const double dx = out.goal.x_m - robot.x_m, dy = out.goal.y_m - robot.y_m;
-      const double d = std::hypot(dx, dy);
+      const double d = std::hypot(dx, dy), x0 = robot.x_m, y0 = robot.y_m;
       for (double s = 0.05; s <= d; s += 0.05) {
-        const double x = robot.x_m + dx * s / d, y = robot.y_m + dy * s / d;
+        const double x = x0 + dx * s / d, y = y0 + dy * s / d;
         if (world.DiskOverlaps(x, y, 0.2)) break;
         robot.x_m = x;
         robot.y_m = y;
@@ -248,7 +254,12 @@ TEST(VantageExplorerTest, ExploresBothRoomsThroughTheDoorAndEndsOnItsOwn) {
   const OccupancyGrid world = TwoRooms();
   VantageParams p;
   VantageExplorer ex(p);
-  const std::vector<Pose2d> bases = ExploreByTeleport(world, {1.5, 2.0, 0.0}, &ex, 2000);
+  int blind_moves = 0;
+  const std::vector<Pose2d> bases =
+      ExploreByTeleport(world, {1.5, 2.0, 0.0}, &ex, 2000, &blind_moves);
+  // A base point with no direction left back-traces to one that has; it never borrows that
+  // base point's bearing to move from where it stands (a bug we had: goals behind walls).
+  EXPECT_EQ(blind_moves, 0);
   EXPECT_EQ(ex.state(), ExploreState::kFinished);
   EXPECT_NE(ex.end(), ExploreEnd::kTimeout);
   bool right_room = false;
@@ -266,6 +277,47 @@ TEST(VantageExplorerTest, ExploresBothRoomsThroughTheDoorAndEndsOnItsOwn) {
     EXPECT_LT(ex.parents()[i], static_cast<int32_t>(i));
   }
   EXPECT_EQ(ex.parents()[0], -1);
+}
+
+// A 14 m corridor (y 0..1.6) with three 4 m x 3 m rooms above it, each behind a 1 m door.
+OccupancyGrid CorridorWithRooms() {
+  OccupancyGrid g(300, 120, 0.05, -0.5, -0.5);
+  auto wall_x = [&](double x0, double x1, double y) {
+    for (double x = x0; x <= x1; x += 0.05) g.FillDisk(x, y, 0.1);
+  };
+  auto wall_y = [&](double x, double y0, double y1) {
+    for (double y = y0; y <= y1; y += 0.05) g.FillDisk(x, y, 0.1);
+  };
+  wall_x(-0.2, 14.2, -0.2);
+  wall_x(-0.2, 14.2, 4.8);
+  wall_y(-0.2, -0.2, 4.8);
+  wall_y(14.2, -0.2, 4.8);
+  // The corridor's wall with a door at x in [1.5 + 4.5 r, 2.5 + 4.5 r], and the rooms' walls.
+  wall_x(-0.2, 1.5, 1.6);
+  wall_x(2.5, 6.0, 1.6);
+  wall_x(7.0, 10.5, 1.6);
+  wall_x(11.5, 14.2, 1.6);
+  wall_y(4.75, 1.6, 4.8);
+  wall_y(9.25, 1.6, 4.8);
+  return g;
+}
+
+// From wherever it starts, every move follows a direction of the bubble the robot stands in:
+// back-tracing goes to the base point that has the direction (it once moved along another base
+// point's bearing from here, into walls), and a return the navigator gave up on settles where
+// the robot is rather than deciding as if it were back.
+TEST(VantageExplorerTest, EveryMoveFollowsTheBubbleTheRobotStandsIn) {
+  const OccupancyGrid world = CorridorWithRooms();
+  for (double sx : {0.8, 7.0, 13.0}) {
+    VantageExplorer ex(VantageParams{});
+    int blind_moves = 0;
+    const std::vector<Pose2d> bases =
+        ExploreByTeleport(world, {sx, 0.8, 0.0}, &ex, 3000, &blind_moves);
+    EXPECT_EQ(blind_moves, 0) << "start x " << sx;
+    EXPECT_EQ(ex.state(), ExploreState::kFinished);
+    EXPECT_NE(ex.end(), ExploreEnd::kTimeout);
+    EXPECT_GE(bases.size(), 4u);  // it goes somewhere: not one base point and an end
+  }
 }
 
 TEST(VantageExplorerTest, AClosedRoomEndsCoveredOrWithNoDirectionNotByTimeout) {
