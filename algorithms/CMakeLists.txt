@@ -8,6 +8,7 @@ toponav_library(toponav_algorithms algorithms
   exploration/vantage_explorer.cc
   exploration/view_directions.cc
   geometry/occupancy_grid.cc
+  geometry/room_map.cc
   localization/appearance.cc
   localization/ceres_refine.cc
   localization/point_hash.cc
@@ -22,6 +23,9 @@ toponav_library(toponav_algorithms algorithms
   navigation/route_grid.cc
   odometry/wheel_odometry.cc
   perception/scan_merge.cc
+  places/place_detector.cc
+  places/place_features.cc
+  places/place_memory.cc
   safety/velocity_governor.cc
   topomap/graph.cc
   topomap/multilevel_overlay.cc

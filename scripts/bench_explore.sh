@@ -10,7 +10,7 @@
 # seven COLD floors in ../shared/data/floorplans/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BIN=build/toponav
+BIN=${TOPONAV_BIN:-build/toponav}  # another binary (a copy, while you rebuild)
 [[ -x $BIN ]] || bash scripts/build.sh >/dev/null
 OUT=out/bench_explore
 JOBS=2

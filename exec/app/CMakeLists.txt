@@ -12,6 +12,7 @@ toponav_library(toponav_app app_core
   datasets/indoor_graph.cc
   datasets/movingai.cc
   datasets/laser_logs.cc
+  datasets/floor_labels.cc
   report/canvas.cc
   report/explore_png.cc
   report/hierarchy_png.cc
@@ -40,6 +41,7 @@ toponav_library(toponav_bench bench
   bench/bench_ekf.cc
   bench/bench_exec.cc
   bench/bench_explore.cc
+  bench/bench_places.cc
   bench/bench_hal.cc
   bench/bench_hier.cc
   bench/bench_loc.cc

@@ -32,22 +32,49 @@ void SimCamera::Render(const algorithms::OccupancyGrid& world, double x, double 
     exec::Hasher block;
     block.Add(static_cast<int32_t>(std::floor(hx / 0.2)));
     block.Add(static_cast<int32_t>(std::floor(hy / 0.2)));
-    const double wall_grey = 70.0 + static_cast<double>(block.digest() % 150);
+    double wall_grey = 70.0 + static_cast<double>(block.digest() % 150);
+    double floor_grey = 45.0, ceiling_grey = 235.0;
+    if (rooms_ != nullptr) {
+      const double back = std::max(0.0, d - 0.1);
+      const int32_t room = rooms_->RoomAt(x + back * std::cos(theta), y + back * std::sin(theta));
+      if (room >= 0 && static_cast<size_t>(room) < paint_.size()) {
+        const Paint& p = paint_[static_cast<size_t>(room)];
+        wall_grey =
+            std::clamp(145.0 + p.wall_offset + p.contrast * (wall_grey - 145.0), 0.0, 255.0);
+        floor_grey = p.floor_grey;
+        ceiling_grey = p.ceiling_grey;
+      }
+    }
     const double dim = 1.0 / (1.0 + 0.08 * d);
     const double wall = wall_grey * dim + 20.0, band = 30.0 * dim + 20.0;
     for (int v = 0; v < H; ++v) {
       const double z = params_.camera_height_m + d * tan_phi_[static_cast<size_t>(v)];
       double g = 0.0;
       if (d >= 12.0 || z > 2.0) {
-        g = 235.0;  // ceiling
+        g = ceiling_grey;
       } else if (z < 0.0) {
-        g = 45.0 + 20.0 * std::min(1.0, -z);  // floor
+        g = floor_grey + 20.0 * std::min(1.0, -z);  // floor
       } else {
         g = std::abs(z - 1.0) < 0.05 ? band : wall;
       }
       g += noise_[(offset + static_cast<size_t>(u * 131 + v * 7)) % kNoise];
       out->gray[static_cast<size_t>(v * W + u)] = static_cast<uint8_t>(std::clamp(g, 0.0, 255.0));
     }
+  }
+}
+
+void SimCamera::SetRoomPaint(const algorithms::RoomMap* rooms, uint64_t paint_seed) {
+  rooms_ = rooms;
+  paint_.clear();
+  if (rooms == nullptr) return;
+  for (size_t r = 0; r < rooms->rooms().size(); ++r) {
+    exec::Rng rng(paint_seed * 0x9e3779b97f4a7c15ull + r + 1);
+    Paint p;
+    p.wall_offset = -50.0 + 100.0 * rng.Uniform();
+    p.contrast = 0.4 + 0.9 * rng.Uniform();
+    p.floor_grey = 25.0 + 70.0 * rng.Uniform();
+    p.ceiling_grey = 170.0 + 80.0 * rng.Uniform();
+    paint_.push_back(p);
   }
 }
 

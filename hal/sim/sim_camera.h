@@ -7,6 +7,11 @@
 // distance d; its height there is z = camera_height + d tan(phi). Walls (0 <= z <= 2 m) show a
 // texture fixed to the wall cell (a grey level per 0.2 m block plus a band at 1 m), dimmed with
 // distance; above is ceiling, below is floor. Seeded pixel noise.
+// With rooms (SetRoomPaint), each room is painted its own way, drawn from a seed per room (not per
+// room class, as real rooms differ): a wall grey offset, a texture contrast, a floor grey and a
+// ceiling grey (its lighting). A beam takes the paint of the room its wall faces (the room just
+// before the hit), floor and ceiling along it too, so a view through a door shows the next
+// room's colours and a door is crossed gradually.
 #pragma once
 
 #include <array>
@@ -14,6 +19,7 @@
 #include <vector>
 
 #include "algorithms/geometry/occupancy_grid.h"
+#include "algorithms/geometry/room_map.h"
 #include "exec/byte_stream.h"
 #include "exec/rng.h"
 #include "hal/camera.h"
@@ -38,6 +44,8 @@ class SimCamera {
   void Advance(int64_t frame, const algorithms::OccupancyGrid& world, double x_m, double y_m,
                double yaw_rad);
   void set_silent(bool silent) { silent_ = silent; }
+  // Paints each room of `rooms` (kept by pointer; nullptr: no rooms) from `paint_seed`.
+  void SetRoomPaint(const algorithms::RoomMap* rooms, uint64_t paint_seed);
 
  private:
   SimCameraParams params_;
@@ -51,6 +59,11 @@ class SimCamera {
   std::vector<uint8_t> encoded_;
   uint32_t seq_ = 0;
   bool silent_ = false;
+  struct Paint {
+    double wall_offset = 0.0, contrast = 1.0, floor_grey = 45.0, ceiling_grey = 235.0;
+  };
+  const algorithms::RoomMap* rooms_ = nullptr;
+  std::vector<Paint> paint_;
 };
 
 }  // namespace toponav::hal::sim

@@ -14,6 +14,7 @@
 
 #include "exec/app/bench/bench_explore.h"
 #include "exec/app/bench/bench_nav.h"
+#include "exec/app/bench/bench_places.h"
 #include "exec/app/bench/bench_scan_match.h"
 #include "exec/app/cli/command.h"
 #include "exec/app/stack/task_params.h"
@@ -126,6 +127,26 @@ void AddBenchExplore(CLI::App* bench, Commands* commands) {
   });
 }
 
+void AddBenchPlaces(CLI::App* bench, Commands* commands) {
+  auto o = std::make_shared<BenchOptions<bench::BenchPlacesArgs>>();
+  CLI::App* sub =
+      AddBench(bench, "places",
+               "place detection, recognition and learning (appendix D) on a labelled floor", o);
+  sub->add_option("--world", o->args.world, "floor map: map_server .yaml")->required();
+  sub->add_option("--labels", o->args.labels, "labels.json: the rooms' polygons")->required();
+  sub->add_option("--topomap", o->args.topomap, "nodes.dat: a real robot's node sequence")
+      ->required();
+  sub->add_option("--png", o->args.png, "write the tour coloured by place");
+  sub->add_option("--frames-csv", o->args.frames_csv,
+                  "write each node's true room and feature steps (CSV, for tuning)");
+  sub->add_option("--seed", o->args.seed, "seed of the rooms' paint and the pixel noise");
+  sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
+  commands->Add(sub, [o] {
+    if (!LoadOrDefault(o->config, &o->args.config)) return 2;
+    return RunAndPrint(bench::BenchPlaces, o->args, o->json);
+  });
+}
+
 void AddBenchLoc(CLI::App* bench, Commands* commands) {
   auto o = std::make_shared<BenchOptions<bench::BenchLocArgs>>();
   CLI::App* sub =
@@ -213,6 +234,7 @@ void AddBenchCommands(CLI::App& app, Commands* commands) {
   AddBenchHal(bench, commands);
   AddBenchNav(bench, commands);
   AddBenchExplore(bench, commands);
+  AddBenchPlaces(bench, commands);
   AddBenchLoc(bench, commands);
   AddBenchEkf(bench, commands);
   AddBenchScanMatch(bench, commands);

@@ -200,6 +200,25 @@ void ReadExplore(ConfigReader& r, Config* c) {
   }
 }
 
+// places.*: place detection and the place memory (thesis appendix D)
+void ReadPlaces(ConfigReader& r, Config* c) {
+  PlacesConfig& p = c->places;
+  r.Double("places.min_mean", &p.min_mean, 0.0, 255.0);
+  r.Double("places.max_mean", &p.max_mean, 0.0, 255.0);
+  if (p.min_mean > p.max_mean) r.Error("places.min_mean", "must not exceed places.max_mean");
+  r.Double("places.min_variance", &p.min_variance, 0.0, 65025.0);
+  r.Double("places.tau_c", &p.tau_c, 0.0, 1e6);
+  r.Double("places.tau_m", &p.tau_m, 0.0, 1e6);
+  r.Int("places.tau_w", &p.tau_w, 1, 1000);
+  r.Int("places.tau_n", &p.tau_n, 0, 1000);
+  r.Int("places.tau_p", &p.tau_p, 1, 100000);
+  r.Double("places.tau_r", &p.tau_r, 0.0, 1e6);
+  r.Int("places.harmonics", &p.harmonics, 1, 10);
+  r.Double("places.w_camera", &p.w_camera, 0.0, 1e3);
+  r.Double("places.w_laser", &p.w_laser, 0.0, 1e3);
+  r.Int("places.max_places", &p.max_places, 1, 100000);
+}
+
 // devices.*: ports and the camera
 void ReadDevices(ConfigReader& r, Config* c) {
   r.String("devices.base.port", &c->devices.base_port);
@@ -236,6 +255,7 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
     ReadNav(r, c);
     ReadLocalizationAndSim(r, c);
     ReadExplore(r, c);
+    ReadPlaces(r, c);
     ReadDevices(r, c);
     ReadTaskOverrides(r, c);
     r.ReportUnknownKeys();

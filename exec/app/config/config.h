@@ -153,6 +153,25 @@ struct ExploreConfig {
   double grid_cell_m = 0.1;
 };
 
+// Places (thesis appendix D, the TSC model; the README lists every key): detection thresholds,
+// the recognition threshold tau_r and the feature weights (algorithms/places/). Appendix D gives
+// no values; these were tuned on the tuning split of docs/benchmarks.md ("Places").
+struct PlacesConfig {
+  double min_mean = 20.0;  // informative: panorama grey mean in [min_mean, max_mean]
+  double max_mean = 235.0;
+  double min_variance = 25.0;  // and grey variance at least this
+  double tau_c = 0.1;          // coherency: feature distance to the previous frame
+  double tau_m = 0.04;         // and to the place's mean (0: not tested; beyond the thesis)
+  int tau_w = 5;               // window: incoherent frames that end a place
+  int tau_n = 1;               // gap: coherent frames that close the window
+  int tau_p = 4;               // plenitude: frames a place needs
+  double tau_r = 0.05;         // recognition cost threshold (eq. D.2)
+  int harmonics = 1;           // camera features: DFC magnitudes I(m, n), m, n < harmonics
+  double w_camera = 1.0;       // feature weights (place_features.h)
+  double w_laser = 0.0;        // the laser's depth profile did not help on the tuning split
+  int max_places = 512;
+};
+
 struct SimConfig {
   double duration_s = 60.0;
   double laser_noise_stddev_m = 0.005;
@@ -185,6 +204,7 @@ struct Config {
   NavConfig nav;
   LocalizationConfig localization;
   ExploreConfig explore;
+  PlacesConfig places;
   SimConfig sim;
   DeviceConfig devices;
   // Per-task overrides of the built-in table, by task name.

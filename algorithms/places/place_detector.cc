@@ -1,0 +1,132 @@
+#include "algorithms/places/place_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toponav::algorithms {
+
+void PlaceDetector::Run::Clear() {
+  std::fill(sum.begin(), sum.end(), 0.0);
+  frames = 0;
+}
+
+void PlaceDetector::Run::Add(std::span<const float> f, uint32_t index) {
+  for (size_t i = 0; i < sum.size(); ++i) sum[i] += f[i];
+  if (frames == 0) first = index;
+  last = index;
+  ++frames;
+}
+
+void PlaceDetector::Run::Absorb(const Run& other) {
+  for (size_t i = 0; i < sum.size(); ++i) sum[i] += other.sum[i];
+  if (frames == 0) first = other.first;
+  first = std::min(first, other.first);
+  last = std::max(last, other.last);
+  frames += other.frames;
+}
+
+PlaceDetector::PlaceDetector(const PlaceDetectorParams& params) : params_(params) {
+  const size_t d = static_cast<size_t>(std::max(0, params_.dims));
+  place_.sum.assign(d, 0.0);
+  window_.sum.assign(d, 0.0);
+  reference_.assign(d, 0.0f);
+}
+
+double PlaceDetector::DistanceToReference(std::span<const float> f) const {
+  double s = 0.0;
+  for (size_t i = 0; i < reference_.size(); ++i) {
+    const double d = static_cast<double>(f[i]) - reference_[i];
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+double PlaceDetector::DistanceToPlaceMean(std::span<const float> f) const {
+  double s = 0.0;
+  for (size_t i = 0; i < place_.sum.size(); ++i) {
+    const double d = static_cast<double>(f[i]) - place_.sum[i] / place_.frames;
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+bool PlaceDetector::Emit(const Run& run, DetectedPlace* out) {
+  if (run.frames < params_.tau_p) {
+    unassigned_ += run.frames;
+    return false;
+  }
+  out->first = run.first;
+  out->last = run.last;
+  out->frames = run.frames;
+  out->mean.resize(run.sum.size());  // no allocation once the caller's buffer has dims
+  for (size_t i = 0; i < run.sum.size(); ++i)
+    out->mean[i] = static_cast<float>(run.sum[i] / run.frames);
+  return true;
+}
+
+bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
+  if (frame.features.size() != reference_.size()) return false;
+  if (!(frame.grey_mean >= params_.min_mean && frame.grey_mean <= params_.max_mean &&
+        frame.grey_variance >= params_.min_variance)) {
+    ++uninformative_;
+    return false;
+  }
+  const std::span<const float> f = frame.features;
+  if (place_.frames == 0) {
+    place_.Add(f, frame.index);
+    std::copy(f.begin(), f.end(), reference_.begin());
+    return false;
+  }
+  const bool coherent = DistanceToReference(f) <= params_.tau_c &&
+                        (params_.tau_m <= 0.0 || DistanceToPlaceMean(f) <= params_.tau_m);
+  if (window_.frames == 0) {
+    if (coherent) {
+      place_.Add(f, frame.index);
+      std::copy(f.begin(), f.end(), reference_.begin());
+      return false;
+    }
+    gap_ = 0;
+  } else if (coherent && ++gap_ > params_.tau_n) {
+    // A transient, not a new place: the window's frames join the place.
+    place_.Absorb(window_);
+    window_.Clear();
+    place_.Add(f, frame.index);
+    std::copy(f.begin(), f.end(), reference_.begin());
+    return false;
+  }
+  window_.Add(f, frame.index);
+  if (window_.frames < params_.tau_w) return false;
+  // The window is full. Its mean still near the place's (tau_m): a transient after all.
+  if (params_.tau_m > 0.0 && WindowNearPlace()) {
+    place_.Absorb(window_);
+    window_.Clear();
+    std::copy(f.begin(), f.end(), reference_.begin());
+    return false;
+  }
+  // The place ended where the window began.
+  const bool detected = Emit(place_, out);
+  std::swap(place_, window_);
+  window_.Clear();
+  std::copy(f.begin(), f.end(), reference_.begin());
+  return detected;
+}
+
+bool PlaceDetector::WindowNearPlace() const {
+  double s = 0.0;
+  for (size_t i = 0; i < place_.sum.size(); ++i) {
+    const double d = window_.sum[i] / window_.frames - place_.sum[i] / place_.frames;
+    s += d * d;
+  }
+  return std::sqrt(s) <= params_.tau_m;
+}
+
+bool PlaceDetector::Flush(DetectedPlace* out) {
+  place_.Absorb(window_);
+  window_.Clear();
+  const bool detected = place_.frames > 0 && Emit(place_, out);
+  place_.Clear();
+  gap_ = 0;
+  return detected;
+}
+
+}  // namespace toponav::algorithms

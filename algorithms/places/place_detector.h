@@ -1,0 +1,92 @@
+// Place detection, the TSC model's first capability (thesis appendix D): the stream of
+// appearances I(c_k) is partitioned into places D subset K, each a run of frames that share a
+// perceptual signature, by informativeness, coherency and plenitude.
+//
+// Our reading (appendix D gives the three tests, not their order; [2] is not in the thesis):
+//   - Informativeness: a frame whose panorama grey mean is outside [min_mean, max_mean] or whose
+//     grey variance is below min_variance (a dark, blinded or blank view) is dropped: it neither
+//     extends nor ends a place.
+//   - Coherency: frame k is coherent when D(I_k, I_ref) <= tau_c, I_ref being the place's last
+//     coherent frame (the previous frame, while no window is open) and D the Euclidean distance
+//     on the feature vector (place_features.h).
+//     Beyond the thesis: also incoherent when D(I_k, mean of the place) > tau_m (tau_m > 0), since
+//     a door is crossed over several nodes that each see both rooms, and the step from one
+//     frame to the next stays small while the drift from the place grows.
+//   - Window: an incoherent frame opens a window; further incoherent frames join it, coherent
+//     ones count as its gap and join the place. A gap longer than tau_n closes the window as a
+//     transient (its frames join the place: a person walking past, a glance through a door).
+//     When the window holds tau_w frames the place ends where the window began, and the window's
+//     frames start the next place.
+//   - Plenitude: a place that ends with fewer than tau_p frames is not detected (its frames are
+//     counted as unassigned): the robot has not seen enough of it to know it.
+// Each detected place carries its first and last frame index, its frame count and the mean of
+// its frames' features (what the place memory learns, place_memory.h). Incremental: O(dims) per
+// frame; buffers are sized at construction and Add does not allocate.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace toponav::algorithms {
+
+struct PlaceDetectorParams {
+  int dims = 0;                // feature length
+  double min_mean = 20.0;      // grey levels
+  double max_mean = 235.0;     // grey levels
+  double min_variance = 25.0;  // grey levels^2
+  double tau_c = 1.0;          // coherency: feature distance to the reference frame
+  double tau_m = 0.0;          // and to the place's mean (0: not tested)
+  int tau_w = 3;               // window: incoherent frames that end a place
+  int tau_n = 2;               // gap: coherent frames that close the window as a transient
+  int tau_p = 3;               // plenitude: frames a place needs
+};
+
+struct PlaceFrame {
+  std::span<const float> features;  // dims values
+  double grey_mean = 128.0;
+  double grey_variance = 1000.0;
+  uint32_t index = 0;  // position in the stream (a node id, a frame count)
+};
+
+struct DetectedPlace {
+  uint32_t first = 0, last = 0;  // frame indices, inclusive
+  int frames = 0;
+  std::vector<float> mean;  // dims
+};
+
+class PlaceDetector {
+ public:
+  explicit PlaceDetector(const PlaceDetectorParams& params);
+  // Feeds one frame; true when a place ended with it (then *out holds the place).
+  bool Add(const PlaceFrame& frame, DetectedPlace* out);
+  // The end of the stream: the open place (window frames included), if it has tau_p frames.
+  bool Flush(DetectedPlace* out);
+
+  int uninformative() const { return uninformative_; }
+  int unassigned() const { return unassigned_; }  // frames of places below plenitude
+  const PlaceDetectorParams& params() const { return params_; }
+
+ private:
+  // A run of frames: the place being collected or the window.
+  struct Run {
+    std::vector<double> sum;
+    int frames = 0;
+    uint32_t first = 0, last = 0;
+    void Clear();
+    void Add(std::span<const float> f, uint32_t index);
+    void Absorb(const Run& other);
+  };
+  double DistanceToReference(std::span<const float> f) const;
+  double DistanceToPlaceMean(std::span<const float> f) const;
+  bool WindowNearPlace() const;
+  bool Emit(const Run& run, DetectedPlace* out);
+
+  PlaceDetectorParams params_;
+  Run place_, window_;
+  std::vector<float> reference_;
+  int gap_ = 0;
+  int uninformative_ = 0, unassigned_ = 0;
+};
+
+}  // namespace toponav::algorithms
