@@ -18,6 +18,7 @@ void PlaceDetector::Run::Add(std::span<const float> f, uint32_t index) {
 }
 
 void PlaceDetector::Run::Absorb(const Run& other) {
+  if (other.frames == 0) return;
   for (size_t i = 0; i < sum.size(); ++i) sum[i] += other.sum[i];
   if (frames == 0) first = other.first;
   first = std::min(first, other.first);

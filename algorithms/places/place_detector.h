@@ -12,11 +12,12 @@
 //     Beyond the thesis: also incoherent when D(I_k, mean of the place) > tau_m (tau_m > 0), since
 //     a door is crossed over several nodes that each see both rooms, and the step from one
 //     frame to the next stays small while the drift from the place grows.
-//   - Window: an incoherent frame opens a window; further incoherent frames join it, coherent
-//     ones count as its gap and join the place. A gap longer than tau_n closes the window as a
-//     transient (its frames join the place: a person walking past, a glance through a door).
-//     When the window holds tau_w frames the place ends where the window began, and the window's
-//     frames start the next place.
+//   - Window: an incoherent frame opens a window, and the frames that follow join it. A window
+//     holding more than tau_n coherent frames (its gap) is closed as a transient: its frames
+//     join the place (a person walking past, a glance through a door). When the window holds
+//     tau_w frames the place ends where the window began, and the window's frames start the
+//     next place; beyond the thesis, with tau_m > 0, a full window whose mean is within tau_m of
+//     the place's mean is a transient too.
 //   - Plenitude: a place that ends with fewer than tau_p frames is not detected (its frames are
 //     counted as unassigned): the robot has not seen enough of it to know it.
 // Each detected place carries its first and last frame index, its frame count and the mean of
