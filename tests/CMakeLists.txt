@@ -44,7 +44,7 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
 toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)
-toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc
+toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc app/datasets/floor_labels_test.cc
              app/session/record_replay_test.cc)
 toponav_test(bench_test LIBS toponav_bench SOURCES app/session/nav_session_test.cc)
 
@@ -190,6 +190,12 @@ add_test(NAME loc.scan_match_bad_log_exits_2
 # in the same run.
 add_test(NAME nav.bench_v_trap_reactive_succeeds
          COMMAND sh -c "${TOPONAV_BIN} bench nav --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/nav/place1_dense3.yaml --out nav_v --json | python3 -c 'import json,sys; r={x[\"planner\"]: x for x in json.load(sys.stdin)[\"runs\"]}; sys.exit(0 if r[\"reactive\"][\"success\"] and r[\"reactive\"][\"collisions\"] == 0 and \"astar-dwa\" in r else 1)'")
+# Places along a real robot's node sequence (a tuning-split floor): the stream is cut into places,
+# revisits are recognized, the picture is written.
+set(TOPONAV_COLD ${TOPONAV_SHARED_DIR}/data/floorplans)
+add_test(NAME places.bench_cold_freiburg_seq1
+         COMMAND sh -c "${TOPONAV_BIN} bench places --world ${TOPONAV_COLD}/cold/Freiburg/seq1/map.yaml --labels ${TOPONAV_COLD}/cold/Freiburg/seq1/labels.json --topomap ${TOPONAV_COLD}/cold_topomaps/Freiburg/seq1_cloudy1/nodes.dat --png places.png --json | python3 -c 'import json,sys; d=json.load(sys.stdin); ok=d[\"nodes\"] == 88 and d[\"places_detected\"] >= 3 and d[\"learned\"] < d[\"places_detected\"] and d[\"recognized\"] > 0 and d[\"boundary_f1\"] > 0.3; sys.exit(0 if ok else 1)' && test -s places.png")
+set_tests_properties(places.bench_cold_freiburg_seq1 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel_pairs
   loc.scan_match_breezyslam_runs loc.scan_match_bad_log_exits_2 nav.bench_v_trap_reactive_succeeds
   PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

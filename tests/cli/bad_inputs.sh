@@ -129,5 +129,33 @@ expect2 "bench explore --start inf" "--start" "$bin" bench explore --world "$src
 expect2 "bench explore with a bad world" "random.world" "$bin" bench explore --world random.world --out o
 expect2 "sim --mission with an unknown mission" "--mission" "$bin" sim --mission wander --duration-s 1 --out o
 
+# bench places: the floor map, the labels and the node sequence are each untrusted.
+fp="$src/../shared/data/floorplans"
+fw="$fp/cold/Freiburg/seq1/map.yaml"
+fl="$fp/cold/Freiburg/seq1/labels.json"
+fn="$fp/cold_topomaps/Freiburg/seq1_cloudy1/nodes.dat"
+if [ -f "$fn" ]; then
+  cp random.yaml random.json
+  : > empty.json
+  mkdir dir.json dir.dat
+  cp random.yaml random.dat
+  printf '{"rooms": {"1-CR-1": {"outline": [[[0, 0, 0], [4, 0, 0]], [[4, 0, 0], [4, 3, 0]], [[4, 3, 0], [1, 3, 0]]]}}}' > open_room.json
+  printf '{"rooms": {"a": {"outline": [[[0,0,0],[4,0,0]],[[4,0,0],[4,3,0]],[[4,3,0],[0,3,0]],[[0,3,0],[0,0,0]]]}, "b": {"outline": [[[2,0,0],[6,0,0]],[[6,0,0],[6,3,0]],[[6,3,0],[2,3,0]],[[2,3,0],[2,0,0]]]}}}' > overlap.json
+  mkdir -p seq && cp "$fn" seq/nodes.dat && printf '0 1-CR-1\n1 9-XX-1\n' > seq/rooms.dat
+  for f in missing.json dir.json empty.json random.json; do
+    expect2 "bench places --labels $f" "$f" "$bin" bench places --world "$fw" --labels "$f" --topomap "$fn"
+  done
+  for f in missing.dat dir.dat random.dat; do
+    expect2 "bench places --topomap $f" "$f" "$bin" bench places --world "$fw" --labels "$fl" --topomap "$f"
+  done
+  for f in missing.yaml dir.yaml random.yaml; do
+    expect2 "bench places --world $f" "$f" "$bin" bench places --world "$f" --labels "$fl" --topomap "$fn"
+  done
+  expect2 "bench places with an open room" "room '1-CR-1'" "$bin" bench places --world "$fw" --labels open_room.json --topomap "$fn"
+  expect2 "bench places with overlapping rooms" "'a' and 'b' overlap" "$bin" bench places --world "$fw" --labels overlap.json --topomap "$fn"
+  expect2 "bench places with an unknown room" "rooms.dat:2" "$bin" bench places --world "$fw" --labels "$fl" --topomap seq/nodes.dat
+  expect2 "bench places --frames-csv into a directory" "dir.json" "$bin" bench places --world "$fw" --labels "$fl" --topomap "$fn" --frames-csv dir.json
+fi
+
 echo "bad_inputs: $((total - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]
