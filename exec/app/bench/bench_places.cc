@@ -179,6 +179,12 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   fp.w_laser = pc.w_laser;
   fp.max_range_m = args.config.explore.tau_max_m;
   const int dims = algorithms::PlaceFeatureDims(fp);
+  // The place memory's features: richer than detection's (a place is told from the others by
+  // how it looks and how big it is; its start, by a cue that holds still within it).
+  algorithms::PlaceFeatureParams fm = fp;
+  fm.harmonics = pc.memory_harmonics;
+  fm.w_laser = pc.memory_w_laser;
+  const int memory_dims = algorithms::PlaceFeatureDims(fm);
   algorithms::PlaceDetectorParams dp;
   dp.dims = dims;
   dp.min_mean = pc.min_mean;
@@ -191,7 +197,7 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   dp.tau_p = pc.tau_p;
   algorithms::PlaceDetector detector(dp);
   algorithms::PlaceMemoryParams mp;
-  mp.dims = dims;
+  mp.dims = memory_dims;
   mp.tau_r = pc.tau_r;
   mp.max_places = static_cast<size_t>(pc.max_places);
   algorithms::PlaceMemory memory(mp);
@@ -219,7 +225,14 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   std::vector<PlaceRecord> places;
   std::vector<int32_t> memory_room;  // the room each memory place was learned in
   std::set<int32_t> rooms_seen;      // majority rooms of earlier detected places
+  std::vector<std::vector<float>> node_memory_features(nodes.size());
+  std::vector<float> place_mean(static_cast<size_t>(memory_dims));
   auto on_place = [&](const DetectedPlace& d) {
+    std::fill(place_mean.begin(), place_mean.end(), 0.0f);
+    for (uint32_t k = d.first; k <= d.last; ++k) {
+      for (size_t i = 0; i < place_mean.size(); ++i)
+        place_mean[i] += node_memory_features[k][i] / static_cast<float>(d.last - d.first + 1);
+    }
     std::map<int32_t, int> votes;
     for (uint32_t k = d.first; k <= d.last; ++k) ++votes[truth[k]];
     int32_t room = -1;
@@ -228,14 +241,14 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
       if (v > best) best = v, room = r;
     PlaceRecord rec{d.first, d.last, room, -1, rooms_seen.count(room) > 0, false, false};
     const Clock::time_point t0 = Clock::now();
-    const algorithms::Recognition r = memory.Recognize(d.mean);
+    const algorithms::Recognition r = memory.Recognize(place_mean);
     if (r.place >= 0) {
-      memory.Update(r.place, d.mean, d.frames);
+      memory.Update(r.place, place_mean, d.frames);
       rec.memory_id = r.place;
       rec.recognized = true;
       rec.correct = memory_room[static_cast<size_t>(r.place)] == room;
     } else {
-      rec.memory_id = memory.Learn(d.mean, d.frames);
+      rec.memory_id = memory.Learn(place_mean, d.frames);
       if (rec.memory_id >= 0) memory_room.push_back(room);
     }
     add_us.Add(MicrosSince(t0));
@@ -266,6 +279,8 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     }
     const Clock::time_point t0 = Clock::now();
     algorithms::PlaceFeatures(fp, descriptor, depths, scratch, features);
+    node_memory_features[k].resize(static_cast<size_t>(memory_dims));
+    algorithms::PlaceFeatures(fm, descriptor, depths, scratch, node_memory_features[k]);
     algorithms::PlaceFrame frame{features, sum / count,
                                  sum2 / count - (sum / count) * (sum / count),
                                  static_cast<uint32_t>(k)};

@@ -217,6 +217,8 @@ void ReadPlaces(ConfigReader& r, Config* c) {
   r.Double("places.w_camera", &p.w_camera, 0.0, 1e3);
   r.Double("places.w_laser", &p.w_laser, 0.0, 1e3);
   r.Int("places.max_places", &p.max_places, 1, 100000);
+  r.Int("places.memory_harmonics", &p.memory_harmonics, 1, 10);
+  r.Double("places.memory_w_laser", &p.memory_w_laser, 0.0, 1e3);
 }
 
 // devices.*: ports and the camera

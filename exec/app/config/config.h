@@ -165,11 +165,13 @@ struct PlacesConfig {
   int tau_w = 5;               // window: incoherent frames that end a place
   int tau_n = 1;               // gap: coherent frames that close the window
   int tau_p = 4;               // plenitude: frames a place needs
-  double tau_r = 0.05;         // recognition cost threshold (eq. D.2)
+  double tau_r = 0.08;         // recognition cost threshold (eq. D.2)
   int harmonics = 1;           // camera features: DFC magnitudes I(m, n), m, n < harmonics
   double w_camera = 1.0;       // feature weights (place_features.h)
   double w_laser = 0.0;        // the laser's depth profile did not help on the tuning split
   int max_places = 512;
+  int memory_harmonics = 2;     // the place memory's features (recognition): I(0, n), n below
+  double memory_w_laser = 0.0;  // and the laser's weight there
 };
 
 struct SimConfig {
