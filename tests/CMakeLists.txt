@@ -196,6 +196,11 @@ set(TOPONAV_COLD ${TOPONAV_SHARED_DIR}/data/floorplans)
 add_test(NAME places.bench_cold_freiburg_seq1
          COMMAND sh -c "${TOPONAV_BIN} bench places --world ${TOPONAV_COLD}/cold/Freiburg/seq1/map.yaml --labels ${TOPONAV_COLD}/cold/Freiburg/seq1/labels.json --topomap ${TOPONAV_COLD}/cold_topomaps/Freiburg/seq1_cloudy1/nodes.dat --png places.png --json | python3 -c 'import json,sys; d=json.load(sys.stdin); ok=d[\"nodes\"] == 88 and d[\"places_detected\"] >= 3 and d[\"learned\"] < d[\"places_detected\"] and d[\"recognized\"] > 0 and d[\"boundary_f1\"] > 0.3; sys.exit(0 if ok else 1)' && test -s places.png")
 set_tests_properties(places.bench_cold_freiburg_seq1 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A real floor's graph for the hierarchy: nodes in the labelled rooms, the rooms its places, and
+# the exact search over it agrees with Dijkstra.
+add_test(NAME hier.gen_graph_from_cold_floor
+         COMMAND sh -c "${TOPONAV_BIN} gen-graph --from-map ${TOPONAV_COLD}/cold/Freiburg/seq1/map.yaml --labels ${TOPONAV_COLD}/cold/Freiburg/seq1/labels.json --out cold_f1 | grep -q '9 places' && ${TOPONAV_BIN} bench hier --gr cold_f1.gr --co cold_f1.co --places cold_f1.places.txt --random 50 --json | python3 -c 'import json,sys; d=json.load(sys.stdin); m={x[\"name\"]: x for x in d[\"methods\"]}; sys.exit(0 if d[\"nodes\"] > 300 and d[\"places\"] == 9 and m[\"exact\"][\"gap_max\"] == 0 and len(d[\"levels\"]) >= 2 else 1)'")
+set_tests_properties(hier.gen_graph_from_cold_floor PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel_pairs
   loc.scan_match_breezyslam_runs loc.scan_match_bad_log_exits_2 nav.bench_v_trap_reactive_succeeds
   PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -12,6 +12,7 @@ toponav_library(toponav_app app_core
   datasets/indoor_graph.cc
   datasets/movingai.cc
   datasets/laser_logs.cc
+  datasets/floor_graph.cc
   datasets/floor_labels.cc
   report/canvas.cc
   report/explore_png.cc

@@ -154,6 +154,11 @@ if [ -f "$fn" ]; then
   expect2 "bench places with an open room" "room '1-CR-1'" "$bin" bench places --world "$fw" --labels open_room.json --topomap "$fn"
   expect2 "bench places with overlapping rooms" "'a' and 'b' overlap" "$bin" bench places --world "$fw" --labels overlap.json --topomap "$fn"
   expect2 "bench places with an unknown room" "rooms.dat:2" "$bin" bench places --world "$fw" --labels "$fl" --topomap seq/nodes.dat
+  expect2 "gen-graph --from-map without --labels" "--labels" "$bin" gen-graph --from-map "$fw" --out g
+  expect2 "gen-graph --from-map with random labels" "random.json" "$bin" gen-graph --from-map "$fw" --labels random.json --out g
+  expect2 "gen-graph --from-map with an open room" "room '1-CR-1'" "$bin" gen-graph --from-map "$fw" --labels open_room.json --out g
+  expect2 "gen-graph --from-map with a random map" "random.yaml" "$bin" gen-graph --from-map random.yaml --labels "$fl" --out g
+  expect2 "gen-graph --from-map --spacing-m 0" "spacing" "$bin" gen-graph --from-map "$fw" --labels "$fl" --spacing-m 0 --out g
   expect2 "bench places --frames-csv into a directory" "dir.json" "$bin" bench places --world "$fw" --labels "$fl" --topomap "$fn" --frames-csv dir.json
 fi
 

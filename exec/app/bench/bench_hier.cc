@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -301,7 +302,11 @@ int BenchHierCommand(const HierBenchArgs& args) {
   const double build_rss_mb = MegaBytes(PeakRssKb());  // before the baselines
   int64_t total_cells = 0;
   for (int l = 2; l <= map.cells->num_levels(); ++l) total_cells += map.cells->num_cells(l);
-  if (!args.png_dir.empty()) WritePictures(args.png_dir, g, map);
+  if (!args.png_dir.empty()) {
+    std::error_code ec;  // a folder that cannot be made shows up as the PNG write error
+    std::filesystem::create_directories(args.png_dir, ec);
+    WritePictures(args.png_dir, g, map);
+  }
   int64_t exact_settled = 0;
   const std::vector<Method> methods = TimeMethods(queries, &map, g.graph, &exact_settled);
   const auto [reference_matches, reference_total] = ReferenceMatches(queries, methods[1].cost);
