@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out/run_hashes}"
-bin=build/toponav
+bin=${TOPONAV_BIN:-build/toponav}  # another binary (a copy, while you rebuild)
 shared=../shared/data
 hash() { grep -o 'run_hash [0-9a-f]*' | head -1 | cut -d' ' -f2; }
 sim() {
