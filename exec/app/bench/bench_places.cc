@@ -18,6 +18,7 @@
 #include "exec/app/bench/sample_stats.h"
 #include "exec/app/datasets/floor_labels.h"
 #include "exec/app/report/canvas.h"
+#include "exec/app/stack/task_params.h"
 #include "hal/sim/sim_camera.h"
 #include "hal/sim/world_loader.h"
 
@@ -172,35 +173,12 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  const PlacesConfig& pc = args.config.places;
-  algorithms::PlaceFeatureParams fp;
-  fp.harmonics = pc.harmonics;
-  fp.w_camera = pc.w_camera;
-  fp.w_laser = pc.w_laser;
-  fp.max_range_m = args.config.explore.tau_max_m;
-  const int dims = algorithms::PlaceFeatureDims(fp);
-  // The place memory's features: richer than detection's (a place is told from the others by
-  // how it looks and how big it is; its start, by a cue that holds still within it).
-  algorithms::PlaceFeatureParams fm = fp;
-  fm.harmonics = pc.memory_harmonics;
-  fm.w_laser = pc.memory_w_laser;
-  const int memory_dims = algorithms::PlaceFeatureDims(fm);
-  algorithms::PlaceDetectorParams dp;
-  dp.dims = dims;
-  dp.min_mean = pc.min_mean;
-  dp.max_mean = pc.max_mean;
-  dp.min_variance = pc.min_variance;
-  dp.tau_c = pc.tau_c;
-  dp.tau_m = pc.tau_m;
-  dp.tau_w = pc.tau_w;
-  dp.tau_n = pc.tau_n;
-  dp.tau_p = pc.tau_p;
-  algorithms::PlaceDetector detector(dp);
-  algorithms::PlaceMemoryParams mp;
-  mp.dims = memory_dims;
-  mp.tau_r = pc.tau_r;
-  mp.max_places = static_cast<size_t>(pc.max_places);
-  algorithms::PlaceMemory memory(mp);
+  const PlacesParams params = PlacesParamsFrom(args.config);
+  const algorithms::PlaceFeatureParams& fp = params.detect_features;
+  const algorithms::PlaceFeatureParams& fm = params.memory_features;
+  const int dims = params.detector.dims, memory_dims = params.memory.dims;
+  algorithms::PlaceDetector detector(params.detector);
+  algorithms::PlaceMemory memory(params.memory);
 
   hal::sim::SimCamera camera(hal::sim::SimCameraParams{}, args.seed);
   camera.SetRoomPaint(&map, args.seed);

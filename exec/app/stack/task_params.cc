@@ -168,4 +168,32 @@ tasks::ExploreTaskParams ExploreParamsFrom(const Config& config) {
   return p;
 }
 
+PlacesParams PlacesParamsFrom(const Config& config) {
+  const PlacesConfig& pc = config.places;
+  PlacesParams p;
+  p.detect_features.harmonics = pc.harmonics;
+  p.detect_features.w_camera = pc.w_camera;
+  p.detect_features.w_laser = pc.w_laser;
+  p.detect_features.max_range_m = config.explore.tau_max_m;
+  // The place memory's features: richer than detection's (a place is told from the others by
+  // how it looks; its start, by a cue that holds still within it).
+  p.memory_features = p.detect_features;
+  p.memory_features.harmonics = pc.memory_harmonics;
+  p.memory_features.w_laser = pc.memory_w_laser;
+  algorithms::PlaceDetectorParams& d = p.detector;
+  d.dims = algorithms::PlaceFeatureDims(p.detect_features);
+  d.min_mean = pc.min_mean;
+  d.max_mean = pc.max_mean;
+  d.min_variance = pc.min_variance;
+  d.tau_c = pc.tau_c;
+  d.tau_m = pc.tau_m;
+  d.tau_w = pc.tau_w;
+  d.tau_n = pc.tau_n;
+  d.tau_p = pc.tau_p;
+  p.memory.dims = algorithms::PlaceFeatureDims(p.memory_features);
+  p.memory.tau_r = pc.tau_r;
+  p.memory.max_places = static_cast<size_t>(pc.max_places);
+  return p;
+}
+
 }  // namespace toponav::app
