@@ -113,54 +113,41 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
   given_up_ += before - unexplored_.size();
   if (unexplored_.empty()) return Finish(ExploreEnd::kCovered, out);
   const size_t k = static_cast<size_t>(current_);
-  std::vector<double>& taken = taken_[k];
-  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken,
+  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken_[k],
                   &directions_);
-  int32_t elsewhere = -1;
-  if (directions_.empty())
-    elsewhere = NearestBaseWithDirection(robot, static_cast<int32_t>(k), true);
-  if (directions_.empty() && elsewhere < 0) {
-    // Second pass (beyond the thesis): the overlap test can exclude the only way to what is left
-    // (a corridor opening beyond an earlier base point); try again without it, here first.
-    decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken,
-                    &directions_, false);
-    if (directions_.empty())
-      elsewhere = NearestBaseWithDirection(robot, static_cast<int32_t>(k), false);
-  }
   state_since_s_ = now_s;
   out->publish = true;
-  if (!directions_.empty() && taken.size() < taken.capacity()) {
-    const MoveDirection& best = directions_.front();  // A* = argmax xi (section 3.6)
-    taken.push_back(best.bearing_rad);
-    decider_.CountAttempts(bubbles_[k], bases_[k], best.bearing_rad, unexplored_);
-    move_bearing_rad_ = best.bearing_rad;
-    move_start_ = robot;
-    // Along u(A*) to goal_margin short of the depth there (the move ends earlier at a vantage
-    // point, section 3.6).
-    const double length =
-        std::min(std::max(best.free_m - params_.goal_margin_m, params_.min_move_m),
-                 params_.bubble.max_range_m);
-    const Pose2d& b = bases_[k];
-    out->has_goal = true;
-    out->goal = {b.x_m + length * std::cos(best.bearing_rad),
-                 b.y_m + length * std::sin(best.bearing_rad), kAnyHeading};
-    state_ = ExploreState::kMoving;
-    return;
-  }
-  // No movement direction left: back-trace. The thesis goes back to x_{k-1}; we go back to the
-  // nearest base point that still has a movement direction (x_{k-1} when it has one), rather
-  // than walking the whole chain back one base point at a time.
-  const int32_t parent = elsewhere;
-  if (parent < 0) return Finish(ExploreEnd::kNoDirection, out);
-  target_ = parent;
-  const Pose2d& p = bases_[static_cast<size_t>(parent)];
-  out->has_goal = true;
-  out->goal = {p.x_m, p.y_m, kAnyHeading};
-  state_ = ExploreState::kReturning;
+  if (MoveAlongBest(robot, out)) return;
+  // No movement direction here: back-trace. The thesis goes back to x_{k-1}; we go back to the
+  // nearest base point that still has a movement direction (x_{k-1} first), rather than walking
+  // the whole chain back one base point at a time. The search spreads over Steps.
+  StartSearch(robot, true);
+  out->has_goal = false;  // hold still while searching
 }
 
-int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t except,
-                                                  bool overlap_test) {
+bool VantageExplorer::MoveAlongBest(const Pose2d& robot, ExploreOutput* out) {
+  const size_t k = static_cast<size_t>(current_);
+  std::vector<double>& taken = taken_[k];
+  if (directions_.empty() || taken.size() >= taken.capacity()) return false;
+  const MoveDirection& best = directions_.front();  // A* = argmax xi (section 3.6)
+  taken.push_back(best.bearing_rad);
+  decider_.CountAttempts(bubbles_[k], bases_[k], best.bearing_rad, unexplored_);
+  move_bearing_rad_ = best.bearing_rad;
+  move_start_ = robot;
+  // Along u(A*) to goal_margin short of the depth there (the move ends earlier at a vantage
+  // point, section 3.6).
+  const double length = std::min(std::max(best.free_m - params_.goal_margin_m, params_.min_move_m),
+                                 params_.bubble.max_range_m);
+  const Pose2d& b = bases_[k];
+  out->has_goal = true;
+  out->goal = {b.x_m + length * std::cos(best.bearing_rad),
+               b.y_m + length * std::sin(best.bearing_rad), kAnyHeading};
+  state_ = ExploreState::kMoving;
+  return true;
+}
+
+void VantageExplorer::StartSearch(const Pose2d& robot, bool overlap_test) {
+  const int32_t except = current_;
   const int32_t parent = parents_[static_cast<size_t>(except)];
   order_.clear();
   for (size_t j = 0; j < bases_.size(); ++j) {
@@ -170,16 +157,47 @@ int32_t VantageExplorer::NearestBaseWithDirection(const Pose2d& robot, int32_t e
     order_.push_back({d, static_cast<int32_t>(j)});
   }
   std::sort(order_.begin(), order_.end());
-  for (const auto& [d, j] : order_) {
-    const size_t b = static_cast<size_t>(j);
+  search_next_ = 0;
+  search_overlap_test_ = overlap_test;
+  state_ = ExploreState::kSearching;
+}
+
+int32_t VantageExplorer::SearchStep() {
+  for (int n = 0; n < params_.search_per_step && search_next_ < order_.size(); ++n) {
+    const size_t b = static_cast<size_t>(order_[search_next_++].second);
     if (taken_[b].size() >= taken_[b].capacity()) continue;
     if (failed_returns_[b] >= params_.max_attempts) continue;
     if (decider_.Decide(bubbles_[b], bases_[b], static_cast<uint32_t>(b), unexplored_, bases_,
-                        taken_[b], &elsewhere_directions_, overlap_test) > 0) {
-      return j;
+                        taken_[b], &elsewhere_directions_, search_overlap_test_) > 0) {
+      return static_cast<int32_t>(b);
     }
   }
   return -1;
+}
+
+void VantageExplorer::AfterSearch(int32_t found, const Pose2d& robot, double now_s,
+                                  ExploreOutput* out) {
+  if (found >= 0) return ReturnTo(found, now_s, out);
+  if (!search_overlap_test_) return Finish(ExploreEnd::kNoDirection, out);
+  // Second pass (beyond the thesis): the overlap test can exclude the only way to what is left
+  // (a corridor opening beyond an earlier base point); try again without it, here first.
+  const size_t k = static_cast<size_t>(current_);
+  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken_[k],
+                  &directions_, false);
+  state_since_s_ = now_s;
+  out->publish = true;
+  if (MoveAlongBest(robot, out)) return;
+  StartSearch(robot, false);
+}
+
+void VantageExplorer::ReturnTo(int32_t base, double now_s, ExploreOutput* out) {
+  target_ = base;
+  const Pose2d& p = bases_[static_cast<size_t>(base)];
+  state_since_s_ = now_s;
+  out->publish = true;
+  out->has_goal = true;
+  out->goal = {p.x_m, p.y_m, kAnyHeading};
+  state_ = ExploreState::kReturning;
 }
 
 bool VantageExplorer::IsVantagePoint(const ExploreInput& in) {
@@ -266,6 +284,11 @@ ExploreOutput VantageExplorer::Step(const ExploreInput& in) {
         }
       }
       break;
+    case ExploreState::kSearching: {
+      const int32_t found = SearchStep();
+      if (found >= 0 || search_next_ >= order_.size()) AfterSearch(found, in.pose, in.now_s, &out);
+      break;
+    }
     case ExploreState::kFinished:
       break;
   }

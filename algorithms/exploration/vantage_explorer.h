@@ -20,8 +20,9 @@
 //     the direction is spent and the robot decides again at x_k);
 //   - no movement direction left: back-trace to the base point it came from (x_{k-1}) and
 //     decide there again. Beyond the thesis: when x_{k-1} has none either, to the nearest base
-//     point that has one (not the whole chain back, one base point at a time). When none has, a
-//     second pass drops the overlap test (it can exclude the only way to what is left: a
+//     point that has one (not the whole chain back, one base point at a time), searched at
+//     search_per_step base points per Step so that no step overruns the task's budget. When none
+//     has, a second pass drops the overlap test (it can exclude the only way to what is left: a
 //     corridor opening beyond an earlier base point); when no base point has one even then, it
 //     ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
 // A return that ends away from its base point (the navigator gave up) settles where the robot
@@ -63,9 +64,19 @@ struct VantageParams {
   // Beyond the thesis: this many base points in a row that explored nothing of U_k end the
   // mission (section 3.6's "no coverage expected", for the whole place).
   int stall_bases = 12;
+  // Beyond the thesis: base points whose local decisions the back-trace search makes per Step
+  // (each is a full local decision; a search over every base point in one step overran the
+  // task's budget on big floors), the rest on the following steps.
+  int search_per_step = 16;
 };
 
-enum class ExploreState : uint8_t { kSettling = 0, kMoving = 1, kReturning = 2, kFinished = 3 };
+enum class ExploreState : uint8_t {
+  kSettling = 0,
+  kMoving = 1,
+  kReturning = 2,
+  kFinished = 3,
+  kSearching = 4,  // at rest, looking for the nearest base point that has a direction
+};
 enum class ExploreEnd : uint8_t {
   kNone = 0,
   kCovered = 1,      // U_k is empty
@@ -120,7 +131,17 @@ class VantageExplorer {
   bool IsVantagePoint(const ExploreInput& in);
   // x_{k-1} of base point `except` if it has a movement direction, else the nearest base point
   // that has one; -1 when none has.
-  int32_t NearestBaseWithDirection(const Pose2d& robot, int32_t except, bool overlap_test);
+  // Moves along the best of directions_ from x_k; false when there is none (or the base point's
+  // memory of taken directions is full).
+  bool MoveAlongBest(const Pose2d& robot, ExploreOutput* out);
+  // Orders the other base points for the back-trace search: x_{k-1} first, then by distance.
+  void StartSearch(const Pose2d& robot, bool overlap_test);
+  // Decides at up to search_per_step more of them; the first with a direction, -1 for none yet
+  // (search_done_ once every one was tried).
+  int32_t SearchStep();
+  // The search came back with `found` (-1: none in this pass): back-trace, or the next pass.
+  void AfterSearch(int32_t found, const Pose2d& robot, double now_s, ExploreOutput* out);
+  void ReturnTo(int32_t base, double now_s, ExploreOutput* out);
   void Finish(ExploreEnd end, ExploreOutput* out);
 
   VantageParams params_;
@@ -133,10 +154,12 @@ class VantageExplorer {
   std::vector<ViewDirection> unexplored_;
   std::vector<ViewDirection> fresh_;  // the new base point's directions, before filtering
   std::vector<MoveDirection> directions_;
-  // Scratch for NearestBaseWithDirection: another base point's directions are decided again
+  // Scratch for the back-trace search: another base point's directions are decided again
   // when the robot is back there, never taken from here.
   std::vector<MoveDirection> elsewhere_directions_;
-  std::vector<std::pair<double, int32_t>> order_;  // NearestBaseWithDirection's
+  std::vector<std::pair<double, int32_t>> order_;  // the back-trace search's
+  size_t search_next_ = 0;
+  bool search_overlap_test_ = true;
   LaserBubble current_bubble_;
   LaserBubble moved_bubble_;
   size_t explored_count_ = 0;

@@ -320,6 +320,28 @@ TEST(VantageExplorerTest, EveryMoveFollowsTheBubbleTheRobotStandsIn) {
   }
 }
 
+// The back-trace search spread over Steps makes the same decisions as one made at once: the same
+// base points in the same order, whatever the number of base points searched per step.
+TEST(VantageExplorerTest, TheSpreadBackTraceSearchDecidesAsAnUnboundedOne) {
+  const OccupancyGrid world = CorridorWithRooms();
+  std::vector<std::vector<Pose2d>> runs;
+  for (int per_step : {1, 3, 1000}) {
+    VantageParams p;
+    p.search_per_step = per_step;
+    VantageExplorer ex(p);
+    runs.push_back(ExploreByTeleport(world, {7.0, 0.8, 0.0}, &ex, 20000));
+    EXPECT_EQ(ex.state(), ExploreState::kFinished) << per_step;
+  }
+  ASSERT_GE(runs[0].size(), 4u);
+  for (size_t r = 1; r < runs.size(); ++r) {
+    ASSERT_EQ(runs[r].size(), runs[0].size()) << r;
+    for (size_t i = 0; i < runs[0].size(); ++i) {
+      EXPECT_EQ(runs[r][i].x_m, runs[0][i].x_m) << r << " " << i;
+      EXPECT_EQ(runs[r][i].y_m, runs[0][i].y_m) << r << " " << i;
+    }
+  }
+}
+
 TEST(VantageExplorerTest, AClosedRoomEndsCoveredOrWithNoDirectionNotByTimeout) {
   OccupancyGrid world(60, 60, 0.05, -1.5, -1.5);
   for (double a = 0.0; a < 2.0 * M_PI; a += 0.01)
