@@ -111,11 +111,16 @@ TEST(RealtimeTest, ExplorationAllocatesNothingAfterStartAndKeepsItsBudget) {
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.explore(), nullptr);
     s.executive.Run(100);
-    const int64_t allocations = AllocationsIn(&s.executive, 6000);
+    int64_t allocations = 0;
+    double farthest_m = 0.0;  // from the start: it may well be back there at the end
+    for (int chunk = 0; chunk < 60; ++chunk) {
+      allocations += AllocationsIn(&s.executive, 100);
+      farthest_m = std::max(farthest_m, std::hypot(s.sim.pose().x_m, s.sim.pose().y_m));
+    }
     EXPECT_EQ(allocations, 0) << method;
     const tasks::ExploreStatusMsg& st = s.stack.explore()->status();
-    EXPECT_GE(st.bases, 2u) << method;  // it did explore: goals were handed to nav
-    EXPECT_GT(std::hypot(s.sim.pose().x_m, s.sim.pose().y_m), 0.5) << method;  // and drove
+    EXPECT_GE(st.bases, 2u) << method;     // it did explore: goals were handed to nav
+    EXPECT_GT(farthest_m, 0.5) << method;  // and drove
     const auto& specs = s.executive.table();
     for (size_t i = 0; i < specs.size(); ++i) {
       if (specs[i].name != "explore") continue;

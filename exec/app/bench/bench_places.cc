@@ -145,7 +145,9 @@ void DrawTour(const std::string& path, const algorithms::OccupancyGrid& world,
   }
   c.Axes();
   c.Title("places: colour = memory id, x = detected start, red ring = room change");
-  c.Legend("grey dots: no place (uninformative or below plenitude); walls dark; room outlines light blue");
+  c.Legend(
+      "grey dots: no place (uninformative or below plenitude); walls dark; room outlines light "
+      "blue");
   std::string error;
   if (!report::SavePng(path, img, &error)) spdlog::warn("{}", error);
 }
