@@ -112,17 +112,22 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
       unexplored_.end());
   given_up_ += before - unexplored_.size();
   if (unexplored_.empty()) return Finish(ExploreEnd::kCovered, out);
-  const size_t k = static_cast<size_t>(current_);
-  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken_[k],
-                  &directions_);
-  state_since_s_ = now_s;
-  out->publish = true;
-  if (MoveAlongBest(robot, out)) return;
+  if (DecideHere(robot, now_s, true, out)) return;
   // No movement direction here: back-trace. The thesis goes back to x_{k-1}; we go back to the
   // nearest base point that still has a movement direction (x_{k-1} first), rather than walking
   // the whole chain back one base point at a time. The search spreads over Steps.
   StartSearch(robot, true);
   out->has_goal = false;  // hold still while searching
+}
+
+bool VantageExplorer::DecideHere(const Pose2d& robot, double now_s, bool overlap_test,
+                                 ExploreOutput* out) {
+  const size_t k = static_cast<size_t>(current_);
+  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken_[k],
+                  &directions_, overlap_test);
+  state_since_s_ = now_s;
+  out->publish = true;
+  return MoveAlongBest(robot, out);
 }
 
 bool VantageExplorer::MoveAlongBest(const Pose2d& robot, ExploreOutput* out) {
@@ -181,12 +186,7 @@ void VantageExplorer::AfterSearch(int32_t found, const Pose2d& robot, double now
   if (!search_overlap_test_) return Finish(ExploreEnd::kNoDirection, out);
   // Second pass (beyond the thesis): the overlap test can exclude the only way to what is left
   // (a corridor opening beyond an earlier base point); try again without it, here first.
-  const size_t k = static_cast<size_t>(current_);
-  decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken_[k],
-                  &directions_, false);
-  state_since_s_ = now_s;
-  out->publish = true;
-  if (MoveAlongBest(robot, out)) return;
+  if (DecideHere(robot, now_s, false, out)) return;
   StartSearch(robot, false);
 }
 

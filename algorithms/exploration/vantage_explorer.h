@@ -129,15 +129,16 @@ class VantageExplorer {
   // Local then global decisions at base point current_; fills *out with the goal or the end.
   void Decide(const Pose2d& robot, double now_s, ExploreOutput* out);
   bool IsVantagePoint(const ExploreInput& in);
-  // x_{k-1} of base point `except` if it has a movement direction, else the nearest base point
-  // that has one; -1 when none has.
+  // Decides at x_k (with or without the overlap test) and moves along the best direction; false
+  // when there is none.
+  bool DecideHere(const Pose2d& robot, double now_s, bool overlap_test, ExploreOutput* out);
   // Moves along the best of directions_ from x_k; false when there is none (or the base point's
   // memory of taken directions is full).
   bool MoveAlongBest(const Pose2d& robot, ExploreOutput* out);
   // Orders the other base points for the back-trace search: x_{k-1} first, then by distance.
   void StartSearch(const Pose2d& robot, bool overlap_test);
   // Decides at up to search_per_step more of them; the first with a direction, -1 for none yet
-  // (search_done_ once every one was tried).
+  // (the pass is over once search_next_ reaches the end of order_).
   int32_t SearchStep();
   // The search came back with `found` (-1: none in this pass): back-trace, or the next pass.
   void AfterSearch(int32_t found, const Pose2d& robot, double now_s, ExploreOutput* out);
