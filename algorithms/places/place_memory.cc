@@ -1,5 +1,7 @@
 #include "algorithms/places/place_memory.h"
 
+#include "algorithms/topomap/union_find.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -75,20 +77,17 @@ void PlaceMemory::RebuildTree() {
     return lambda_[a] < lambda_[b] || (lambda_[a] == lambda_[b] && a < b);
   });
   // Union-find over places; node_of[root] is the tree node of the root's cluster.
-  std::vector<size_t> parent(n), node_of(n);
-  std::iota(parent.begin(), parent.end(), size_t{0});
+  UnionFind uf(n);
+  std::vector<size_t> node_of(n);
   std::iota(node_of.begin(), node_of.end(), size_t{0});
-  auto find = [&](size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
   for (size_t i : order) {
     if (!std::isfinite(lambda_[i])) continue;
-    const size_t a = find(i), b = find(static_cast<size_t>(pi_[i]));
+    const auto a = static_cast<size_t>(uf.Find(static_cast<int32_t>(i)));
+    const auto b = static_cast<size_t>(uf.Find(pi_[i]));
     if (a == b) continue;
     tree_.push_back(
         {static_cast<int32_t>(node_of[a]), static_cast<int32_t>(node_of[b]), lambda_[i]});
-    parent[a] = b;
+    uf.parent[a] = static_cast<int32_t>(b);
     node_of[b] = tree_.size() - 1;
   }
 }

@@ -1,5 +1,7 @@
 #include "algorithms/topomap/slink_hierarchy.h"
 
+#include "algorithms/topomap/union_find.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -7,21 +9,6 @@
 #include <tuple>
 
 namespace toponav::algorithms {
-namespace {
-
-struct UnionFind {
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int32_t Find(int32_t x) {
-    while (parent[static_cast<size_t>(x)] != x) {
-      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-      x = parent[static_cast<size_t>(x)];
-    }
-    return x;
-  }
-  std::vector<int32_t> parent;
-};
-
-}  // namespace
 
 int32_t Varsigma(int32_t level_size, LevelCriterion criterion) {
   switch (criterion) {

@@ -1,5 +1,7 @@
 #include "exec/app/datasets/floor_graph.h"
 
+#include "algorithms/topomap/union_find.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -79,17 +81,10 @@ exec::Status BuildFloorGraph(const algorithms::OccupancyGrid& world,
   // The largest connected component.
   const auto n = static_cast<int32_t>(xs.size());
   if (n == 0) return exec::Status::Error("gen-graph: no free lattice node inside the rooms");
-  std::vector<int32_t> parent(static_cast<size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int32_t i) {
-    while (parent[static_cast<size_t>(i)] != i)
-      i = parent[static_cast<size_t>(i)] =
-          parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
-    return i;
-  };
-  for (const auto& a : arcs) parent[static_cast<size_t>(find(a.from))] = find(a.to);
+  algorithms::UnionFind uf(static_cast<size_t>(n));
+  for (const auto& a : arcs) uf.parent[static_cast<size_t>(uf.Find(a.from))] = uf.Find(a.to);
   std::map<int32_t, int32_t> size;
-  for (int32_t i = 0; i < n; ++i) ++size[find(i)];
+  for (int32_t i = 0; i < n; ++i) ++size[uf.Find(i)];
   int32_t biggest = -1, best = 0;
   for (const auto& [root, count] : size)
     if (count > best) best = count, biggest = root;
@@ -98,7 +93,7 @@ exec::Status BuildFloorGraph(const algorithms::OccupancyGrid& world,
   std::map<int32_t, int32_t> place_index;  // room -> dense place id, rooms in name order
   std::vector<std::pair<std::string, int32_t>> kept_rooms;
   for (int32_t i = 0; i < n; ++i) {
-    if (find(i) != biggest) continue;
+    if (uf.Find(i) != biggest) continue;
     keep[static_cast<size_t>(i)] = static_cast<int32_t>(g.graph.x.size());
     g.graph.x.push_back(xs[static_cast<size_t>(i)] * 1000.0);
     g.graph.y.push_back(ys[static_cast<size_t>(i)] * 1000.0);
