@@ -7,19 +7,22 @@ namespace toponav::algorithms {
 
 void PlaceDetector::Run::Clear() {
   std::fill(sum.begin(), sum.end(), 0.0);
+  std::fill(payload_sum.begin(), payload_sum.end(), 0.0);
   frames = 0;
 }
 
-void PlaceDetector::Run::Add(std::span<const float> f, uint32_t index) {
-  for (size_t i = 0; i < sum.size(); ++i) sum[i] += f[i];
-  if (frames == 0) first = index;
-  last = index;
+void PlaceDetector::Run::Add(const PlaceFrame& f) {
+  for (size_t i = 0; i < sum.size(); ++i) sum[i] += f.features[i];
+  for (size_t i = 0; i < payload_sum.size(); ++i) payload_sum[i] += f.payload[i];
+  if (frames == 0) first = f.index;
+  last = f.index;
   ++frames;
 }
 
 void PlaceDetector::Run::Absorb(const Run& other) {
   if (other.frames == 0) return;
   for (size_t i = 0; i < sum.size(); ++i) sum[i] += other.sum[i];
+  for (size_t i = 0; i < payload_sum.size(); ++i) payload_sum[i] += other.payload_sum[i];
   if (frames == 0) first = other.first;
   first = std::min(first, other.first);
   last = std::max(last, other.last);
@@ -28,8 +31,11 @@ void PlaceDetector::Run::Absorb(const Run& other) {
 
 PlaceDetector::PlaceDetector(const PlaceDetectorParams& params) : params_(params) {
   const size_t d = static_cast<size_t>(std::max(0, params_.dims));
+  const size_t pd = static_cast<size_t>(std::max(0, params_.payload_dims));
   place_.sum.assign(d, 0.0);
   window_.sum.assign(d, 0.0);
+  place_.payload_sum.assign(pd, 0.0);
+  window_.payload_sum.assign(pd, 0.0);
   reference_.assign(d, 0.0f);
 }
 
@@ -62,11 +68,17 @@ bool PlaceDetector::Emit(const Run& run, DetectedPlace* out) {
   out->mean.resize(run.sum.size());  // no allocation once the caller's buffer has dims
   for (size_t i = 0; i < run.sum.size(); ++i)
     out->mean[i] = static_cast<float>(run.sum[i] / run.frames);
+  out->payload_mean.resize(run.payload_sum.size());
+  for (size_t i = 0; i < run.payload_sum.size(); ++i)
+    out->payload_mean[i] = static_cast<float>(run.payload_sum[i] / run.frames);
   return true;
 }
 
 bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
-  if (frame.features.size() != reference_.size()) return false;
+  if (frame.features.size() != reference_.size() ||
+      frame.payload.size() != place_.payload_sum.size()) {
+    return false;
+  }
   if (!(frame.grey_mean >= params_.min_mean && frame.grey_mean <= params_.max_mean &&
         frame.grey_variance >= params_.min_variance)) {
     ++uninformative_;
@@ -74,7 +86,7 @@ bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
   }
   const std::span<const float> f = frame.features;
   if (place_.frames == 0) {
-    place_.Add(f, frame.index);
+    place_.Add(frame);
     std::copy(f.begin(), f.end(), reference_.begin());
     return false;
   }
@@ -82,7 +94,7 @@ bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
                         (params_.tau_m <= 0.0 || DistanceToPlaceMean(f) <= params_.tau_m);
   if (window_.frames == 0) {
     if (coherent) {
-      place_.Add(f, frame.index);
+      place_.Add(frame);
       std::copy(f.begin(), f.end(), reference_.begin());
       return false;
     }
@@ -91,11 +103,11 @@ bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
     // A transient, not a new place: the window's frames join the place.
     place_.Absorb(window_);
     window_.Clear();
-    place_.Add(f, frame.index);
+    place_.Add(frame);
     std::copy(f.begin(), f.end(), reference_.begin());
     return false;
   }
-  window_.Add(f, frame.index);
+  window_.Add(frame);
   if (window_.frames < params_.tau_w) return false;
   // The window is full. Its mean still near the place's (tau_m): a transient after all.
   if (params_.tau_m > 0.0 && WindowNearPlace()) {

@@ -20,8 +20,10 @@
 //     the place's mean is a transient too.
 //   - Plenitude: a place that ends with fewer than tau_p frames is not detected (its frames are
 //     counted as unassigned): the robot has not seen enough of it to know it.
-// Each detected place carries its first and last frame index, its frame count and the mean of
-// its frames' features (what the place memory learns, place_memory.h). Incremental: O(dims) per
+// Each detected place carries its first and last frame index, its frame count, the mean of its
+// frames' features and the mean of their payloads: a second vector per frame that the detector
+// does not test, only averages over the very frames of the place (what the place memory learns,
+// place_memory.h, when it learns other features than detection tests). Incremental: O(dims) per
 // frame; buffers are sized at construction and Add does not allocate.
 #pragma once
 
@@ -33,6 +35,7 @@ namespace toponav::algorithms {
 
 struct PlaceDetectorParams {
   int dims = 0;                // feature length
+  int payload_dims = 0;        // payload length (0: none)
   double min_mean = 20.0;      // grey levels
   double max_mean = 235.0;     // grey levels
   double min_variance = 25.0;  // grey levels^2
@@ -45,6 +48,7 @@ struct PlaceDetectorParams {
 
 struct PlaceFrame {
   std::span<const float> features;  // dims values
+  std::span<const float> payload;   // payload_dims values (averaged, not tested)
   double grey_mean = 128.0;
   double grey_variance = 1000.0;
   uint32_t index = 0;  // position in the stream (a node id, a frame count)
@@ -53,7 +57,8 @@ struct PlaceFrame {
 struct DetectedPlace {
   uint32_t first = 0, last = 0;  // frame indices, inclusive
   int frames = 0;
-  std::vector<float> mean;  // dims
+  std::vector<float> mean;          // dims
+  std::vector<float> payload_mean;  // payload_dims
 };
 
 class PlaceDetector {
@@ -71,11 +76,11 @@ class PlaceDetector {
  private:
   // A run of frames: the place being collected or the window.
   struct Run {
-    std::vector<double> sum;
+    std::vector<double> sum, payload_sum;
     int frames = 0;
     uint32_t first = 0, last = 0;
     void Clear();
-    void Add(std::span<const float> f, uint32_t index);
+    void Add(const PlaceFrame& f);
     void Absorb(const Run& other);
   };
   double DistanceToReference(std::span<const float> f) const;

@@ -205,14 +205,10 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   std::vector<PlaceRecord> places;
   std::vector<int32_t> memory_room;  // the room each memory place was learned in
   std::set<int32_t> rooms_seen;      // majority rooms of earlier detected places
-  std::vector<std::vector<float>> node_memory_features(nodes.size());
-  std::vector<float> place_mean(static_cast<size_t>(memory_dims));
+  std::vector<float> memory_features(static_cast<size_t>(memory_dims));
+  detected.payload_mean.reserve(static_cast<size_t>(memory_dims));
   auto on_place = [&](const DetectedPlace& d) {
-    std::fill(place_mean.begin(), place_mean.end(), 0.0f);
-    for (uint32_t k = d.first; k <= d.last; ++k) {
-      for (size_t i = 0; i < place_mean.size(); ++i)
-        place_mean[i] += node_memory_features[k][i] / static_cast<float>(d.last - d.first + 1);
-    }
+    const std::span<const float> place_mean = d.payload_mean;
     std::map<int32_t, int> votes;
     for (uint32_t k = d.first; k <= d.last; ++k) ++votes[truth[k]];
     int32_t room = -1;
@@ -259,9 +255,8 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     }
     const Clock::time_point t0 = Clock::now();
     algorithms::PlaceFeatures(fp, descriptor, depths, scratch, features);
-    node_memory_features[k].resize(static_cast<size_t>(memory_dims));
-    algorithms::PlaceFeatures(fm, descriptor, depths, scratch, node_memory_features[k]);
-    algorithms::PlaceFrame frame{features, sum / count,
+    algorithms::PlaceFeatures(fm, descriptor, depths, scratch, memory_features);
+    algorithms::PlaceFrame frame{features, memory_features, sum / count,
                                  sum2 / count - (sum / count) * (sum / count),
                                  static_cast<uint32_t>(k)};
     const bool ended = detector.Add(frame, &detected);

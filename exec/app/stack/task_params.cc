@@ -191,6 +191,7 @@ PlacesParams PlacesParamsFrom(const Config& config) {
   d.tau_n = pc.tau_n;
   d.tau_p = pc.tau_p;
   p.memory.dims = algorithms::PlaceFeatureDims(p.memory_features);
+  d.payload_dims = p.memory.dims;  // the detector averages the memory's features per place
   p.memory.tau_r = pc.tau_r;
   p.memory.max_places = static_cast<size_t>(pc.max_places);
   return p;

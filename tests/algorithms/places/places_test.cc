@@ -43,8 +43,8 @@ std::vector<DetectedPlace> Detect(PlaceDetector* d, const Stream& s,
   std::vector<DetectedPlace> out;
   DetectedPlace p;
   for (size_t k = 0; k < s.frames.size(); ++k) {
-    PlaceFrame f{s.frames[k], k < means.size() ? means[k] : 128.0, 1000.0,
-                 static_cast<uint32_t>(k)};
+    PlaceFrame f{
+        s.frames[k], {}, k < means.size() ? means[k] : 128.0, 1000.0, static_cast<uint32_t>(k)};
     if (d->Add(f, &p)) out.push_back(p);
   }
   if (d->Flush(&p)) out.push_back(p);
@@ -105,6 +105,24 @@ TEST(PlaceDetectorTest, UninformativeFramesNeitherExtendNorEndAPlace) {
   EXPECT_EQ(d.uninformative(), 5);
 }
 
+// The payload (the place memory's features) is averaged over the place's own frames: not over
+// the uninformative ones inside its span.
+TEST(PlaceDetectorTest, ThePayloadIsAveragedOverThePlacesOwnFrames) {
+  PlaceDetectorParams p = Params();
+  p.payload_dims = 1;
+  PlaceDetector d(p);
+  DetectedPlace out;
+  const std::vector<float> f{0.0f, 0.0f, 0.0f};
+  for (uint32_t k = 0; k < 10; ++k) {
+    const std::vector<float> payload{k == 4 ? 100.0f : 1.0f};
+    d.Add({f, payload, k == 4 ? 3.0 : 128.0, 1000.0, k}, &out);  // frame 4 is dark
+  }
+  ASSERT_TRUE(d.Flush(&out));
+  EXPECT_EQ(out.frames, 9);
+  ASSERT_EQ(out.payload_mean.size(), 1u);
+  EXPECT_FLOAT_EQ(out.payload_mean[0], 1.0f);
+}
+
 TEST(PlaceDetectorTest, TheMeanTestCatchesAGradualDriftThatNoSingleStepShows) {
   Stream s;
   for (int k = 0; k < 40; ++k)
@@ -129,7 +147,7 @@ TEST(PlaceDetectorTest, AddingFramesAllocatesNothing) {
   {
     testing::ScopedAllocationCount count;
     for (size_t k = 0; k < s.frames.size(); ++k)
-      detected += d.Add({s.frames[k], 128.0, 1000.0, static_cast<uint32_t>(k)}, &p);
+      detected += d.Add({s.frames[k], {}, 128.0, 1000.0, static_cast<uint32_t>(k)}, &p);
     allocations = count.count();
   }
   EXPECT_EQ(detected, 1);
