@@ -32,8 +32,6 @@ double MicrosSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
-bool IsDoorway(const std::string& name) { return name.find("-DW-") != std::string::npos; }
-
 // The true room of each node (indices into map.rooms(), -1 for none): the polygon holding it,
 // else rooms.dat's name, else the previous node's; doorways merged into the next room entered.
 std::vector<int32_t> TrueRooms(const algorithms::RoomMap& map,
@@ -49,7 +47,7 @@ std::vector<int32_t> TrueRooms(const algorithms::RoomMap& map,
     truth[k] = r;
   }
   auto doorway = [&](int32_t r) {
-    return r >= 0 && IsDoorway(map.rooms()[static_cast<size_t>(r)].name);
+    return r >= 0 && datasets::IsDoorway(map.rooms()[static_cast<size_t>(r)].name);
   };
   int32_t next = -1;
   for (size_t k = nodes.size(); k-- > 0;) {

@@ -111,7 +111,7 @@ exec::Status LoadFloorLabels(const std::string& path, std::vector<algorithms::Ro
 
 exec::Status CheckRoomOverlaps(const std::string& path, const algorithms::RoomMap& map) {
   const auto doorway = [&](int32_t r) {
-    return map.rooms()[static_cast<size_t>(r)].name.find("-DW-") != std::string::npos;
+    return IsDoorway(map.rooms()[static_cast<size_t>(r)].name);
   };
   algorithms::RoomMap::Overlap o;
   for (const auto& x : map.overlaps()) {

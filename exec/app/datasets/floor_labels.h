@@ -26,6 +26,11 @@ namespace toponav::app::datasets {
 
 inline constexpr double kMaxOverlapM2 = 0.5;
 
+// A doorway's label: the room class DW in the name's middle part ("1-DW-3").
+inline bool IsDoorway(const std::string& room_name) {
+  return room_name.find("-DW-") != std::string::npos;
+}
+
 exec::Status LoadFloorLabels(const std::string& path, std::vector<algorithms::RoomPolygon>* rooms);
 // The rooms' map, checked for overlaps (the error names both rooms and the shared area).
 exec::Status CheckRoomOverlaps(const std::string& path, const algorithms::RoomMap& map);
