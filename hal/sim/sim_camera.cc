@@ -32,28 +32,25 @@ void SimCamera::Render(const algorithms::OccupancyGrid& world, double x, double 
     exec::Hasher block;
     block.Add(static_cast<int32_t>(std::floor(hx / 0.2)));
     block.Add(static_cast<int32_t>(std::floor(hy / 0.2)));
-    double wall_grey = 70.0 + static_cast<double>(block.digest() % 150);
-    double floor_grey = 45.0, ceiling_grey = 235.0;
+    Paint p;  // unpainted: the texture as it is, the default floor and ceiling
     if (rooms_ != nullptr) {
       const double back = std::max(0.0, d - 0.1);
       const int32_t room = rooms_->RoomAt(x + back * std::cos(theta), y + back * std::sin(theta));
-      if (room >= 0 && static_cast<size_t>(room) < paint_.size()) {
-        const Paint& p = paint_[static_cast<size_t>(room)];
-        wall_grey =
-            std::clamp(145.0 + p.wall_offset + p.contrast * (wall_grey - 145.0), 0.0, 255.0);
-        floor_grey = p.floor_grey;
-        ceiling_grey = p.ceiling_grey;
-      }
+      if (room >= 0 && static_cast<size_t>(room) < paint_.size())
+        p = paint_[static_cast<size_t>(room)];
     }
+    const double texture = 70.0 + static_cast<double>(block.digest() % 150);
+    const double wall_grey =
+        std::clamp(145.0 + p.wall_offset + p.contrast * (texture - 145.0), 0.0, 255.0);
     const double dim = 1.0 / (1.0 + 0.08 * d);
     const double wall = wall_grey * dim + 20.0, band = 30.0 * dim + 20.0;
     for (int v = 0; v < H; ++v) {
       const double z = params_.camera_height_m + d * tan_phi_[static_cast<size_t>(v)];
       double g = 0.0;
       if (d >= 12.0 || z > 2.0) {
-        g = ceiling_grey;
+        g = p.ceiling_grey;
       } else if (z < 0.0) {
-        g = floor_grey + 20.0 * std::min(1.0, -z);  // floor
+        g = p.floor_grey + 20.0 * std::min(1.0, -z);  // floor
       } else {
         g = std::abs(z - 1.0) < 0.05 ? band : wall;
       }
