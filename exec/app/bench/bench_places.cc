@@ -84,12 +84,7 @@ double BoundaryF1(const std::vector<int>& truth, const std::vector<int>& detecte
 }
 
 cv::Scalar PlaceColour(int32_t id) {
-  if (id < 0) return {160, 160, 160};
-  static const cv::Scalar kPalette[] = {
-      {31, 119, 180}, {255, 127, 14},  {44, 160, 44},  {214, 39, 40},  {148, 103, 189},
-      {140, 86, 75},  {227, 119, 194}, {188, 189, 34}, {23, 190, 207}, {127, 127, 127}};
-  const cv::Scalar& c = kPalette[static_cast<size_t>(id) % 10];
-  return {c[2], c[1], c[0]};  // BGR
+  return id < 0 ? cv::Scalar(160, 160, 160) : report::CategoryColour(id);
 }
 
 struct PlaceRecord {
@@ -107,16 +102,7 @@ void DrawTour(const std::string& path, const algorithms::OccupancyGrid& world,
   for (const auto& n : nodes) b.Grow(n.x_m, n.y_m);
   report::Canvas c(b.min_x - 2.0, b.max_x + 2.0, b.min_y - 2.0, b.max_y + 2.0);
   cv::Mat& img = c.img();
-  const double step = 1.0 / c.ppm();
-  for (double y = b.min_y - 2.0; y < b.max_y + 2.0; y += step) {
-    for (double x = b.min_x - 2.0; x < b.max_x + 2.0; x += step) {
-      if (world.OccupiedAt(x, y)) {
-        const cv::Point p = c.Px(x, y);
-        if (p.x >= 0 && p.y >= 0 && p.x < img.cols && p.y < img.rows)
-          img.at<cv::Vec3b>(p) = cv::Vec3b(60, 60, 60);
-      }
-    }
-  }
+  report::DrawWalls(world, {b.min_x - 2.0, b.max_x + 2.0, b.min_y - 2.0, b.max_y + 2.0}, &c);
   c.Grid();
   for (const auto& room : map.rooms()) {
     const auto& v = room.vertices_m;

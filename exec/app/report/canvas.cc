@@ -71,6 +71,31 @@ void Canvas::Legend(const std::string& text) {
               cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
 }
 
+cv::Scalar CategoryColour(int32_t k) {
+  static const cv::Scalar palette[] = {{200, 90, 30},  {60, 170, 60},  {40, 40, 220}, {0, 140, 255},
+                                       {160, 60, 160}, {30, 160, 200}, {120, 120, 0}, {90, 90, 90}};
+  return palette[static_cast<size_t>(k) % 8];
+}
+
+void DrawWalls(const algorithms::OccupancyGrid& g, const Bounds& crop, Canvas* c) {
+  const double r = g.resolution_m();
+  const int x0 = std::max(0, static_cast<int>(std::floor((crop.min_x - g.origin_x_m()) / r)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((crop.min_y - g.origin_y_m()) / r)));
+  const int x1 =
+      std::min(g.width() - 1, static_cast<int>(std::ceil((crop.max_x - g.origin_x_m()) / r)));
+  const int y1 =
+      std::min(g.height() - 1, static_cast<int>(std::ceil((crop.max_y - g.origin_y_m()) / r)));
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      if (!g.Occupied(cx, cy)) continue;
+      const double x = g.origin_x_m() + cx * r;
+      const double y = g.origin_y_m() + cy * r;
+      if (x < crop.min_x || x > crop.max_x || y < crop.min_y || y > crop.max_y) continue;
+      cv::rectangle(c->img(), c->Px(x, y + r), c->Px(x + r, y), cv::Scalar(70, 70, 70), cv::FILLED);
+    }
+  }
+}
+
 bool SavePng(const std::string& path, const cv::Mat& img, std::string* error) {
   try {
     if (cv::imwrite(path, img)) return true;

@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "algorithms/geometry/occupancy_grid.h"
+
 namespace toponav::app::report {
 
 // The extent of what a picture draws, grown point by point.
@@ -47,6 +49,12 @@ class Canvas {
   double ppm_ = 1.0;
   cv::Mat img_;
 };
+
+// The k-th of 8 distinct colours (BGR), for places, clusters and levels.
+cv::Scalar CategoryColour(int32_t k);
+
+// The occupied cells of `g` whose corner lies inside `crop`, dark grey.
+void DrawWalls(const algorithms::OccupancyGrid& g, const Bounds& crop, Canvas* c);
 
 // Writes `img` as PNG; false with *error naming the file.
 bool SavePng(const std::string& path, const cv::Mat& img, std::string* error);

@@ -47,19 +47,7 @@ bool WriteExplorePng(const std::string& path, const ExplorePicture& in, std::str
     }
   }
   if (in.world != nullptr) {
-    const algorithms::OccupancyGrid& g = *in.world;
-    for (int cy = 0; cy < g.height(); ++cy) {
-      for (int cx = 0; cx < g.width(); ++cx) {
-        if (!g.Occupied(cx, cy)) continue;
-        const double x = g.origin_x_m() + cx * g.resolution_m();
-        const double y = g.origin_y_m() + cy * g.resolution_m();
-        if (x < box.min_x - 1.0 || x > box.max_x + 1.0 || y < box.min_y - 1.0 ||
-            y > box.max_y + 1.0)
-          continue;
-        cv::rectangle(c.img(), c.Px(x, y + g.resolution_m()), c.Px(x + g.resolution_m(), y),
-                      cv::Scalar(70, 70, 70), cv::FILLED);
-      }
-    }
+    DrawWalls(*in.world, {box.min_x - 1.0, box.max_x + 1.0, box.min_y - 1.0, box.max_y + 1.0}, &c);
   }
   c.Grid();
   for (size_t i = 1; i < in.track.size(); ++i) {

@@ -1,31 +1,14 @@
 #include "exec/app/report/hierarchy_png.h"
 
+#include "exec/app/report/canvas.h"
+
 #include <algorithm>
 #include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace toponav::app::report {
-namespace {
-
-bool Save(const std::string& path, const cv::Mat& img, std::string* error) {
-  try {
-    if (cv::imwrite(path, img)) return true;
-  } catch (const cv::Exception& e) {
-    *error = path + ": " + e.what();
-    return false;
-  }
-  *error = path + ": cannot write PNG";
-  return false;
-}
-
-cv::Scalar Colour(int32_t k) {
-  static const cv::Scalar palette[] = {{200, 90, 30},  {60, 170, 60},  {40, 40, 220}, {0, 140, 255},
-                                       {160, 60, 160}, {30, 160, 200}, {120, 120, 0}, {90, 90, 90}};
-  return palette[static_cast<size_t>(k) % 8];
-}
-
-}  // namespace
+namespace {}  // namespace
 
 bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarchy& h,
                         std::string* error) {
@@ -78,12 +61,12 @@ bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarch
   for (int l = 1; l < h.num_levels(); ++l) {
     const int y = px(0.0, h.level_height(l)).y;
     for (int x = margin; x < W - margin; x += 12)
-      cv::line(img, {x, y}, {std::min(x + 6, W - margin), y}, Colour(l - 1), 1);
+      cv::line(img, {x, y}, {std::min(x + 6, W - margin), y}, CategoryColour(l - 1), 1);
     // Named as in the thesis: L^1 are the places, so SLINK level l is L^(l+1). Labels are
     // staggered so that levels cut at nearly the same height stay readable.
     cv::putText(img, "L" + std::to_string(l + 1) + ": " + std::to_string(h.level_size(l)),
-                cv::Point(W - margin - 70 * l, y - 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, Colour(l - 1),
-                1, cv::LINE_AA);
+                cv::Point(W - margin - 70 * l, y - 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                CategoryColour(l - 1), 1, cv::LINE_AA);
   }
   std::string sizes;
   for (int l = 0; l < h.num_levels(); ++l)
@@ -94,7 +77,7 @@ bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarch
   cv::putText(img, "height: eq. 5.4 distance between place centroids; dashed: level cuts",
               cv::Point(10, 36), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(90, 90, 90), 1,
               cv::LINE_AA);
-  return Save(path, img, error);
+  return SavePng(path, img, error);
 }
 
 bool WriteLevelsPng(const std::string& path, const datasets::PlaceGraph& g,
@@ -138,7 +121,7 @@ bool WriteLevelsPng(const std::string& path, const datasets::PlaceGraph& g,
       cy[c] += y;
       cnt[c] += 1;
       if (v % step == 0) {
-        const cv::Scalar colour = Colour(static_cast<int32_t>(c));
+        const cv::Scalar colour = CategoryColour(static_cast<int32_t>(c));
         cv::circle(img, px(x, y), 1, (colour + cv::Scalar(255, 255, 255) * 1.5) / 2.5, cv::FILLED);
       }
     }
@@ -152,7 +135,7 @@ bool WriteLevelsPng(const std::string& path, const datasets::PlaceGraph& g,
     for (size_t c = 0; c < k; ++c) {
       if (cnt[c] == 0) continue;
       cv::circle(img, px(cx[c] / cnt[c], cy[c] / cnt[c]), l == 0 ? 5 : 7,
-                 Colour(static_cast<int32_t>(c)), cv::FILLED, cv::LINE_AA);
+                 CategoryColour(static_cast<int32_t>(c)), cv::FILLED, cv::LINE_AA);
     }
     const std::string what = l == 0 ? "places" : "clusters";
     cv::putText(img,
@@ -162,7 +145,7 @@ bool WriteLevelsPng(const std::string& path, const datasets::PlaceGraph& g,
                 cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
     if (l > 0) cv::line(img, {0, top}, {W, top}, cv::Scalar(200, 200, 200), 1);
   }
-  return Save(path, img, error);
+  return SavePng(path, img, error);
 }
 
 }  // namespace toponav::app::report

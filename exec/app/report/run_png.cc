@@ -37,18 +37,6 @@ Canvas CanvasFor(const PictureInput& in) {
   return Canvas(box.min_x, box.max_x, box.min_y, box.max_y);
 }
 
-void DrawWalls(const algorithms::OccupancyGrid& g, Canvas* c) {
-  for (int cy = 0; cy < g.height(); ++cy) {
-    for (int cx = 0; cx < g.width(); ++cx) {
-      if (!g.Occupied(cx, cy)) continue;
-      const double x = g.origin_x_m() + cx * g.resolution_m();
-      const double y = g.origin_y_m() + cy * g.resolution_m();
-      cv::rectangle(c->img(), c->Px(x, y + g.resolution_m()), c->Px(x + g.resolution_m(), y),
-                    cv::Scalar(70, 70, 70), cv::FILLED);
-    }
-  }
-}
-
 // Ground truth (green) and odometry (blue, dark red where the safety task held the robot).
 void DrawTrack(const std::vector<TrackPoint>& t, bool has_truth, Canvas* c) {
   for (size_t i = 1; i < t.size(); ++i) {
@@ -80,7 +68,14 @@ void DrawGoals(const std::vector<algorithms::Pose2d>& goals, Canvas* c) {
 
 bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error) {
   Canvas c = CanvasFor(in);
-  if (in.world != nullptr) DrawWalls(*in.world, &c);
+  if (in.world != nullptr) {
+    const algorithms::OccupancyGrid& g = *in.world;
+    Bounds all;  // every cell
+    all.Grow(g.origin_x_m(), g.origin_y_m());
+    all.Grow(g.origin_x_m() + g.width() * g.resolution_m(),
+             g.origin_y_m() + g.height() * g.resolution_m());
+    DrawWalls(g, all, &c);
+  }
   c.Grid();
   if (in.laser_points != nullptr) {
     for (const auto& [x, y] : *in.laser_points) {
