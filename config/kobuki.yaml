@@ -39,7 +39,7 @@ safety:
   laser_timeout_s: 0.3    # no merged laser scan for this long: stop
   stop_distance_m: 0.08   # kept free ahead of the robot, on top of the braking distance
 
-drive:                    # the scripted drive (a rounded square) when there are no goals
+drive:                    # the scripted drive (nav.controller: scripted): a rounded square
   speed_mps: 0.3
   yaw_rate_radps: 0.8
   straight_s: 4.0

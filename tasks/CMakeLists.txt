@@ -4,6 +4,7 @@ toponav_library(toponav_tasks tasks
   base/base_rx_task.cc
   base/base_tx_task.cc
   camera/camera_task.cc
+  drive/hold_task.cc
   drive/scripted_drive_task.cc
   explore/explore_task.cc
   laser/laser_task.cc

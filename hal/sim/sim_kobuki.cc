@@ -40,6 +40,8 @@ void SimKobuki::ApplyCommands() {
     for (const kobuki::Command& c : commands_) {
       if (c.kind != kobuki::Command::Kind::kBaseControl) continue;
       kobuki::FromBaseControl({c.speed_mm_s, c.radius_mm}, &target_v_, &target_omega_);
+      ++base_controls_;
+      if (c.speed_mm_s != 0) ++moving_base_controls_;
     }
   }
 }

@@ -63,6 +63,9 @@ class SimKobuki final : public exec::Environment {
   // The velocity the last BaseControl command asked for.
   double commanded_v_mps() const { return target_v_; }
   double commanded_omega_radps() const { return target_omega_; }
+  // BaseControl commands decoded so far, and how many of them asked for a non-zero speed.
+  uint64_t base_controls() const { return base_controls_; }
+  uint64_t moving_base_controls() const { return moving_base_controls_; }
   // Bumper bits to report from the next frame on (scripted contact).
   void set_bumper(uint8_t bits) { bumper_ = bits; }
 
@@ -88,6 +91,8 @@ class SimKobuki final : public exec::Environment {
   double right_ticks_ = 0.0;
   double gyro_yaw_rad_ = 0.0;
   uint8_t bumper_ = 0;
+  uint64_t base_controls_ = 0;
+  uint64_t moving_base_controls_ = 0;
   int64_t last_frame_ = -1;
   bool silent_ = false;
   struct Saved {

@@ -1,4 +1,4 @@
-// drive (nav.controller: scripted, or no goals): the scripted drive.
+// drive (nav.controller: scripted, or goals without lasers): the scripted drive.
 // With waypoints (in the odom frame) it visits them in order: turn in place towards the next one
 // when it is more than 0.5 rad off, otherwise drive with omega = 1.5 * heading error and
 // v = min(speed, distance); a waypoint within 0.15 m is reached. Without waypoints it drives a

@@ -29,6 +29,13 @@ class GatedStream final : public exec::ByteStream {
 
 inline algorithms::OccupancyGrid EmptyRoom() { return hal::sim::EmptyRoom().grid; }
 
+// The default config with the scripted drive asked for explicitly (without goals it drives the
+// rounded square; with the defaults alone the robot holds still).
+inline app::Config ScriptedDrive(app::Config config = {}) {
+  config.nav.controller = app::NavControllerKind::kScripted;
+  return config;
+}
+
 struct SimStack {
   // `goals` (odom frame) make the drive row run config.nav.controller.
   explicit SimStack(const app::Config& config = {}, const hal::sim::Scenario& scenario = {},

@@ -27,7 +27,7 @@ app::Config WithCamera() {
 }
 
 TEST(RealtimeTest, FramesAllocateNothingAfterStart) {
-  testing::SimStack s(WithCamera());
+  testing::SimStack s(testing::ScriptedDrive(WithCamera()));
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(100);  // warm-up: first feedback, first commands
   const int64_t allocations = AllocationsIn(&s.executive, 3000);

@@ -12,7 +12,7 @@ namespace {
 using algorithms::StopReason;
 
 TEST(SafetyStackTest, BumperStopsTheBaseInTheSameFrame) {
-  testing::SimStack s;
+  testing::SimStack s(testing::ScriptedDrive());
   ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
   s.executive.Run(150);  // 3 s: the robot is driving
   auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
@@ -32,7 +32,7 @@ TEST(SafetyStackTest, BumperStopsTheBaseInTheSameFrame) {
 }
 
 TEST(SafetyStackTest, StaleBaseFeedbackStops) {
-  testing::SimStack s;
+  testing::SimStack s(testing::ScriptedDrive());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(150);
   s.base_gate.open = false;  // unplugged
@@ -53,7 +53,7 @@ TEST(SafetyStackTest, StaleBaseFeedbackStops) {
 }
 
 TEST(SafetyStackTest, StaleLaserStops) {
-  testing::SimStack s;
+  testing::SimStack s(testing::ScriptedDrive());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(150);
   auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
@@ -99,7 +99,7 @@ TEST(SafetyStackTest, ExplorationStopsOnADroppedLaserAndEndsWithTheReason) {
 TEST(SafetyStackTest, WallAheadHoldsForwardSpeedWithoutCollision) {
   app::Config config;
   config.drive.straight_s = 60.0;  // drive straight at the wall 6 m away
-  testing::SimStack s(config);
+  testing::SimStack s(testing::ScriptedDrive(config));
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(2000);  // 40 s
   auto safe = s.executive.bus().Peek<VelocityMsg>(kChannelSafeCmd);
@@ -109,7 +109,7 @@ TEST(SafetyStackTest, WallAheadHoldsForwardSpeedWithoutCollision) {
 }
 
 TEST(SafetyStackTest, OdometryFollowsGroundTruth) {
-  testing::SimStack s;
+  testing::SimStack s(testing::ScriptedDrive());
   ASSERT_TRUE(s.build_status.ok());
   s.executive.Run(1000);  // 20 s of the scripted square
   auto odom = s.executive.bus().Peek<OdometryMsg>(kChannelOdom);

@@ -53,7 +53,7 @@ struct SafetyConfig {
   double stop_distance_m = 0.08;  // margin kept ahead of the robot, plus the braking distance
 };
 
-// The scripted drive (nav.controller: scripted, or no goals): a rounded square.
+// The scripted drive (nav.controller: scripted, set explicitly): a rounded square without goals.
 struct DriveConfig {
   double speed_mps = 0.3;
   double yaw_rate_radps = 0.8;

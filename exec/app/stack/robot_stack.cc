@@ -26,6 +26,12 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
     spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
                  shape.lasers ? "there is no reference map" : "the lasers are disabled");
   }
+  if (shape.drive == DriveKind::kHold) {
+    spdlog::info(
+        "no mission: holding the base still (zero commands, safety active); give goals, a route "
+        "or --mission explore, or set nav.controller: scripted in {} for the scripted drive",
+        config.source);
+  }
   if (has_route_ && !shape.route) {
     spdlog::warn("{}: a route needs localization and a navigation controller: not routing",
                  config.source);

@@ -8,6 +8,7 @@
 #include "tasks/base/base_rx_task.h"
 #include "tasks/base/base_tx_task.h"
 #include "tasks/camera/camera_task.h"
+#include "tasks/drive/hold_task.h"
 #include "tasks/drive/scripted_drive_task.h"
 #include "tasks/explore/explore_task.h"
 #include "tasks/laser/laser_task.h"
@@ -73,6 +74,7 @@ TaskPtr MakeScriptedDrive(const exec::TaskSpec&, TaskParts* p) {
   p->scripted = d.get();
   return d;
 }
+TaskPtr MakeHold(const exec::TaskSpec&, TaskParts*) { return std::make_unique<tasks::HoldTask>(); }
 TaskPtr MakeNav(const exec::TaskSpec& spec, TaskParts* p) {
   tasks::NavTaskParams np = NavParamsFrom(*p->config, *p->goals, p->shape.drive, spec);
   np.route_input = p->shape.route || p->shape.explore;
@@ -112,10 +114,11 @@ bool WithLocalization(const StackShape& s) { return s.localization; }
 bool WithCameraLocalization(const StackShape& s) { return s.localization && s.camera; }
 bool WithRoute(const StackShape& s) { return s.route; }
 bool Exploring(const StackShape& s) { return s.explore; }
+bool Holding(const StackShape& s) { return s.drive == DriveKind::kHold; }
 bool Scripted(const StackShape& s) { return s.drive == DriveKind::kScripted; }
 bool Reactive(const StackShape& s) { return s.drive == DriveKind::kReactive; }
 bool AstarDwa(const StackShape& s) { return s.drive == DriveKind::kAstarDwa; }
-bool Guided(const StackShape& s) { return s.guide && s.drive != DriveKind::kScripted; }
+bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 
 // One row per task, two lines each: {name, period_ms, offset_ms, budget_us, criticality,
 // overload}, then reads, writes, the presence condition and the factory.
@@ -125,7 +128,7 @@ bool Guided(const StackShape& s) { return s.guide && s.drive != DriveKind::kScri
 // too, in others (120 mod 40 = 0, 120 mod 200 != 80), before the drive row so that nav takes a
 // new goal in the frame it is given.
 // clang-format off
-const std::array<TaskRow, 15> kRows = {{
+const std::array<TaskRow, 16> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
      "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
     {{"laser",         20,    0,   1500, kCritical,   kRunLate},
@@ -144,6 +147,8 @@ const std::array<TaskRow, 15> kRows = {{
      "odom, scan, nav", "guide", Guided, MakeGuide},
     {{"explore",      200,  120,   8000, kNormal,     kSkipNext},
      "odom, scan, nav", "route, explore", Exploring, MakeExplore},
+    {{"drive",        100,   20,    100, kNormal,     kSkipNext},
+     "(nothing)", "cmd_vel (zero: no mission)", Holding, MakeHold},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
      "odom", "cmd_vel", Scripted, MakeScriptedDrive},
     {{"drive",         40,   20,   1000, kNormal,     kSkipNext},
@@ -162,10 +167,12 @@ const std::array<TaskRow, 15> kRows = {{
 }  // namespace
 
 DriveKind DriveKindFor(const Config& config, size_t goals) {
-  if (goals == 0 || !config.devices.lasers_enabled ||
-      config.nav.controller == NavControllerKind::kScripted) {
-    return DriveKind::kScripted;
-  }
+  // Only an explicit `nav.controller: scripted` drives without being asked.
+  if (config.nav.controller == NavControllerKind::kScripted) return DriveKind::kScripted;
+  if (goals == 0) return DriveKind::kHold;
+  // Goals without lasers: the controllers need scans, the scripted drive follows the waypoints.
+  if (!config.devices.lasers_enabled) return DriveKind::kScripted;
+
   return config.nav.controller == NavControllerKind::kAstarDwa ? DriveKind::kAstarDwa
                                                                : DriveKind::kReactive;
 }
@@ -193,16 +200,16 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   shape.camera = config.devices.camera_enabled;
   shape.explore = explore && shape.lasers;
   shape.drive = DriveKindFor(config, shape.explore ? 1 : goals);
-  if (shape.drive == DriveKind::kScripted) shape.explore = false;
+  if (!IsController(shape.drive)) shape.explore = false;
   shape.localization = config.localization.enabled && shape.lasers && have_map && !shape.explore;
-  shape.route = shape.localization && route_requested && shape.drive != DriveKind::kScripted;
+  shape.route = shape.localization && route_requested && IsController(shape.drive);
   shape.guide = config.nav.guide;
   return shape;
 }
 
 exec::Status CheckWiring(const Config& config, const StackShape& shape,
                          const std::vector<exec::TaskSpec>& table) {
-  const std::vector<algorithms::Pose2d> goals(shape.drive == DriveKind::kScripted ? 0 : 1);
+  const std::vector<algorithms::Pose2d> goals(IsController(shape.drive) ? 1 : 0);
   const algorithms::ReferenceMap map;
   TaskParts parts;
   parts.config = &config;

@@ -28,10 +28,15 @@ class ScriptedDriveTask;
 
 namespace toponav::app {
 
-// Which task runs in the `drive` row: the navigation controller (reactive or A* + DWA) or, with
-// no goals or no lasers, or with nav.controller: scripted, the scripted drive.
-enum class DriveKind { kScripted, kReactive, kAstarDwa };
+// Which task runs in the `drive` row: with no goals (and no mission), the hold (zero commands: the
+// robot never moves unless asked); with goals, the navigation controller (reactive or A* + DWA),
+// or the scripted drive along them without lasers; with nav.controller: scripted, the scripted
+// drive (a rounded square without goals).
+enum class DriveKind { kHold, kScripted, kReactive, kAstarDwa };
 DriveKind DriveKindFor(const Config& config, size_t goals);
+inline bool IsController(DriveKind d) {
+  return d == DriveKind::kReactive || d == DriveKind::kAstarDwa;
+}
 
 // What decides which rows are present: resolved once from the config and the session.
 struct StackShape {
@@ -41,7 +46,7 @@ struct StackShape {
   bool route = false;         // the planner row: needs localization and a controller
   bool guide = false;         // the guide row (nav.guide): with a controller
   bool explore = false;       // the explore row: a mission to explore (nav takes its goals)
-  DriveKind drive = DriveKind::kScripted;
+  DriveKind drive = DriveKind::kHold;
 };
 
 // Everything a row's factory may use. The devices and the map outlive the tasks.

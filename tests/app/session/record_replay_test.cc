@@ -30,7 +30,9 @@ SessionResult Sim(const fs::path& dir, double seconds, bool record, uint64_t see
   args.record = record;
   args.quiet = true;
   args.config.executive.seed = seed;
-  args.config.text = "executive:\n  seed: " + std::to_string(seed) + "\n";
+  args.config.nav.controller = NavControllerKind::kScripted;  // the rounded square
+  args.config.text =
+      "executive:\n  seed: " + std::to_string(seed) + "\nnav:\n  controller: scripted\n";
   return RunSim(args);
 }
 
@@ -166,6 +168,7 @@ TEST(RecordReplayTest, DivergenceNamesFrameTaskAndChannel) {
   source.ExpectTopic("/tf", TfType());
   source.ExpectTopic("/cmd_vel", TwistType());
   Config changed;
+  changed.nav.controller = NavControllerKind::kScripted;
   changed.drive.speed_mps = 0.25;  // the recording drove at 0.3 m/s
   exec::VirtualClock clock;
   exec::ThreadTimeMeter meter;

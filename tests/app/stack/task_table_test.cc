@@ -62,17 +62,41 @@ TEST(TaskTable, ShapesGiveTheirRowsInExecutionOrder) {
 }
 
 TEST(TaskTable, EveryShapeHasOneRowPerNameAndOneDriveRow) {
-  for (int mask = 0; mask < 32; ++mask) {
+  constexpr DriveKind kKinds[] = {DriveKind::kHold, DriveKind::kScripted, DriveKind::kReactive,
+                                  DriveKind::kAstarDwa};
+  for (int mask = 0; mask < 64; ++mask) {
     StackShape s;
     s.lasers = mask & 1;
     s.camera = mask & 2;
     s.localization = s.lasers && (mask & 4);
     s.route = s.localization && (mask & 8);
-    s.drive = (mask & 16) ? DriveKind::kAstarDwa : DriveKind::kScripted;
+    s.drive = kKinds[mask >> 4];
     const std::vector<std::string> names = Names(TaskTableFor(s));
     EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
     EXPECT_EQ(std::count(names.begin(), names.end(), "drive"), 1);
   }
+}
+
+// The robot never moves unless asked: with no goals and no mission the drive row holds the base
+// still, whatever the controller; only an explicit nav.controller: scripted drives the square.
+TEST(TaskTable, NoGoalsHoldsTheBaseStillUnlessScriptedIsSetExplicitly) {
+  Config config;
+  EXPECT_EQ(DriveKindFor(config, 0), DriveKind::kHold);
+  EXPECT_EQ(ShapeFor(config, 0, false, false, false).drive, DriveKind::kHold);
+  config.nav.controller = NavControllerKind::kAstarDwa;
+  EXPECT_EQ(DriveKindFor(config, 0), DriveKind::kHold);
+  EXPECT_EQ(DriveKindFor(config, 2), DriveKind::kAstarDwa);
+  config.devices.lasers_enabled = false;  // goals without lasers: the waypoint follower
+  EXPECT_EQ(DriveKindFor(config, 2), DriveKind::kScripted);
+  EXPECT_EQ(DriveKindFor(config, 0), DriveKind::kHold);
+  config.nav.controller = NavControllerKind::kScripted;
+  EXPECT_EQ(DriveKindFor(config, 0), DriveKind::kScripted);
+  StackShape hold;
+  hold.drive = DriveKind::kHold;
+  const std::vector<exec::TaskSpec> table = TaskTableFor(hold);
+  ASSERT_EQ(table[2].name, "drive");
+  EXPECT_EQ(table[2].budget_us, 100);
+  EXPECT_EQ(table[2].period_ms, 100);
 }
 
 TEST(TaskTable, DriveRowFollowsTheController) {

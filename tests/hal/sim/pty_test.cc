@@ -142,6 +142,9 @@ class PtyStack : public ::testing::Test {
     }
   };
 
+  // The stack drives the scripted square (asked for explicitly: without it, the robot holds).
+  PtyStack() { config_.nav.controller = app::NavControllerKind::kScripted; }
+
   void SetUp() override {
     sim_ = std::make_unique<sim::SimEnvironment>(sim::SimEnvironmentParams{}, testing::EmptyRoom(),
                                                  sim::Scenario{}, 11);
@@ -164,11 +167,11 @@ class PtyStack : public ::testing::Test {
     executive_ = std::make_unique<exec::Executive>(exec::ExecutiveOptions{}, &clock_, &meter_);
     executive_->SetEnvironment(&pumps_);
     ASSERT_TRUE(
-        stack_.Build(app::Config{}, {base_.get(), front_.get(), rear_.get()}, {}, executive_.get())
-            .ok());
+        stack_.Build(config_, {base_.get(), front_.get(), rear_.get()}, {}, executive_.get()).ok());
     ASSERT_TRUE(executive_->Start().ok());
   }
 
+  app::Config config_;
   exec::VirtualClock clock_;
   exec::ThreadTimeMeter meter_;
   std::unique_ptr<sim::SimEnvironment> sim_;
@@ -191,6 +194,40 @@ TEST_F(PtyStack, BumperStopsInTheSameFrame) {
   EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(algorithms::StopReason::kHazard));
   executive_->RunFrame();  // the zero command crossed the pty and reached the base
   EXPECT_EQ(sim_->base().commanded_v_mps(), 0.0);
+}
+
+// The default config and no goals: no mission, so no non-zero speed ever crosses the pty, the
+// base stays where it started, and the safety task still runs (a bumper is still reported).
+class PtyStackWithoutMission : public PtyStack {
+ protected:
+  void SetUp() override {
+    config_ = app::Config{};
+    PtyStack::SetUp();
+  }
+};
+
+TEST_F(PtyStackWithoutMission, NoNonZeroSpeedIsEverSent) {
+  const double x0 = sim_->base().pose().x_m, y0 = sim_->base().pose().y_m;
+  auto safe = executive_->bus().Peek<tasks::VelocityMsg>(tasks::kChannelSafeCmd);
+  int frames_with_command = 0;
+  for (int f = 0; f < 500; ++f) {  // 10 s
+    executive_->RunFrame();
+    EXPECT_EQ(sim_->base().commanded_v_mps(), 0.0) << "frame " << f;
+    EXPECT_EQ(sim_->base().commanded_omega_radps(), 0.0) << "frame " << f;
+    if (safe.has_value()) {
+      ++frames_with_command;
+      EXPECT_EQ(safe.value().v_mps, 0.0);
+      EXPECT_EQ(safe.value().omega_radps, 0.0);
+    }
+  }
+  EXPECT_GE(frames_with_command, 499);            // the safety task ran every frame
+  EXPECT_GT(sim_->base().base_controls(), 400U);  // zero commands did cross the pty
+  EXPECT_EQ(sim_->base().moving_base_controls(), 0U);
+  EXPECT_EQ(sim_->base().pose().x_m, x0);
+  EXPECT_EQ(sim_->base().pose().y_m, y0);
+  sim_->set_scripted_bumper(1);
+  executive_->RunFrame();
+  EXPECT_EQ(safe.value().stop_reason, static_cast<uint8_t>(algorithms::StopReason::kHazard));
 }
 
 TEST_F(PtyStack, StaleLaserStops) {
