@@ -47,7 +47,7 @@ toponav_layer_view(tasks FILES_IN exec DIRS algorithms tasks FILES_IN hal)
 # sees the benchmarks or the command line; the benchmarks see the robot's path; the command line
 # sees everything.
 set(TOPONAV_APP_CORE_DIRS exec/log algorithms hal tasks exec/app/config exec/app/stack
-    exec/app/session exec/app/report exec/app/datasets)
+    exec/app/session exec/app/report exec/app/datasets exec/app/mapfile)
 toponav_layer_view(app_core FILES_IN exec DIRS ${TOPONAV_APP_CORE_DIRS})
 toponav_layer_view(bench FILES_IN exec DIRS ${TOPONAV_APP_CORE_DIRS} exec/app/bench)
 toponav_layer_view(app DIRS exec algorithms hal tasks)

@@ -36,5 +36,6 @@ toponav_library(toponav_algorithms algorithms
   topomap/route_planner.cc
   topomap/shortest_path.cc
   topomap/slink_hierarchy.cc
+  topomap/topo_map_build.cc
 )
 target_link_libraries(toponav_algorithms PUBLIC Eigen3::Eigen Ceres::ceres)

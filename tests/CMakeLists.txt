@@ -45,6 +45,7 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
 toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)
 toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc app/datasets/floor_labels_test.cc
+             app/mapfile/map_file_test.cc
              app/session/record_replay_test.cc)
 toponav_test(bench_test LIBS toponav_bench SOURCES app/session/nav_session_test.cc)
 

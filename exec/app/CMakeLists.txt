@@ -14,6 +14,9 @@ toponav_library(toponav_app app_core
   datasets/laser_logs.cc
   datasets/floor_graph.cc
   datasets/floor_labels.cc
+  mapfile/map_file.cc
+  mapfile/map_tools.cc
+  mapfile/mission_map.cc
   report/canvas.cc
   report/explore_png.cc
   report/hierarchy_png.cc
@@ -63,6 +66,7 @@ add_executable(toponav main.cc
   cli/decode_command.cc
   cli/emulate_command.cc
   cli/gen_graph_command.cc
+  cli/map_command.cc
   cli/replay_command.cc
   cli/route_command.cc
   cli/run_command.cc

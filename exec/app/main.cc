@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::AddEmulateCommand(app, &commands);
   cli::AddGenGraphCommand(app, &commands);
   cli::AddRouteCommand(app, &commands);
+  cli::AddMapCommand(app, &commands);
   cli::AddCheckConfigCommand(app, &commands);
   try {
     app.parse(argc, argv);

@@ -162,5 +162,33 @@ if [ -f "$fn" ]; then
   expect2 "bench places --frames-csv into a directory" "dir.json" "$bin" bench places --world "$fw" --labels "$fl" --topomap "$fn" --frames-csv dir.json
 fi
 
+# Map files (docs/map_format.md): a real one from a short explore mission, then damaged copies.
+mkdir dir.tpm
+cp random.yaml random.tpm
+: > empty.tpm
+"$bin" sim --world "$src/config/worlds/two_rooms.yaml" --mission explore --duration-s 20 \
+  --save-map good.tpm --out explore_out > /dev/null 2>&1
+if [ -s good.tpm ]; then
+  head -c 100 good.tpm > truncated.tpm
+  cp good.tpm version2.tpm
+  printf '\002' | dd of=version2.tpm bs=1 seek=8 conv=notrunc 2> /dev/null
+  cp good.tpm flipped.tpm
+  printf 'Z' | dd of=flipped.tpm bs=1 seek=200 conv=notrunc 2> /dev/null
+  for sub in info png; do
+    expect2 "map $sub truncated" "truncated.tpm: byte offset" "$bin" map $sub truncated.tpm
+    expect2 "map $sub version 2" "version 2, this build reads 1" "$bin" map $sub version2.tpm
+    expect2 "map $sub flipped byte" "checksum mismatch" "$bin" map $sub flipped.tpm
+  done
+  expect2 "map export truncated" "truncated.tpm: byte offset" "$bin" map export truncated.tpm --pgm g
+  expect2 "map export into a missing folder" "no/such/g.pgm" "$bin" map export good.tpm --pgm no/such/g
+else
+  failures=$((failures + 1))
+  echo "FAIL sim --mission explore --save-map good.tpm wrote no map"
+fi
+for f in random.tpm empty.tpm dir.tpm missing.tpm; do
+  expect2 "map info $f" "$f" "$bin" map info "$f"
+done
+expect2 "sim --save-map without --mission explore" "--save-map" "$bin" sim --save-map m.tpm --out o
+
 echo "bad_inputs: $((total - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

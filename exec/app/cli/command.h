@@ -69,6 +69,7 @@ void AddCheckConfigCommand(CLI::App& app, Commands* commands);
 void AddDecodeCommand(CLI::App& app, Commands* commands);
 void AddGenGraphCommand(CLI::App& app, Commands* commands);
 void AddRouteCommand(CLI::App& app, Commands* commands);
+void AddMapCommand(CLI::App& app, Commands* commands);
 // `bench` and its subcommands (exec, hal, nav, loc, ekf, scan-match, hier).
 void AddBenchCommands(CLI::App& app, Commands* commands);
 

@@ -1,4 +1,4 @@
-// `toponav sim [--config F] [--world W] [--scenario S] [--mission explore] --out DIR
+// `toponav sim [--config F] [--world W] [--scenario S] [--mission explore [--save-map M]] --out DIR
 // [--duration-s N] [--record]`:
 // the whole stack on the simulated robot, in virtual time.
 #include "exec/app/cli/command.h"
@@ -20,6 +20,9 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--mission", o->args.mission,
                   "explore: explore from nothing and write the map (explored_map.json, map.png)")
       ->check(CLI::IsMember({"explore"}));
+  sim->add_option("--save-map", o->args.save_map_path,
+                  "with --mission explore: save the topological map here (periodically, and at "
+                  "the end; docs/map_format.md)");
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));
 }

@@ -27,6 +27,9 @@ struct SimArgs {
   bool has_start = false;  // --start: overrides the scenario's (or the free spot's) start
   algorithms::Pose2d start;
   std::string mission;  // "" (the scenario's goals) or "explore" (explore from nothing)
+  // With mission explore: the map file (docs/map_format.md), saved atomically whenever nodes
+  // were added in the last 2 % of the run, and at its end.
+  std::string save_map_path;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
 };
 

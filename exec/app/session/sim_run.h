@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algorithms/localization/reference_map.h"
+#include "algorithms/topomap/topo_map.h"
 #include "exec/app/config/config.h"
 #include "exec/app/session/explore_meter.h"
 #include "exec/app/session/session.h"
@@ -41,6 +42,8 @@ struct SimRun {
   std::unique_ptr<LocMeter> loc_meter;
   std::unique_ptr<NavMeter> nav_meter;
   std::unique_ptr<ExploreMeter> explore_meter;
+  algorithms::TopoMap saved_map;  // the last map saved (--save-map)
+  std::string map_error;          // why the last save failed (empty: it did not)
   int frame_ms = 20;
   int64_t frames = 0;  // the time limit in frames
 

@@ -12,6 +12,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/mapfile/map_file.h"
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/reference_survey.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/sim_run.h"
@@ -149,6 +151,10 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     if (!run->recorder) return s;
   }
   const bool explore = args.mission == "explore";
+  if (!args.save_map_path.empty() && !explore) {
+    return exec::Status::Error("--save-map " + args.save_map_path +
+                               ": a map is saved by --mission explore");
+  }
   if (explore) {
     // Explore from nothing: no goals, no map, nothing from ground truth.
     run->scenario.goals.clear();
@@ -235,11 +241,28 @@ bool AllGoalsEnded(const SimRun& run) {
   return total > 0 && nt->arrived() + nt->failed() == total;
 }
 
+// The explore mission's map file, when asked for and when nodes were added since the last save.
+void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
+  const tasks::ExploreTask* ex = run->stack.explore();
+  if (args.save_map_path.empty() || ex == nullptr || ex->vantage() == nullptr) return;
+  const size_t nodes = ex->map().nodes().size();
+  if (nodes == *saved_nodes) return;
+  run->saved_map = mapfile::MissionMap(ex->map(), run->config, &run->scenario.start);
+  const exec::Status s = mapfile::WriteMapFile(args.save_map_path, run->saved_map);
+  if (!s.ok()) {
+    spdlog::error("{}", s.message());
+    run->map_error = s.message();
+    return;
+  }
+  *saved_nodes = nodes;
+}
+
 // Runs to the time limit, or 1 s past the last goal, or until *stop; progress on stderr.
 void RunFrames(const SimArgs& args, SimRun* run) {
   const int64_t step = std::max<int64_t>(1, run->frames / 50);
   int64_t done = 0;
   int64_t settle = -1;
+  size_t saved_nodes = 0;
   while (done < run->frames && (args.stop == nullptr || !args.stop->load())) {
     const int64_t n = std::min(step, run->frames - done);
     for (int64_t i = 0; i < n && settle != 0; ++i) {
@@ -253,11 +276,14 @@ void RunFrames(const SimArgs& args, SimRun* run) {
       }
     }
     done += n;
+    SaveMap(args, run, &saved_nodes);  // a crash loses at most the last 2 % of the run
     if (!args.quiet) {
       internal::Progress("sim", static_cast<double>(done) / static_cast<double>(run->frames));
     }
     if (settle == 0) break;
   }
+  saved_nodes = static_cast<size_t>(-1);
+  SaveMap(args, run, &saved_nodes);  // the end, even with no node since the last save
 }
 
 // summary.json's `route`: a routed run's goals and where it ended against route_to.
@@ -285,6 +311,13 @@ SessionResult RunSim(const SimArgs& args) {
   RunFrames(args, &run);
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   nlohmann::json summary = Summarize(run, &result);
+  if (!args.save_map_path.empty()) {
+    const algorithms::TopoMap& m = run.saved_map;
+    summary["map"] = {{"path", args.save_map_path}, {"nodes", m.nodes.size()},
+                      {"edges", m.edges.size()},    {"places", m.places.size()},
+                      {"levels", m.levels.size()},  {"error", run.map_error}};
+    if (!run.map_error.empty()) result.exit_code = 1;
+  }
   if (run.recorder) {
     // The log's closing record also holds the explored map, so the log alone carries it.
     nlohmann::json closing = summary;

@@ -1,0 +1,51 @@
+// Places and the hierarchy over an explored node sequence (thesis appendix D, sections 5.4-5.5):
+// the nodes, in the order exploration recorded them, are the appearance stream.
+//
+//   1. Each node's features (place_features.h): the camera descriptor when the node has one,
+//      and the depth profile of its scan (the returns' ranges binned by bearing, kBubbleBins
+//      bins, a bin without a return at the laser's maximum range, as the laser bubble has it).
+//   2. Place detection (place_detector.h) over that stream; each detected place is recognized in
+//      the place memory (eqs. D.1-D.2) and updated, or learned (incremental SLINK).
+//   3. A place of the map is a place-memory entry: the nodes of every detected place recognized
+//      as it belong to it. Nodes no detected place took (below plenitude) join the place of the
+//      node they were reached from (their edge's other end), so every node has a place.
+//   4. The spatial SLINK levels (slink_hierarchy.h) over the places: two places are joined when
+//      an edge links their nodes, at the distance between their centroids (eq. 5.4).
+// Runs after a mission (or between its frames, in the session), not in a fixed-rate task.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "algorithms/localization/appearance.h"
+#include "algorithms/places/place_detector.h"
+#include "algorithms/places/place_features.h"
+#include "algorithms/places/place_memory.h"
+#include "algorithms/topomap/slink_hierarchy.h"
+#include "algorithms/topomap/topo_map.h"
+
+namespace toponav::algorithms {
+
+inline constexpr int kBubbleBins = 72;  // 5 degree bins for the depth profile
+
+struct TopoBuildParams {
+  PlaceFeatureParams detect_features, memory_features;
+  PlaceDetectorParams detector;  // dims and payload_dims set from the features
+  PlaceMemoryParams memory;      // dims set from memory_features
+  LevelCriterion criterion = LevelCriterion::kThird;
+};
+
+// The bubble's depth per bin from a scan (node frame), clamped to [0.1, max_range_m].
+void ScanDepths(std::span<const float> xs, std::span<const float> ys, double max_range_m,
+                std::span<float> depths_m);
+
+// The place graph's edges: two places joined when an edge links their nodes, at the distance
+// between their centroids (eq. 5.4), each pair once, in order.
+std::vector<PlaceEdge> PlaceEdges(const TopoMap& map);
+
+// Fills map->places, map->memory, map->levels and every node's place from map->nodes (poses,
+// scans, descriptors) and map->edges. `cameras` is empty or holds one descriptor per node.
+void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescriptor> cameras,
+                 TopoMap* map);
+
+}  // namespace toponav::algorithms

@@ -1,0 +1,185 @@
+#include "exec/app/mapfile/map_tools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "algorithms/exploration/scan_grid.h"
+#include "algorithms/topomap/slink_hierarchy.h"
+#include "algorithms/topomap/topo_map_build.h"
+#include "exec/app/report/canvas.h"
+#include "exec/app/report/hierarchy_png.h"
+
+namespace toponav::app::mapfile {
+namespace {
+
+using algorithms::Pose2d;
+using algorithms::TopoMap;
+
+// Every scan point in the map frame, and the nodes, grown into b.
+report::Bounds Extent(const TopoMap& map, bool with_scans) {
+  report::Bounds b;
+  for (const algorithms::TopoNode& n : map.nodes) {
+    b.Grow(n.pose.x_m, n.pose.y_m);
+    if (!with_scans) continue;
+    const double c = std::cos(n.pose.yaw_rad), s = std::sin(n.pose.yaw_rad);
+    for (size_t i = 0; i < n.xs.size(); ++i) {
+      b.Grow(n.pose.x_m + c * n.xs[i] - s * n.ys[i], n.pose.y_m + s * n.xs[i] + c * n.ys[i]);
+    }
+  }
+  return b;
+}
+
+std::string Fixed(double v, int digits = 2) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", digits, v);
+  return text;
+}
+
+}  // namespace
+
+std::string MapInfoText(const TopoMap& map, const std::string& name) {
+  std::ostringstream out;
+  size_t points = 0, described = 0;
+  for (const algorithms::TopoNode& n : map.nodes) {
+    points += n.xs.size();
+    described += n.descriptor.empty() ? 0 : 1;
+  }
+  out << name << ": toponav map, frame '" << map.frame << "'\n";
+  out << "nodes " << map.nodes.size() << " (" << points << " scan points, " << described
+      << " with an appearance descriptor), edges " << map.edges.size() << "\n";
+  const report::Bounds nodes = Extent(map, false), scans = Extent(map, true);
+  if (!nodes.empty()) {
+    out << "extent (nodes) x [" << Fixed(nodes.min_x) << ", " << Fixed(nodes.max_x) << "] y ["
+        << Fixed(nodes.min_y) << ", " << Fixed(nodes.max_y) << "] m; (scans) x ["
+        << Fixed(scans.min_x) << ", " << Fixed(scans.max_x) << "] y [" << Fixed(scans.min_y) << ", "
+        << Fixed(scans.max_y) << "] m\n";
+  }
+  double length_m = 0.0;
+  for (const algorithms::TopoEdge& e : map.edges) length_m += e.cost_m;
+  out << "edge length " << Fixed(length_m, 1) << " m\n";
+  out << "places " << map.places.size() << " (place memory: " << map.memory.means.size()
+      << " entries of " << map.memory.dims << " features)\n";
+  for (size_t p = 0; p < map.places.size(); ++p) {
+    const algorithms::TopoPlace& pl = map.places[p];
+    out << "  place " << p << ": " << pl.nodes << " nodes, centroid (" << Fixed(pl.centroid_x_m)
+        << ", " << Fixed(pl.centroid_y_m) << ") m, memory entry " << pl.memory << "\n";
+  }
+  out << "levels " << map.levels.size() << ":";
+  for (size_t i = 0; i < map.levels.size(); ++i) {
+    out << (i == 0 ? " " : ", ") << map.levels[i].size << " at " << Fixed(map.levels[i].height_m)
+        << " m";
+  }
+  out << "\n";
+  if (map.has_world_origin) {
+    out << "world origin (simulation) (" << Fixed(map.world_origin.x_m) << ", "
+        << Fixed(map.world_origin.y_m) << ", " << Fixed(map.world_origin.yaw_rad, 3) << ")\n";
+  }
+  return out.str();
+}
+
+exec::Status WriteMapPng(const TopoMap& map, const std::string& png) {
+  report::Bounds b = Extent(map, true);
+  if (b.empty()) b.Grow(0.0, 0.0);
+  report::Canvas c(b.min_x - 0.5, b.max_x + 0.5, b.min_y - 0.5, b.max_y + 0.5);
+  c.Grid();
+  cv::Mat& img = c.img();
+  for (const algorithms::TopoNode& n : map.nodes) {
+    const double co = std::cos(n.pose.yaw_rad), si = std::sin(n.pose.yaw_rad);
+    for (size_t i = 0; i < n.xs.size(); ++i) {
+      const cv::Point p =
+          c.Px(n.pose.x_m + co * n.xs[i] - si * n.ys[i], n.pose.y_m + si * n.xs[i] + co * n.ys[i]);
+      if (p.x >= 0 && p.y >= 0 && p.x < img.cols && p.y < img.rows) {
+        img.at<cv::Vec3b>(p) = cv::Vec3b(150, 150, 150);
+      }
+    }
+  }
+  for (const algorithms::TopoEdge& e : map.edges) {
+    const Pose2d &a = map.nodes[e.from].pose, &d = map.nodes[e.to].pose;
+    c.Line(a.x_m, a.y_m, d.x_m, d.y_m, cv::Scalar(60, 60, 60), 1);
+  }
+  for (const algorithms::TopoNode& n : map.nodes) {
+    const cv::Scalar colour = n.place < 0 ? cv::Scalar(0, 0, 0) : report::CategoryColour(n.place);
+    cv::circle(img, c.Px(n.pose.x_m, n.pose.y_m), 5, colour, cv::FILLED, cv::LINE_AA);
+  }
+  for (size_t p = 0; p < map.places.size(); ++p) {
+    const algorithms::TopoPlace& pl = map.places[p];
+    const cv::Point at = c.Px(pl.centroid_x_m, pl.centroid_y_m);
+    cv::drawMarker(img, at, report::CategoryColour(static_cast<int32_t>(p)), cv::MARKER_CROSS, 16,
+                   2);
+    cv::putText(img, "P" + std::to_string(p), at + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  c.Axes();
+  c.Title("toponav map: " + std::to_string(map.nodes.size()) + " nodes, " +
+          std::to_string(map.edges.size()) + " edges, " + std::to_string(map.places.size()) +
+          " places, " + std::to_string(map.levels.size()) + " levels");
+  c.Legend("dots: nodes coloured by place; crosses: place centroids (P k); grey: the nodes' scans");
+  std::string error;
+  if (!report::SavePng(png, img, &error)) return exec::Status::Error(error);
+  if (map.places.size() >= 2) {
+    const algorithms::SlinkHierarchy h(static_cast<int32_t>(map.places.size()),
+                                       algorithms::PlaceEdges(map),
+                                       algorithms::LevelCriterion::kThird);
+    std::string stem = png.substr(0, png.size() - 4);
+    if (!report::WriteDendrogramPng(stem + "_dendrogram.png", h, &error)) {
+      return exec::Status::Error(error);
+    }
+  }
+  return exec::Status::Ok();
+}
+
+exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_m,
+                       double max_range_m) {
+  if (map.nodes.empty()) return exec::Status::Error(stem + ": the map has no nodes to export");
+  report::Bounds b = Extent(map, true);
+  for (const algorithms::TopoNode& n : map.nodes) {  // open directions reach max_range_m
+    b.Grow(n.pose.x_m - max_range_m, n.pose.y_m - max_range_m);
+    b.Grow(n.pose.x_m + max_range_m, n.pose.y_m + max_range_m);
+  }
+  const double side_m = std::max(b.max_x - b.min_x, b.max_y - b.min_y) + 2.0 * cell_m;
+  algorithms::BubbleParams bubble;
+  bubble.max_range_m = max_range_m;
+  algorithms::ScanGrid grid(side_m, cell_m, 0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y),
+                            bubble);
+  for (const algorithms::TopoNode& n : map.nodes) grid.Integrate(n.pose, n.xs, n.ys);
+  // Crop to the cells the scans reached.
+  const int w = grid.width();
+  int x0 = w, x1 = -1, y0 = w, y1 = -1;
+  for (int cy = 0; cy < w; ++cy) {
+    for (int cx = 0; cx < w; ++cx) {
+      if (grid.state(cx, cy) == algorithms::CellState::kUnknown) continue;
+      x0 = std::min(x0, cx);
+      x1 = std::max(x1, cx);
+      y0 = std::min(y0, cy);
+      y1 = std::max(y1, cy);
+    }
+  }
+  if (x1 < 0) return exec::Status::Error(stem + ": the map's scans reach no cell");
+  const std::string pgm = stem + ".pgm", yaml = stem + ".yaml";
+  std::ofstream out(pgm, std::ios::binary);
+  out << "P5\n# toponav map export\n" << (x1 - x0 + 1) << " " << (y1 - y0 + 1) << "\n255\n";
+  for (int cy = y1; cy >= y0; --cy) {  // the image's first row is the map's top
+    for (int cx = x0; cx <= x1; ++cx) {
+      const algorithms::CellState s = grid.state(cx, cy);
+      out.put(static_cast<char>(s == algorithms::CellState::kOccupied ? 0
+                                : s == algorithms::CellState::kFree   ? 254
+                                                                      : 205));
+    }
+  }
+  if (!out.good()) return exec::Status::Error(pgm + ": cannot write");
+  out.close();
+  std::ofstream y(yaml);
+  const double ox = grid.CentreX(x0) - 0.5 * cell_m, oy = grid.CentreY(y0) - 0.5 * cell_m;
+  y << "image: " << std::filesystem::path(pgm).filename().string() << "\nresolution: " << cell_m
+    << "\norigin: [" << ox << ", " << oy << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
+    << "free_thresh: 0.196\n";
+  if (!y.good()) return exec::Status::Error(yaml + ": cannot write");
+  return exec::Status::Ok();
+}
+
+}  // namespace toponav::app::mapfile

@@ -1,0 +1,26 @@
+// What `toponav map` does with a map file (map_file.h): a summary for people, a picture, and an
+// occupancy grid for map_server, RViz and other tools.
+#pragma once
+
+#include <string>
+
+#include "algorithms/topomap/topo_map.h"
+#include "exec/status.h"
+
+namespace toponav::app::mapfile {
+
+// Counts, extent, places and levels, one item per line.
+std::string MapInfoText(const algorithms::TopoMap& map, const std::string& name);
+
+// The nodes' scans (grey), edges, nodes coloured by place and the places' centroids, axes in
+// metres; and beside it STEM_dendrogram.png (the spatial SLINK over the places) when the map has
+// two places or more. `png` ends in .png.
+exec::Status WriteMapPng(const algorithms::TopoMap& map, const std::string& png);
+
+// STEM.pgm and STEM.yaml (map_server's format: 0 occupied, 254 free, 205 unknown; origin at the
+// lower-left corner) from the nodes' scans: each return's cell occupied, the cells along its ray
+// free, open directions free out to max_range_m.
+exec::Status ExportPgm(const algorithms::TopoMap& map, const std::string& stem, double cell_m,
+                       double max_range_m);
+
+}  // namespace toponav::app::mapfile
