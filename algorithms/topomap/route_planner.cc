@@ -22,6 +22,27 @@ RoutePlanner::RoutePlanner(std::span<const Pose2d> nodes, double max_edge_m)
       adj[j].push_back({static_cast<int32_t>(i), d});
     }
   }
+  Build(adj);
+}
+
+RoutePlanner::RoutePlanner(std::span<const Pose2d> nodes,
+                           std::span<const std::pair<int32_t, int32_t>> edges, double reach_m)
+    : nodes_(nodes.begin(), nodes.end()), reach_m_(reach_m) {
+  const size_t n = nodes_.size();
+  std::vector<std::vector<std::pair<int32_t, double>>> adj(n);
+  for (const auto& [a, b] : edges) {
+    if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n) continue;
+    const Pose2d &pa = nodes_[static_cast<size_t>(a)], &pb = nodes_[static_cast<size_t>(b)];
+    const double d = std::hypot(pa.x_m - pb.x_m, pa.y_m - pb.y_m);
+    adj[static_cast<size_t>(a)].push_back({b, d});
+    adj[static_cast<size_t>(b)].push_back({a, d});
+  }
+  Build(adj);
+}
+
+void RoutePlanner::Build(const std::vector<std::vector<std::pair<int32_t, double>>>& adj) {
+  const size_t n = nodes_.size();
+  offsets_.assign(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     offsets_[i + 1] = offsets_[i] + static_cast<int32_t>(adj[i].size());
     for (const auto& [h, c] : adj[i]) {
@@ -52,8 +73,8 @@ size_t RoutePlanner::Plan(const Pose2d& robot, const Pose2d& goal, double goal_s
                           std::span<Pose2d> out) {
   path_len_ = 0;
   if (out.empty() || nodes_.empty()) return 0;
-  const int32_t s = Nearest(robot.x_m, robot.y_m, 1.0);
-  const int32_t t = Nearest(goal.x_m, goal.y_m, 1.0);
+  const int32_t s = Nearest(robot.x_m, robot.y_m, reach_m_);
+  const int32_t t = Nearest(goal.x_m, goal.y_m, reach_m_);
   if (s < 0 || t < 0) return 0;
   std::fill(dist_.begin(), dist_.end(), std::numeric_limits<double>::infinity());
   std::fill(parent_.begin(), parent_.end(), -1);

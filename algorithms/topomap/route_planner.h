@@ -21,6 +21,11 @@ class RoutePlanner {
  public:
   // `nodes`: node positions (map frame); yaw unused.
   RoutePlanner(std::span<const Pose2d> nodes, double max_edge_m = 0.3);
+  // Over the given edges (node index pairs, both directions, cost their length) instead: a map
+  // the robot explored, whose edges are the ways it drove. The robot and the goal join the
+  // route at their nearest node within `reach_m`.
+  RoutePlanner(std::span<const Pose2d> nodes, std::span<const std::pair<int32_t, int32_t>> edges,
+               double reach_m);
 
   // Writes the goal sequence to `out` (at most out.size(), the last slot always g*); returns how
   // many goals, 0 when there is no route (no node near either end, or the graph is cut).
@@ -32,8 +37,10 @@ class RoutePlanner {
 
  private:
   int32_t Nearest(double x_m, double y_m, double max_m) const;
+  void Build(const std::vector<std::vector<std::pair<int32_t, double>>>& adj);
 
   std::vector<Pose2d> nodes_;
+  double reach_m_ = 1.0;
   std::vector<int32_t> offsets_, heads_;
   std::vector<double> costs_;
   std::vector<double> dist_;

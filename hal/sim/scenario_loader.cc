@@ -123,6 +123,33 @@ bool ReadFault(Ctx& c, const YAML::Node& n, const std::string& key, SimFault* f)
 
 }  // namespace
 
+exec::Status LoadGoalList(const std::string& path, std::vector<algorithms::Pose2d>* goals) {
+  if (exec::Status st = exec::CheckInputFile(path, "goals"); !st.ok()) return st;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return exec::Status::Error(path + ": cannot read goals");
+  } catch (const YAML::Exception& e) {
+    return exec::Status::Error(path + ":" + std::to_string(e.mark.line + 1) +
+                               ": YAML syntax error: " + e.msg);
+  }
+  Ctx c{path, ""};
+  goals->clear();
+  if (!c.Keys(root, "", {"goals"})) return exec::Status::Error(c.error);
+  const YAML::Node g = root["goals"];
+  if (!g || !g.IsSequence() || g.size() == 0) {
+    c.Fail(g ? g : root, "goals", "must be a list of at least one {x, y, yaw}");
+    return exec::Status::Error(c.error);
+  }
+  for (size_t i = 0; i < g.size(); ++i) {
+    algorithms::Pose2d p;
+    if (!c.Pose(g[i], "goals[" + std::to_string(i) + "]", &p)) return exec::Status::Error(c.error);
+    goals->push_back(p);
+  }
+  return exec::Status::Ok();
+}
+
 exec::Status LoadScenario(const std::string& path, Scenario* s) {
   if (exec::Status st = exec::CheckInputFile(path, "scenario"); !st.ok()) return st;
   YAML::Node root;

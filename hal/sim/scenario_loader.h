@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "exec/status.h"
 #include "hal/sim/scenario.h"
@@ -21,6 +22,9 @@
 namespace toponav::hal::sim {
 
 exec::Status LoadScenario(const std::string& path, Scenario* scenario);
+// A goal list (`goals: [{x, y, yaw}, ...]`, at least one; for `--goals` on a saved map, in the
+// map's frame). Errors name the file, line and key.
+exec::Status LoadGoalList(const std::string& path, std::vector<algorithms::Pose2d>* goals);
 // Rejects a start or goal outside the world or within robot_radius_m of a wall.
 exec::Status CheckScenarioAgainstWorld(const Scenario& scenario, const World& world,
                                        double robot_radius_m);

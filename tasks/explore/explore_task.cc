@@ -11,7 +11,12 @@ using algorithms::ExploreOutput;
 using algorithms::Pose2d;
 
 ExploreTask::ExploreTask(const ExploreTaskParams& params)
-    : params_(params), map_(params.map), node_of_base_(params.vantage.max_bases, -1) {
+    : params_(params),
+      map_(params.map),
+      node_of_base_(params.vantage.max_bases, -1),
+      dfc_(PanoramaMsg::kWidth, PanoramaMsg::kHeight),
+      node_dfc_(params.with_camera ? params.map.max_nodes : 0),
+      has_dfc_(node_dfc_.size(), 0) {
   if (params_.method == ExploreMethod::kVantage) {
     vantage_ = std::make_unique<algorithms::VantageExplorer>(params_.vantage);
   } else {
@@ -24,6 +29,7 @@ exec::Status ExploreTask::Wire(exec::ChannelBus& bus) {
   odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
   scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
   nav_in_ = bus.Subscribe<NavStatusMsg>(kChannelNav);
+  if (params_.with_camera) pano_in_ = bus.Subscribe<PanoramaMsg>(kChannelPanorama);
   route_out_ = bus.Provide<RouteMsg>(kChannelRoute);
   status_out_ = bus.Provide<ExploreStatusMsg>(kChannelExplore);
   return exec::Status::Ok();
@@ -42,7 +48,7 @@ void ExploreTask::Publish(const ExploreOutput& out, exec::Duration now) {
   route_out_.Publish(route_, now);
 }
 
-void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan) {
+void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duration now) {
   const auto& bases = vantage_->bases();
   const size_t base = bases.size() - 1;
   // The parent node: the nearest base point up the tree that has one.
@@ -58,7 +64,14 @@ void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan) {
   const int node = map_.Add(odom, xs, ys, parent, static_cast<uint32_t>(base));
   if (base < node_of_base_.size()) node_of_base_[base] = node;
   if (node < 0) return;
-  const algorithms::ExploredNode& n = map_.nodes()[static_cast<size_t>(node)];
+  const size_t k = static_cast<size_t>(node);
+  if (k < has_dfc_.size() && pano_in_.has_value() &&
+      exec::ToSeconds(now - pano_in_.stamp()) < 1.0) {
+    const PanoramaMsg& pano = pano_in_.value();
+    has_dfc_[k] =
+        dfc_.Compute(pano.gray, PanoramaMsg::kWidth, PanoramaMsg::kHeight, &node_dfc_[k]) ? 1 : 0;
+  }
+  const algorithms::ExploredNode& n = map_.nodes()[k];
   status_.nodes = static_cast<uint32_t>(map_.nodes().size());
   status_.node_x_m = n.pose.x_m;
   status_.node_y_m = n.pose.y_m;
@@ -107,7 +120,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   if (vantage_) {
     out = vantage_->Step(in);
     if (out.new_base) {
-      AddNode(in.pose, scan);
+      AddNode(in.pose, scan, ctx.now);
       steps_since_track_ = 0;
     } else if (in.scan_new && ++steps_since_track_ >= kTrackEverySteps && !map_.nodes().empty() &&
                std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps) {

@@ -5,7 +5,10 @@
 // time on the route channel; the reactive navigator (or A* + DWA) drives there.
 //
 //   rate      the task table (exec/app/stack/task_table.cc)
-//   inputs    odom (OdometryMsg), scan (ScanMsg), nav (NavStatusMsg: the goal's end)
+//   inputs    odom (OdometryMsg), scan (ScanMsg), nav (NavStatusMsg: the goal's end), and with
+//             the camera panorama (PanoramaMsg): each node keeps the DFC of the newest panorama
+//             (appearance.h, eq. 4.7) when it is under 1 s old, its appearance for localization
+//             (chapter 4) and place detection (appendix D)
 //   frame     odom (the place's frame: the robot's own odometry, never ground truth)
 //   outputs   route (RouteMsg: one goal, or none to stop), explore (ExploreStatusMsg)
 //   map       a node at each new vantage point; every kTrackEverySteps steps that the robot is
@@ -23,6 +26,7 @@
 #include "algorithms/exploration/explored_map.h"
 #include "algorithms/exploration/frontier_explorer.h"
 #include "algorithms/exploration/vantage_explorer.h"
+#include "algorithms/localization/appearance.h"
 #include "exec/task.h"
 #include "tasks/explore/explore_messages.h"
 #include "tasks/messages.h"
@@ -39,6 +43,7 @@ struct ExploreTaskParams {
   algorithms::ExploredMapParams map;
   double fault_timeout_s = 10.0;
   double scan_timeout_s = 0.3;  // a merged scan older than this is stale (safety's rule)
+  bool with_camera = false;     // record each node's appearance from the panorama
 };
 
 class ExploreTask final : public exec::Task {
@@ -52,10 +57,14 @@ class ExploreTask final : public exec::Task {
   const algorithms::VantageExplorer* vantage() const { return vantage_.get(); }
   const algorithms::FrontierExplorer* frontier() const { return frontier_.get(); }
   const ExploreStatusMsg& status() const { return status_; }
+  // Node `node`'s appearance (the DFC of the panorama when it was recorded), or null.
+  const algorithms::Dfc* appearance(size_t node) const {
+    return node < has_dfc_.size() && has_dfc_[node] != 0 ? &node_dfc_[node] : nullptr;
+  }
 
  private:
   void Publish(const algorithms::ExploreOutput& out, exec::Duration now);
-  void AddNode(const algorithms::Pose2d& odom, const ScanMsg& scan);
+  void AddNode(const algorithms::Pose2d& odom, const ScanMsg& scan, exec::Duration now);
 
   ExploreTaskParams params_;
   std::unique_ptr<algorithms::VantageExplorer> vantage_;
@@ -65,6 +74,10 @@ class ExploreTask final : public exec::Task {
   exec::Reader<OdometryMsg> odom_in_;
   exec::Reader<ScanMsg> scan_in_;
   exec::Reader<NavStatusMsg> nav_in_;
+  exec::Reader<PanoramaMsg> pano_in_;
+  algorithms::DfcComputer dfc_;
+  std::vector<algorithms::Dfc> node_dfc_;  // max_nodes
+  std::vector<uint8_t> has_dfc_;
   exec::Writer<RouteMsg> route_out_;
   exec::Writer<ExploreStatusMsg> status_out_;
   RouteMsg route_;

@@ -51,6 +51,23 @@ void InstallStopSignals() {
   std::signal(SIGTERM, OnStopSignal);
 }
 
+CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::string& help,
+                           algorithms::Pose2d* pose, bool* given) {
+  return app
+      ->add_option_function<std::vector<double>>(
+          name,
+          [name, pose, given](const std::vector<double>& v) {
+            for (double x : v) {
+              if (!std::isfinite(x)) throw CLI::ValidationError(name, "not a finite number");
+            }
+            *pose = {v[0], v[1], v[2]};
+            *given = true;
+          },
+          help + " (X,Y,YAW)")
+      ->delimiter(',')
+      ->expected(3);
+}
+
 bool LoadOrDefault(const std::string& path, Config* config) {
   if (path.empty()) return true;
   const exec::Status s = LoadConfig(path, config);

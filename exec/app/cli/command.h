@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/geometry/pose2d.h"
 #include "exec/app/config/config.h"
 
 namespace toponav::app::cli {
@@ -36,6 +37,10 @@ void InstallStopSignals();
 
 // A duration option: a finite number of seconds in (0, max_s] (CLI11's Range lets NaN through).
 CLI::Validator Seconds(double max_s);
+
+// A pose option, X,Y,YAW (m, m, rad), each a finite number: sets *pose and *given.
+CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::string& help,
+                           algorithms::Pose2d* pose, bool* given);
 
 // Loads `path` into *config, or keeps the built-in defaults when `path` is empty. Prints the
 // error; false on failure.

@@ -23,6 +23,17 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--save-map", o->args.save_map_path,
                   "with --mission explore: save the topological map here (periodically, and at "
                   "the end; docs/map_format.md)");
+  sim->add_option("--map", o->args.map_path,
+                  "a saved map (--save-map): localize on it and route over it, instead of a "
+                  "survey of the scenario's tour");
+  sim->add_option("--goals", o->args.goals_path,
+                  "with --map: a goal list YAML (goals: [{x, y, yaw}, ...], map frame)");
+  AddPoseOption(sim, "--route-to", "with --map: route to X,Y,YAW (map frame) through the map",
+                &o->args.route_to, &o->args.has_route_to);
+  AddPoseOption(sim, "--map-start",
+                "with --map: the start pose X,Y,YAW in the map (default 0,0,0: "
+                "where the mapping mission started)",
+                &o->args.map_start, &o->args.has_map_start);
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));
 }

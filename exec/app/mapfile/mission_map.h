@@ -4,7 +4,12 @@
 // with the config's places.* parameters.
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include "algorithms/exploration/explored_map.h"
+#include "algorithms/localization/appearance.h"
+#include "algorithms/localization/reference_map.h"
 #include "algorithms/topomap/topo_map.h"
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/app/config/config.h"
@@ -13,8 +18,21 @@ namespace toponav::app::mapfile {
 
 algorithms::TopoBuildParams TopoBuildParamsFrom(const Config& config);
 
-// `world_origin` (simulation only, may be null): the map frame in the world, for meters.
-algorithms::TopoMap MissionMap(const algorithms::ExploredMap& explored, const Config& config,
-                               const algorithms::Pose2d* world_origin);
+// `appearance(i)`: node i's DFC (null when it has none; the node's descriptor is then empty, and
+// places are detected on the laser part alone). `world_origin` (simulation only, may be null):
+// the map frame in the world, for meters.
+algorithms::TopoMap MissionMap(const algorithms::ExploredMap& explored,
+                               const std::function<const algorithms::Dfc*(size_t)>& appearance,
+                               const Config& config, const algorithms::Pose2d* world_origin);
+
+// A node's appearance in the file: the DFC coefficients a, b, c, d for m, n = 0..10 (484 values,
+// appearance.h), from which the descriptor I and the heading follow.
+inline constexpr size_t kDfcValues = algorithms::kDfcPan * algorithms::kDfcTilt * 4;
+std::vector<float> DfcValues(const algorithms::Dfc& dfc);
+// False when `values` is not kDfcValues long.
+bool DfcFromValues(const std::vector<float>& values, algorithms::Dfc* dfc);
+
+// Localization's reference map from a map file's nodes (the DFC from each node's descriptor).
+algorithms::ReferenceMap ReferenceMapFrom(const algorithms::TopoMap& map);
 
 }  // namespace toponav::app::mapfile

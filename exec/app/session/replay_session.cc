@@ -86,6 +86,17 @@ exec::Status RecordedLocalization(const nlohmann::json& meta, const std::string&
     }
     stack->SetRoute(route_to);
   }
+  if (meta.contains("route_edges")) {
+    std::vector<std::pair<int32_t, int32_t>> edges;
+    for (const nlohmann::json& e : meta["route_edges"]) {
+      if (!e.is_array() || e.size() != 2 || !e[0].is_number_integer() ||
+          !e[1].is_number_integer()) {
+        return exec::Status::Error(log_path + ": meta record has a malformed route edge");
+      }
+      edges.push_back({e[0].get<int32_t>(), e[1].get<int32_t>()});
+    }
+    stack->SetRouteEdges(std::move(edges));
+  }
   return exec::Status::Ok();
 }
 

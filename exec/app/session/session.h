@@ -30,6 +30,15 @@ struct SimArgs {
   // With mission explore: the map file (docs/map_format.md), saved atomically whenever nodes
   // were added in the last 2 % of the run, and at its end.
   std::string save_map_path;
+  // A saved map to localize on and route over (docs/map_format.md), instead of a survey of the
+  // scenario's tour; the goals (`goals_path`, a goal list) or `route_to` are in its frame, and
+  // the robot starts at `map_start` in it (default: where the mapping mission started).
+  std::string map_path;
+  std::string goals_path;
+  bool has_route_to = false;
+  algorithms::Pose2d route_to;
+  bool has_map_start = false;
+  algorithms::Pose2d map_start;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
 };
 

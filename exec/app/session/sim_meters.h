@@ -70,12 +70,17 @@ class NavMeter final : public exec::FrameObserver {
 // The map-frame estimate against ground truth, every frame once the EKF publishes.
 class LocMeter final : public exec::FrameObserver {
  public:
-  LocMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim)
-      : pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)), sim_(sim) {}
+  // `map_in_world`: the map frame in the simulated world (identity for a survey's map).
+  LocMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim,
+           const algorithms::Pose2d& map_in_world = {})
+      : pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)),
+        sim_(sim),
+        map_in_world_(map_in_world) {}
   void OnFrameEnd(int64_t, exec::Duration, const std::vector<uint64_t>&) override {
     if (!pose_.has_value()) return;
     const tasks::MapPoseMsg& m = pose_.value();
-    const hal::sim::SimPose& p = sim_->pose();
+    const hal::sim::SimPose& w = sim_->pose();
+    const algorithms::Pose2d p = algorithms::Between(map_in_world_, {w.x_m, w.y_m, w.yaw_rad});
     error_m_.Add(std::hypot(m.x_m - p.x_m, m.y_m - p.y_m));
     error_rad_.Add(std::abs(algorithms::WrapAngle(m.yaw_rad - p.yaw_rad)));
     last_ = m;
@@ -105,6 +110,7 @@ class LocMeter final : public exec::FrameObserver {
  private:
   exec::Reader<tasks::MapPoseMsg> pose_;
   const hal::sim::SimEnvironment* sim_;
+  algorithms::Pose2d map_in_world_;
   tasks::MapPoseMsg last_;
 };
 

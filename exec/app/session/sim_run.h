@@ -43,7 +43,14 @@ struct SimRun {
   std::unique_ptr<NavMeter> nav_meter;
   std::unique_ptr<ExploreMeter> explore_meter;
   algorithms::TopoMap saved_map;  // the last map saved (--save-map)
-  std::string map_error;          // why the last save failed (empty: it did not)
+  // --map: the map file, and what follows from it.
+  bool on_map = false;
+  algorithms::TopoMap topo;
+  algorithms::Pose2d map_start;     // the start pose in the map frame
+  algorithms::Pose2d map_in_world;  // the map frame in the world (meters only)
+  algorithms::Pose2d route_to_map;  // route_to in the map frame
+  std::vector<std::pair<int32_t, int32_t>> route_edges;
+  std::string map_error;  // why the last save failed (empty: it did not)
   int frame_ms = 20;
   int64_t frames = 0;  // the time limit in frames
 

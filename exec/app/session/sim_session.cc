@@ -129,9 +129,67 @@ hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
   return p;
 }
 
+// With --map: the saved map as localization's reference map, the goals (or route_to) from the
+// map frame, and the simulated robot placed where the map says it starts. The map frame's place
+// in the simulated world is the map's world origin (the exploring run's simulator wrote it), or,
+// when --start is given, what makes --start and --map-start the same place; it is used to place
+// the simulated robot and to measure, never by the stack.
+exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
+  const std::string& path = args.map_path;
+  if (args.mission == "explore") {
+    return exec::Status::Error("--map " + path + ": --mission explore builds a map, not on one");
+  }
+  if (!run->config.localization.enabled || !run->config.devices.lasers_enabled) {
+    return exec::Status::Error("--map " + path + ": needs localization.enabled and the lasers (" +
+                               run->config.source + ")");
+  }
+  std::vector<algorithms::Pose2d> goals;
+  if (!args.goals_path.empty()) {
+    if (exec::Status s = hal::sim::LoadGoalList(args.goals_path, &goals); !s.ok()) return s;
+  }
+  if (goals.empty() == !args.has_route_to) {
+    return exec::Status::Error("--map " + path +
+                               ": give either --goals G.yaml or --route-to X,Y,YAW (map frame)");
+  }
+  if (exec::Status s = mapfile::ReadMapFile(path, &run->topo); !s.ok()) return s;
+  if (run->topo.nodes.empty()) return exec::Status::Error(path + ": the map has no nodes");
+  run->on_map = true;
+  run->map = mapfile::ReferenceMapFrom(run->topo);
+  run->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
+  hal::sim::Scenario& sc = run->scenario;
+  if (args.has_start) {
+    run->map_in_world = algorithms::Compose(sc.start, algorithms::Between(run->map_start, {}));
+  } else if (run->topo.has_world_origin) {
+    run->map_in_world = run->topo.world_origin;
+    sc.start = algorithms::Compose(run->map_in_world, run->map_start);
+  } else {
+    return exec::Status::Error("--map " + path +
+                               ": the map has no world origin (not from a simulated run): give "
+                               "--start X,Y,YAW in the world");
+  }
+  sc.source = (args.goals_path.empty() ? std::string("--route-to") : args.goals_path) +
+              " (map frame, placed in the world by the map's origin)";
+  sc.goals.clear();
+  for (const algorithms::Pose2d& g : goals) {
+    sc.goals.push_back(algorithms::Compose(run->map_in_world, g));
+  }
+  sc.has_route_to = args.has_route_to;
+  run->route_to_map = args.route_to;
+  if (args.has_route_to) sc.route_to = algorithms::Compose(run->map_in_world, args.route_to);
+  for (const algorithms::TopoEdge& e : run->topo.edges) {
+    run->route_edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
+  }
+  return hal::sim::CheckScenarioAgainstWorld(sc, run->world, run->config.robot.radius_m);
+}
+
 exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->config = args.config;
   if (exec::Status s = PrepareSimWorld(args, &run->scenario, &run->world); !s.ok()) return s;
+  if (!args.map_path.empty()) {
+    if (exec::Status s = PrepareOnMap(args, run); !s.ok()) return s;
+  } else if (!args.goals_path.empty() || args.has_route_to || args.has_map_start) {
+    return exec::Status::Error("--goals, --route-to and --map-start need --map M");
+  }
   Config& config = run->config;
   if (run->scenario.has_seed) config.executive.seed = run->scenario.seed;
   run->executive =
@@ -167,11 +225,18 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     run->stack.SetExplore(true);
   }
   run->waypoints = GoalsInOdom(run->scenario);
-  // Localization's reference nodes: a survey along the tour (the map frame is the world's).
-  if (config.localization.enabled && !run->scenario.goals.empty()) {
+  if (run->on_map) {
+    // The saved map: localize on it, route over the edges the exploring robot drove.
+    run->stack.SetLocalization(&run->map, run->map_start);
+    run->stack.SetRouteEdges(run->route_edges);
+    if (run->scenario.has_route_to) run->stack.SetRoute(run->route_to_map);
+  } else if (config.localization.enabled && !run->scenario.goals.empty()) {
+    // Localization's reference nodes: a survey along the tour (the map frame is the world's).
     run->map =
         SurveyReferenceMap(run->world.grid, run->scenario, config.localization.node_spacing_m,
                            config.robot.radius_m, config.executive.seed);
+    run->map_start = run->scenario.start;
+    run->route_to_map = run->scenario.route_to;
     run->stack.SetLocalization(&run->map, run->scenario.start);
     if (run->scenario.has_route_to) run->stack.SetRoute(run->scenario.route_to);
   }
@@ -199,7 +264,7 @@ void AttachObservers(SimRun* run) {
                                                static_cast<size_t>(run->frames / every + 2));
   executive.AddObserver(run->telemetry.get());
   if (!run->map.empty()) {
-    run->loc_meter = std::make_unique<LocMeter>(executive.bus(), run->sim.get());
+    run->loc_meter = std::make_unique<LocMeter>(executive.bus(), run->sim.get(), run->map_in_world);
     executive.AddObserver(run->loc_meter.get());
   }
   if (const tasks::NavTask* nav = run->stack.nav(); nav != nullptr) {
@@ -224,8 +289,15 @@ void AttachObservers(SimRun* run) {
   meta["waypoints_odom"] = PosesJson(run->waypoints);
   if (!run->map.empty()) {
     meta["reference_map"] = ReferenceMapJson(run->map);
-    meta["map_start"] = {sc.start.x_m, sc.start.y_m, sc.start.yaw_rad};
-    if (sc.has_route_to) meta["route_to"] = {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad};
+    const algorithms::Pose2d& ms = run->map_start;
+    const algorithms::Pose2d& rt = run->route_to_map;
+    meta["map_start"] = {ms.x_m, ms.y_m, ms.yaw_rad};
+    if (sc.has_route_to) meta["route_to"] = {rt.x_m, rt.y_m, rt.yaw_rad};
+    if (!run->route_edges.empty()) {
+      nlohmann::json edges = nlohmann::json::array();
+      for (const auto& [a, b] : run->route_edges) edges.push_back({a, b});
+      meta["route_edges"] = edges;
+    }
   }
   if (run->stack.explore() != nullptr) meta["mission"] = "explore";
   meta["scenario"] = sc.source;
@@ -247,7 +319,8 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   if (args.save_map_path.empty() || ex == nullptr || ex->vantage() == nullptr) return;
   const size_t nodes = ex->map().nodes().size();
   if (nodes == *saved_nodes) return;
-  run->saved_map = mapfile::MissionMap(ex->map(), run->config, &run->scenario.start);
+  run->saved_map = mapfile::MissionMap(
+      ex->map(), [ex](size_t i) { return ex->appearance(i); }, run->config, &run->scenario.start);
   const exec::Status s = mapfile::WriteMapFile(args.save_map_path, run->saved_map);
   if (!s.ok()) {
     spdlog::error("{}", s.message());

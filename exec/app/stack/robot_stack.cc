@@ -16,8 +16,20 @@ size_t RobotStack::waypoints_reached() const {
 StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
   // one; on the robot there is no map source yet, so it stays off there (said once).
-  const StackShape shape =
+  StackShape shape =
       ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_, explore_requested_);
+  if (shape.localization && shape.camera) {
+    // Camera localization needs the nodes' appearance (a map explored without the camera has
+    // none): the EKF then fuses the laser alone.
+    const algorithms::Dfc none{};
+    shape.map_appearance = false;
+    for (const algorithms::ReferenceNode& n : *map_) {
+      if (n.dfc.coeff != none.coeff) shape.map_appearance = true;
+    }
+    if (!shape.map_appearance) {
+      spdlog::warn("the map's nodes have no appearance: camera localization is off");
+    }
+  }
   if (explore_requested_ && !shape.explore) {
     spdlog::warn("{}: exploring needs the lasers and a navigation controller: not exploring",
                  config.source);
@@ -84,7 +96,9 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   if (shape.route) {
     std::vector<algorithms::Pose2d> nodes;
     for (const algorithms::ReferenceNode& n : *map_) nodes.push_back(n.pose);
-    planner_ = std::make_unique<algorithms::RoutePlanner>(nodes, 0.3);
+    planner_ = route_edges_.empty() ? std::make_unique<algorithms::RoutePlanner>(nodes, 0.3)
+                                    : std::make_unique<algorithms::RoutePlanner>(
+                                          nodes, route_edges_, config.explore.tau_max_m);
     parts.planner = planner_.get();
     parts.route_goal = route_goal_;
   }

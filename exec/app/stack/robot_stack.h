@@ -49,6 +49,11 @@ class RobotStack {
     route_goal_ = goal;
     has_route_ = true;
   }
+  // Route over these edges of the reference map (node index pairs: a map the robot explored)
+  // instead of joining nearby nodes (a survey's); set before Build.
+  void SetRouteEdges(std::vector<std::pair<int32_t, int32_t>> edges) {
+    route_edges_ = std::move(edges);
+  }
   // Explore from nothing (thesis chapter 3) instead of driving goals: the explore row hands nav
   // its goals (set before Build; needs the lasers and a controller).
   void SetExplore(bool explore) { explore_requested_ = explore; }
@@ -77,6 +82,7 @@ class RobotStack {
   algorithms::Pose2d map_start_;
   bool has_route_ = false;
   algorithms::Pose2d route_goal_;
+  std::vector<std::pair<int32_t, int32_t>> route_edges_;
   std::unique_ptr<algorithms::RoutePlanner> planner_;
 
   // app::ShapeFor for this stack's map and route, warning about what the config asked for but

@@ -1,5 +1,6 @@
 #include "exec/app/stack/task_table.h"
 
+#include <algorithm>
 #include <array>
 #include <set>
 #include <string>
@@ -64,7 +65,9 @@ TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::PlannerTask>(p->planner, p->route_goal);
 }
 TaskPtr MakeExplore(const exec::TaskSpec&, TaskParts* p) {
-  auto e = std::make_unique<tasks::ExploreTask>(ExploreParamsFrom(*p->config));
+  tasks::ExploreTaskParams params = ExploreParamsFrom(*p->config);
+  params.with_camera = p->shape.camera;
+  auto e = std::make_unique<tasks::ExploreTask>(params);
   p->explore = e.get();
   return e;
 }
@@ -111,7 +114,9 @@ bool Always(const StackShape&) { return true; }
 bool WithLasers(const StackShape& s) { return s.lasers; }
 bool WithCamera(const StackShape& s) { return s.camera; }
 bool WithLocalization(const StackShape& s) { return s.localization; }
-bool WithCameraLocalization(const StackShape& s) { return s.localization && s.camera; }
+bool WithCameraLocalization(const StackShape& s) {
+  return s.localization && s.camera && s.map_appearance;
+}
 bool WithRoute(const StackShape& s) { return s.route; }
 bool Exploring(const StackShape& s) { return s.explore; }
 bool Holding(const StackShape& s) { return s.drive == DriveKind::kHold; }
@@ -146,7 +151,7 @@ const std::array<TaskRow, 16> kRows = {{
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
      "odom, scan, nav", "guide", Guided, MakeGuide},
     {{"explore",      200,  120,   8000, kNormal,     kSkipNext},
-     "odom, scan, nav", "route, explore", Exploring, MakeExplore},
+     "odom, scan, nav, panorama", "route, explore", Exploring, MakeExplore},
     {{"drive",        100,   20,    100, kNormal,     kSkipNext},
      "(nothing)", "cmd_vel (zero: no mission)", Holding, MakeHold},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
@@ -199,7 +204,9 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   shape.lasers = config.devices.lasers_enabled;
   shape.camera = config.devices.camera_enabled;
   shape.explore = explore && shape.lasers;
-  shape.drive = DriveKindFor(config, shape.explore ? 1 : goals);
+  // Exploring and routing ask the robot to move, though no goal is given up front.
+  const bool asked = shape.explore || (route_requested && have_map);
+  shape.drive = DriveKindFor(config, asked ? std::max<size_t>(goals, 1) : goals);
   if (!IsController(shape.drive)) shape.explore = false;
   shape.localization = config.localization.enabled && shape.lasers && have_map && !shape.explore;
   shape.route = shape.localization && route_requested && IsController(shape.drive);

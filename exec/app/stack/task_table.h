@@ -42,10 +42,11 @@ inline bool IsController(DriveKind d) {
 struct StackShape {
   bool lasers = true;
   bool camera = false;
-  bool localization = false;  // needs the lasers and a reference map
-  bool route = false;         // the planner row: needs localization and a controller
-  bool guide = false;         // the guide row (nav.guide): with a controller
-  bool explore = false;       // the explore row: a mission to explore (nav takes its goals)
+  bool localization = false;   // needs the lasers and a reference map
+  bool map_appearance = true;  // the reference map's nodes have appearance (camera_loc needs it)
+  bool route = false;          // the planner row: needs localization and a controller
+  bool guide = false;          // the guide row (nav.guide): with a controller
+  bool explore = false;        // the explore row: a mission to explore (nav takes its goals)
   DriveKind drive = DriveKind::kHold;
 };
 
