@@ -1,34 +1,64 @@
 #include "tasks/nav/planner_task.h"
 
+#include <utility>
+
 namespace toponav::tasks {
 
-PlannerTask::PlannerTask(algorithms::RoutePlanner* planner, const algorithms::Pose2d& goal,
+PlannerTask::PlannerTask(algorithms::RoutePlanner* planner, std::vector<algorithms::Pose2d> tour,
                          double goal_spacing_m)
-    : planner_(planner), goal_(goal), spacing_m_(goal_spacing_m) {}
+    : planner_(planner),
+      tour_(std::move(tour)),
+      outcomes_(tour_.size(), TourOutcome::kPending),
+      spacing_m_(goal_spacing_m) {}
 
 exec::Status PlannerTask::Wire(exec::ChannelBus& bus) {
   pose_in_ = bus.Subscribe<MapPoseMsg>(kChannelMapPose);
+  nav_in_ = bus.Subscribe<NavStatusMsg>(kChannelNav);
   route_out_ = bus.Provide<RouteMsg>(kChannelRoute);
   return exec::Status::Ok();
 }
 
+bool PlannerTask::PlanCurrent(const MapPoseMsg& p) {
+  const size_t n = planner_->Plan({p.x_m, p.y_m, p.yaw_rad}, tour_[index_], spacing_m_, goals_);
+  if (n == 0) return false;
+  ++route_.id;
+  route_.count = static_cast<uint32_t>(n);
+  for (size_t i = 0; i < n; ++i) {
+    route_.x_m[i] = goals_[i].x_m;
+    route_.y_m[i] = goals_[i].y_m;
+    route_.yaw_rad[i] = goals_[i].yaw_rad;
+  }
+  published_at_ = exec::Duration{-1};
+  return true;
+}
+
+void PlannerTask::Advance(TourOutcome outcome) {
+  outcomes_[index_] = outcome;
+  ++index_;
+  attempts_ = 0;
+}
+
 exec::StepStatus PlannerTask::Step(const exec::StepContext& ctx) {
-  if (route_.count == 0) {
+  // The current route ended: nav's status, newer than the route, says done.
+  if (route_.count > 0 && index_ < tour_.size() && nav_in_.has_value() &&
+      published_at_.count() >= 0 && nav_in_.stamp() > published_at_) {
+    const NavStatusMsg& s = nav_in_.value();
+    if (s.done && s.goals_total == route_.count) {
+      Advance(s.failed > 0 ? TourOutcome::kFailed : TourOutcome::kArrived);
+      if (index_ < tour_.size()) route_.count = 0;  // route the next goal below
+    }
+  }
+  exec::StepStatus status = exec::StepStatus::kOk;
+  if (route_.count == 0 && index_ < tour_.size()) {
     if (!pose_in_.has_value()) return exec::StepStatus::kNoInput;
-    const MapPoseMsg& p = pose_in_.value();
-    const size_t n = planner_->Plan({p.x_m, p.y_m, p.yaw_rad}, goal_, spacing_m_, goals_);
-    if (n > 0) {
-      ++route_.id;
-      route_.count = static_cast<uint32_t>(n);
-      for (size_t i = 0; i < n; ++i) {
-        route_.x_m[i] = goals_[i].x_m;
-        route_.y_m[i] = goals_[i].y_m;
-        route_.yaw_rad[i] = goals_[i].yaw_rad;
-      }
+    if (!PlanCurrent(pose_in_.value())) {
+      status = exec::StepStatus::kDegraded;
+      if (++attempts_ >= kMaxPlanAttempts) Advance(TourOutcome::kNoRoute);
     }
   }
   route_out_.Publish(route_, ctx.now);
-  return route_.count > 0 ? exec::StepStatus::kOk : exec::StepStatus::kDegraded;
+  if (route_.count > 0 && published_at_.count() < 0) published_at_ = ctx.now;
+  return status;
 }
 
 }  // namespace toponav::tasks

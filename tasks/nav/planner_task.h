@@ -1,38 +1,59 @@
-// planner: routes the robot to a goal pose over the topological map (thesis section 5.7,
-// algorithms/topomap/route_planner.h) and hands the goal sequence, with the headings of eq. 5.5,
-// to nav.
+// planner: routes the robot through a tour of goal poses over the topological map (thesis
+// section 5.7, algorithms/topomap/route_planner.h), one goal at a time: the route to the current
+// goal, with the headings of eq. 5.5, goes to nav; when nav reports that route done (arrived or
+// failed), the next goal is routed from where the localization says the robot is.
 //
 //   rate      the task table (exec/app/stack/task_table.cc)
-//   inputs    map_pose (MapPoseMsg)
+//   inputs    map_pose (MapPoseMsg), nav (NavStatusMsg: the route's end)
 //   outputs   route (RouteMsg)
 //   behaviour plans once the localization has a pose; replans at 1 Hz while no route is found
-//             (kDegraded, no progress for nav); the route is republished unchanged after that.
+//             (kDegraded, no progress for nav) and gives a goal up after kMaxPlanAttempts; the
+//             route is republished unchanged while nav drives it, and after the last goal.
+// Everything is sized at construction; Step does not allocate.
 #pragma once
+
+#include <vector>
 
 #include "algorithms/localization/reference_map.h"
 #include "algorithms/topomap/route_planner.h"
 #include "exec/task.h"
 #include "tasks/messages.h"
+#include "tasks/nav/nav_messages.h"
 
 namespace toponav::tasks {
 
+enum class TourOutcome : uint8_t { kPending = 0, kArrived = 1, kFailed = 2, kNoRoute = 3 };
+
 class PlannerTask final : public exec::Task {
  public:
-  // `planner` is owned by the caller and outlives the task.
-  PlannerTask(algorithms::RoutePlanner* planner, const algorithms::Pose2d& goal,
+  static constexpr int kMaxPlanAttempts = 10;
+
+  // `planner` is owned by the caller and outlives the task; `tour` in the map frame.
+  PlannerTask(algorithms::RoutePlanner* planner, std::vector<algorithms::Pose2d> tour,
               double goal_spacing_m = 1.0);
   exec::Status Wire(exec::ChannelBus& bus) override;
   exec::StepStatus Step(const exec::StepContext& ctx) override;
   bool planned() const { return route_.count > 0; }
+  // The tour goal being routed to (== tour size when the tour is over) and each goal's outcome.
+  size_t tour_index() const { return index_; }
+  const std::vector<TourOutcome>& outcomes() const { return outcomes_; }
 
  private:
+  bool PlanCurrent(const MapPoseMsg& pose);  // false: no route (yet)
+  void Advance(TourOutcome outcome);
+
   algorithms::RoutePlanner* planner_;
-  algorithms::Pose2d goal_;
+  std::vector<algorithms::Pose2d> tour_;
+  std::vector<TourOutcome> outcomes_;
+  size_t index_ = 0;
+  int attempts_ = 0;
   double spacing_m_;
   std::array<algorithms::Pose2d, RouteMsg::kMaxGoals> goals_{};
   exec::Reader<MapPoseMsg> pose_in_;
+  exec::Reader<NavStatusMsg> nav_in_;
   exec::Writer<RouteMsg> route_out_;
   RouteMsg route_;
+  exec::Duration published_at_{-1};  // when the current route was first published
 };
 
 }  // namespace toponav::tasks

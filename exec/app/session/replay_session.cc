@@ -79,7 +79,17 @@ exec::Status RecordedLocalization(const nlohmann::json& meta, const std::string&
     return exec::Status::Error(log_path + ": meta record: " + s.message());
   }
   stack->SetLocalization(map, start);
-  if (meta.contains("route_to")) {
+  if (meta.contains("route_tour")) {
+    std::vector<algorithms::Pose2d> tour;
+    for (const nlohmann::json& g : meta["route_tour"]) {
+      algorithms::Pose2d p;
+      if (!PoseFromJson(g, &p)) {
+        return exec::Status::Error(log_path + ": meta record has a malformed route_tour");
+      }
+      tour.push_back(p);
+    }
+    stack->SetRoute(std::move(tour));
+  } else if (meta.contains("route_to")) {
     algorithms::Pose2d route_to;
     if (!PoseFromJson(meta["route_to"], &route_to)) {
       return exec::Status::Error(log_path + ": meta record has a malformed route_to");

@@ -14,6 +14,7 @@
 #include "hal/sim/sim_environment.h"
 #include "tasks/messages.h"
 #include "tasks/nav/nav_task.h"
+#include "tasks/nav/planner_task.h"
 
 namespace toponav::app {
 
@@ -68,6 +69,53 @@ class NavMeter final : public exec::FrameObserver {
 };
 
 // The map-frame estimate against ground truth, every frame once the EKF publishes.
+// A routed tour's goals: when the planner moves past a goal, the ground-truth pose then against
+// the goal (world frame), and when.
+class TourMeter final : public exec::FrameObserver {
+ public:
+  TourMeter(const tasks::PlannerTask* planner, const hal::sim::SimEnvironment* sim,
+            std::vector<algorithms::Pose2d> tour_world)
+      : planner_(planner), sim_(sim), tour_(std::move(tour_world)) {}
+  void OnFrameEnd(int64_t, exec::Duration now, const std::vector<uint64_t>&) override {
+    while (seen_ < planner_->tour_index() && seen_ < tour_.size()) {
+      const hal::sim::SimPose& p = sim_->pose();
+      const algorithms::Pose2d& g = tour_[seen_];
+      nlohmann::json e = {
+          {"goal", {g.x_m, g.y_m, g.yaw_rad}},
+          {"outcome", Name(planner_->outcomes()[seen_])},
+          {"end_s", exec::ToSeconds(now)},
+          {"position_error_m", std::hypot(p.x_m - g.x_m, p.y_m - g.y_m)},
+          {"heading_error_rad", std::abs(algorithms::WrapAngle(p.yaw_rad - g.yaw_rad))}};
+      goals_.push_back(std::move(e));
+      ++seen_;
+    }
+  }
+  nlohmann::json Json() const {
+    int arrived = 0;
+    for (const nlohmann::json& g : goals_) arrived += g["outcome"] == "arrived" ? 1 : 0;
+    return {{"goals_total", tour_.size()}, {"goals_arrived", arrived}, {"goals", goals_}};
+  }
+
+ private:
+  static const char* Name(tasks::TourOutcome o) {
+    switch (o) {
+      case tasks::TourOutcome::kArrived:
+        return "arrived";
+      case tasks::TourOutcome::kFailed:
+        return "failed";
+      case tasks::TourOutcome::kNoRoute:
+        return "no route";
+      default:
+        return "pending";
+    }
+  }
+  const tasks::PlannerTask* planner_;
+  const hal::sim::SimEnvironment* sim_;
+  std::vector<algorithms::Pose2d> tour_;
+  size_t seen_ = 0;
+  nlohmann::json goals_ = nlohmann::json::array();
+};
+
 class LocMeter final : public exec::FrameObserver {
  public:
   // `map_in_world`: the map frame in the simulated world (identity for a survey's map).

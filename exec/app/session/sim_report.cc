@@ -160,6 +160,7 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
   const tasks::NavTask* nav = run.stack.nav();
   if (nav != nullptr && nav->routed()) {
     summary["route"] = RouteJson(run);
+    if (run.tour_meter) summary["tour"] = run.tour_meter->Json();
     result->goals_total = nav->goals_total();
     result->goals_reached = nav->arrived();
   }

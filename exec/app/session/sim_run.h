@@ -42,13 +42,16 @@ struct SimRun {
   std::unique_ptr<LocMeter> loc_meter;
   std::unique_ptr<NavMeter> nav_meter;
   std::unique_ptr<ExploreMeter> explore_meter;
+  std::unique_ptr<TourMeter> tour_meter;
   algorithms::TopoMap saved_map;  // the last map saved (--save-map)
   // --map: the map file, and what follows from it.
   bool on_map = false;
   algorithms::TopoMap topo;
-  algorithms::Pose2d map_start;     // the start pose in the map frame
-  algorithms::Pose2d map_in_world;  // the map frame in the world (meters only)
-  algorithms::Pose2d route_to_map;  // route_to in the map frame
+  algorithms::Pose2d map_start;                    // the start pose in the map frame
+  algorithms::Pose2d map_in_world;                 // the map frame in the world (meters only)
+  algorithms::Pose2d route_to_map;                 // route_to in the map frame
+  std::vector<algorithms::Pose2d> route_tour_map;  // the routed tour, map frame
+  std::vector<algorithms::Pose2d> tour_world;      // the same in the world (meters only)
   std::vector<std::pair<int32_t, int32_t>> route_edges;
   std::string map_error;  // why the last save failed (empty: it did not)
   int frame_ms = 20;

@@ -169,13 +169,15 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   }
   sc.source = (args.goals_path.empty() ? std::string("--route-to") : args.goals_path) +
               " (map frame, placed in the world by the map's origin)";
-  sc.goals.clear();
-  for (const algorithms::Pose2d& g : goals) {
-    sc.goals.push_back(algorithms::Compose(run->map_in_world, g));
+  sc.goals.clear();  // routed, not driven directly
+  // Every goal is routed over the map, in turn; route_to is a tour of one.
+  run->route_tour_map = args.has_route_to ? std::vector<algorithms::Pose2d>{args.route_to} : goals;
+  run->route_to_map = run->route_tour_map.back();
+  sc.has_route_to = true;
+  sc.route_to = algorithms::Compose(run->map_in_world, run->route_to_map);
+  for (const algorithms::Pose2d& g : run->route_tour_map) {
+    run->tour_world.push_back(algorithms::Compose(run->map_in_world, g));
   }
-  sc.has_route_to = args.has_route_to;
-  run->route_to_map = args.route_to;
-  if (args.has_route_to) sc.route_to = algorithms::Compose(run->map_in_world, args.route_to);
   for (const algorithms::TopoEdge& e : run->topo.edges) {
     run->route_edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
   }
@@ -229,7 +231,7 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     // The saved map: localize on it, route over the edges the exploring robot drove.
     run->stack.SetLocalization(&run->map, run->map_start);
     run->stack.SetRouteEdges(run->route_edges);
-    if (run->scenario.has_route_to) run->stack.SetRoute(run->route_to_map);
+    run->stack.SetRoute(run->route_tour_map);
   } else if (config.localization.enabled && !run->scenario.goals.empty()) {
     // Localization's reference nodes: a survey along the tour (the map frame is the world's).
     run->map =
@@ -263,6 +265,11 @@ void AttachObservers(SimRun* run) {
                                                run->scenario.start, every,
                                                static_cast<size_t>(run->frames / every + 2));
   executive.AddObserver(run->telemetry.get());
+  if (const tasks::PlannerTask* planner = run->stack.planner();
+      planner != nullptr && !run->tour_world.empty()) {
+    run->tour_meter = std::make_unique<TourMeter>(planner, run->sim.get(), run->tour_world);
+    executive.AddObserver(run->tour_meter.get());
+  }
   if (!run->map.empty()) {
     run->loc_meter = std::make_unique<LocMeter>(executive.bus(), run->sim.get(), run->map_in_world);
     executive.AddObserver(run->loc_meter.get());
@@ -293,6 +300,7 @@ void AttachObservers(SimRun* run) {
     const algorithms::Pose2d& rt = run->route_to_map;
     meta["map_start"] = {ms.x_m, ms.y_m, ms.yaw_rad};
     if (sc.has_route_to) meta["route_to"] = {rt.x_m, rt.y_m, rt.yaw_rad};
+    if (!run->route_tour_map.empty()) meta["route_tour"] = PosesJson(run->route_tour_map);
     if (!run->route_edges.empty()) {
       nlohmann::json edges = nlohmann::json::array();
       for (const auto& [a, b] : run->route_edges) edges.push_back({a, b});
@@ -309,6 +317,9 @@ void AttachObservers(SimRun* run) {
 bool AllGoalsEnded(const SimRun& run) {
   const tasks::NavTask* nt = run.stack.nav();
   if (nt == nullptr) return run.stack.waypoints_reached() == run.waypoints.size();
+  if (const tasks::PlannerTask* p = run.stack.planner(); p != nullptr) {
+    return p->tour_index() >= p->outcomes().size();  // every goal of the tour routed and ended
+  }
   const size_t total = nt->routed() ? nt->goals_total() : run.waypoints.size();
   return total > 0 && nt->arrived() + nt->failed() == total;
 }
@@ -343,7 +354,9 @@ void RunFrames(const SimArgs& args, SimRun* run) {
       if (settle > 0) --settle;
       const tasks::ExploreTask* ex = run->stack.explore();
       const bool ended =
-          ex != nullptr ? ex->status().finished : !run->waypoints.empty() && AllGoalsEnded(*run);
+          ex != nullptr
+              ? ex->status().finished
+              : (!run->waypoints.empty() || run->stack.planner() != nullptr) && AllGoalsEnded(*run);
       if (settle < 0 && ended) {
         settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
       }

@@ -100,7 +100,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
                                     : std::make_unique<algorithms::RoutePlanner>(
                                           nodes, route_edges_, config.explore.tau_max_m);
     parts.planner = planner_.get();
-    parts.route_goal = route_goal_;
+    parts.route_tour = route_tour_;
   }
   for (size_t i = 0; i < rows.size(); ++i) {
     std::unique_ptr<exec::Task> task = rows[i]->make(table[i], &parts);
@@ -109,6 +109,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   }
   nav_ = parts.nav;
   explore_ = parts.explore;
+  planner_task_ = parts.planner_task;
   drive_ = parts.scripted;
   return exec::Status::Ok();
 }

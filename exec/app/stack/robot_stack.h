@@ -18,6 +18,7 @@
 #include "tasks/drive/scripted_drive_task.h"
 #include "tasks/explore/explore_task.h"
 #include "tasks/nav/nav_task.h"
+#include "tasks/nav/planner_task.h"
 
 namespace toponav::app {
 
@@ -45,9 +46,11 @@ class RobotStack {
   }
   // Route to `goal` (map frame) over the reference map's nodes instead of driving the given
   // goals (needs localization; set before Build).
-  void SetRoute(const algorithms::Pose2d& goal) {
-    route_goal_ = goal;
-    has_route_ = true;
+  void SetRoute(const algorithms::Pose2d& goal) { SetRoute(std::vector<algorithms::Pose2d>{goal}); }
+  // A tour: each goal routed in turn, from where the robot is when the last route ended.
+  void SetRoute(std::vector<algorithms::Pose2d> tour) {
+    route_tour_ = std::move(tour);
+    has_route_ = !route_tour_.empty();
   }
   // Route over these edges of the reference map (node index pairs: a map the robot explored)
   // instead of joining nearby nodes (a survey's); set before Build.
@@ -67,6 +70,8 @@ class RobotStack {
   const tasks::NavTask* nav() const { return nav_; }
   // The exploration task on an explore mission, else null.
   const tasks::ExploreTask* explore() const { return explore_; }
+  // The planner on a routed run, else null.
+  const tasks::PlannerTask* planner() const { return planner_task_; }
 
  private:
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
@@ -77,11 +82,12 @@ class RobotStack {
   const tasks::ScriptedDriveTask* drive_ = nullptr;
   const tasks::NavTask* nav_ = nullptr;
   const tasks::ExploreTask* explore_ = nullptr;
+  const tasks::PlannerTask* planner_task_ = nullptr;
   bool explore_requested_ = false;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;
   bool has_route_ = false;
-  algorithms::Pose2d route_goal_;
+  std::vector<algorithms::Pose2d> route_tour_;
   std::vector<std::pair<int32_t, int32_t>> route_edges_;
   std::unique_ptr<algorithms::RoutePlanner> planner_;
 

@@ -62,7 +62,9 @@ TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
       p->map_start, FrameSeconds(*p), WithCameraLocalization(p->shape), EkfParamsFrom(*p->config));
 }
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
-  return std::make_unique<tasks::PlannerTask>(p->planner, p->route_goal);
+  auto t = std::make_unique<tasks::PlannerTask>(p->planner, p->route_tour);
+  p->planner_task = t.get();
+  return t;
 }
 TaskPtr MakeExplore(const exec::TaskSpec&, TaskParts* p) {
   tasks::ExploreTaskParams params = ExploreParamsFrom(*p->config);
@@ -147,7 +149,7 @@ const std::array<TaskRow, 16> kRows = {{
     {{"ekf",           20,    0,    100, kNormal,     kRunLate},
      "odom, laser_fix, camera_fix", "map_pose", WithLocalization, MakeEkf},
     {{"planner",     1000,   60,   2000, kNormal,     kSkipNext},
-     "map_pose", "route", WithRoute, MakePlanner},
+     "map_pose, nav", "route", WithRoute, MakePlanner},
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
      "odom, scan, nav", "guide", Guided, MakeGuide},
     {{"explore",      200,  120,   8000, kNormal,     kSkipNext},

@@ -23,6 +23,7 @@
 namespace toponav::tasks {
 class ExploreTask;
 class NavTask;
+class PlannerTask;
 class ScriptedDriveTask;
 }  // namespace toponav::tasks
 
@@ -61,12 +62,13 @@ struct TaskParts {
   const algorithms::ReferenceMap* map = nullptr;
   algorithms::Pose2d map_start;  // the start pose in the map frame
   algorithms::RoutePlanner* planner = nullptr;
-  algorithms::Pose2d route_goal;
+  std::vector<algorithms::Pose2d> route_tour;              // map frame
   const std::vector<algorithms::Pose2d>* goals = nullptr;  // odom frame
   // Set by the drive rows' factories, for the session's meters.
   const tasks::NavTask* nav = nullptr;
   const tasks::ScriptedDriveTask* scripted = nullptr;
   const tasks::ExploreTask* explore = nullptr;
+  const tasks::PlannerTask* planner_task = nullptr;
 };
 
 struct TaskRow {

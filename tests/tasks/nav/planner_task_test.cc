@@ -26,7 +26,7 @@ std::vector<algorithms::Pose2d> Corridor(double gap_from_m = 100.0) {
 
 TEST(PlannerTask, WaitsForAPoseThenPlansOnce) {
   algorithms::RoutePlanner planner(Corridor());
-  PlannerTask task(&planner, {4.0, 0.0, 0.0});
+  PlannerTask task(&planner, {{4.0, 0.0, 0.0}});
   TaskHarness h(&task, "planner");
   EXPECT_EQ(h.Step(0), exec::StepStatus::kNoInput);
   auto pose = h.Input<MapPoseMsg>(kChannelMapPose);
@@ -47,12 +47,59 @@ TEST(PlannerTask, WaitsForAPoseThenPlansOnce) {
 
 TEST(PlannerTask, CutGraphIsDegradedWithAnEmptyRoute) {
   algorithms::RoutePlanner planner(Corridor(1.5));
-  PlannerTask task(&planner, {4.0, 0.0, 0.0});
+  PlannerTask task(&planner, {{4.0, 0.0, 0.0}});
   TaskHarness h(&task, "planner");
   auto pose = h.Input<MapPoseMsg>(kChannelMapPose);
   pose.Publish(MapPoseMsg{}, TaskHarness::At(0));
   EXPECT_EQ(h.Step(0), exec::StepStatus::kDegraded);
   EXPECT_EQ(h.Output<RouteMsg>(kChannelRoute).value().count, 0U);
+  for (int i = 1; i < PlannerTask::kMaxPlanAttempts; ++i) h.Step(1000 * i);
+  EXPECT_EQ(task.tour_index(), 1U);  // given up: no route to it
+  EXPECT_EQ(task.outcomes()[0], TourOutcome::kNoRoute);
+}
+
+// A tour: the next goal is routed from the robot's pose once nav says the route is done, and
+// not on a status older than the route.
+TEST(PlannerTask, ATourRoutesEachGoalWhenTheLastRouteIsDone) {
+  algorithms::RoutePlanner planner(Corridor());
+  PlannerTask task(&planner, {{4.0, 0.0, 0.0}, {1.0, 0.0, M_PI}});
+  TaskHarness h(&task, "planner");
+  auto pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  auto nav = h.Input<NavStatusMsg>(kChannelNav);
+  NavStatusMsg done;
+  done.done = true;
+  done.arrived = 1;
+  done.goals_total = 1;
+  nav.Publish(done, TaskHarness::At(0));  // a finished earlier route: not this one
+  pose.Publish(MapPoseMsg{}, TaskHarness::At(0));
+  EXPECT_EQ(h.Step(0), exec::StepStatus::kOk);
+  const RouteMsg first = h.Output<RouteMsg>(kChannelRoute).value();
+  EXPECT_EQ(first.id, 1U);
+  EXPECT_DOUBLE_EQ(first.x_m[first.count - 1], 4.0);
+  done.goals_total = first.count;
+  done.arrived = first.count;
+  nav.Publish(done, TaskHarness::At(0));  // stamped with the route: older than it, ignored
+  h.Step(1000);
+  EXPECT_EQ(task.tour_index(), 0U);
+  MapPoseMsg at_goal;
+  at_goal.x_m = 4.0;
+  pose.Publish(at_goal, TaskHarness::At(1500));
+  nav.Publish(done, TaskHarness::At(1500));
+  h.Step(2000);
+  EXPECT_EQ(task.tour_index(), 1U);
+  EXPECT_EQ(task.outcomes()[0], TourOutcome::kArrived);
+  const RouteMsg second = h.Output<RouteMsg>(kChannelRoute).value();
+  EXPECT_EQ(second.id, 2U);
+  EXPECT_DOUBLE_EQ(second.x_m[second.count - 1], 1.0);
+  EXPECT_DOUBLE_EQ(second.yaw_rad[second.count - 1], M_PI);
+  EXPECT_GT(second.x_m[0], second.x_m[second.count - 1]);  // from x = 4 back to x = 1
+  done.goals_total = second.count;
+  done.failed = 1;
+  nav.Publish(done, TaskHarness::At(2500));
+  h.Step(3000);
+  EXPECT_EQ(task.tour_index(), 2U);
+  EXPECT_EQ(task.outcomes()[1], TourOutcome::kFailed);
+  EXPECT_EQ(h.Output<RouteMsg>(kChannelRoute).value().id, 2U);  // the last route stays
 }
 
 }  // namespace
