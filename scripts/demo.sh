@@ -1,44 +1,88 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, simulates the Kobuki in the built-in world
-# (two rooms and a corridor): the reactive navigator (thesis chapter 2) drives the goal poses of
-# config/scenarios/demo.yaml while laser and camera localization, fused by the EKF (chapter 4),
-# track it against reference nodes surveyed along the tour. It records the run, verifies its
-# replay bit for bit, prints the navigation and localization figures and says where the
-# outputs are.
+# The main job: installs what is missing, builds, and runs the whole mission on the simulated
+# Kobuki in the built-in world (two rooms and a corridor), with no ground truth in the loop:
+#   1. explore it from nothing by vantage points (thesis chapter 3), detect and learn its places
+#      (appendix D), build the SLINK hierarchy (chapter 5) and save the map file;
+#   2. draw and export the map (map.png, its dendrogram, a map_server grid);
+#   3. a second run loads the map, localizes on it (camera + laser, EKF, chapter 4) and drives a
+#      tour of goals (config/scenarios/demo_tour.yaml), each routed over the map, with the
+#      scenario's appearing obstacle, laser dropout and corrupt base bytes;
+# records both runs and verifies both replays bit for bit, prints one line per stage and writes
+# OUT/summary.json (sections exploration, places, hierarchy, navigation, localization).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 out="${1:-out/demo}"
-./build/toponav check-config config/kobuki.yaml
-./build/toponav sim --config config/kobuki.yaml --scenario config/scenarios/demo.yaml \
-  --out "$out" --record
-./build/toponav replay "$out/run.bag" --verify
-python3 - "$out/summary.json" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-n = s.get("navigation", {})
-goals = n.get("goals", [])
-ok = sum(g["outcome"] == "arrived" for g in goals)
-if goals:
-    h = sum(g["heading_error_rad"] for g in goals if g["outcome"] == "arrived") / max(1, ok)
-    print(f"navigation: {ok}/{len(goals)} goals in {n['time_s']:.1f} s, path {n['path_length_m']:.1f} m,"
-          f" mean arrival heading error {h:.3f} rad, collisions {s['collisions']}")
-# The real-time budgets: say every overrun and missed frame the run saw.
-late = [t for t in s.get("tasks", []) if t.get("overruns", 0) > 0]
-for t in late:
-    print(f"budget: {t['name']} overran {t['overruns']} of {t['releases']} releases"
-          f" (cpu p99 {t['cpu_us_p99']:.0f} us, max {t['cpu_us_max']:.0f} us, budget {t['budget_us']} us)")
-if s.get("missed_frames", 0) > 0:
-    print(f"budget: {s['missed_frames']} missed frames")
-if not late and s.get("missed_frames", 0) == 0:
-    print("budget: no overrun, no missed frame")
-l = s.get("localization")
-if l:
-    print(f"localization: map-pose error mean {l['error_m_mean']:.3f} m / {l['error_rad_mean']:.4f} rad"
-          f" (max {l['error_m_max']:.3f} m), {l['fused']} fixes fused, {l['gated']} gated")
+bin=./build/toponav
+rm -rf "$out"
+mkdir -p "$out"
+$bin check-config config/kobuki.yaml > "$out/check_config.txt"
+echo "[1/4] exploring the built-in world from nothing ..."
+$bin sim --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --mission explore \
+  --save-map "$out/map.tpm" --record --out "$out/explore" > "$out/explore.log"
+$bin replay "$out/explore/run.bag" --verify > "$out/explore_replay.log"
+echo "[2/4] the map ..."
+$bin map info "$out/map.tpm" > "$out/map_info.txt"
+$bin map png "$out/map.tpm" --out "$out/map.png" > /dev/null
+$bin map export "$out/map.tpm" --pgm "$out/map_grid" > /dev/null
+echo "[3/4] localizing on the map and touring it ..."
+$bin sim --config config/kobuki.yaml --scenario config/scenarios/demo.yaml \
+  --map "$out/map.tpm" --goals config/scenarios/demo_tour.yaml --duration-s 300 --record \
+  --out "$out/tour" \
+  > "$out/tour.log"
+$bin replay "$out/tour/run.bag" --verify > "$out/tour_replay.log"
+echo "[4/4] figures"
+python3 - "$out" <<'PY'
+import json, re, sys
+out = sys.argv[1]
+ex = json.load(open(f"{out}/explore/summary.json"))
+tour = json.load(open(f"{out}/tour/summary.json"))
+info = open(f"{out}/map_info.txt").read()
+e = ex["exploration"]
+places = int(re.search(r"^places (\d+)", info, re.M).group(1))
+levels_line = re.search(r"^levels (\d+):(.*)$", info, re.M)
+levels = int(levels_line.group(1))
+sizes = [int(x.split(" at ")[0]) for x in levels_line.group(2).split(",") if x.strip()]
+t = tour["tour"]
+arrived = [g for g in t["goals"] if g["outcome"] == "arrived"]
+heading = sum(g["heading_error_rad"] for g in arrived) / max(1, len(arrived))
+position = sum(g["position_error_m"] for g in arrived) / max(1, len(arrived))
+loc = tour["localization"]
+def overruns(s):
+    return {x["name"]: x["overruns"] for x in s.get("tasks", []) if x.get("overruns", 0) > 0}
+summary = {
+    "exploration": {k: e[k] for k in ["coverage", "overlap", "nodes", "finished", "end",
+                                      "path_length_m", "t90_s", "node_error_m_mean",
+                                      "node_error_m_max", "explore_us_p99"]},
+    "places": {"places": places, "detector": "places.* (config/kobuki.yaml)"},
+    "hierarchy": {"levels": levels, "level_sizes": sizes},
+    "navigation": {"goals_total": t["goals_total"], "goals_arrived": t["goals_arrived"],
+                   "mean_heading_error_rad": heading, "mean_position_error_m": position,
+                   "collisions": tour["collisions"], "goals": t["goals"]},
+    "localization": loc,
+    "overruns": {"explore_run": overruns(ex), "tour_run": overruns(tour)},
+    "missed_frames": {"explore_run": ex.get("missed_frames", 0), "tour_run": tour.get("missed_frames", 0)},
+    "run_hashes": {"explore": ex["run_hash"], "tour": tour["run_hash"]},
+}
+json.dump(summary, open(f"{out}/summary.json", "w"), indent=1)
+print(f"exploration: coverage {e['coverage']:.3f}, {e['nodes']} nodes, overlap {e['overlap']:.1f},"
+      f" {'finished' if e['finished'] else 'not finished'} ({e['end']}), node error"
+      f" {e['node_error_m_mean']:.3f} m mean, collisions {ex['collisions']}")
+print(f"places: {places} learned; hierarchy: {levels} levels {sizes}")
+print(f"navigation: {t['goals_arrived']}/{t['goals_total']} tour goals routed over the map,"
+      f" mean arrival error {position:.3f} m / {heading:.3f} rad, collisions {tour['collisions']}")
+print(f"localization: map-pose error mean {loc['error_m_mean']:.3f} m / {loc['error_rad_mean']:.4f} rad"
+      f" (max {loc['error_m_max']:.3f} m), {loc['fused']} fixes fused, {loc['gated']} gated")
+for run, o in summary["overruns"].items():
+    print(f"budget ({run}): " + (", ".join(f"{k} overran {v}x" for k, v in o.items()) or "no overrun")
+          + f", {summary['missed_frames'][run]} missed frames")
 PY
+for r in explore tour; do
+  grep -q "every channel hash matches" "$out/${r}_replay.log" && echo "replay ($r): bit for bit"
+done
 echo
-echo "outputs: $out/summary.json (statistics), $out/run.png (map, track, laser, disks, goals),"
-echo "         $out/panorama.png (the camera's last panorama),"
-echo "         $out/run.bag (ROS 1 bag: open it in Foxglove Studio, PlotJuggler or rqt_bag)"
+echo "outputs: $out/summary.json (the mission's figures), $out/map.tpm (the map file) and"
+echo "         $out/map.png, $out/map_dendrogram.png, $out/map_grid.yaml (map_server),"
+echo "         $out/explore/map.png (coverage), $out/tour/run.png (the tour), $out/tour/panorama.png,"
+echo "         $out/explore/run.bag, $out/tour/run.bag (ROS 1 bags: Foxglove, PlotJuggler, rqt_bag)"

@@ -128,6 +128,12 @@ foreach(method vantage frontier)
                    ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml ${method} w_explore_${method})
   set_tests_properties(explore.two_rooms_${method} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+# The whole mission: explore, save the map file, inspect it, then localize and tour on it.
+add_test(NAME mission.explore_save_then_tour_on_the_map
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_mission.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR}
+                 w_map_mission)
+set_tests_properties(mission.explore_save_then_tour_on_the_map PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn sim.world_cold_png
   sim.demo_scenario_reaches_every_goal_without_collision sim.goal_inside_obstacle_exits_2
   sim.bad_scenario_key_exits_2 PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -27,7 +27,7 @@ RoutePlanner::RoutePlanner(std::span<const Pose2d> nodes, double max_edge_m)
 
 RoutePlanner::RoutePlanner(std::span<const Pose2d> nodes,
                            std::span<const std::pair<int32_t, int32_t>> edges, double reach_m)
-    : nodes_(nodes.begin(), nodes.end()), reach_m_(reach_m) {
+    : nodes_(nodes.begin(), nodes.end()), reach_m_(reach_m), on_edges_(true) {
   const size_t n = nodes_.size();
   std::vector<std::vector<std::pair<int32_t, double>>> adj(n);
   for (const auto& [a, b] : edges) {
@@ -56,6 +56,103 @@ void RoutePlanner::Build(const std::vector<std::vector<std::pair<int32_t, double
   path_.assign(n, 0);
 }
 
+bool RoutePlanner::Relax(int32_t target) {
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [d, u] = heap_.back();
+    heap_.pop_back();
+    if (d > dist_[static_cast<size_t>(u)]) continue;
+    if (u == target) break;
+    for (int32_t a = offsets_[static_cast<size_t>(u)]; a < offsets_[static_cast<size_t>(u) + 1];
+         ++a) {
+      const int32_t v = heads_[static_cast<size_t>(a)];
+      const double nd = d + costs_[static_cast<size_t>(a)];
+      if (nd >= dist_[static_cast<size_t>(v)]) continue;
+      if (heap_.size() == heap_.capacity()) return false;  // cannot happen: one push per relaxation
+      dist_[static_cast<size_t>(v)] = nd;
+      parent_[static_cast<size_t>(v)] = u;
+      heap_.emplace_back(nd, v);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    }
+  }
+  return true;
+}
+
+size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double goal_spacing_m,
+                                 std::span<Pose2d> out) {
+  std::fill(dist_.begin(), dist_.end(), std::numeric_limits<double>::infinity());
+  std::fill(parent_.begin(), parent_.end(), -1);
+  heap_.clear();
+  // Start nodes: in reach of the robot with a clear leg (any in reach when none has one).
+  for (int checked = leg_clear_ ? 1 : 0; checked >= 0 && heap_.empty(); --checked) {
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      const double d = std::hypot(nodes_[i].x_m - robot.x_m, nodes_[i].y_m - robot.y_m);
+      if (d > reach_m_ || (checked && !leg_clear_(static_cast<int32_t>(i), robot.x_m, robot.y_m)))
+        continue;
+      dist_[i] = d;
+      heap_.emplace_back(d, static_cast<int32_t>(i));
+    }
+  }
+  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
+  if (!Relax(-1)) return 0;
+  int32_t t = -1;
+  for (int checked = leg_clear_ ? 1 : 0; checked >= 0 && t < 0; --checked) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      const double d = std::hypot(nodes_[i].x_m - goal.x_m, nodes_[i].y_m - goal.y_m);
+      if (d > reach_m_ || dist_[i] + d >= best) continue;
+      if (checked && !leg_clear_(static_cast<int32_t>(i), goal.x_m, goal.y_m)) continue;
+      best = dist_[i] + d;
+      t = static_cast<int32_t>(i);
+    }
+  }
+  if (t < 0) return 0;
+  for (int32_t v = t; v >= 0 && path_len_ < path_.size(); v = parent_[static_cast<size_t>(v)]) {
+    path_[path_len_++] = v;
+  }
+  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
+  // Goals along robot -> path nodes -> g*, every `spacing` along each leg and at every node,
+  // each heading along its leg (eq. 5.5); the spacing widens so that the route fits `out`.
+  double length = 0.0;
+  Pose2d from = robot;
+  for (size_t k = 0; k < path_len_; ++k) {
+    const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
+    length += std::hypot(b.x_m - from.x_m, b.y_m - from.y_m);
+    from = b;
+  }
+  length += std::hypot(goal.x_m - from.x_m, goal.y_m - from.y_m);
+  const double spacing =
+      std::max(goal_spacing_m, length / static_cast<double>(std::max<size_t>(1, out.size() / 2)));
+  size_t count = 0;
+  from = robot;
+  for (size_t k = 0; k <= path_len_ && count + 1 < out.size(); ++k) {
+    const Pose2d to = k < path_len_ ? nodes_[static_cast<size_t>(path_[k])] : goal;
+    const double dx = to.x_m - from.x_m, dy = to.y_m - from.y_m, leg = std::hypot(dx, dy);
+    const double heading = std::atan2(dy, dx);
+    const int pieces = static_cast<int>(std::ceil(leg / spacing));
+    for (int j = 1; j <= pieces && count + 1 < out.size(); ++j) {
+      if (k == path_len_ && j == pieces) break;  // g* itself, with its heading, comes last
+      const double f = static_cast<double>(j) / pieces;
+      out[count++] = {from.x_m + f * dx, from.y_m + f * dy, heading};
+    }
+    from = to;
+  }
+  // No goal right before g* or right at the robot.
+  while (count > 0 && std::hypot(out[count - 1].x_m - goal.x_m, out[count - 1].y_m - goal.y_m) <
+                          0.5 * goal_spacing_m) {
+    --count;
+  }
+  size_t first = 0;
+  while (first < count && std::hypot(out[first].x_m - robot.x_m, out[first].y_m - robot.y_m) <
+                              0.5 * goal_spacing_m) {
+    ++first;
+  }
+  if (first > 0) std::copy(out.begin() + first, out.begin() + count, out.begin());
+  count -= first;
+  out[count++] = goal;
+  return count;
+}
+
 int32_t RoutePlanner::Nearest(double x_m, double y_m, double max_m) const {
   int32_t best = -1;
   double best_d = max_m;
@@ -73,6 +170,7 @@ size_t RoutePlanner::Plan(const Pose2d& robot, const Pose2d& goal, double goal_s
                           std::span<Pose2d> out) {
   path_len_ = 0;
   if (out.empty() || nodes_.empty()) return 0;
+  if (on_edges_) return PlanOnEdges(robot, goal, goal_spacing_m, out);
   const int32_t s = Nearest(robot.x_m, robot.y_m, reach_m_);
   const int32_t t = Nearest(goal.x_m, goal.y_m, reach_m_);
   if (s < 0 || t < 0) return 0;
@@ -81,24 +179,7 @@ size_t RoutePlanner::Plan(const Pose2d& robot, const Pose2d& goal, double goal_s
   heap_.clear();
   dist_[static_cast<size_t>(s)] = 0.0;
   heap_.emplace_back(0.0, s);
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const auto [d, u] = heap_.back();
-    heap_.pop_back();
-    if (d > dist_[static_cast<size_t>(u)]) continue;
-    if (u == t) break;
-    for (int32_t a = offsets_[static_cast<size_t>(u)]; a < offsets_[static_cast<size_t>(u) + 1];
-         ++a) {
-      const int32_t v = heads_[static_cast<size_t>(a)];
-      const double nd = d + costs_[static_cast<size_t>(a)];
-      if (nd >= dist_[static_cast<size_t>(v)]) continue;
-      if (heap_.size() == heap_.capacity()) return 0;  // cannot happen: one push per relaxation
-      dist_[static_cast<size_t>(v)] = nd;
-      parent_[static_cast<size_t>(v)] = u;
-      heap_.emplace_back(nd, v);
-      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-    }
-  }
+  if (!Relax(t)) return 0;
   if (!std::isfinite(dist_[static_cast<size_t>(t)])) return 0;
   for (int32_t v = t; v >= 0 && path_len_ < path_.size(); v = parent_[static_cast<size_t>(v)]) {
     path_[path_len_++] = v;

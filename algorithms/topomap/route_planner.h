@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -22,10 +23,21 @@ class RoutePlanner {
   // `nodes`: node positions (map frame); yaw unused.
   RoutePlanner(std::span<const Pose2d> nodes, double max_edge_m = 0.3);
   // Over the given edges (node index pairs, both directions, cost their length) instead: a map
-  // the robot explored, whose edges are the ways it drove. The robot and the goal join the
-  // route at their nearest node within `reach_m`.
+  // the robot explored, whose nodes are metres apart and whose edges are ways it can drive. The
+  // route leaves the robot for any node within `reach_m` and reaches the goal from any node
+  // within `reach_m`, the one of least total length |robot - s| + path(s, t) + |t - g*|
+  // (Dijkstra from every start node at once); the goals then follow every path node and lie
+  // every goal_spacing_m along each edge (wider when the route would not fit the output), so
+  // the robot keeps to the edges.
   RoutePlanner(std::span<const Pose2d> nodes, std::span<const std::pair<int32_t, int32_t>> edges,
                double reach_m);
+
+  // With given edges: the legs from the robot to the route's first node and from its last node
+  // to the goal are taken only where `clear(node, x, y)` says the straight way from the node to
+  // (x, y) is free (for example by the node's own scan); where no node passes, any node in reach
+  // does. Called from Plan; must not allocate.
+  using LegCheck = std::function<bool(int32_t node, double x_m, double y_m)>;
+  void SetLegCheck(LegCheck clear) { leg_clear_ = std::move(clear); }
 
   // Writes the goal sequence to `out` (at most out.size(), the last slot always g*); returns how
   // many goals, 0 when there is no route (no node near either end, or the graph is cut).
@@ -37,10 +49,16 @@ class RoutePlanner {
 
  private:
   int32_t Nearest(double x_m, double y_m, double max_m) const;
+  size_t PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double goal_spacing_m,
+                     std::span<Pose2d> out);
+  // Dijkstra from the seeded heap until it is empty, or `target` is settled (-1: never).
+  bool Relax(int32_t target);
   void Build(const std::vector<std::vector<std::pair<int32_t, double>>>& adj);
 
   std::vector<Pose2d> nodes_;
   double reach_m_ = 1.0;
+  bool on_edges_ = false;  // built from given edges: PlanOnEdges
+  LegCheck leg_clear_;
   std::vector<int32_t> offsets_, heads_;
   std::vector<double> costs_;
   std::vector<double> dist_;

@@ -133,10 +133,10 @@ exec::Status WriteMapPng(const TopoMap& map, const std::string& png) {
   return exec::Status::Ok();
 }
 
-exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_m,
-                       double max_range_m) {
-  if (map.nodes.empty()) return exec::Status::Error(stem + ": the map has no nodes to export");
+std::unique_ptr<algorithms::ScanGrid> MapScanGrid(const TopoMap& map, double cell_m,
+                                                  double max_range_m) {
   report::Bounds b = Extent(map, true);
+  if (b.empty()) b.Grow(0.0, 0.0);
   for (const algorithms::TopoNode& n : map.nodes) {  // open directions reach max_range_m
     b.Grow(n.pose.x_m - max_range_m, n.pose.y_m - max_range_m);
     b.Grow(n.pose.x_m + max_range_m, n.pose.y_m + max_range_m);
@@ -144,9 +144,17 @@ exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_
   const double side_m = std::max(b.max_x - b.min_x, b.max_y - b.min_y) + 2.0 * cell_m;
   algorithms::BubbleParams bubble;
   bubble.max_range_m = max_range_m;
-  algorithms::ScanGrid grid(side_m, cell_m, 0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y),
-                            bubble);
-  for (const algorithms::TopoNode& n : map.nodes) grid.Integrate(n.pose, n.xs, n.ys);
+  auto grid = std::make_unique<algorithms::ScanGrid>(side_m, cell_m, 0.5 * (b.min_x + b.max_x),
+                                                     0.5 * (b.min_y + b.max_y), bubble);
+  for (const algorithms::TopoNode& n : map.nodes) grid->Integrate(n.pose, n.xs, n.ys);
+  return grid;
+}
+
+exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_m,
+                       double max_range_m) {
+  if (map.nodes.empty()) return exec::Status::Error(stem + ": the map has no nodes to export");
+  const std::unique_ptr<algorithms::ScanGrid> g = MapScanGrid(map, cell_m, max_range_m);
+  const algorithms::ScanGrid& grid = *g;
   // Crop to the cells the scans reached.
   const int w = grid.width();
   int x0 = w, x1 = -1, y0 = w, y1 = -1;

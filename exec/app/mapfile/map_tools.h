@@ -2,7 +2,10 @@
 // occupancy grid for map_server, RViz and other tools.
 #pragma once
 
+#include <memory>
 #include <string>
+
+#include "algorithms/exploration/scan_grid.h"
 
 #include "algorithms/topomap/topo_map.h"
 #include "exec/status.h"
@@ -16,6 +19,11 @@ std::string MapInfoText(const algorithms::TopoMap& map, const std::string& name)
 // metres; and beside it STEM_dendrogram.png (the spatial SLINK over the places) when the map has
 // two places or more. `png` ends in .png.
 exec::Status WriteMapPng(const algorithms::TopoMap& map, const std::string& png);
+
+// The occupancy grid of the nodes' scans (each return's cell occupied, the cells along its ray
+// free, open directions free out to max_range_m), covering every node's reach.
+std::unique_ptr<algorithms::ScanGrid> MapScanGrid(const algorithms::TopoMap& map, double cell_m,
+                                                  double max_range_m);
 
 // STEM.pgm and STEM.yaml (map_server's format: 0 occupied, 254 free, 205 unknown; origin at the
 // lower-left corner) from the nodes' scans: each return's cell occupied, the cells along its ray

@@ -1,5 +1,10 @@
 #include "exec/app/mapfile/mission_map.h"
 
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <set>
+
+#include "exec/app/mapfile/map_tools.h"
 #include "exec/app/stack/task_params.h"
 
 namespace toponav::app::mapfile {
@@ -30,6 +35,50 @@ bool DfcFromValues(const std::vector<float>& values, algorithms::Dfc* dfc) {
     for (auto& k : row)
       for (double& x : k) x = values[i++];
   return true;
+}
+
+size_t AddVisibilityEdges(algorithms::TopoMap* map, double radius_m, double reach_m,
+                          double max_range_m, double cell_m, double margin_m) {
+  if (map->nodes.size() < 2) return 0;
+  const std::unique_ptr<algorithms::ScanGrid> grid = MapScanGrid(*map, cell_m, max_range_m);
+  const int w = grid->width();
+  // Distance (cells) from each free cell to the nearest cell that is not free.
+  cv::Mat free(w, w, CV_8UC1);
+  for (int cy = 0; cy < w; ++cy) {
+    for (int cx = 0; cx < w; ++cx) {
+      free.at<uint8_t>(cy, cx) = grid->state(cx, cy) == algorithms::CellState::kFree ? 255 : 0;
+    }
+  }
+  cv::Mat clearance;
+  cv::distanceTransform(free, clearance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const double need_cells = (radius_m + margin_m) / cell_m;
+  auto clear = [&](const algorithms::Pose2d& a, const algorithms::Pose2d& b) {
+    const double len = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * cell_m))));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      const int cx = grid->CellX(a.x_m + t * (b.x_m - a.x_m));
+      const int cy = grid->CellY(a.y_m + t * (b.y_m - a.y_m));
+      if (!grid->InBounds(cx, cy) || clearance.at<float>(cy, cx) < need_cells) return false;
+    }
+    return true;
+  };
+  std::set<std::pair<uint32_t, uint32_t>> have;
+  for (const algorithms::TopoEdge& e : map->edges) {
+    have.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+  }
+  size_t added = 0;
+  const uint32_t n = static_cast<uint32_t>(map->nodes.size());
+  for (uint32_t i = 0; i < n; ++i) {
+    for (uint32_t j = i + 1; j < n; ++j) {
+      const algorithms::Pose2d &a = map->nodes[i].pose, &b = map->nodes[j].pose;
+      const double len = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+      if (len > reach_m || have.count({i, j}) != 0 || !clear(a, b)) continue;
+      map->edges.push_back({i, j, algorithms::Between(a, b), len});
+      ++added;
+    }
+  }
+  return added;
 }
 
 algorithms::ReferenceMap ReferenceMapFrom(const algorithms::TopoMap& map) {
@@ -65,6 +114,8 @@ algorithms::TopoMap MissionMap(const algorithms::ExploredMap& explored,
   for (const algorithms::ExploredEdge& e : explored.edges()) {
     map.edges.push_back({e.from, e.to, e.relative, e.cost_m});
   }
+  AddVisibilityEdges(&map, config.robot.radius_m, config.explore.tau_max_m,
+                     config.explore.tau_max_m);
   // The camera part of the places' features when every node has its appearance.
   std::vector<algorithms::AppearanceDescriptor> cameras;
   for (size_t i = 0; i < map.nodes.size(); ++i) {

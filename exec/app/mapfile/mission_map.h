@@ -32,6 +32,13 @@ std::vector<float> DfcValues(const algorithms::Dfc& dfc);
 // False when `values` is not kDfcValues long.
 bool DfcFromValues(const std::vector<float>& values, algorithms::Dfc* dfc);
 
+// Beyond the exploration tree: an edge between two nodes at most reach_m apart whose straight
+// way is clear for the robot's disk (radius_m plus margin_m from every occupied or unseen cell of
+// the nodes' own scans, MapScanGrid at cell_m), so that routes need not follow the order in which
+// the places were explored. Returns how many edges were added.
+size_t AddVisibilityEdges(algorithms::TopoMap* map, double radius_m, double reach_m,
+                          double max_range_m, double cell_m = 0.05, double margin_m = 0.05);
+
 // Localization's reference map from a map file's nodes (the DFC from each node's descriptor).
 algorithms::ReferenceMap ReferenceMapFrom(const algorithms::TopoMap& map);
 

@@ -167,7 +167,9 @@ SessionResult RunReplay(const ReplayArgs& args) {
   const DevicePorts ports = ReplayPorts(config, &source);
   RobotStack stack;
   algorithms::ReferenceMap map;
-  if (config.localization.enabled) {
+  // A run that had no reference map (an explore mission, a run without goals) localized on
+  // nothing, whatever the config says.
+  if (config.localization.enabled && meta.contains("reference_map")) {
     if (exec::Status s = RecordedLocalization(meta, args.log_path, &map, &stack); !s.ok()) {
       return Fail(2, s.message());
     }

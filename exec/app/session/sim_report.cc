@@ -160,9 +160,13 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
   const tasks::NavTask* nav = run.stack.nav();
   if (nav != nullptr && nav->routed()) {
     summary["route"] = RouteJson(run);
-    if (run.tour_meter) summary["tour"] = run.tour_meter->Json();
     result->goals_total = nav->goals_total();
     result->goals_reached = nav->arrived();
+    if (run.tour_meter) {  // a tour: its goals, not the last route's
+      summary["tour"] = run.tour_meter->Json();
+      result->goals_total = summary["tour"]["goals_total"].get<size_t>();
+      result->goals_reached = summary["tour"]["goals_arrived"].get<size_t>();
+    }
   }
   result->controller = ToString(run.config.nav.controller);
   result->path_length_m = run.nav_meter ? run.nav_meter->path_m_ : 0.0;
@@ -190,14 +194,13 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   picture.world = &run.sim->world();
   picture.track = &run.telemetry->track();
   picture.laser_points = &run.telemetry->laser_points();
-  picture.goals = run.scenario.goals;
+  picture.goals = run.on_map ? run.tour_world : run.scenario.goals;
   picture.has_truth = true;
   picture.appeared = AppearedObstacles(run, run.Seconds(result.frames));
   if (const tasks::NavTask* nav = run.stack.nav(); nav != nullptr) {
-    // The controller's frame -> world: through the start pose from odom; the map frame is the
-    // world's.
-    const algorithms::Pose2d origin =
-        nav->use_map_pose() ? algorithms::Pose2d{} : run.scenario.start;
+    // The controller's frame -> world: through the start pose from odom; a survey's map frame is
+    // the world's, a saved map's sits at its world origin.
+    const algorithms::Pose2d origin = nav->use_map_pose() ? run.map_in_world : run.scenario.start;
     if (nav->reactive() != nullptr) {
       for (const algorithms::Disk& d : nav->reactive()->obstacles()) {
         const algorithms::Pose2d w = algorithms::Compose(origin, {d.x_m, d.y_m, 0.0});

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "exec/time.h"
@@ -99,6 +100,23 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
     planner_ = route_edges_.empty() ? std::make_unique<algorithms::RoutePlanner>(nodes, 0.3)
                                     : std::make_unique<algorithms::RoutePlanner>(
                                           nodes, route_edges_, config.explore.tau_max_m);
+    if (!route_edges_.empty()) {
+      // A leg from a node is clear when no return of the node's scan lies within the robot's
+      // radius (plus 5 cm) of the straight way.
+      const algorithms::ReferenceMap* map = map_;
+      const double clear_m = config.robot.radius_m + 0.05;
+      planner_->SetLegCheck([map, clear_m](int32_t node, double x_m, double y_m) {
+        const algorithms::ReferenceNode& n = (*map)[static_cast<size_t>(node)];
+        const algorithms::Pose2d p = algorithms::Between(n.pose, {x_m, y_m, 0.0});
+        const double len2 = p.x_m * p.x_m + p.y_m * p.y_m;
+        for (size_t i = 0; i < n.xs.size(); ++i) {
+          const double t =
+              len2 > 0 ? std::clamp((n.xs[i] * p.x_m + n.ys[i] * p.y_m) / len2, 0.0, 1.0) : 0.0;
+          if (std::hypot(n.xs[i] - t * p.x_m, n.ys[i] - t * p.y_m) < clear_m) return false;
+        }
+        return true;
+      });
+    }
     parts.planner = planner_.get();
     parts.route_tour = route_tour_;
   }

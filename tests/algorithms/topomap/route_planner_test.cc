@@ -4,6 +4,11 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
+
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "algorithms/topomap/route_planner.h"
@@ -52,6 +57,33 @@ TEST(RoutePlannerTest, NoRouteWhenCutOrFarFromTheMap) {
   RoutePlanner whole(LNodes(), 0.3);
   EXPECT_EQ(whole.Plan({0.0, 0.0, 0.0}, {10.0, 10.0, 0.0}, 1.0, out), 0u);  // goal off the map
   EXPECT_EQ(whole.Plan({0.0, 0.0, 0.0}, {4.0, 3.0, 0.0}, 1.0, std::span<Pose2d>{}), 0u);
+}
+
+// An explored map: nodes metres apart joined by the edges the robot drove. The goal is as near
+// to node 2 as to node 1, at the end of a long branch; the route ends at node 1, shorter in all.
+// When the check refuses node 1's leg to the goal (a wall between them), it goes round by node 2.
+TEST(RoutePlannerTest, OnEdgesTheRouteAttachesWhereTheWholeWayIsShortestAndClear) {
+  const std::vector<Pose2d> nodes = {{0, 0, 0}, {3, 0, 0}, {3, 6, 0}, {6, 6, 0}};
+  const std::vector<std::pair<int32_t, int32_t>> edges = {{0, 1}, {1, 2}, {2, 3}};
+  RoutePlanner planner(nodes, edges, 4.0);
+  std::array<Pose2d, 64> out{};
+  const Pose2d goal{5.0, 3.0, 1.0};
+  size_t n = planner.Plan({-2.0, 0.0, 0.0}, goal, 1.0, out);
+  ASSERT_GT(n, 2u);
+  const auto path = planner.last_path();
+  EXPECT_EQ(std::vector<int32_t>(path.begin(), path.end()), (std::vector<int32_t>{0, 1}));
+  EXPECT_EQ(out[n - 1].x_m, goal.x_m);
+  EXPECT_EQ(out[n - 1].yaw_rad, 1.0);
+  for (size_t i = 0; i + 1 < n; ++i) {  // every goal on a leg, at most 1 m apart
+    const double step =
+        i == 0 ? 0.0 : std::hypot(out[i].x_m - out[i - 1].x_m, out[i].y_m - out[i - 1].y_m);
+    EXPECT_LE(step, 1.0 + 1e-9) << i;
+  }
+  planner.SetLegCheck([](int32_t node, double, double y_m) { return node != 1 || y_m < 1.0; });
+  n = planner.Plan({-2.0, 0.0, 0.0}, goal, 1.0, out);
+  const auto round = planner.last_path();
+  EXPECT_EQ(std::vector<int32_t>(round.begin(), round.end()), (std::vector<int32_t>{0, 1, 2}));
+  EXPECT_EQ(out[n - 1].x_m, goal.x_m);
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+#!/bin/sh
+# map_mission.sh TOPONAV SOURCE_DIR OUT: the whole mission in two runs, as scripts/demo.sh runs it
+# but shorter. Explore the built-in world from nothing with the robot config (camera on), save
+# the map file; check it with `map info`, draw and export it; then load it, localize on it and
+# route a two-goal tour across both rooms. Both runs must replay bit for bit; the tour must
+# arrive with no collision and localize within 0.1 m of the truth in the map's frame.
+set -eu
+bin=$1 src=$2 out=$3
+rm -rf "$out"
+mkdir -p "$out"
+"$bin" sim --config "$src/config/kobuki.yaml" --world "$src/config/worlds/two_rooms.yaml" \
+  --mission explore --save-map "$out/map.tpm" --record --out "$out/explore" > "$out/explore.log"
+grep -q "^map $out/map.tpm: " "$out/explore.log"
+"$bin" map info "$out/map.tpm" > "$out/info.txt"
+grep -q "with an appearance descriptor" "$out/info.txt"
+"$bin" map png "$out/map.tpm" --out "$out/map.png" > /dev/null
+test -s "$out/map.png"
+"$bin" map export "$out/map.tpm" --pgm "$out/grid" > /dev/null
+grep -q "^image: grid.pgm" "$out/grid.yaml"
+"$bin" sim --world "$out/grid.yaml" --duration-s 1 --out "$out/on_grid" > /dev/null
+printf 'goals:\n  - {x: -2.0, y: -1.8, yaw: 1.57}\n  - {x: 3.5, y: 1.8, yaw: 0.0}\n' > "$out/tour.yaml"
+"$bin" sim --config "$src/config/kobuki.yaml" --world "$src/config/worlds/two_rooms.yaml" \
+  --map "$out/map.tpm" --goals "$out/tour.yaml" --duration-s 150 --record --out "$out/tour" \
+  > "$out/tour.log"
+python3 - "$out" <<'PY'
+import json, sys
+out = sys.argv[1]
+n = json.load(open(out + "/explore/summary.json"))["map"]
+assert n["nodes"] >= 5 and n["error"] == "", n
+s = json.load(open(out + "/tour/summary.json"))
+t = s["tour"]
+assert t["goals_arrived"] == 2, t
+assert s["collisions"] == 0, s["collisions"]
+for g in t["goals"]:
+    assert g["position_error_m"] < 0.3, g
+loc = s["localization"]
+assert loc["error_m_mean"] < 0.1, loc
+PY
+"$bin" replay "$out/explore/run.bag" --verify | grep -q "every channel hash matches"
+"$bin" replay "$out/tour/run.bag" --verify | grep -q "every channel hash matches"
