@@ -19,15 +19,17 @@ rm -rf "$out"
 mkdir -p "$out"
 $bin check-config config/kobuki.yaml > "$out/check_config.txt"
 echo "[1/4] exploring the built-in world from nothing ..."
-$bin sim --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --mission explore \
-  --save-map "$out/map.tpm" --record --out "$out/explore" > "$out/explore.log"
+# The rooms are painted apart (config/worlds/two_rooms.labels.json), as real rooms look apart.
+labels=config/worlds/two_rooms.labels.json
+$bin sim --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --labels $labels \
+  --mission explore --save-map "$out/map.tpm" --record --out "$out/explore" > "$out/explore.log"
 $bin replay "$out/explore/run.bag" --verify > "$out/explore_replay.log"
 echo "[2/4] the map ..."
 $bin map info "$out/map.tpm" > "$out/map_info.txt"
 $bin map png "$out/map.tpm" --out "$out/map.png" > /dev/null
 $bin map export "$out/map.tpm" --pgm "$out/map_grid" > /dev/null
 echo "[3/4] localizing on the map and touring it ..."
-$bin sim --config config/kobuki.yaml --scenario config/scenarios/demo.yaml \
+$bin sim --config config/kobuki.yaml --scenario config/scenarios/demo.yaml --labels $labels \
   --map "$out/map.tpm" --goals config/scenarios/demo_tour.yaml --duration-s 300 --record \
   --out "$out/tour" \
   > "$out/tour.log"

@@ -9,20 +9,6 @@
 namespace toponav::algorithms {
 namespace {
 
-// Detection and memory features of node i.
-void NodeFeatures(const TopoBuildParams& p, std::span<const AppearanceDescriptor> cameras,
-                  const TopoNode& node, size_t i, std::vector<float>* detect,
-                  std::vector<float>* memory) {
-  std::array<float, kBubbleBins> depths{}, scratch{};
-  ScanDepths(node.xs, node.ys, p.detect_features.max_range_m, depths);
-  const AppearanceDescriptor none{};
-  const AppearanceDescriptor& camera = cameras.empty() ? none : cameras[i];
-  detect->resize(static_cast<size_t>(PlaceFeatureDims(p.detect_features)));
-  memory->resize(static_cast<size_t>(PlaceFeatureDims(p.memory_features)));
-  PlaceFeatures(p.detect_features, camera, depths, scratch, *detect);
-  PlaceFeatures(p.memory_features, camera, depths, scratch, *memory);
-}
-
 // Every node without a place takes the place of a neighbour that has one, nearest along the
 // edges first (breadth-first from the placed nodes, in index order).
 void FillUnplaced(TopoMap* map) {
@@ -79,15 +65,31 @@ std::vector<PlaceEdge> PlaceEdges(const TopoMap& map) {
 
 void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescriptor> cameras,
                  TopoMap* map) {
+  PlaceStream stream;
+  stream.cameras.assign(cameras.begin(), cameras.end());
+  std::vector<int32_t> node_frame(map->nodes.size());
+  for (size_t i = 0; i < map->nodes.size(); ++i) {
+    const TopoNode& n = map->nodes[i];
+    std::array<float, kBubbleBins> depths{};
+    ScanDepths(n.xs, n.ys, params.detect_features.max_range_m, depths);
+    stream.depths.push_back(depths);
+    node_frame[i] = static_cast<int32_t>(i);
+  }
+  BuildPlaces(params, stream, node_frame, map);
+}
+
+void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
+                 std::span<const int32_t> node_frame, TopoMap* map) {
   TopoBuildParams p = params;
   p.detector.dims = PlaceFeatureDims(p.detect_features);
   p.memory.dims = PlaceFeatureDims(p.memory_features);
   p.detector.payload_dims = p.memory.dims;
   PlaceDetector detector(p.detector);
   PlaceMemory memory(p.memory);
-  for (TopoNode& n : map->nodes) n.place = -1;
+  const size_t frames = stream.depths.size();
+  std::vector<int32_t> frame_place(frames, -1);
 
-  // Detected place -> memory entry; its nodes take the entry as their place.
+  // Detected place -> memory entry; its frames take the entry as their place.
   auto take = [&](const DetectedPlace& d) {
     const Recognition r = memory.Recognize(d.payload_mean);
     int32_t entry = r.place;
@@ -97,14 +99,20 @@ void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescri
       entry = memory.Learn(d.payload_mean, d.frames);
     }
     if (entry < 0) return;  // the memory is full: these nodes are placed by their neighbours
-    for (uint32_t i = d.first; i <= d.last && i < map->nodes.size(); ++i) {
-      map->nodes[i].place = entry;
-    }
+    for (uint32_t i = d.first; i <= d.last && i < frames; ++i) frame_place[i] = entry;
   };
-  std::vector<float> detect, payload;
+  const AppearanceDescriptor none{};
+  std::vector<float> detect(static_cast<size_t>(p.detector.dims));
+  std::vector<float> payload(static_cast<size_t>(p.memory.dims));
+  std::array<float, kBubbleBins> scratch{};
+  auto features = [&](size_t i) {
+    const AppearanceDescriptor& camera = stream.cameras.empty() ? none : stream.cameras[i];
+    PlaceFeatures(p.detect_features, camera, stream.depths[i], scratch, detect);
+    PlaceFeatures(p.memory_features, camera, stream.depths[i], scratch, payload);
+  };
   DetectedPlace place;
-  for (size_t i = 0; i < map->nodes.size(); ++i) {
-    NodeFeatures(p, cameras, map->nodes[i], i, &detect, &payload);
+  for (size_t i = 0; i < frames; ++i) {
+    features(i);
     PlaceFrame frame;
     frame.features = detect;
     frame.payload = payload;
@@ -112,18 +120,41 @@ void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescri
     if (detector.Add(frame, &place)) take(place);
   }
   if (detector.Flush(&place)) take(place);
-  if (memory.size() == 0 && !map->nodes.empty()) {
+  if (memory.size() == 0 && frames > 0) {
     // Not one place reached plenitude: the whole map is one place.
-    NodeFeatures(p, cameras, map->nodes[0], 0, &detect, &payload);
-    memory.Learn(payload, static_cast<int>(map->nodes.size()));
+    features(0);
+    memory.Learn(payload, static_cast<int>(frames));
+    frame_place[0] = 0;
+  }
+  for (size_t i = 0; i < map->nodes.size(); ++i) {
+    const int32_t f = i < node_frame.size() ? node_frame[i] : -1;
+    map->nodes[i].place = f >= 0 && static_cast<size_t>(f) < frames ? frame_place[f] : -1;
+  }
+  if (memory.size() > 0 && !map->nodes.empty() &&
+      std::all_of(map->nodes.begin(), map->nodes.end(),
+                  [](const TopoNode& n) { return n.place < 0; })) {
     map->nodes[0].place = 0;
   }
   FillUnplaced(map);
 
-  // Places: one per memory entry, in entry order.
+  // Places: one per memory entry that nodes belong to, in entry order (the memory also keeps
+  // places seen only between nodes, for recognition).
   const size_t n = memory.size();
-  map->places.assign(n, TopoPlace{});
-  for (size_t k = 0; k < n; ++k) map->places[k].memory = static_cast<int32_t>(k);
+  std::vector<int32_t> place_of_entry(n, -1);
+  map->places.clear();
+  for (size_t k = 0; k < n; ++k) {
+    for (const TopoNode& node : map->nodes) {
+      if (node.place != static_cast<int32_t>(k)) continue;
+      place_of_entry[k] = static_cast<int32_t>(map->places.size());
+      TopoPlace pl;
+      pl.memory = static_cast<int32_t>(k);
+      map->places.push_back(pl);
+      break;
+    }
+  }
+  for (TopoNode& node : map->nodes) {
+    if (node.place >= 0) node.place = place_of_entry[static_cast<size_t>(node.place)];
+  }
   for (const TopoNode& node : map->nodes) {
     if (node.place < 0) continue;
     TopoPlace& pl = map->places[static_cast<size_t>(node.place)];
@@ -150,8 +181,8 @@ void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescri
   // The spatial hierarchy over the places.
   const std::vector<PlaceEdge> edges = PlaceEdges(*map);
   map->levels.clear();
-  if (n == 0) return;
-  const SlinkHierarchy slink(static_cast<int32_t>(n), edges, p.criterion);
+  if (map->places.empty()) return;
+  const SlinkHierarchy slink(static_cast<int32_t>(map->places.size()), edges, p.criterion);
   for (int i = 0; i < slink.num_levels(); ++i) {
     TopoLevel level;
     level.height_m = slink.level_height(i);

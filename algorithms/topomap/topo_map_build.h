@@ -1,19 +1,22 @@
 // Places and the hierarchy over an explored node sequence (thesis appendix D, sections 5.4-5.5):
 // the nodes, in the order exploration recorded them, are the appearance stream.
 //
-//   1. Each node's features (place_features.h): the camera descriptor when the node has one,
-//      and the depth profile of its scan (the returns' ranges binned by bearing, kBubbleBins
-//      bins, a bin without a return at the laser's maximum range, as the laser bubble has it).
+//   1. Each frame's features (place_features.h): the camera descriptor when there is one, and
+//      the depth profile of the scan (the returns' ranges binned by bearing, kBubbleBins bins, a
+//      bin without a return at the laser's maximum range, as the laser bubble has it). The
+//      frames are an appearance stream recorded as the robot explored (every few decimetres), or
+//      the nodes themselves.
 //   2. Place detection (place_detector.h) over that stream; each detected place is recognized in
 //      the place memory (eqs. D.1-D.2) and updated, or learned (incremental SLINK).
-//   3. A place of the map is a place-memory entry: the nodes of every detected place recognized
-//      as it belong to it. Nodes no detected place took (below plenitude) join the place of the
-//      node they were reached from (their edge's other end), so every node has a place.
+//   3. A place of the map is a place-memory entry: a node belongs to the place of its frame.
+//      Nodes no detected place took (below plenitude) join the place of the node they were
+//      reached from (their edge's other end), so every node has a place.
 //   4. The spatial SLINK levels (slink_hierarchy.h) over the places: two places are joined when
 //      an edge links their nodes, at the distance between their centroids (eq. 5.4).
 // Runs after a mission (or between its frames, in the session), not in a fixed-rate task.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -43,8 +46,19 @@ void ScanDepths(std::span<const float> xs, std::span<const float> ys, double max
 // between their centroids (eq. 5.4), each pair once, in order.
 std::vector<PlaceEdge> PlaceEdges(const TopoMap& map);
 
-// Fills map->places, map->memory, map->levels and every node's place from map->nodes (poses,
-// scans, descriptors) and map->edges. `cameras` is empty or holds one descriptor per node.
+// The appearance stream places are detected on: one entry per frame, in the order the robot saw
+// them (every few decimetres of travel, as the tuning's node sequences are; or the nodes).
+struct PlaceStream {
+  std::vector<AppearanceDescriptor> cameras;  // one per frame, or empty (no camera)
+  std::vector<std::array<float, kBubbleBins>> depths;
+};
+
+// Fills map->places, map->memory, map->levels and every node's place from the stream's places
+// (node i takes the place of frame node_frame[i]) and map->edges.
+void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
+                 std::span<const int32_t> node_frame, TopoMap* map);
+// The same with the nodes themselves as the stream (their scans' depths; `cameras` empty or one
+// descriptor per node).
 void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescriptor> cameras,
                  TopoMap* map);
 

@@ -44,6 +44,10 @@ class SimEnvironment final : public exec::Environment {
   exec::ByteStream* front_laser_port() { return front_->driver_port(); }
   exec::ByteStream* rear_laser_port() { return rear_->driver_port(); }
   exec::ByteStream* camera_port() { return camera_.driver_port(); }
+  // Paints each room its own way for the camera (sim_camera.h); `rooms` outlives the run.
+  void SetRoomPaint(const algorithms::RoomMap* rooms, uint64_t paint_seed) {
+    camera_.SetRoomPaint(rooms, paint_seed);
+  }
   void Advance(int64_t frame, exec::Duration now) override;
 
   const SimPose& pose() const { return kobuki_.pose(); }

@@ -16,7 +16,10 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
       node_of_base_(params.vantage.max_bases, -1),
       dfc_(PanoramaMsg::kWidth, PanoramaMsg::kHeight),
       node_dfc_(params.with_camera ? params.map.max_nodes : 0),
-      has_dfc_(node_dfc_.size(), 0) {
+      has_dfc_(node_dfc_.size(), 0),
+      frame_desc_(params.with_camera ? params.max_place_frames : 0),
+      frame_depths_(frame_desc_.size()),
+      node_frame_(params.map.max_nodes, -1) {
   if (params_.method == ExploreMethod::kVantage) {
     vantage_ = std::make_unique<algorithms::VantageExplorer>(params_.vantage);
   } else {
@@ -48,6 +51,27 @@ void ExploreTask::Publish(const ExploreOutput& out, exec::Duration now) {
   route_out_.Publish(route_, now);
 }
 
+void ExploreTask::RecordPlaceFrame(const Pose2d& odom, const ScanMsg& scan, exec::Duration now,
+                                   const algorithms::Dfc* dfc) {
+  if (place_frames_ >= frame_desc_.size()) return;
+  if (dfc == nullptr) {
+    if (place_frames_ > 0 &&
+        std::hypot(odom.x_m - last_frame_odom_.x_m, odom.y_m - last_frame_odom_.y_m) <
+            params_.place_spacing_m) {
+      return;
+    }
+    if (!pano_in_.has_value() || exec::ToSeconds(now - pano_in_.stamp()) >= 1.0) return;
+    const PanoramaMsg& pano = pano_in_.value();
+    if (!dfc_.Compute(pano.gray, PanoramaMsg::kWidth, PanoramaMsg::kHeight, &frame_dfc_)) return;
+    dfc = &frame_dfc_;
+  }
+  frame_desc_[place_frames_] = algorithms::Describe(*dfc);
+  algorithms::ScanDepths({scan.x_m.data(), scan.count}, {scan.y_m.data(), scan.count},
+                         params_.max_range_m, frame_depths_[place_frames_]);
+  last_frame_odom_ = odom;
+  ++place_frames_;
+}
+
 void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duration now) {
   const auto& bases = vantage_->bases();
   const size_t base = bases.size() - 1;
@@ -70,6 +94,10 @@ void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duratio
     const PanoramaMsg& pano = pano_in_.value();
     has_dfc_[k] =
         dfc_.Compute(pano.gray, PanoramaMsg::kWidth, PanoramaMsg::kHeight, &node_dfc_[k]) ? 1 : 0;
+    if (has_dfc_[k] != 0) {
+      RecordPlaceFrame(odom, scan, now, &node_dfc_[k]);
+      node_frame_[k] = static_cast<int32_t>(place_frames_) - 1;
+    }
   }
   const algorithms::ExploredNode& n = map_.nodes()[k];
   status_.nodes = static_cast<uint32_t>(map_.nodes().size());
@@ -116,6 +144,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   last_scan_seq_ = scan_in_.seq();
   in.now_s = now_s;
   in.nav_ended = nav_in_.has_value() && nav_in_.value().done;
+  if (params_.with_camera) RecordPlaceFrame(in.pose, scan, ctx.now, nullptr);
   ExploreOutput out;
   if (vantage_) {
     out = vantage_->Step(in);

@@ -27,6 +27,7 @@
 #include "algorithms/exploration/frontier_explorer.h"
 #include "algorithms/exploration/vantage_explorer.h"
 #include "algorithms/localization/appearance.h"
+#include "algorithms/topomap/topo_map_build.h"
 #include "exec/task.h"
 #include "tasks/explore/explore_messages.h"
 #include "tasks/messages.h"
@@ -44,6 +45,11 @@ struct ExploreTaskParams {
   double fault_timeout_s = 10.0;
   double scan_timeout_s = 0.3;  // a merged scan older than this is stale (safety's rule)
   bool with_camera = false;     // record each node's appearance from the panorama
+  // With the camera: the appearance stream for place detection, a frame (descriptor and scan
+  // depths) every place_spacing_m of travel and at each node, at most max_place_frames.
+  double place_spacing_m = 0.4;
+  size_t max_place_frames = 4000;
+  double max_range_m = 5.6;  // the scan depths' clamp
 };
 
 class ExploreTask final : public exec::Task {
@@ -57,6 +63,18 @@ class ExploreTask final : public exec::Task {
   const algorithms::VantageExplorer* vantage() const { return vantage_.get(); }
   const algorithms::FrontierExplorer* frontier() const { return frontier_.get(); }
   const ExploreStatusMsg& status() const { return status_; }
+  // The appearance stream (with the camera): frames recorded, each frame's descriptor and scan
+  // depths, and the frame recorded at each node (-1: none).
+  size_t place_frames() const { return place_frames_; }
+  const algorithms::AppearanceDescriptor& frame_descriptor(size_t i) const {
+    return frame_desc_[i];
+  }
+  const std::array<float, algorithms::kBubbleBins>& frame_depths(size_t i) const {
+    return frame_depths_[i];
+  }
+  int32_t node_frame(size_t node) const {
+    return node < node_frame_.size() ? node_frame_[node] : -1;
+  }
   // Node `node`'s appearance (the DFC of the panorama when it was recorded), or null.
   const algorithms::Dfc* appearance(size_t node) const {
     return node < has_dfc_.size() && has_dfc_[node] != 0 ? &node_dfc_[node] : nullptr;
@@ -65,6 +83,10 @@ class ExploreTask final : public exec::Task {
  private:
   void Publish(const algorithms::ExploreOutput& out, exec::Duration now);
   void AddNode(const algorithms::Pose2d& odom, const ScanMsg& scan, exec::Duration now);
+  // A frame of the appearance stream when the robot moved place_spacing_m since the last (or
+  // `dfc`, a node's, is given); nothing without a panorama under 1 s old.
+  void RecordPlaceFrame(const algorithms::Pose2d& odom, const ScanMsg& scan, exec::Duration now,
+                        const algorithms::Dfc* dfc);
 
   ExploreTaskParams params_;
   std::unique_ptr<algorithms::VantageExplorer> vantage_;
@@ -78,6 +100,12 @@ class ExploreTask final : public exec::Task {
   algorithms::DfcComputer dfc_;
   std::vector<algorithms::Dfc> node_dfc_;  // max_nodes
   std::vector<uint8_t> has_dfc_;
+  std::vector<algorithms::AppearanceDescriptor> frame_desc_;  // max_place_frames
+  std::vector<std::array<float, algorithms::kBubbleBins>> frame_depths_;
+  std::vector<int32_t> node_frame_;  // max_nodes
+  size_t place_frames_ = 0;
+  algorithms::Pose2d last_frame_odom_;
+  algorithms::Dfc frame_dfc_;  // scratch
   exec::Writer<RouteMsg> route_out_;
   exec::Writer<ExploreStatusMsg> status_out_;
   RouteMsg route_;

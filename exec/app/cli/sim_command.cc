@@ -23,6 +23,8 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--save-map", o->args.save_map_path,
                   "with --mission explore: save the topological map here (periodically, and at "
                   "the end; docs/map_format.md)");
+  sim->add_option("--labels", o->args.labels_path,
+                  "room labels (labels.json): the simulated camera paints each room its own way");
   sim->add_option("--map", o->args.map_path,
                   "a saved map (--save-map): localize on it and route over it, instead of a "
                   "survey of the scenario's tour");

@@ -219,6 +219,8 @@ void ReadPlaces(ConfigReader& r, Config* c) {
   r.Int("places.max_places", &p.max_places, 1, 100000);
   r.Int("places.memory_harmonics", &p.memory_harmonics, 1, 10);
   r.Double("places.memory_w_laser", &p.memory_w_laser, 0.0, 1e3);
+  r.Double("places.frame_spacing_m", &p.frame_spacing_m, 0.05, 10.0);
+  r.Int("places.max_frames", &p.max_frames, 1, 100000);
 }
 
 // devices.*: ports and the camera

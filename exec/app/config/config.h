@@ -172,6 +172,10 @@ struct PlacesConfig {
   int max_places = 512;
   int memory_harmonics = 2;     // the place memory's features (recognition): I(0, n), n below
   double memory_w_laser = 0.0;  // and the laser's weight there
+  // The appearance stream an explore mission records for place detection: a frame every this
+  // much travel (the tuning's COLD node sequences are 0.4 m apart), at most max_frames.
+  double frame_spacing_m = 0.4;
+  int max_frames = 4000;
 };
 
 struct SimConfig {

@@ -94,9 +94,10 @@ algorithms::ReferenceMap ReferenceMapFrom(const algorithms::TopoMap& map) {
   return ref;
 }
 
-algorithms::TopoMap MissionMap(const algorithms::ExploredMap& explored,
-                               const std::function<const algorithms::Dfc*(size_t)>& appearance,
-                               const Config& config, const algorithms::Pose2d* world_origin) {
+algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& config,
+                               const algorithms::Pose2d* world_origin) {
+  const algorithms::ExploredMap& explored = explore.map();
+  auto appearance = [&explore](size_t i) { return explore.appearance(i); };
   algorithms::TopoMap map;
   map.frame = "odom at the mission's start";
   if (world_origin != nullptr) {
@@ -116,17 +117,18 @@ algorithms::TopoMap MissionMap(const algorithms::ExploredMap& explored,
   }
   AddVisibilityEdges(&map, config.robot.radius_m, config.explore.tau_max_m,
                      config.explore.tau_max_m);
-  // The camera part of the places' features when every node has its appearance.
-  std::vector<algorithms::AppearanceDescriptor> cameras;
-  for (size_t i = 0; i < map.nodes.size(); ++i) {
-    const algorithms::Dfc* dfc = appearance(i);
-    if (dfc == nullptr) {
-      cameras.clear();
-      break;
+  if (explore.place_frames() > 0) {
+    algorithms::PlaceStream stream;
+    std::vector<int32_t> node_frame;
+    for (size_t i = 0; i < explore.place_frames(); ++i) {
+      stream.cameras.push_back(explore.frame_descriptor(i));
+      stream.depths.push_back(explore.frame_depths(i));
     }
-    cameras.push_back(algorithms::Describe(*dfc));
+    for (size_t i = 0; i < map.nodes.size(); ++i) node_frame.push_back(explore.node_frame(i));
+    algorithms::BuildPlaces(TopoBuildParamsFrom(config), stream, node_frame, &map);
+  } else {
+    algorithms::BuildPlaces(TopoBuildParamsFrom(config), {}, &map);
   }
-  algorithms::BuildPlaces(TopoBuildParamsFrom(config), cameras, &map);
   return map;
 }
 

@@ -13,17 +13,18 @@
 #include "algorithms/topomap/topo_map.h"
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/app/config/config.h"
+#include "tasks/explore/explore_task.h"
 
 namespace toponav::app::mapfile {
 
 algorithms::TopoBuildParams TopoBuildParamsFrom(const Config& config);
 
-// `appearance(i)`: node i's DFC (null when it has none; the node's descriptor is then empty, and
-// places are detected on the laser part alone). `world_origin` (simulation only, may be null):
-// the map frame in the world, for meters.
-algorithms::TopoMap MissionMap(const algorithms::ExploredMap& explored,
-                               const std::function<const algorithms::Dfc*(size_t)>& appearance,
-                               const Config& config, const algorithms::Pose2d* world_origin);
+// The explore task's map: its nodes (with each node's DFC when the camera ran; else no
+// descriptor), its edges and visibility edges, and the places detected on its appearance stream
+// (the frames it recorded every places.frame_spacing_m; without the camera, the nodes' scans).
+// `world_origin` (simulation only, may be null): the map frame in the world, for meters.
+algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& config,
+                               const algorithms::Pose2d* world_origin);
 
 // A node's appearance in the file: the DFC coefficients a, b, c, d for m, n = 0..10 (484 values,
 // appearance.h), from which the descriptor I and the heading follow.

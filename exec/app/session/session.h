@@ -16,6 +16,8 @@
 
 namespace toponav::app {
 
+inline constexpr uint64_t kRoomPaintSeed = 1;
+
 struct SimArgs {
   Config config;
   std::string world_path;     // overrides the scenario's world
@@ -35,6 +37,9 @@ struct SimArgs {
   // the robot starts at `map_start` in it (default: where the mapping mission started).
   std::string map_path;
   std::string goals_path;
+  // Room labels (labels.json, as the floor plans have them): the simulated camera paints each
+  // room its own way (paint seed kRoomPaintSeed: the world's look, the same in every run).
+  std::string labels_path;
   bool has_route_to = false;
   algorithms::Pose2d route_to;
   bool has_map_start = false;

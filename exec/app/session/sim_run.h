@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/geometry/room_map.h"
 #include "algorithms/localization/reference_map.h"
 #include "algorithms/topomap/topo_map.h"
 #include "exec/app/config/config.h"
@@ -45,6 +46,7 @@ struct SimRun {
   std::unique_ptr<TourMeter> tour_meter;
   algorithms::TopoMap saved_map;  // the last map saved (--save-map)
   // --map: the map file, and what follows from it.
+  std::unique_ptr<algorithms::RoomMap> rooms;  // --labels: the rooms the camera paints
   bool on_map = false;
   algorithms::TopoMap topo;
   algorithms::Pose2d map_start;                    // the start pose in the map frame

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/datasets/floor_labels.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/reference_survey.h"
@@ -199,6 +200,15 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->sim = std::make_unique<hal::sim::SimEnvironment>(
       EnvironmentParamsFrom(config), run->world.grid, run->scenario, config.executive.seed);
   run->executive->SetEnvironment(run->sim.get());
+  if (!args.labels_path.empty()) {
+    std::vector<algorithms::RoomPolygon> polygons;
+    if (exec::Status s = datasets::LoadFloorLabels(args.labels_path, &polygons); !s.ok()) return s;
+    run->rooms = std::make_unique<algorithms::RoomMap>(polygons);
+    if (exec::Status s = datasets::CheckRoomOverlaps(args.labels_path, *run->rooms); !s.ok()) {
+      return s;
+    }
+    run->sim->SetRoomPaint(run->rooms.get(), kRoomPaintSeed);
+  }
   hal::sim::SimEnvironment& sim = *run->sim;
   DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port(),
                     sim.camera_port()};
@@ -330,8 +340,7 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   if (args.save_map_path.empty() || ex == nullptr || ex->vantage() == nullptr) return;
   const size_t nodes = ex->map().nodes().size();
   if (nodes == *saved_nodes) return;
-  run->saved_map = mapfile::MissionMap(
-      ex->map(), [ex](size_t i) { return ex->appearance(i); }, run->config, &run->scenario.start);
+  run->saved_map = mapfile::MissionMap(*ex, run->config, &run->scenario.start);
   const exec::Status s = mapfile::WriteMapFile(args.save_map_path, run->saved_map);
   if (!s.ok()) {
     spdlog::error("{}", s.message());

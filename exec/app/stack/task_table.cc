@@ -69,6 +69,9 @@ TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
 TaskPtr MakeExplore(const exec::TaskSpec&, TaskParts* p) {
   tasks::ExploreTaskParams params = ExploreParamsFrom(*p->config);
   params.with_camera = p->shape.camera;
+  params.place_spacing_m = p->config->places.frame_spacing_m;
+  params.max_place_frames = static_cast<size_t>(p->config->places.max_frames);
+  params.max_range_m = p->config->explore.tau_max_m;
   auto e = std::make_unique<tasks::ExploreTask>(params);
   p->explore = e.get();
   return e;
