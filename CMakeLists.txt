@@ -68,3 +68,22 @@ add_subdirectory(exec/app)
 set(TOPONAV_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder")
 enable_testing()
 add_subdirectory(tests)
+
+# Installing on the robot's laptop: `cmake --build build --target package` makes a .deb with the
+# binary, the udev rules, the systemd unit and config/; its Depends come from the libraries the
+# binary links (dpkg-shlibdeps), so apt pulls them on a fresh Debian 12.
+install(TARGETS toponav RUNTIME DESTINATION bin)
+install(FILES scripts/60-toponav.rules DESTINATION /lib/udev/rules.d)
+install(FILES scripts/toponav-package.service DESTINATION /lib/systemd/system RENAME toponav.service)
+install(DIRECTORY config/ DESTINATION share/toponav/config)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_PACKAGE_NAME toponav)
+set(CPACK_PACKAGE_CONTACT "toponav developers <toponav@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "robot executive and hierarchical topological navigation for the TurtleBot Kobuki")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_STRIP_FILES ON)
+include(CPack)

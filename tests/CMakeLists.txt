@@ -128,6 +128,11 @@ foreach(method vantage frontier)
                    ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml ${method} w_explore_${method})
   set_tests_properties(explore.two_rooms_${method} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+# Hardware in the loop in real time: hold without a mission, explore and save, route on the map.
+add_test(NAME hil.missions_against_emulated_robot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hil_mission.sh ${TOPONAV_BIN} hil_mission)
+set_tests_properties(hil.missions_against_emulated_robot PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 150)
 # The whole mission: explore, save the map file, inspect it, then localize and tour on it.
 add_test(NAME mission.explore_save_then_tour_on_the_map
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_mission.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR}

@@ -1,4 +1,6 @@
-// `toponav run --config F [--duration-s N] [--out DIR] [--record]`: the robot, on its devices.
+// `toponav run --config F [--duration-s N] [--out DIR] [--record] [--mission explore [--save-map
+// M] | --map M (--goals G | --route-to X,Y,YAW) [--map-start X,Y,YAW]]`: the robot, on its
+// devices. With no mission it holds the base still.
 #include "exec/app/cli/command.h"
 #include "exec/app/session/session.h"
 
@@ -13,6 +15,18 @@ void AddRunCommand(CLI::App& app, Commands* commands) {
       ->check(Seconds(1e7));
   run->add_option("--out", o->args.out_dir, "output folder for summary.json, run.png, run.bag");
   run->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
+  run->add_option("--mission", o->args.mission, "explore: explore from nothing (no mission: hold)")
+      ->check(CLI::IsMember({"explore"}));
+  run->add_option("--save-map", o->args.save_map_path,
+                  "with --mission explore: save the map here when the run ends");
+  run->add_option("--map", o->args.map_path, "a saved map: localize on it and route over it");
+  run->add_option("--goals", o->args.goals_path, "with --map: a goal list YAML (map frame)");
+  AddPoseOption(run, "--route-to", "with --map: route to X,Y,YAW (map frame)", &o->args.route_to,
+                &o->args.has_route_to);
+  AddPoseOption(run, "--map-start",
+                "with --map: where the robot stands in the map (default 0,0,0: where the "
+                "mapping mission started)",
+                &o->args.map_start, &o->args.has_map_start);
   commands->Add(run, RunConfigured(o, [](const RunArgs& a) { return RunRobot(a).exit_code; }));
 }
 

@@ -12,6 +12,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/mapfile/map_file.h"
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
@@ -81,6 +83,68 @@ std::string RequestRealtime(const ExecutiveConfig& e) {
   return refused;
 }
 
+// A mission's map and goals, loaded before the stack is built.
+struct RobotMission {
+  bool explore = false;
+  bool on_map = false;
+  algorithms::TopoMap topo;
+  algorithms::ReferenceMap map;
+  algorithms::Pose2d map_start;
+  std::vector<algorithms::Pose2d> tour;
+  std::vector<std::pair<int32_t, int32_t>> edges;
+};
+
+exec::Status PrepareMission(const RunArgs& args, RobotMission* m, RobotStack* stack) {
+  const Config& config = args.config;
+  const bool wants_map = !args.goals_path.empty() || args.has_route_to || args.has_map_start;
+  if (!args.save_map_path.empty() && args.mission != "explore") {
+    return exec::Status::Error("--save-map " + args.save_map_path +
+                               ": a map is saved by --mission explore");
+  }
+  if (args.mission == "explore") {
+    if (!args.map_path.empty() || wants_map) {
+      return exec::Status::Error("--mission explore builds a map: no --map, --goals or --route-to");
+    }
+    if (!config.devices.lasers_enabled || config.nav.controller == NavControllerKind::kScripted) {
+      return exec::Status::Error(config.source +
+                                 ": --mission explore needs the lasers and nav.controller reactive "
+                                 "or astar-dwa");
+    }
+    m->explore = true;
+    stack->SetExplore(true);
+    return exec::Status::Ok();
+  }
+  if (args.map_path.empty()) {
+    if (wants_map) return exec::Status::Error("--goals, --route-to and --map-start need --map M");
+    return exec::Status::Ok();
+  }
+  if (!config.localization.enabled || !config.devices.lasers_enabled) {
+    return exec::Status::Error("--map " + args.map_path +
+                               ": needs localization.enabled and the lasers (" + config.source +
+                               ")");
+  }
+  if (!args.goals_path.empty()) {
+    if (exec::Status s = hal::sim::LoadGoalList(args.goals_path, &m->tour); !s.ok()) return s;
+  }
+  if (m->tour.empty() == !args.has_route_to) {
+    return exec::Status::Error("--map " + args.map_path +
+                               ": give either --goals G.yaml or --route-to X,Y,YAW (map frame)");
+  }
+  if (args.has_route_to) m->tour = {args.route_to};
+  if (exec::Status s = mapfile::ReadMapFile(args.map_path, &m->topo); !s.ok()) return s;
+  if (m->topo.nodes.empty()) return exec::Status::Error(args.map_path + ": the map has no nodes");
+  m->on_map = true;
+  m->map = mapfile::ReferenceMapFrom(m->topo);
+  m->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
+  for (const algorithms::TopoEdge& e : m->topo.edges) {
+    m->edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
+  }
+  stack->SetLocalization(&m->map, m->map_start);
+  stack->SetRouteEdges(m->edges);
+  stack->SetRoute(m->tour);
+  return exec::Status::Ok();
+}
+
 SessionResult Fail(const std::string& message) {
   spdlog::error("{}", message);
   SessionResult result;
@@ -113,6 +177,8 @@ SessionResult RunRobot(const RunArgs& args) {
     if (!recorder) return Fail(s.message());
   }
   RobotStack stack;
+  RobotMission mission;
+  if (exec::Status s = PrepareMission(args, &mission, &stack); !s.ok()) return Fail(s.message());
   if (exec::Status s = internal::BuildAndStart(config, ports, {}, &stack, &executive); !s.ok()) {
     return Fail(s.message());
   }
@@ -122,7 +188,12 @@ SessionResult RunRobot(const RunArgs& args) {
   executive.AddObserver(&telemetry);
   if (recorder) {
     executive.AddObserver(recorder.get());
-    recorder->WriteMeta(internal::MetaJson(config, "robot", executive).dump());
+    nlohmann::json meta = internal::MetaJson(config, "robot", executive);
+    if (mission.explore) meta["mission"] = "explore";
+    if (mission.on_map) {
+      internal::AddRouteMeta(mission.map, mission.map_start, mission.tour, mission.edges, &meta);
+    }
+    recorder->WriteMeta(meta.dump());
   }
   std::cout << exec::FormatTaskTable(executive.table()) << "\n";
   const int64_t frames =
@@ -139,6 +210,23 @@ SessionResult RunRobot(const RunArgs& args) {
   summary["devices"] = internal::DeviceHealthJson(stack);
   summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
   summary["realtime_refused"] = refused;
+  if (!args.save_map_path.empty() && stack.explore() != nullptr) {
+    // Saved once the base is stopped: a file write has no place between real-time frames.
+    const algorithms::TopoMap m = mapfile::MissionMap(*stack.explore(), config, nullptr);
+    const exec::Status s = mapfile::WriteMapFile(args.save_map_path, m);
+    summary["map"] = {{"path", args.save_map_path},
+                      {"nodes", m.nodes.size()},
+                      {"places", m.places.size()},
+                      {"levels", m.levels.size()},
+                      {"error", s.ok() ? "" : s.message()}};
+    if (!s.ok()) {
+      spdlog::error("{}", s.message());
+      result.exit_code = 1;
+    } else {
+      std::cout << "map " << args.save_map_path << ": " << m.nodes.size() << " nodes, "
+                << m.places.size() << " places, " << m.levels.size() << " levels\n";
+    }
+  }
   if (recorder) recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));
   internal::WriteJson(args.out_dir + "/summary.json", summary);
   report::PictureInput picture;

@@ -52,6 +52,17 @@ struct RunArgs {
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: until *stop
   bool record = false;
+  // The mission (none: the robot holds still). "explore": explore from nothing, and save the map
+  // to save_map_path when the run ends (Ctrl-C included). Or a saved map: localize on it from
+  // map_start and route the goals of goals_path, or route_to, over it.
+  std::string mission;
+  std::string save_map_path;
+  std::string map_path;
+  std::string goals_path;
+  bool has_route_to = false;
+  algorithms::Pose2d route_to;
+  bool has_map_start = false;
+  algorithms::Pose2d map_start;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run, safe stop
 };
 

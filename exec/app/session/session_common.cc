@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/session/reference_survey.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
@@ -43,6 +44,24 @@ hal::sim::SimKobukiParams SimParamsFrom(const Config& c) {
   p.gyro_bias_dps = c.sim.gyro_bias_dps;
   p.frame_s = c.executive.frame_ms * 1e-3;
   return p;
+}
+
+void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,
+                  const std::vector<algorithms::Pose2d>& tour,
+                  const std::vector<std::pair<int32_t, int32_t>>& edges, nlohmann::json* meta) {
+  nlohmann::json& m = *meta;
+  m["reference_map"] = ReferenceMapJson(map);
+  m["map_start"] = {map_start.x_m, map_start.y_m, map_start.yaw_rad};
+  if (!tour.empty()) {
+    nlohmann::json t = nlohmann::json::array();
+    for (const algorithms::Pose2d& p : tour) t.push_back({p.x_m, p.y_m, p.yaw_rad});
+    m["route_tour"] = t;
+  }
+  if (!edges.empty()) {
+    nlohmann::json e = nlohmann::json::array();
+    for (const auto& [a, b] : edges) e.push_back({a, b});
+    m["route_edges"] = e;
+  }
 }
 
 nlohmann::json MetaJson(const Config& config, const std::string& mode,

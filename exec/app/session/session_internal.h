@@ -25,6 +25,11 @@ hal::sim::SimKobukiParams SimParamsFrom(const Config& c);
 nlohmann::json MetaJson(const Config& config, const std::string& mode,
                         const exec::Executive& executive);
 // summary.json's common part: frames, missed frames, run hash, lateness, per-task statistics.
+// A routed run's meta record (replay rebuilds the same planner from it): the reference map, the
+// start in its frame, the tour and the route edges (when not a survey's proximity graph).
+void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,
+                  const std::vector<algorithms::Pose2d>& tour,
+                  const std::vector<std::pair<int32_t, int32_t>>& edges, nlohmann::json* meta);
 nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
                            double wall_s);
 bool WriteJson(const std::string& path, const nlohmann::json& j);

@@ -305,17 +305,9 @@ void AttachObservers(SimRun* run) {
   nlohmann::json meta = internal::MetaJson(run->config, "sim", executive);
   meta["waypoints_odom"] = PosesJson(run->waypoints);
   if (!run->map.empty()) {
-    meta["reference_map"] = ReferenceMapJson(run->map);
-    const algorithms::Pose2d& ms = run->map_start;
+    internal::AddRouteMeta(run->map, run->map_start, run->route_tour_map, run->route_edges, &meta);
     const algorithms::Pose2d& rt = run->route_to_map;
-    meta["map_start"] = {ms.x_m, ms.y_m, ms.yaw_rad};
     if (sc.has_route_to) meta["route_to"] = {rt.x_m, rt.y_m, rt.yaw_rad};
-    if (!run->route_tour_map.empty()) meta["route_tour"] = PosesJson(run->route_tour_map);
-    if (!run->route_edges.empty()) {
-      nlohmann::json edges = nlohmann::json::array();
-      for (const auto& [a, b] : run->route_edges) edges.push_back({a, b});
-      meta["route_edges"] = edges;
-    }
   }
   if (run->stack.explore() != nullptr) meta["mission"] = "explore";
   meta["scenario"] = sc.source;

@@ -1,0 +1,42 @@
+#!/bin/sh
+# hil_mission.sh TOPONAV OUT: hardware in the loop, in real time. `toponav run` against
+# `toponav emulate` (the simulated Kobuki and two URG-04LX behind pseudo-terminals): first with
+# no mission (the base must not move), then a mission that explores the emulated room and saves
+# the map, then a run that localizes on that map and is routed to a goal. Every run replays bit
+# for bit; the emulator's ground truth says where the robot really ended.
+set -eu
+bin=$1 out=$2
+rm -rf "$out"
+mkdir -p "$out"
+cd "$out"
+printf 'devices:\n  base: {port: emu/kobuki}\n  laser_front: {port: emu/laser_front}\n  laser_rear: {port: emu/laser_rear}\n  camera: {enabled: false}\nlocalization: {enabled: true}\n' > robot.yaml
+truth() {  # the emulator's final ground truth: "X Y"
+  sed -n 's/^emulator done: truth x \([-0-9.e]*\) m, y \([-0-9.e]*\) m.*/\1 \2/p' "$1"
+}
+# 1. No mission: the robot holds still.
+("$bin" emulate --dir emu --duration-s 6 > emu0.log 2>&1 &)
+sleep 1
+"$bin" run --config robot.yaml --duration-s 3 --out hold > hold.log 2>&1
+grep -q "no mission: holding the base still" hold.log
+sleep 3
+test "$(truth emu0.log)" = "0 0"
+# 2. Explore and save the map.
+("$bin" emulate --dir emu --duration-s 44 > emu1.log 2>&1 &)
+sleep 1
+"$bin" run --config robot.yaml --duration-s 40 --mission explore --save-map map.tpm --record \
+  --out explore > explore.log 2>&1
+grep -q "^map map.tpm: " explore.log
+"$bin" map info map.tpm > info.txt
+sleep 4
+# 3. On the map, routed to (2, -2) from where the mission started.
+("$bin" emulate --dir emu --duration-s 34 > emu2.log 2>&1 &)
+sleep 1
+"$bin" run --config robot.yaml --duration-s 30 --map map.tpm --route-to 2.0,-2.0,0.0 --record \
+  --out route > route.log 2>&1
+sleep 4
+t=$(truth emu2.log)
+test -n "$t"
+echo "$t" | awk '{ d = sqrt(($1 - 2.0)^2 + ($2 + 2.0)^2); if (d > 0.3) { print "ended " d " m from the goal"; exit 1 } }'
+for r in explore route; do
+  "$bin" replay "$r/run.bag" --verify | grep -q "every channel hash matches"
+done
