@@ -128,6 +128,12 @@ foreach(method vantage frontier)
                    ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml ${method} w_explore_${method})
   set_tests_properties(explore.two_rooms_${method} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+# Installing on the laptop: the .deb holds the binary, the udev rules, the unit and the config,
+# and depends on the Debian packages of the libraries the binary links.
+add_test(NAME package.deb_holds_binary_rules_unit_and_config
+         COMMAND sh -c "cmake --build ${CMAKE_BINARY_DIR} --target package > package.log 2>&1 && deb=$(ls ${CMAKE_BINARY_DIR}/toponav_*.deb) && dpkg-deb -c $deb > deb_files.txt && grep -q ' ./usr/bin/toponav$' deb_files.txt && grep -q ' ./lib/udev/rules.d/60-toponav.rules$' deb_files.txt && grep -q ' ./lib/systemd/system/toponav.service$' deb_files.txt && grep -q ' ./usr/share/toponav/config/kobuki.yaml$' deb_files.txt && dpkg-deb -f $deb Depends | grep -q libserial1")
+set_tests_properties(package.deb_holds_binary_rules_unit_and_config PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 300)
 # Hardware in the loop in real time: hold without a mission, explore and save, route on the map.
 add_test(NAME hil.missions_against_emulated_robot
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hil_mission.sh ${TOPONAV_BIN} hil_mission)
