@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The whole mission on several worlds (docs/benchmarks.md, "The whole mission"): explore each
+# from nothing and save the map, then a second run localizes on the map and tours goals routed
+# over it: every node of the map but the first, visited last-recorded first (so that the tour
+# crosses the explored place back and forth). Both runs are recorded and their replays verified.
+# Tuning set: the built-in world (config/worlds/two_rooms.yaml, where the route attach and the
+# visibility edges were designed); report set: everything else. Prints one row per world.
+# Usage: scripts/bench_mission.sh [OUT]  (TOPONAV_BIN: another binary, e.g. a copy)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-out/bench_mission}"
+bin=${TOPONAV_BIN:-build/toponav}
+fp=../shared/data/floorplans
+worlds=(config/worlds/two_rooms.yaml "$fp"/explore_bench/room_with_corner.yaml
+        "$fp"/explore_bench/loop_with_corridor.yaml "$fp"/explore_bench/corridor.yaml
+        "$fp"/explore_bench/loop.yaml)
+mkdir -p "$out"
+printf '| set | world | nodes | places | levels | tour goals | arrived | collisions | arrival error (m) | loc error mean / max (m) | replays |\n'
+printf '|---|---|---|---|---|---|---|---|---|---|---|\n'
+for w in "${worlds[@]}"; do
+  name=$(basename "$w" .yaml)
+  d="$out/$name"
+  rm -rf "$d"
+  mkdir -p "$d"
+  labels=()
+  [ -f "${w%.yaml}.labels.json" ] && labels=(--labels "${w%.yaml}.labels.json")
+  "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --mission explore \
+    --save-map "$d/map.tpm" --record --out "$d/explore" > "$d/explore.log" 2>&1
+  python3 - "$d/map.tpm" "$d/tour.yaml" <<'PY'
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+at, secs = 16, {}
+for _ in range(6):
+    tag = b[at:at + 4].decode()
+    crc, ln = struct.unpack_from("<IQ", b, at + 4)
+    secs[tag] = b[at + 16:at + 16 + ln]
+    at += 16 + ln
+p = secs["NODE"]
+n, = struct.unpack_from("<I", p, 0)
+o, nodes = 4, []
+for _ in range(n):
+    x, y, yaw, place, P, D = struct.unpack_from("<dddiII", p, o)
+    o += 36 + P * 8 + D * 4
+    nodes.append((x, y, yaw))
+with open(sys.argv[2], "w") as f:
+    f.write("goals:\n")
+    for x, y, yaw in reversed(nodes[1:]):
+        f.write(f"  - {{x: {x:.3f}, y: {y:.3f}, yaw: {yaw:.3f}}}\n")
+PY
+  goals=$(grep -c "x:" "$d/tour.yaml" || true)
+  if [ "$goals" -eq 0 ]; then
+    echo "| | $name | 1 | | | 0 (one node: nothing to tour) | | | | | |"
+    continue
+  fi
+  "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --map "$d/map.tpm" \
+    --goals "$d/tour.yaml" --duration-s $((60 + 40 * goals)) --record --out "$d/tour" \
+    > "$d/tour.log" 2>&1 || echo "| | $name | tour run failed: $(tail -1 "$d/tour.log") |"
+  ok=0
+  for r in explore tour; do
+    "$bin" replay "$d/$r/run.bag" --verify 2>/dev/null | grep -q "every channel hash matches" && ok=$((ok + 1))
+  done
+  set_name=report
+  [ "$name" = two_rooms ] && set_name=tuning
+  [ "$name" = loop ] && set_name="report (exploration tuning)"
+  python3 - "$d" "$name" "$set_name" "$ok" <<'PY'
+import json, re, sys
+d, name, set_name, ok = sys.argv[1:]
+e = json.load(open(f"{d}/explore/summary.json"))
+t = json.load(open(f"{d}/tour/summary.json"))
+m = e["map"]
+tour = t.get("tour", {"goals_total": 0, "goals_arrived": 0, "goals": []})
+arr = [g["position_error_m"] for g in tour["goals"] if g["outcome"] == "arrived"]
+loc = t.get("localization", {})
+print(f"| {set_name} | {name} | {m['nodes']} | {m['places']} | {m['levels']} | {tour['goals_total']}"
+      f" | {tour['goals_arrived']} | {t['collisions']} | {sum(arr) / max(1, len(arr)):.3f}"
+      f" | {loc.get('error_m_mean', float('nan')):.3f} / {loc.get('error_m_max', float('nan')):.3f}"
+      f" | {ok}/2 |")
+PY
+done
