@@ -129,9 +129,10 @@ foreach(method vantage frontier)
   set_tests_properties(explore.two_rooms_${method} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 # Installing on the laptop: the .deb holds the binary, the udev rules, the unit and the config,
-# and depends on the Debian packages of the libraries the binary links.
+# and depends on the Debian packages of the libraries the binary links. (cpack packs the built
+# tree; it does not build, so the test never relinks a binary another test is running.)
 add_test(NAME package.deb_holds_binary_rules_unit_and_config
-         COMMAND sh -c "cmake --build ${CMAKE_BINARY_DIR} --target package > package.log 2>&1 && deb=$(ls ${CMAKE_BINARY_DIR}/toponav_*.deb) && dpkg-deb -c $deb > deb_files.txt && grep -q ' ./usr/bin/toponav$' deb_files.txt && grep -q ' ./lib/udev/rules.d/60-toponav.rules$' deb_files.txt && grep -q ' ./lib/systemd/system/toponav.service$' deb_files.txt && grep -q ' ./usr/share/toponav/config/kobuki.yaml$' deb_files.txt && dpkg-deb -f $deb Depends | grep -q libserial1")
+         COMMAND sh -c "rm -rf package && cpack --config ${CMAKE_BINARY_DIR}/CPackConfig.cmake -B package > package.log 2>&1 && deb=$(ls package/toponav_*.deb) && dpkg-deb -c $deb > deb_files.txt && grep -q ' ./usr/bin/toponav$' deb_files.txt && grep -q ' ./lib/udev/rules.d/60-toponav.rules$' deb_files.txt && grep -q ' ./lib/systemd/system/toponav.service$' deb_files.txt && grep -q ' ./usr/share/toponav/config/kobuki.yaml$' deb_files.txt && dpkg-deb -f $deb Depends | grep -q libserial1")
 set_tests_properties(package.deb_holds_binary_rules_unit_and_config PROPERTIES
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 300)
 # Hardware in the loop in real time: hold without a mission, explore and save, route on the map.

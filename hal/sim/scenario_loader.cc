@@ -121,19 +121,25 @@ bool ReadFault(Ctx& c, const YAML::Node& n, const std::string& key, SimFault* f)
   return c.Number(n["duration_s"], key + ".duration_s", &f->duration_s, 0.0, 1e6);
 }
 
-}  // namespace
-
-exec::Status LoadGoalList(const std::string& path, std::vector<algorithms::Pose2d>* goals) {
-  if (exec::Status st = exec::CheckInputFile(path, "goals"); !st.ok()) return st;
-  YAML::Node root;
+// Reads `path` (a `what` file) into *root, or says why with the file and line.
+exec::Status LoadYaml(const std::string& path, const std::string& what, YAML::Node* root) {
+  if (exec::Status st = exec::CheckInputFile(path, what); !st.ok()) return st;
   try {
-    root = YAML::LoadFile(path);
+    *root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    return exec::Status::Error(path + ": cannot read goals");
+    return exec::Status::Error(path + ": cannot read " + what);
   } catch (const YAML::Exception& e) {
     return exec::Status::Error(path + ":" + std::to_string(e.mark.line + 1) +
                                ": YAML syntax error: " + e.msg);
   }
+  return exec::Status::Ok();
+}
+
+}  // namespace
+
+exec::Status LoadGoalList(const std::string& path, std::vector<algorithms::Pose2d>* goals) {
+  YAML::Node root;
+  if (exec::Status st = LoadYaml(path, "goals", &root); !st.ok()) return st;
   Ctx c{path, ""};
   goals->clear();
   if (!c.Keys(root, "", {"goals"})) return exec::Status::Error(c.error);
@@ -151,16 +157,8 @@ exec::Status LoadGoalList(const std::string& path, std::vector<algorithms::Pose2
 }
 
 exec::Status LoadScenario(const std::string& path, Scenario* s) {
-  if (exec::Status st = exec::CheckInputFile(path, "scenario"); !st.ok()) return st;
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return exec::Status::Error(path + ": cannot read scenario");
-  } catch (const YAML::Exception& e) {
-    return exec::Status::Error(path + ":" + std::to_string(e.mark.line + 1) +
-                               ": YAML syntax error: " + e.msg);
-  }
+  if (exec::Status st = LoadYaml(path, "scenario", &root); !st.ok()) return st;
   Ctx c{path, ""};
   *s = Scenario{};
   s->source = path;

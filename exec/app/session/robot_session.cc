@@ -87,61 +87,18 @@ std::string RequestRealtime(const ExecutiveConfig& e) {
 struct RobotMission {
   bool explore = false;
   bool on_map = false;
-  algorithms::TopoMap topo;
-  algorithms::ReferenceMap map;
-  algorithms::Pose2d map_start;
-  std::vector<algorithms::Pose2d> tour;
-  std::vector<std::pair<int32_t, int32_t>> edges;
+  internal::LoadedMap loaded;
 };
 
 exec::Status PrepareMission(const RunArgs& args, RobotMission* m, RobotStack* stack) {
-  const Config& config = args.config;
-  const bool wants_map = !args.goals_path.empty() || args.has_route_to || args.has_map_start;
-  if (!args.save_map_path.empty() && args.mission != "explore") {
-    return exec::Status::Error("--save-map " + args.save_map_path +
-                               ": a map is saved by --mission explore");
-  }
-  if (args.mission == "explore") {
-    if (!args.map_path.empty() || wants_map) {
-      return exec::Status::Error("--mission explore builds a map: no --map, --goals or --route-to");
-    }
-    if (!config.devices.lasers_enabled || config.nav.controller == NavControllerKind::kScripted) {
-      return exec::Status::Error(config.source +
-                                 ": --mission explore needs the lasers and nav.controller reactive "
-                                 "or astar-dwa");
-    }
-    m->explore = true;
-    stack->SetExplore(true);
-    return exec::Status::Ok();
-  }
-  if (args.map_path.empty()) {
-    if (wants_map) return exec::Status::Error("--goals, --route-to and --map-start need --map M");
-    return exec::Status::Ok();
-  }
-  if (!config.localization.enabled || !config.devices.lasers_enabled) {
-    return exec::Status::Error("--map " + args.map_path +
-                               ": needs localization.enabled and the lasers (" + config.source +
-                               ")");
-  }
-  if (!args.goals_path.empty()) {
-    if (exec::Status s = hal::sim::LoadGoalList(args.goals_path, &m->tour); !s.ok()) return s;
-  }
-  if (m->tour.empty() == !args.has_route_to) {
-    return exec::Status::Error("--map " + args.map_path +
-                               ": give either --goals G.yaml or --route-to X,Y,YAW (map frame)");
-  }
-  if (args.has_route_to) m->tour = {args.route_to};
-  if (exec::Status s = mapfile::ReadMapFile(args.map_path, &m->topo); !s.ok()) return s;
-  if (m->topo.nodes.empty()) return exec::Status::Error(args.map_path + ": the map has no nodes");
+  if (exec::Status s = internal::LoadMissionMap(args, args.config, &m->loaded); !s.ok()) return s;
+  m->explore = args.mission == "explore";
+  stack->SetExplore(m->explore);
+  if (args.map_path.empty()) return exec::Status::Ok();
   m->on_map = true;
-  m->map = mapfile::ReferenceMapFrom(m->topo);
-  m->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
-  for (const algorithms::TopoEdge& e : m->topo.edges) {
-    m->edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
-  }
-  stack->SetLocalization(&m->map, m->map_start);
-  stack->SetRouteEdges(m->edges);
-  stack->SetRoute(m->tour);
+  stack->SetLocalization(&m->loaded.reference, m->loaded.map_start);
+  stack->SetRouteEdges(m->loaded.edges);
+  stack->SetRoute(m->loaded.tour);
   return exec::Status::Ok();
 }
 
@@ -191,7 +148,8 @@ SessionResult RunRobot(const RunArgs& args) {
     nlohmann::json meta = internal::MetaJson(config, "robot", executive);
     if (mission.explore) meta["mission"] = "explore";
     if (mission.on_map) {
-      internal::AddRouteMeta(mission.map, mission.map_start, mission.tour, mission.edges, &meta);
+      const internal::LoadedMap& l = mission.loaded;
+      internal::AddRouteMeta(l.reference, l.map_start, l.tour, l.edges, &meta);
     }
     recorder->WriteMeta(meta.dump());
   }

@@ -18,7 +18,23 @@ namespace toponav::app {
 
 inline constexpr uint64_t kRoomPaintSeed = 1;
 
-struct SimArgs {
+// A mission, for `sim` and `run` alike. "explore": explore from nothing (and save the map file,
+// docs/map_format.md, to save_map_path). Or a saved map (map_path) to localize on from map_start
+// (default: where the mapping mission started) and route over: the goals of goals_path (a goal
+// list) or route_to, in the map's frame. Neither: `run` holds the robot still, `sim` drives the
+// scenario's goals.
+struct MissionArgs {
+  std::string mission;
+  std::string save_map_path;
+  std::string map_path;
+  std::string goals_path;
+  bool has_route_to = false;
+  algorithms::Pose2d route_to;
+  bool has_map_start = false;
+  algorithms::Pose2d map_start;
+};
+
+struct SimArgs : MissionArgs {
   Config config;
   std::string world_path;     // overrides the scenario's world
   std::string scenario_path;  // empty: an empty 12 m x 12 m room, start at its centre
@@ -28,41 +44,20 @@ struct SimArgs {
   bool quiet = false;      // no table on stdout (benchmarks)
   bool has_start = false;  // --start: overrides the scenario's (or the free spot's) start
   algorithms::Pose2d start;
-  std::string mission;  // "" (the scenario's goals) or "explore" (explore from nothing)
-  // With mission explore: the map file (docs/map_format.md), saved atomically whenever nodes
-  // were added in the last 2 % of the run, and at its end.
-  std::string save_map_path;
-  // A saved map to localize on and route over (docs/map_format.md), instead of a survey of the
-  // scenario's tour; the goals (`goals_path`, a goal list) or `route_to` are in its frame, and
-  // the robot starts at `map_start` in it (default: where the mapping mission started).
-  std::string map_path;
-  std::string goals_path;
+  // In sim the map is saved whenever nodes were added in the last 2 % of the run, and at its
+  // end; a saved map replaces the survey of the scenario's tour.
   // Room labels (labels.json, as the floor plans have them): the simulated camera paints each
   // room its own way (paint seed kRoomPaintSeed: the world's look, the same in every run).
   std::string labels_path;
-  bool has_route_to = false;
-  algorithms::Pose2d route_to;
-  bool has_map_start = false;
-  algorithms::Pose2d map_start;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
 };
 
-struct RunArgs {
+// On the robot the map is saved when the run ends (Ctrl-C included), once the base is stopped.
+struct RunArgs : MissionArgs {
   Config config;
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: until *stop
   bool record = false;
-  // The mission (none: the robot holds still). "explore": explore from nothing, and save the map
-  // to save_map_path when the run ends (Ctrl-C included). Or a saved map: localize on it from
-  // map_start and route the goals of goals_path, or route_to, over it.
-  std::string mission;
-  std::string save_map_path;
-  std::string map_path;
-  std::string goals_path;
-  bool has_route_to = false;
-  algorithms::Pose2d route_to;
-  bool has_map_start = false;
-  algorithms::Pose2d map_start;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run, safe stop
 };
 

@@ -12,6 +12,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "exec/app/mapfile/map_file.h"
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/reference_survey.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
@@ -44,6 +46,50 @@ hal::sim::SimKobukiParams SimParamsFrom(const Config& c) {
   p.gyro_bias_dps = c.sim.gyro_bias_dps;
   p.frame_s = c.executive.frame_ms * 1e-3;
   return p;
+}
+
+exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, LoadedMap* loaded) {
+  const bool wants_map = !args.goals_path.empty() || args.has_route_to || args.has_map_start;
+  if (!args.save_map_path.empty() && args.mission != "explore") {
+    return exec::Status::Error("--save-map " + args.save_map_path +
+                               ": a map is saved by --mission explore");
+  }
+  if (args.mission == "explore") {
+    if (!args.map_path.empty() || wants_map) {
+      return exec::Status::Error("--mission explore builds a map: no --map, --goals or --route-to");
+    }
+    if (!config.devices.lasers_enabled || config.nav.controller == NavControllerKind::kScripted) {
+      return exec::Status::Error(config.source +
+                                 ": --mission explore needs the lasers and nav.controller reactive "
+                                 "or astar-dwa");
+    }
+    return exec::Status::Ok();
+  }
+  if (args.map_path.empty()) {
+    if (wants_map) return exec::Status::Error("--goals, --route-to and --map-start need --map M");
+    return exec::Status::Ok();
+  }
+  const std::string& path = args.map_path;
+  if (!config.localization.enabled || !config.devices.lasers_enabled) {
+    return exec::Status::Error("--map " + path + ": needs localization.enabled and the lasers (" +
+                               config.source + ")");
+  }
+  if (!args.goals_path.empty()) {
+    if (exec::Status s = hal::sim::LoadGoalList(args.goals_path, &loaded->tour); !s.ok()) return s;
+  }
+  if (loaded->tour.empty() == !args.has_route_to) {
+    return exec::Status::Error("--map " + path +
+                               ": give either --goals G.yaml or --route-to X,Y,YAW (map frame)");
+  }
+  if (args.has_route_to) loaded->tour = {args.route_to};
+  if (exec::Status s = mapfile::ReadMapFile(path, &loaded->topo); !s.ok()) return s;
+  if (loaded->topo.nodes.empty()) return exec::Status::Error(path + ": the map has no nodes");
+  loaded->reference = mapfile::ReferenceMapFrom(loaded->topo);
+  loaded->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
+  for (const algorithms::TopoEdge& e : loaded->topo.edges) {
+    loaded->edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
+  }
+  return exec::Status::Ok();
 }
 
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,

@@ -9,7 +9,10 @@
 #include <memory>
 #include <vector>
 
+#include "algorithms/localization/reference_map.h"
+#include "algorithms/topomap/topo_map.h"
 #include "exec/app/config/config.h"
+#include "exec/app/session/session.h"
 #include "exec/app/stack/robot_stack.h"
 #include "exec/executive.h"
 #include "exec/log/recorder.h"
@@ -25,6 +28,18 @@ hal::sim::SimKobukiParams SimParamsFrom(const Config& c);
 nlohmann::json MetaJson(const Config& config, const std::string& mode,
                         const exec::Executive& executive);
 // summary.json's common part: frames, missed frames, run hash, lateness, per-task statistics.
+// A mission's saved map, loaded for `sim` and `run` alike.
+struct LoadedMap {
+  algorithms::TopoMap topo;
+  algorithms::ReferenceMap reference;
+  algorithms::Pose2d map_start;          // where the robot starts, map frame
+  std::vector<algorithms::Pose2d> tour;  // the goals, routed in turn (route_to: one), map frame
+  std::vector<std::pair<int32_t, int32_t>> edges;
+};
+// Checks the mission's options against each other and the config; with a map_path, loads it
+// and its goals into *loaded (and returns Ok with nothing loaded without one).
+exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, LoadedMap* loaded);
+
 // A routed run's meta record (replay rebuilds the same planner from it): the reference map, the
 // start in its frame, the tour and the route edges (when not a survey's proximity graph).
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,

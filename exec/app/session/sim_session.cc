@@ -137,26 +137,15 @@ hal::sim::SimEnvironmentParams EnvironmentParamsFrom(const Config& c) {
 // the simulated robot and to measure, never by the stack.
 exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   const std::string& path = args.map_path;
-  if (args.mission == "explore") {
-    return exec::Status::Error("--map " + path + ": --mission explore builds a map, not on one");
-  }
-  if (!run->config.localization.enabled || !run->config.devices.lasers_enabled) {
-    return exec::Status::Error("--map " + path + ": needs localization.enabled and the lasers (" +
-                               run->config.source + ")");
-  }
-  std::vector<algorithms::Pose2d> goals;
-  if (!args.goals_path.empty()) {
-    if (exec::Status s = hal::sim::LoadGoalList(args.goals_path, &goals); !s.ok()) return s;
-  }
-  if (goals.empty() == !args.has_route_to) {
-    return exec::Status::Error("--map " + path +
-                               ": give either --goals G.yaml or --route-to X,Y,YAW (map frame)");
-  }
-  if (exec::Status s = mapfile::ReadMapFile(path, &run->topo); !s.ok()) return s;
-  if (run->topo.nodes.empty()) return exec::Status::Error(path + ": the map has no nodes");
+  internal::LoadedMap loaded;
+  if (exec::Status s = internal::LoadMissionMap(args, run->config, &loaded); !s.ok()) return s;
+  if (path.empty()) return exec::Status::Ok();
   run->on_map = true;
-  run->map = mapfile::ReferenceMapFrom(run->topo);
-  run->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
+  run->topo = std::move(loaded.topo);
+  run->map = std::move(loaded.reference);
+  run->map_start = loaded.map_start;
+  run->route_tour_map = std::move(loaded.tour);
+  run->route_edges = std::move(loaded.edges);
   hal::sim::Scenario& sc = run->scenario;
   if (args.has_start) {
     run->map_in_world = algorithms::Compose(sc.start, algorithms::Between(run->map_start, {}));
@@ -170,17 +159,12 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   }
   sc.source = (args.goals_path.empty() ? std::string("--route-to") : args.goals_path) +
               " (map frame, placed in the world by the map's origin)";
-  sc.goals.clear();  // routed, not driven directly
-  // Every goal is routed over the map, in turn; route_to is a tour of one.
-  run->route_tour_map = args.has_route_to ? std::vector<algorithms::Pose2d>{args.route_to} : goals;
+  sc.goals.clear();  // routed, not driven directly: every goal in turn, route_to a tour of one
   run->route_to_map = run->route_tour_map.back();
   sc.has_route_to = true;
   sc.route_to = algorithms::Compose(run->map_in_world, run->route_to_map);
   for (const algorithms::Pose2d& g : run->route_tour_map) {
     run->tour_world.push_back(algorithms::Compose(run->map_in_world, g));
-  }
-  for (const algorithms::TopoEdge& e : run->topo.edges) {
-    run->route_edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
   }
   return hal::sim::CheckScenarioAgainstWorld(sc, run->world, run->config.robot.radius_m);
 }
@@ -188,11 +172,7 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
 exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->config = args.config;
   if (exec::Status s = PrepareSimWorld(args, &run->scenario, &run->world); !s.ok()) return s;
-  if (!args.map_path.empty()) {
-    if (exec::Status s = PrepareOnMap(args, run); !s.ok()) return s;
-  } else if (!args.goals_path.empty() || args.has_route_to || args.has_map_start) {
-    return exec::Status::Error("--goals, --route-to and --map-start need --map M");
-  }
+  if (exec::Status s = PrepareOnMap(args, run); !s.ok()) return s;
   Config& config = run->config;
   if (run->scenario.has_seed) config.executive.seed = run->scenario.seed;
   run->executive =
@@ -220,20 +200,11 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     run->recorder = internal::OpenRecording(run->bag_path, config, &ports, &s);
     if (!run->recorder) return s;
   }
-  const bool explore = args.mission == "explore";
-  if (!args.save_map_path.empty() && !explore) {
-    return exec::Status::Error("--save-map " + args.save_map_path +
-                               ": a map is saved by --mission explore");
-  }
+  const bool explore = args.mission == "explore";  // the options were checked by PrepareOnMap
   if (explore) {
     // Explore from nothing: no goals, no map, nothing from ground truth.
     run->scenario.goals.clear();
     run->scenario.has_route_to = false;
-    if (!config.devices.lasers_enabled || config.nav.controller == NavControllerKind::kScripted) {
-      return exec::Status::Error(config.source +
-                                 ": --mission explore needs the lasers and nav.controller reactive "
-                                 "or astar-dwa");
-    }
     run->stack.SetExplore(true);
   }
   run->waypoints = GoalsInOdom(run->scenario);
