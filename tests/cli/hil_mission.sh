@@ -1,7 +1,7 @@
 #!/bin/sh
 # hil_mission.sh TOPONAV OUT: hardware in the loop, in real time. `toponav run` against
 # `toponav emulate` (the simulated Kobuki and two URG-04LX behind pseudo-terminals): first with
-# no mission (the base must not move), then a mission that explores the emulated room and saves
+# no mission (the base must not move), then devices that vanish mid-run, then a mission that explores the emulated room and saves
 # the map, then a run that localizes on that map and is routed to a goal. Every run replays bit
 # for bit; the emulator's ground truth says where the robot really ended.
 set -eu
@@ -20,6 +20,14 @@ sleep 1
 grep -q "no mission: holding the base still" hold.log
 sleep 3
 test "$(truth emu0.log)" = "0 0"
+# 1b. The devices vanish mid-run (the emulator ends first): run says so at once and at the end.
+("$bin" emulate --dir emu --duration-s 3 > emu_gone.log 2>&1 &)
+sleep 1
+"$bin" run --config robot.yaml --duration-s 5 --out gone > gone.log 2>&1
+grep -q "base: lost at frame" gone.log
+grep -q "laser_front: lost 1 time(s) during the run, not connected at its end" gone.log
+grep -q "^wrote gone/summary.json, gone/run.png" gone.log
+python3 -c "import json, sys; d = json.load(open('gone/summary.json'))['devices']; sys.exit(0 if d['base']['losses'] == 1 else 1)"
 # 2. Explore and save the map.
 ("$bin" emulate --dir emu --duration-s 44 > emu1.log 2>&1 &)
 sleep 1

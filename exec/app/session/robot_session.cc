@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -83,6 +84,39 @@ std::string RequestRealtime(const ExecutiveConfig& e) {
   return refused;
 }
 
+// Says at once when a device that was connected is lost, and when it is back; counts the losses
+// for summary.json and the end of the run. (A log line only on a change: no cost per frame.)
+class DeviceWatch final : public exec::FrameObserver {
+ public:
+  explicit DeviceWatch(const RobotStack* stack) : stack_(stack) {}
+  void OnFrameEnd(int64_t frame, exec::Duration, const std::vector<uint64_t>&) override {
+    Check(0, stack_->base()->health().connected, frame);
+    if (stack_->laser_front() != nullptr)
+      Check(1, stack_->laser_front()->health().connected, frame);
+    if (stack_->laser_rear() != nullptr) Check(2, stack_->laser_rear()->health().connected, frame);
+  }
+  static constexpr const char* kNames[3] = {"base", "laser_front", "laser_rear"};
+  int losses(int i) const { return losses_[static_cast<size_t>(i)]; }
+  bool connected(int i) const { return connected_[static_cast<size_t>(i)]; }
+
+ private:
+  void Check(int i, bool now, int64_t frame) {
+    const size_t k = static_cast<size_t>(i);
+    if (now == connected_[k]) return;
+    connected_[k] = now;
+    if (now) {
+      if (seen_[k]) spdlog::warn("{}: back at frame {}", kNames[k], frame);
+      seen_[k] = true;
+    } else if (seen_[k]) {
+      ++losses_[k];
+      spdlog::error("{}: lost at frame {}: the robot is held until it is back", kNames[k], frame);
+    }
+  }
+  const RobotStack* stack_;
+  std::array<bool, 3> connected_{}, seen_{};
+  std::array<int, 3> losses_{};
+};
+
 // A mission's map and goals, loaded before the stack is built.
 struct RobotMission {
   bool explore = false;
@@ -143,6 +177,8 @@ SessionResult RunRobot(const RunArgs& args) {
   Telemetry telemetry(executive.bus(), recorder.get(), nullptr, {},
                       exec::FramesIn(exec::Milliseconds(100), frame_ms), 1 << 16);
   executive.AddObserver(&telemetry);
+  DeviceWatch watch(&stack);
+  executive.AddObserver(&watch);
   if (recorder) {
     executive.AddObserver(recorder.get());
     nlohmann::json meta = internal::MetaJson(config, "robot", executive);
@@ -166,6 +202,15 @@ SessionResult RunRobot(const RunArgs& args) {
   result.frames = executive.frame_stats().frames;
   nlohmann::json summary = internal::SummaryJson(executive, "robot", result.wall_s);
   summary["devices"] = internal::DeviceHealthJson(stack);
+  for (int i = 0; i < 3; ++i) {
+    const char* name = DeviceWatch::kNames[i];
+    if (!summary["devices"].contains(name)) continue;
+    summary["devices"][name]["losses"] = watch.losses(i);
+    if (watch.losses(i) > 0 || !watch.connected(i)) {
+      spdlog::warn("{}: lost {} time(s) during the run, {} at its end", name, watch.losses(i),
+                   watch.connected(i) ? "connected" : "not connected");
+    }
+  }
   summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
   summary["realtime_refused"] = refused;
   if (!args.save_map_path.empty() && stack.explore() != nullptr) {
@@ -194,6 +239,8 @@ SessionResult RunRobot(const RunArgs& args) {
   report::WriteRunPng(args.out_dir + "/run.png", picture, &error);
   std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
                                       executive.frame_stats());
+  std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
+            << (recorder ? ", " + args.out_dir + "/run.bag" : std::string()) << "\n";
   return result;
 }
 
