@@ -56,6 +56,14 @@ void RoutePlanner::Build(const std::vector<std::vector<std::pair<int32_t, double
   path_.assign(n, 0);
 }
 
+void RoutePlanner::TracePath(int32_t t) {
+  path_len_ = 0;
+  for (int32_t v = t; v >= 0 && path_len_ < path_.size(); v = parent_[static_cast<size_t>(v)]) {
+    path_[path_len_++] = v;
+  }
+  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
+}
+
 bool RoutePlanner::Relax(int32_t target) {
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -107,10 +115,7 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
     }
   }
   if (t < 0) return 0;
-  for (int32_t v = t; v >= 0 && path_len_ < path_.size(); v = parent_[static_cast<size_t>(v)]) {
-    path_[path_len_++] = v;
-  }
-  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
+  TracePath(t);
   // Goals along robot -> path nodes -> g*, every `spacing` along each leg and at every node,
   // each heading along its leg (eq. 5.5); the spacing widens so that the route fits `out`.
   double length = 0.0;
@@ -181,10 +186,7 @@ size_t RoutePlanner::Plan(const Pose2d& robot, const Pose2d& goal, double goal_s
   heap_.emplace_back(0.0, s);
   if (!Relax(t)) return 0;
   if (!std::isfinite(dist_[static_cast<size_t>(t)])) return 0;
-  for (int32_t v = t; v >= 0 && path_len_ < path_.size(); v = parent_[static_cast<size_t>(v)]) {
-    path_[path_len_++] = v;
-  }
-  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
+  TracePath(t);
   // Goals every goal_spacing_m along the node path (the first one beyond the robot), headings
   // per eq. 5.5, then g*.
   size_t count = 0;

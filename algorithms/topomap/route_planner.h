@@ -53,6 +53,8 @@ class RoutePlanner {
                      std::span<Pose2d> out);
   // Dijkstra from the seeded heap until it is empty, or `target` is settled (-1: never).
   bool Relax(int32_t target);
+  // path_ from the start back-pointers to `t`, start first.
+  void TracePath(int32_t t);
   void Build(const std::vector<std::vector<std::pair<int32_t, double>>>& adj);
 
   std::vector<Pose2d> nodes_;

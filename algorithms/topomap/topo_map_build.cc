@@ -32,18 +32,9 @@ void FillUnplaced(TopoMap* map) {
 
 }  // namespace
 
-void ScanDepths(std::span<const float> xs, std::span<const float> ys, double max_range_m,
-                std::span<float> depths_m) {
-  const double max_m = std::max(0.1, max_range_m);
-  std::fill(depths_m.begin(), depths_m.end(), static_cast<float>(max_m));
-  const size_t bins = depths_m.size();
-  if (bins == 0) return;
-  for (size_t i = 0; i < xs.size() && i < ys.size(); ++i) {
-    const double r = std::hypot(xs[i], ys[i]);
-    const double a = std::atan2(ys[i], xs[i]) + M_PI;  // [0, 2 pi]
-    size_t b = static_cast<size_t>(a / (2.0 * M_PI) * static_cast<double>(bins));
-    if (b >= bins) b = bins - 1;
-    depths_m[b] = static_cast<float>(std::clamp(std::min<double>(depths_m[b], r), 0.1, max_m));
+void BubbleDepths(const LaserBubble& bubble, std::span<float> depths_m) {
+  for (size_t i = 0; i < depths_m.size(); ++i) {
+    depths_m[i] = static_cast<float>(bubble.range_m(static_cast<int>(i)));
   }
 }
 
@@ -68,10 +59,15 @@ void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescri
   PlaceStream stream;
   stream.cameras.assign(cameras.begin(), cameras.end());
   std::vector<int32_t> node_frame(map->nodes.size());
+  BubbleParams bubble_params;
+  bubble_params.bins = kBubbleBins;
+  bubble_params.max_range_m = params.detect_features.max_range_m;
+  LaserBubble bubble(bubble_params);
   for (size_t i = 0; i < map->nodes.size(); ++i) {
     const TopoNode& n = map->nodes[i];
     std::array<float, kBubbleBins> depths{};
-    ScanDepths(n.xs, n.ys, params.detect_features.max_range_m, depths);
+    bubble.Build(n.xs, n.ys);
+    BubbleDepths(bubble, depths);
     stream.depths.push_back(depths);
     node_frame[i] = static_cast<int32_t>(i);
   }

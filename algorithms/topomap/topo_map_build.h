@@ -2,8 +2,7 @@
 // the nodes, in the order exploration recorded them, are the appearance stream.
 //
 //   1. Each frame's features (place_features.h): the camera descriptor when there is one, and
-//      the depth profile of the scan (the returns' ranges binned by bearing, kBubbleBins bins, a
-//      bin without a return at the laser's maximum range, as the laser bubble has it). The
+//      the depth profile of the scan (its laser bubble, eq. 3.1, in kBubbleBins bins). The
 //      frames are an appearance stream recorded as the robot explored (every few decimetres), or
 //      the nodes themselves.
 //   2. Place detection (place_detector.h) over that stream; each detected place is recognized in
@@ -20,6 +19,7 @@
 #include <span>
 #include <vector>
 
+#include "algorithms/exploration/laser_bubble.h"
 #include "algorithms/localization/appearance.h"
 #include "algorithms/places/place_detector.h"
 #include "algorithms/places/place_features.h"
@@ -38,9 +38,9 @@ struct TopoBuildParams {
   LevelCriterion criterion = LevelCriterion::kThird;
 };
 
-// The bubble's depth per bin from a scan (node frame), clamped to [0.1, max_range_m].
-void ScanDepths(std::span<const float> xs, std::span<const float> ys, double max_range_m,
-                std::span<float> depths_m);
+// The laser bubble's depth per bin (laser_bubble.h, eq. 3.1: open bins at tau_max), as the
+// place features take it; `bubble` has depths_m.size() bins.
+void BubbleDepths(const LaserBubble& bubble, std::span<float> depths_m);
 
 // The place graph's edges: two places joined when an edge links their nodes, at the distance
 // between their centroids (eq. 5.4), each pair once, in order.

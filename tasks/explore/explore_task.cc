@@ -19,7 +19,8 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
       has_dfc_(node_dfc_.size(), 0),
       frame_desc_(params.with_camera ? params.max_place_frames : 0),
       frame_depths_(frame_desc_.size()),
-      node_frame_(params.map.max_nodes, -1) {
+      node_frame_(params.map.max_nodes, -1),
+      place_bubble_({algorithms::kBubbleBins, params.max_range_m, 0.1}) {
   if (params_.method == ExploreMethod::kVantage) {
     vantage_ = std::make_unique<algorithms::VantageExplorer>(params_.vantage);
   } else {
@@ -63,11 +64,13 @@ void ExploreTask::RecordPlaceFrame(const Pose2d& odom, const ScanMsg& scan, exec
     if (!pano_in_.has_value() || exec::ToSeconds(now - pano_in_.stamp()) >= 1.0) return;
     const PanoramaMsg& pano = pano_in_.value();
     if (!dfc_.Compute(pano.gray, PanoramaMsg::kWidth, PanoramaMsg::kHeight, &frame_dfc_)) return;
+    frame_dfc_seq_ = pano_in_.seq();
     dfc = &frame_dfc_;
   }
   frame_desc_[place_frames_] = algorithms::Describe(*dfc);
-  algorithms::ScanDepths({scan.x_m.data(), scan.count}, {scan.y_m.data(), scan.count},
-                         params_.max_range_m, frame_depths_[place_frames_]);
+  place_bubble_.Build(std::span<const float>(scan.x_m.data(), scan.count),
+                      std::span<const float>(scan.y_m.data(), scan.count));
+  algorithms::BubbleDepths(place_bubble_, frame_depths_[place_frames_]);
   last_frame_odom_ = odom;
   ++place_frames_;
 }
@@ -92,8 +95,13 @@ void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duratio
   if (k < has_dfc_.size() && pano_in_.has_value() &&
       exec::ToSeconds(now - pano_in_.stamp()) < 1.0) {
     const PanoramaMsg& pano = pano_in_.value();
-    has_dfc_[k] =
-        dfc_.Compute(pano.gray, PanoramaMsg::kWidth, PanoramaMsg::kHeight, &node_dfc_[k]) ? 1 : 0;
+    if (pano_in_.seq() == frame_dfc_seq_) {  // this step's stream frame: the same panorama
+      node_dfc_[k] = frame_dfc_;
+      has_dfc_[k] = 1;
+    } else {
+      has_dfc_[k] =
+          dfc_.Compute(pano.gray, PanoramaMsg::kWidth, PanoramaMsg::kHeight, &node_dfc_[k]) ? 1 : 0;
+    }
     if (has_dfc_[k] != 0) {
       RecordPlaceFrame(odom, scan, now, &node_dfc_[k]);
       node_frame_[k] = static_cast<int32_t>(place_frames_) - 1;

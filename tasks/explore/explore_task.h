@@ -105,7 +105,9 @@ class ExploreTask final : public exec::Task {
   std::vector<int32_t> node_frame_;  // max_nodes
   size_t place_frames_ = 0;
   algorithms::Pose2d last_frame_odom_;
-  algorithms::Dfc frame_dfc_;  // scratch
+  algorithms::Dfc frame_dfc_;             // scratch: the last stream frame's DFC
+  uint64_t frame_dfc_seq_ = 0;            // the panorama it is of (0: none)
+  algorithms::LaserBubble place_bubble_;  // the frames' depth profile (kBubbleBins bins)
   exec::Writer<RouteMsg> route_out_;
   exec::Writer<ExploreStatusMsg> status_out_;
   RouteMsg route_;

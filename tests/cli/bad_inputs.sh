@@ -180,6 +180,14 @@ if [ -s good.tpm ]; then
     expect2 "map $sub flipped byte" "checksum mismatch" "$bin" map $sub flipped.tpm
   done
   expect2 "map export truncated" "truncated.tpm: byte offset" "$bin" map export truncated.tpm --pgm g
+  for f in dir.yaml random.yaml missing.yaml; do
+    expect2 "sim --map --goals $f" "$f" "$bin" sim --config "$src/config/kobuki.yaml" \
+      --world "$src/config/worlds/two_rooms.yaml" --map good.tpm --goals "$f" --out o
+  done
+  expect2 "sim --map --route-to inf" "--route-to" "$bin" sim --config "$src/config/kobuki.yaml" \
+    --world "$src/config/worlds/two_rooms.yaml" --map good.tpm --route-to inf,0,0 --out o
+  expect2 "run --map --map-start nan" "--map-start" "$bin" run --config "$src/config/kobuki.yaml" \
+    --map good.tpm --route-to 1,0,0 --map-start nan,0,0
   expect2 "map export into a missing folder" "no/such/g.pgm" "$bin" map export good.tpm --pgm no/such/g
 else
   failures=$((failures + 1))

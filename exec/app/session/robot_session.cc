@@ -217,17 +217,12 @@ SessionResult RunRobot(const RunArgs& args) {
     // Saved once the base is stopped: a file write has no place between real-time frames.
     const algorithms::TopoMap m = mapfile::MissionMap(*stack.explore(), config, nullptr);
     const exec::Status s = mapfile::WriteMapFile(args.save_map_path, m);
-    summary["map"] = {{"path", args.save_map_path},
-                      {"nodes", m.nodes.size()},
-                      {"places", m.places.size()},
-                      {"levels", m.levels.size()},
-                      {"error", s.ok() ? "" : s.message()}};
+    summary["map"] = internal::SavedMapJson(args.save_map_path, m, s.ok() ? "" : s.message());
     if (!s.ok()) {
       spdlog::error("{}", s.message());
       result.exit_code = 1;
     } else {
-      std::cout << "map " << args.save_map_path << ": " << m.nodes.size() << " nodes, "
-                << m.places.size() << " places, " << m.levels.size() << " levels\n";
+      std::cout << internal::SavedMapLine(args.save_map_path, m) << "\n";
     }
   }
   if (recorder) recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));

@@ -92,6 +92,22 @@ exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, Loade
   return exec::Status::Ok();
 }
 
+nlohmann::json SavedMapJson(const std::string& path, const algorithms::TopoMap& map,
+                            const std::string& error) {
+  return {{"path", path},
+          {"nodes", map.nodes.size()},
+          {"edges", map.edges.size()},
+          {"places", map.places.size()},
+          {"levels", map.levels.size()},
+          {"error", error}};
+}
+
+std::string SavedMapLine(const std::string& path, const algorithms::TopoMap& map) {
+  return "map " + path + ": " + std::to_string(map.nodes.size()) + " nodes, " +
+         std::to_string(map.places.size()) + " places, " + std::to_string(map.levels.size()) +
+         " levels";
+}
+
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,
                   const std::vector<algorithms::Pose2d>& tour,
                   const std::vector<std::pair<int32_t, int32_t>>& edges, nlohmann::json* meta) {

@@ -40,6 +40,12 @@ struct LoadedMap {
 // and its goals into *loaded (and returns Ok with nothing loaded without one).
 exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, LoadedMap* loaded);
 
+// summary.json's `map`: what the saved map holds, and why it could not be saved (empty: it was);
+// and the line people read, `map M: N nodes, P places, L levels`.
+nlohmann::json SavedMapJson(const std::string& path, const algorithms::TopoMap& map,
+                            const std::string& error);
+std::string SavedMapLine(const std::string& path, const algorithms::TopoMap& map);
+
 // A routed run's meta record (replay rebuilds the same planner from it): the reference map, the
 // start in its frame, the tour and the route edges (when not a survey's proximity graph).
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,

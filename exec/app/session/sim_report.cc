@@ -272,9 +272,7 @@ void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& re
               << e["end"].get<std::string>() << "\n";
   }
   if (!args.save_map_path.empty() && run.map_error.empty()) {
-    const algorithms::TopoMap& m = run.saved_map;
-    std::cout << "map " << args.save_map_path << ": " << m.nodes.size() << " nodes, "
-              << m.places.size() << " places, " << m.levels.size() << " levels\n";
+    std::cout << internal::SavedMapLine(args.save_map_path, run.saved_map) << "\n";
   }
   std::cout << "run_hash " << result.run_hash << "\n";
   std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"

@@ -370,10 +370,7 @@ SessionResult RunSim(const SimArgs& args) {
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   nlohmann::json summary = Summarize(run, &result);
   if (!args.save_map_path.empty()) {
-    const algorithms::TopoMap& m = run.saved_map;
-    summary["map"] = {{"path", args.save_map_path}, {"nodes", m.nodes.size()},
-                      {"edges", m.edges.size()},    {"places", m.places.size()},
-                      {"levels", m.levels.size()},  {"error", run.map_error}};
+    summary["map"] = internal::SavedMapJson(args.save_map_path, run.saved_map, run.map_error);
     if (!run.map_error.empty()) result.exit_code = 1;
   }
   if (run.recorder) {
