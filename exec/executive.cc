@@ -39,28 +39,39 @@ Status Executive::Start() {
   stats_.assign(table_.size(), TaskStats{});
   skip_next_.assign(table_.size(), 0);
   degrade_next_.assign(table_.size(), 0);
+  actions_.assign(table_.size(), 0);
   hashes_.assign(bus_.channels().size(), 0);
   return Status::Ok();
 }
 
-void Executive::RunTask(size_t i, bool frame_late) {
+TaskAction Executive::RunTask(size_t i, bool frame_late, const TaskAction* recorded) {
   TaskStats& s = stats_[i];
   ++s.releases;
-  if (skip_next_[i] != 0) {
-    skip_next_[i] = 0;
-    ++s.skips;
-    return;
-  }
-  if (frame_late && table_[i].criticality == Criticality::kBackground) {
-    ++s.skips;  // shed background work while catching up
-    return;
+  bool degrade = false;
+  if (recorded != nullptr) {
+    if (*recorded == TaskAction::kSkipped) {
+      ++s.skips;
+      return TaskAction::kSkipped;
+    }
+    degrade = *recorded == TaskAction::kDegraded;
+  } else {
+    if (skip_next_[i] != 0) {
+      skip_next_[i] = 0;
+      ++s.skips;
+      return TaskAction::kSkipped;
+    }
+    if (frame_late && table_[i].criticality == Criticality::kBackground) {
+      ++s.skips;  // shed background work while catching up
+      return TaskAction::kSkipped;
+    }
+    degrade = degrade_next_[i] != 0;
+    degrade_next_[i] = 0;
   }
   StepContext ctx;
   ctx.frame = frame_;
   ctx.now = Milliseconds(frame_ * options_.frame_ms);
   ctx.rng = &rngs_[i];
-  ctx.degrade = degrade_next_[i] != 0;
-  degrade_next_[i] = 0;
+  ctx.degrade = degrade;
   if (ctx.degrade) ++s.degraded_runs;
 
   meter_->Start(static_cast<int>(i));
@@ -70,9 +81,12 @@ void Executive::RunTask(size_t i, bool frame_late) {
   ++s.statuses[static_cast<size_t>(status)];
   s.cpu_ns.Record(sample.cpu_ns);
   s.wall_ns.Record(sample.wall_ns);
-  if (sample.cpu_ns <= static_cast<int64_t>(table_[i].budget_us) * 1000) return;
+  const TaskAction done = degrade ? TaskAction::kDegraded : TaskAction::kRan;
+  if (sample.cpu_ns <= static_cast<int64_t>(table_[i].budget_us) * 1000) return done;
   ++s.overruns;
-  if (!options_.enforce_overload && clock_->is_virtual()) return;
+  // A replayed schedule already holds what the policies decided; so does a virtual clock's run.
+  if (recorded != nullptr) return done;
+  if (!options_.enforce_overload && clock_->is_virtual()) return done;
   switch (table_[i].overload) {
     case OverloadPolicy::kRunLate:
       break;
@@ -83,16 +97,36 @@ void Executive::RunTask(size_t i, bool frame_late) {
       degrade_next_[i] = 1;
       break;
   }
+  return done;
+}
+
+void Executive::EndFrame(Duration release, bool irregular) {
+  const auto& channels = bus_.channels();
+  for (size_t c = 0; c < channels.size(); ++c) {
+    hashes_[c] = channels[c]->Hash();
+    run_hash_.Add(hashes_[c]);
+  }
+  if (irregular) {
+    for (FrameObserver* observer : observers_) {
+      observer->OnIrregularSchedule(frame_, release, actions_);
+    }
+  }
+  for (FrameObserver* observer : observers_) observer->OnFrameEnd(frame_, release, hashes_);
+  ++frame_;
 }
 
 void Executive::SkipAhead(int64_t to_frame) {
-  for (; frame_ < to_frame; ++frame_) {
+  const Duration frame_len = Milliseconds(options_.frame_ms);
+  while (frame_ < to_frame) {
     ++frame_stats_.missed_frames;
     for (size_t i = 0; i < table_.size(); ++i) {
+      actions_[i] = static_cast<uint8_t>(TaskAction::kNotReleased);
       if (!IsReleased(table_[i], options_.frame_ms, frame_)) continue;
       ++stats_[i].releases;
       ++stats_[i].skips;
+      actions_[i] = static_cast<uint8_t>(TaskAction::kSkipped);
     }
+    EndFrame(frame_ * frame_len, /*irregular=*/true);
   }
 }
 
@@ -111,17 +145,21 @@ void Executive::RunFrame() {
   if (late) ++frame_stats_.missed_frames;
 
   if (environment_ != nullptr) environment_->Advance(frame_, release);
+  const std::vector<uint8_t>* recorded =
+      environment_ != nullptr ? environment_->RecordedSchedule() : nullptr;
+  bool irregular = false;
   for (size_t i = 0; i < tasks_.size(); ++i) {
-    if (IsReleased(table_[i], options_.frame_ms, frame_)) RunTask(i, late);
+    actions_[i] = static_cast<uint8_t>(TaskAction::kNotReleased);
+    if (!IsReleased(table_[i], options_.frame_ms, frame_)) continue;
+    TaskAction imposed = TaskAction::kRan;
+    const bool has_imposed = recorded != nullptr && i < recorded->size();
+    if (has_imposed) imposed = static_cast<TaskAction>((*recorded)[i]);
+    const TaskAction action = RunTask(i, late, has_imposed ? &imposed : nullptr);
+    actions_[i] = static_cast<uint8_t>(action);
+    irregular = irregular || action == TaskAction::kSkipped || action == TaskAction::kDegraded;
   }
-  const auto& channels = bus_.channels();
-  for (size_t c = 0; c < channels.size(); ++c) {
-    hashes_[c] = channels[c]->Hash();
-    run_hash_.Add(hashes_[c]);
-  }
-  for (FrameObserver* observer : observers_) observer->OnFrameEnd(frame_, release, hashes_);
+  EndFrame(release, irregular);
   ++frame_stats_.frames;
-  ++frame_;
 }
 
 void Executive::Run(int64_t frames, const std::atomic<bool>* stop) {

@@ -8,7 +8,11 @@
 //
 // Overload handling reacts to measured CPU time only on a real clock (or when a test asks for it
 // with a scripted meter): on the virtual clock measured times are recorded but never change
-// what runs, so simulation and replay are bit-exact on any machine.
+// what runs, so simulation and replay are bit-exact on any machine. What the policies did on the
+// real clock (skipped or degraded releases, frames skipped to catch up) goes to the observers as
+// the frame's schedule; replay takes it from the log (Environment::RecordedSchedule), so a run
+// that overran on the robot replays bit for bit. Frames skipped to catch up are still observed,
+// with every task skipped, so a log's frames stay contiguous.
 #pragma once
 
 #include <atomic>
@@ -64,6 +68,10 @@ class FrameObserver {
   virtual ~FrameObserver() = default;
   // `hashes` has one entry per channel, in ChannelBus::channels() order.
   virtual void OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_t>& hashes) = 0;
+  // Called before OnFrameEnd in a frame where some released task was skipped or degraded: one
+  // TaskAction per table row. The recorder writes it so that replay does the same.
+  virtual void OnIrregularSchedule(int64_t /*frame*/, Duration /*now*/,
+                                   const std::vector<uint8_t>& /*actions*/) {}
 };
 
 class Executive {
@@ -92,7 +100,10 @@ class Executive {
   uint64_t run_hash() const { return run_hash_.digest(); }
 
  private:
-  void RunTask(size_t i, bool frame_late);
+  // Runs or skips row i in the current frame; `recorded` is the action replay imposes, if any.
+  TaskAction RunTask(size_t i, bool frame_late, const TaskAction* recorded);
+  // Hashes the channels, tells the observers (the schedule first when irregular), next frame.
+  void EndFrame(Duration release, bool irregular);
   void SkipAhead(int64_t to_frame);
 
   ExecutiveOptions options_;
@@ -106,6 +117,7 @@ class Executive {
   std::vector<TaskStats> stats_;
   std::vector<unsigned char> skip_next_;
   std::vector<unsigned char> degrade_next_;
+  std::vector<uint8_t> actions_;  // this frame's TaskAction per row
   FrameStats frame_stats_;
   ChannelBus bus_;
   std::vector<uint64_t> hashes_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "exec/channel.h"
 #include "exec/rng.h"
@@ -29,12 +30,20 @@ class Task {
   virtual StepStatus Step(const StepContext& ctx) = 0;
 };
 
+// What the executive did with each task-table row in one frame. On the real clock the overload
+// policies make this depend on measured time, so a frame where any released task did not run as
+// usual is recorded (toponav_msgs/Schedule) and replay applies it.
+enum class TaskAction : uint8_t { kNotReleased = 0, kRan = 1, kSkipped = 2, kDegraded = 3 };
+
 // Something outside the tasks that advances with the schedule: the simulated world in `sim`, the
 // log reader in `replay`. Called at the start of every frame, before the first task.
 class Environment {
  public:
   virtual ~Environment() = default;
   virtual void Advance(int64_t frame, Duration now) = 0;
+  // The schedule recorded for the frame last advanced to (one TaskAction per table row), or null
+  // when the executive is to decide itself. Only the replay of a log returns one.
+  virtual const std::vector<uint8_t>* RecordedSchedule() const { return nullptr; }
 };
 
 }  // namespace toponav::exec

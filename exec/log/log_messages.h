@@ -11,6 +11,11 @@
 //       Written last in every frame: the hash of every channel (ChannelBus order), a digest of
 //       every other record of the frame, and a check over this record, so one flipped byte
 //       anywhere in a frame's records is reported as corruption.
+//   toponav_msgs/Schedule     uint64 frame, uint8[] actions
+//       Written only in a frame where the executive, on the real clock, did not run every released
+//       task as usual (a skip_next or degrade policy, background work shed in a late frame, frames
+//       skipped to catch up): one exec::TaskAction per task-table row. Replay applies it, so a run
+//       that overran on the robot replays bit for bit on any machine.
 //   toponav_msgs/RunInfo      string json, uint64 check
 //       /toponav/meta before frame 0 (config, seed, channels, task table) and /toponav/summary
 //       at the end (statistics, run hash).
@@ -79,6 +84,21 @@ struct FrameHashes {
   }
 };
 
+struct Schedule {
+  uint64_t frame = 0;
+  std::vector<uint8_t> actions;
+
+  static constexpr RosMessageType kType = {"toponav_msgs/Schedule",
+                                           "8c7fc2325ae6a708cc4d2b4e5dcca46b",
+                                           "uint64 frame\nuint8[] actions\n"};
+  void Serialize(std::vector<uint8_t>* out) const {
+    RosWriter w(out);
+    w.Scalar(frame);
+    w.Vector(actions);
+  }
+  bool Parse(RosCursor* c) { return c->U64(&frame) && c->Vector(&actions); }
+};
+
 struct RunInfo {
   std::string json;
   uint64_t check = 0;
@@ -101,6 +121,7 @@ struct RunInfo {
 inline constexpr const char* kTopicMeta = "/toponav/meta";
 inline constexpr const char* kTopicSummary = "/toponav/summary";
 inline constexpr const char* kTopicFrame = "/toponav/frame";
+inline constexpr const char* kTopicSchedule = "/toponav/schedule";
 inline constexpr const char* kTopicDevicePrefix = "/toponav/device/";
 
 }  // namespace toponav::exec::log

@@ -88,6 +88,15 @@ void Recorder::WriteTelemetry(const std::string& topic, const RosMessageType& ty
   Write(topic, type, now, serialized, /*digest=*/true);
 }
 
+void Recorder::OnIrregularSchedule(int64_t frame, Duration now,
+                                   const std::vector<uint8_t>& actions) {
+  schedule_msg_.frame = static_cast<uint64_t>(frame);
+  schedule_msg_.actions = actions;  // same size every frame: no allocation after the first
+  scratch_.clear();
+  schedule_msg_.Serialize(&scratch_);
+  Write(log::kTopicSchedule, log::Schedule::kType, now, scratch_, /*digest=*/true);
+}
+
 void Recorder::OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_t>& hashes) {
   for (auto& tap : taps_) {
     log::DeviceBytes& msg = tap->message();

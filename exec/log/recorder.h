@@ -35,6 +35,8 @@ class Recorder final : public FrameObserver {
   void WriteTelemetry(const std::string& topic, const RosMessageType& type, Duration now,
                       const std::vector<uint8_t>& serialized);
 
+  void OnIrregularSchedule(int64_t frame, Duration now,
+                           const std::vector<uint8_t>& actions) override;
   void OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_t>& hashes) override;
   // Writes the summary and the index, and closes the bag.
   void Close(const std::string& summary_json, Duration now);
@@ -55,6 +57,7 @@ class Recorder final : public FrameObserver {
   std::string topic_scratch_;
   Hasher frame_digest_;
   log::FrameHashes frame_msg_;
+  log::Schedule schedule_msg_;
   Status status_ = Status::Ok();
   bool closed_ = false;
 };

@@ -49,6 +49,7 @@ ReplaySource::ReplaySource() {
   expected_types_[log::kTopicMeta] = log::RunInfo::kType;
   expected_types_[log::kTopicSummary] = log::RunInfo::kType;
   expected_types_[log::kTopicFrame] = log::FrameHashes::kType;
+  expected_types_[log::kTopicSchedule] = log::Schedule::kType;
 }
 
 void ReplaySource::ExpectTopic(const std::string& topic, const RosMessageType& type) {
@@ -116,6 +117,7 @@ double ReplaySource::progress() const {
 bool ReplaySource::LoadNextFrame() {
   pending_.clear();
   has_expected_ = false;
+  has_schedule_ = false;
   if (finished_) return false;
   const int64_t frame = loaded_frame_ + 1;
   Hasher digest;
@@ -156,6 +158,16 @@ bool ReplaySource::LoadNextFrame() {
     }
     digest.Add(std::string_view(msg.topic));
     digest.AddBytes(msg.data.data(), msg.data.size());
+    if (msg.topic == log::kTopicSchedule) {
+      log::Schedule schedule;
+      if (!schedule.Parse(&c) || schedule.frame != static_cast<uint64_t>(frame) || has_schedule_) {
+        Corrupt(msg.offset, "schedule record of frame " + std::to_string(frame) + " is invalid");
+        return false;
+      }
+      schedule_ = std::move(schedule.actions);
+      has_schedule_ = true;
+      continue;
+    }
     if (msg.topic.rfind(device_prefix, 0) == 0) {
       log::DeviceBytes dev;
       if (!dev.Parse(&c)) {
@@ -177,6 +189,7 @@ bool ReplaySource::LoadNextFrame() {
 
 void ReplaySource::Advance(int64_t frame, Duration /*now*/) {
   for (auto& [name, stream] : streams_) stream->Clear();
+  schedule_active_ = frame == loaded_frame_ && has_schedule_;
   if (frame != loaded_frame_) return;  // nothing recorded for this frame
   for (Pending& p : pending_)
     streams_[p.stream]->Load(p.reads, p.connection_ids, std::move(p.data));

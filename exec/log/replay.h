@@ -3,7 +3,9 @@
 // ReplaySource is the Environment of a replay run. LoadNextFrame() reads the log up to and
 // including the next FrameHashes record and checks the frame's record digest (corruption ->
 // error, exit 2); the replay loop runs a frame only when it loaded, so a replay runs exactly the
-// recorded frames. Advance() then hands each recorded device read to the stream of that name. The
+// recorded frames. Advance() then hands each recorded device read to the stream of that name and
+// the frame's recorded schedule (toponav_msgs/Schedule, when the recorded run skipped or degraded
+// a task) to the executive. The
 // Verifier compares the re-run's channel hashes with the recorded ones and keeps the first
 // difference (frame, channel, producing task: exit 1).
 #pragma once
@@ -41,6 +43,10 @@ class ReplaySource final : public Environment {
   bool LoadNextFrame();
   int64_t loaded_frame() const { return loaded_frame_; }
   void Advance(int64_t frame, Duration now) override;
+  // The executive's recorded schedule of the frame last advanced to, if the log holds one.
+  const std::vector<uint8_t>* RecordedSchedule() const override {
+    return schedule_active_ ? &schedule_ : nullptr;
+  }
 
   // True once the log holds no further frame (clean end, truncation or corruption).
   bool finished() const { return finished_; }
@@ -69,6 +75,9 @@ class ReplaySource final : public Environment {
     std::vector<uint8_t> data;
   };
   std::vector<Pending> pending_;
+  std::vector<uint8_t> schedule_;  // of the loaded frame, when has_schedule_
+  bool has_schedule_ = false;
+  bool schedule_active_ = false;
   int64_t loaded_frame_ = -1;
   std::vector<uint64_t> expected_;
   bool has_expected_ = false;

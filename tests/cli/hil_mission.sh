@@ -1,7 +1,7 @@
 #!/bin/sh
 # hil_mission.sh TOPONAV OUT: hardware in the loop, in real time. `toponav run` against
 # `toponav emulate` (the simulated Kobuki and two URG-04LX behind pseudo-terminals): first with
-# no mission (the base must not move), then devices that vanish mid-run, then a mission that explores the emulated room and saves
+# no mission (the base must not move; its overrunning drive row replays), then devices that vanish mid-run, then a mission that explores the emulated room and saves
 # the map, then a run that localizes on that map and is routed to a goal. Every run replays bit
 # for bit; the emulator's ground truth says where the robot really ended.
 set -eu
@@ -9,6 +9,8 @@ bin=$1 out=$2
 rm -rf "$out"
 mkdir -p "$out"
 cd "$out"
+# On a failure, show what every run printed: a real-time test is hard to reproduce.
+trap 'rc=$?; if [ $rc -ne 0 ]; then for f in *.log; do echo "== $f"; tail -n 30 "$f"; done; fi' EXIT
 printf 'devices:\n  base: {port: emu/kobuki}\n  laser_front: {port: emu/laser_front}\n  laser_rear: {port: emu/laser_rear}\n  camera: {enabled: false}\nlocalization: {enabled: true}\n' > robot.yaml
 truth() {  # the emulator's final ground truth: "X Y"
   sed -n 's/^emulator done: truth x \([-0-9.e]*\) m, y \([-0-9.e]*\) m.*/\1 \2/p' "$1"
@@ -16,8 +18,14 @@ truth() {  # the emulator's final ground truth: "X Y"
 # 1. No mission: the robot holds still.
 ("$bin" emulate --dir emu --duration-s 6 > emu0.log 2>&1 &)
 sleep 1
-"$bin" run --config robot.yaml --duration-s 3 --out hold > hold.log 2>&1
+# A 1 us budget makes the drive row overrun at every release, so the skip_next policy skips every
+# other one: what the executive did on the real clock must replay bit for bit.
+sed 's/^localization: .*/tasks: {drive: {budget_us: 1}}/' robot.yaml > overrun.yaml
+"$bin" run --config overrun.yaml --duration-s 3 --out hold --record > hold.log 2>&1
 grep -q "no mission: holding the base still" hold.log
+python3 -c "import json, sys; t = [t for t in json.load(open('hold/summary.json'))['tasks'] if t['name'] == 'drive'][0]; sys.exit(0 if t['skips'] > 10 else 1)"
+"$bin" replay hold/run.bag --verify > replay_hold.log 2>&1 || true
+grep -q "every channel hash matches" replay_hold.log
 sleep 3
 test "$(truth emu0.log)" = "0 0"
 # 1b. The devices vanish mid-run (the emulator ends first): run says so at once and at the end.
@@ -46,5 +54,6 @@ t=$(truth emu2.log)
 test -n "$t"
 echo "$t" | awk '{ d = sqrt(($1 - 2.0)^2 + ($2 + 2.0)^2); if (d > 0.3) { print "ended " d " m from the goal"; exit 1 } }'
 for r in explore route; do
-  "$bin" replay "$r/run.bag" --verify | grep -q "every channel hash matches"
+  "$bin" replay "$r/run.bag" --verify > "replay_$r.log" 2>&1 || true
+  grep -q "every channel hash matches" "replay_$r.log"
 done

@@ -1,10 +1,15 @@
 #include "exec/executive.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "exec/log/recorder.h"
+#include "exec/log/replay.h"
 
 namespace toponav::exec {
 namespace {
@@ -176,6 +181,155 @@ TEST(ExecutiveTest, VirtualClockNeverLetsMeasuredTimeChangeTheSchedule) {
   EXPECT_EQ(log.size(), 3U);
   EXPECT_EQ(e.task_stats()[0].overruns, 3);  // still counted
   EXPECT_EQ(e.task_stats()[0].skips, 0);
+}
+
+// Keeps every irregular schedule the executive reports, and hands them back in a second run as
+// a log's replay does.
+class ScheduleTape final : public FrameObserver, public Environment {
+ public:
+  void OnIrregularSchedule(int64_t frame, Duration, const std::vector<uint8_t>& actions) override {
+    recorded[frame] = actions;
+  }
+  void OnFrameEnd(int64_t frame, Duration, const std::vector<uint64_t>&) override {
+    observed.push_back(frame);
+  }
+  void Advance(int64_t frame, Duration) override { frame_ = frame; }
+  const std::vector<uint8_t>* RecordedSchedule() const override {
+    if (!replaying) return nullptr;
+    auto it = recorded.find(frame_);
+    return it == recorded.end() ? nullptr : &it->second;
+  }
+  std::map<int64_t, std::vector<uint8_t>> recorded;
+  std::vector<int64_t> observed;
+  bool replaying = false;
+
+ private:
+  int64_t frame_ = -1;
+};
+
+// Runs a skip_next row and a degrade row for 6 frames; `meter` decides the overruns.
+std::vector<std::string> RunPolicies(ExecutionMeter* meter, bool enforce, ScheduleTape* tape,
+                                     uint64_t* run_hash) {
+  std::vector<std::string> log;
+  Probe s("s", "sx", "", &log);
+  Probe d("d", "dx", "", &log);
+  VirtualClock clock;
+  ExecutiveOptions o;
+  o.enforce_overload = enforce;
+  Executive e(o, &clock, meter);
+  e.AddTask(Spec("s", 20, 0, OverloadPolicy::kSkipNext), &s);
+  e.AddTask(Spec("d", 20, 0, OverloadPolicy::kDegrade), &d);
+  e.SetEnvironment(tape);
+  e.AddObserver(tape);
+  EXPECT_TRUE(e.Start().ok());
+  e.Run(6);
+  *run_hash = e.run_hash();
+  return log;
+}
+
+TEST(ExecutiveTest, WhatThePoliciesDidIsReportedAndReplayedBitForBit) {
+  ScheduleTape tape;
+  ScriptedMeter overrunning;
+  overrunning.cpu_ns[0] = {0, 5'000'000};        // s overruns in frame 1: skipped in frame 2
+  overrunning.cpu_ns[1] = {0, 0, 0, 2'000'000};  // d overruns in frame 3: degraded in frame 4
+  uint64_t recorded_hash = 0;
+  const std::vector<std::string> recorded = RunPolicies(&overrunning, true, &tape, &recorded_hash);
+  const std::vector<uint8_t> skipped = {static_cast<uint8_t>(TaskAction::kSkipped),
+                                        static_cast<uint8_t>(TaskAction::kRan)};
+  const std::vector<uint8_t> degraded = {static_cast<uint8_t>(TaskAction::kRan),
+                                         static_cast<uint8_t>(TaskAction::kDegraded)};
+  ASSERT_EQ(tape.recorded.size(), 2U);  // only the frames that were not as usual
+  EXPECT_EQ(tape.recorded[2], skipped);
+  EXPECT_EQ(tape.recorded[4], degraded);
+
+  // Replayed on the virtual clock, where no policy reacts, with no overrun at all: the same steps.
+  tape.replaying = true;
+  ScriptedMeter quiet;
+  uint64_t replay_hash = 0;
+  EXPECT_EQ(RunPolicies(&quiet, false, &tape, &replay_hash), recorded);
+  EXPECT_EQ(replay_hash, recorded_hash);
+  // Without the recorded schedule the run differs: the test can tell.
+  tape.replaying = false;
+  uint64_t plain_hash = 0;
+  EXPECT_NE(RunPolicies(&quiet, false, &tape, &plain_hash), recorded);
+  EXPECT_NE(plain_hash, recorded_hash);
+}
+
+// A real clock that is already far behind at the first frame.
+class LateClock final : public Clock {
+ public:
+  Duration Now() const override { return now_; }
+  void SleepUntil(Duration deadline) override {
+    if (deadline > now_) now_ = deadline;
+  }
+  bool is_virtual() const override { return false; }
+  Duration now_ = Milliseconds(200);  // 10 frames of 20 ms late
+};
+
+TEST(ExecutiveTest, FramesSkippedToCatchUpAreObservedWithEveryTaskSkipped) {
+  std::vector<std::string> log;
+  Probe t("t", "tx", "", &log);
+  LateClock clock;
+  ScriptedMeter meter;
+  ScheduleTape tape;
+  Executive e({}, &clock, &meter);
+  e.AddTask(Spec("t", 20, 0), &t);
+  e.AddObserver(&tape);
+  ASSERT_TRUE(e.Start().ok());
+  e.Run(1);
+  // Frames 0-9 were skipped, frame 10 ran: a log still holds every frame, 0 to 10.
+  ASSERT_EQ(tape.observed.size(), 11U);
+  EXPECT_EQ(tape.observed.front(), 0);
+  EXPECT_EQ(tape.observed.back(), 10);
+  EXPECT_EQ(tape.recorded.size(), 10U);
+  EXPECT_EQ(tape.recorded[9], std::vector<uint8_t>{static_cast<uint8_t>(TaskAction::kSkipped)});
+  EXPECT_EQ(log, std::vector<std::string>{"10:t"});
+  EXPECT_EQ(e.frame_stats().missed_frames, 10);
+}
+
+// Through a real bag: the recorder writes the schedule, the replay source hands it back.
+TEST(ExecutiveTest, ASkippedReleaseOnTheRobotReplaysFromTheBag) {
+  const std::filesystem::path bag = std::filesystem::temp_directory_path() /
+                                    ("toponav_schedule_" + std::to_string(getpid()) + ".bag");
+  std::vector<std::string> recorded;
+  {
+    Probe s("s", "sx", "", &recorded);
+    VirtualClock clock;
+    ScriptedMeter meter;
+    meter.cpu_ns[0] = {0, 0, 5'000'000};  // overruns in frame 2, skipped in frame 3
+    ExecutiveOptions o;
+    o.enforce_overload = true;
+    Executive e(o, &clock, &meter);
+    e.AddTask(Spec("s", 20, 0, OverloadPolicy::kSkipNext), &s);
+    Status status = Status::Ok();
+    std::unique_ptr<log::Recorder> recorder = log::Recorder::Open(bag.string(), 64, &status);
+    ASSERT_TRUE(status.ok()) << status.message();
+    recorder->WriteMeta("{}");
+    e.AddObserver(recorder.get());
+    ASSERT_TRUE(e.Start().ok());
+    e.Run(6);
+    recorder->Close("{}", Milliseconds(120));
+    ASSERT_TRUE(recorder->status().ok());
+  }
+  std::vector<std::string> replayed;
+  Probe s("s", "sx", "", &replayed);
+  VirtualClock clock;
+  ScriptedMeter meter;
+  Executive e({}, &clock, &meter);
+  e.AddTask(Spec("s", 20, 0, OverloadPolicy::kSkipNext), &s);
+  log::ReplaySource source;
+  ASSERT_TRUE(source.Open(bag.string()).ok());
+  e.SetEnvironment(&source);
+  ASSERT_TRUE(e.Start().ok());
+  log::ReplayVerifier verifier(&source, &e.bus());
+  e.AddObserver(&verifier);
+  while (source.LoadNextFrame()) e.RunFrame();
+  EXPECT_TRUE(source.status().ok()) << source.status().message();
+  EXPECT_EQ(verifier.first_difference(), "");
+  EXPECT_EQ(verifier.frames_verified(), 6);
+  EXPECT_EQ(replayed, recorded);
+  EXPECT_EQ(recorded, (std::vector<std::string>{"0:s", "1:s", "2:s", "4:s", "5:s"}));
+  std::filesystem::remove(bag);
 }
 
 TEST(ExecutiveTest, SeededGeneratorsAreDeterministicAndPerTask) {
