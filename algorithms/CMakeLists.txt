@@ -3,6 +3,7 @@ toponav_library(toponav_algorithms algorithms
   exploration/explored_map.cc
   exploration/frontier_explorer.cc
   exploration/laser_bubble.cc
+  exploration/pose_graph.cc
   exploration/local_decisions.cc
   exploration/scan_grid.cc
   exploration/vantage_explorer.cc

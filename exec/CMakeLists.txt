@@ -5,6 +5,7 @@ toponav_library(toponav_exec exec_core
   channel.cc
   clock.cc
   executive.cc
+  worker.cc
   histogram.cc
   rng.cc
   task_stats.cc
@@ -12,3 +13,5 @@ toponav_library(toponav_exec exec_core
 )
 add_subdirectory(log)
 target_link_libraries(toponav_exec PUBLIC nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(toponav_exec PUBLIC Threads::Threads)

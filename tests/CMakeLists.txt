@@ -32,7 +32,8 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/navigation/route_grid_test.cc
              algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
              algorithms/localization/appearance_test.cc
-             algorithms/exploration/exploration_test.cc algorithms/places/places_test.cc)
+             algorithms/exploration/exploration_test.cc algorithms/exploration/pose_graph_test.cc
+             algorithms/places/places_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
 toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/base/base_rx_task_test.cc tasks/base/base_tx_task_test.cc

@@ -16,6 +16,8 @@ ExploredMap::ExploredMap(const ExploredMapParams& params)
       }()) {
   nodes_.reserve(params_.max_nodes);
   edges_.reserve(params_.max_nodes);
+  params_.loop_candidates = std::min(params_.loop_candidates, kMaxLoopCandidates);
+  constraints_.reserve(params_.max_nodes * (2 + params_.loop_candidates));
   scratch_x_.resize(params_.max_points);
   scratch_y_.resize(params_.max_points);
 }
@@ -27,7 +29,8 @@ std::span<const double> ExploredMap::ys(size_t node) const {
   return {ys_.data() + node * params_.max_points, nodes_[node].points};
 }
 
-bool ExploredMap::GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers) {
+bool ExploredMap::GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers,
+                            Eigen::Matrix3d* covariance) {
   if (!matcher_.SetReference(xs(reference), ys(reference))) return false;
   const MatchResult m = matcher_.Match(guess);
   if (inliers != nullptr) *inliers = m.inliers;
@@ -37,6 +40,7 @@ bool ExploredMap::GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, 
       std::hypot(dx, dy) <= params_.max_correction_m &&
       std::abs(WrapAngle(m.pose.yaw_rad - guess.yaw_rad)) <= params_.max_correction_rad;
   if (good) *out = m.pose;
+  if (good && covariance != nullptr) *covariance = m.covariance;
   return good;
 }
 
@@ -56,6 +60,40 @@ int32_t ExploredMap::NearestOther(const Pose2d& estimate, int32_t parent, int32_
   return best;
 }
 
+size_t ExploredMap::NearestOthers(const Pose2d& estimate, int32_t parent, int32_t self,
+                                  int32_t* out) const {
+  double d_out[kMaxLoopCandidates];
+  size_t n = 0;
+  for (size_t j = 0; j < nodes_.size(); ++j) {
+    const int32_t i = static_cast<int32_t>(j);
+    if (i == parent || i == self) continue;
+    const double d =
+        std::hypot(nodes_[j].pose.x_m - estimate.x_m, nodes_[j].pose.y_m - estimate.y_m);
+    if (d >= params_.near_m) continue;
+    // Insertion into the sorted short list, dropping the farthest when full.
+    size_t at = n;
+    while (at > 0 && d_out[at - 1] > d) --at;
+    if (at >= params_.loop_candidates) continue;
+    const size_t last = std::min(n, params_.loop_candidates - 1);
+    for (size_t m = last; m > at; --m) {
+      d_out[m] = d_out[m - 1];
+      out[m] = out[m - 1];
+    }
+    d_out[at] = d;
+    out[at] = i;
+    n = std::min(n + 1, params_.loop_candidates);
+  }
+  return n;
+}
+
+void ExploredMap::SetAnchor(const Pose2d& pose, const Pose2d& odom, int32_t node) {
+  anchor_pose_ = pose;
+  anchor_odom_ = odom;
+  anchor_node_ = node;
+  anchor_path_m_ = path_m_;
+  if (node >= 0) anchor_rel_ = Between(nodes_[static_cast<size_t>(node)].pose, pose);
+}
+
 bool ExploredMap::Track(const Pose2d& odom, std::span<const float> xs_in,
                         std::span<const float> ys_in) {
   const int32_t near = NearestOther(Estimate(odom), -1, -1);
@@ -73,14 +111,13 @@ bool ExploredMap::Reanchor(int32_t node, const Pose2d& odom, std::span<const flo
     scratch_x_[i] = xs_in[i];
     scratch_y_[i] = ys_in[i];
   }
-  anchor_odom_ = odom;
-  anchor_pose_ = estimate;
+  SetAnchor(estimate, odom, anchor_node_);
   Pose2d relative;
   if (!matcher_.SetCurrent({scratch_x_.data(), count}, {scratch_y_.data(), count}) ||
       !GoodMatch(static_cast<size_t>(node), Between(n.pose, estimate), &relative, nullptr)) {
     return false;
   }
-  anchor_pose_ = Compose(n.pose, relative);
+  SetAnchor(Compose(n.pose, relative), odom, node);
   return true;
 }
 
@@ -107,20 +144,24 @@ int ExploredMap::Add(const Pose2d& odom, std::span<const float> xs, std::span<co
   } else {
     const Pose2d estimate = Compose(anchor_pose_, Between(anchor_odom_, odom));
     added.pose = estimate;
-    // Laser pose correction against the parent and the nearest other node within reach; the
-    // match with the most inliers places the node.
-    const int32_t near = NearestOther(estimate, parent, static_cast<int32_t>(k));
+    // Laser pose correction against the parent and the nearest other nodes within reach; the
+    // match with the most inliers places the node, and every good match is a constraint.
+    int32_t refs[1 + kMaxLoopCandidates];
+    refs[0] = parent;
+    const size_t n_refs = 1 + NearestOthers(estimate, parent, static_cast<int32_t>(k), refs + 1);
+    Pose2d relatives[1 + kMaxLoopCandidates];
+    Eigen::Matrix3d covariances[1 + kMaxLoopCandidates];
+    bool good[1 + kMaxLoopCandidates] = {};
     int best_inliers = -1;
     if (matcher_.SetCurrent(this->xs(k), this->ys(k))) {
-      for (int32_t ref : {parent, near}) {
-        if (ref < 0) continue;
-        const ExploredNode& r = nodes_[static_cast<size_t>(ref)];
-        Pose2d relative;
+      for (size_t m = 0; m < n_refs; ++m) {
+        const ExploredNode& r = nodes_[static_cast<size_t>(refs[m])];
         int inliers = 0;
-        if (GoodMatch(static_cast<size_t>(ref), Between(r.pose, estimate), &relative, &inliers) &&
-            inliers > best_inliers) {
+        good[m] = GoodMatch(static_cast<size_t>(refs[m]), Between(r.pose, estimate), &relatives[m],
+                            &inliers, &covariances[m]);
+        if (good[m] && inliers > best_inliers) {
           best_inliers = inliers;
-          added.pose = Compose(r.pose, relative);
+          added.pose = Compose(r.pose, relatives[m]);
         }
       }
     }
@@ -128,13 +169,80 @@ int ExploredMap::Add(const Pose2d& odom, std::span<const float> xs, std::span<co
       added.matched = true;
       ++matched_;
     }
-    const Pose2d relative = Between(nodes_[static_cast<size_t>(parent)].pose, added.pose);
+    const Pose2d& parent_pose = nodes_[static_cast<size_t>(parent)].pose;
+    // Odometry along every edge: it holds what a match cannot see (along a corridor).
+    const Pose2d odometry = Between(parent_pose, estimate);
+    const double length_m =
+        std::max(std::hypot(odometry.x_m, odometry.y_m), path_m_ - anchor_path_m_);
+    constraints_.push_back(
+        {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), odometry,
+         SqrtInformation(params_.odom_sigma_m + params_.odom_sigma_per_m * length_m,
+                         params_.odom_sigma_rad + params_.odom_sigma_rad_per_m * length_m),
+         false});
+    if (good[0]) {
+      constraints_.push_back(
+          {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), relatives[0],
+           SqrtInformation(covariances[0], params_.match_floor_m, params_.match_floor_rad), false});
+    }
+    for (size_t m = 1; m < n_refs; ++m) {
+      if (!good[m]) continue;
+      constraints_.push_back(
+          {static_cast<uint32_t>(refs[m]), static_cast<uint32_t>(k), relatives[m],
+           SqrtInformation(covariances[m], params_.match_floor_m, params_.match_floor_rad), true});
+      ++loop_closures_;
+      loop_pending_ = true;
+    }
+    const Pose2d relative = Between(parent_pose, added.pose);
     edges_.push_back({static_cast<uint32_t>(parent), static_cast<uint32_t>(k), relative,
                       std::hypot(relative.x_m, relative.y_m)});
   }
-  anchor_pose_ = added.pose;
-  anchor_odom_ = odom;
+  SetAnchor(added.pose, odom, static_cast<int32_t>(k));
   return static_cast<int>(k);
+}
+
+PoseGraphJob::PoseGraphJob(const ExploredMapParams& params)
+    : before(params.max_nodes),
+      poses(params.max_nodes),
+      constraints(params.max_nodes * (2 + std::min(params.loop_candidates, kMaxLoopCandidates))),
+      graph(params.graph) {}
+
+void PoseGraphJob::Run() {
+  result = OptimizePoseGraph(std::span<Pose2d>(poses.data(), nodes),
+                             std::span<const PoseConstraint>(constraints.data(), count), graph);
+}
+
+void ExploredMap::PrepareJob(PoseGraphJob* job) {
+  loop_pending_ = false;
+  job->nodes = std::min(nodes_.size(), job->poses.size());
+  for (size_t i = 0; i < job->nodes; ++i) job->before[i] = job->poses[i] = nodes_[i].pose;
+  job->count = std::min(constraints_.size(), job->constraints.size());
+  std::copy_n(constraints_.begin(), job->count, job->constraints.begin());
+  job->result = {};
+}
+
+void ExploredMap::ApplyJob(const PoseGraphJob& job) {
+  if (!job.result.ok || job.nodes == 0 || job.nodes > nodes_.size()) return;
+  ++optimizations_;
+  for (size_t i = 0; i < job.nodes; ++i) nodes_[i].pose = job.poses[i];
+  // Nodes added while the job ran move with the last node of the snapshot.
+  const Pose2d& old_last = job.before[job.nodes - 1];
+  const Pose2d& new_last = job.poses[job.nodes - 1];
+  for (size_t i = job.nodes; i < nodes_.size(); ++i) {
+    nodes_[i].pose = Compose(new_last, Between(old_last, nodes_[i].pose));
+  }
+  for (ExploredEdge& e : edges_) {
+    e.relative = Between(nodes_[e.from].pose, nodes_[e.to].pose);
+    e.cost_m = std::hypot(e.relative.x_m, e.relative.y_m);
+  }
+  if (anchor_node_ >= 0) {
+    anchor_pose_ = Compose(nodes_[static_cast<size_t>(anchor_node_)].pose, anchor_rel_);
+  }
+}
+
+void ExploredMap::Optimize(PoseGraphJob* job) {
+  PrepareJob(job);
+  job->Run();
+  ApplyJob(*job);
 }
 
 }  // namespace toponav::algorithms

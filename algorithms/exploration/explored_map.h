@@ -11,19 +11,29 @@
 // (Reanchor: its scan matched against the node's, so that the odometry of an excursion does not
 // enter the next edge), or the nearest node while the robot drives (Track). A correction is kept
 // when the match is good (ok, at least min_inliers of the points within reach, and within
-// max_correction of odometry); otherwise odometry stands. Never ground truth. (Loop closure over
-// earlier nodes, with a pose graph, is not done yet.) Buffers are sized at construction; Add does
-// not allocate.
+// max_correction of odometry); otherwise odometry stands. Never ground truth.
+//
+// Loop closure: every good match of a new node, against its parent and against each of the
+// loop_candidates nearest other nodes, is a constraint of the pose graph (pose_graph.h), and so
+// is the odometry along each edge, with sigmas growing with its length. A match against a node
+// other than the parent closes a loop: PrepareJob then snapshots the graph, the job optimizes it
+// (off the real-time thread, PoseGraphJob::Run), and ApplyJob moves every node to the optimized
+// poses, the nodes added since the snapshot with the correction of the last snapshot node, and the
+// anchor with its node. Buffers are sized at construction; Add, PrepareJob and ApplyJob do not
+// allocate.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "algorithms/exploration/pose_graph.h"
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/localization/scan_matcher.h"
 
 namespace toponav::algorithms {
+
+inline constexpr size_t kMaxLoopCandidates = 8;
 
 struct ExploredMapParams {
   size_t max_nodes = 400;
@@ -32,7 +42,16 @@ struct ExploredMapParams {
   double min_inliers = 0.3;  // fraction of the scan's points
   double max_correction_m = 0.5;
   double max_correction_rad = 0.08;
-  double near_m = 3.0;  // a node this close (by estimate) is matched against too
+  double near_m = 3.0;          // a node this close (by estimate) is matched against too
+  size_t loop_candidates = 3;   // the nearest other nodes within near_m matched at each Add (<= 8)
+  bool pose_graph = true;       // optimize the graph when a loop closes
+  double match_floor_m = 0.05;  // added to a laser match's covariance (its sigmas' floor)
+  double match_floor_rad = 0.02;
+  double odom_sigma_m = 0.05;  // odometry along an edge: sigma = base + per_m * length
+  double odom_sigma_per_m = 0.05;
+  double odom_sigma_rad = 0.02;
+  double odom_sigma_rad_per_m = 0.02;
+  PoseGraphParams graph;
 };
 
 struct ExploredNode {
@@ -48,6 +67,18 @@ struct ExploredEdge {
   uint32_t from = 0, to = 0;
   Pose2d relative;  // `to` in the frame of `from`
   double cost_m = 0.0;
+};
+
+// A snapshot of the graph and the optimized poses; sized at construction, filled by PrepareJob.
+struct PoseGraphJob {
+  explicit PoseGraphJob(const ExploredMapParams& params);
+  // Optimizes the snapshot (allocates: run it on a worker thread).
+  void Run();
+  std::vector<Pose2d> before, poses;
+  std::vector<PoseConstraint> constraints;
+  size_t nodes = 0, count = 0;
+  PoseGraphParams graph;
+  PoseGraphResult result;
 };
 
 class ExploredMap {
@@ -74,6 +105,20 @@ class ExploredMap {
   std::span<const double> xs(size_t node) const;
   std::span<const double> ys(size_t node) const;
   size_t matched() const { return matched_; }
+  // The odometry's path length so far: an edge's odometry sigma grows with the path driven since
+  // the anchor, not with the straight distance. Set before Add, Reanchor and Track.
+  void SetPathLength(double path_m) { path_m_ = path_m; }
+  const std::vector<PoseConstraint>& constraints() const { return constraints_; }
+  size_t loop_closures() const { return loop_closures_; }
+  size_t optimizations() const { return optimizations_; }
+  // True when a loop closed since the last PrepareJob (and the pose graph is on).
+  bool wants_optimization() const { return params_.pose_graph && loop_pending_; }
+  // Copies the graph into `job` and clears the request.
+  void PrepareJob(PoseGraphJob* job);
+  // Moves the nodes and the anchor to the job's result (nothing when the solve failed).
+  void ApplyJob(const PoseGraphJob& job);
+  // PrepareJob, Run and ApplyJob in this thread (tests, tools).
+  void Optimize(PoseGraphJob* job);
 
  private:
   ExploredMapParams params_;
@@ -82,13 +127,25 @@ class ExploredMap {
   std::vector<double> xs_, ys_;  // max_nodes * max_points each
   ScanMatcher matcher_;
   size_t matched_ = 0;
-  Pose2d anchor_pose_, anchor_odom_;           // an estimate and the odometry at that moment
+  std::vector<PoseConstraint> constraints_;
+  size_t loop_closures_ = 0, optimizations_ = 0;
+  bool loop_pending_ = false;
+  Pose2d anchor_pose_, anchor_odom_;  // an estimate and the odometry at that moment
+  int32_t anchor_node_ = -1;          // the node anchor_pose_ was placed from
+  Pose2d anchor_rel_;                 // anchor_pose_ in the frame of anchor_node_
+  double path_m_ = 0.0, anchor_path_m_ = 0.0;
+  // Sets the anchor, keeping it relative to `node` so that an optimization moves it along.
+  void SetAnchor(const Pose2d& pose, const Pose2d& odom, int32_t node);
   std::vector<double> scratch_x_, scratch_y_;  // Reanchor's current scan
   // Matches the current points (already set) against `reference`'s scan from `guess`; true and
   // *out when good.
-  bool GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers);
+  bool GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers,
+                 Eigen::Matrix3d* covariance = nullptr);
   // The node nearest `estimate` within near_m other than `parent` and `self`, or -1.
   int32_t NearestOther(const Pose2d& estimate, int32_t parent, int32_t self) const;
+  // Up to loop_candidates nodes nearest `estimate` within near_m, nearest first, other than
+  // `parent` and `self`; returns how many were written to `out`.
+  size_t NearestOthers(const Pose2d& estimate, int32_t parent, int32_t self, int32_t* out) const;
 };
 
 }  // namespace toponav::algorithms

@@ -21,6 +21,8 @@ struct ExploreStatusMsg {
   double goal_x_m = 0.0, goal_y_m = 0.0;  // odom frame
   double node_x_m = 0.0, node_y_m = 0.0, node_yaw_rad = 0.0;  // the last node's estimate
   uint32_t fault_steps = 0;                                   // steps held for a stale scan
+  uint32_t loop_closures = 0;  // constraints to a node other than the parent
+  uint32_t optimizations = 0;  // pose graph results applied to the map
 
   void HashInto(exec::Hasher& h) const {
     h.Add(method);
@@ -37,6 +39,8 @@ struct ExploreStatusMsg {
     h.Add(node_y_m);
     h.Add(node_yaw_rad);
     h.Add(fault_steps);
+    h.Add(loop_closures);
+    h.Add(optimizations);
   }
 };
 inline constexpr const char* kChannelExplore = "explore";

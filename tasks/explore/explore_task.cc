@@ -27,6 +27,32 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
     frontier_ = std::make_unique<algorithms::FrontierExplorer>(params_.frontier, Pose2d{});
   }
   status_.method = static_cast<uint8_t>(params_.method);
+  if (params_.method == ExploreMethod::kVantage && params_.map.pose_graph) {
+    job_ = std::make_unique<algorithms::PoseGraphJob>(params_.map);
+    worker_ = std::make_unique<exec::Worker>([job = job_.get()] { job->Run(); });
+  }
+}
+
+void ExploreTask::StepPoseGraph(bool submit) {
+  if (!worker_) return;
+  if (worker_->in_flight() && ++job_steps_ >= kTakeAfterSteps) {
+    worker_->Take();
+    map_.ApplyJob(*job_);
+    status_.optimizations = static_cast<uint32_t>(map_.optimizations());
+  }
+  if (submit && !worker_->in_flight() && map_.wants_optimization()) {
+    map_.PrepareJob(job_.get());
+    worker_->Submit();
+    job_steps_ = 0;
+  }
+  status_.loop_closures = static_cast<uint32_t>(map_.loop_closures());
+}
+
+void ExploreTask::FinishPoseGraph() {
+  if (!worker_ || !worker_->in_flight()) return;
+  worker_->Take();
+  map_.ApplyJob(*job_);
+  status_.optimizations = static_cast<uint32_t>(map_.optimizations());
 }
 
 exec::Status ExploreTask::Wire(exec::ChannelBus& bus) {
@@ -123,6 +149,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   const ScanMsg& scan = scan_in_.value();
   const OdometryMsg& odom = odom_in_.value();
   if (status_.finished) {
+    StepPoseGraph(/*submit=*/true);  // the last loop closures still reach the map
     status_out_.Publish(status_, ctx.now);
     return exec::StepStatus::kOk;
   }
@@ -152,6 +179,12 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   last_scan_seq_ = scan_in_.seq();
   in.now_s = now_s;
   in.nav_ended = nav_in_.has_value() && nav_in_.value().done;
+  if (have_last_pose_) {
+    path_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
+  }
+  last_pose_ = in.pose;
+  have_last_pose_ = true;
+  map_.SetPathLength(path_m_);
   if (params_.with_camera) RecordPlaceFrame(in.pose, scan, ctx.now, nullptr);
   ExploreOutput out;
   if (vantage_) {
@@ -175,6 +208,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
     status_.bases = static_cast<uint32_t>(vantage_->bases().size());
     status_.unexplored = static_cast<uint32_t>(vantage_->unexplored().size());
     status_.finished = vantage_->state() == algorithms::ExploreState::kFinished;
+    StepPoseGraph(/*submit=*/true);
   } else {
     out = frontier_->Step(in);
     status_.state = static_cast<uint8_t>(frontier_->state());

@@ -29,6 +29,7 @@
 #include "algorithms/localization/appearance.h"
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/task.h"
+#include "exec/worker.h"
 #include "tasks/explore/explore_messages.h"
 #include "tasks/messages.h"
 #include "tasks/nav/nav_messages.h"
@@ -63,6 +64,9 @@ class ExploreTask final : public exec::Task {
   const algorithms::VantageExplorer* vantage() const { return vantage_.get(); }
   const algorithms::FrontierExplorer* frontier() const { return frontier_.get(); }
   const ExploreStatusMsg& status() const { return status_; }
+  // Waits for a pose graph job in flight and applies it (at the end of a run, before the map is
+  // saved; never in a frame).
+  void FinishPoseGraph();
   // The appearance stream (with the camera): frames recorded, each frame's descriptor and scan
   // depths, and the frame recorded at each node (-1: none).
   size_t place_frames() const { return place_frames_; }
@@ -117,6 +121,16 @@ class ExploreTask final : public exec::Task {
   static constexpr int kTrackEverySteps = 5;  // 1 s at 5 Hz
   static constexpr double kStillMps = 0.03, kStillRadps = 0.05;
   double stale_since_s_ = -1.0;
+  // The pose graph (explored_map.h): solved on the worker, taken kTakeAfterSteps releases after
+  // it was handed over, whatever the worker's speed, so replay sees the same map.
+  void StepPoseGraph(bool submit);
+  std::unique_ptr<algorithms::PoseGraphJob> job_;
+  std::unique_ptr<exec::Worker> worker_;
+  int job_steps_ = 0;
+  double path_m_ = 0.0;  // odometry's path length, for the edges' odometry sigmas
+  algorithms::Pose2d last_pose_;
+  bool have_last_pose_ = false;
+  static constexpr int kTakeAfterSteps = 5;  // 1 s at 5 Hz
 };
 
 }  // namespace toponav::tasks

@@ -27,6 +27,7 @@ struct NavStatusMsg {
   uint32_t obstacles = 0;  // disks (reactive) or path cells (A* + DWA)
   double goal_x_m = 0.0;   // the goal being driven to, in nav's frame (for guide)
   double goal_y_m = 0.0;
+  bool last_arrived = false;  // the goal that ended last arrived (a route's last: its goal)
 
   void HashInto(exec::Hasher& h) const {
     h.Add(goal_index);
@@ -41,6 +42,7 @@ struct NavStatusMsg {
     h.Add(obstacles);
     h.Add(goal_x_m);
     h.Add(goal_y_m);
+    h.Add(last_arrived);
   }
 };
 inline constexpr const char* kChannelNav = "nav";

@@ -80,6 +80,7 @@ void NavTask::EndGoal(GoalOutcome outcome, exec::Duration now) {
   GoalResult& r = results_[status_.goal_index];
   r.outcome = outcome;
   r.end_s = exec::ToSeconds(now);
+  status_.last_arrived = outcome == GoalOutcome::kArrived;
   if (outcome == GoalOutcome::kArrived) {
     ++status_.arrived;
   } else {

@@ -44,7 +44,8 @@ exec::StepStatus PlannerTask::Step(const exec::StepContext& ctx) {
       published_at_.count() >= 0 && nav_in_.stamp() > published_at_) {
     const NavStatusMsg& s = nav_in_.value();
     if (s.done && s.goals_total == route_.count) {
-      Advance(s.failed > 0 ? TourOutcome::kFailed : TourOutcome::kArrived);
+      // A waypoint on the way given up (no progress) does not fail the goal; its end does.
+      Advance(s.last_arrived ? TourOutcome::kArrived : TourOutcome::kFailed);
       if (index_ < tour_.size()) route_.count = 0;  // route the next goal below
     }
   }

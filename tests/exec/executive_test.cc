@@ -10,6 +10,7 @@
 
 #include "exec/log/recorder.h"
 #include "exec/log/replay.h"
+#include "exec/worker.h"
 
 namespace toponav::exec {
 namespace {
@@ -330,6 +331,27 @@ TEST(ExecutiveTest, ASkippedReleaseOnTheRobotReplaysFromTheBag) {
   EXPECT_EQ(replayed, recorded);
   EXPECT_EQ(recorded, (std::vector<std::string>{"0:s", "1:s", "2:s", "4:s", "5:s"}));
   std::filesystem::remove(bag);
+}
+
+TEST(WorkerTest, TheJobRunsOnAnotherThreadAndTakeWaitsForIt) {
+  std::thread::id ran_on;
+  int runs = 0;
+  Worker worker([&] {
+    ran_on = std::this_thread::get_id();
+    ++runs;
+  });
+  worker.Take();  // nothing in flight: returns at once
+  EXPECT_EQ(runs, 0);
+  worker.Submit();
+  EXPECT_TRUE(worker.in_flight());
+  worker.Submit();  // ignored while in flight
+  worker.Take();
+  EXPECT_FALSE(worker.in_flight());
+  EXPECT_EQ(runs, 1);
+  EXPECT_NE(ran_on, std::this_thread::get_id());
+  worker.Submit();
+  worker.Take();
+  EXPECT_EQ(runs, 2);
 }
 
 TEST(ExecutiveTest, SeededGeneratorsAreDeterministicAndPerTask) {

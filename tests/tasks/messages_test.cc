@@ -130,12 +130,13 @@ TEST(MessageHash, Route) {
 
 TEST(MessageHash, NavStatus) {
   ExpectEveryFieldHashed<NavStatusMsg>(
-      {}, {[](auto& m) { m.goal_index = 1; }, [](auto& m) { m.goals_total = 1; },
-           [](auto& m) { m.arrived = 1; }, [](auto& m) { m.failed = 1; },
-           [](auto& m) { m.state = 1; }, [](auto& m) { m.done = true; },
-           [](auto& m) { m.waypoint_x_m = 1; }, [](auto& m) { m.waypoint_y_m = 1; },
-           [](auto& m) { m.waypoint_yaw_rad = 1; }, [](auto& m) { m.obstacles = 1; },
-           [](auto& m) { m.goal_x_m = 1; }, [](auto& m) { m.goal_y_m = 1; }});
+      {},
+      {[](auto& m) { m.goal_index = 1; }, [](auto& m) { m.goals_total = 1; },
+       [](auto& m) { m.arrived = 1; }, [](auto& m) { m.failed = 1; }, [](auto& m) { m.state = 1; },
+       [](auto& m) { m.done = true; }, [](auto& m) { m.waypoint_x_m = 1; },
+       [](auto& m) { m.waypoint_y_m = 1; }, [](auto& m) { m.waypoint_yaw_rad = 1; },
+       [](auto& m) { m.obstacles = 1; }, [](auto& m) { m.goal_x_m = 1; },
+       [](auto& m) { m.goal_y_m = 1; }, [](auto& m) { m.last_arrived = true; }});
 }
 
 TEST(MessageHash, Guide) {

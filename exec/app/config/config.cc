@@ -185,6 +185,9 @@ void ReadExplore(ConfigReader& r, Config* c) {
   r.Double("explore.timeout_s", &e.timeout_s, 1.0, 1e6);
   r.Double("explore.fault_timeout_s", &e.fault_timeout_s, 0.1, 3600.0);
   r.Int("explore.max_nodes", &e.max_nodes, 1, 5000);
+  r.Bool("explore.pose_graph", &e.pose_graph);
+  r.Int("explore.loop_candidates", &e.loop_candidates, 0, 8);
+  r.Double("explore.loop_near_m", &e.loop_near_m, 0.1, 50.0);
   r.Double("explore.sim_duration_s", &e.sim_duration_s, 1.0, 1e6);
   r.Double("explore.potential_scale", &e.potential_scale, 0.0, 1e6);
   r.Double("explore.gain_scale", &e.gain_scale, 0.0, 1e6);

@@ -215,6 +215,7 @@ SessionResult RunRobot(const RunArgs& args) {
   summary["realtime_refused"] = refused;
   if (!args.save_map_path.empty() && stack.explore() != nullptr) {
     // Saved once the base is stopped: a file write has no place between real-time frames.
+    stack.mutable_explore()->FinishPoseGraph();
     const algorithms::TopoMap m = mapfile::MissionMap(*stack.explore(), config, nullptr);
     const exec::Status s = mapfile::WriteMapFile(args.save_map_path, m);
     summary["map"] = internal::SavedMapJson(args.save_map_path, m, s.ok() ? "" : s.message());

@@ -73,6 +73,8 @@ nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
   j["nodes"] = vantage ? ex.map().nodes().size() : ex.frontier()->goals().size();
   j["base_points"] = st.bases;
   j["nodes_scan_matched"] = vantage ? ex.map().matched() : 0;
+  j["loop_closures"] = vantage ? ex.map().loop_closures() : 0;
+  j["pose_graph_optimizations"] = vantage ? ex.map().optimizations() : 0;
   j["unexplored_left"] = st.unexplored;
   j["fault_steps"] = st.fault_steps;
   j["collisions"] = run.sim->collisions();
@@ -127,10 +129,23 @@ nlohmann::json ExploredMapJson(const SimRun& run) {
                      {"relative", {e.relative.x_m, e.relative.y_m, e.relative.yaw_rad}},
                      {"cost_m", e.cost_m}});
   }
+  // The pose graph's constraints (explored_map.h): what the laser matched, or odometry.
+  nlohmann::json constraints = nlohmann::json::array();
+  for (const algorithms::PoseConstraint& c : m.constraints()) {
+    constraints.push_back({{"from", c.from},
+                           {"to", c.to},
+                           {"relative", {c.relative.x_m, c.relative.y_m, c.relative.yaw_rad}},
+                           {"sqrt_info",
+                            {c.sqrt_info(0, 0), c.sqrt_info(0, 1), c.sqrt_info(0, 2),
+                             c.sqrt_info(1, 0), c.sqrt_info(1, 1), c.sqrt_info(1, 2),
+                             c.sqrt_info(2, 0), c.sqrt_info(2, 1), c.sqrt_info(2, 2)}},
+                           {"loop", c.robust}});
+  }
   const algorithms::Pose2d& s = run.scenario.start;
   return {{"format", "toponav explored map"},  {"version", 1},
           {"frame", "odom at the start pose"}, {"start_in_world", {s.x_m, s.y_m, s.yaw_rad}},
-          {"nodes", ReferenceMapJson(ref)},    {"edges", edges}};
+          {"nodes", ReferenceMapJson(ref)},    {"edges", edges},
+          {"constraints", constraints}};
 }
 
 // The result and summary.json's content (without the log's name).

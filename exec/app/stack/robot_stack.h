@@ -70,6 +70,7 @@ class RobotStack {
   const tasks::NavTask* nav() const { return nav_; }
   // The exploration task on an explore mission, else null.
   const tasks::ExploreTask* explore() const { return explore_; }
+  tasks::ExploreTask* mutable_explore() { return explore_; }
   // The planner on a routed run, else null.
   const tasks::PlannerTask* planner() const { return planner_task_; }
 
@@ -81,7 +82,7 @@ class RobotStack {
   std::vector<std::unique_ptr<exec::Task>> tasks_;
   const tasks::ScriptedDriveTask* drive_ = nullptr;
   const tasks::NavTask* nav_ = nullptr;
-  const tasks::ExploreTask* explore_ = nullptr;
+  tasks::ExploreTask* explore_ = nullptr;
   const tasks::PlannerTask* planner_task_ = nullptr;
   bool explore_requested_ = false;
   const algorithms::ReferenceMap* map_ = nullptr;

@@ -163,6 +163,9 @@ tasks::ExploreTaskParams ExploreParamsFrom(const Config& config) {
   f.source_scaling = e.source_scaling;
   f.no_progress_s = e.timeout_s;
   p.map.max_nodes = static_cast<size_t>(e.max_nodes);
+  p.map.pose_graph = e.pose_graph;
+  p.map.loop_candidates = static_cast<size_t>(e.loop_candidates);
+  p.map.near_m = e.loop_near_m;
   p.fault_timeout_s = e.fault_timeout_s;
   p.scan_timeout_s = config.safety.laser_timeout_s;
   return p;

@@ -67,7 +67,7 @@ struct TaskParts {
   // Set by the drive rows' factories, for the session's meters.
   const tasks::NavTask* nav = nullptr;
   const tasks::ScriptedDriveTask* scripted = nullptr;
-  const tasks::ExploreTask* explore = nullptr;
+  tasks::ExploreTask* explore = nullptr;
   const tasks::PlannerTask* planner_task = nullptr;
 };
 

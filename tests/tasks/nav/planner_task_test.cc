@@ -77,7 +77,9 @@ TEST(PlannerTask, ATourRoutesEachGoalWhenTheLastRouteIsDone) {
   EXPECT_EQ(first.id, 1U);
   EXPECT_DOUBLE_EQ(first.x_m[first.count - 1], 4.0);
   done.goals_total = first.count;
-  done.arrived = first.count;
+  done.arrived = first.count - 1;
+  done.failed = 1;  // a waypoint on the way given up: the goal itself, the last, arrived
+  done.last_arrived = true;
   nav.Publish(done, TaskHarness::At(0));  // stamped with the route: older than it, ignored
   h.Step(1000);
   EXPECT_EQ(task.tour_index(), 0U);
@@ -94,7 +96,7 @@ TEST(PlannerTask, ATourRoutesEachGoalWhenTheLastRouteIsDone) {
   EXPECT_DOUBLE_EQ(second.yaw_rad[second.count - 1], M_PI);
   EXPECT_GT(second.x_m[0], second.x_m[second.count - 1]);  // from x = 4 back to x = 1
   done.goals_total = second.count;
-  done.failed = 1;
+  done.last_arrived = false;  // the goal itself was given up
   nav.Publish(done, TaskHarness::At(2500));
   h.Step(3000);
   EXPECT_EQ(task.tour_index(), 2U);
