@@ -42,8 +42,12 @@ class Recorder final : public FrameObserver {
   void Close(const std::string& summary_json, Duration now);
 
   const Status& status() const { return status_; }
-  // Bag stamps are frame times from a fixed epoch of 1 s, so identical runs give identical logs.
-  static int64_t BagTimeNs(Duration now) { return now.count() + 1'000'000'000; }
+  // Bag stamps are frame times from an epoch: by default a fixed 1 s (simulation: identical runs
+  // give identical logs); on the robot the wall clock when the run started (SetEpochNs), so that
+  // RViz, Foxglove and PlotJuggler show the run at the time it was.
+  int64_t BagTimeNs(Duration now) const { return now.count() + epoch_ns_; }
+  void SetEpochNs(int64_t epoch_ns) { epoch_ns_ = epoch_ns; }
+  static constexpr int64_t kFixedEpochNs = 1'000'000'000;
 
  private:
   class TapStream;
@@ -60,6 +64,7 @@ class Recorder final : public FrameObserver {
   log::Schedule schedule_msg_;
   Status status_ = Status::Ok();
   bool closed_ = false;
+  int64_t epoch_ns_ = kFixedEpochNs;
 };
 
 }  // namespace toponav::exec::log

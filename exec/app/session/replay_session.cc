@@ -153,9 +153,7 @@ SessionResult RunReplay(const ReplayArgs& args) {
   if (exec::Status s = RecordedConfig(meta, args.log_path, &config); !s.ok()) {
     return Fail(2, s.message());
   }
-  source.ExpectTopic("/odom", OdometryType());
-  source.ExpectTopic("/tf", TfType());
-  source.ExpectTopic("/cmd_vel", TwistType());
+  for (const TelemetryTopic& t : kTelemetryTopics) source.ExpectTopic(t.topic, t.type());
   exec::VirtualClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);

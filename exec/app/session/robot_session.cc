@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -176,12 +177,20 @@ SessionResult RunRobot(const RunArgs& args) {
   const int frame_ms = config.executive.frame_ms;
   Telemetry telemetry(executive.bus(), recorder.get(), nullptr, {},
                       exec::FramesIn(exec::Milliseconds(100), frame_ms), 1 << 16);
+  telemetry.SetScanRange(0.02, config.explore.tau_max_m);
   executive.AddObserver(&telemetry);
   DeviceWatch watch(&stack);
   executive.AddObserver(&watch);
   if (recorder) {
     executive.AddObserver(recorder.get());
+    // The bag's stamps count from the wall clock now (the composition root may read it; no task
+    // does), so ROS tools show the run at the time it was.
+    const int64_t epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::system_clock::now().time_since_epoch())
+                                 .count();
+    recorder->SetEpochNs(epoch_ns);
     nlohmann::json meta = internal::MetaJson(config, "robot", executive);
+    meta["bag_epoch_ns"] = epoch_ns;
     if (mission.explore) meta["mission"] = "explore";
     if (mission.on_map) {
       const internal::LoadedMap& l = mission.loaded;

@@ -2,9 +2,13 @@
 #include "exec/app/session/ros_messages.h"
 
 #include <cmath>
+#include <limits>
 
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <sensor_msgs/LaserScan.h>
 #include <tf2_msgs/TFMessage.h>
 
 namespace toponav::app {
@@ -42,6 +46,11 @@ geometry_msgs::Quaternion Yaw(double yaw) {
 const exec::log::RosMessageType& OdometryType() { return TypeOf<nav_msgs::Odometry>(); }
 const exec::log::RosMessageType& TwistType() { return TypeOf<geometry_msgs::Twist>(); }
 const exec::log::RosMessageType& TfType() { return TypeOf<tf2_msgs::TFMessage>(); }
+const exec::log::RosMessageType& LaserScanType() { return TypeOf<sensor_msgs::LaserScan>(); }
+const exec::log::RosMessageType& PoseWithCovarianceType() {
+  return TypeOf<geometry_msgs::PoseWithCovarianceStamped>();
+}
+const exec::log::RosMessageType& PathType() { return TypeOf<nav_msgs::Path>(); }
 
 void SerializeOdometry(const PlanarState& s, std::vector<uint8_t>* out) {
   nav_msgs::Odometry m;
@@ -73,6 +82,74 @@ void SerializeTf(const PlanarState& s, std::vector<uint8_t>* out) {
   t.transform.translation.y = s.y_m;
   t.transform.rotation = Yaw(s.yaw_rad);
   m.transforms.push_back(t);
+  Serialize(m, out);
+}
+
+void SerializeTfMapOdom(const PlanarState& s, std::vector<uint8_t>* out) {
+  tf2_msgs::TFMessage m;
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = Stamp(s.time_ns);
+  t.header.frame_id = "map";
+  t.child_frame_id = "odom";
+  t.transform.translation.x = s.x_m;
+  t.transform.translation.y = s.y_m;
+  t.transform.rotation = Yaw(s.yaw_rad);
+  m.transforms.push_back(t);
+  Serialize(m, out);
+}
+
+void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, uint32_t count,
+                        int bins, double range_min_m, double range_max_m,
+                        std::vector<uint8_t>* out) {
+  sensor_msgs::LaserScan m;
+  m.header.stamp = Stamp(time_ns);
+  m.header.frame_id = "base_link";
+  m.angle_min = static_cast<float>(-M_PI);
+  m.angle_increment = static_cast<float>(2.0 * M_PI / bins);
+  m.angle_max = static_cast<float>(-M_PI + (bins - 1) * 2.0 * M_PI / bins);
+  m.range_min = static_cast<float>(range_min_m);
+  m.range_max = static_cast<float>(range_max_m);
+  m.scan_time = 0.1f;
+  m.ranges.assign(static_cast<size_t>(bins), std::numeric_limits<float>::infinity());
+  for (uint32_t i = 0; i < count; ++i) {
+    const double r = std::hypot(xs_m[i], ys_m[i]);
+    if (!(r >= range_min_m && r <= range_max_m)) continue;
+    int b =
+        static_cast<int>(std::floor((std::atan2(ys_m[i], xs_m[i]) + M_PI) / (2.0 * M_PI) * bins));
+    b = std::min(std::max(b, 0), bins - 1);
+    float& slot = m.ranges[static_cast<size_t>(b)];
+    slot = std::min(slot, static_cast<float>(r));
+  }
+  Serialize(m, out);
+}
+
+void SerializeMapPose(const PlanarState& s, double var_x, double var_y, double var_yaw,
+                      std::vector<uint8_t>* out) {
+  geometry_msgs::PoseWithCovarianceStamped m;
+  m.header.stamp = Stamp(s.time_ns);
+  m.header.frame_id = "map";
+  m.pose.pose.position.x = s.x_m;
+  m.pose.pose.position.y = s.y_m;
+  m.pose.pose.orientation = Yaw(s.yaw_rad);
+  m.pose.covariance[0] = var_x;     // x
+  m.pose.covariance[7] = var_y;     // y
+  m.pose.covariance[35] = var_yaw;  // rotation about z
+  Serialize(m, out);
+}
+
+void SerializePath(int64_t time_ns, const char* frame, const double* xs_m, const double* ys_m,
+                   const double* yaws_rad, uint32_t count, std::vector<uint8_t>* out) {
+  nav_msgs::Path m;
+  m.header.stamp = Stamp(time_ns);
+  m.header.frame_id = frame;
+  for (uint32_t i = 0; i < count; ++i) {
+    geometry_msgs::PoseStamped p;
+    p.header = m.header;
+    p.pose.position.x = xs_m[i];
+    p.pose.position.y = ys_m[i];
+    p.pose.orientation = Yaw(yaws_rad[i]);
+    m.poses.push_back(p);
+  }
   Serialize(m, out);
 }
 

@@ -1,4 +1,5 @@
-// Standard ROS 1 messages for the log's telemetry topics (/odom, /cmd_vel, /tf), serialized by
+// Standard ROS 1 messages for the log's telemetry topics (/odom, /cmd_vel, /tf, /scan,
+// /toponav/map_pose, /toponav/route), serialized by
 // the message headers Debian ships. ros_messages.cc is compiled as C++17 (ROS 1 headers do not
 // build as C++20); this header is plain C++.
 #pragma once
@@ -22,6 +23,22 @@ struct PlanarState {
 const exec::log::RosMessageType& OdometryType();
 const exec::log::RosMessageType& TwistType();
 const exec::log::RosMessageType& TfType();
+const exec::log::RosMessageType& LaserScanType();
+const exec::log::RosMessageType& PoseWithCovarianceType();
+const exec::log::RosMessageType& PathType();
+
+// Every telemetry topic a log may hold, with its type (what replay accepts).
+struct TelemetryTopic {
+  const char* topic;
+  const exec::log::RosMessageType& (*type)();
+};
+inline constexpr TelemetryTopic kTelemetryTopics[] = {
+    {"/odom", &OdometryType},
+    {"/tf", &TfType},
+    {"/cmd_vel", &TwistType},
+    {"/scan", &LaserScanType},
+    {"/toponav/map_pose", &PoseWithCovarianceType},
+    {"/toponav/route", &PathType}};
 
 // nav_msgs/Odometry in frame "odom", child "base_link".
 void SerializeOdometry(const PlanarState& s, std::vector<uint8_t>* out);
@@ -29,5 +46,19 @@ void SerializeOdometry(const PlanarState& s, std::vector<uint8_t>* out);
 void SerializeTwist(double v_mps, double omega_radps, std::vector<uint8_t>* out);
 // tf2_msgs/TFMessage with the single transform odom -> base_link.
 void SerializeTf(const PlanarState& s, std::vector<uint8_t>* out);
+// tf2_msgs/TFMessage with the single transform map -> odom (`s` is odom's pose in the map).
+void SerializeTfMapOdom(const PlanarState& s, std::vector<uint8_t>* out);
+
+// sensor_msgs/LaserScan in base_link from the merged 360 degree scan's points: `bins` beams from
+// -pi, each the nearest point in its bin; +Inf where none (REP 117).
+void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, uint32_t count,
+                        int bins, double range_min_m, double range_max_m,
+                        std::vector<uint8_t>* out);
+// geometry_msgs/PoseWithCovarianceStamped in "map" (the variances on the x, y and yaw diagonal).
+void SerializeMapPose(const PlanarState& s, double var_x, double var_y, double var_yaw,
+                      std::vector<uint8_t>* out);
+// nav_msgs/Path in `frame` through the given poses.
+void SerializePath(int64_t time_ns, const char* frame, const double* xs_m, const double* ys_m,
+                   const double* yaws_rad, uint32_t count, std::vector<uint8_t>* out);
 
 }  // namespace toponav::app

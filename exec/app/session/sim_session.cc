@@ -245,6 +245,7 @@ void AttachObservers(SimRun* run) {
   run->telemetry = std::make_unique<Telemetry>(executive.bus(), run->recorder.get(), run->sim.get(),
                                                run->scenario.start, every,
                                                static_cast<size_t>(run->frames / every + 2));
+  run->telemetry->SetScanRange(0.02, run->config.explore.tau_max_m);
   executive.AddObserver(run->telemetry.get());
   if (const tasks::PlannerTask* planner = run->stack.planner();
       planner != nullptr && !run->tour_world.empty()) {

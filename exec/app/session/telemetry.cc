@@ -13,6 +13,8 @@ Telemetry::Telemetry(const exec::ChannelBus& bus, exec::log::Recorder* recorder,
     : odom_(bus.Peek<tasks::OdometryMsg>(tasks::kChannelOdom)),
       safe_cmd_(bus.Peek<tasks::VelocityMsg>(tasks::kChannelSafeCmd)),
       scan_(bus.Peek<tasks::ScanMsg>(tasks::kChannelScan)),
+      map_pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)),
+      route_(bus.Peek<tasks::RouteMsg>(tasks::kChannelRoute)),
       recorder_(recorder),
       sim_(sim),
       origin_(odom_origin),
@@ -60,8 +62,7 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
     }
   }
   if (recorder_ == nullptr) return;
-  PlanarState st{
-      exec::log::Recorder::BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};
+  PlanarState st{recorder_->BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};
   SerializeOdometry(st, &buffer_);
   recorder_->WriteTelemetry("/odom", OdometryType(), now, buffer_);
   SerializeTf(st, &buffer_);
@@ -69,6 +70,34 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
   if (safe_cmd_.has_value()) {
     SerializeTwist(safe_cmd_.value().v_mps, safe_cmd_.value().omega_radps, &buffer_);
     recorder_->WriteTelemetry("/cmd_vel", TwistType(), now, buffer_);
+  }
+  if (scan_.has_value() && scan_.seq() != written_scan_seq_) {
+    written_scan_seq_ = scan_.seq();
+    const tasks::ScanMsg& scan = scan_.value();
+    SerializeLaserScan(st.time_ns, scan.x_m.data(), scan.y_m.data(), scan.count, kScanBins,
+                       range_min_m_, range_max_m_, &buffer_);
+    recorder_->WriteTelemetry("/scan", LaserScanType(), now, buffer_);
+  }
+  if (map_pose_.has_value() && map_pose_.seq() != written_map_pose_seq_) {
+    written_map_pose_seq_ = map_pose_.seq();
+    const tasks::MapPoseMsg& m = map_pose_.value();
+    PlanarState pose{st.time_ns, m.x_m, m.y_m, m.yaw_rad, 0.0, 0.0};
+    SerializeMapPose(pose, m.var_x, m.var_y, m.var_yaw, &buffer_);
+    recorder_->WriteTelemetry("/toponav/map_pose", PoseWithCovarianceType(), now, buffer_);
+    // map -> odom = map_pose * odom^-1, so that map -> odom -> base_link is the map pose.
+    const algorithms::Pose2d map_odom = algorithms::Compose(
+        {m.x_m, m.y_m, m.yaw_rad}, algorithms::Between({o.x_m, o.y_m, o.yaw_rad}, {}));
+    PlanarState tf{st.time_ns, map_odom.x_m, map_odom.y_m, map_odom.yaw_rad, 0.0, 0.0};
+    SerializeTfMapOdom(tf, &buffer_);
+    recorder_->WriteTelemetry("/tf", TfType(), now, buffer_);
+  }
+  if (route_.has_value() && route_.value().id != written_route_id_) {
+    const tasks::RouteMsg& r = route_.value();
+    written_route_id_ = r.id;
+    const uint32_t n = std::min<uint32_t>(r.count, tasks::RouteMsg::kMaxGoals);
+    SerializePath(st.time_ns, map_pose_.has_value() ? "map" : "odom", r.x_m.data(), r.y_m.data(),
+                  r.yaw_rad.data(), n, &buffer_);
+    recorder_->WriteTelemetry("/toponav/route", PathType(), now, buffer_);
   }
 }
 

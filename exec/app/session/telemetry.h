@@ -1,6 +1,10 @@
-// Telemetry of a run: every `every_frames` frames (10 Hz) it writes /odom, /tf and /cmd_vel to the
-// log (when recording) and keeps the track (odometry and, in simulation, ground truth) and, once
-// a second, the laser points in the world frame for the run picture (report/run_png.h).
+// Telemetry of a run: every `every_frames` frames (10 Hz) it writes /odom, /tf (odom -> base_link)
+// and /cmd_vel to the log (when recording); /scan (sensor_msgs/LaserScan, the merged 360 degree
+// scan) when a new scan came; /toponav/map_pose (PoseWithCovarianceStamped) and /tf map -> odom
+// when localization gave a new map pose; /toponav/route (nav_msgs/Path, in map when localizing,
+// else odom) when the route changed. Stamps are frame times from the recorder's fixed epoch. It and
+// keeps the track (odometry and, in simulation, ground truth) and, once a second, the laser points
+// in the world frame for the run picture (report/run_png.h).
 #pragma once
 
 #include <array>
@@ -31,6 +35,12 @@ class Telemetry final : public exec::FrameObserver {
   const std::vector<TrackPoint>& track() const { return track_; }
   const std::vector<std::pair<float, float>>& laser_points() const { return laser_points_; }
   int64_t stop_frames() const { return stop_frames_; }
+  // The laser's range for /scan (explore.tau_max_m): points beyond are not beams.
+  void SetScanRange(double range_min_m, double range_max_m) {
+    range_min_m_ = range_min_m;
+    range_max_m_ = range_max_m;
+  }
+  static constexpr int kScanBins = 720;  // 0.5 degree beams
 
  private:
   algorithms::Pose2d ToWorld(double x, double y, double yaw) const;
@@ -38,6 +48,11 @@ class Telemetry final : public exec::FrameObserver {
   exec::Reader<tasks::OdometryMsg> odom_;
   exec::Reader<tasks::VelocityMsg> safe_cmd_;
   exec::Reader<tasks::ScanMsg> scan_;
+  exec::Reader<tasks::MapPoseMsg> map_pose_;
+  exec::Reader<tasks::RouteMsg> route_;
+  uint64_t written_scan_seq_ = 0, written_map_pose_seq_ = 0;
+  uint32_t written_route_id_ = 0;
+  double range_min_m_ = 0.02, range_max_m_ = 5.6;
   exec::log::Recorder* recorder_;
   const hal::sim::SimEnvironment* sim_;
   algorithms::Pose2d origin_;

@@ -6,10 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "exec/app/session/session.h"
+#include "exec/log/bag_reader.h"
 
 namespace toponav::app {
 namespace {
@@ -157,6 +159,44 @@ TEST(RecordReplayTest, MissingAndGarbageLogsExitTwo) {
 namespace toponav::app {
 namespace {
 
+// What RViz, Foxglove and PlotJuggler read: the merged scan, the map pose with map -> odom, and
+// the route, in their standard types, beside the odometry.
+TEST(RecordReplayTest, TheBagCarriesScanMapPoseAndRouteInStandardTypes) {
+  const fs::path dir = TempDir("topics");
+  SimArgs args;
+  ASSERT_TRUE(
+      LoadConfig(std::string(TOPONAV_SOURCE_DIR) + "/config/kobuki.yaml", &args.config).ok());
+  args.scenario_path = std::string(TOPONAV_SOURCE_DIR) + "/config/scenarios/route.yaml";
+  args.out_dir = dir.string();
+  args.duration_s = 6.0;
+  args.record = true;
+  args.quiet = true;
+  ASSERT_EQ(RunSim(args).exit_code, 0);
+  exec::log::BagReader reader;
+  ASSERT_TRUE(reader.Open((dir / "run.bag").string()).ok());
+  std::map<std::string, int> count;
+  std::map<std::string, std::string> type;
+  int map_to_odom = 0;
+  exec::log::BagMessage msg;
+  while (reader.Next(&msg)) {
+    ++count[msg.topic];
+    type[msg.topic] = msg.connection->datatype;
+    if (msg.topic == "/tf") {
+      const std::string bytes(msg.data.begin(), msg.data.end());
+      if (bytes.find("map") != std::string::npos) ++map_to_odom;
+    }
+  }
+  ASSERT_TRUE(reader.status().ok()) << reader.status().message();
+  EXPECT_EQ(type["/scan"], "sensor_msgs/LaserScan");
+  EXPECT_EQ(type["/toponav/map_pose"], "geometry_msgs/PoseWithCovarianceStamped");
+  EXPECT_EQ(type["/toponav/route"], "nav_msgs/Path");
+  EXPECT_GE(count["/scan"], 50);  // 10 Hz for 6 s
+  EXPECT_GE(count["/toponav/map_pose"], 10);
+  EXPECT_GE(count["/toponav/route"], 1);
+  EXPECT_GE(map_to_odom, 10);
+  EXPECT_EQ(Replay(dir / "run.bag").exit_code, 0);  // and replay accepts them
+}
+
 // Replaying with a changed stack (here: a faster scripted drive) names the first frame, task and
 // channel that differ.
 TEST(RecordReplayTest, DivergenceNamesFrameTaskAndChannel) {
@@ -164,9 +204,7 @@ TEST(RecordReplayTest, DivergenceNamesFrameTaskAndChannel) {
   ASSERT_EQ(Sim(dir, 5.0, true).exit_code, 0);
   exec::log::ReplaySource source;
   ASSERT_TRUE(source.Open((dir / "run.bag").string()).ok());
-  source.ExpectTopic("/odom", OdometryType());
-  source.ExpectTopic("/tf", TfType());
-  source.ExpectTopic("/cmd_vel", TwistType());
+  for (const TelemetryTopic& t : kTelemetryTopics) source.ExpectTopic(t.topic, t.type());
   Config changed;
   changed.nav.controller = NavControllerKind::kScripted;
   changed.drive.speed_mps = 0.25;  // the recording drove at 0.3 m/s
