@@ -28,6 +28,22 @@ struct SimFault {
   int bytes = 0;            // corrupt: garbage bytes injected into the device's stream
 };
 
+// A whole mission in the scenario file (`mission:`), what `sim --mission/--map/...` give:
+//   mission: {kind: explore, save_map: map.tpm}
+//   mission: {kind: map, map: map.tpm, goals: tour.yaml | route_to: {x, y, yaw},
+//             map_start: {x, y, yaw}}
+// `map` and `goals` are resolved against the scenario's folder; `save_map` against the run's
+// output folder (an output). Options on the command line replace the whole block.
+struct ScenarioMission {
+  bool present = false;
+  std::string kind;  // "explore" or "map"
+  std::string save_map, map, goals;
+  bool has_route_to = false;
+  algorithms::Pose2d route_to;
+  bool has_map_start = false;
+  algorithms::Pose2d map_start;
+};
+
 struct Scenario {
   std::string source;
   std::string world_path;  // resolved against the scenario's folder
@@ -40,6 +56,7 @@ struct Scenario {
   algorithms::Pose2d route_to;
   std::vector<SimObstacle> obstacles;
   std::vector<SimFault> faults;
+  ScenarioMission mission;
   double time_limit_s = 120.0;
   uint64_t seed = 1;
   bool has_seed = false;

@@ -156,6 +156,51 @@ exec::Status LoadGoalList(const std::string& path, std::vector<algorithms::Pose2
   return exec::Status::Ok();
 }
 
+bool ReadMission(Ctx& c, const YAML::Node& n, const std::filesystem::path& folder,
+                 ScenarioMission* m) {
+  if (!c.Keys(n, "mission", {"kind", "save_map", "map", "goals", "route_to", "map_start"})) {
+    return false;
+  }
+  m->present = true;
+  auto text = [&](const char* key, std::string* out, bool resolve) {
+    const YAML::Node v = n[key];
+    if (!v) return true;
+    if (!v.IsScalar() || v.Scalar().empty()) {
+      return c.Fail(v, std::string("mission.") + key, "must be a file path");
+    }
+    const std::filesystem::path p(v.Scalar());
+    *out = (resolve && !p.is_absolute() ? folder / p : p).string();
+    return true;
+  };
+  if (!text("kind", &m->kind, false) || !text("save_map", &m->save_map, false) ||
+      !text("map", &m->map, true) || !text("goals", &m->goals, true)) {
+    return false;
+  }
+  if (n["route_to"]) {
+    if (!c.Pose(n["route_to"], "mission.route_to", &m->route_to)) return false;
+    m->has_route_to = true;
+  }
+  if (n["map_start"]) {
+    if (!c.Pose(n["map_start"], "mission.map_start", &m->map_start)) return false;
+    m->has_map_start = true;
+  }
+  if (m->kind == "explore") {
+    if (!m->map.empty() || !m->goals.empty() || m->has_route_to || m->has_map_start) {
+      return c.Fail(n, "mission", "of kind explore takes only save_map");
+    }
+    return true;
+  }
+  if (m->kind == "map") {
+    if (m->map.empty()) return c.Fail(n, "mission", "of kind map needs map (a map file)");
+    if (m->goals.empty() == !m->has_route_to) {
+      return c.Fail(n, "mission", "of kind map needs goals (a goal list file) or route_to");
+    }
+    if (!m->save_map.empty()) return c.Fail(n, "mission.save_map", "is for kind explore");
+    return true;
+  }
+  return c.Fail(n["kind"] ? n["kind"] : n, "mission.kind", "must be explore or map");
+}
+
 exec::Status LoadScenario(const std::string& path, Scenario* s) {
   YAML::Node root;
   if (exec::Status st = LoadYaml(path, "scenario", &root); !st.ok()) return st;
@@ -164,7 +209,7 @@ exec::Status LoadScenario(const std::string& path, Scenario* s) {
   s->source = path;
   if (!c.Keys(root, "",
               {"world", "resolution_m", "start", "goals", "obstacles", "faults", "time_limit_s",
-               "seed", "route_to"})) {
+               "seed", "route_to", "mission"})) {
     return exec::Status::Error(c.error);
   }
   if (!root["world"] || !root["world"].IsScalar()) {
@@ -180,6 +225,10 @@ exec::Status LoadScenario(const std::string& path, Scenario* s) {
   if (root["route_to"]) {
     ok = ok && c.Pose(root["route_to"], "route_to", &s->route_to);
     s->has_route_to = true;
+  }
+  if (root["mission"]) {
+    ok = ok &&
+         ReadMission(c, root["mission"], std::filesystem::path(path).parent_path(), &s->mission);
   }
   if (root["time_limit_s"])
     ok = ok && c.Number(root["time_limit_s"], "time_limit_s", &s->time_limit_s, 0.1, 1e6);

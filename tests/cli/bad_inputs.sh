@@ -197,6 +197,25 @@ for f in random.tpm empty.tpm dir.tpm missing.tpm; do
   expect2 "map info $f" "$f" "$bin" map info "$f"
 done
 expect2 "sim --save-map without --mission explore" "--save-map" "$bin" sim --save-map m.tpm --out o
+# A scenario's mission block: the file, the line and the key.
+w="$src/config/worlds/two_rooms.yaml"
+printf 'world: %s\nmission: {kind: wander}\n' "$w" > mission_kind.yaml
+expect2 "scenario mission.kind wander" "mission_kind.yaml:2: key 'mission.kind'" \
+  "$bin" sim --scenario mission_kind.yaml --out o
+printf 'world: %s\nmission: {kind: map, map: m.tpm}\n' "$w" > mission_nogoal.yaml
+expect2 "scenario mission map without goals" "mission_nogoal.yaml:2: key 'mission'" \
+  "$bin" sim --scenario mission_nogoal.yaml --out o
+printf 'world: %s\nmission: {kind: explore, map: m.tpm}\n' "$w" > mission_mixed.yaml
+expect2 "scenario mission explore with a map" "mission_mixed.yaml:2: key 'mission'" \
+  "$bin" sim --scenario mission_mixed.yaml --out o
+printf 'world: %s\nstart: {x: 5.0, y: 3.0}\nmission: {kind: map, map: no_such.tpm, route_to: {x: 1, y: 0}}\n' "$w" \
+  > mission_missing.yaml
+expect2 "scenario mission with a missing map" "no_such.tpm" \
+  "$bin" sim --scenario mission_missing.yaml --out o
+printf 'world: %s\nmission: {kind: map, map: m.tpm, route_to: {x: 1, y: zero}}\n' "$w" \
+  > mission_pose.yaml
+expect2 "scenario mission route_to not a number" "mission.route_to.y" \
+  "$bin" sim --scenario mission_pose.yaml --out o
 
 echo "bad_inputs: $((total - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -36,5 +36,26 @@ for g in t["goals"]:
 loc = s["localization"]
 assert loc["error_m_mean"] < 0.1, loc
 PY
+# The same two missions as scenario files (`mission:`): paths beside the scenario, the saved map
+# in the output folder.
+# The start where --world alone puts the robot (the free spot nearest the centre).
+start='start: {x: 5.025, y: 3.0250000000000004, yaw: 0.0}'
+printf 'world: %s\n%s\nmission: {kind: explore, save_map: s.tpm}\n' \
+  "$src/config/worlds/two_rooms.yaml" "$start" > "$out/explore_scenario.yaml"
+"$bin" sim --config "$src/config/kobuki.yaml" --scenario "$out/explore_scenario.yaml" \
+  --out "$out/s_explore" > "$out/s_explore.log"
+grep -q "^map $out/s_explore/s.tpm: " "$out/s_explore.log"
+cmp "$out/s_explore/s.tpm" "$out/map.tpm"  # the same run as the command line's: the same map
+printf 'world: %s\n%s\nmission: {kind: map, map: s_explore/s.tpm, route_to: {x: 3.5, y: 1.8}}\n' \
+  "$src/config/worlds/two_rooms.yaml" "$start" > "$out/route_scenario.yaml"
+"$bin" sim --config "$src/config/kobuki.yaml" --scenario "$out/route_scenario.yaml" \
+  --duration-s 80 --out "$out/s_route" > "$out/s_route.log"
+python3 - "$out" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1] + "/s_route/summary.json"))["route"]
+# route_to is reported in the world: the map's (3.5, 1.8) from the start (5.025, 3.025).
+assert abs(r["route_to"][0] - 8.525) < 1e-6 and abs(r["route_to"][1] - 4.825) < 1e-6, r
+assert r["final_position_error_m"] < 0.3, r
+PY
 "$bin" replay "$out/explore/run.bag" --verify | grep -q "every channel hash matches"
 "$bin" replay "$out/tour/run.bag" --verify | grep -q "every channel hash matches"

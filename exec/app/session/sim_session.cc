@@ -351,7 +351,42 @@ void RunFrames(const SimArgs& args, SimRun* run) {
 }  // namespace
 
 // Prepare, run, summarize, draw.
-SessionResult RunSim(const SimArgs& args) {
+namespace {
+
+// The scenario's `mission:` block, unless the command line gave a mission of its own.
+SimArgs WithScenarioMission(const SimArgs& given) {
+  SimArgs args = given;
+  const bool cli_mission = !given.mission.empty() || !given.map_path.empty() ||
+                           !given.goals_path.empty() || given.has_route_to ||
+                           !given.save_map_path.empty() || given.has_map_start;
+  hal::sim::Scenario scenario;
+  if (cli_mission || given.scenario_path.empty() ||
+      !hal::sim::LoadScenario(given.scenario_path, &scenario).ok() ||  // reported later
+      !scenario.mission.present) {
+    return args;
+  }
+  const hal::sim::ScenarioMission& m = scenario.mission;
+  if (m.kind == "explore") {
+    args.mission = "explore";
+    if (!m.save_map.empty()) {
+      const std::filesystem::path p(m.save_map);
+      args.save_map_path = p.is_absolute() ? m.save_map : (given.out_dir / p).string();
+    }
+  } else {
+    args.map_path = m.map;
+    args.goals_path = m.goals;
+    args.has_route_to = m.has_route_to;
+    args.route_to = m.route_to;
+    args.has_map_start = m.has_map_start;
+    args.map_start = m.map_start;
+  }
+  return args;
+}
+
+}  // namespace
+
+SessionResult RunSim(const SimArgs& given) {
+  const SimArgs args = WithScenarioMission(given);
   SessionResult result;
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
