@@ -166,12 +166,14 @@ class PtyStack : public ::testing::Test {
     pumps_.links = {base_link_.get(), front_link_.get(), rear_link_.get()};
     executive_ = std::make_unique<exec::Executive>(exec::ExecutiveOptions{}, &clock_, &meter_);
     executive_->SetEnvironment(&pumps_);
+    stack_.SetExplore(explore_);
     ASSERT_TRUE(
         stack_.Build(config_, {base_.get(), front_.get(), rear_.get()}, {}, executive_.get()).ok());
     ASSERT_TRUE(executive_->Start().ok());
   }
 
   app::Config config_;
+  bool explore_ = false;  // an explore mission instead of the scripted drive
   exec::VirtualClock clock_;
   exec::ThreadTimeMeter meter_;
   std::unique_ptr<sim::SimEnvironment> sim_;
@@ -244,6 +246,59 @@ TEST_F(PtyStack, StaleLaserStops) {
   }
   EXPECT_LE(frames, 16);  // 0.3 s after the last scan, which is at most 0.1 s old
   EXPECT_EQ(safe.value().v_mps, 0.0);
+}
+
+// Hardware in the loop (issue 15, item 7): an explore mission over ptys; both lasers unplugged
+// mid-drive stop the base, and after the replug exploration goes on where it was.
+class PtyStackExploring : public PtyStack {
+ protected:
+  void SetUp() override {
+    config_ = app::Config{};
+    explore_ = true;
+    PtyStack::SetUp();
+  }
+};
+
+TEST_F(PtyStackExploring, AnUnpluggedLaserStopsTheBaseAndExplorationResumesAfterTheReplug) {
+  ASSERT_NE(stack_.explore(), nullptr);
+  auto safe = executive_->bus().Peek<tasks::VelocityMsg>(tasks::kChannelSafeCmd);
+  int frames = 0;
+  while ((!safe.has_value() || safe.value().v_mps < 0.05) && frames < 1500) {
+    executive_->RunFrame();
+    ++frames;
+  }
+  ASSERT_LT(frames, 1500) << "exploration never drove";
+  const uint32_t bases_before = stack_.explore()->status().bases;
+  front_link_->Unplug();
+  rear_link_->Unplug();
+  frames = 0;
+  while (safe.value().stop_reason != static_cast<uint8_t>(algorithms::StopReason::kStaleLaser) &&
+         frames < 100) {
+    executive_->RunFrame();
+    ++frames;
+  }
+  EXPECT_LE(frames, 16);
+  EXPECT_EQ(safe.value().v_mps, 0.0);
+  for (int f = 0; f < 100; ++f) {  // 2 s unplugged: the base stays stopped
+    executive_->RunFrame();
+    EXPECT_EQ(safe.value().v_mps, 0.0) << f;
+  }
+  EXPECT_GT(stack_.explore()->status().fault_steps, 0U);
+  EXPECT_FALSE(stack_.explore()->status().finished);  // within explore.fault_timeout_s
+  std::string error;
+  ASSERT_TRUE(front_link_->Plug(&error)) << error;
+  ASSERT_TRUE(rear_link_->Plug(&error)) << error;
+  frames = 0;
+  while (safe.value().v_mps < 0.05 && frames < 500) {
+    executive_->RunFrame();
+    ++frames;
+  }
+  EXPECT_LT(frames, 500) << "it did not drive again after the replug";
+  for (int f = 0; f < 3000 && stack_.explore()->status().bases <= bases_before; ++f) {
+    executive_->RunFrame();
+  }
+  EXPECT_GT(stack_.explore()->status().bases, bases_before);  // and found a new vantage point
+  EXPECT_NE(stack_.explore()->status().end, static_cast<uint8_t>(algorithms::ExploreEnd::kFault));
 }
 
 }  // namespace
