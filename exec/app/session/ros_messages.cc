@@ -72,12 +72,16 @@ void SerializeTwist(double v_mps, double omega_radps, std::vector<uint8_t>* out)
   Serialize(m, out);
 }
 
-void SerializeTf(const PlanarState& s, std::vector<uint8_t>* out) {
+namespace {
+
+// tf2_msgs/TFMessage with one transform parent -> child at the planar pose `s`.
+void SerializeTransform(const PlanarState& s, const char* parent, const char* child,
+                        std::vector<uint8_t>* out) {
   tf2_msgs::TFMessage m;
   geometry_msgs::TransformStamped t;
   t.header.stamp = Stamp(s.time_ns);
-  t.header.frame_id = "odom";
-  t.child_frame_id = "base_link";
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
   t.transform.translation.x = s.x_m;
   t.transform.translation.y = s.y_m;
   t.transform.rotation = Yaw(s.yaw_rad);
@@ -85,17 +89,14 @@ void SerializeTf(const PlanarState& s, std::vector<uint8_t>* out) {
   Serialize(m, out);
 }
 
+}  // namespace
+
+void SerializeTf(const PlanarState& s, std::vector<uint8_t>* out) {
+  SerializeTransform(s, "odom", "base_link", out);
+}
+
 void SerializeTfMapOdom(const PlanarState& s, std::vector<uint8_t>* out) {
-  tf2_msgs::TFMessage m;
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = Stamp(s.time_ns);
-  t.header.frame_id = "map";
-  t.child_frame_id = "odom";
-  t.transform.translation.x = s.x_m;
-  t.transform.translation.y = s.y_m;
-  t.transform.rotation = Yaw(s.yaw_rad);
-  m.transforms.push_back(t);
-  Serialize(m, out);
+  SerializeTransform(s, "map", "odom", out);
 }
 
 void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, uint32_t count,
