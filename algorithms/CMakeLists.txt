@@ -29,6 +29,7 @@ toponav_library(toponav_algorithms algorithms
   places/place_memory.cc
   safety/velocity_governor.cc
   topomap/graph.cc
+  topomap/hierarchy_check.cc
   topomap/multilevel_overlay.cc
   topomap/place_overlay.cc
   topomap/place_refine.cc

@@ -58,7 +58,8 @@ summary = {
                                       "path_length_m", "t90_s", "node_error_m_mean",
                                       "node_error_m_max", "explore_us_p99"]},
     "places": {"places": places, "detector": "places.* (config/kobuki.yaml)"},
-    "hierarchy": {"levels": levels, "level_sizes": sizes},
+    "hierarchy": {"levels": levels, "level_sizes": sizes,
+                  "routes": ex.get("map", {}).get("hierarchy_routes")},
     "navigation": {"goals_total": t["goals_total"], "goals_arrived": t["goals_arrived"],
                    "mean_heading_error_rad": heading, "mean_position_error_m": position,
                    "collisions": tour["collisions"], "goals": t["goals"]},
@@ -71,7 +72,11 @@ json.dump(summary, open(f"{out}/summary.json", "w"), indent=1)
 print(f"exploration: coverage {e['coverage']:.3f}, {e['nodes']} nodes, overlap {e['overlap']:.1f},"
       f" {'finished' if e['finished'] else 'not finished'} ({e['end']}), node error"
       f" {e['node_error_m_mean']:.3f} m mean, collisions {ex['collisions']}")
-print(f"places: {places} learned; hierarchy: {levels} levels {sizes}")
+hr = ex.get("map", {}).get("hierarchy_routes") or {}
+print(f"places: {places} learned; hierarchy: {levels} levels {sizes}"
+      + (f"; over its {hr['pairs']} node pairs the exact hierarchical search is within"
+         f" {100 * hr['exact_gap_max']:.3f} % of Dijkstra, the optimistic one"
+         f" {100 * hr['optimistic_gap_mean']:.2f} % on average" if hr else ""))
 print(f"navigation: {t['goals_arrived']}/{t['goals_total']} tour goals routed over the map,"
       f" mean arrival error {position:.3f} m / {heading:.3f} rad, collisions {tour['collisions']}")
 print(f"localization: map-pose error mean {loc['error_m_mean']:.3f} m / {loc['error_rad_mean']:.4f} rad"

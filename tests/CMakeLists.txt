@@ -25,6 +25,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/odometry/wheel_odometry_test.cc algorithms/safety/velocity_governor_test.cc
              algorithms/topomap/place_overlay_test.cc algorithms/topomap/multilevel_overlay_test.cc
              algorithms/topomap/slink_hierarchy_test.cc algorithms/topomap/route_planner_test.cc
+             algorithms/topomap/hierarchy_check_test.cc
              algorithms/navigation/covering_disks_test.cc algorithms/navigation/potential_test.cc
              algorithms/navigation/obstacle_memory_test.cc
              algorithms/navigation/reactive_navigator_test.cc

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "algorithms/exploration/scan_grid.h"
+#include "algorithms/topomap/hierarchy_check.h"
 #include "algorithms/topomap/slink_hierarchy.h"
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/app/report/canvas.h"
@@ -75,6 +76,15 @@ std::string MapInfoText(const TopoMap& map, const std::string& name) {
         << " m";
   }
   out << "\n";
+  const algorithms::HierarchyCheck h =
+      algorithms::CheckHierarchyRoutes(map, algorithms::LevelCriterion::kThird);
+  if (h.ran) {
+    out << "hierarchy routes (" << h.pairs << " node pairs, " << h.levels
+        << " overlay levels): exact search max gap " << Fixed(100.0 * h.exact_gap_max, 3)
+        << " %, optimistic place search mean gap " << Fixed(100.0 * h.optimistic_gap_mean, 2)
+        << " %, max " << Fixed(100.0 * h.optimistic_gap_max, 2)
+        << " %, within 1 %: " << h.optimistic_within_1pct << "\n";
+  }
   if (map.has_world_origin) {
     out << "world origin (simulation) (" << Fixed(map.world_origin.x_m) << ", "
         << Fixed(map.world_origin.y_m) << ", " << Fixed(map.world_origin.yaw_rad, 3) << ")\n";

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "algorithms/topomap/hierarchy_check.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/reference_survey.h"
@@ -94,11 +95,24 @@ exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, Loade
 
 nlohmann::json SavedMapJson(const std::string& path, const algorithms::TopoMap& map,
                             const std::string& error) {
+  // The routes the hierarchy gives on this map against a flat Dijkstra (hierarchy_check.h).
+  const algorithms::HierarchyCheck h =
+      algorithms::CheckHierarchyRoutes(map, algorithms::LevelCriterion::kThird);
+  nlohmann::json routes = nullptr;
+  if (h.ran) {
+    routes = {{"pairs", h.pairs},
+              {"overlay_levels", h.levels},
+              {"exact_gap_max", h.exact_gap_max},
+              {"optimistic_gap_mean", h.optimistic_gap_mean},
+              {"optimistic_gap_max", h.optimistic_gap_max},
+              {"optimistic_within_1pct", h.optimistic_within_1pct}};
+  }
   return {{"path", path},
           {"nodes", map.nodes.size()},
           {"edges", map.edges.size()},
           {"places", map.places.size()},
           {"levels", map.levels.size()},
+          {"hierarchy_routes", routes},
           {"error", error}};
 }
 
