@@ -17,7 +17,7 @@ ExploredMap::ExploredMap(const ExploredMapParams& params)
   nodes_.reserve(params_.max_nodes);
   edges_.reserve(params_.max_nodes);
   params_.loop_candidates = std::min(params_.loop_candidates, kMaxLoopCandidates);
-  constraints_.reserve(params_.max_nodes * (2 + params_.loop_candidates));
+  constraints_.reserve(ConstraintCapacity(params_));
   scratch_x_.resize(params_.max_points);
   scratch_y_.resize(params_.max_points);
 }
@@ -44,24 +44,10 @@ bool ExploredMap::GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, 
   return good;
 }
 
-int32_t ExploredMap::NearestOther(const Pose2d& estimate, int32_t parent, int32_t self) const {
-  int32_t best = -1;
-  double best_d = params_.near_m;
-  for (size_t j = 0; j < nodes_.size(); ++j) {
-    const int32_t i = static_cast<int32_t>(j);
-    if (i == parent || i == self) continue;
-    const double d =
-        std::hypot(nodes_[j].pose.x_m - estimate.x_m, nodes_[j].pose.y_m - estimate.y_m);
-    if (d < best_d) {
-      best_d = d;
-      best = i;
-    }
-  }
-  return best;
-}
-
 size_t ExploredMap::NearestOthers(const Pose2d& estimate, int32_t parent, int32_t self,
-                                  int32_t* out) const {
+                                  size_t count, int32_t* out) const {
+  count = std::min(count, kMaxLoopCandidates);
+  if (count == 0) return 0;
   double d_out[kMaxLoopCandidates];
   size_t n = 0;
   for (size_t j = 0; j < nodes_.size(); ++j) {
@@ -73,15 +59,15 @@ size_t ExploredMap::NearestOthers(const Pose2d& estimate, int32_t parent, int32_
     // Insertion into the sorted short list, dropping the farthest when full.
     size_t at = n;
     while (at > 0 && d_out[at - 1] > d) --at;
-    if (at >= params_.loop_candidates) continue;
-    const size_t last = std::min(n, params_.loop_candidates - 1);
+    if (at >= count) continue;
+    const size_t last = std::min(n, count - 1);
     for (size_t m = last; m > at; --m) {
       d_out[m] = d_out[m - 1];
       out[m] = out[m - 1];
     }
     d_out[at] = d;
     out[at] = i;
-    n = std::min(n + 1, params_.loop_candidates);
+    n = std::min(n + 1, count);
   }
   return n;
 }
@@ -96,8 +82,8 @@ void ExploredMap::SetAnchor(const Pose2d& pose, const Pose2d& odom, int32_t node
 
 bool ExploredMap::Track(const Pose2d& odom, std::span<const float> xs_in,
                         std::span<const float> ys_in) {
-  const int32_t near = NearestOther(Estimate(odom), -1, -1);
-  if (near < 0) return false;
+  int32_t near = -1;
+  if (NearestOthers(Estimate(odom), -1, -1, 1, &near) == 0) return false;
   return Reanchor(near, odom, xs_in, ys_in);
 }
 
@@ -148,7 +134,8 @@ int ExploredMap::Add(const Pose2d& odom, std::span<const float> xs, std::span<co
     // match with the most inliers places the node, and every good match is a constraint.
     int32_t refs[1 + kMaxLoopCandidates];
     refs[0] = parent;
-    const size_t n_refs = 1 + NearestOthers(estimate, parent, static_cast<int32_t>(k), refs + 1);
+    const size_t n_refs = 1 + NearestOthers(estimate, parent, static_cast<int32_t>(k),
+                                            params_.loop_candidates, refs + 1);
     Pose2d relatives[1 + kMaxLoopCandidates];
     Eigen::Matrix3d covariances[1 + kMaxLoopCandidates];
     bool good[1 + kMaxLoopCandidates] = {};
@@ -200,10 +187,14 @@ int ExploredMap::Add(const Pose2d& odom, std::span<const float> xs, std::span<co
   return static_cast<int>(k);
 }
 
+size_t ConstraintCapacity(const ExploredMapParams& params) {
+  return params.max_nodes * (2 + std::min(params.loop_candidates, kMaxLoopCandidates));
+}
+
 PoseGraphJob::PoseGraphJob(const ExploredMapParams& params)
     : before(params.max_nodes),
       poses(params.max_nodes),
-      constraints(params.max_nodes * (2 + std::min(params.loop_candidates, kMaxLoopCandidates))),
+      constraints(ConstraintCapacity(params)),
       graph(params.graph) {}
 
 void PoseGraphJob::Run() {

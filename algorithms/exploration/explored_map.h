@@ -54,6 +54,10 @@ struct ExploredMapParams {
   PoseGraphParams graph;
 };
 
+// The pose graph's constraints a map of these params can hold: per node, odometry and the
+// parent's match, and one match per loop candidate.
+size_t ConstraintCapacity(const ExploredMapParams& params);
+
 struct ExploredNode {
   Pose2d odom;  // odometry when it was recorded
   Pose2d pose;  // the estimate, in the frame of the first node's odometry
@@ -141,11 +145,10 @@ class ExploredMap {
   // *out when good.
   bool GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers,
                  Eigen::Matrix3d* covariance = nullptr);
-  // The node nearest `estimate` within near_m other than `parent` and `self`, or -1.
-  int32_t NearestOther(const Pose2d& estimate, int32_t parent, int32_t self) const;
-  // Up to loop_candidates nodes nearest `estimate` within near_m, nearest first, other than
-  // `parent` and `self`; returns how many were written to `out`.
-  size_t NearestOthers(const Pose2d& estimate, int32_t parent, int32_t self, int32_t* out) const;
+  // Up to `count` (<= kMaxLoopCandidates) nodes nearest `estimate` within near_m, nearest first,
+  // other than `parent` and `self`; returns how many were written to `out`.
+  size_t NearestOthers(const Pose2d& estimate, int32_t parent, int32_t self, size_t count,
+                       int32_t* out) const;
 };
 
 }  // namespace toponav::algorithms

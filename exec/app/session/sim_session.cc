@@ -169,9 +169,9 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   return hal::sim::CheckScenarioAgainstWorld(sc, run->world, run->config.robot.radius_m);
 }
 
+// After PrepareSimWorld (run->scenario and run->world are loaded).
 exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->config = args.config;
-  if (exec::Status s = PrepareSimWorld(args, &run->scenario, &run->world); !s.ok()) return s;
   if (exec::Status s = PrepareOnMap(args, run); !s.ok()) return s;
   Config& config = run->config;
   if (run->scenario.has_seed) config.executive.seed = run->scenario.seed;
@@ -354,18 +354,12 @@ void RunFrames(const SimArgs& args, SimRun* run) {
 namespace {
 
 // The scenario's `mission:` block, unless the command line gave a mission of its own.
-SimArgs WithScenarioMission(const SimArgs& given) {
+SimArgs WithScenarioMission(const SimArgs& given, const hal::sim::ScenarioMission& m) {
   SimArgs args = given;
   const bool cli_mission = !given.mission.empty() || !given.map_path.empty() ||
                            !given.goals_path.empty() || given.has_route_to ||
                            !given.save_map_path.empty() || given.has_map_start;
-  hal::sim::Scenario scenario;
-  if (cli_mission || given.scenario_path.empty() ||
-      !hal::sim::LoadScenario(given.scenario_path, &scenario).ok() ||  // reported later
-      !scenario.mission.present) {
-    return args;
-  }
-  const hal::sim::ScenarioMission& m = scenario.mission;
+  if (cli_mission || !m.present) return args;
   if (m.kind == "explore") {
     args.mission = "explore";
     if (!m.save_map.empty()) {
@@ -386,17 +380,18 @@ SimArgs WithScenarioMission(const SimArgs& given) {
 }  // namespace
 
 SessionResult RunSim(const SimArgs& given) {
-  const SimArgs args = WithScenarioMission(given);
   SessionResult result;
   std::error_code ec;
-  std::filesystem::create_directories(args.out_dir, ec);
+  std::filesystem::create_directories(given.out_dir, ec);
   if (ec) {
-    spdlog::error("{}: cannot create output folder: {}", args.out_dir, ec.message());
+    spdlog::error("{}: cannot create output folder: {}", given.out_dir, ec.message());
     result.exit_code = 2;
     return result;
   }
   SimRun run;
-  if (exec::Status s = PrepareSimRun(args, &run); !s.ok()) {
+  exec::Status world = PrepareSimWorld(given, &run.scenario, &run.world);
+  const SimArgs args = WithScenarioMission(given, run.scenario.mission);
+  if (exec::Status s = world.ok() ? PrepareSimRun(args, &run) : world; !s.ok()) {
     spdlog::error("{}", s.message());
     result.exit_code = 2;
     return result;
