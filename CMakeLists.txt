@@ -31,6 +31,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCL_REGISTRATION REQUIRED IMPORTED_TARGET pcl_registration)
 pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
 include(cmake/Rosbag.cmake)
+# The ROS 1 bridge (`--ros`): roscpp and the message headers, through pkg-config (docs: ros1.md).
+pkg_check_modules(ROS1 REQUIRED IMPORTED_TARGET roscpp rosgraph_msgs sensor_msgs nav_msgs
+                  geometry_msgs tf2_msgs visualization_msgs diagnostic_msgs)
 
 set(TOPONAV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
 
@@ -47,7 +50,7 @@ toponav_layer_view(tasks FILES_IN exec DIRS algorithms tasks FILES_IN hal)
 # sees the benchmarks or the command line; the benchmarks see the robot's path; the command line
 # sees everything.
 set(TOPONAV_APP_CORE_DIRS exec/log algorithms hal tasks exec/app/config exec/app/stack
-    exec/app/session exec/app/report exec/app/datasets exec/app/mapfile)
+    exec/app/session exec/app/report exec/app/datasets exec/app/mapfile exec/app/ros)
 toponav_layer_view(app_core FILES_IN exec DIRS ${TOPONAV_APP_CORE_DIRS})
 toponav_layer_view(bench FILES_IN exec DIRS ${TOPONAV_APP_CORE_DIRS} exec/app/bench)
 toponav_layer_view(app DIRS exec algorithms hal tasks)

@@ -9,9 +9,9 @@ PACKAGES=(
   libeigen3-dev libserial-dev libopencv-dev libceres-dev libpcl-dev zlib1g-dev python3
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbz2-dev
-  librosbag-storage-dev libroscpp-core-dev
+  librosbag-storage-dev libroscpp-core-dev libroscpp-dev python3-rosmaster libros-rosgraph-msgs-dev
   libstd-msgs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
-  libtf2-msgs-dev libvisualization-msgs-dev
+  libtf2-msgs-dev libvisualization-msgs-dev libdiagnostic-msgs-dev
 )
 
 missing=()

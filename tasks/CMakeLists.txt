@@ -15,6 +15,8 @@ toponav_library(toponav_tasks tasks
   nav/guide_task.cc
   nav/nav_task.cc
   nav/planner_task.cc
+  operator/operator_task.cc
+  operator/operator_wire.cc
   safety/safety_task.cc
 )
 target_link_libraries(toponav_tasks PUBLIC toponav_algorithms toponav_exec)

@@ -187,6 +187,35 @@ struct RouteMsg {
 };
 inline constexpr const char* kChannelRoute = "route";
 
+// operator -> planner, ekf: the latest commands from outside (a goal, an initial pose), each with
+// the count of its kind accepted so far (0: none yet), map frame.
+struct OperatorMsg {
+  uint64_t goals = 0;  // goals accepted so far; a new count is a new goal
+  double goal_x_m = 0.0, goal_y_m = 0.0, goal_yaw_rad = 0.0;
+  uint64_t poses = 0;  // initial poses accepted so far
+  double pose_x_m = 0.0, pose_y_m = 0.0, pose_yaw_rad = 0.0;
+  double pose_var_x = 0.0, pose_var_y = 0.0, pose_var_yaw = 0.0;
+  uint64_t refused = 0;     // commands refused: not finite, out of range, a negative variance
+  uint64_t bad_frames = 0;  // frames refused by the decoder (CRC, version, kind)
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(goals);
+    h.Add(goal_x_m);
+    h.Add(goal_y_m);
+    h.Add(goal_yaw_rad);
+    h.Add(poses);
+    h.Add(pose_x_m);
+    h.Add(pose_y_m);
+    h.Add(pose_yaw_rad);
+    h.Add(pose_var_x);
+    h.Add(pose_var_y);
+    h.Add(pose_var_yaw);
+    h.Add(refused);
+    h.Add(bad_frames);
+  }
+};
+inline constexpr const char* kChannelOperator = "operator";
+
 inline constexpr const char* kChannelLaserFix = "laser_fix";
 inline constexpr const char* kChannelCameraFix = "camera_fix";
 inline constexpr const char* kChannelMapPose = "map_pose";

@@ -235,3 +235,11 @@ set_tests_properties(loc.sim_demo_fused_error PROPERTIES WORKING_DIRECTORY ${CMA
 add_test(NAME nav.route_over_topological_map
          COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/route.yaml --out w_route --record > /dev/null && ${TOPONAV_BIN} replay w_route/run.bag --verify > /dev/null && python3 -c 'import json,sys; r=json.load(open(\"w_route/summary.json\"))[\"route\"]; sys.exit(0 if r[\"goals_planned\"] > 2 and r[\"goals_arrived\"] == r[\"goals_planned\"] and r[\"final_position_error_m\"] < 0.15 else 1)'")
 set_tests_properties(nav.route_over_topological_map PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The ROS 1 bridge (`--ros`), against a private master: a C++ peer node (C++17, ROS headers)
+# receives the topics, sends a goal and sees the robot arrive; the run replays to its hash; a
+# killed master costs no frame and the bridge registers again with the next one.
+add_executable(ros_peer ros/ros_peer.cc)
+set_target_properties(ros_peer PROPERTIES CXX_STANDARD 17)
+target_compile_options(ros_peer PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(ros_peer PRIVATE PkgConfig::ROS1)

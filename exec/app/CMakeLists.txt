@@ -21,11 +21,15 @@ toponav_library(toponav_app app_core
   report/explore_png.cc
   report/hierarchy_png.cc
   report/run_png.cc
+  ros/bridge_messages.cc
+  ros/ros_bridge.cc
+  ros/ros_node.cc
   session/emulate.cc
   session/explore_meter.cc
   session/reference_survey.cc
   session/replay_session.cc
   session/robot_session.cc
+  session/ros_session.cc
   session/ros_messages.cc
   session/session_common.cc
   session/sim_report.cc
@@ -35,10 +39,11 @@ toponav_library(toponav_app app_core
   stack/task_params.cc
   stack/task_table.cc
 )
-set_source_files_properties(session/ros_messages.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+set_source_files_properties(session/ros_messages.cc ros/bridge_messages.cc ros/ros_node.cc
+                            PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(toponav_app PUBLIC
   toponav_tasks toponav_hal toponav_algorithms toponav_log toponav_exec
-  yaml-cpp spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
+  PkgConfig::ROS1 yaml-cpp spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 
 # The benchmarks and their peers (PCL's ICP): only the binary and the tests that measure link it.
 toponav_library(toponav_bench bench

@@ -19,11 +19,21 @@ exec::Status EkfTask::Wire(exec::ChannelBus& bus) {
   odom_in_ = bus.Subscribe<OdometryMsg>(kChannelOdom);
   laser_in_ = bus.Subscribe<PoseFixMsg>(kChannelLaserFix);
   if (camera_fix_) camera_in_ = bus.Subscribe<PoseFixMsg>(kChannelCameraFix);
+  if (operator_poses_) operator_in_ = bus.Subscribe<OperatorMsg>(kChannelOperator);
   pose_out_ = bus.Provide<MapPoseMsg>(kChannelMapPose);
   return exec::Status::Ok();
 }
 
 exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
+  if (operator_poses_ && operator_in_.has_value() && operator_in_.value().poses != operator_seen_) {
+    const OperatorMsg& op = operator_in_.value();
+    operator_seen_ = op.poses;
+    const Eigen::Vector3d var(std::max(op.pose_var_x, kMinResetVariance),
+                              std::max(op.pose_var_y, kMinResetVariance),
+                              std::max(op.pose_var_yaw, kMinResetVariance));
+    ekf_.Reset({op.pose_x_m, op.pose_y_m, op.pose_yaw_rad}, var.asDiagonal());
+    last_fused_ = ctx.now;  // not degraded: the operator said where it is
+  }
   if (odom_in_.has_value()) {
     const OdometryMsg& o = odom_in_.value();
     if (have_odom_) {

@@ -1,6 +1,8 @@
 // ekf: the pose EKF of thesis section 4.4 (algorithms/localization/pose_ekf.h). Predicts with
 // the odometry increment since the last release and fuses each new fix.
-//   inputs   odom (OdometryMsg), laser_fix, camera_fix (PoseFixMsg)
+//   inputs   odom (OdometryMsg), laser_fix, camera_fix (PoseFixMsg); with operator poses,
+//            operator (OperatorMsg): each new initial pose (RViz's 2D Pose Estimate) resets the
+//            filter to it with its variances (at least kMinResetVariance)
 //   outputs  map_pose (MapPoseMsg; degraded after 5 s without a fused fix)
 // Rate and budget: the task table (exec/app/stack/task_table.cc). Step allocates nothing.
 #pragma once
@@ -18,7 +20,11 @@ class EkfTask final : public exec::Task {
   // `camera_fix`: fuse the camera's fixes too (only when a camera_loc task writes them).
   EkfTask(const algorithms::Pose2d& start, double frame_s, bool camera_fix = true,
           const algorithms::PoseEkfParams& params = {});
+  static constexpr double kMinResetVariance = 1e-4;
+  // Read the operator channel's initial poses (call before Wire).
+  void TakeOperatorPoses() { operator_poses_ = true; }
   exec::Status Wire(exec::ChannelBus& bus) override;
+  uint64_t resets() const { return operator_seen_; }
   exec::StepStatus Step(const exec::StepContext& ctx) override;
 
  private:
@@ -28,6 +34,9 @@ class EkfTask final : public exec::Task {
   exec::Reader<OdometryMsg> odom_in_;
   exec::Reader<PoseFixMsg> laser_in_;
   exec::Reader<PoseFixMsg> camera_in_;
+  exec::Reader<OperatorMsg> operator_in_;
+  bool operator_poses_ = false;
+  uint64_t operator_seen_ = 0;
   exec::Writer<MapPoseMsg> pose_out_;
   OdometryMsg last_odom_;
   bool have_odom_ = false;

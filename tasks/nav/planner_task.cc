@@ -9,11 +9,16 @@ PlannerTask::PlannerTask(algorithms::RoutePlanner* planner, std::vector<algorith
     : planner_(planner),
       tour_(std::move(tour)),
       outcomes_(tour_.size(), TourOutcome::kPending),
-      spacing_m_(goal_spacing_m) {}
+      spacing_m_(goal_spacing_m) {
+  capacity_ = tour_.size() + kMaxOperatorGoals;
+  tour_.reserve(capacity_);
+  outcomes_.reserve(capacity_);
+}
 
 exec::Status PlannerTask::Wire(exec::ChannelBus& bus) {
   pose_in_ = bus.Subscribe<MapPoseMsg>(kChannelMapPose);
   nav_in_ = bus.Subscribe<NavStatusMsg>(kChannelNav);
+  if (operator_goals_) operator_in_ = bus.Subscribe<OperatorMsg>(kChannelOperator);
   route_out_ = bus.Provide<RouteMsg>(kChannelRoute);
   return exec::Status::Ok();
 }
@@ -38,7 +43,28 @@ void PlannerTask::Advance(TourOutcome outcome) {
   attempts_ = 0;
 }
 
+void PlannerTask::TakeOperatorGoal(const OperatorMsg& op) {
+  operator_seen_ = op.goals;
+  if (tour_.size() >= capacity_) {
+    ++operator_refused_;
+    return;
+  }
+  if (index_ < tour_.size()) {
+    outcomes_[index_] = TourOutcome::kPreempted;
+    ++index_;
+  }
+  tour_.resize(index_);  // shrinking: no allocation
+  outcomes_.resize(index_);
+  tour_.push_back({op.goal_x_m, op.goal_y_m, op.goal_yaw_rad});
+  outcomes_.push_back(TourOutcome::kPending);
+  route_.count = 0;  // routed below
+  attempts_ = 0;
+}
+
 exec::StepStatus PlannerTask::Step(const exec::StepContext& ctx) {
+  if (operator_goals_ && operator_in_.has_value() && operator_in_.value().goals != operator_seen_) {
+    TakeOperatorGoal(operator_in_.value());
+  }
   // The current route ended: nav's status, newer than the route, says done.
   if (route_.count > 0 && index_ < tour_.size() && nav_in_.has_value() &&
       published_at_.count() >= 0 && nav_in_.stamp() > published_at_) {

@@ -68,6 +68,18 @@ CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::st
       ->expected(3);
 }
 
+void AddRosOptions(CLI::App* app, RosArgs* args, bool speed) {
+  app->add_flag("--ros", args->ros,
+                "bridge to the ROS 1 master of ROS_MASTER_URI: scans, odometry, TF, maps, route "
+                "and health out; /move_base_simple/goal and /initialpose in (README, \"ROS\")");
+  if (speed) {
+    app->add_option("--speed", args->speed,
+                    "pace the run at F times the wall clock (default with --ros: 1; without: as "
+                    "fast as it goes)")
+        ->check(CLI::Range(0.01, 1000.0));
+  }
+}
+
 bool LoadOrDefault(const std::string& path, Config* config) {
   if (path.empty()) return true;
   const exec::Status s = LoadConfig(path, config);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "exec/app/session/session.h"
 
 #include "algorithms/geometry/pose2d.h"
 #include "exec/app/config/config.h"
@@ -41,6 +43,9 @@ CLI::Validator Seconds(double max_s);
 // A pose option, X,Y,YAW (m, m, rad), each a finite number: sets *pose and *given.
 CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::string& help,
                            algorithms::Pose2d* pose, bool* given);
+
+// --ros (and, with `speed`, --speed F): the ROS 1 bridge (session.h, RosArgs).
+void AddRosOptions(CLI::App* app, RosArgs* args, bool speed);
 
 // Loads `path` into *config, or keeps the built-in defaults when `path` is empty. Prints the
 // error; false on failure.

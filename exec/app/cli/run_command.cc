@@ -27,6 +27,7 @@ void AddRunCommand(CLI::App& app, Commands* commands) {
                 "with --map: where the robot stands in the map (default 0,0,0: where the "
                 "mapping mission started)",
                 &o->args.map_start, &o->args.has_map_start);
+  AddRosOptions(run, &o->args, false);
   commands->Add(run, RunConfigured(o, [](const RunArgs& a) { return RunRobot(a).exit_code; }));
 }
 

@@ -37,6 +37,7 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
                 "where the mapping mission started)",
                 &o->args.map_start, &o->args.has_map_start);
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
+  AddRosOptions(sim, &o->args, true);
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));
 }
 

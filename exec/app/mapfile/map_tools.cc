@@ -160,9 +160,9 @@ std::unique_ptr<algorithms::ScanGrid> MapScanGrid(const TopoMap& map, double cel
   return grid;
 }
 
-exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_m,
-                       double max_range_m) {
-  if (map.nodes.empty()) return exec::Status::Error(stem + ": the map has no nodes to export");
+exec::Status MapOccupancy(const TopoMap& map, double cell_m, double max_range_m,
+                          OccupancyCells* out) {
+  if (map.nodes.empty()) return exec::Status::Error("the map has no nodes");
   const std::unique_ptr<algorithms::ScanGrid> g = MapScanGrid(map, cell_m, max_range_m);
   const algorithms::ScanGrid& grid = *g;
   // Crop to the cells the scans reached.
@@ -177,24 +177,47 @@ exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_
       y1 = std::max(y1, cy);
     }
   }
-  if (x1 < 0) return exec::Status::Error(stem + ": the map's scans reach no cell");
-  const std::string pgm = stem + ".pgm", yaml = stem + ".yaml";
-  std::ofstream out(pgm, std::ios::binary);
-  out << "P5\n# toponav map export\n" << (x1 - x0 + 1) << " " << (y1 - y0 + 1) << "\n255\n";
-  for (int cy = y1; cy >= y0; --cy) {  // the image's first row is the map's top
+  if (x1 < 0) return exec::Status::Error("the map's scans reach no cell");
+  out->width = x1 - x0 + 1;
+  out->height = y1 - y0 + 1;
+  out->cell_m = cell_m;
+  out->origin_x_m = grid.CentreX(x0) - 0.5 * cell_m;
+  out->origin_y_m = grid.CentreY(y0) - 0.5 * cell_m;
+  out->cells.clear();
+  out->cells.reserve(static_cast<size_t>(out->width) * static_cast<size_t>(out->height));
+  for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
       const algorithms::CellState s = grid.state(cx, cy);
-      out.put(static_cast<char>(s == algorithms::CellState::kOccupied ? 0
-                                : s == algorithms::CellState::kFree   ? 254
-                                                                      : 205));
+      out->cells.push_back(s == algorithms::CellState::kOccupied ? 100
+                           : s == algorithms::CellState::kFree   ? 0
+                                                                 : -1);
+    }
+  }
+  return exec::Status::Ok();
+}
+
+exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_m,
+                       double max_range_m) {
+  OccupancyCells grid;
+  if (exec::Status s = MapOccupancy(map, cell_m, max_range_m, &grid); !s.ok()) {
+    return exec::Status::Error(stem + ": " + s.message() + " to export");
+  }
+  const std::string pgm = stem + ".pgm", yaml = stem + ".yaml";
+  std::ofstream out(pgm, std::ios::binary);
+  out << "P5\n# toponav map export\n" << grid.width << " " << grid.height << "\n255\n";
+  for (int row = grid.height - 1; row >= 0; --row) {  // the image's first row is the map's top
+    for (int col = 0; col < grid.width; ++col) {
+      const int8_t c = grid.cells[static_cast<size_t>(row) * static_cast<size_t>(grid.width) +
+                                  static_cast<size_t>(col)];
+      out.put(static_cast<char>(c == 100 ? 0 : c == 0 ? 254 : 205));
     }
   }
   if (!out.good()) return exec::Status::Error(pgm + ": cannot write");
   out.close();
   std::ofstream y(yaml);
-  const double ox = grid.CentreX(x0) - 0.5 * cell_m, oy = grid.CentreY(y0) - 0.5 * cell_m;
   y << "image: " << std::filesystem::path(pgm).filename().string() << "\nresolution: " << cell_m
-    << "\norigin: [" << ox << ", " << oy << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
+    << "\norigin: [" << grid.origin_x_m << ", " << grid.origin_y_m
+    << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
     << "free_thresh: 0.196\n";
   if (!y.good()) return exec::Status::Error(yaml + ": cannot write");
   return exec::Status::Ok();

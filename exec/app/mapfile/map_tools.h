@@ -4,8 +4,10 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "algorithms/exploration/scan_grid.h"
+#include "exec/app/mapfile/occupancy_cells.h"
 
 #include "algorithms/topomap/topo_map.h"
 #include "exec/status.h"
@@ -24,6 +26,10 @@ exec::Status WriteMapPng(const algorithms::TopoMap& map, const std::string& png)
 // free, open directions free out to max_range_m), covering every node's reach.
 std::unique_ptr<algorithms::ScanGrid> MapScanGrid(const algorithms::TopoMap& map, double cell_m,
                                                   double max_range_m);
+
+// The same grid cropped to the cells the scans reached (occupancy_cells.h).
+exec::Status MapOccupancy(const algorithms::TopoMap& map, double cell_m, double max_range_m,
+                          OccupancyCells* out);
 
 // STEM.pgm and STEM.yaml (map_server's format: 0 occupied, 254 free, 205 unknown; origin at the
 // lower-left corner) from the nodes' scans: each return's cell occupied, the cells along its ray

@@ -110,14 +110,16 @@ exec::Status RecordedLocalization(const nlohmann::json& meta, const std::string&
   return exec::Status::Ok();
 }
 
-// The replayed device streams, as the config had them.
-DevicePorts ReplayPorts(const Config& config, exec::log::ReplaySource* source) {
+// The replayed device streams, as the config had them (and the operator's commands, when the run
+// took them from ROS).
+DevicePorts ReplayPorts(const Config& config, bool operator_in, exec::log::ReplaySource* source) {
   DevicePorts ports{source->Stream("base"), nullptr, nullptr};
   if (config.devices.lasers_enabled) {
     ports.laser_front = source->Stream("laser_front");
     ports.laser_rear = source->Stream("laser_rear");
   }
   if (config.devices.camera_enabled) ports.camera = source->Stream("camera");
+  if (operator_in) ports.operator_in = source->Stream("operator");
   return ports;
 }
 
@@ -162,7 +164,8 @@ SessionResult RunReplay(const ReplayArgs& args) {
   if (exec::Status s = RecordedWaypoints(meta, args.log_path, &waypoints); !s.ok()) {
     return Fail(2, s.message());
   }
-  const DevicePorts ports = ReplayPorts(config, &source);
+  const bool operator_in = meta.value("operator", false);
+  const DevicePorts ports = ReplayPorts(config, operator_in, &source);
   RobotStack stack;
   algorithms::ReferenceMap map;
   // A run that had no reference map (an explore mission, a run without goals) localized on
@@ -173,15 +176,34 @@ SessionResult RunReplay(const ReplayArgs& args) {
     }
   }
   stack.SetExplore(meta.value("mission", std::string()) == "explore");
+  stack.SetOperatorInput(operator_in);
   if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
       !s.ok()) {
     return Fail(2, s.message());
   }
   exec::log::ReplayVerifier verifier(&source, &executive.bus());
   executive.AddObserver(&verifier);
+  // --ros: what the replayed stack does, published as the run did (the log's goals came from it).
+  std::unique_ptr<bridge::RosBridge> bridge;
+  std::unique_ptr<Telemetry> telemetry;
+  if (args.ros) {
+    exec::Status s = exec::Status::Ok();
+    bridge = internal::StartBridge(/*on_map=*/false, /*clock=*/true, &s);
+    if (!bridge) return Fail(2, s.message());
+    const int every = exec::FramesIn(exec::Milliseconds(100), config.executive.frame_ms);
+    telemetry = std::make_unique<Telemetry>(executive.bus(), nullptr, nullptr, algorithms::Pose2d{},
+                                            every, 1 << 12);
+    telemetry->SetScanRange(0.02, config.explore.tau_max_m);
+    telemetry->SetEpochNs(meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs));
+    telemetry->SetBridge(bridge.get(), config, &executive, /*clock=*/true);
+    executive.AddObserver(telemetry.get());
+    internal::PublishStaticFrames(bridge.get(), config, exec::log::Recorder::kFixedEpochNs);
+  }
+  internal::Pacer pacer(args.PacedSpeed(), config.executive.frame_ms);
   const exec::Duration t0 = exec::MonotonicNow();
   int64_t shown = 0;
   while (source.LoadNextFrame()) {
+    pacer.WaitFor(shown);
     executive.RunFrame();
     if (args.verify && !verifier.first_difference().empty()) break;
     if (++shown % 500 == 0) internal::Progress("replay", source.progress());

@@ -125,7 +125,10 @@ struct RobotMission {
   internal::LoadedMap loaded;
 };
 
-exec::Status PrepareMission(const RunArgs& args, RobotMission* m, RobotStack* stack) {
+exec::Status PrepareMission(const RunArgs& given, RobotMission* m, RobotStack* stack) {
+  RunArgs args = given;
+  args.operator_goals = args.ros;  // a map run with --ros waits for goals from RViz
+  stack->SetOperatorInput(args.ros);
   if (exec::Status s = internal::LoadMissionMap(args, args.config, &m->loaded); !s.ok()) return s;
   m->explore = args.mission == "explore";
   stack->SetExplore(m->explore);
@@ -162,6 +165,13 @@ SessionResult RunRobot(const RunArgs& args) {
   exec::MonotonicClock clock;
   exec::ThreadTimeMeter meter;
   exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  std::unique_ptr<bridge::RosBridge> bridge;
+  if (args.ros) {
+    exec::Status s = exec::Status::Ok();
+    bridge = internal::StartBridge(!args.map_path.empty(), /*clock=*/false, &s);
+    if (!bridge) return Fail(s.message());
+    ports.operator_in = bridge->operator_stream();
+  }
   std::unique_ptr<exec::log::Recorder> recorder;
   if (args.record) {
     exec::Status s = exec::Status::Ok();
@@ -179,19 +189,26 @@ SessionResult RunRobot(const RunArgs& args) {
                       exec::FramesIn(exec::Milliseconds(100), frame_ms), 1 << 16);
   telemetry.SetScanRange(0.02, config.explore.tau_max_m);
   executive.AddObserver(&telemetry);
+  // The bag's and ROS's stamps count from the wall clock now (the composition root may read it; no
+  // task does), so ROS tools show the run at the time it was.
+  const int64_t epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+  telemetry.SetEpochNs(epoch_ns);
+  if (bridge) {
+    telemetry.SetBridge(bridge.get(), config, &executive, /*clock=*/false);
+    internal::PublishStaticFrames(bridge.get(), config, epoch_ns);
+    if (mission.on_map) internal::PublishMap(bridge.get(), mission.loaded.topo, config, epoch_ns);
+  }
   DeviceWatch watch(&stack);
   executive.AddObserver(&watch);
   if (recorder) {
     executive.AddObserver(recorder.get());
-    // The bag's stamps count from the wall clock now (the composition root may read it; no task
-    // does), so ROS tools show the run at the time it was.
-    const int64_t epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::system_clock::now().time_since_epoch())
-                                 .count();
     recorder->SetEpochNs(epoch_ns);
     nlohmann::json meta = internal::MetaJson(config, "robot", executive);
     meta["bag_epoch_ns"] = epoch_ns;
     if (mission.explore) meta["mission"] = "explore";
+    if (bridge) meta["operator"] = true;  // the operator stream is in the log
     if (mission.on_map) {
       const internal::LoadedMap& l = mission.loaded;
       internal::AddRouteMeta(l.reference, l.map_start, l.tour, l.edges, &meta);
@@ -222,6 +239,11 @@ SessionResult RunRobot(const RunArgs& args) {
   }
   summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;
   summary["realtime_refused"] = refused;
+  if (bridge) {
+    bridge->Stop();
+    summary["ros"] = internal::BridgeJson(*bridge);
+    internal::WriteBridgeTimings(*bridge, args.out_dir + "/ros_timing.csv");
+  }
   if (!args.save_map_path.empty() && stack.explore() != nullptr) {
     // Saved once the base is stopped: a file write has no place between real-time frames.
     stack.mutable_explore()->FinishPoseGraph();

@@ -124,6 +124,32 @@ void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, u
   Serialize(m, out);
 }
 
+void SerializeLaserScanIn(int64_t time_ns, const char* frame, const float* xs_m, const float* ys_m,
+                          uint32_t count, int bins, double angle_min_rad,
+                          double angle_increment_rad, double range_min_m, double range_max_m,
+                          std::vector<uint8_t>* out) {
+  sensor_msgs::LaserScan m;
+  m.header.stamp = Stamp(time_ns);
+  m.header.frame_id = frame;
+  m.angle_min = static_cast<float>(angle_min_rad);
+  m.angle_increment = static_cast<float>(angle_increment_rad);
+  m.angle_max = static_cast<float>(angle_min_rad + (bins - 1) * angle_increment_rad);
+  m.range_min = static_cast<float>(range_min_m);
+  m.range_max = static_cast<float>(range_max_m);
+  m.scan_time = 0.1f;
+  m.ranges.assign(static_cast<size_t>(bins), std::numeric_limits<float>::infinity());
+  for (uint32_t i = 0; i < count; ++i) {
+    const double r = std::hypot(xs_m[i], ys_m[i]);
+    if (!(r >= range_min_m && r <= range_max_m)) continue;
+    const double b =
+        std::round((std::atan2(ys_m[i], xs_m[i]) - angle_min_rad) / angle_increment_rad);
+    if (!(b >= 0.0 && b < bins)) continue;
+    float& slot = m.ranges[static_cast<size_t>(b)];
+    slot = std::min(slot, static_cast<float>(r));
+  }
+  Serialize(m, out);
+}
+
 void SerializeMapPose(const PlanarState& s, double var_x, double var_y, double var_yaw,
                       std::vector<uint8_t>* out) {
   geometry_msgs::PoseWithCovarianceStamped m;

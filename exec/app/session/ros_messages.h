@@ -54,6 +54,13 @@ void SerializeTfMapOdom(const PlanarState& s, std::vector<uint8_t>* out);
 void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, uint32_t count,
                         int bins, double range_min_m, double range_max_m,
                         std::vector<uint8_t>* out);
+// sensor_msgs/LaserScan in `frame` from points in that frame: `bins` beams, the first at
+// angle_min_rad, every angle_increment_rad; a point goes to the beam nearest its bearing (points
+// outside the beams are left out), each beam the nearest point; +Inf where none.
+void SerializeLaserScanIn(int64_t time_ns, const char* frame, const float* xs_m, const float* ys_m,
+                          uint32_t count, int bins, double angle_min_rad,
+                          double angle_increment_rad, double range_min_m, double range_max_m,
+                          std::vector<uint8_t>* out);
 // geometry_msgs/PoseWithCovarianceStamped in "map" (the variances on the x, y and yaw diagonal).
 void SerializeMapPose(const PlanarState& s, double var_x, double var_y, double var_yaw,
                       std::vector<uint8_t>* out);

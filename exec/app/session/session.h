@@ -24,6 +24,8 @@ inline constexpr uint64_t kRoomPaintSeed = 1;
 // list) or route_to, in the map's frame. Neither: `run` holds the robot still, `sim` drives the
 // scenario's goals.
 struct MissionArgs {
+  // Goals may come from outside (the ROS bridge): a map run needs no --goals or --route-to.
+  bool operator_goals = false;
   std::string mission;
   std::string save_map_path;
   std::string map_path;
@@ -34,7 +36,16 @@ struct MissionArgs {
   algorithms::Pose2d map_start;
 };
 
-struct SimArgs : MissionArgs {
+// --ros: bridge the run to a ROS 1 master (exec/app/ros/ros_bridge.h: topics out, goals and
+// initial poses in, recorded in the log). speed: pace the run's frames at `speed` times the wall
+// clock (sim and replay; < 0: --ros alone paces at 1, without --ros as fast as it goes).
+struct RosArgs {
+  bool ros = false;
+  double speed = -1.0;
+  double PacedSpeed() const { return speed > 0 ? speed : ros ? 1.0 : 0.0; }
+};
+
+struct SimArgs : MissionArgs, RosArgs {
   Config config;
   std::string world_path;     // overrides the scenario's world
   std::string scenario_path;  // empty: an empty 12 m x 12 m room, start at its centre
@@ -53,7 +64,7 @@ struct SimArgs : MissionArgs {
 };
 
 // On the robot the map is saved when the run ends (Ctrl-C included), once the base is stopped.
-struct RunArgs : MissionArgs {
+struct RunArgs : MissionArgs, RosArgs {
   Config config;
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: until *stop
@@ -61,7 +72,7 @@ struct RunArgs : MissionArgs {
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run, safe stop
 };
 
-struct ReplayArgs {
+struct ReplayArgs : RosArgs {
   std::string log_path;
   bool verify = false;
   bool quiet = false;

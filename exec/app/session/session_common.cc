@@ -78,9 +78,14 @@ exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, Loade
   if (!args.goals_path.empty()) {
     if (exec::Status s = hal::sim::LoadGoalList(args.goals_path, &loaded->tour); !s.ok()) return s;
   }
-  if (loaded->tour.empty() == !args.has_route_to) {
+  if (!loaded->tour.empty() && args.has_route_to) {
     return exec::Status::Error("--map " + path +
                                ": give either --goals G.yaml or --route-to X,Y,YAW (map frame)");
+  }
+  if (loaded->tour.empty() && !args.has_route_to && !args.operator_goals) {
+    return exec::Status::Error("--map " + path +
+                               ": give --goals G.yaml or --route-to X,Y,YAW (map frame), or --ros "
+                               "to take goals from RViz");
   }
   if (args.has_route_to) loaded->tour = {args.route_to};
   if (exec::Status s = mapfile::ReadMapFile(path, &loaded->topo); !s.ok()) return s;
@@ -217,6 +222,7 @@ std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, cons
   tap("laser_front", &ports->laser_front, kMaxBaseBytesPerFrame);
   tap("laser_rear", &ports->laser_rear, kMaxBaseBytesPerFrame);
   tap("camera", &ports->camera, kMaxCameraBytesPerFrame);
+  tap("operator", &ports->operator_in, kMaxOperatorBytesPerFrame);
   return recorder;
 }
 

@@ -12,9 +12,11 @@
 #include "algorithms/localization/reference_map.h"
 #include "algorithms/topomap/topo_map.h"
 #include "exec/app/config/config.h"
+#include "exec/app/ros/ros_bridge.h"
 #include "exec/app/session/session.h"
 #include "exec/app/stack/robot_stack.h"
 #include "exec/executive.h"
+#include "exec/histogram.h"
 #include "exec/log/recorder.h"
 #include "hal/sim/sim_kobuki.h"
 
@@ -22,6 +24,7 @@ namespace toponav::app::internal {
 
 inline constexpr size_t kMaxBaseBytesPerFrame = 1 << 16;
 inline constexpr size_t kMaxCameraBytesPerFrame = 1 << 18;  // two encoded panoramas
+inline constexpr size_t kMaxOperatorBytesPerFrame = 1 << 12;
 
 hal::sim::SimKobukiParams SimParamsFrom(const Config& c);
 // The log's meta record: config, seed, channels and the task table.
@@ -65,6 +68,38 @@ std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, cons
 exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
                            const std::vector<algorithms::Pose2d>& waypoints, RobotStack* stack,
                            exec::Executive* executive);
+// --ros (ros_session.cc): the bridge for a run. Goals are accepted only `on_map` (there is a map
+// to route on), and so are initial poses (there is localization); `clock`: publish /clock.
+std::unique_ptr<bridge::RosBridge> StartBridge(bool on_map, bool clock, exec::Status* status);
+// /tf_static: base_link -> laser_front, laser_rear (the config's mounts) and camera.
+void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_t stamp_ns);
+// /map (the occupancy of the nodes' scans) and /toponav/topomap (MarkerArray), latched.
+void PublishMap(bridge::RosBridge* bridge, const algorithms::TopoMap& map, const Config& config,
+                int64_t stamp_ns);
+// summary.json's `ros`: the bridge's counters and its queue latency (p50, p99).
+nlohmann::json BridgeJson(const bridge::RosBridge& bridge);
+// DIR/ros_timing.csv: per message its topic, stamp and when it was queued and published.
+bool WriteBridgeTimings(const bridge::RosBridge& bridge, const std::string& path);
+
+// Paces frames at `speed` times the wall clock (speed 0: does nothing). Lateness is how late a
+// frame starts against its wall-clock time; a frame later than one period is missed.
+class Pacer {
+ public:
+  Pacer(double speed, int frame_ms) : speed_(speed), frame_ms_(frame_ms) {}
+  bool on() const { return speed_ > 0; }
+  // Waits until frame `frame` (0 is the first) is due.
+  void WaitFor(int64_t frame);
+  nlohmann::json Json() const;  // summary.json's `pacing`
+  int64_t missed_frames() const { return missed_; }
+
+ private:
+  double speed_;
+  int frame_ms_;
+  int64_t start_ns_ = -1;
+  int64_t missed_ = 0;
+  exec::Histogram lateness_ns_;
+};
+
 // A progress line on stderr when it is a terminal.
 void Progress(const char* what, double fraction);
 

@@ -73,13 +73,15 @@ class NavMeter final : public exec::FrameObserver {
 // the goal (world frame), and when.
 class TourMeter final : public exec::FrameObserver {
  public:
+  // The planner's tour (map frame, operator goals included) is measured in the world through
+  // `map_in_world`.
   TourMeter(const tasks::PlannerTask* planner, const hal::sim::SimEnvironment* sim,
-            std::vector<algorithms::Pose2d> tour_world)
-      : planner_(planner), sim_(sim), tour_(std::move(tour_world)) {}
+            const algorithms::Pose2d& map_in_world)
+      : planner_(planner), sim_(sim), map_in_world_(map_in_world) {}
   void OnFrameEnd(int64_t, exec::Duration now, const std::vector<uint64_t>&) override {
-    while (seen_ < planner_->tour_index() && seen_ < tour_.size()) {
+    while (seen_ < planner_->tour_index() && seen_ < planner_->tour().size()) {
       const hal::sim::SimPose& p = sim_->pose();
-      const algorithms::Pose2d& g = tour_[seen_];
+      const algorithms::Pose2d g = algorithms::Compose(map_in_world_, planner_->tour()[seen_]);
       nlohmann::json e = {
           {"goal", {g.x_m, g.y_m, g.yaw_rad}},
           {"outcome", Name(planner_->outcomes()[seen_])},
@@ -93,7 +95,8 @@ class TourMeter final : public exec::FrameObserver {
   nlohmann::json Json() const {
     int arrived = 0;
     for (const nlohmann::json& g : goals_) arrived += g["outcome"] == "arrived" ? 1 : 0;
-    return {{"goals_total", tour_.size()}, {"goals_arrived", arrived}, {"goals", goals_}};
+    return {
+        {"goals_total", planner_->tour().size()}, {"goals_arrived", arrived}, {"goals", goals_}};
   }
 
  private:
@@ -105,13 +108,15 @@ class TourMeter final : public exec::FrameObserver {
         return "failed";
       case tasks::TourOutcome::kNoRoute:
         return "no route";
+      case tasks::TourOutcome::kPreempted:
+        return "preempted";
       default:
         return "pending";
     }
   }
   const tasks::PlannerTask* planner_;
   const hal::sim::SimEnvironment* sim_;
-  std::vector<algorithms::Pose2d> tour_;
+  algorithms::Pose2d map_in_world_;
   size_t seen_ = 0;
   nlohmann::json goals_ = nlohmann::json::array();
 };

@@ -15,6 +15,7 @@
 #include "exec/app/config/config.h"
 #include "exec/app/session/explore_meter.h"
 #include "exec/app/session/session.h"
+#include "exec/app/session/session_internal.h"
 #include "exec/app/session/sim_meters.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
@@ -57,7 +58,9 @@ struct SimRun {
   std::vector<std::pair<int32_t, int32_t>> route_edges;
   std::string map_error;  // why the last save failed (empty: it did not)
   int frame_ms = 20;
-  int64_t frames = 0;  // the time limit in frames
+  int64_t frames = 0;                         // the time limit in frames
+  std::unique_ptr<Pacer> pacer;               // --speed, --ros: frames paced to the wall clock
+  std::unique_ptr<bridge::RosBridge> bridge;  // --ros (destroyed first: nothing runs then)
 
   double Seconds(int64_t n) const { return static_cast<double>(n) * frame_ms * 1e-3; }
 };

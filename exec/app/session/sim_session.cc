@@ -160,9 +160,13 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   sc.source = (args.goals_path.empty() ? std::string("--route-to") : args.goals_path) +
               " (map frame, placed in the world by the map's origin)";
   sc.goals.clear();  // routed, not driven directly: every goal in turn, route_to a tour of one
-  run->route_to_map = run->route_tour_map.back();
-  sc.has_route_to = true;
-  sc.route_to = algorithms::Compose(run->map_in_world, run->route_to_map);
+  sc.has_route_to = !run->route_tour_map.empty();  // none: the goals come from ROS
+  if (sc.has_route_to) {
+    run->route_to_map = run->route_tour_map.back();
+    sc.route_to = algorithms::Compose(run->map_in_world, run->route_to_map);
+  } else {
+    sc.source = "goals from ROS (/move_base_simple/goal, map frame)";
+  }
   for (const algorithms::Pose2d& g : run->route_tour_map) {
     run->tour_world.push_back(algorithms::Compose(run->map_in_world, g));
   }
@@ -195,6 +199,14 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->bag_path = args.out_dir + "/run.bag";
   if (!config.devices.lasers_enabled) ports.laser_front = ports.laser_rear = nullptr;
   if (!config.devices.camera_enabled) ports.camera = nullptr;
+  if (args.ros) {
+    exec::Status s = exec::Status::Ok();
+    run->bridge = internal::StartBridge(run->on_map, /*clock=*/true, &s);
+    if (!run->bridge) return s;
+    ports.operator_in = run->bridge->operator_stream();
+    run->stack.SetOperatorInput(true);
+  }
+  run->pacer = std::make_unique<internal::Pacer>(args.PacedSpeed(), config.executive.frame_ms);
   if (args.record) {
     exec::Status s = exec::Status::Ok();
     run->recorder = internal::OpenRecording(run->bag_path, config, &ports, &s);
@@ -247,9 +259,14 @@ void AttachObservers(SimRun* run) {
                                                static_cast<size_t>(run->frames / every + 2));
   run->telemetry->SetScanRange(0.02, run->config.explore.tau_max_m);
   executive.AddObserver(run->telemetry.get());
-  if (const tasks::PlannerTask* planner = run->stack.planner();
-      planner != nullptr && !run->tour_world.empty()) {
-    run->tour_meter = std::make_unique<TourMeter>(planner, run->sim.get(), run->tour_world);
+  if (run->bridge) {
+    run->telemetry->SetBridge(run->bridge.get(), run->config, &executive, /*clock=*/true);
+    const int64_t t0_ns = exec::log::Recorder::kFixedEpochNs;
+    internal::PublishStaticFrames(run->bridge.get(), run->config, t0_ns);
+    if (run->on_map) internal::PublishMap(run->bridge.get(), run->topo, run->config, t0_ns);
+  }
+  if (const tasks::PlannerTask* planner = run->stack.planner(); planner != nullptr && run->on_map) {
+    run->tour_meter = std::make_unique<TourMeter>(planner, run->sim.get(), run->map_in_world);
     executive.AddObserver(run->tour_meter.get());
   }
   if (!run->map.empty()) {
@@ -282,6 +299,7 @@ void AttachObservers(SimRun* run) {
     if (sc.has_route_to) meta["route_to"] = {rt.x_m, rt.y_m, rt.yaw_rad};
   }
   if (run->stack.explore() != nullptr) meta["mission"] = "explore";
+  if (run->bridge) meta["operator"] = true;  // the operator stream is in the log
   meta["scenario"] = sc.source;
   meta["world"] = run->world.source;
   run->recorder->WriteMeta(meta.dump());
@@ -312,6 +330,12 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
     return;
   }
   *saved_nodes = nodes;
+  if (run->bridge) {
+    internal::PublishMap(
+        run->bridge.get(), run->saved_map, run->config,
+        exec::log::Recorder::kFixedEpochNs +
+            exec::Milliseconds(run->executive->frame_stats().frames * run->frame_ms).count());
+  }
 }
 
 // Runs to the time limit, or 1 s past the last goal, or until *stop; progress on stderr.
@@ -323,6 +347,7 @@ void RunFrames(const SimArgs& args, SimRun* run) {
   while (done < run->frames && (args.stop == nullptr || !args.stop->load())) {
     const int64_t n = std::min(step, run->frames - done);
     for (int64_t i = 0; i < n && settle != 0; ++i) {
+      run->pacer->WaitFor(done + i);
       run->executive->RunFrame();
       if (settle > 0) --settle;
       const tasks::ExploreTask* ex = run->stack.explore();
@@ -330,7 +355,8 @@ void RunFrames(const SimArgs& args, SimRun* run) {
           ex != nullptr
               ? ex->status().finished
               : (!run->waypoints.empty() || run->stack.planner() != nullptr) && AllGoalsEnded(*run);
-      if (settle < 0 && ended) {
+      // With ROS the goals keep coming: the run ends at its time limit (or Ctrl-C).
+      if (settle < 0 && ended && !run->bridge) {
         settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
       }
     }
@@ -390,7 +416,8 @@ SessionResult RunSim(const SimArgs& given) {
   }
   SimRun run;
   exec::Status world = PrepareSimWorld(given, &run.scenario, &run.world);
-  const SimArgs args = WithScenarioMission(given, run.scenario.mission);
+  SimArgs args = WithScenarioMission(given, run.scenario.mission);
+  args.operator_goals = args.ros;
   if (exec::Status s = world.ok() ? PrepareSimRun(args, &run) : world; !s.ok()) {
     spdlog::error("{}", s.message());
     result.exit_code = 2;
@@ -417,6 +444,12 @@ SessionResult RunSim(const SimArgs& given) {
       spdlog::error("{}", run.recorder->status().message());
       result.exit_code = 1;
     }
+  }
+  if (run.pacer->on()) summary["pacing"] = run.pacer->Json();
+  if (run.bridge) {
+    run.bridge->Stop();  // every message sent is now published or counted
+    summary["ros"] = internal::BridgeJson(*run.bridge);
+    internal::WriteBridgeTimings(*run.bridge, args.out_dir + "/ros_timing.csv");
   }
   Draw(args, run, result);
   if (!internal::WriteJson(args.out_dir + "/summary.json", summary)) {

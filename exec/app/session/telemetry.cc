@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exec/app/ros/bridge_messages.h"
 #include "exec/app/session/ros_messages.h"
 
 namespace toponav::app {
@@ -15,6 +16,7 @@ Telemetry::Telemetry(const exec::ChannelBus& bus, exec::log::Recorder* recorder,
       scan_(bus.Peek<tasks::ScanMsg>(tasks::kChannelScan)),
       map_pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)),
       route_(bus.Peek<tasks::RouteMsg>(tasks::kChannelRoute)),
+      health_(bus.Peek<tasks::HealthMsg>(tasks::kChannelHealth)),
       recorder_(recorder),
       sim_(sim),
       origin_(odom_origin),
@@ -61,35 +63,41 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
                                  static_cast<float>(base.y_m + s * scan.x_m[i] + c * scan.y_m[i]));
     }
   }
-  if (recorder_ == nullptr) return;
-  PlanarState st{recorder_->BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};
+  if (recorder_ == nullptr && bridge_ == nullptr) return;
+  using bridge::Topic;
+  PlanarState st{BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};
+  if (clock_) {
+    bridge::SerializeClock(st.time_ns, &buffer_);
+    bridge_->Send(Topic::kClock, st.time_ns, buffer_);
+  }
   SerializeOdometry(st, &buffer_);
-  recorder_->WriteTelemetry("/odom", OdometryType(), now, buffer_);
+  Emit("/odom", Topic::kOdom, OdometryType(), now, st.time_ns);
   SerializeTf(st, &buffer_);
-  recorder_->WriteTelemetry("/tf", TfType(), now, buffer_);
+  Emit("/tf", Topic::kTf, TfType(), now, st.time_ns);
   if (safe_cmd_.has_value()) {
     SerializeTwist(safe_cmd_.value().v_mps, safe_cmd_.value().omega_radps, &buffer_);
-    recorder_->WriteTelemetry("/cmd_vel", TwistType(), now, buffer_);
+    Emit("/cmd_vel", Topic::kCmdVel, TwistType(), now, st.time_ns);
   }
   if (scan_.has_value() && scan_.seq() != written_scan_seq_) {
     written_scan_seq_ = scan_.seq();
     const tasks::ScanMsg& scan = scan_.value();
     SerializeLaserScan(st.time_ns, scan.x_m.data(), scan.y_m.data(), scan.count, kScanBins,
                        range_min_m_, range_max_m_, &buffer_);
-    recorder_->WriteTelemetry("/scan", LaserScanType(), now, buffer_);
+    Emit("/scan", Topic::kScan, LaserScanType(), now, st.time_ns);
+    if (bridge_ != nullptr) SendLaserScans(st.time_ns, scan);
   }
   if (map_pose_.has_value() && map_pose_.seq() != written_map_pose_seq_) {
     written_map_pose_seq_ = map_pose_.seq();
     const tasks::MapPoseMsg& m = map_pose_.value();
     PlanarState pose{st.time_ns, m.x_m, m.y_m, m.yaw_rad, 0.0, 0.0};
     SerializeMapPose(pose, m.var_x, m.var_y, m.var_yaw, &buffer_);
-    recorder_->WriteTelemetry("/toponav/map_pose", PoseWithCovarianceType(), now, buffer_);
+    Emit("/toponav/map_pose", Topic::kMapPose, PoseWithCovarianceType(), now, st.time_ns);
     // map -> odom = map_pose * odom^-1, so that map -> odom -> base_link is the map pose.
     const algorithms::Pose2d map_odom = algorithms::Compose(
         {m.x_m, m.y_m, m.yaw_rad}, algorithms::Between({o.x_m, o.y_m, o.yaw_rad}, {}));
     PlanarState tf{st.time_ns, map_odom.x_m, map_odom.y_m, map_odom.yaw_rad, 0.0, 0.0};
     SerializeTfMapOdom(tf, &buffer_);
-    recorder_->WriteTelemetry("/tf", TfType(), now, buffer_);
+    Emit("/tf", Topic::kTf, TfType(), now, st.time_ns);
   }
   if (route_.has_value() && route_.value().id != written_route_id_) {
     const tasks::RouteMsg& r = route_.value();
@@ -97,8 +105,116 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
     const uint32_t n = std::min<uint32_t>(r.count, tasks::RouteMsg::kMaxGoals);
     SerializePath(st.time_ns, map_pose_.has_value() ? "map" : "odom", r.x_m.data(), r.y_m.data(),
                   r.yaw_rad.data(), n, &buffer_);
-    recorder_->WriteTelemetry("/toponav/route", PathType(), now, buffer_);
+    Emit("/toponav/route", Topic::kRoute, PathType(), now, st.time_ns);
   }
+  if (bridge_ != nullptr && frame % (10 * every_frames_) == 0) SendHealth(st.time_ns);
+}
+
+void Telemetry::Emit(const char* topic, bridge::Topic bridge_topic,
+                     const exec::log::RosMessageType& type, exec::Duration now, int64_t stamp_ns) {
+  if (recorder_ != nullptr) recorder_->WriteTelemetry(topic, type, now, buffer_);
+  if (bridge_ != nullptr) bridge_->Send(bridge_topic, stamp_ns, buffer_);
+}
+
+void Telemetry::SetBridge(bridge::RosBridge* bridge, const Config& config,
+                          const exec::Executive* executive, bool clock) {
+  bridge_ = bridge;
+  executive_ = executive;
+  clock_ = clock && bridge != nullptr;
+  const RobotConfig& r = config.robot;
+  front_mount_ = {r.laser_front_x_m, r.laser_front_y_m, r.laser_front_yaw_rad};
+  rear_mount_ = {r.laser_rear_x_m, r.laser_rear_y_m, r.laser_rear_yaw_rad};
+  laser_xs_.reserve(tasks::ScanMsg::kMaxPoints);
+  laser_ys_.reserve(tasks::ScanMsg::kMaxPoints);
+  last_overruns_.assign(executive->table().size(), 0);
+}
+
+void Telemetry::SendLaserScans(int64_t stamp_ns, const tasks::ScanMsg& scan) {
+  // The URG-04LX: 682 readings over 239.77 degrees, centred on the laser's x axis.
+  constexpr int kBeams = 682;
+  constexpr double kFov_rad = 239.77 * M_PI / 180.0;
+  constexpr double kStep_rad = kFov_rad / (kBeams - 1);
+  const struct {
+    uint32_t begin, end;
+    const algorithms::Pose2d* mount;
+    const char* frame;
+    bridge::Topic topic;
+  } lasers[2] = {
+      {0, scan.front_count, &front_mount_, "laser_front", bridge::Topic::kScanFront},
+      {scan.front_count, scan.count, &rear_mount_, "laser_rear", bridge::Topic::kScanRear}};
+  for (const auto& l : lasers) {
+    laser_xs_.clear();
+    laser_ys_.clear();
+    const double c = std::cos(l.mount->yaw_rad), s = std::sin(l.mount->yaw_rad);
+    for (uint32_t i = l.begin; i < l.end && i < scan.count; ++i) {
+      const double dx = scan.x_m[i] - l.mount->x_m, dy = scan.y_m[i] - l.mount->y_m;
+      laser_xs_.push_back(static_cast<float>(c * dx + s * dy));
+      laser_ys_.push_back(static_cast<float>(-s * dx + c * dy));
+    }
+    SerializeLaserScanIn(stamp_ns, l.frame, laser_xs_.data(), laser_ys_.data(),
+                         static_cast<uint32_t>(laser_xs_.size()), kBeams, -0.5 * kFov_rad,
+                         kStep_rad, range_min_m_, range_max_m_, &buffer_);
+    bridge_->Send(l.topic, stamp_ns, buffer_);
+  }
+}
+
+void Telemetry::SendHealth(int64_t stamp_ns) {
+  std::vector<bridge::Diagnostic> statuses;
+  const exec::FrameStats& f = executive_->frame_stats();
+  bridge::Diagnostic ex{"toponav: executive", 0, "frames on time", {}};
+  if (f.missed_frames > last_missed_frames_) {
+    ex.level = 1;
+    ex.message = std::to_string(f.missed_frames - last_missed_frames_) + " frames missed";
+  }
+  last_missed_frames_ = f.missed_frames;
+  ex.values = {{"frames", std::to_string(f.frames)},
+               {"missed_frames", std::to_string(f.missed_frames)},
+               {"lateness_us_p99", std::to_string(f.lateness_ns.Percentile(0.99) / 1000)}};
+  statuses.push_back(std::move(ex));
+  const std::vector<exec::TaskSpec>& table = executive_->table();
+  const std::vector<exec::TaskStats>& stats = executive_->task_stats();
+  for (size_t i = 0; i < table.size() && i < stats.size(); ++i) {
+    const exec::TaskStats& t = stats[i];
+    bridge::Diagnostic d{"toponav: task " + table[i].name, 0, "within budget", {}};
+    if (t.overruns > last_overruns_[i]) {
+      d.level = 1;
+      d.message = std::to_string(t.overruns - last_overruns_[i]) + " overruns";
+    }
+    last_overruns_[i] = t.overruns;
+    d.values = {{"releases", std::to_string(t.releases)},
+                {"overruns", std::to_string(t.overruns)},
+                {"skips", std::to_string(t.skips)},
+                {"cpu_us_p99", std::to_string(t.cpu_ns.Percentile(0.99) / 1000)},
+                {"budget_us", std::to_string(table[i].budget_us)}};
+    statuses.push_back(std::move(d));
+  }
+  if (health_.has_value()) {
+    const tasks::HealthMsg& h = health_.value();
+    bridge::Diagnostic b{"toponav: base",
+                         h.low_battery ? uint8_t{1} : uint8_t{0},
+                         h.low_battery ? "battery low" : "ok",
+                         {}};
+    b.values = {{"battery_percent", std::to_string(h.battery_percent)},
+                {"frames_ok", std::to_string(h.base_frames_ok)},
+                {"checksum_errors", std::to_string(h.base_checksum_errors)},
+                {"distance_m", std::to_string(h.distance_m)}};
+    statuses.push_back(std::move(b));
+  }
+  const bridge::BridgeStats bs = bridge_->stats();
+  const uint64_t dropped = bs.dropped_full + bs.dropped_oversize;
+  bridge::Diagnostic br{"toponav: ros bridge",
+                        dropped > 0 ? uint8_t{1} : uint8_t{0},
+                        dropped > 0 ? "messages dropped" : "ok",
+                        {}};
+  br.values = {{"sent", std::to_string(bs.sent)},
+               {"published", std::to_string(bs.published)},
+               {"dropped_full", std::to_string(bs.dropped_full)},
+               {"dropped_offline", std::to_string(bs.dropped_offline)},
+               {"goals_in", std::to_string(bs.goals_in)},
+               {"refused_in", std::to_string(bs.refused_in)}};
+  statuses.push_back(std::move(br));
+  bridge::SerializeDiagnostics(statuses, stamp_ns, &buffer_);
+  bridge_->Send(bridge::Topic::kHealth, stamp_ns, buffer_);
 }
 
 }  // namespace toponav::app

@@ -4,7 +4,10 @@
 // when localization gave a new map pose; /toponav/route (nav_msgs/Path, in map when localizing,
 // else odom) when the route changed. Stamps are frame times from the recorder's fixed epoch. It and
 // keeps the track (odometry and, in simulation, ground truth) and, once a second, the laser points
-// in the world frame for the run picture (report/run_png.h).
+// in the world frame for the run picture (report/run_png.h). With a ROS bridge (SetBridge) it
+// hands the same messages to the bridge, and for the bridge alone each laser's scan in its own
+// frame (/scan_front, /scan_rear), /clock (simulation and replay) and, once a second,
+// /toponav/health (diagnostic_msgs/DiagnosticArray: the executive, each task, the base).
 #pragma once
 
 #include <array>
@@ -14,7 +17,9 @@
 
 #include "algorithms/geometry/occupancy_grid.h"
 #include "algorithms/geometry/pose2d.h"
+#include "exec/app/config/config.h"
 #include "exec/app/report/run_png.h"
+#include "exec/app/ros/ros_bridge.h"
 #include "exec/executive.h"
 #include "exec/log/recorder.h"
 #include "hal/sim/sim_environment.h"
@@ -41,15 +46,30 @@ class Telemetry final : public exec::FrameObserver {
     range_max_m_ = range_max_m;
   }
   static constexpr int kScanBins = 720;  // 0.5 degree beams
+  // Also publish through `bridge` (null: off); `executive` for the health report; `clock`:
+  // publish /clock (the run's time is not the wall clock).
+  void SetBridge(bridge::RosBridge* bridge, const Config& config, const exec::Executive* executive,
+                 bool clock);
+  // Stamps count from this epoch when there is no recorder (the recorder's otherwise).
+  void SetEpochNs(int64_t epoch_ns) { epoch_ns_ = epoch_ns; }
 
  private:
   algorithms::Pose2d ToWorld(double x, double y, double yaw) const;
+  int64_t BagTimeNs(exec::Duration now) const {
+    return recorder_ != nullptr ? recorder_->BagTimeNs(now) : now.count() + epoch_ns_;
+  }
+  // To the log and the bridge, whichever there are.
+  void Emit(const char* topic, bridge::Topic bridge_topic, const exec::log::RosMessageType& type,
+            exec::Duration now, int64_t stamp_ns);
+  void SendLaserScans(int64_t stamp_ns, const tasks::ScanMsg& scan);
+  void SendHealth(int64_t stamp_ns);
 
   exec::Reader<tasks::OdometryMsg> odom_;
   exec::Reader<tasks::VelocityMsg> safe_cmd_;
   exec::Reader<tasks::ScanMsg> scan_;
   exec::Reader<tasks::MapPoseMsg> map_pose_;
   exec::Reader<tasks::RouteMsg> route_;
+  exec::Reader<tasks::HealthMsg> health_;
   uint64_t written_scan_seq_ = 0, written_map_pose_seq_ = 0;
   uint32_t written_route_id_ = 0;
   double range_min_m_ = 0.02, range_max_m_ = 5.6;
@@ -60,6 +80,14 @@ class Telemetry final : public exec::FrameObserver {
   std::vector<TrackPoint> track_;
   std::vector<std::pair<float, float>> laser_points_;
   std::vector<uint8_t> buffer_;
+  int64_t epoch_ns_ = exec::log::Recorder::kFixedEpochNs;
+  bridge::RosBridge* bridge_ = nullptr;
+  const exec::Executive* executive_ = nullptr;
+  bool clock_ = false;
+  algorithms::Pose2d front_mount_, rear_mount_;
+  std::vector<float> laser_xs_, laser_ys_;  // one laser's points in its frame
+  std::vector<int64_t> last_overruns_;      // per task, at the last health report
+  int64_t last_missed_frames_ = 0;
   uint64_t last_scan_seq_ = 0;
   int64_t stop_frames_ = 0;
 };

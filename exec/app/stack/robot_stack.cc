@@ -17,8 +17,10 @@ size_t RobotStack::waypoints_reached() const {
 StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   // Localization needs the lasers and a reference map: in simulation a scenario with goals gives
   // one; on the robot there is no map source yet, so it stays off there (said once).
-  StackShape shape =
-      ShapeFor(config, goals, map_ != nullptr && !map_->empty(), has_route_, explore_requested_);
+  const bool have_map = map_ != nullptr && !map_->empty();
+  StackShape shape = ShapeFor(config, goals, have_map,
+                              has_route_ || (operator_requested_ && have_map), explore_requested_);
+  shape.operator_in = operator_requested_;
   if (shape.localization && shape.camera) {
     // Camera localization needs the nodes' appearance (a map explored without the camera has
     // none): the EKF then fuses the laser alone.
@@ -59,6 +61,9 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   if (shape.camera && ports.camera == nullptr) {
     return exec::Status::Error("the camera is enabled but no camera stream was given");
   }
+  if (shape.operator_in && ports.operator_in == nullptr) {
+    return exec::Status::Error("operator input was asked for but no operator stream was given");
+  }
   if (shape.lasers && (ports.laser_front == nullptr || ports.laser_rear == nullptr)) {
     return exec::Status::Error("lasers are enabled but no laser port was given");
   }
@@ -74,6 +79,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   parts.shape = shape;
   parts.base = base_.get();
   parts.goals = &waypoints;
+  parts.operator_port = ports.operator_in;
   if (shape.lasers) {
     // Polled every frame: the handshake restarts after 1 s without a reply.
     const int polls_per_s = exec::FramesIn(exec::Seconds(1.0), frame_ms);

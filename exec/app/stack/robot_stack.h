@@ -28,7 +28,8 @@ struct DevicePorts {
   exec::ByteStream* base = nullptr;
   exec::ByteStream* laser_front = nullptr;
   exec::ByteStream* laser_rear = nullptr;
-  exec::ByteStream* camera = nullptr;  // null when config.devices.camera.enabled is false
+  exec::ByteStream* camera = nullptr;       // null when config.devices.camera.enabled is false
+  exec::ByteStream* operator_in = nullptr;  // commands from outside (the ROS bridge); may be null
 };
 
 class RobotStack {
@@ -60,6 +61,9 @@ class RobotStack {
   // Explore from nothing (thesis chapter 3) instead of driving goals: the explore row hands nav
   // its goals (set before Build; needs the lasers and a controller).
   void SetExplore(bool explore) { explore_requested_ = explore; }
+  // Commands from outside (DevicePorts::operator_in): goals routed over the map (a map run waits
+  // for them when it has no tour) and initial poses for the EKF (set before Build).
+  void SetOperatorInput(bool on) { operator_requested_ = on; }
   hal::kobuki::KobukiBase* base() { return base_.get(); }
   const hal::kobuki::KobukiBase* base() const { return base_.get(); }
   // The lasers (null without lasers).
@@ -85,6 +89,7 @@ class RobotStack {
   tasks::ExploreTask* explore_ = nullptr;
   const tasks::PlannerTask* planner_task_ = nullptr;
   bool explore_requested_ = false;
+  bool operator_requested_ = false;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;
   bool has_route_ = false;

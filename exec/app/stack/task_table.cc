@@ -20,6 +20,7 @@
 #include "tasks/nav/guide_task.h"
 #include "tasks/nav/nav_task.h"
 #include "tasks/nav/planner_task.h"
+#include "tasks/operator/operator_task.h"
 #include "tasks/safety/safety_task.h"
 
 namespace toponav::app {
@@ -57,12 +58,18 @@ TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::CameraLocTask>(p->map,
                                                 p->config->localization.camera_every_frames);
 }
+TaskPtr MakeOperator(const exec::TaskSpec&, TaskParts* p) {
+  return std::make_unique<tasks::OperatorTask>(p->operator_port);
+}
 TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
-  return std::make_unique<tasks::EkfTask>(
+  auto t = std::make_unique<tasks::EkfTask>(
       p->map_start, FrameSeconds(*p), WithCameraLocalization(p->shape), EkfParamsFrom(*p->config));
+  if (p->shape.operator_in) t->TakeOperatorPoses();
+  return t;
 }
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
   auto t = std::make_unique<tasks::PlannerTask>(p->planner, p->route_tour);
+  if (p->shape.operator_in) t->TakeOperatorGoals();
   p->planner_task = t.get();
   return t;
 }
@@ -118,6 +125,7 @@ TaskPtr MakeBaseTx(const exec::TaskSpec&, TaskParts* p) {
 bool Always(const StackShape&) { return true; }
 bool WithLasers(const StackShape& s) { return s.lasers; }
 bool WithCamera(const StackShape& s) { return s.camera; }
+bool WithOperator(const StackShape& s) { return s.operator_in; }
 bool WithLocalization(const StackShape& s) { return s.localization; }
 bool WithCameraLocalization(const StackShape& s) {
   return s.localization && s.camera && s.map_appearance;
@@ -138,9 +146,11 @@ bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 // too, in others (120 mod 40 = 0, 120 mod 200 != 80), before the drive row so that nav takes a
 // new goal in the frame it is given.
 // clang-format off
-const std::array<TaskRow, 16> kRows = {{
+const std::array<TaskRow, 17> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
      "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
+    {{"operator",     100,    0,    100, kNormal,     kSkipNext},
+     "operator commands (ROS bridge)", "operator", WithOperator, MakeOperator},
     {{"laser",         20,    0,   1500, kCritical,   kRunLate},
      "two URG-04LX, odom", "scan (360°, motion compensated)", WithLasers, MakeLaser},
     {{"camera",       100,   60,    500, kNormal,     kSkipNext},

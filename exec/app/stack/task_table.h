@@ -14,6 +14,7 @@
 #include "algorithms/localization/reference_map.h"
 #include "algorithms/topomap/route_planner.h"
 #include "exec/app/config/config.h"
+#include "exec/byte_stream.h"
 #include "exec/task.h"
 #include "exec/task_table.h"
 #include "hal/base.h"
@@ -48,6 +49,7 @@ struct StackShape {
   bool route = false;          // the planner row: needs localization and a controller
   bool guide = false;          // the guide row (nav.guide): with a controller
   bool explore = false;        // the explore row: a mission to explore (nav takes its goals)
+  bool operator_in = false;    // the operator row: commands from outside (the ROS bridge)
   DriveKind drive = DriveKind::kHold;
 };
 
@@ -64,6 +66,7 @@ struct TaskParts {
   algorithms::RoutePlanner* planner = nullptr;
   std::vector<algorithms::Pose2d> route_tour;              // map frame
   const std::vector<algorithms::Pose2d>* goals = nullptr;  // odom frame
+  exec::ByteStream* operator_port = nullptr;               // the operator row's commands
   // Set by the drive rows' factories, for the session's meters.
   const tasks::NavTask* nav = nullptr;
   const tasks::ScriptedDriveTask* scripted = nullptr;
