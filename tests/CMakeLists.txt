@@ -17,7 +17,7 @@ endfunction()
 
 include(GoogleTest)
 toponav_test(exec_test LIBS toponav_log SOURCES exec/executive_test.cc exec/histogram_test.cc
-             exec/task_table_test.cc exec/byte_stream_test.cc)
+             exec/task_table_test.cc exec/byte_stream_test.cc exec/spsc_queue_test.cc)
 toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki/kobuki_protocol_test.cc
              hal/kobuki/kobuki_base_test.cc hal/urg/scip_protocol_test.cc hal/sim/pty_test.cc
              hal/camera/camera_test.cc)
@@ -42,7 +42,8 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/laser/laser_task_test.cc tasks/localization/camera_loc_task_test.cc
              tasks/localization/ekf_task_test.cc tasks/localization/laser_loc_task_test.cc
              tasks/monitor/monitor_task_test.cc tasks/nav/nav_task_test.cc
-             tasks/nav/guide_task_test.cc tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc)
+             tasks/nav/guide_task_test.cc tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc
+             tasks/operator/operator_task_test.cc)
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
 toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)
@@ -243,3 +244,9 @@ add_executable(ros_peer ros/ros_peer.cc)
 set_target_properties(ros_peer PROPERTIES CXX_STANDARD 17)
 target_compile_options(ros_peer PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(ros_peer PRIVATE PkgConfig::ROS1)
+add_test(NAME ros.bridge_goal_replay_and_master_kill
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/ros_bridge.sh ${TOPONAV_BIN}
+                 $<TARGET_FILE:ros_peer> ${CMAKE_SOURCE_DIR} w_ros_bridge)
+# Paced at the wall clock: alone, so that another test's load cannot make a frame late.
+set_tests_properties(ros.bridge_goal_replay_and_master_kill PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 240 RUN_SERIAL TRUE)

@@ -102,6 +102,10 @@ void Pacer::WaitFor(int64_t frame) {
   }
   const int64_t late_ns = std::max<int64_t>(0, MonoNs() - due_ns);
   lateness_ns_.Record(late_ns);
+  if (late_ns > worst_ns_) {
+    worst_ns_ = late_ns;
+    worst_frame_ = frame;
+  }
   if (static_cast<double>(late_ns) > frame_ms_ * 1e6 / speed_) ++missed_;
 }
 
@@ -111,7 +115,8 @@ nlohmann::json Pacer::Json() const {
           {"missed_frames", missed_},
           {"lateness_us_p50", static_cast<double>(lateness_ns_.Percentile(0.5)) * 1e-3},
           {"lateness_us_p99", static_cast<double>(lateness_ns_.Percentile(0.99)) * 1e-3},
-          {"lateness_us_max", static_cast<double>(lateness_ns_.max()) * 1e-3}};
+          {"lateness_us_max", static_cast<double>(lateness_ns_.max()) * 1e-3},
+          {"latest_frame", worst_frame_}};
 }
 
 }  // namespace toponav::app::internal

@@ -97,6 +97,7 @@ class Pacer {
   int frame_ms_;
   int64_t start_ns_ = -1;
   int64_t missed_ = 0;
+  int64_t worst_frame_ = -1, worst_ns_ = -1;
   exec::Histogram lateness_ns_;
 };
 

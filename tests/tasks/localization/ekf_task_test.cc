@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/support/task_harness.h"
 
 namespace toponav::tasks {
@@ -57,6 +59,43 @@ TEST(EkfTask, DegradedAfterFiveSecondsWithoutAFix) {
   EXPECT_EQ(h.Step(250), exec::StepStatus::kOk);  // 5.0 s: not yet
   EXPECT_EQ(h.Step(251), exec::StepStatus::kDegraded);
   EXPECT_TRUE(h.Output<MapPoseMsg>(kChannelMapPose).value().degraded);
+}
+
+// RViz's 2D Pose Estimate: a new initial pose resets the filter to it, once, with its variances.
+TEST(EkfTask, AnOperatorInitialPoseResetsTheFilterOnce) {
+  EkfTask task({0.0, 0.0, 0.0}, 0.02);
+  task.TakeOperatorPoses();
+  TaskHarness h(&task, "ekf");
+  ASSERT_TRUE(h.wire_status.ok());
+  auto odom = h.Input<OdometryMsg>(kChannelOdom);
+  auto op = h.Input<OperatorMsg>(kChannelOperator);
+  odom.Publish({0.0, 0.0, 0.0, 0.0, 0.0}, TaskHarness::At(0));
+  op.Publish(OperatorMsg{}, TaskHarness::At(0));
+  (void)h.Step(0);
+  OperatorMsg m;
+  m.poses = 1;
+  m.pose_x_m = 3.0;
+  m.pose_y_m = -2.0;
+  m.pose_yaw_rad = 1.0;
+  m.pose_var_x = 0.25;
+  m.pose_var_y = 0.0;  // raised to the floor
+  m.pose_var_yaw = 0.05;
+  op.Publish(m, TaskHarness::At(1));
+  odom.Publish({0.0, 0.0, 0.0, 0.0, 0.0}, TaskHarness::At(1));
+  (void)h.Step(1);
+  const MapPoseMsg p = h.Output<MapPoseMsg>(kChannelMapPose).value();
+  EXPECT_NEAR(p.x_m, 3.0, 1e-9);
+  EXPECT_NEAR(p.y_m, -2.0, 1e-9);
+  EXPECT_NEAR(p.yaw_rad, 1.0, 1e-9);
+  EXPECT_NEAR(p.var_x, 0.25, 1e-6);  // plus one prediction's process noise
+  EXPECT_NEAR(p.var_y, EkfTask::kMinResetVariance, 1e-6);
+  EXPECT_EQ(task.resets(), 1U);
+  // The same count again does not reset: odometry moves the pose on from there.
+  odom.Publish({0.1, 0.0, 0.0, 0.0, 0.0}, TaskHarness::At(2));
+  (void)h.Step(2);
+  const MapPoseMsg q = h.Output<MapPoseMsg>(kChannelMapPose).value();
+  EXPECT_NEAR(q.x_m, 3.0 + 0.1 * std::cos(1.0), 1e-6);
+  EXPECT_EQ(task.resets(), 1U);
 }
 
 }  // namespace

@@ -104,5 +104,57 @@ TEST(PlannerTask, ATourRoutesEachGoalWhenTheLastRouteIsDone) {
   EXPECT_EQ(h.Output<RouteMsg>(kChannelRoute).value().id, 2U);  // the last route stays
 }
 
+// RViz's 2D Nav Goal: an operator goal preempts the goal being driven and replaces the rest of
+// the tour; a run without a tour waits for one.
+TEST(PlannerTask, AnOperatorGoalPreemptsTheTourAndIsRoutedAtOnce) {
+  algorithms::RoutePlanner planner(Corridor());
+  PlannerTask task(&planner, {{4.0, 0.0, 0.0}, {3.0, 0.0, 0.0}});
+  task.TakeOperatorGoals();
+  TaskHarness h(&task, "planner");
+  ASSERT_TRUE(h.wire_status.ok());
+  auto pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  auto op = h.Input<OperatorMsg>(kChannelOperator);
+  pose.Publish(MapPoseMsg{}, TaskHarness::At(0));
+  op.Publish(OperatorMsg{}, TaskHarness::At(0));  // no goal yet
+  h.Step(0);
+  EXPECT_DOUBLE_EQ(h.Output<RouteMsg>(kChannelRoute).value().x_m[0], 1.0);  // towards x = 4
+  OperatorMsg goal;
+  goal.goals = 1;
+  goal.goal_x_m = 2.0;
+  goal.goal_yaw_rad = M_PI;
+  op.Publish(goal, TaskHarness::At(50));
+  h.Step(50);
+  const RouteMsg r = h.Output<RouteMsg>(kChannelRoute).value();
+  EXPECT_EQ(r.id, 2U);
+  EXPECT_DOUBLE_EQ(r.x_m[r.count - 1], 2.0);
+  EXPECT_DOUBLE_EQ(r.yaw_rad[r.count - 1], M_PI);
+  ASSERT_EQ(task.tour().size(), 2U);  // the goal at x = 3 is gone
+  EXPECT_EQ(task.outcomes()[0], TourOutcome::kPreempted);
+  EXPECT_EQ(task.tour_index(), 1U);
+  h.Step(100);  // the same count again: not a new goal
+  EXPECT_EQ(h.Output<RouteMsg>(kChannelRoute).value().id, 2U);
+}
+
+TEST(PlannerTask, WithNoTourItWaitsForAnOperatorGoal) {
+  algorithms::RoutePlanner planner(Corridor());
+  PlannerTask task(&planner, {});
+  task.TakeOperatorGoals();
+  TaskHarness h(&task, "planner");
+  auto pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  auto op = h.Input<OperatorMsg>(kChannelOperator);
+  pose.Publish(MapPoseMsg{}, TaskHarness::At(0));
+  op.Publish(OperatorMsg{}, TaskHarness::At(0));
+  EXPECT_EQ(h.Step(0), exec::StepStatus::kOk);
+  EXPECT_EQ(h.Output<RouteMsg>(kChannelRoute).value().count, 0U);  // nothing to drive
+  OperatorMsg goal;
+  goal.goals = 1;
+  goal.goal_x_m = 3.0;
+  op.Publish(goal, TaskHarness::At(10));
+  h.Step(10);
+  const RouteMsg r = h.Output<RouteMsg>(kChannelRoute).value();
+  ASSERT_GT(r.count, 0U);
+  EXPECT_DOUBLE_EQ(r.x_m[r.count - 1], 3.0);
+}
+
 }  // namespace
 }  // namespace toponav::tasks

@@ -1,0 +1,84 @@
+#!/bin/sh
+# ros_bridge.sh TOPONAV ROS_PEER SOURCE_DIR OUT: `--ros` against a private ROS master on a free
+# port (ROS_HOME and ROS_LOG_DIR in OUT, ROS_IP 127.0.0.1; every roscpp process under a timeout).
+#  1. A map of the built-in world (explored from nothing), then `sim --map M --ros`: the peer
+#     node receives the scans, odometry, TF, /map and health, sends a goal on
+#     /move_base_simple/goal, and the robot arrives; the run's bag replays to the same hash.
+#  2. The master is killed mid-run and another one started: no frame is missed (the run is
+#     paced at the wall clock), the bridge counts the loss and registers again with the new
+#     master, where a new peer receives every topic.
+set -eu
+bin=$1 peer=$2 src=$3 out=$4
+rm -rf "$out"
+mkdir -p "$out/ros/log"
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$out/ros" ROS_LOG_DIR="$out/ros/log"
+unset ROS_HOSTNAME || true
+master_pid="" sim_pid=""
+start_master() {
+  rosmaster --core -p "$port" >> "$out/master.log" 2>&1 &
+  master_pid=$!
+}
+cleanup() {
+  [ -n "$sim_pid" ] && kill "$sim_pid" 2> /dev/null || true
+  [ -n "$master_pid" ] && kill "$master_pid" 2> /dev/null || true
+}
+trap cleanup EXIT
+fail() {
+  echo "ros_bridge.sh: $1" >&2
+  for f in "$out"/*.log "$out"/*.json; do
+    [ -f "$f" ] && { echo "--- $f" >&2; tail -20 "$f" >&2; }
+  done
+  exit 1
+}
+cfg="$src/config/kobuki.yaml"
+world="$src/config/worlds/two_rooms.yaml"
+"$bin" sim --config "$cfg" --world "$world" --mission explore --save-map "$out/map.tpm" \
+  --out "$out/explore" > "$out/explore.log" 2>&1 || fail "explore run failed"
+start_master
+
+# 1. A goal from the peer, routed over the map; the run recorded and replayed.
+timeout 120 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --ros --speed 4 \
+  --duration-s 60 --record --out "$out/goal" > "$out/goal.log" 2>&1 &
+sim_pid=$!
+timeout 100 "$peer" --goal 3.5,1.8,0 --timeout-s 90 --csv "$out/peer.csv" > "$out/peer.json" \
+  || fail "the peer did not see the robot arrive"
+wait "$sim_pid" || fail "sim --ros failed"
+sim_pid=""
+python3 - "$out" << 'PY' || fail "summary check failed"
+import json, sys
+out = sys.argv[1]
+p = json.load(open(out + "/peer.json"))
+assert p["arrived"] and p["map_width"] > 0 and p["scan_beams"] == 720, p
+assert p["counts"]["/tf_static"] >= 1 and p["counts"]["/toponav/route"] >= 1, p
+s = json.load(open(out + "/goal/summary.json"))
+r = s["ros"]
+assert r["goals_in"] == 1 and r["refused_in"] == 0 and r["dropped_full"] == 0, r
+t = s["tour"]
+assert t["goals_total"] == 1 and t["goals_arrived"] == 1, t
+assert s["collisions"] == 0, s["collisions"]
+PY
+"$bin" replay "$out/goal/run.bag" --verify > "$out/replay.log" 2>&1 || fail "replay differs"
+grep -q "every channel hash matches" "$out/replay.log" || fail "replay did not verify"
+
+# 2. The master killed mid-run, then another one: no frame missed, topics registered again.
+timeout 60 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --ros --speed 1 \
+  --duration-s 24 --out "$out/kill" > "$out/kill.log" 2>&1 &
+sim_pid=$!
+timeout 20 "$peer" --timeout-s 15 > "$out/peer_before.json" || fail "no topics before the kill"
+kill "$master_pid"
+wait "$master_pid" 2> /dev/null || true
+sleep 4
+start_master
+timeout 20 "$peer" --timeout-s 15 > "$out/peer_after.json" || fail "no topics from the new master"
+wait "$sim_pid" || fail "sim --ros failed after the master was killed"
+sim_pid=""
+python3 - "$out" << 'PY' || fail "master-kill check failed"
+import json, sys
+s = json.load(open(sys.argv[1] + "/kill/summary.json"))
+r, p = s["ros"], s["pacing"]
+assert r["master_losses"] >= 1 and r["connects"] >= 2 and r["connected_at_end"], r
+assert p["missed_frames"] == 0 and p["frames"] == 1200, p
+assert s["missed_frames"] == 0, s["missed_frames"]
+PY
+echo "ros bridge: goal arrived, replay verified, master kill cost no frame"
