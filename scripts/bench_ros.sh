@@ -35,7 +35,7 @@ echo "bench_ros: on" >&2
 timeout 60 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --route-to 3.5,1.8,0 \
   --ros --speed 1 --duration-s 30 --out "$out/on" > "$out/on.log" 2>&1 &
 sim=$!
-timeout 40 "$peer" --timeout-s 31 --csv "$out/on_peer.csv" > "$out/on_peer.json" || true
+timeout 40 "$peer" --stay --timeout-s 31 --csv "$out/on_peer.csv" > "$out/on_peer.json" || true
 wait $sim
 for i in $(seq 1 "$goal_runs"); do
   echo "bench_ros: goal $i/$goal_runs" >&2
@@ -49,7 +49,7 @@ echo "bench_ros: slow subscriber" >&2
 timeout 60 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --route-to 3.5,1.8,0 \
   --ros --speed 1 --duration-s 30 --out "$out/slow" > "$out/slow.log" 2>&1 &
 sim=$!
-timeout 40 "$peer" --timeout-s 31 --slow-ms 300 > "$out/slow_peer.json" || true
+timeout 40 "$peer" --stay --timeout-s 31 --slow-ms 300 > "$out/slow_peer.json" || true
 wait $sim
 python3 - "$out" "$goal_runs" <<'PY'
 import csv, json, sys

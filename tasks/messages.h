@@ -195,8 +195,11 @@ struct OperatorMsg {
   uint64_t poses = 0;  // initial poses accepted so far
   double pose_x_m = 0.0, pose_y_m = 0.0, pose_yaw_rad = 0.0;
   double pose_var_x = 0.0, pose_var_y = 0.0, pose_var_yaw = 0.0;
-  uint64_t refused = 0;     // commands refused: not finite, out of range, a negative variance
-  uint64_t bad_frames = 0;  // frames refused by the decoder (CRC, version, kind)
+  uint64_t velocities = 0;  // velocities accepted so far (teleoperation)
+  double cmd_v_mps = 0.0, cmd_omega_radps = 0.0;
+  int64_t velocity_at_ns = 0;  // when the last velocity was taken (frame time)
+  uint64_t refused = 0;        // commands refused: not finite, out of range, a negative variance
+  uint64_t bad_frames = 0;     // frames refused by the decoder (CRC, version, kind)
 
   void HashInto(exec::Hasher& h) const {
     h.Add(goals);
@@ -210,6 +213,10 @@ struct OperatorMsg {
     h.Add(pose_var_x);
     h.Add(pose_var_y);
     h.Add(pose_var_yaw);
+    h.Add(velocities);
+    h.Add(cmd_v_mps);
+    h.Add(cmd_omega_radps);
+    h.Add(velocity_at_ns);
     h.Add(refused);
     h.Add(bad_frames);
   }

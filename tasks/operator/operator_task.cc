@@ -16,6 +16,10 @@ bool OperatorTask::Valid(const OperatorCommand& c) const {
     if (!std::isfinite(v)) return false;
   }
   if (std::hypot(c.x_m, c.y_m) > kMaxRange_m || std::fabs(c.yaw_rad) > 100.0) return false;
+  if (c.kind == OperatorKind::kVelocity &&
+      (std::fabs(c.x_m) > kMaxSpeed_mps || std::fabs(c.yaw_rad) > kMaxTurn_radps)) {
+    return false;
+  }
   if (c.kind == OperatorKind::kInitialPose) {
     for (double v : {c.var_x, c.var_y, c.var_yaw}) {
       if (v < 0.0 || v > kMaxVariance) return false;
@@ -33,7 +37,7 @@ exec::StepStatus OperatorTask::Step(const exec::StepContext& ctx) {
     OperatorCommand c;
     while (decoder_.Next(&c)) {
       if (Valid(c)) {
-        Accept(c);
+        Accept(c, ctx.now);
       } else {
         ++msg_.refused;
         refused = true;
@@ -48,7 +52,14 @@ exec::StepStatus OperatorTask::Step(const exec::StepContext& ctx) {
   return refused ? exec::StepStatus::kDegraded : exec::StepStatus::kOk;
 }
 
-void OperatorTask::Accept(const OperatorCommand& c) {
+void OperatorTask::Accept(const OperatorCommand& c, exec::Duration now) {
+  if (c.kind == OperatorKind::kVelocity) {
+    ++msg_.velocities;
+    msg_.cmd_v_mps = c.x_m;
+    msg_.cmd_omega_radps = c.yaw_rad;
+    msg_.velocity_at_ns = now.count();
+    return;
+  }
   const double yaw = std::remainder(c.yaw_rad, 2.0 * M_PI);
   if (c.kind == OperatorKind::kGoal) {
     ++msg_.goals;

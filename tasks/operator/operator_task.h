@@ -6,8 +6,9 @@
 //   inputs    the operator stream (bytes; untrusted)
 //   outputs   operator (OperatorMsg)
 //   checks    a command whose numbers are not finite, whose position is farther than
-//             kMaxRange_m from the map origin, or whose variance is negative or above
-//             kMaxVariance is refused and counted; so is a frame the decoder refuses.
+//             kMaxRange_m from the map origin, whose variance is negative or above kMaxVariance,
+//             or a velocity beyond kMaxSpeed_mps or kMaxTurn_radps is refused and counted; so is
+//             a frame the decoder refuses. (The safety task limits what it lets through.)
 // Step reads at most kMaxReads buffers of two frames and allocates nothing.
 #pragma once
 
@@ -25,6 +26,8 @@ class OperatorTask final : public exec::Task {
   static constexpr double kMaxRange_m = 1e4;
   static constexpr double kMaxVariance = 1e4;
   static constexpr int kMaxReads = 4;
+  static constexpr double kMaxSpeed_mps = 2.0;
+  static constexpr double kMaxTurn_radps = 10.0;
 
   explicit OperatorTask(exec::ByteStream* port) : port_(port) {}
   exec::Status Wire(exec::ChannelBus& bus) override;
@@ -33,7 +36,7 @@ class OperatorTask final : public exec::Task {
 
  private:
   bool Valid(const OperatorCommand& c) const;
-  void Accept(const OperatorCommand& c);
+  void Accept(const OperatorCommand& c, exec::Duration now);
 
   exec::ByteStream* port_;
   OperatorDecoder decoder_;

@@ -83,8 +83,8 @@ bool OperatorDecoder::Next(OperatorCommand* out) {
     const uint8_t* f = buffer_.data();
     const bool crc_ok =
         GetU32(f + 60) == Crc32(std::span<const uint8_t>(f, 60)) && f[2] == kOperatorWireVersion;
-    const bool kind_ok = f[3] == static_cast<uint8_t>(OperatorKind::kGoal) ||
-                         f[3] == static_cast<uint8_t>(OperatorKind::kInitialPose);
+    const bool kind_ok = f[3] >= static_cast<uint8_t>(OperatorKind::kGoal) &&
+                         f[3] <= static_cast<uint8_t>(OperatorKind::kVelocity);
     if (!crc_ok || !kind_ok) {
       ++bad_frames_;
       Consume(1);  // look for the next magic inside this frame

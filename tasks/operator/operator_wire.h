@@ -6,9 +6,10 @@
 //   offset  size  field
 //        0     2  magic 'T' 'O'
 //        2     1  version (1)
-//        3     1  kind (1 goal, 2 initial pose)
+//        3     1  kind (1 goal, 2 initial pose, 3 velocity)
 //        4     4  sequence number, counted by the sender
-//        8    48  x_m, y_m, yaw_rad, var_x, var_y, var_yaw (IEEE 754 doubles; map frame)
+//        8    48  x_m, y_m, yaw_rad, var_x, var_y, var_yaw (IEEE 754 doubles; map frame); a
+//                 velocity puts its m/s in x_m and its rad/s in yaw_rad
 //       56     4  reserved (0)
 //       60     4  CRC-32 (IEEE 802.3) of bytes 0-59
 //
@@ -23,7 +24,7 @@
 
 namespace toponav::tasks {
 
-enum class OperatorKind : uint8_t { kGoal = 1, kInitialPose = 2 };
+enum class OperatorKind : uint8_t { kGoal = 1, kInitialPose = 2, kVelocity = 3 };
 
 struct OperatorCommand {
   OperatorKind kind = OperatorKind::kGoal;

@@ -81,4 +81,30 @@ assert r["master_losses"] >= 1 and r["connects"] >= 2 and r["connected_at_end"],
 assert p["missed_frames"] == 0 and p["frames"] == 1200, p
 assert s["missed_frames"] == 0, s["missed_frames"]
 PY
-echo "ros bridge: goal arrived, replay verified, master kill cost no frame"
+# 3. /cmd_vel moves the robot only with ros.accept_cmd_vel, and a silent operator stops it.
+for accept in false true; do
+  cp "$cfg" "$out/teleop_$accept.yaml"
+  printf '\nros:\n  accept_cmd_vel: %s\n' "$accept" >> "$out/teleop_$accept.yaml"
+  timeout 60 "$bin" sim --config "$out/teleop_$accept.yaml" --world "$world" --ros --speed 2 \
+    --duration-s 12 --record --out "$out/teleop_$accept" > "$out/teleop_$accept.log" 2>&1 &
+  sim_pid=$!
+  sleep 1
+  timeout 20 "$peer" --cmd-vel 0.2,0,2.5 > "$out/teleop_peer_$accept.json" || fail "cmd_vel peer"
+  wait "$sim_pid" || fail "sim --ros (teleop $accept) failed"
+  sim_pid=""
+done
+python3 - "$out" << 'PY' || fail "teleop check failed"
+import json, math, sys
+out = sys.argv[1]
+off = json.load(open(out + "/teleop_false/summary.json"))
+on = json.load(open(out + "/teleop_true/summary.json"))
+start = (5.025, 3.025)  # where --world alone starts the robot: the free spot nearest the centre
+d = lambda s: math.hypot(s["truth_final"]["x_m"] - start[0], s["truth_final"]["y_m"] - start[1])
+assert d(off) < 1e-6 and off["ros"]["velocities_in"] == 0, (off["truth_final"], off["ros"])
+# 2.5 s of wall clock at twice real time: 5 s at 0.2 m/s, about 1 m; without the dead-man it would
+# go on for the 6 s left of the run (over 2 m)
+assert 0.6 < d(on) < 1.3 and on["ros"]["velocities_in"] > 10, (on["truth_final"], on["ros"])
+PY
+"$bin" replay "$out/teleop_true/run.bag" --verify > "$out/replay_teleop.log" 2>&1 \
+  || fail "the teleoperated run's replay differs"
+echo "ros bridge: goal arrived, replay verified, master kill cost no frame, teleop only when asked"

@@ -2,9 +2,11 @@
 // It subscribes /scan, /scan_front, /scan_rear, /odom, /tf, /tf_static, /map, /toponav/route,
 // /toponav/map_pose and /toponav/health; once /map and /odom have come it publishes one goal on
 // /move_base_simple/goal (map frame) and waits until /toponav/map_pose is within --tolerance-m of
-// it. It prints one JSON line: what came, when the goal's route came, whether the robot arrived;
-// --csv writes each message's topic, header stamp and receipt time (CLOCK_MONOTONIC ns) for the
+// it. It prints one JSON line: what came, when the goal's route came, whether the robot arrived.
+// --stay listens until --timeout-s instead of leaving once every topic came. --csv writes each
+// message's topic, header stamp and receipt time (CLOCK_MONOTONIC ns) for the
 // bridge's latency figures. --slow-ms makes the /scan callback that slow (a slow subscriber).
+// --cmd-vel V,W,S publishes /cmd_vel (V m/s, W rad/s) at 20 Hz for S seconds and leaves.
 // Exit 0 when every topic came (and, with --goal, the robot arrived); 1 otherwise; 2 on bad use.
 //
 // Compiled as C++17 (ROS 1 headers).
@@ -25,6 +27,7 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -68,7 +71,8 @@ bool ParsePose(const char* text, double* x, double* y, double* yaw) {
 
 int main(int argc, char** argv) {
   double gx = 0, gy = 0, gyaw = 0, timeout_s = 60.0, tolerance_m = 0.3;
-  bool with_goal = false;
+  bool with_goal = false, stay = false;
+  double cmd_v = 0, cmd_w = 0, cmd_s = -1;
   std::string csv;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -83,10 +87,14 @@ int main(int argc, char** argv) {
       csv = next;
     } else if (a == "--slow-ms" && next) {
       g_slow_ms = std::atoi(next);
+    } else if (a == "--cmd-vel" && next && ParsePose(next, &cmd_v, &cmd_w, &cmd_s)) {
+    } else if (a == "--stay") {
+      stay = true;
+      continue;
     } else {
       std::fprintf(stderr,
                    "usage: ros_peer [--goal X,Y,YAW] [--timeout-s S] [--tolerance-m M] [--csv F] "
-                   "[--slow-ms N]\n");
+                   "[--slow-ms N] [--stay] [--cmd-vel V,W,S]\n");
       return 2;
     }
     ++i;
@@ -173,6 +181,23 @@ int main(int argc, char** argv) {
       },
       ros::VoidConstPtr(), hints));
   ros::Publisher goal_pub = nh.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1);
+  if (cmd_s >= 0) {
+    // Teleoperation: V m/s and W rad/s on /cmd_vel at 20 Hz for S seconds, then silence.
+    ros::Publisher cmd_pub = nh.advertise<geometry_msgs::Twist>("/cmd_vel", 1);
+    const int64_t end_ns = MonoNs() + static_cast<int64_t>(cmd_s * 1e9);
+    int sent = 0;
+    while (MonoNs() < end_ns) {
+      geometry_msgs::Twist t;
+      t.linear.x = cmd_v;
+      t.angular.z = cmd_w;
+      cmd_pub.publish(t);
+      ++sent;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::printf("{\"cmd_vel_sent\": %d, \"subscribers\": %u}\n", sent, cmd_pub.getNumSubscribers());
+    ros::shutdown();
+    return 0;
+  }
   ros::AsyncSpinner spinner(2);
   spinner.start();
 
@@ -188,7 +213,7 @@ int main(int argc, char** argv) {
     bool all = true;
     for (const std::string& t : needed) all = all && have(t);
     if (!with_goal) {
-      if (all) break;
+      if (all && !stay) break;
       continue;
     }
     if (g_goal_sent_ns < 0 && have("/map") && have("/odom") && goal_pub.getNumSubscribers() > 0) {

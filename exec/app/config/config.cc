@@ -226,6 +226,12 @@ void ReadPlaces(ConfigReader& r, Config* c) {
   r.Int("places.max_frames", &p.max_frames, 1, 100000);
 }
 
+// ros.*: the ROS bridge
+void ReadRos(ConfigReader& r, Config* c) {
+  r.Bool("ros.accept_cmd_vel", &c->ros.accept_cmd_vel);
+  r.Double("ros.cmd_vel_timeout_s", &c->ros.cmd_vel_timeout_s, 0.05, 10.0);
+}
+
 // devices.*: ports and the camera
 void ReadDevices(ConfigReader& r, Config* c) {
   r.String("devices.base.port", &c->devices.base_port);
@@ -264,6 +270,7 @@ exec::Status ParseConfig(const std::string& text, const std::string& name, Confi
     ReadExplore(r, c);
     ReadPlaces(r, c);
     ReadDevices(r, c);
+    ReadRos(r, c);
     ReadTaskOverrides(r, c);
     r.ReportUnknownKeys();
   } catch (const YAML::Exception& e) {

@@ -159,6 +159,15 @@ struct ExploreConfig {
 // Places (thesis appendix D, the TSC model; the README lists every key): detection thresholds,
 // the recognition threshold tau_r and the feature weights (algorithms/places/). Appendix D gives
 // no values; these were tuned on the tuning split of docs/benchmarks.md ("Places").
+// ros.*: the ROS bridge (`--ros`, README "ROS").
+struct RosConfig {
+  // Take /cmd_vel (geometry_msgs/Twist) from ROS while the robot has no mission (teleoperation),
+  // through the safety task's limits and hazard stops; a command older than cmd_vel_timeout_s
+  // stops the robot (a dead-man). Off by default: the robot never moves on a stray /cmd_vel.
+  bool accept_cmd_vel = false;
+  double cmd_vel_timeout_s = 0.5;
+};
+
 struct PlacesConfig {
   double min_mean = 20.0;  // informative: panorama grey mean in [min_mean, max_mean]
   double max_mean = 235.0;
@@ -214,6 +223,7 @@ struct Config {
   LocalizationConfig localization;
   ExploreConfig explore;
   PlacesConfig places;
+  RosConfig ros;
   SimConfig sim;
   DeviceConfig devices;
   // Per-task overrides of the built-in table, by task name.

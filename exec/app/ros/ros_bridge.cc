@@ -52,8 +52,8 @@ struct RosBridge::Impl {
   RosNode node;
   std::thread thread;
   std::atomic<bool> stop{false};
-  std::atomic<uint64_t> published{0}, dropped_offline{0}, goals_in{0}, poses_in{0}, refused_in{0},
-      connects{0}, master_losses{0};
+  std::atomic<uint64_t> published{0}, dropped_offline{0}, goals_in{0}, poses_in{0},
+      velocities_in{0}, refused_in{0}, connects{0}, master_losses{0};
   std::atomic<bool> connected{false};
   uint32_t command_seq = 0;  // the spinner's thread only
   std::mutex latched_mutex;
@@ -68,28 +68,36 @@ struct RosBridge::Impl {
         out(o.out_slots, o.slot_bytes),
         in(o.in_slots, tasks::kOperatorFrameBytes),
         node([this](const InboundPose& p) { OnPose(p); }) {
-    timings.reserve(4096);
+    timings.reserve(kMaxTimings);  // never grown while running
   }
 
-  // The spinner's thread: a goal or an initial pose, in the map frame, becomes a command.
+  // The spinner's thread: a goal, an initial pose (map frame) or a velocity becomes a command.
   void OnPose(const InboundPose& p) {
-    const char* topic = p.goal ? "/move_base_simple/goal" : "/initialpose";
-    const bool accepted = p.goal ? options.accept_goals : options.accept_initial_pose;
+    using Kind = InboundPose::Kind;
+    const bool velocity = p.kind == Kind::kVelocity;
+    const char* topic = p.kind == Kind::kGoal          ? "/move_base_simple/goal"
+                        : p.kind == Kind::kInitialPose ? "/initialpose"
+                                                       : "/cmd_vel";
+    const bool accepted = p.kind == Kind::kGoal          ? options.accept_goals
+                          : p.kind == Kind::kInitialPose ? options.accept_initial_pose
+                                                         : options.accept_cmd_vel;
     if (!accepted) {
       refused_in.fetch_add(1);
       spdlog::warn("ros: {} refused: {}", topic,
-                   p.goal ? "this run has no map to route on (give --map M)"
-                          : "this run does not localize on a map");
+                   p.kind == Kind::kGoal ? "this run has no map to route on (give --map M)"
+                                         : "this run does not localize on a map");
       return;
     }
-    if (!(p.frame_id.empty() || p.frame_id == "map" || p.frame_id == "/map")) {
+    if (!velocity && !(p.frame_id.empty() || p.frame_id == "map" || p.frame_id == "/map")) {
       refused_in.fetch_add(1);
       spdlog::warn("ros: {} in frame '{}' refused: toponav takes poses in 'map'", topic,
                    p.frame_id);
       return;
     }
     tasks::OperatorCommand c;
-    c.kind = p.goal ? tasks::OperatorKind::kGoal : tasks::OperatorKind::kInitialPose;
+    c.kind = p.kind == Kind::kGoal          ? tasks::OperatorKind::kGoal
+             : p.kind == Kind::kInitialPose ? tasks::OperatorKind::kInitialPose
+                                            : tasks::OperatorKind::kVelocity;
     c.seq = ++command_seq;
     c.x_m = p.x_m;
     c.y_m = p.y_m;
@@ -102,9 +110,13 @@ struct RosBridge::Impl {
       refused_in.fetch_add(1);
       return;
     }
-    (p.goal ? goals_in : poses_in).fetch_add(1);
-    spdlog::info("ros: {} ({:.2f}, {:.2f}, {:.2f} rad) in map", p.goal ? "goal" : "initial pose",
-                 c.x_m, c.y_m, c.yaw_rad);
+    if (velocity) {
+      velocities_in.fetch_add(1);
+      return;
+    }
+    (p.kind == Kind::kGoal ? goals_in : poses_in).fetch_add(1);
+    spdlog::info("ros: {} ({:.2f}, {:.2f}, {:.2f} rad) in map",
+                 p.kind == Kind::kGoal ? "goal" : "initial pose", c.x_m, c.y_m, c.yaw_rad);
   }
 
   void PublishLatched() {
@@ -143,7 +155,7 @@ struct RosBridge::Impl {
       return;
     }
     if (connected.load() && pid == master_pid) return;
-    node.Register(options.publish_clock);
+    node.Register(options.publish_clock, options.accept_cmd_vel);
     {
       std::lock_guard<std::mutex> lock(latched_mutex);
       for (size_t i = 0; i < kTopicCount; ++i) latched_dirty[i] = !latched[i].empty();
@@ -168,7 +180,7 @@ struct RosBridge::Impl {
       // While the master is away, publishers keep the connections their subscribers made.
       if (node.registered()) PublishLatched();
       Drain(&buffer);
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     Drain(&buffer);  // what the run sent last
     node.Unregister();
@@ -231,6 +243,7 @@ BridgeStats RosBridge::stats() const {
   s.dropped_offline = impl_->dropped_offline.load();
   s.goals_in = impl_->goals_in.load();
   s.poses_in = impl_->poses_in.load();
+  s.velocities_in = impl_->velocities_in.load();
   s.refused_in = impl_->refused_in.load();
   s.connects = impl_->connects.load();
   s.master_losses = impl_->master_losses.load();

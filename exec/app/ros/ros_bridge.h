@@ -30,6 +30,7 @@ struct BridgeOptions {
   std::string node_name = "toponav";
   bool accept_goals = true;         // /move_base_simple/goal (needs a map to route on)
   bool accept_initial_pose = true;  // /initialpose (needs localization)
+  bool accept_cmd_vel = false;      // /cmd_vel (ros.accept_cmd_vel)
   bool publish_clock = false;
   double check_period_s = 0.5;  // how often the master is looked for
   size_t out_slots = 256;
@@ -44,7 +45,7 @@ struct BridgeStats {
   uint64_t dropped_full = 0;      // the outbound queue was full
   uint64_t dropped_oversize = 0;  // a message larger than a slot
   uint64_t dropped_offline = 0;   // no master: discarded
-  uint64_t goals_in = 0, poses_in = 0;
+  uint64_t goals_in = 0, poses_in = 0, velocities_in = 0;
   uint64_t refused_in = 0;  // wrong frame, not accepted on this run, or the inbound queue full
   uint64_t connects = 0;    // registrations with a master (1 + reconnections)
   uint64_t master_losses = 0;
@@ -79,7 +80,7 @@ class RosBridge {
     uint32_t topic;
     int64_t stamp_ns, queued_ns, published_ns;
   };
-  static constexpr size_t kMaxTimings = 200'000;
+  static constexpr size_t kMaxTimings = 100'000;  // allocated at start (3.2 MB)
   std::vector<Timing> timings() const;
 
   struct Impl;

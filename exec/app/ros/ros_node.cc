@@ -82,7 +82,7 @@ double YawOf(const geometry_msgs::Quaternion& q) {
 
 const char* TopicName(Topic t) {
   static constexpr std::array<const char*, static_cast<size_t>(Topic::kCount)> kNames = {
-      "/odom",          "/tf",         "/tf_static",       "/cmd_vel",
+      "/odom",          "/tf",         "/tf_static",       "/toponav/safe_cmd_vel",
       "/scan",          "/scan_front", "/scan_rear",       "/toponav/map_pose",
       "/toponav/route", "/map",        "/toponav/topomap", "/toponav/health",
       "/clock"};
@@ -122,7 +122,7 @@ const exec::log::RosMessageType& TopicType(Topic t) {
 struct RosNode::Handles {
   std::unique_ptr<::ros::NodeHandle> nh;
   std::array<::ros::Publisher, kTopicCount> pubs;
-  ::ros::Subscriber goal_sub, pose_sub;
+  ::ros::Subscriber goal_sub, pose_sub, cmd_sub;
 };
 
 namespace {
@@ -167,7 +167,7 @@ RosNode::~RosNode() { Unregister(); }
 
 bool RosNode::registered() const { return handles_->nh != nullptr; }
 
-void RosNode::Register(bool clock) {
+void RosNode::Register(bool clock, bool cmd_vel) {
   Unregister();
   Handles& h = *handles_;
   h.nh = std::make_unique<::ros::NodeHandle>();
@@ -185,7 +185,7 @@ void RosNode::Register(bool clock) {
       "/move_base_simple/goal", 10,
       [this](const geometry_msgs::PoseStamped::ConstPtr& m) {
         InboundPose p;
-        p.goal = true;
+        p.kind = InboundPose::Kind::kGoal;
         p.frame_id = m->header.frame_id;
         p.x_m = m->pose.position.x;
         p.y_m = m->pose.position.y;
@@ -197,7 +197,7 @@ void RosNode::Register(bool clock) {
       "/initialpose", 10,
       [this](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
         InboundPose p;
-        p.goal = false;
+        p.kind = InboundPose::Kind::kInitialPose;
         p.frame_id = m->header.frame_id;
         p.x_m = m->pose.pose.position.x;
         p.y_m = m->pose.pose.position.y;
@@ -208,12 +208,24 @@ void RosNode::Register(bool clock) {
         on_pose_(p);
       },
       ::ros::VoidConstPtr(), hints);
+  if (!cmd_vel) return;
+  h.cmd_sub = h.nh->subscribe<geometry_msgs::Twist>(
+      "/cmd_vel", 1,
+      [this](const geometry_msgs::Twist::ConstPtr& m) {
+        InboundPose p;
+        p.kind = InboundPose::Kind::kVelocity;
+        p.x_m = m->linear.x;
+        p.yaw_rad = m->angular.z;
+        on_pose_(p);
+      },
+      ::ros::VoidConstPtr(), hints);
 }
 
 void RosNode::Unregister() {
   Handles& h = *handles_;
   h.goal_sub.shutdown();
   h.pose_sub.shutdown();
+  h.cmd_sub.shutdown();
   for (::ros::Publisher& p : h.pubs) p.shutdown();
   h.nh.reset();
 }

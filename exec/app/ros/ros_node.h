@@ -17,8 +17,9 @@ enum class Topic : uint32_t {
   kOdom,
   kTf,
   kTfStatic,  // latched
-  kCmdVel,
-  kScan,       // merged 360 degree scan in base_link
+  kCmdVel,    // what the safety task let through, as /toponav/safe_cmd_vel (never /cmd_vel: that is
+              // the operator's, taken with ros.accept_cmd_vel)
+  kScan,      // merged 360 degree scan in base_link
   kScanFront,  // each laser's own, in its frame
   kScanRear,
   kMapPose,
@@ -36,9 +37,11 @@ inline bool IsLatched(Topic t) {
   return t == Topic::kTfStatic || t == Topic::kMap || t == Topic::kTopomap;
 }
 
-// A pose that came in: a goal (/move_base_simple/goal) or an initial pose (/initialpose).
+// What came in: a goal (/move_base_simple/goal), an initial pose (/initialpose) or a velocity
+// (/cmd_vel: v_mps in x_m, omega_radps in yaw_rad).
 struct InboundPose {
-  bool goal = true;
+  enum class Kind { kGoal, kInitialPose, kVelocity };
+  Kind kind = Kind::kGoal;
   std::string frame_id;
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
   double var_x = 0.0, var_y = 0.0, var_yaw = 0.0;  // initial pose only
@@ -57,8 +60,9 @@ class RosNode {
   // `on_pose` runs on the spinner's thread.
   explicit RosNode(std::function<void(const InboundPose&)> on_pose);
   ~RosNode();
-  // Advertises every topic (/clock only with `clock`) and subscribes the inbound ones.
-  void Register(bool clock);
+  // Advertises every topic (/clock only with `clock`) and subscribes the inbound ones (/cmd_vel
+  // only with `cmd_vel`).
+  void Register(bool clock, bool cmd_vel);
   void Unregister();
   bool registered() const;
   // Publishes one serialized message of `topic`'s type.

@@ -188,7 +188,7 @@ SessionResult RunReplay(const ReplayArgs& args) {
   std::unique_ptr<Telemetry> telemetry;
   if (args.ros) {
     exec::Status s = exec::Status::Ok();
-    bridge = internal::StartBridge(/*on_map=*/false, /*clock=*/true, &s);
+    bridge = internal::StartBridge(config, /*on_map=*/false, /*clock=*/true, &s);
     if (!bridge) return Fail(2, s.message());
     const int every = exec::FramesIn(exec::Milliseconds(100), config.executive.frame_ms);
     telemetry = std::make_unique<Telemetry>(executive.bus(), nullptr, nullptr, algorithms::Pose2d{},

@@ -168,7 +168,7 @@ SessionResult RunRobot(const RunArgs& args) {
   std::unique_ptr<bridge::RosBridge> bridge;
   if (args.ros) {
     exec::Status s = exec::Status::Ok();
-    bridge = internal::StartBridge(!args.map_path.empty(), /*clock=*/false, &s);
+    bridge = internal::StartBridge(config, !args.map_path.empty(), /*clock=*/false, &s);
     if (!bridge) return Fail(s.message());
     ports.operator_in = bridge->operator_stream();
   }

@@ -20,8 +20,10 @@ int64_t MonoNs() {
 
 }  // namespace
 
-std::unique_ptr<bridge::RosBridge> StartBridge(bool on_map, bool clock, exec::Status* status) {
+std::unique_ptr<bridge::RosBridge> StartBridge(const Config& config, bool on_map, bool clock,
+                                               exec::Status* status) {
   bridge::BridgeOptions options;
+  options.accept_cmd_vel = config.ros.accept_cmd_vel;
   options.accept_goals = on_map;
   options.accept_initial_pose = on_map;
   options.publish_clock = clock;
@@ -73,6 +75,7 @@ nlohmann::json BridgeJson(const bridge::RosBridge& bridge) {
           {"dropped_offline", s.dropped_offline},
           {"goals_in", s.goals_in},
           {"initial_poses_in", s.poses_in},
+          {"velocities_in", s.velocities_in},
           {"refused_in", s.refused_in},
           {"connects", s.connects},
           {"master_losses", s.master_losses},

@@ -70,7 +70,9 @@ exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
                            exec::Executive* executive);
 // --ros (ros_session.cc): the bridge for a run. Goals are accepted only `on_map` (there is a map
 // to route on), and so are initial poses (there is localization); `clock`: publish /clock.
-std::unique_ptr<bridge::RosBridge> StartBridge(bool on_map, bool clock, exec::Status* status);
+// /cmd_vel is taken with the config's ros.accept_cmd_vel.
+std::unique_ptr<bridge::RosBridge> StartBridge(const Config& config, bool on_map, bool clock,
+                                               exec::Status* status);
 // /tf_static: base_link -> laser_front, laser_rear (the config's mounts) and camera.
 void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_t stamp_ns);
 // /map (the occupancy of the nodes' scans) and /toponav/topomap (MarkerArray), latched.

@@ -201,7 +201,7 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   if (!config.devices.camera_enabled) ports.camera = nullptr;
   if (args.ros) {
     exec::Status s = exec::Status::Ok();
-    run->bridge = internal::StartBridge(run->on_map, /*clock=*/true, &s);
+    run->bridge = internal::StartBridge(config, run->on_map, /*clock=*/true, &s);
     if (!run->bridge) return s;
     ports.operator_in = run->bridge->operator_stream();
     run->stack.SetOperatorInput(true);

@@ -89,7 +89,13 @@ TaskPtr MakeScriptedDrive(const exec::TaskSpec&, TaskParts* p) {
   p->scripted = d.get();
   return d;
 }
-TaskPtr MakeHold(const exec::TaskSpec&, TaskParts*) { return std::make_unique<tasks::HoldTask>(); }
+TaskPtr MakeHold(const exec::TaskSpec&, TaskParts* p) {
+  auto t = std::make_unique<tasks::HoldTask>();
+  if (p->shape.operator_in && p->config->ros.accept_cmd_vel) {
+    t->TakeOperatorVelocity(p->config->ros.cmd_vel_timeout_s);
+  }
+  return t;
+}
 TaskPtr MakeNav(const exec::TaskSpec& spec, TaskParts* p) {
   tasks::NavTaskParams np = NavParamsFrom(*p->config, *p->goals, p->shape.drive, spec);
   np.route_input = p->shape.route || p->shape.explore;
@@ -160,15 +166,15 @@ const std::array<TaskRow, 17> kRows = {{
     {{"camera_loc",    20,    0,   2500, kNormal,     kSkipNext},
      "panorama", "camera_fix", WithCameraLocalization, MakeCameraLoc},
     {{"ekf",           20,    0,    100, kNormal,     kRunLate},
-     "odom, laser_fix, camera_fix", "map_pose", WithLocalization, MakeEkf},
+     "odom, laser_fix, camera_fix, operator", "map_pose", WithLocalization, MakeEkf},
     {{"planner",     1000,   60,   2000, kNormal,     kSkipNext},
-     "map_pose, nav", "route", WithRoute, MakePlanner},
+     "map_pose, nav, operator", "route", WithRoute, MakePlanner},
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
      "odom, scan, nav", "guide", Guided, MakeGuide},
     {{"explore",      200,  120,   8000, kNormal,     kSkipNext},
      "odom, scan, nav, panorama", "route, explore", Exploring, MakeExplore},
     {{"drive",        100,   20,    100, kNormal,     kSkipNext},
-     "(nothing)", "cmd_vel (zero: no mission)", Holding, MakeHold},
+     "(operator with ros.accept_cmd_vel)", "cmd_vel (zero: no mission)", Holding, MakeHold},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
      "odom", "cmd_vel", Scripted, MakeScriptedDrive},
     {{"drive",         40,   20,   1000, kNormal,     kSkipNext},

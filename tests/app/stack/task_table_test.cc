@@ -32,6 +32,7 @@ StackShape Full() {
 StackShape EveryRow() {
   StackShape s = Full();
   s.explore = true;
+  s.operator_in = true;
   return s;
 }
 

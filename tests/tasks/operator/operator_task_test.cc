@@ -101,6 +101,20 @@ TEST(OperatorTask, PublishesEachGoalAndPoseAsANewCountAndRefusesAbsurdOnes) {
   EXPECT_EQ(out.value().poses, 0U);
   EXPECT_EQ(out.value().refused, 3U);
 
+  OperatorCommand fast;
+  fast.kind = OperatorKind::kVelocity;
+  fast.x_m = 3.0;  // beyond kMaxSpeed_mps
+  rx.Push(EncodeOperatorCommand(fast));
+  fast.x_m = 0.2;
+  fast.yaw_rad = 0.5;
+  rx.Push(EncodeOperatorCommand(fast));
+  EXPECT_EQ(h.Step(12), exec::StepStatus::kDegraded);
+  EXPECT_EQ(out.value().refused, 4U);
+  EXPECT_EQ(out.value().velocities, 1U);
+  EXPECT_DOUBLE_EQ(out.value().cmd_v_mps, 0.2);
+  EXPECT_DOUBLE_EQ(out.value().cmd_omega_radps, 0.5);
+  EXPECT_EQ(out.value().velocity_at_ns, TaskHarness::At(12).count());
+
   pose.var_x = 0.25;
   pose.x_m = 1.5;
   rx.Push(EncodeOperatorCommand(pose));
