@@ -7,6 +7,8 @@
 #  2. The master is killed mid-run and another one started: no frame is missed (the run is
 #     paced at the wall clock), the bridge counts the loss and registers again with the new
 #     master, where a new peer receives every topic.
+#  3. /cmd_vel moves the robot only with ros.accept_cmd_vel, and stops it when it goes silent.
+#  4. `run --ros` on the emulated robot (pseudo-terminals) publishes every topic and replays.
 set -eu
 bin=$1 peer=$2 src=$3 out=$4
 rm -rf "$out"
@@ -107,4 +109,18 @@ assert 0.6 < d(on) < 1.3 and on["ros"]["velocities_in"] > 10, (on["truth_final"]
 PY
 "$bin" replay "$out/teleop_true/run.bag" --verify > "$out/replay_teleop.log" 2>&1 \
   || fail "the teleoperated run's replay differs"
-echo "ros bridge: goal arrived, replay verified, master kill cost no frame, teleop only when asked"
+# 4. On the robot (hardware in the loop: `toponav emulate` behind pseudo-terminals, real time):
+#    `run --ros` with no mission publishes every topic, stamped with the wall clock, and replays.
+printf 'devices:\n  base: {port: %s/emu/kobuki}\n  laser_front: {port: %s/emu/laser_front}\n  laser_rear: {port: %s/emu/laser_rear}\n  camera: {enabled: false}\n' \
+  "$out" "$out" "$out" > "$out/robot.yaml"
+("$bin" emulate --dir "$out/emu" --duration-s 10 > "$out/emulate.log" 2>&1 &)
+sleep 1
+timeout 30 "$bin" run --config "$out/robot.yaml" --ros --duration-s 6 --record --out "$out/robot" \
+  > "$out/robot.log" 2>&1 &
+sim_pid=$!
+timeout 20 "$peer" --timeout-s 5.5 > "$out/robot_peer.json" || fail "no topics from run --ros"
+wait "$sim_pid" || fail "run --ros failed"
+sim_pid=""
+"$bin" replay "$out/robot/run.bag" --verify > "$out/replay_robot.log" 2>&1 \
+  || fail "the robot run's replay differs"
+echo "ros bridge: goal arrived, replay verified, master kill cost no frame, teleop only when asked, robot publishes"

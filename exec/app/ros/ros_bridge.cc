@@ -1,7 +1,9 @@
 #include "exec/app/ros/ros_bridge.h"
+#include "exec/clock.h"
 
+#include <pthread.h>
+#include <sched.h>
 #include <spdlog/spdlog.h>
-#include <time.h>
 
 #include <array>
 #include <atomic>
@@ -17,11 +19,7 @@
 namespace toponav::app::bridge {
 namespace {
 
-int64_t MonoNs() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+int64_t MonoNs() { return exec::MonotonicNow().count(); }  // CLOCK_MONOTONIC
 
 // The inbound queue, read by the operator task as a device's bytes.
 class InboundStream final : public exec::ByteStream {
@@ -208,7 +206,12 @@ std::unique_ptr<RosBridge> RosBridge::Start(const BridgeOptions& options, exec::
   }
   auto impl = std::make_unique<Impl>(options);
   Impl* raw = impl.get();
-  impl->thread = std::thread([raw] { raw->Loop(); });
+  impl->thread = std::thread([raw] {
+    // An ordinary thread whatever the caller's policy: the frames preempt it.
+    sched_param param{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &param);
+    raw->Loop();
+  });
   *status = exec::Status::Ok();
   return std::unique_ptr<RosBridge>(new RosBridge(std::move(impl)));
 }

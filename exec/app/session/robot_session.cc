@@ -160,18 +160,20 @@ SessionResult RunRobot(const RunArgs& args) {
   if (!devices.base.Open(&error)) {
     return Fail("base: " + error + " (devices.base.port in " + config.source + ")");
   }
-  const std::string refused = RequestRealtime(config.executive);
-  if (exec::Status s = devices.OpenSensors(config, &ports); !s.ok()) return Fail(s.message());
-  exec::MonotonicClock clock;
-  exec::ThreadTimeMeter meter;
-  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
+  // The bridge's threads (its own and roscpp's) start before the frame thread asks for SCHED_FIFO,
+  // so they stay ordinary threads that the frames preempt.
   std::unique_ptr<bridge::RosBridge> bridge;
   if (args.ros) {
     exec::Status s = exec::Status::Ok();
     bridge = internal::StartBridge(config, !args.map_path.empty(), /*clock=*/false, &s);
     if (!bridge) return Fail(s.message());
-    ports.operator_in = bridge->operator_stream();
   }
+  const std::string refused = RequestRealtime(config.executive);
+  if (exec::Status s = devices.OpenSensors(config, &ports); !s.ok()) return Fail(s.message());
+  if (bridge) ports.operator_in = bridge->operator_stream();
+  exec::MonotonicClock clock;
+  exec::ThreadTimeMeter meter;
+  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
   std::unique_ptr<exec::log::Recorder> recorder;
   if (args.record) {
     exec::Status s = exec::Status::Ok();

@@ -99,15 +99,21 @@ void SerializeTfMapOdom(const PlanarState& s, std::vector<uint8_t>* out) {
   SerializeTransform(s, "map", "odom", out);
 }
 
-void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, uint32_t count,
-                        int bins, double range_min_m, double range_max_m,
-                        std::vector<uint8_t>* out) {
+namespace {
+
+// A LaserScan of `bins` beams from angle_min_rad, every increment_rad, in `frame`: each beam the
+// nearest point that `bin_of` (a point's bearing -> its beam, or -1) gives it, +Inf where none.
+template <class BinOf>
+void SerializeScan(int64_t time_ns, const char* frame, const float* xs_m, const float* ys_m,
+                   uint32_t count, int bins, double angle_min_rad, double increment_rad,
+                   double range_min_m, double range_max_m, BinOf bin_of,
+                   std::vector<uint8_t>* out) {
   sensor_msgs::LaserScan m;
   m.header.stamp = Stamp(time_ns);
-  m.header.frame_id = "base_link";
-  m.angle_min = static_cast<float>(-M_PI);
-  m.angle_increment = static_cast<float>(2.0 * M_PI / bins);
-  m.angle_max = static_cast<float>(-M_PI + (bins - 1) * 2.0 * M_PI / bins);
+  m.header.frame_id = frame;
+  m.angle_min = static_cast<float>(angle_min_rad);
+  m.angle_increment = static_cast<float>(increment_rad);
+  m.angle_max = static_cast<float>(angle_min_rad + (bins - 1) * increment_rad);
   m.range_min = static_cast<float>(range_min_m);
   m.range_max = static_cast<float>(range_max_m);
   m.scan_time = 0.1f;
@@ -115,39 +121,42 @@ void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, u
   for (uint32_t i = 0; i < count; ++i) {
     const double r = std::hypot(xs_m[i], ys_m[i]);
     if (!(r >= range_min_m && r <= range_max_m)) continue;
-    int b =
-        static_cast<int>(std::floor((std::atan2(ys_m[i], xs_m[i]) + M_PI) / (2.0 * M_PI) * bins));
-    b = std::min(std::max(b, 0), bins - 1);
+    const int b = bin_of(std::atan2(ys_m[i], xs_m[i]));
+    if (b < 0) continue;
     float& slot = m.ranges[static_cast<size_t>(b)];
     slot = std::min(slot, static_cast<float>(r));
   }
   Serialize(m, out);
 }
 
+}  // namespace
+
+void SerializeLaserScan(int64_t time_ns, const float* xs_m, const float* ys_m, uint32_t count,
+                        int bins, double range_min_m, double range_max_m,
+                        std::vector<uint8_t>* out) {
+  // The full circle from -pi: every bearing has a beam.
+  SerializeScan(
+      time_ns, "base_link", xs_m, ys_m, count, bins, -M_PI, 2.0 * M_PI / bins, range_min_m,
+      range_max_m,
+      [bins](double a) {
+        const int b = static_cast<int>(std::floor((a + M_PI) / (2.0 * M_PI) * bins));
+        return std::min(std::max(b, 0), bins - 1);
+      },
+      out);
+}
+
 void SerializeLaserScanIn(int64_t time_ns, const char* frame, const float* xs_m, const float* ys_m,
                           uint32_t count, int bins, double angle_min_rad,
                           double angle_increment_rad, double range_min_m, double range_max_m,
                           std::vector<uint8_t>* out) {
-  sensor_msgs::LaserScan m;
-  m.header.stamp = Stamp(time_ns);
-  m.header.frame_id = frame;
-  m.angle_min = static_cast<float>(angle_min_rad);
-  m.angle_increment = static_cast<float>(angle_increment_rad);
-  m.angle_max = static_cast<float>(angle_min_rad + (bins - 1) * angle_increment_rad);
-  m.range_min = static_cast<float>(range_min_m);
-  m.range_max = static_cast<float>(range_max_m);
-  m.scan_time = 0.1f;
-  m.ranges.assign(static_cast<size_t>(bins), std::numeric_limits<float>::infinity());
-  for (uint32_t i = 0; i < count; ++i) {
-    const double r = std::hypot(xs_m[i], ys_m[i]);
-    if (!(r >= range_min_m && r <= range_max_m)) continue;
-    const double b =
-        std::round((std::atan2(ys_m[i], xs_m[i]) - angle_min_rad) / angle_increment_rad);
-    if (!(b >= 0.0 && b < bins)) continue;
-    float& slot = m.ranges[static_cast<size_t>(b)];
-    slot = std::min(slot, static_cast<float>(r));
-  }
-  Serialize(m, out);
+  SerializeScan(
+      time_ns, frame, xs_m, ys_m, count, bins, angle_min_rad, angle_increment_rad, range_min_m,
+      range_max_m,
+      [&](double a) {
+        const double b = std::round((a - angle_min_rad) / angle_increment_rad);
+        return b >= 0.0 && b < bins ? static_cast<int>(b) : -1;
+      },
+      out);
 }
 
 void SerializeMapPose(const PlanarState& s, double var_x, double var_y, double var_yaw,

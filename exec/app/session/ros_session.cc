@@ -1,5 +1,6 @@
 // The ROS bridge's part in a session (session_internal.h): starting it, its latched messages,
 // its figures, and pacing a run to the wall clock.
+
 #include <time.h>
 
 #include <algorithm>
@@ -8,15 +9,12 @@
 #include "exec/app/mapfile/map_tools.h"
 #include "exec/app/ros/bridge_messages.h"
 #include "exec/app/session/session_internal.h"
+#include "exec/clock.h"
 
 namespace toponav::app::internal {
 namespace {
 
-int64_t MonoNs() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+int64_t MonoNs() { return exec::MonotonicNow().count(); }  // CLOCK_MONOTONIC
 
 }  // namespace
 

@@ -207,6 +207,13 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     run->stack.SetOperatorInput(true);
   }
   run->pacer = std::make_unique<internal::Pacer>(args.PacedSpeed(), config.executive.frame_ms);
+  if (run->pacer->on() && config.executive.sched_fifo) {
+    // Paced to the wall clock, the frames ask for SCHED_FIFO as on the robot (after the bridge's
+    // threads started, which stay ordinary); refused without the privilege, said once.
+    const std::string refused =
+        exec::RequestRealtime(config.executive.priority, config.executive.mlockall);
+    if (!refused.empty()) spdlog::warn("paced without real-time guarantees: {}", refused);
+  }
   if (args.record) {
     exec::Status s = exec::Status::Ok();
     run->recorder = internal::OpenRecording(run->bag_path, config, &ports, &s);
@@ -319,23 +326,26 @@ bool AllGoalsEnded(const SimRun& run) {
 // The explore mission's map file, when asked for and when nodes were added since the last save.
 void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   const tasks::ExploreTask* ex = run->stack.explore();
-  if (args.save_map_path.empty() || ex == nullptr || ex->vantage() == nullptr) return;
+  const bool save = !args.save_map_path.empty();
+  if ((!save && !run->bridge) || ex == nullptr || ex->vantage() == nullptr) return;
   const size_t nodes = ex->map().nodes().size();
   if (nodes == *saved_nodes) return;
   run->saved_map = mapfile::MissionMap(*ex, run->config, &run->scenario.start);
-  const exec::Status s = mapfile::WriteMapFile(args.save_map_path, run->saved_map);
-  if (!s.ok()) {
-    spdlog::error("{}", s.message());
-    run->map_error = s.message();
-    return;
-  }
-  *saved_nodes = nodes;
-  if (run->bridge) {
+  if (run->bridge) {  // /map and /toponav/topomap grow as the robot explores
     internal::PublishMap(
         run->bridge.get(), run->saved_map, run->config,
         exec::log::Recorder::kFixedEpochNs +
             exec::Milliseconds(run->executive->frame_stats().frames * run->frame_ms).count());
   }
+  if (save) {
+    const exec::Status s = mapfile::WriteMapFile(args.save_map_path, run->saved_map);
+    if (!s.ok()) {
+      spdlog::error("{}", s.message());
+      run->map_error = s.message();
+      return;
+    }
+  }
+  *saved_nodes = nodes;
 }
 
 // Runs to the time limit, or 1 s past the last goal, or until *stop; progress on stderr.
