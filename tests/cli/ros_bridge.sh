@@ -3,7 +3,8 @@
 # port (ROS_HOME and ROS_LOG_DIR in OUT, ROS_IP 127.0.0.1; every roscpp process under a timeout).
 #  1. A map of the built-in world (explored from nothing), then `sim --map M --ros`: the peer
 #     node receives the scans, odometry, TF, /map and health, sends a goal on
-#     /move_base_simple/goal, and the robot arrives; the run's bag replays to the same hash.
+#     /move_base_simple/goal, and the robot arrives; the run's bag replays to the same hash, also
+#     with --ros (publishing as it replays).
 #  2. The master is killed mid-run and another one started: no frame is missed (the run is
 #     paced at the wall clock), the bridge counts the loss and registers again with the new
 #     master, where a new peer receives every topic.
@@ -62,6 +63,13 @@ assert s["collisions"] == 0, s["collisions"]
 PY
 "$bin" replay "$out/goal/run.bag" --verify > "$out/replay.log" 2>&1 || fail "replay differs"
 grep -q "every channel hash matches" "$out/replay.log" || fail "replay did not verify"
+# The replay with --ros publishes what the replayed stack does, paced, and still verifies.
+timeout 60 "$bin" replay "$out/goal/run.bag" --verify --ros --speed 8 > "$out/replay_ros.log" 2>&1 &
+sim_pid=$!
+timeout 20 "$peer" --timeout-s 6 > "$out/replay_peer.json" || fail "no topics from replay --ros"
+wait "$sim_pid" || fail "replay --ros differs"
+sim_pid=""
+grep -q "every channel hash matches" "$out/replay_ros.log" || fail "replay --ros did not verify"
 
 # 2. The master killed mid-run, then another one: no frame missed, topics registered again.
 timeout 60 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --ros --speed 1 \
