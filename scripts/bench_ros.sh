@@ -85,7 +85,7 @@ for i in range(1, runs + 1):
     if p["goal_to_route_ms"] >= 0:
         g.append(p["goal_to_route_ms"])
 print(f"goal -> route: {len(g)} of {runs} runs, median {median(g):.0f} ms, max {max(g) if g else float('nan'):.0f} ms"
-      " (the planner runs at 1 Hz)")
+      " (the planner runs every 200 ms with --ros)")
 print()
 print("| run | bridge | frames | missed | lateness p50 / p99 / max (us) |")
 print("|---|---|---|---|---|")

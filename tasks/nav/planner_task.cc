@@ -41,6 +41,7 @@ void PlannerTask::Advance(TourOutcome outcome) {
   outcomes_[index_] = outcome;
   ++index_;
   attempts_ = 0;
+  last_attempt_ = exec::Duration{-1};
 }
 
 void PlannerTask::TakeOperatorGoal(const OperatorMsg& op) {
@@ -59,6 +60,7 @@ void PlannerTask::TakeOperatorGoal(const OperatorMsg& op) {
   outcomes_.push_back(TourOutcome::kPending);
   route_.count = 0;  // routed below
   attempts_ = 0;
+  last_attempt_ = exec::Duration{-1};
 }
 
 exec::StepStatus PlannerTask::Step(const exec::StepContext& ctx) {
@@ -78,7 +80,10 @@ exec::StepStatus PlannerTask::Step(const exec::StepContext& ctx) {
   exec::StepStatus status = exec::StepStatus::kOk;
   if (route_.count == 0 && index_ < tour_.size()) {
     if (!pose_in_.has_value()) return exec::StepStatus::kNoInput;
-    if (!PlanCurrent(pose_in_.value())) {
+    if (last_attempt_.count() >= 0 && ctx.now - last_attempt_ < kRetryPeriod) {
+      status = exec::StepStatus::kDegraded;  // no route yet: the next attempt in its second
+    } else if (!PlanCurrent(pose_in_.value())) {
+      last_attempt_ = ctx.now;
       status = exec::StepStatus::kDegraded;
       if (++attempts_ >= kMaxPlanAttempts) Advance(TourOutcome::kNoRoute);
     }

@@ -8,8 +8,9 @@
 //             operator (OperatorMsg): each new goal preempts the goal being routed and replaces
 //             the rest of the tour (RViz's 2D Nav Goal), up to kMaxOperatorGoals in a run
 //   outputs   route (RouteMsg)
-//   behaviour plans once the localization has a pose; replans at 1 Hz while no route is found
-//             (kDegraded, no progress for nav) and gives a goal up after kMaxPlanAttempts; the
+//   behaviour plans once the localization has a pose; replans every kRetryPeriod while no route
+//             is found (kDegraded, no progress for nav) and gives a goal up after
+//             kMaxPlanAttempts, whatever the row's rate (1 Hz; 5 Hz with operator goals); the
 //             route is republished unchanged while nav drives it, and after the last goal.
 // Everything is sized at construction; Step does not allocate.
 #pragma once
@@ -36,6 +37,7 @@ enum class TourOutcome : uint8_t {
 class PlannerTask final : public exec::Task {
  public:
   static constexpr int kMaxPlanAttempts = 10;
+  static constexpr exec::Duration kRetryPeriod = exec::Milliseconds(1000);  // between attempts
   static constexpr size_t kMaxOperatorGoals = 1024;
 
   // `planner` is owned by the caller and outlives the task; `tour` in the map frame.
@@ -62,6 +64,7 @@ class PlannerTask final : public exec::Task {
   std::vector<TourOutcome> outcomes_;
   size_t index_ = 0;
   int attempts_ = 0;
+  exec::Duration last_attempt_{-1};  // the last failed attempt (-1: none since the goal came)
   double spacing_m_;
   std::array<algorithms::Pose2d, RouteMsg::kMaxGoals> goals_{};
   exec::Reader<MapPoseMsg> pose_in_;

@@ -60,6 +60,7 @@ struct RosBridge::Impl {
   mutable std::mutex timings_mutex;
   std::vector<Timing> timings;
   int master_pid = -1;  // the bridge's thread only
+  bool said_waiting = false;
 
   explicit Impl(const BridgeOptions& o)
       : options(o),
@@ -146,6 +147,13 @@ struct RosBridge::Impl {
   void CheckMaster() {
     const int pid = RosNode::MasterPid();
     if (pid < 0) {
+      if (connects.load() == 0 && !said_waiting) {
+        said_waiting = true;
+        spdlog::warn(
+            "ros: no master answers at {} yet; waiting for it (messages are dropped and "
+            "counted until then)",
+            RosNode::MasterUri());
+      }
       if (connected.exchange(false)) {
         master_losses.fetch_add(1);
         spdlog::warn("ros: the master at {} does not answer; waiting for it", RosNode::MasterUri());

@@ -34,6 +34,8 @@ struct DevicePorts {
 
 class RobotStack {
  public:
+  // The planner row's period when goals come from outside (SetOperatorInput).
+  static constexpr int kOperatorPlannerPeriod_ms = 200;
   // Builds the drivers and the tasks of the present rows of the task table (task_table.h) and
   // adds them to `executive` in table order (with the config's overrides). `waypoints` (odom frame)
   // drive the scripted drive. Fails on an unknown task name in the config.

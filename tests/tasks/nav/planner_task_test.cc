@@ -156,5 +156,22 @@ TEST(PlannerTask, WithNoTourItWaitsForAnOperatorGoal) {
   EXPECT_DOUBLE_EQ(r.x_m[r.count - 1], 3.0);
 }
 
+// At 5 Hz (a run with operator goals) a goal with no route is still tried once a second, and
+// given up after kMaxPlanAttempts seconds, not kMaxPlanAttempts releases.
+TEST(PlannerTask, RetriesOnceASecondWhateverItsRate) {
+  algorithms::RoutePlanner planner(Corridor(1.5));
+  PlannerTask task(&planner, {{4.0, 0.0, 0.0}});
+  TaskHarness h(&task, "planner");
+  auto pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  pose.Publish(MapPoseMsg{}, TaskHarness::At(0));
+  int64_t frame = 0;
+  for (; frame < 50 * PlannerTask::kMaxPlanAttempts && task.tour_index() == 0; frame += 10) {
+    EXPECT_EQ(h.Step(frame), exec::StepStatus::kDegraded);  // 200 ms releases
+  }
+  EXPECT_EQ(task.outcomes()[0], TourOutcome::kNoRoute);
+  // The 10th attempt is at 9 s (frame 450): 46 releases, not 10.
+  EXPECT_EQ(frame, 50 * (PlannerTask::kMaxPlanAttempts - 1) + 10);
+}
+
 }  // namespace
 }  // namespace toponav::tasks
