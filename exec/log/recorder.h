@@ -35,6 +35,13 @@ class Recorder final : public FrameObserver {
   void WriteTelemetry(const std::string& topic, const RosMessageType& type, Duration now,
                       const std::vector<uint8_t>& serialized);
 
+  // A message after the last frame (the explored map once the run is over): in the log, but in no
+  // frame's record digest.
+  void WriteFinal(const std::string& topic, const RosMessageType& type, Duration now,
+                  const std::vector<uint8_t>& serialized) {
+    Write(topic, type, now, serialized, /*digest=*/false);
+  }
+
   void OnIrregularSchedule(int64_t frame, Duration now,
                            const std::vector<uint8_t>& actions) override;
   void OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_t>& hashes) override;

@@ -190,6 +190,7 @@ SessionResult RunRobot(const RunArgs& args) {
   Telemetry telemetry(executive.bus(), recorder.get(), nullptr, {},
                       exec::FramesIn(exec::Milliseconds(100), frame_ms), 1 << 16);
   telemetry.SetScanRange(0.02, config.explore.tau_max_m);
+  telemetry.SetMounts(config);
   executive.AddObserver(&telemetry);
   // The bag's and ROS's stamps count from the wall clock now (the composition root may read it; no
   // task does), so ROS tools show the run at the time it was.
@@ -216,6 +217,10 @@ SessionResult RunRobot(const RunArgs& args) {
       internal::AddRouteMeta(l.reference, l.map_start, l.tour, l.edges, &meta);
     }
     recorder->WriteMeta(meta.dump());
+    std::vector<uint8_t> grid;  // the map the run localizes on, once (frame 0's records)
+    if (mission.on_map && internal::MapGridMessage(mission.loaded.topo, config, epoch_ns, &grid)) {
+      recorder->WriteTelemetry("/map", OccupancyGridType(), exec::Duration{0}, grid);
+    }
   }
   std::cout << exec::FormatTaskTable(executive.table()) << "\n";
   const int64_t frames =
@@ -246,20 +251,27 @@ SessionResult RunRobot(const RunArgs& args) {
     summary["ros"] = internal::BridgeJson(*bridge);
     internal::WriteBridgeTimings(*bridge, args.out_dir + "/ros_timing.csv");
   }
-  if (!args.save_map_path.empty() && stack.explore() != nullptr) {
-    // Saved once the base is stopped: a file write has no place between real-time frames.
+  const exec::Duration end = exec::Milliseconds(result.frames * frame_ms);
+  const bool save = !args.save_map_path.empty();
+  if (stack.explore() != nullptr && (save || recorder)) {
+    // Built once the base is stopped: a file write has no place between real-time frames.
     stack.mutable_explore()->FinishPoseGraph();
     const algorithms::TopoMap m = mapfile::MissionMap(*stack.explore(), config, nullptr);
-    const exec::Status s = mapfile::WriteMapFile(args.save_map_path, m);
-    summary["map"] = internal::SavedMapJson(args.save_map_path, m, s.ok() ? "" : s.message());
+    std::vector<uint8_t> grid;  // the explored grid, once
+    if (recorder && internal::MapGridMessage(m, config, recorder->BagTimeNs(end), &grid)) {
+      recorder->WriteFinal("/map", OccupancyGridType(), end, grid);
+    }
+    const exec::Status s = save ? mapfile::WriteMapFile(args.save_map_path, m) : exec::Status::Ok();
+    if (save)
+      summary["map"] = internal::SavedMapJson(args.save_map_path, m, s.ok() ? "" : s.message());
     if (!s.ok()) {
       spdlog::error("{}", s.message());
       result.exit_code = 1;
-    } else {
+    } else if (save) {
       std::cout << internal::SavedMapLine(args.save_map_path, m) << "\n";
     }
   }
-  if (recorder) recorder->Close(summary.dump(), exec::Milliseconds(result.frames * frame_ms));
+  if (recorder) recorder->Close(summary.dump(), end);
   internal::WriteJson(args.out_dir + "/summary.json", summary);
   report::PictureInput picture;
   picture.title = "toponav run: " + std::to_string(result.frames) + " frames";

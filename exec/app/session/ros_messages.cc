@@ -6,6 +6,7 @@
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <sensor_msgs/LaserScan.h>
@@ -51,6 +52,7 @@ const exec::log::RosMessageType& PoseWithCovarianceType() {
   return TypeOf<geometry_msgs::PoseWithCovarianceStamped>();
 }
 const exec::log::RosMessageType& PathType() { return TypeOf<nav_msgs::Path>(); }
+const exec::log::RosMessageType& OccupancyGridType() { return TypeOf<nav_msgs::OccupancyGrid>(); }
 
 void SerializeOdometry(const PlanarState& s, std::vector<uint8_t>* out) {
   nav_msgs::Odometry m;

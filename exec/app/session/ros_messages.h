@@ -1,5 +1,5 @@
-// Standard ROS 1 messages for the log's telemetry topics (/odom, /cmd_vel, /tf, /scan,
-// /toponav/map_pose, /toponav/route), serialized by
+// Standard ROS 1 messages for the log's telemetry topics (/odom, /cmd_vel, /tf, /scan and each
+// laser's, /toponav/map_pose, /toponav/route, /map), serialized by
 // the message headers Debian ships. ros_messages.cc is compiled as C++17 (ROS 1 headers do not
 // build as C++20); this header is plain C++.
 #pragma once
@@ -26,6 +26,7 @@ const exec::log::RosMessageType& TfType();
 const exec::log::RosMessageType& LaserScanType();
 const exec::log::RosMessageType& PoseWithCovarianceType();
 const exec::log::RosMessageType& PathType();
+const exec::log::RosMessageType& OccupancyGridType();
 
 // Every telemetry topic a log may hold, with its type (what replay accepts).
 struct TelemetryTopic {
@@ -33,11 +34,10 @@ struct TelemetryTopic {
   const exec::log::RosMessageType& (*type)();
 };
 inline constexpr TelemetryTopic kTelemetryTopics[] = {
-    {"/odom", &OdometryType},
-    {"/tf", &TfType},
-    {"/cmd_vel", &TwistType},
-    {"/scan", &LaserScanType},
-    {"/toponav/map_pose", &PoseWithCovarianceType},
+    {"/odom", &OdometryType},        {"/tf", &TfType},
+    {"/cmd_vel", &TwistType},        {"/scan", &LaserScanType},
+    {"/scan_front", &LaserScanType}, {"/scan_rear", &LaserScanType},
+    {"/map", &OccupancyGridType},    {"/toponav/map_pose", &PoseWithCovarianceType},
     {"/toponav/route", &PathType}};
 
 // nav_msgs/Odometry in frame "odom", child "base_link".

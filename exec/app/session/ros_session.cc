@@ -39,12 +39,18 @@ void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_
   bridge->SetLatched(bridge::Topic::kTfStatic, std::move(bytes));
 }
 
+bool MapGridMessage(const algorithms::TopoMap& map, const Config& config, int64_t stamp_ns,
+                    std::vector<uint8_t>* out) {
+  mapfile::OccupancyCells grid;
+  if (!mapfile::MapOccupancy(map, 0.05, config.explore.tau_max_m, &grid).ok()) return false;
+  bridge::SerializeOccupancyGrid(grid, stamp_ns, out);
+  return true;
+}
+
 void PublishMap(bridge::RosBridge* bridge, const algorithms::TopoMap& map, const Config& config,
                 int64_t stamp_ns) {
   std::vector<uint8_t> bytes;
-  mapfile::OccupancyCells grid;
-  if (mapfile::MapOccupancy(map, 0.05, config.explore.tau_max_m, &grid).ok()) {
-    bridge::SerializeOccupancyGrid(grid, stamp_ns, &bytes);
+  if (MapGridMessage(map, config, stamp_ns, &bytes)) {
     bridge->SetLatched(bridge::Topic::kMap, std::move(bytes));
   }
   bytes.clear();

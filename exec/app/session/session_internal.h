@@ -75,7 +75,10 @@ std::unique_ptr<bridge::RosBridge> StartBridge(const Config& config, bool on_map
                                                exec::Status* status);
 // /tf_static: base_link -> laser_front, laser_rear (the config's mounts) and camera.
 void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_t stamp_ns);
-// /map (the occupancy of the nodes' scans) and /toponav/topomap (MarkerArray), latched.
+// nav_msgs/OccupancyGrid of the map's node scans (5 cm cells); false when they reach no cell.
+bool MapGridMessage(const algorithms::TopoMap& map, const Config& config, int64_t stamp_ns,
+                    std::vector<uint8_t>* out);
+// /map (MapGridMessage) and /toponav/topomap (MarkerArray), latched.
 void PublishMap(bridge::RosBridge* bridge, const algorithms::TopoMap& map, const Config& config,
                 int64_t stamp_ns);
 // summary.json's `ros`: the bridge's counters and its queue latency (p50, p99).

@@ -265,6 +265,7 @@ void AttachObservers(SimRun* run) {
                                                run->scenario.start, every,
                                                static_cast<size_t>(run->frames / every + 2));
   run->telemetry->SetScanRange(0.02, run->config.explore.tau_max_m);
+  run->telemetry->SetMounts(run->config);
   executive.AddObserver(run->telemetry.get());
   if (run->bridge) {
     run->telemetry->SetBridge(run->bridge.get(), run->config, &executive, /*clock=*/true);
@@ -310,6 +311,12 @@ void AttachObservers(SimRun* run) {
   meta["scenario"] = sc.source;
   meta["world"] = run->world.source;
   run->recorder->WriteMeta(meta.dump());
+  // The map the run localizes on, once, as an occupancy grid (frame 0's records).
+  std::vector<uint8_t> grid;
+  if (run->on_map &&
+      internal::MapGridMessage(run->topo, run->config, exec::log::Recorder::kFixedEpochNs, &grid)) {
+    run->recorder->WriteTelemetry("/map", OccupancyGridType(), exec::Duration{0}, grid);
+  }
 }
 
 // True once every goal has ended (arrived or failed).
@@ -444,6 +451,17 @@ SessionResult RunSim(const SimArgs& given) {
     if (!run.map_error.empty()) result.exit_code = 1;
   }
   if (run.recorder) {
+    const exec::Duration end = exec::Milliseconds(result.frames * run.frame_ms);
+    const tasks::ExploreTask* ex = run.stack.explore();
+    if (ex != nullptr && ex->vantage() != nullptr) {  // the explored grid, once
+      const algorithms::TopoMap explored =
+          run.saved_map.nodes.empty() ? mapfile::MissionMap(*ex, run.config, &run.scenario.start)
+                                      : run.saved_map;
+      std::vector<uint8_t> grid;
+      if (internal::MapGridMessage(explored, run.config, run.recorder->BagTimeNs(end), &grid)) {
+        run.recorder->WriteFinal("/map", OccupancyGridType(), end, grid);
+      }
+    }
     // The log's closing record also holds the explored map, so the log alone carries it.
     nlohmann::json closing = summary;
     if (run.stack.explore() != nullptr) closing["explored_map"] = internal::ExploredMapJson(run);

@@ -84,7 +84,7 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
     SerializeLaserScan(st.time_ns, scan.x_m.data(), scan.y_m.data(), scan.count, kScanBins,
                        range_min_m_, range_max_m_, &buffer_);
     Emit("/scan", Topic::kScan, LaserScanType(), now, st.time_ns);
-    if (bridge_ != nullptr) SendLaserScans(st.time_ns, scan);
+    EmitLaserScans(now, st.time_ns, scan);
   }
   if (map_pose_.has_value() && map_pose_.seq() != written_map_pose_seq_) {
     written_map_pose_seq_ = map_pose_.seq();
@@ -121,15 +121,19 @@ void Telemetry::SetBridge(bridge::RosBridge* bridge, const Config& config,
   bridge_ = bridge;
   executive_ = executive;
   clock_ = clock && bridge != nullptr;
+  SetMounts(config);
+  last_overruns_.assign(executive->table().size(), 0);
+}
+
+void Telemetry::SetMounts(const Config& config) {
   const RobotConfig& r = config.robot;
   front_mount_ = {r.laser_front_x_m, r.laser_front_y_m, r.laser_front_yaw_rad};
   rear_mount_ = {r.laser_rear_x_m, r.laser_rear_y_m, r.laser_rear_yaw_rad};
   laser_xs_.reserve(tasks::ScanMsg::kMaxPoints);
   laser_ys_.reserve(tasks::ScanMsg::kMaxPoints);
-  last_overruns_.assign(executive->table().size(), 0);
 }
 
-void Telemetry::SendLaserScans(int64_t stamp_ns, const tasks::ScanMsg& scan) {
+void Telemetry::EmitLaserScans(exec::Duration now, int64_t stamp_ns, const tasks::ScanMsg& scan) {
   // The URG-04LX: 682 readings over 239.77 degrees, centred on the laser's x axis.
   constexpr int kBeams = 682;
   constexpr double kFov_rad = 239.77 * M_PI / 180.0;
@@ -138,10 +142,12 @@ void Telemetry::SendLaserScans(int64_t stamp_ns, const tasks::ScanMsg& scan) {
     uint32_t begin, end;
     const algorithms::Pose2d* mount;
     const char* frame;
-    bridge::Topic topic;
+    const char* topic;
+    bridge::Topic bridge_topic;
   } lasers[2] = {
-      {0, scan.front_count, &front_mount_, "laser_front", bridge::Topic::kScanFront},
-      {scan.front_count, scan.count, &rear_mount_, "laser_rear", bridge::Topic::kScanRear}};
+      {0, scan.front_count, &front_mount_, "laser_front", "/scan_front", bridge::Topic::kScanFront},
+      {scan.front_count, scan.count, &rear_mount_, "laser_rear", "/scan_rear",
+       bridge::Topic::kScanRear}};
   for (const auto& l : lasers) {
     laser_xs_.clear();
     laser_ys_.clear();
@@ -154,7 +160,7 @@ void Telemetry::SendLaserScans(int64_t stamp_ns, const tasks::ScanMsg& scan) {
     SerializeLaserScanIn(stamp_ns, l.frame, laser_xs_.data(), laser_ys_.data(),
                          static_cast<uint32_t>(laser_xs_.size()), kBeams, -0.5 * kFov_rad,
                          kStep_rad, range_min_m_, range_max_m_, &buffer_);
-    bridge_->Send(l.topic, stamp_ns, buffer_);
+    Emit(l.topic, l.bridge_topic, LaserScanType(), now, stamp_ns);
   }
 }
 

@@ -4,10 +4,11 @@
 // when localization gave a new map pose; /toponav/route (nav_msgs/Path, in map when localizing,
 // else odom) when the route changed. Stamps are frame times from the recorder's fixed epoch. It and
 // keeps the track (odometry and, in simulation, ground truth) and, once a second, the laser points
-// in the world frame for the run picture (report/run_png.h). With a ROS bridge (SetBridge) it
-// hands the same messages to the bridge, and for the bridge alone each laser's scan in its own
-// frame (/scan_front, /scan_rear), /clock (simulation and replay) and, once a second,
-// /toponav/health (diagnostic_msgs/DiagnosticArray: the executive, each task, the base).
+// in the world frame for the run picture (report/run_png.h). Each laser's scan goes out in its
+// own frame too (/scan_front, /scan_rear, with SetMounts). With a ROS bridge (SetBridge) it hands
+// the same messages to the bridge, and for the bridge alone /clock (simulation and replay) and,
+// once a second, /toponav/health (diagnostic_msgs/DiagnosticArray: the executive, each task, the
+// base).
 #pragma once
 
 #include <array>
@@ -50,6 +51,8 @@ class Telemetry final : public exec::FrameObserver {
   // publish /clock (the run's time is not the wall clock).
   void SetBridge(bridge::RosBridge* bridge, const Config& config, const exec::Executive* executive,
                  bool clock);
+  // The lasers' mounts, for each laser's own scan (/scan_front, /scan_rear in its frame).
+  void SetMounts(const Config& config);
   // Stamps count from this epoch when there is no recorder (the recorder's otherwise).
   void SetEpochNs(int64_t epoch_ns) { epoch_ns_ = epoch_ns; }
 
@@ -61,7 +64,7 @@ class Telemetry final : public exec::FrameObserver {
   // To the log and the bridge, whichever there are.
   void Emit(const char* topic, bridge::Topic bridge_topic, const exec::log::RosMessageType& type,
             exec::Duration now, int64_t stamp_ns);
-  void SendLaserScans(int64_t stamp_ns, const tasks::ScanMsg& scan);
+  void EmitLaserScans(exec::Duration now, int64_t stamp_ns, const tasks::ScanMsg& scan);
   void SendHealth(int64_t stamp_ns);
 
   exec::Reader<tasks::OdometryMsg> odom_;

@@ -131,7 +131,7 @@ TEST(RecordReplayTest, LogOfAKilledRecorderReadsUpToItsLastCompleteChunk) {
   // Wait (bounded) until a few chunks are on disk, then pull the plug.
   for (int i = 0; i < 2000; ++i) {
     std::error_code ec;
-    if (fs::exists(dir / "run.bag") && fs::file_size(dir / "run.bag", ec) > 1'500'000) break;
+    if (fs::exists(dir / "run.bag") && fs::file_size(dir / "run.bag", ec) > 2'500'000) break;
     usleep(5000);
   }
   kill(child, SIGKILL);
@@ -194,7 +194,44 @@ TEST(RecordReplayTest, TheBagCarriesScanMapPoseAndRouteInStandardTypes) {
   EXPECT_GE(count["/toponav/map_pose"], 10);
   EXPECT_GE(count["/toponav/route"], 1);
   EXPECT_GE(map_to_odom, 10);
+  // Each laser's own scan, in its frame, beside the merged one.
+  EXPECT_EQ(type["/scan_front"], "sensor_msgs/LaserScan");
+  EXPECT_EQ(count["/scan_front"], count["/scan"]);
+  EXPECT_EQ(count["/scan_rear"], count["/scan"]);
   EXPECT_EQ(Replay(dir / "run.bag").exit_code, 0);  // and replay accepts them
+}
+
+// An explore mission's bag carries the explored occupancy grid once, after its last frame, and
+// still replays bit for bit.
+TEST(RecordReplayTest, AnExploreBagCarriesTheExploredGridOnce) {
+  const fs::path dir = TempDir("explored_grid");
+  SimArgs args;
+  ASSERT_TRUE(
+      LoadConfig(std::string(TOPONAV_SOURCE_DIR) + "/config/kobuki.yaml", &args.config).ok());
+  args.world_path = std::string(TOPONAV_SOURCE_DIR) + "/config/worlds/two_rooms.yaml";
+  args.mission = "explore";
+  args.out_dir = dir.string();
+  args.duration_s = 20.0;
+  args.record = true;
+  args.quiet = true;
+  ASSERT_EQ(RunSim(args).exit_code, 0);
+  exec::log::BagReader reader;
+  ASSERT_TRUE(reader.Open((dir / "run.bag").string()).ok());
+  int grids = 0;
+  std::string grid_type;
+  size_t grid_bytes = 0;
+  exec::log::BagMessage msg;
+  while (reader.Next(&msg)) {
+    if (msg.topic != "/map") continue;
+    ++grids;
+    grid_type = msg.connection->datatype;
+    grid_bytes = msg.data.size();
+  }
+  ASSERT_TRUE(reader.status().ok()) << reader.status().message();
+  EXPECT_EQ(grids, 1);
+  EXPECT_EQ(grid_type, "nav_msgs/OccupancyGrid");
+  EXPECT_GT(grid_bytes, 10000U);  // a room's worth of 5 cm cells
+  EXPECT_EQ(Replay(dir / "run.bag").exit_code, 0);
 }
 
 // Replaying with a changed stack (here: a faster scripted drive) names the first frame, task and
