@@ -254,6 +254,9 @@ class PtyStackExploring : public PtyStack {
  protected:
   void SetUp() override {
     config_ = app::Config{};
+    // The pseudo-terminals run on the real clock: on a loaded machine the lasers' handshake after
+    // the replug can take seconds of frames. The fault timeout must not end the mission first.
+    config_.explore.fault_timeout_s = 30.0;
     explore_ = true;
     PtyStack::SetUp();
   }
