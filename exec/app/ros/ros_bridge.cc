@@ -19,8 +19,6 @@
 namespace toponav::app::bridge {
 namespace {
 
-int64_t MonoNs() { return exec::MonotonicNow().count(); }  // CLOCK_MONOTONIC
-
 // The inbound queue, read by the operator task as a device's bytes.
 class InboundStream final : public exec::ByteStream {
  public:
@@ -105,7 +103,7 @@ struct RosBridge::Impl {
     c.var_y = p.var_y;
     c.var_yaw = p.var_yaw;
     const auto frame = tasks::EncodeOperatorCommand(c);
-    if (!in.Push(static_cast<uint32_t>(c.kind), 0, MonoNs(), frame)) {
+    if (!in.Push(static_cast<uint32_t>(c.kind), 0, exec::MonotonicNow().count(), frame)) {
       refused_in.fetch_add(1);
       return;
     }
@@ -139,7 +137,8 @@ struct RosBridge::Impl {
       node.Publish(static_cast<Topic>(h.tag), buffer->data(), h.size);
       published.fetch_add(1);
       std::lock_guard<std::mutex> lock(timings_mutex);
-      if (timings.size() < kMaxTimings) timings.push_back({h.tag, h.stamp_ns, h.mono_ns, MonoNs()});
+      if (timings.size() < kMaxTimings)
+        timings.push_back({h.tag, h.stamp_ns, h.mono_ns, exec::MonotonicNow().count()});
     }
   }
 
@@ -179,9 +178,10 @@ struct RosBridge::Impl {
     std::vector<uint8_t> buffer(out.slot_bytes());
     int64_t next_check_ns = 0;
     while (!stop.load()) {
-      if (MonoNs() >= next_check_ns) {
+      if (exec::MonotonicNow().count() >= next_check_ns) {
         CheckMaster();
-        next_check_ns = MonoNs() + static_cast<int64_t>(options.check_period_s * 1e9);
+        next_check_ns =
+            exec::MonotonicNow().count() + static_cast<int64_t>(options.check_period_s * 1e9);
       }
       // While the master is away, publishers keep the connections their subscribers made.
       if (node.registered()) PublishLatched();
@@ -233,7 +233,8 @@ void RosBridge::Stop() {
 }
 
 bool RosBridge::Send(Topic topic, int64_t stamp_ns, std::span<const uint8_t> bytes) {
-  return impl_->out.Push(static_cast<uint32_t>(topic), stamp_ns, MonoNs(), bytes);
+  return impl_->out.Push(static_cast<uint32_t>(topic), stamp_ns, exec::MonotonicNow().count(),
+                         bytes);
 }
 
 void RosBridge::SetLatched(Topic topic, std::vector<uint8_t> bytes) {

@@ -1,8 +1,6 @@
 // The ROS bridge's part in a session (session_internal.h): starting it, its latched messages,
 // its figures, and pacing a run to the wall clock.
 
-#include <time.h>
-
 #include <algorithm>
 #include <fstream>
 
@@ -12,12 +10,6 @@
 #include "exec/clock.h"
 
 namespace toponav::app::internal {
-namespace {
-
-int64_t MonoNs() { return exec::MonotonicNow().count(); }  // CLOCK_MONOTONIC
-
-}  // namespace
-
 std::unique_ptr<bridge::RosBridge> StartBridge(const Config& config, bool on_map, bool clock,
                                                exec::Status* status) {
   bridge::BridgeOptions options;
@@ -100,14 +92,14 @@ bool WriteBridgeTimings(const bridge::RosBridge& bridge, const std::string& path
 
 void Pacer::WaitFor(int64_t frame) {
   if (!on()) return;
-  if (start_ns_ < 0) start_ns_ = MonoNs();
-  const int64_t due_ns =
-      start_ns_ + static_cast<int64_t>(static_cast<double>(frame) * frame_ms_ * 1e6 / speed_);
-  timespec ts{static_cast<time_t>(due_ns / 1'000'000'000),
-              static_cast<long>(due_ns % 1'000'000'000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
+  if (!started_) {  // frame 0 is now
+    clock_.Restart();
+    started_ = true;
   }
-  const int64_t late_ns = std::max<int64_t>(0, MonoNs() - due_ns);
+  const exec::Duration due(
+      static_cast<int64_t>(static_cast<double>(frame) * frame_ms_ * 1e6 / speed_));
+  clock_.SleepUntil(due);
+  const int64_t late_ns = std::max<int64_t>(0, (clock_.Now() - due).count());
   lateness_ns_.Record(late_ns);
   if (late_ns > worst_ns_) {
     worst_ns_ = late_ns;

@@ -15,6 +15,7 @@
 #include "exec/app/ros/ros_bridge.h"
 #include "exec/app/session/session.h"
 #include "exec/app/stack/robot_stack.h"
+#include "exec/clock.h"
 #include "exec/executive.h"
 #include "exec/histogram.h"
 #include "exec/log/recorder.h"
@@ -100,7 +101,8 @@ class Pacer {
  private:
   double speed_;
   int frame_ms_;
-  int64_t start_ns_ = -1;
+  exec::MonotonicClock clock_;  // restarted at the first frame
+  bool started_ = false;
   int64_t missed_ = 0;
   int64_t worst_frame_ = -1, worst_ns_ = -1;
   exec::Histogram lateness_ns_;

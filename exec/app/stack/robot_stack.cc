@@ -69,17 +69,14 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   }
   const std::vector<const TaskRow*> rows = PresentRows(shape);
   std::vector<exec::TaskSpec> table = TaskTableFor(shape);
-  if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
   if (shape.operator_in) {
-    // A goal from RViz is routed at the planner's next release: 5 Hz instead of 1 Hz, unless the
-    // config sets the planner's period itself.
+    // A goal from RViz is routed at the planner's next release: 5 Hz instead of 1 Hz (before the
+    // config's overrides, which still have the last word).
     for (exec::TaskSpec& row : table) {
-      const auto o = config.task_overrides.find(row.name);
-      if (row.name == "planner" && (o == config.task_overrides.end() || o->second.period_ms < 0)) {
-        row.period_ms = kOperatorPlannerPeriod_ms;
-      }
+      if (row.name == "planner") row.period_ms = kOperatorPlannerPeriod_ms;
     }
   }
+  if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
 
   const int frame_ms = config.executive.frame_ms;
   base_ = std::make_unique<hal::kobuki::KobukiBase>(
