@@ -5,6 +5,7 @@
 
 #include "exec/app/ros/bridge_messages.h"
 #include "exec/app/session/ros_messages.h"
+#include "hal/urg/scip_protocol.h"
 
 namespace toponav::app {
 
@@ -134,10 +135,11 @@ void Telemetry::SetMounts(const Config& config) {
 }
 
 void Telemetry::EmitLaserScans(exec::Duration now, int64_t stamp_ns, const tasks::ScanMsg& scan) {
-  // The URG-04LX: 682 readings over 239.77 degrees, centred on the laser's x axis.
-  constexpr int kBeams = 682;
-  constexpr double kFov_rad = 239.77 * M_PI / 180.0;
-  constexpr double kStep_rad = kFov_rad / (kBeams - 1);
+  // The URG-04LX's own beams (scip_protocol.h): steps kUrgFirstStep..kUrgLastStep, the front at
+  // kUrgFrontStep, kUrgStepsPerRev to the turn.
+  constexpr int kBeams = hal::urg::kUrgLastStep - hal::urg::kUrgFirstStep + 1;
+  constexpr double kStep_rad = 2.0 * M_PI / hal::urg::kUrgStepsPerRev;
+  constexpr double kFirst_rad = (hal::urg::kUrgFirstStep - hal::urg::kUrgFrontStep) * kStep_rad;
   const struct {
     uint32_t begin, end;
     const algorithms::Pose2d* mount;
@@ -158,8 +160,8 @@ void Telemetry::EmitLaserScans(exec::Duration now, int64_t stamp_ns, const tasks
       laser_ys_.push_back(static_cast<float>(-s * dx + c * dy));
     }
     SerializeLaserScanIn(stamp_ns, l.frame, laser_xs_.data(), laser_ys_.data(),
-                         static_cast<uint32_t>(laser_xs_.size()), kBeams, -0.5 * kFov_rad,
-                         kStep_rad, range_min_m_, range_max_m_, &buffer_);
+                         static_cast<uint32_t>(laser_xs_.size()), kBeams, kFirst_rad, kStep_rad,
+                         range_min_m_, range_max_m_, &buffer_);
     Emit(l.topic, l.bridge_topic, LaserScanType(), now, stamp_ns);
   }
 }
