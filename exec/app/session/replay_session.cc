@@ -194,10 +194,12 @@ SessionResult RunReplay(const ReplayArgs& args) {
     telemetry = std::make_unique<Telemetry>(executive.bus(), nullptr, nullptr, algorithms::Pose2d{},
                                             every, 1 << 12);
     telemetry->SetScanRange(0.02, config.explore.tau_max_m);
-    telemetry->SetEpochNs(meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs));
+    // The run's own stamps: a robot's log counts from the wall clock when it was recorded.
+    const int64_t epoch_ns = meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs);
+    telemetry->SetEpochNs(epoch_ns);
     telemetry->SetBridge(bridge.get(), config, &executive, /*clock=*/true);
     executive.AddObserver(telemetry.get());
-    internal::PublishStaticFrames(bridge.get(), config, exec::log::Recorder::kFixedEpochNs);
+    internal::PublishStaticFrames(bridge.get(), config, epoch_ns);
   }
   internal::Pacer pacer(args.PacedSpeed(), config.executive.frame_ms);
   const exec::Duration t0 = exec::MonotonicNow();
