@@ -80,6 +80,17 @@ for f in missing.yaml dir.yaml empty.yaml random.yaml origin2.yaml resolution_wo
 done
 for d in 1e12 inf nan -1 0 abc; do
   expect2 "sim --duration-s $d" "duration" "$bin" sim --out o --duration-s "$d"
+  expect2 "sim --speed $d" "speed" "$bin" sim --out o --duration-s 1 --speed "$d"
+  expect2 "replay --speed $d" "speed" "$bin" replay rec/run.bag --speed "$d"
+done
+printf 'ros:\n  cmd_vel_timeout_s: .nan\n' > ros_nan.yaml
+printf 'ros:\n  accept_cmd_vel: maybe\n' > ros_word.yaml
+for f in ros_nan.yaml ros_word.yaml; do
+  expect2 "check-config $f" "$f" "$bin" check-config "$f"
+  expect2 "sim --config $f" "$f" "$bin" sim --config "$f" --out o --duration-s 1
+done
+for f in missing.bag dir.bag empty.bag random.bag; do
+  expect2 "replay --ros $f" "$f" env ROS_MASTER_URI=http://127.0.0.1:1 "$bin" replay "$f" --ros
 done
 for f in missing.bag dir.bag empty.bag random.bag truncated.bag; do
   expect2 "replay $f" "$f" "$bin" replay "$f" --verify

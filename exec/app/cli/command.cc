@@ -26,24 +26,29 @@ int Commands::RunParsed() const {
 
 std::atomic<bool>* StopFlag() { return &g_stop; }
 
-CLI::Validator Seconds(double max_s) {
+CLI::Validator FiniteNumber(double lo, bool lo_open, double hi, const std::string& what,
+                            const std::string& range, const std::string& label) {
   return CLI::Validator(
-      [max_s](std::string& text) -> std::string {
+      [=](std::string& text) -> std::string {
         double v = 0.0;
         try {
           size_t used = 0;
           v = std::stod(text, &used);
-          if (used != text.size()) return "'" + text + "' is not a number of seconds";
+          if (used != text.size()) return "'" + text + "' is not a " + what;
         } catch (const std::exception&) {
-          return "'" + text + "' is not a number of seconds";
+          return "'" + text + "' is not a " + what;
         }
-        if (!std::isfinite(v) || v <= 0.0 || v > max_s) {
-          return "'" + text + "' must be a finite number of seconds in (0, " +
-                 std::to_string(static_cast<int64_t>(max_s)) + "]";
+        if (!std::isfinite(v) || (lo_open ? v <= lo : v < lo) || v > hi) {
+          return "'" + text + "' must be a finite " + what + " in " + range;
         }
         return "";
       },
-      "SECONDS");
+      label);
+}
+
+CLI::Validator Seconds(double max_s) {
+  return FiniteNumber(0.0, /*lo_open=*/true, max_s, "number of seconds",
+                      "(0, " + std::to_string(static_cast<int64_t>(max_s)) + "]", "SECONDS");
 }
 
 void InstallStopSignals() {
@@ -76,7 +81,7 @@ void AddRosOptions(CLI::App* app, RosArgs* args, bool speed) {
     app->add_option("--speed", args->speed,
                     "pace the run at F times the wall clock (default with --ros: 1; without: as "
                     "fast as it goes)")
-        ->check(CLI::Range(0.01, 1000.0));
+        ->check(FiniteNumber(0.01, /*lo_open=*/false, 1000.0, "speed factor", "[0.01, 1000]", "F"));
   }
 }
 

@@ -39,6 +39,9 @@ void InstallStopSignals();
 
 // A duration option: a finite number of seconds in (0, max_s] (CLI11's Range lets NaN through).
 CLI::Validator Seconds(double max_s);
+// A finite number in [lo, hi] ((lo, hi] with lo_open); the message names `what` and `range`.
+CLI::Validator FiniteNumber(double lo, bool lo_open, double hi, const std::string& what,
+                            const std::string& range, const std::string& label);
 
 // A pose option, X,Y,YAW (m, m, rad), each a finite number: sets *pose and *given.
 CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::string& help,
