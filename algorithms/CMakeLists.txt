@@ -28,8 +28,10 @@ toponav_library(toponav_algorithms algorithms
   places/place_features.cc
   places/place_memory.cc
   safety/velocity_governor.cc
+  topomap/certified_search.cc
   topomap/graph.cc
   topomap/hierarchy_check.cc
+  topomap/landmark_bounds.cc
   topomap/multilevel_overlay.cc
   topomap/place_overlay.cc
   topomap/place_refine.cc

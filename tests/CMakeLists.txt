@@ -25,7 +25,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/odometry/wheel_odometry_test.cc algorithms/safety/velocity_governor_test.cc
              algorithms/topomap/place_overlay_test.cc algorithms/topomap/multilevel_overlay_test.cc
              algorithms/topomap/slink_hierarchy_test.cc algorithms/topomap/route_planner_test.cc
-             algorithms/topomap/hierarchy_check_test.cc
+             algorithms/topomap/hierarchy_check_test.cc algorithms/topomap/certified_search_test.cc
              algorithms/navigation/covering_disks_test.cc algorithms/navigation/potential_test.cc
              algorithms/navigation/obstacle_memory_test.cc
              algorithms/navigation/reactive_navigator_test.cc
@@ -221,7 +221,7 @@ set_tests_properties(places.bench_cold_freiburg_seq1 PROPERTIES WORKING_DIRECTOR
 # A real floor's graph for the hierarchy: nodes in the labelled rooms, the rooms its places, and
 # the exact search over it agrees with Dijkstra.
 add_test(NAME hier.gen_graph_from_cold_floor
-         COMMAND sh -c "${TOPONAV_BIN} gen-graph --from-map ${TOPONAV_COLD}/cold/Freiburg/seq1/map.yaml --labels ${TOPONAV_COLD}/cold/Freiburg/seq1/labels.json --out cold_f1 | grep -q '9 places' && ${TOPONAV_BIN} bench hier --gr cold_f1.gr --co cold_f1.co --places cold_f1.places.txt --random 50 --json | python3 -c 'import json,sys; d=json.load(sys.stdin); m={x[\"name\"]: x for x in d[\"methods\"]}; sys.exit(0 if d[\"nodes\"] > 300 and d[\"places\"] == 9 and m[\"exact\"][\"gap_max\"] == 0 and len(d[\"levels\"]) >= 2 else 1)'")
+         COMMAND sh -c "${TOPONAV_BIN} gen-graph --from-map ${TOPONAV_COLD}/cold/Freiburg/seq1/map.yaml --labels ${TOPONAV_COLD}/cold/Freiburg/seq1/labels.json --out cold_f1 | grep -q '9 places' && ${TOPONAV_BIN} bench hier --gr cold_f1.gr --co cold_f1.co --places cold_f1.places.txt --random 50 --json | python3 -c 'import json,sys; d=json.load(sys.stdin); m={x[\"name\"]: x for x in d[\"methods\"]}; sys.exit(0 if d[\"nodes\"] > 300 and d[\"places\"] == 9 and m[\"exact\"][\"gap_max\"] == 0 and m[\"certified\"][\"gap_max\"] <= 0.05 + 1e-9 and d[\"certified\"][\"queries\"] == 50 and len(d[\"levels\"]) >= 2 else 1)'")
 set_tests_properties(hier.gen_graph_from_cold_floor PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel_pairs
   loc.scan_match_breezyslam_runs loc.scan_match_bad_log_exits_2 nav.bench_v_trap_reactive_succeeds

@@ -44,6 +44,7 @@ class IndexedMinHeap {
     }
     SiftUp(i, node);
   }
+  int32_t Top() const { return heap_.front(); }
   int32_t Pop() {
     const int32_t top = heap_.front();
     pos_[static_cast<size_t>(top)] = -2;  // settled: never inserted again

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 namespace toponav::algorithms {
@@ -38,9 +39,11 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
   for (int l = 2; l <= h_.num_levels(); ++l) CustomizeLevel(l, changed, &old);
   const size_t ids = tid_node_.size() + 2 * largest_place;
   dist_.assign(ids, kInf);
+  key_.assign(ids, kInf);
+  potential_.assign(ids, std::numeric_limits<double>::quiet_NaN());
   parent_.assign(ids, -1);
   via_.assign(ids, 0);
-  heap_.Reset(ids, dist_.data());
+  heap_.Reset(ids, key_.data());
   query_cells_s_.resize(cells_.size());
   query_cells_t_.resize(cells_.size());
 }
@@ -330,6 +333,9 @@ void MultiLevelOverlay::Relax(int32_t from, int32_t to, double nd, int8_t via) {
   if (nd >= dist_[static_cast<size_t>(to)]) return;
   if (!std::isfinite(dist_[static_cast<size_t>(to)])) touched_.push_back(to);
   dist_[static_cast<size_t>(to)] = nd;
+  double& pi = potential_[static_cast<size_t>(to)];
+  if (std::isnan(pi)) pi = bound_ == nullptr ? 0.0 : (*bound_)(NodeOf(to), bound_target_);
+  key_[static_cast<size_t>(to)] = nd + pi;
   parent_[static_cast<size_t>(to)] = from;
   via_[static_cast<size_t>(to)] = via;
   heap_.Update(to);
@@ -338,6 +344,8 @@ void MultiLevelOverlay::Relax(int32_t from, int32_t to, double nd, int8_t via) {
 void MultiLevelOverlay::StartQuery(int32_t s, int32_t t) {
   for (int32_t v : touched_) {
     dist_[static_cast<size_t>(v)] = kInf;
+    key_[static_cast<size_t>(v)] = kInf;
+    potential_[static_cast<size_t>(v)] = std::numeric_limits<double>::quiet_NaN();
     parent_[static_cast<size_t>(v)] = -1;
   }
   heap_.Forget(touched_);
@@ -402,17 +410,24 @@ void MultiLevelOverlay::Expand(int32_t u, double d, int level, int32_t pu) {
   }
 }
 
-double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
+double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close, const CostLowerBound* bound,
+                                 double upper, double factor, double* lower) {
+  bound_ = bound;
+  bound_target_ = t;
   StartQuery(s, t);
   const auto k = static_cast<int32_t>(tid_node_.size());
   const bool tables = places_.has_tables();
   const int32_t target = SearchId(t);
   double best = Seed(s, t, close);
   settled_ = 0;
+  // Every path not found yet costs at least the least key in the queue (the potentials are
+  // consistent lower bounds), so the optimum is at least min(best, least key).
+  double least_key = kInf;
   while (!heap_.empty()) {
+    least_key = key_[static_cast<size_t>(heap_.Top())];
+    if (least_key >= best || factor * least_key >= std::min(best, upper)) break;
     const int32_t u = heap_.Pop();
     const double d = dist_[static_cast<size_t>(u)];
-    if (d >= best) break;
     ++settled_;
     const int32_t pu = u < k ? tid_place_[static_cast<size_t>(u)] : query_ps_;
     int level = u < k ? QueryLevel(pu) : 0;
@@ -432,8 +447,21 @@ double MultiLevelOverlay::Search(int32_t s, int32_t t, int32_t* close) {
       break;
     }
     Expand(u, d, level, pu);
+    least_key = kInf;
   }
+  if (lower != nullptr) *lower = std::min(best, least_key);
+  bound_ = nullptr;
   return best;
+}
+
+MultiLevelOverlay::Bounded MultiLevelOverlay::BoundedCost(int32_t s, int32_t t,
+                                                          const CostLowerBound& bound, double upper,
+                                                          double factor) {
+  int32_t close = -1;
+  Bounded out;
+  const double found = Search(s, t, &close, &bound, upper, factor, &out.lower_bound);
+  out.cost = std::min(found, upper);
+  return out;
 }
 
 double MultiLevelOverlay::Cost(int32_t s, int32_t t) {

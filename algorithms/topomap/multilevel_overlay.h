@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "algorithms/topomap/landmark_bounds.h"
 #include "algorithms/topomap/min_heap.h"
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/shortest_path.h"
@@ -52,6 +53,16 @@ class MultiLevelOverlay {
   double Cost(int32_t s, int32_t t);
   // The optimal path, unpacked to ground nodes.
   HierPath Path(int32_t s, int32_t t);
+  // The same search as A* with the consistent lower bound `bound(v, t) <= d(v, t)` as potential,
+  // stopped as soon as it certifies `upper` (the cost of a route known already, +inf: none) or a
+  // route it found: at least 1/factor of the cost returned is a lower bound on the optimum.
+  // Returns the better of `upper` and the best found, and that lower bound.
+  struct Bounded {
+    double cost = kInfiniteCost;
+    double lower_bound = 0.0;
+  };
+  Bounded BoundedCost(int32_t s, int32_t t, const CostLowerBound& bound, double upper,
+                      double factor);
 
   // Nodes the last query settled (ground and overlay).
   int64_t last_settled() const { return settled_; }
@@ -120,7 +131,10 @@ class MultiLevelOverlay {
   int32_t NodeOf(int32_t id) const;
   // The query's Dijkstra; `close` is the search id the optimum was closed at (t, or with
   // tables a transition node of t's place, or -2 when the best path stays inside their place).
-  double Search(int32_t s, int32_t t, int32_t* close);
+  // With `bound`: A* (keys dist + bound), stopped once factor * least key >= min(upper, best);
+  // *lower gets the certified lower bound. Without: Dijkstra to the optimum.
+  double Search(int32_t s, int32_t t, int32_t* close, const CostLowerBound* bound = nullptr,
+                double upper = kInfiniteCost, double factor = 1.0, double* lower = nullptr);
   // The query's steps: reset the workspace and note s's and t's cells; seed the queue (with
   // tables, the start place's transition nodes and a path inside a shared place; the best cost
   // so far is returned); relax u's arcs, clique and cut arcs at its query level.
@@ -153,6 +167,10 @@ class MultiLevelOverlay {
   CellSearch unpack_ws_;
   // Query workspace, per search id.
   std::vector<double> dist_;
+  std::vector<double> key_;        // the heap's keys: dist_ + the A* potential (0 without one)
+  std::vector<double> potential_;  // per search id, NaN until computed (A* queries)
+  const CostLowerBound* bound_ = nullptr;
+  int32_t bound_target_ = -1;
   std::vector<int32_t> parent_;
   std::vector<int8_t> via_;  // -1 seed (tables), 0 ground arc, l >= 1 clique of level l
   std::vector<int32_t> touched_;

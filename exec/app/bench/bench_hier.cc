@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "algorithms/topomap/certified_search.h"
+#include "algorithms/topomap/landmark_bounds.h"
 #include "algorithms/topomap/multilevel_overlay.h"
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/rhps.h"
@@ -105,7 +107,31 @@ struct HierMap {
   std::unique_ptr<algorithms::SlinkHierarchy> hierarchy;
   std::unique_ptr<algorithms::MultiLevelOverlay> cells;
   std::unique_ptr<algorithms::RecursiveHierarchicalSearch> rhps;
+  std::unique_ptr<algorithms::LandmarkBounds> landmarks;
+  std::unique_ptr<algorithms::CostLowerBound> bound;
+  std::unique_ptr<algorithms::CertifiedSearch> certified;
+  double landmarks_s = 0.0;  // building the landmark tables
 };
+
+// Landmarks for the certified search: 16, fewer where 16 Dijkstras over all arcs would take
+// longer than the rest of the build (at least 4).
+int LandmarkCount(const algorithms::Graph& graph, int requested) {
+  if (requested >= 0) return requested;
+  const double per_landmark = static_cast<double>(graph.num_arcs());
+  return static_cast<int>(std::clamp(4e7 / std::max(1.0, per_landmark), 4.0, 16.0));
+}
+
+// The certified search over the completed map (after the last place was added).
+void AddCertifiedSearch(const algorithms::Graph& graph, const HierBenchArgs& args, HierMap* m) {
+  const exec::Duration t0 = exec::MonotonicNow();
+  m->landmarks =
+      std::make_unique<algorithms::LandmarkBounds>(graph, LandmarkCount(graph, args.landmarks));
+  m->landmarks_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  const double scale = algorithms::ShortestPathSearch(graph).heuristic_scale();
+  m->bound = std::make_unique<algorithms::CostLowerBound>(graph, m->landmarks.get(), scale);
+  m->certified = std::make_unique<algorithms::CertifiedSearch>(
+      m->rhps.get(), m->overlay.get(), m->cells.get(), m->bound.get(), args.factor);
+}
 
 // Builds the map with places 0..mapped-1 mapped.
 HierMap BuildHierMap(const PlaceGraph& g, int32_t mapped, algorithms::LevelCriterion criterion) {
@@ -200,13 +226,21 @@ struct Method {
   std::vector<double> cost;  // -1: no route
 };
 
+const Method& MethodNamed(const std::vector<Method>& methods, const std::string& name) {
+  return *std::find_if(methods.begin(), methods.end(),
+                       [&](const Method& m) { return name == m.name; });
+}
+
 // Times each method over all queries in turn (as route-planning papers time them), so one
 // method's sweep over the whole graph does not evict another's tables between its queries.
 std::vector<Method> TimeMethods(const std::vector<Query>& queries, HierMap* map,
                                 const algorithms::Graph& graph, int64_t* exact_settled) {
   algorithms::ShortestPathSearch search(graph);
-  std::vector<Method> methods = {
-      {"rhps", {}, {}}, {"exact", {}, {}}, {"dijkstra", {}, {}}, {"astar", {}, {}}};
+  std::vector<Method> methods = {{"rhps", {}, {}},
+                                 {"certified", {}, {}},
+                                 {"exact", {}, {}},
+                                 {"dijkstra", {}, {}},
+                                 {"astar", {}, {}}};
   const auto finite = [](double c) { return std::isfinite(c) ? c : -1.0; };
   for (Method& m : methods) {
     const std::string name = m.name;
@@ -215,6 +249,8 @@ std::vector<Method> TimeMethods(const std::vector<Query>& queries, HierMap* map,
       double cost = -1.0;
       if (name == "rhps") {
         cost = finite(map->rhps->Cost(q.s, q.t));
+      } else if (name == "certified") {
+        cost = finite(map->certified->Cost(q.s, q.t).cost);
       } else if (name == "exact") {
         cost = finite(map->cells->Cost(q.s, q.t));
         *exact_settled += map->cells->last_settled();
@@ -250,7 +286,7 @@ std::pair<int, int> ReferenceMatches(const std::vector<Query>& queries,
 // with a route.
 nlohmann::json MethodsJson(const std::vector<Method>& methods, size_t queries) {
   nlohmann::json out = nlohmann::json::array();
-  const std::vector<double>& reference = methods[2].cost;
+  const std::vector<double>& reference = MethodNamed(methods, "dijkstra").cost;
   for (const Method& m : methods) {
     std::vector<double> gaps;
     int exact_count = 0, routed = 0;
@@ -271,6 +307,23 @@ nlohmann::json MethodsJson(const std::vector<Method>& methods, size_t queries) {
          {"exact_fraction", routed == 0 ? 1.0 : static_cast<double>(exact_count) / routed}});
   }
   return out;
+}
+
+// Which step of the certified search answered, over the timed queries.
+nlohmann::json CertifiedJson(const algorithms::CertifiedSearch& search,
+                             const algorithms::LandmarkBounds& landmarks, double landmarks_s) {
+  const algorithms::CertifiedCounts& c = search.counts();
+  const double n = static_cast<double>(std::max<int64_t>(1, c.queries));
+  return {{"factor", search.factor()},
+          {"landmarks", landmarks.count()},
+          {"landmarks_build_s", landmarks_s},
+          {"landmarks_mb", static_cast<double>(landmarks.memory_bytes()) / 1e6},
+          {"queries", c.queries},
+          {"certified_rhps", c.certified_rhps},
+          {"certified_refined", c.certified_refined},
+          {"searched", c.searched},
+          {"search_improved", c.search_improved},
+          {"searched_fraction", static_cast<double>(c.searched) / n}};
 }
 
 void WritePictures(const std::string& dir, const PlaceGraph& g, const HierMap& map) {
@@ -299,6 +352,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
   const double load_rss_mb = MegaBytes(PeakRssKb());
   BuildReport build;
   HierMap map = BuildAndAddLastPlace(g, CriterionFrom(args.criterion), &build);
+  AddCertifiedSearch(g.graph, args, &map);
   const double build_rss_mb = MegaBytes(PeakRssKb());  // before the baselines
   int64_t total_cells = 0;
   for (int l = 2; l <= map.cells->num_levels(); ++l) total_cells += map.cells->num_cells(l);
@@ -309,7 +363,8 @@ int BenchHierCommand(const HierBenchArgs& args) {
   }
   int64_t exact_settled = 0;
   const std::vector<Method> methods = TimeMethods(queries, &map, g.graph, &exact_settled);
-  const auto [reference_matches, reference_total] = ReferenceMatches(queries, methods[1].cost);
+  const auto [reference_matches, reference_total] =
+      ReferenceMatches(queries, MethodNamed(methods, "exact").cost);
   const double n_queries = static_cast<double>(queries.size());
   nlohmann::json out = {
       {"graph", g.name},
@@ -326,6 +381,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
         {"cells_and_rhps", Quantile(build.add_place.cells_and_rhps, 0.5)}}},
       {"add_place_cells_recustomized", build.add_place_cells},
       {"rhps_fallbacks", map.rhps->fallbacks()},
+      {"certified", CertifiedJson(*map.certified, *map.landmarks, map.landmarks_s)},
       {"cells_above_places", total_cells},
       {"criterion", args.criterion},
       {"place_tables", map.overlay->has_tables()},

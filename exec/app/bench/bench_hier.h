@@ -1,5 +1,6 @@
 // The command-line faces of the hierarchical route search: `toponav gen-graph`, `toponav route`
-// and `toponav bench hier` (RHPS, exact overlay search, Dijkstra and A* in one run).
+// and `toponav bench hier` (RHPS, the certified search,
+// the exact overlay search, Dijkstra and A* in one run).
 #pragma once
 
 #include <cstdint>
@@ -16,7 +17,9 @@ struct HierBenchArgs {
   int random = 100;
   uint64_t seed = 1;
   bool json = false;
-  std::string png_dir;  // non-empty: write dendrogram.png and levels.png there
+  std::string png_dir;   // non-empty: write dendrogram.png and levels.png there
+  double factor = 1.05;  // the certified search's bound on route cost / optimum
+  int landmarks = -1;    // the certified search's landmarks; -1: by graph size (16 down to 4)
 };
 
 int BenchHierCommand(const HierBenchArgs& args);

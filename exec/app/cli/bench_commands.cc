@@ -222,6 +222,13 @@ void AddBenchHier(CLI::App* bench, Commands* commands) {
   sub->add_option("--criterion", a->criterion,
                   "SLINK level cut: fifth (|L|/5), third (|L|/3, default), sqrt (sqrt|L|)")
       ->check(CLI::IsMember({"fifth", "third", "sqrt"}));
+  sub->add_option("--factor", a->factor,
+                  "certified search: every route within this factor of optimal (default 1.05)")
+      ->check(CLI::Range(1.0, 100.0));
+  sub->add_option(
+         "--landmarks", a->landmarks,
+         "certified search: landmarks of its lower bound (default: 16, fewer on big graphs)")
+      ->check(CLI::Range(0, 64));
   commands->Add(sub, [a] { return bench::BenchHierCommand(*a); });
 }
 
