@@ -12,6 +12,7 @@ toponav_library(toponav_algorithms algorithms
   geometry/room_map.cc
   localization/appearance.cc
   localization/ceres_refine.cc
+  localization/global_start.cc
   localization/point_hash.cc
   localization/pose_ekf.cc
   localization/scan_matcher.cc

@@ -52,7 +52,7 @@ PY
     echo "| | $name | 1 | | | 0 (one node: nothing to tour) | | | | | |"
     continue
   fi
-  "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --map "$d/map.tpm" \
+  "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --map "$d/map.tpm" --map-start 0,0,0 \
     --goals "$d/tour.yaml" --duration-s $((60 + 40 * goals)) --record --out "$d/tour" \
     > "$d/tour.log" 2>&1 || echo "| | $name | tour run failed: $(tail -1 "$d/tour.log") |"
   ok=0

@@ -10,6 +10,7 @@ toponav_library(toponav_tasks tasks
   laser/laser_task.cc
   localization/camera_loc_task.cc
   localization/ekf_task.cc
+  localization/global_loc_task.cc
   localization/laser_loc_task.cc
   monitor/monitor_task.cc
   nav/guide_task.cc

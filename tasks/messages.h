@@ -145,6 +145,43 @@ struct PoseFixMsg {
   }
 };
 
+// global_loc -> ekf: where on the map the robot started, when no start pose was given
+// (algorithms/localization/global_start.h). `state` is algorithms::GlobalStartState's value;
+// `attempts` counts the searches made, `final` says the task gave up (ambiguous or not found).
+struct GlobalStartMsg {
+  uint8_t state = 0;
+  bool final = false;
+  uint32_t attempts = 0;
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+  std::array<double, 9> covariance{};  // row-major 3x3 over (x, y, yaw)
+  int32_t best_node = -1;
+  double best_score = 0.0;
+  double runner_up_x_m = 0.0, runner_up_y_m = 0.0, runner_up_yaw_rad = 0.0;
+  int32_t runner_up_node = -1;
+  double runner_up_score = 0.0;
+  int32_t candidates = 0, accepted = 0;
+
+  void HashInto(exec::Hasher& h) const {
+    h.Add(state);
+    h.Add(final);
+    h.Add(attempts);
+    h.Add(x_m);
+    h.Add(y_m);
+    h.Add(yaw_rad);
+    h.Add(covariance);
+    h.Add(best_node);
+    h.Add(best_score);
+    h.Add(runner_up_x_m);
+    h.Add(runner_up_y_m);
+    h.Add(runner_up_yaw_rad);
+    h.Add(runner_up_node);
+    h.Add(runner_up_score);
+    h.Add(candidates);
+    h.Add(accepted);
+  }
+};
+inline constexpr const char* kChannelGlobalStart = "global_start";
+
 // ekf -> everyone: the robot's pose in the map frame.
 struct MapPoseMsg {
   double x_m = 0.0;

@@ -32,7 +32,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/navigation/astar_dwa_navigator_test.cc
              algorithms/navigation/route_grid_test.cc
              algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
-             algorithms/localization/appearance_test.cc
+             algorithms/localization/appearance_test.cc algorithms/localization/global_start_test.cc
              algorithms/exploration/exploration_test.cc algorithms/exploration/pose_graph_test.cc
              algorithms/places/places_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
@@ -148,6 +148,12 @@ add_test(NAME mission.explore_save_then_tour_on_the_map
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_mission.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR}
                  w_map_mission)
 set_tests_properties(mission.explore_save_then_tour_on_the_map PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A map run with no --map-start: the robot finds itself, or says why it cannot (ambiguous).
+add_test(NAME mission.global_start_finds_the_robot_or_rejects_an_ambiguous_room
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/global_start.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR}
+                 w_global_start)
+set_tests_properties(mission.global_start_finds_the_robot_or_rejects_an_ambiguous_room PROPERTIES
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(sim.world_map_server sim.world_movingai sim.world_barn sim.world_cold_png
   sim.demo_scenario_reaches_every_goal_without_collision sim.goal_inside_obstacle_exits_2

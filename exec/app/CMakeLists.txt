@@ -26,6 +26,7 @@ toponav_library(toponav_app app_core
   ros/ros_node.cc
   session/emulate.cc
   session/explore_meter.cc
+  session/global_start_watch.cc
   session/reference_survey.cc
   session/replay_session.cc
   session/robot_session.cc

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algorithms/localization/global_start.h"
+
 namespace toponav::tasks {
 
 using algorithms::Between;
@@ -20,6 +22,7 @@ exec::Status EkfTask::Wire(exec::ChannelBus& bus) {
   laser_in_ = bus.Subscribe<PoseFixMsg>(kChannelLaserFix);
   if (camera_fix_) camera_in_ = bus.Subscribe<PoseFixMsg>(kChannelCameraFix);
   if (operator_poses_) operator_in_ = bus.Subscribe<OperatorMsg>(kChannelOperator);
+  if (await_global_) global_in_ = bus.Subscribe<GlobalStartMsg>(kChannelGlobalStart);
   pose_out_ = bus.Provide<MapPoseMsg>(kChannelMapPose);
   return exec::Status::Ok();
 }
@@ -33,6 +36,18 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
                               std::max(op.pose_var_yaw, kMinResetVariance));
     ekf_.Reset({op.pose_x_m, op.pose_y_m, op.pose_yaw_rad}, var.asDiagonal());
     last_fused_ = ctx.now;  // not degraded: the operator said where it is
+    started_ = true;
+  }
+  if (!started_ && global_in_.has_value() &&
+      global_in_.value().state == static_cast<uint8_t>(algorithms::GlobalStartState::kLocated)) {
+    const GlobalStartMsg& g = global_in_.value();
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = g.covariance[static_cast<size_t>(3 * i + j)];
+    for (int i = 0; i < 3; ++i) r(i, i) = std::max(r(i, i), kMinResetVariance);
+    ekf_.Reset({g.x_m, g.y_m, g.yaw_rad}, r);
+    last_fused_ = ctx.now;
+    started_ = true;
   }
   if (odom_in_.has_value()) {
     const OdometryMsg& o = odom_in_.value();
@@ -57,6 +72,12 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
       last_fused_ = ctx.now;
     }
   };
+  if (!started_) {
+    // Not localized yet: the fixes so far are taken as seen, nothing is published.
+    if (laser_in_.has_value()) laser_seq_ = laser_in_.seq();
+    if (camera_in_.has_value()) camera_seq_ = camera_in_.seq();
+    return exec::StepStatus::kNoInput;
+  }
   fuse(laser_in_, &laser_seq_);
   fuse(camera_in_, &camera_seq_);
   MapPoseMsg msg;

@@ -44,10 +44,12 @@ sleep 1
 grep -q "^map map.tpm: " explore.log
 "$bin" map info map.tpm > info.txt
 sleep 4
-# 3. On the map, routed to (2, -2) from where the mission started.
+# 3. On the map, routed to (2, -2) from where the mission started (given: the emulated room is an
+# empty square, which a global start would rightly reject as ambiguous).
 ("$bin" emulate --dir emu --duration-s 34 > emu2.log 2>&1 &)
 sleep 1
-"$bin" run --config robot.yaml --duration-s 30 --map map.tpm --route-to 2.0,-2.0,0.0 --record \
+"$bin" run --config robot.yaml --duration-s 30 --map map.tpm --map-start 0,0,0 \
+  --route-to 2.0,-2.0,0.0 --record \
   --out route > route.log 2>&1
 sleep 4
 t=$(truth emu2.log)

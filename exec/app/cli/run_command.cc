@@ -24,8 +24,8 @@ void AddRunCommand(CLI::App& app, Commands* commands) {
   AddPoseOption(run, "--route-to", "with --map: route to X,Y,YAW (map frame)", &o->args.route_to,
                 &o->args.has_route_to);
   AddPoseOption(run, "--map-start",
-                "with --map: where the robot stands in the map (default 0,0,0: where the "
-                "mapping mission started)",
+                "with --map: where the robot stands in the map (without it the robot finds "
+                "itself on the map by camera and laser, or says why it cannot)",
                 &o->args.map_start, &o->args.has_map_start);
   AddRosOptions(run, &o->args, false);
   commands->Add(run, RunConfigured(o, [](const RunArgs& a) { return RunRobot(a).exit_code; }));

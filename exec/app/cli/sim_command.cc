@@ -33,9 +33,13 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   AddPoseOption(sim, "--route-to", "with --map: route to X,Y,YAW (map frame) through the map",
                 &o->args.route_to, &o->args.has_route_to);
   AddPoseOption(sim, "--map-start",
-                "with --map: the start pose X,Y,YAW in the map (default 0,0,0: "
-                "where the mapping mission started)",
+                "with --map: the start pose X,Y,YAW in the map (without it the robot finds "
+                "itself on the map: global start)",
                 &o->args.map_start, &o->args.has_map_start);
+  AddPoseOption(sim, "--start",
+                "the simulated robot's start X,Y,YAW in the world (overrides the scenario's; "
+                "with --map and no --map-start, the map is placed by its world origin)",
+                &o->args.start, &o->args.has_start);
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
   AddRosOptions(sim, &o->args, true);
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) { return RunSim(a).exit_code; }));

@@ -79,6 +79,7 @@ exec::Status RecordedLocalization(const nlohmann::json& meta, const std::string&
     return exec::Status::Error(log_path + ": meta record: " + s.message());
   }
   stack->SetLocalization(map, start);
+  stack->SetGlobalStart(meta.value("global_start", false));
   if (meta.contains("route_tour")) {
     std::vector<algorithms::Pose2d> tour;
     for (const nlohmann::json& g : meta["route_tour"]) {

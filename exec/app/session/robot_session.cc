@@ -135,6 +135,7 @@ exec::Status PrepareMission(const RunArgs& given, RobotMission* m, RobotStack* s
   if (args.map_path.empty()) return exec::Status::Ok();
   m->on_map = true;
   stack->SetLocalization(&m->loaded.reference, m->loaded.map_start);
+  stack->SetGlobalStart(m->loaded.global_start);
   stack->SetRouteEdges(m->loaded.edges);
   stack->SetRoute(m->loaded.tour);
   return exec::Status::Ok();
@@ -205,6 +206,8 @@ SessionResult RunRobot(const RunArgs& args) {
   }
   DeviceWatch watch(&stack);
   executive.AddObserver(&watch);
+  internal::GlobalStartWatch global_watch(&stack, frame_ms);  // said at once, and at the end
+  if (stack.global_loc() != nullptr) executive.AddObserver(&global_watch);
   if (recorder) {
     executive.AddObserver(recorder.get());
     recorder->SetEpochNs(epoch_ns);
@@ -215,6 +218,7 @@ SessionResult RunRobot(const RunArgs& args) {
     if (mission.on_map) {
       const internal::LoadedMap& l = mission.loaded;
       internal::AddRouteMeta(l.reference, l.map_start, l.tour, l.edges, &meta);
+      if (l.global_start) meta["global_start"] = true;
     }
     recorder->WriteMeta(meta.dump());
     std::vector<uint8_t> grid;  // the map the run localizes on, once (frame 0's records)
@@ -242,6 +246,13 @@ SessionResult RunRobot(const RunArgs& args) {
     if (watch.losses(i) > 0 || !watch.connected(i)) {
       spdlog::warn("{}: lost {} time(s) during the run, {} at its end", name, watch.losses(i),
                    watch.connected(i) ? "connected" : "not connected");
+    }
+  }
+  if (stack.global_loc() != nullptr) {
+    summary["global_start"] = global_watch.Json();
+    if (global_watch.rejected()) {
+      spdlog::error("{}", global_watch.message());
+      result.exit_code = 2;
     }
   }
   summary["duration_s"] = static_cast<double>(result.frames) * frame_ms * 1e-3;

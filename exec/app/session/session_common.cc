@@ -92,6 +92,7 @@ exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, Loade
   if (loaded->topo.nodes.empty()) return exec::Status::Error(path + ": the map has no nodes");
   loaded->reference = mapfile::ReferenceMapFrom(loaded->topo);
   loaded->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
+  loaded->global_start = !args.has_map_start;
   for (const algorithms::TopoEdge& e : loaded->topo.edges) {
     loaded->edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
   }

@@ -39,6 +39,7 @@ struct LoadedMap {
   algorithms::Pose2d map_start;          // where the robot starts, map frame
   std::vector<algorithms::Pose2d> tour;  // the goals, routed in turn (route_to: one), map frame
   std::vector<std::pair<int32_t, int32_t>> edges;
+  bool global_start = false;  // no --map-start: the global_loc row finds the start
 };
 // Checks the mission's options against each other and the config; with a map_path, loads it
 // and its goals into *loaded (and returns Ok with nothing loaded without one).
@@ -110,5 +111,23 @@ class Pacer {
 
 // A progress line on stderr when it is a terminal.
 void Progress(const char* what, double fraction);
+
+// The global start's outcome, said once when it is known: "located at ..." or why it was
+// rejected (ambiguous: both poses; not found), with what to do about it.
+class GlobalStartWatch final : public exec::FrameObserver {
+ public:
+  GlobalStartWatch(const RobotStack* stack, int frame_ms) : stack_(stack), frame_ms_(frame_ms) {}
+  void OnFrameEnd(int64_t frame, exec::Duration now, const std::vector<uint64_t>&) override;
+  bool rejected() const { return rejected_; }
+  const std::string& message() const { return message_; }
+  nlohmann::json Json() const;
+
+ private:
+  const RobotStack* stack_;
+  int frame_ms_;
+  bool said_ = false, rejected_ = false;
+  double at_s_ = 0.0;
+  std::string message_;
+};
 
 }  // namespace toponav::app::internal

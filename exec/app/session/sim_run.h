@@ -42,6 +42,7 @@ struct SimRun {
   algorithms::ReferenceMap map;  // localization's reference nodes (empty: no localization)
   std::unique_ptr<Telemetry> telemetry;
   std::unique_ptr<LocMeter> loc_meter;
+  std::unique_ptr<internal::GlobalStartWatch> global_watch;  // a map run without --map-start
   std::unique_ptr<NavMeter> nav_meter;
   std::unique_ptr<ExploreMeter> explore_meter;
   std::unique_ptr<TourMeter> tour_meter;
@@ -49,6 +50,7 @@ struct SimRun {
   // --map: the map file, and what follows from it.
   std::unique_ptr<algorithms::RoomMap> rooms;  // --labels: the rooms the camera paints
   bool on_map = false;
+  bool global_start = false;  // no --map-start: the stack finds the start on the map
   algorithms::TopoMap topo;
   algorithms::Pose2d map_start;                    // the start pose in the map frame
   algorithms::Pose2d map_in_world;                 // the map frame in the world (meters only)

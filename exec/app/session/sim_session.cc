@@ -147,7 +147,11 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   run->route_tour_map = std::move(loaded.tour);
   run->route_edges = std::move(loaded.edges);
   hal::sim::Scenario& sc = run->scenario;
-  if (args.has_start) {
+  run->global_start = loaded.global_start;
+  if (args.has_start && run->global_start && run->topo.has_world_origin) {
+    // The robot stands at --start in the world and finds itself on the map (global start).
+    run->map_in_world = run->topo.world_origin;
+  } else if (args.has_start) {
     run->map_in_world = algorithms::Compose(sc.start, algorithms::Between(run->map_start, {}));
   } else if (run->topo.has_world_origin) {
     run->map_in_world = run->topo.world_origin;
@@ -230,6 +234,7 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   if (run->on_map) {
     // The saved map: localize on it, route over the edges the exploring robot drove.
     run->stack.SetLocalization(&run->map, run->map_start);
+    run->stack.SetGlobalStart(run->global_start);
     run->stack.SetRouteEdges(run->route_edges);
     run->stack.SetRoute(run->route_tour_map);
   } else if (config.localization.enabled && !run->scenario.goals.empty()) {
@@ -277,6 +282,10 @@ void AttachObservers(SimRun* run) {
     run->tour_meter = std::make_unique<TourMeter>(planner, run->sim.get(), run->map_in_world);
     executive.AddObserver(run->tour_meter.get());
   }
+  if (run->stack.global_loc() != nullptr) {
+    run->global_watch = std::make_unique<internal::GlobalStartWatch>(&run->stack, run->frame_ms);
+    executive.AddObserver(run->global_watch.get());
+  }
   if (!run->map.empty()) {
     run->loc_meter = std::make_unique<LocMeter>(executive.bus(), run->sim.get(), run->map_in_world);
     executive.AddObserver(run->loc_meter.get());
@@ -303,6 +312,7 @@ void AttachObservers(SimRun* run) {
   meta["waypoints_odom"] = PosesJson(run->waypoints);
   if (!run->map.empty()) {
     internal::AddRouteMeta(run->map, run->map_start, run->route_tour_map, run->route_edges, &meta);
+    if (run->global_start) meta["global_start"] = true;
     const algorithms::Pose2d& rt = run->route_to_map;
     if (sc.has_route_to) meta["route_to"] = {rt.x_m, rt.y_m, rt.yaw_rad};
   }
@@ -372,6 +382,9 @@ void RunFrames(const SimArgs& args, SimRun* run) {
           ex != nullptr
               ? ex->status().finished
               : (!run->waypoints.empty() || run->stack.planner() != nullptr) && AllGoalsEnded(*run);
+      // A rejected global start: the robot will not move, the run ends now (with ROS an
+      // operator may still give the pose).
+      if (run->global_watch && run->global_watch->rejected() && !run->bridge) settle = 0;
       // With ROS the goals keep coming: the run ends at its time limit (or Ctrl-C).
       if (settle < 0 && ended && !run->bridge) {
         settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
@@ -446,6 +459,19 @@ SessionResult RunSim(const SimArgs& given) {
   RunFrames(args, &run);
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   nlohmann::json summary = Summarize(run, &result);
+  if (run.global_watch) {
+    nlohmann::json g = run.global_watch->Json();
+    // Against the truth: where the simulated robot started, in the map's frame.
+    const algorithms::Pose2d truth = algorithms::Between(run.map_in_world, run.scenario.start);
+    g["truth"] = {truth.x_m, truth.y_m, truth.yaw_rad};
+    if (g["state"] == "located") {
+      const auto& p = g["pose"];
+      g["error_m"] = std::hypot(p[0].get<double>() - truth.x_m, p[1].get<double>() - truth.y_m);
+      g["error_rad"] = std::abs(std::remainder(p[2].get<double>() - truth.yaw_rad, 2.0 * M_PI));
+    }
+    summary["global_start"] = g;
+    if (run.global_watch->rejected()) result.exit_code = 2;
+  }
   if (!args.save_map_path.empty()) {
     summary["map"] = internal::SavedMapJson(args.save_map_path, run.saved_map, run.map_error);
     if (!run.map_error.empty()) result.exit_code = 1;

@@ -21,6 +21,7 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   StackShape shape = ShapeFor(config, goals, have_map,
                               has_route_ || (operator_requested_ && have_map), explore_requested_);
   shape.operator_in = operator_requested_;
+  shape.global_start = global_start_requested_ && shape.localization;
   if (shape.localization && shape.camera) {
     // Camera localization needs the nodes' appearance (a map explored without the camera has
     // none): the EKF then fuses the laser alone.
@@ -141,6 +142,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   nav_ = parts.nav;
   explore_ = parts.explore;
   planner_task_ = parts.planner_task;
+  global_loc_ = parts.global_loc;
   drive_ = parts.scripted;
   return exec::Status::Ok();
 }

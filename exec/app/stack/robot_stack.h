@@ -17,6 +17,7 @@
 #include "hal/urg/urg_laser.h"
 #include "tasks/drive/scripted_drive_task.h"
 #include "tasks/explore/explore_task.h"
+#include "tasks/localization/global_loc_task.h"
 #include "tasks/nav/nav_task.h"
 #include "tasks/nav/planner_task.h"
 
@@ -47,6 +48,9 @@ class RobotStack {
     map_ = map;
     map_start_ = start;
   }
+  // No start pose given: the global_loc row finds it on the map (needs localization and a map;
+  // set before Build).
+  void SetGlobalStart(bool on) { global_start_requested_ = on; }
   // Route to `goal` (map frame) over the reference map's nodes instead of driving the given
   // goals (needs localization; set before Build).
   void SetRoute(const algorithms::Pose2d& goal) { SetRoute(std::vector<algorithms::Pose2d>{goal}); }
@@ -79,6 +83,8 @@ class RobotStack {
   tasks::ExploreTask* mutable_explore() { return explore_; }
   // The planner on a routed run, else null.
   const tasks::PlannerTask* planner() const { return planner_task_; }
+  // The global start on a map run without a start pose, else null.
+  const tasks::GlobalLocTask* global_loc() const { return global_loc_; }
 
  private:
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
@@ -92,6 +98,8 @@ class RobotStack {
   const tasks::PlannerTask* planner_task_ = nullptr;
   bool explore_requested_ = false;
   bool operator_requested_ = false;
+  bool global_start_requested_ = false;
+  const tasks::GlobalLocTask* global_loc_ = nullptr;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;
   bool has_route_ = false;

@@ -15,6 +15,7 @@
 #include "tasks/laser/laser_task.h"
 #include "tasks/localization/camera_loc_task.h"
 #include "tasks/localization/ekf_task.h"
+#include "tasks/localization/global_loc_task.h"
 #include "tasks/localization/laser_loc_task.h"
 #include "tasks/monitor/monitor_task.h"
 #include "tasks/nav/guide_task.h"
@@ -58,6 +59,12 @@ TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::CameraLocTask>(p->map,
                                                 p->config->localization.camera_every_frames);
 }
+TaskPtr MakeGlobalLoc(const exec::TaskSpec&, TaskParts* p) {
+  auto t = std::make_unique<tasks::GlobalLocTask>(
+      p->map, p->shape.camera && p->shape.map_appearance, algorithms::GlobalStartParams{});
+  p->global_loc = t.get();
+  return t;
+}
 TaskPtr MakeOperator(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::OperatorTask>(p->operator_port);
 }
@@ -65,6 +72,7 @@ TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
   auto t = std::make_unique<tasks::EkfTask>(
       p->map_start, FrameSeconds(*p), WithCameraLocalization(p->shape), EkfParamsFrom(*p->config));
   if (p->shape.operator_in) t->TakeOperatorPoses();
+  if (p->shape.global_start) t->AwaitGlobalStart();
   return t;
 }
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
@@ -137,6 +145,7 @@ bool WithCameraLocalization(const StackShape& s) {
   return s.localization && s.camera && s.map_appearance;
 }
 bool WithRoute(const StackShape& s) { return s.route; }
+bool WithGlobalStart(const StackShape& s) { return s.localization && s.global_start; }
 bool Exploring(const StackShape& s) { return s.explore; }
 bool Holding(const StackShape& s) { return s.drive == DriveKind::kHold; }
 bool Scripted(const StackShape& s) { return s.drive == DriveKind::kScripted; }
@@ -152,7 +161,7 @@ bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 // too, in others (120 mod 40 = 0, 120 mod 200 != 80), before the drive row so that nav takes a
 // new goal in the frame it is given.
 // clang-format off
-const std::array<TaskRow, 17> kRows = {{
+const std::array<TaskRow, 18> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
      "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
     {{"operator",     100,    0,    100, kNormal,     kSkipNext},
@@ -165,8 +174,11 @@ const std::array<TaskRow, 17> kRows = {{
      "scan, map_pose", "laser_fix", WithLocalization, MakeLaserLoc},
     {{"camera_loc",    20,    0,   2500, kNormal,     kSkipNext},
      "panorama", "camera_fix", WithCameraLocalization, MakeCameraLoc},
+    {{"global_loc",   100,   40,   7000, kBackground, kSkipNext},
+     "scan, panorama", "global_start (one node per step)", WithGlobalStart, MakeGlobalLoc},
     {{"ekf",           20,    0,    100, kNormal,     kRunLate},
-     "odom, laser_fix, camera_fix, operator", "map_pose", WithLocalization, MakeEkf},
+     "odom, laser_fix, camera_fix, operator, global_start", "map_pose", WithLocalization,
+     MakeEkf},
     {{"planner",     1000,   60,   2000, kNormal,     kSkipNext},
      "map_pose, nav, operator", "route", WithRoute, MakePlanner},
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},

@@ -23,6 +23,7 @@
 
 namespace toponav::tasks {
 class ExploreTask;
+class GlobalLocTask;
 class NavTask;
 class PlannerTask;
 class ScriptedDriveTask;
@@ -50,6 +51,7 @@ struct StackShape {
   bool guide = false;          // the guide row (nav.guide): with a controller
   bool explore = false;        // the explore row: a mission to explore (nav takes its goals)
   bool operator_in = false;    // the operator row: commands from outside (the ROS bridge)
+  bool global_start = false;   // the global_loc row: no start pose given (needs localization)
   DriveKind drive = DriveKind::kHold;
 };
 
@@ -72,6 +74,7 @@ struct TaskParts {
   const tasks::ScriptedDriveTask* scripted = nullptr;
   tasks::ExploreTask* explore = nullptr;
   const tasks::PlannerTask* planner_task = nullptr;
+  const tasks::GlobalLocTask* global_loc = nullptr;
 };
 
 struct TaskRow {

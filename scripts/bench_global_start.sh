@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The global start (issue 15, item 2) on explored maps: the robot is put at the midpoint of each
+# edge of the map it explored (a place it can stand, between two nodes: up to metres from either)
+# with a heading from a fixed-seed generator, given the map and no --map-start, and must find
+# itself. Counts located (and the error against the truth), rejected (ambiguous or not found:
+# the robot does not move, which is safe) and wrong (located more than 0.3 m or 0.1 rad off: the
+# dangerous outcome).
+#   scripts/bench_global_start.sh MISSION_OUT [EDGES_PER_WORLD]
+# MISSION_OUT is scripts/bench_mission.sh's output folder (its WORLD/map.tpm files).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+in=${1:?usage: scripts/bench_global_start.sh MISSION_OUT [EDGES_PER_WORLD]}
+per=${2:-12}
+bin=${TOPONAV_BIN:-build/toponav}
+fp=../shared/data/floorplans
+worlds=(config/worlds/two_rooms.yaml "$fp"/explore_bench/room_with_corner.yaml
+        "$fp"/explore_bench/loop_with_corridor.yaml "$fp"/explore_bench/corridor.yaml
+        "$fp"/explore_bench/loop.yaml)
+printf '| set | world | starts | located | rejected (ambiguous / not found) | wrong | error mean / max (m) | time to locate mean (s) |\n'
+printf '|---|---|---|---|---|---|---|---|\n'
+for w in "${worlds[@]}"; do
+  name=$(basename "$w" .yaml)
+  map="$in/$name/map.tpm"
+  [ -f "$map" ] || continue
+  labels=()
+  [ -f "${w%.yaml}.labels.json" ] && labels=(--labels "${w%.yaml}.labels.json")
+  d=$(mktemp -d)
+  # Edge midpoints in the world (map frame placed by the map's world origin), seeded headings.
+  python3 - "$map" "$per" > "$d/starts.txt" <<'PY'
+import math, random, struct, sys
+b = open(sys.argv[1], "rb").read()
+at, secs = 16, {}
+while at + 16 <= len(b):
+    tag = b[at:at + 4].decode()
+    crc, ln = struct.unpack_from("<IQ", b, at + 4)
+    secs[tag] = b[at + 16:at + 16 + ln]
+    at += 16 + ln
+p = secs["NODE"]
+n, = struct.unpack_from("<I", p, 0)
+o, nodes = 4, []
+for _ in range(n):
+    x, y, yaw, place, P, D = struct.unpack_from("<dddiII", p, o)
+    o += 36 + P * 8 + D * 4
+    nodes.append((x, y))
+e = secs["EDGE"]
+m, = struct.unpack_from("<I", e, 0)
+edges = [struct.unpack_from("<II", e, 4 + i * 40) for i in range(m)]
+g = secs["META"] if "META" in secs else None
+rng = random.Random(1)
+rng.shuffle(edges)
+for a, c in edges[: int(sys.argv[2])]:
+    (x0, y0), (x1, y1) = nodes[a], nodes[c]
+    print(f"{(x0 + x1) / 2:.3f} {(y0 + y1) / 2:.3f} {rng.uniform(-math.pi, math.pi):.3f}")
+PY
+  origin=$("$bin" map info "$map" | sed -n 's/^world origin (simulation) (\(.*\), \(.*\), \(.*\))$/\1 \2 \3/p')
+  [ -n "$origin" ] || { echo "| | $name | the map has no world origin |"; continue; }
+  i=0
+  while read -r mx my yaw; do
+    read -r ox oy oyaw <<<"$origin"
+    start=$(python3 -c "import math; c,s=math.cos($oyaw),math.sin($oyaw); print(f'{$ox + c*$mx - s*$my:.3f},{$oy + s*$mx + c*$my:.3f},{$oyaw + $yaw:.3f}')")
+    "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --map "$map" \
+      --start "$start" --route-to 0,0,0 --duration-s 20 --out "$d/$i" > "$d/$i.log" 2>&1 || true
+    i=$((i + 1))
+  done < "$d/starts.txt"
+  set=report
+  [ "$name" = two_rooms ] && set=tuning
+  python3 - "$d" "$i" "$set" "$name" <<'PY'
+import json, math, os, sys
+d, n, tag, name = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+located = amb = nf = wrong = 0
+errs, times = [], []
+for i in range(n):
+    p = os.path.join(d, str(i), "summary.json")
+    if not os.path.exists(p):
+        nf += 1
+        continue
+    g = json.load(open(p)).get("global_start") or {}
+    if g.get("state") == "located":
+        if g["error_m"] > 0.3 or g["error_rad"] > 0.1:
+            wrong += 1
+        else:
+            located += 1
+            errs.append(g["error_m"])
+            times.append(g.get("at_s", 0))
+    elif g.get("state") == "ambiguous":
+        amb += 1
+    else:
+        nf += 1
+mean = lambda v: sum(v) / len(v) if v else float("nan")
+print(f"| {tag} | {name} | {n} | {located} | {amb + nf} ({amb} / {nf}) | {wrong} | "
+      f"{mean(errs):.3f} / {max(errs) if errs else float('nan'):.3f} | {mean(times):.1f} |")
+PY
+  rm -rf "$d"
+done
