@@ -98,6 +98,9 @@ bool GlobalStart::Begin(std::span<const double> xs, std::span<const double> ys,
       if (d + d_min > 0.0 && (d - d_min) / (d + d_min) >= params_.tau_candidate) break;
       ++count;
     }
+    // Where every node looks alike (unpainted walls), the ratio test is noise: the
+    // min_candidates most alike are tried whatever it says.
+    count = std::max(count, std::min(n, static_cast<size_t>(std::max(0, params_.min_candidates))));
   } else {
     std::fill(heading_.begin(), heading_.end(), 0.0);
   }

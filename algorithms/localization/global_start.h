@@ -5,7 +5,8 @@
 // 1. Candidates. With the camera: the reference nodes in order of appearance distance
 //    d_i = |I_i - I| (eq. 4.1), kept while (d_i - d_min) / (d_i + d_min) < tau_candidate (the
 //    candidate test of F.1 line 20, wider than localization's 0.2 because one wrong-room match
-//    is cheap here and a missed true node is not); the complete interpolation (the
+//    is cheap here and a missed true node is not), and at least the min_candidates most alike
+//    (where all nodes look alike the test is noise); the complete interpolation (the
 //    1 / d^2-weighted mean of every node's position) is reported beside them. Without the
 //    camera: every node, in map order. At most max_candidates.
 // 2. Each candidate node k is matched by the laser: the current scan against k's own scan, from
@@ -44,6 +45,7 @@ namespace toponav::algorithms {
 
 struct GlobalStartParams {
   int max_candidates = 32;
+  int min_candidates = 12;
   double tau_candidate = 0.5;
   double max_rms_m = 0.08;
   double min_inlier_fraction = 0.6;

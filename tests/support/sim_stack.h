@@ -42,7 +42,8 @@ struct SimStack {
                     algorithms::OccupancyGrid world = EmptyRoom(),
                     const std::vector<algorithms::Pose2d>& goals = {},
                     const algorithms::ReferenceMap* map = nullptr,
-                    const algorithms::Pose2d* route_to = nullptr, bool explore = false)
+                    const algorithms::Pose2d* route_to = nullptr, bool explore = false,
+                    bool global_start = false)
       : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
         base_gate(sim.base_port()),
         front_gate(sim.front_laser_port()),
@@ -52,6 +53,7 @@ struct SimStack {
     if (map != nullptr) stack.SetLocalization(map, scenario.start);
     if (route_to != nullptr) stack.SetRoute(*route_to);
     stack.SetExplore(explore);
+    stack.SetGlobalStart(global_start);
     build_status = stack.Build(config, {&base_gate, &front_gate, &rear_gate, sim.camera_port()},
                                goals, &executive);
     if (build_status.ok()) build_status = executive.Start();

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "algorithms/localization/global_start.h"
 #include "exec/app/session/reference_survey.h"
 #include "tests/support/alloc_counter.h"
 #include "tests/support/sim_stack.h"
@@ -91,6 +92,35 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   ASSERT_NE(s.stack.nav(), nullptr);
   EXPECT_TRUE(s.stack.nav()->routed());
   EXPECT_GE(s.stack.nav()->goals_total(), 1u);
+  EXPECT_EQ(s.stack.nav()->arrived(), s.stack.nav()->goals_total());
+}
+
+// The global start (no start pose given): the search, one scan match per step, allocates nothing
+// from the first frame, finds the start, and the EKF then localizes and the route is driven.
+TEST(RealtimeTest, TheGlobalStartAllocatesNothingAndFindsTheStart) {
+  app::Config config = WithCamera();
+  config.localization.enabled = true;
+  hal::sim::Scenario tour;
+  tour.goals = {{3.0, 0.5, 0.0}, {0.0, 0.0, M_PI}};
+  const algorithms::OccupancyGrid world = RoomWithPost();
+  const algorithms::ReferenceMap map =
+      app::SurveyReferenceMap(world, tour, 0.2, config.robot.radius_m, 7);
+  const algorithms::Pose2d route_to{0.9, 0.15, 0.5};
+  testing::SimStack s(config, tour, world, ShuttleGoals(), &map, &route_to, false, true);
+  ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
+  ASSERT_NE(s.stack.global_loc(), nullptr);
+  s.executive.Run(20);  // the first scans and panorama (the other tasks' first frames)
+  const int64_t allocations = AllocationsIn(&s.executive, 3000);
+  EXPECT_EQ(allocations, 0);
+  const tasks::GlobalStartMsg& g = s.stack.global_loc()->last();
+  ASSERT_EQ(g.state, static_cast<uint8_t>(algorithms::GlobalStartState::kLocated));
+  // The room is larger than the lasers' reach from its centre: the post and a wall or two fix
+  // the start, to a few decimetres; the laser fixes then pull the EKF onto the truth.
+  EXPECT_LT(std::hypot(g.x_m - tour.start.x_m, g.y_m - tour.start.y_m), 0.3);
+  const auto pose = s.executive.bus().Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_LT(std::hypot(pose.value().x_m - s.sim.pose().x_m, pose.value().y_m - s.sim.pose().y_m),
+            0.05);
   EXPECT_EQ(s.stack.nav()->arrived(), s.stack.nav()->goals_total());
 }
 

@@ -102,7 +102,9 @@ TEST(GlobalStart, ASymmetricRoomIsAmbiguousUntilTheCameraTellsTheEndsApart) {
   seen[2] = 0.9;
   seen[1] = 0.1;
   const Dfc dfc{};
-  GlobalStart with_camera(&map);
+  GlobalStartParams one;  // the ratio test alone (no floor of candidates)
+  one.min_candidates = 1;
+  GlobalStart with_camera(&map, one);
   ASSERT_TRUE(with_camera.Begin(xs, ys, &dfc, &seen));
   const GlobalStartResult& c = with_camera.Run();
   ASSERT_EQ(c.state, GlobalStartState::kLocated) << ToString(c.state);
@@ -111,6 +113,12 @@ TEST(GlobalStart, ASymmetricRoomIsAmbiguousUntilTheCameraTellsTheEndsApart) {
   EXPECT_NEAR(c.pose.x_m, truth.x_m, 0.05);
   EXPECT_NEAR(c.pose.y_m, truth.y_m, 0.05);
   EXPECT_GT(c.interpolation_x_m, 0.0);
+
+  // With the default floor of candidates both nodes are tried, and the mirror image is back.
+  GlobalStart floor(&map);
+  ASSERT_TRUE(floor.Begin(xs, ys, &dfc, &seen));
+  EXPECT_EQ(floor.Run().candidates, 2);
+  EXPECT_EQ(floor.result().state, GlobalStartState::kAmbiguous);
 }
 
 // A scan from somewhere else entirely matches no node: not found, not a guess.

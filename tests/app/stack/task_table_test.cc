@@ -33,6 +33,7 @@ StackShape EveryRow() {
   StackShape s = Full();
   s.explore = true;
   s.operator_in = true;
+  s.global_start = true;
   return s;
 }
 
