@@ -39,6 +39,7 @@ toponav_library(toponav_algorithms algorithms
   topomap/place_route.cc
   topomap/rhps.cc
   topomap/route_planner.cc
+  topomap/route_table.cc
   topomap/shortest_path.cc
   topomap/slink_hierarchy.cc
   topomap/topo_map_build.cc

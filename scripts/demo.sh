@@ -63,7 +63,7 @@ summary = {
     "navigation": {"goals_total": t["goals_total"], "goals_arrived": t["goals_arrived"],
                    "mean_heading_error_rad": heading, "mean_position_error_m": position,
                    "collisions": tour["collisions"], "goals": t["goals"]},
-    "localization": loc,
+    "localization": dict(loc, global_start=tour.get("global_start")),
     "overruns": {"explore_run": overruns(ex), "tour_run": overruns(tour)},
     "missed_frames": {"explore_run": ex.get("missed_frames", 0), "tour_run": tour.get("missed_frames", 0)},
     "run_hashes": {"explore": ex["run_hash"], "tour": tour["run_hash"]},
@@ -79,6 +79,11 @@ print(f"places: {places} learned; hierarchy: {levels} levels {sizes}"
          f" {100 * hr['optimistic_gap_mean']:.2f} % on average" if hr else ""))
 print(f"navigation: {t['goals_arrived']}/{t['goals_total']} tour goals routed over the map,"
       f" mean arrival error {position:.3f} m / {heading:.3f} rad, collisions {tour['collisions']}")
+gs = tour.get("global_start") or {}
+if gs:
+    print(f"global start (no start pose given): {gs['state']} after {gs.get('at_s', 0):.1f} s,"
+          f" {gs.get('error_m', float('nan')):.3f} m / {gs.get('error_rad', float('nan')):.4f} rad from"
+          f" the truth, {gs['candidates']} candidate nodes")
 print(f"localization: map-pose error mean {loc['error_m_mean']:.3f} m / {loc['error_rad_mean']:.4f} rad"
       f" (max {loc['error_m_max']:.3f} m), {loc['fused']} fixes fused, {loc['gated']} gated")
 for run, o in summary["overruns"].items():

@@ -52,6 +52,8 @@ void RoutePlanner::Build(const std::vector<std::vector<std::pair<int32_t, double
   }
   dist_.assign(n, 0.0);
   parent_.assign(n, -1);
+  starts_.assign(n, Candidate{});
+  goals_.assign(n, Candidate{});
   heap_.reserve(heads_.size() + n + 1);
   path_.assign(n, 0);
 }
@@ -116,6 +118,35 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
   }
   if (t < 0) return 0;
   TracePath(t);
+  if (table_ != nullptr && table_->ok()) {
+    // Through the hierarchy: the table's route between the ends it picks, measured against the
+    // flat route just found (the same legs and graph).
+    double flat = 0.0;
+    Pose2d at = robot;
+    for (size_t k = 0; k < path_len_; ++k) {
+      const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
+      flat += std::hypot(b.x_m - at.x_m, b.y_m - at.y_m);
+      at = b;
+    }
+    flat += std::hypot(goal.x_m - at.x_m, goal.y_m - at.y_m);
+    double length = 0.0;
+    const auto [hs, ht] = TableEnds(robot, goal, &length);
+    if (hs >= 0) {
+      TraceTable(hs, ht);
+      double walked = 0.0;  // the traced route's own length (next hops of different queries)
+      at = robot;
+      for (size_t k = 0; k < path_len_; ++k) {
+        const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
+        walked += std::hypot(b.x_m - at.x_m, b.y_m - at.y_m);
+        at = b;
+      }
+      walked += std::hypot(goal.x_m - at.x_m, goal.y_m - at.y_m);
+      const double gap = flat > 0.0 ? (walked - flat) / flat : 0.0;
+      ++stats_.routes;
+      stats_.gap_sum += gap;
+      stats_.gap_max = std::max(stats_.gap_max, gap);
+    }
+  }
   // Goals along robot -> path nodes -> g*, every `spacing` along each leg and at every node,
   // each heading along its leg (eq. 5.5); the spacing widens so that the route fits `out`.
   double length = 0.0;
@@ -156,6 +187,51 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
   count -= first;
   out[count++] = goal;
   return count;
+}
+
+size_t RoutePlanner::LegCandidates(const Pose2d& at, Candidate* out) const {
+  size_t count = 0;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const double d = std::hypot(nodes_[i].x_m - at.x_m, nodes_[i].y_m - at.y_m);
+    if (d > reach_m_) continue;
+    const auto node = static_cast<int32_t>(i);
+    out[count++] = {node, d, !leg_clear_ || leg_clear_(node, at.x_m, at.y_m)};
+  }
+  return count;
+}
+
+std::pair<int32_t, int32_t> RoutePlanner::TableEnds(const Pose2d& robot, const Pose2d& goal,
+                                                    double* length) {
+  // The legs as PlanOnEdges takes them (clear ones first, any in reach when none is), for the
+  // pair of least total length robot -> s -> ... -> t -> goal.
+  const size_t ns = LegCandidates(robot, starts_.data());
+  const size_t nt = LegCandidates(goal, goals_.data());
+  int32_t best_s = -1, best_t = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int clear_s = 1; clear_s >= 0 && best_s < 0; --clear_s) {
+    for (int clear_t = 1; clear_t >= 0 && best_s < 0; --clear_t) {
+      for (size_t i = 0; i < ns; ++i) {
+        if (clear_s && !starts_[i].clear) continue;
+        for (size_t j = 0; j < nt; ++j) {
+          if (clear_t && !goals_[j].clear) continue;
+          const double total =
+              starts_[i].d + table_->Cost(starts_[i].node, goals_[j].node) + goals_[j].d;
+          if (!(total < best)) continue;
+          best = total;
+          best_s = starts_[i].node;
+          best_t = goals_[j].node;
+        }
+      }
+    }
+  }
+  *length = best;
+  return {best_s, best_t};
+}
+
+void RoutePlanner::TraceTable(int32_t s, int32_t t) {
+  path_len_ = 0;
+  for (int32_t v = s; v >= 0 && path_len_ < path_.size(); v = v == t ? -1 : table_->Next(v, t))
+    path_[path_len_++] = v;
 }
 
 int32_t RoutePlanner::Nearest(double x_m, double y_m, double max_m) const {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/topomap/route_table.h"
 
 namespace toponav::algorithms {
 
@@ -39,6 +40,19 @@ class RoutePlanner {
   using LegCheck = std::function<bool(int32_t node, double x_m, double y_m)>;
   void SetLegCheck(LegCheck clear) { leg_clear_ = std::move(clear); }
 
+  // With given edges: route through the map's hierarchy (route_table.h, built over the same
+  // nodes and edges; must outlive the planner) instead of the flat Dijkstra. The legs are chosen
+  // as above, the node path is the table's; the flat Dijkstra still runs beside it, and the
+  // gap between the two routes' lengths is counted (the table's exact search makes it 0 up to
+  // rounding: a check that the hierarchy routes what the flat search would).
+  void SetRouteTable(const HierarchicalRouteTable* table) { table_ = table; }
+  struct HierarchyStats {
+    int64_t routes = 0;    // plans routed through the hierarchy
+    double gap_sum = 0.0;  // (hierarchy - flat) / flat, over those plans
+    double gap_max = 0.0;
+  };
+  const HierarchyStats& hierarchy_stats() const { return stats_; }
+
   // Writes the goal sequence to `out` (at most out.size(), the last slot always g*); returns how
   // many goals, 0 when there is no route (no node near either end, or the graph is cut).
   size_t Plan(const Pose2d& robot, const Pose2d& goal, double goal_spacing_m,
@@ -53,6 +67,19 @@ class RoutePlanner {
                      std::span<Pose2d> out);
   // Dijkstra from the seeded heap until it is empty, or `target` is settled (-1: never).
   bool Relax(int32_t target);
+  // The route's start and goal nodes through the table (with the leg checks), -1 when none;
+  // *length gets robot -> s -> ... -> t -> goal.
+  std::pair<int32_t, int32_t> TableEnds(const Pose2d& robot, const Pose2d& goal, double* length);
+  // The nodes within reach_m_ of `at` with their distance and whether the leg is clear.
+  struct Candidate {
+    int32_t node = -1;
+    double d = 0.0;
+    bool clear = false;
+  };
+  size_t LegCandidates(const Pose2d& at, Candidate* out) const;
+  std::vector<Candidate> starts_, goals_;
+  // path_ from the table's next hops, s first.
+  void TraceTable(int32_t s, int32_t t);
   // path_ from the start back-pointers to `t`, start first.
   void TracePath(int32_t t);
   void Build(const std::vector<std::vector<std::pair<int32_t, double>>>& adj);
@@ -61,6 +88,8 @@ class RoutePlanner {
   double reach_m_ = 1.0;
   bool on_edges_ = false;  // built from given edges: PlanOnEdges
   LegCheck leg_clear_;
+  const HierarchicalRouteTable* table_ = nullptr;
+  HierarchyStats stats_;
   std::vector<int32_t> offsets_, heads_;
   std::vector<double> costs_;
   std::vector<double> dist_;

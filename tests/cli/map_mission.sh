@@ -35,6 +35,12 @@ for g in t["goals"]:
     assert g["position_error_m"] < 0.3, g
 loc = s["localization"]
 assert loc["error_m_mean"] < 0.1, loc
+# Routed through the map's hierarchy (its learned places), as long as the flat Dijkstra's routes.
+h = s["route_hierarchy"]
+assert h["through_hierarchy"] and h["routes"] >= 2 and h["gap_to_flat_max"] <= 0.01, h
+# No --map-start: it found itself where the mapping mission started.
+g = s["global_start"]
+assert g["state"] == "located" and g["error_m"] < 0.05, g
 PY
 # The same two missions as scenario files (`mission:`): paths beside the scenario, the saved map
 # in the output folder.

@@ -108,6 +108,16 @@ exec::Status RecordedLocalization(const nlohmann::json& meta, const std::string&
     }
     stack->SetRouteEdges(std::move(edges));
   }
+  if (meta.contains("route_places")) {
+    std::vector<int32_t> places;
+    for (const nlohmann::json& p : meta["route_places"]) {
+      if (!p.is_number_integer()) {
+        return exec::Status::Error(log_path + ": meta record has a malformed route place");
+      }
+      places.push_back(p.get<int32_t>());
+    }
+    stack->SetRoutePlaces(std::move(places));
+  }
   return exec::Status::Ok();
 }
 

@@ -137,6 +137,7 @@ exec::Status PrepareMission(const RunArgs& given, RobotMission* m, RobotStack* s
   stack->SetLocalization(&m->loaded.reference, m->loaded.map_start);
   stack->SetGlobalStart(m->loaded.global_start);
   stack->SetRouteEdges(m->loaded.edges);
+  stack->SetRoutePlaces(m->loaded.places);
   stack->SetRoute(m->loaded.tour);
   return exec::Status::Ok();
 }
@@ -219,6 +220,7 @@ SessionResult RunRobot(const RunArgs& args) {
       const internal::LoadedMap& l = mission.loaded;
       internal::AddRouteMeta(l.reference, l.map_start, l.tour, l.edges, &meta);
       if (l.global_start) meta["global_start"] = true;
+      meta["route_places"] = l.places;
     }
     recorder->WriteMeta(meta.dump());
     std::vector<uint8_t> grid;  // the map the run localizes on, once (frame 0's records)
@@ -248,6 +250,8 @@ SessionResult RunRobot(const RunArgs& args) {
                    watch.connected(i) ? "connected" : "not connected");
     }
   }
+  if (stack.route_planner() != nullptr)
+    summary["route_hierarchy"] = internal::RouteHierarchyJson(stack);
   if (stack.global_loc() != nullptr) {
     summary["global_start"] = global_watch.Json();
     if (global_watch.rejected()) {

@@ -93,6 +93,7 @@ exec::Status LoadMissionMap(const MissionArgs& args, const Config& config, Loade
   loaded->reference = mapfile::ReferenceMapFrom(loaded->topo);
   loaded->map_start = args.has_map_start ? args.map_start : algorithms::Pose2d{};
   loaded->global_start = !args.has_map_start;
+  for (const algorithms::TopoNode& n : loaded->topo.nodes) loaded->places.push_back(n.place);
   for (const algorithms::TopoEdge& e : loaded->topo.edges) {
     loaded->edges.push_back({static_cast<int32_t>(e.from), static_cast<int32_t>(e.to)});
   }
@@ -126,6 +127,24 @@ std::string SavedMapLine(const std::string& path, const algorithms::TopoMap& map
   return "map " + path + ": " + std::to_string(map.nodes.size()) + " nodes, " +
          std::to_string(map.places.size()) + " places, " + std::to_string(map.levels.size()) +
          " levels";
+}
+
+nlohmann::json RouteHierarchyJson(const RobotStack& stack) {
+  const algorithms::RoutePlanner* planner = stack.route_planner();
+  if (planner == nullptr) return nullptr;
+  const algorithms::HierarchicalRouteTable* table = stack.route_table();
+  const auto& st = planner->hierarchy_stats();
+  nlohmann::json j = {
+      {"through_hierarchy", table != nullptr && table->ok()},
+      {"routes", st.routes},
+      {"gap_to_flat_mean", st.routes > 0 ? st.gap_sum / static_cast<double>(st.routes) : 0.0},
+      {"gap_to_flat_max", st.gap_max}};
+  if (table != nullptr) {
+    j["places"] = table->places();
+    j["overlay_levels"] = table->levels();
+    if (!table->ok()) j["why_flat"] = table->why();
+  }
+  return j;
 }
 
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,

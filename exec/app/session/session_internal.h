@@ -39,7 +39,8 @@ struct LoadedMap {
   algorithms::Pose2d map_start;          // where the robot starts, map frame
   std::vector<algorithms::Pose2d> tour;  // the goals, routed in turn (route_to: one), map frame
   std::vector<std::pair<int32_t, int32_t>> edges;
-  bool global_start = false;  // no --map-start: the global_loc row finds the start
+  bool global_start = false;    // no --map-start: the global_loc row finds the start
+  std::vector<int32_t> places;  // each node's learned place: routes through the hierarchy
 };
 // Checks the mission's options against each other and the config; with a map_path, loads it
 // and its goals into *loaded (and returns Ok with nothing loaded without one).
@@ -111,6 +112,10 @@ class Pacer {
 
 // A progress line on stderr when it is a terminal.
 void Progress(const char* what, double fraction);
+
+// summary.json's `route_hierarchy`: how the planner routed (through the map's hierarchy or flat)
+// and the gap of its routes to the flat Dijkstra's; null without a route planner.
+nlohmann::json RouteHierarchyJson(const RobotStack& stack);
 
 // The global start's outcome, said once when it is known: "located at ..." or why it was
 // rejected (ambiguous: both poses; not found), with what to do about it.

@@ -58,7 +58,8 @@ struct SimRun {
   std::vector<algorithms::Pose2d> route_tour_map;  // the routed tour, map frame
   std::vector<algorithms::Pose2d> tour_world;      // the same in the world (meters only)
   std::vector<std::pair<int32_t, int32_t>> route_edges;
-  std::string map_error;  // why the last save failed (empty: it did not)
+  std::vector<int32_t> route_places;  // each node's learned place (the map's hierarchy)
+  std::string map_error;              // why the last save failed (empty: it did not)
   int frame_ms = 20;
   int64_t frames = 0;                         // the time limit in frames
   std::unique_ptr<Pacer> pacer;               // --speed, --ros: frames paced to the wall clock

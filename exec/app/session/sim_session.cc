@@ -146,6 +146,7 @@ exec::Status PrepareOnMap(const SimArgs& args, SimRun* run) {
   run->map_start = loaded.map_start;
   run->route_tour_map = std::move(loaded.tour);
   run->route_edges = std::move(loaded.edges);
+  run->route_places = std::move(loaded.places);
   hal::sim::Scenario& sc = run->scenario;
   run->global_start = loaded.global_start;
   if (args.has_start && run->global_start && run->topo.has_world_origin) {
@@ -236,6 +237,7 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     run->stack.SetLocalization(&run->map, run->map_start);
     run->stack.SetGlobalStart(run->global_start);
     run->stack.SetRouteEdges(run->route_edges);
+    run->stack.SetRoutePlaces(run->route_places);
     run->stack.SetRoute(run->route_tour_map);
   } else if (config.localization.enabled && !run->scenario.goals.empty()) {
     // Localization's reference nodes: a survey along the tour (the map frame is the world's).
@@ -313,6 +315,7 @@ void AttachObservers(SimRun* run) {
   if (!run->map.empty()) {
     internal::AddRouteMeta(run->map, run->map_start, run->route_tour_map, run->route_edges, &meta);
     if (run->global_start) meta["global_start"] = true;
+    if (!run->route_places.empty()) meta["route_places"] = run->route_places;
     const algorithms::Pose2d& rt = run->route_to_map;
     if (sc.has_route_to) meta["route_to"] = {rt.x_m, rt.y_m, rt.yaw_rad};
   }
@@ -459,6 +462,9 @@ SessionResult RunSim(const SimArgs& given) {
   RunFrames(args, &run);
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
   nlohmann::json summary = Summarize(run, &result);
+  if (run.stack.route_planner() != nullptr) {
+    summary["route_hierarchy"] = internal::RouteHierarchyJson(run.stack);
+  }
   if (run.global_watch) {
     nlohmann::json g = run.global_watch->Json();
     // Against the truth: where the simulated robot started, in the map's frame.

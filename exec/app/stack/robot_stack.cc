@@ -131,6 +131,16 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
         return true;
       });
     }
+    if (!route_edges_.empty() && route_places_.size() == nodes.size()) {
+      route_table_ =
+          std::make_unique<algorithms::HierarchicalRouteTable>(nodes, route_edges_, route_places_);
+      if (route_table_->ok()) {
+        planner_->SetRouteTable(route_table_.get());
+      } else {
+        spdlog::warn("routing with a flat Dijkstra: the map's hierarchy has no route table ({})",
+                     route_table_->why());
+      }
+    }
     parts.planner = planner_.get();
     parts.route_tour = route_tour_;
   }

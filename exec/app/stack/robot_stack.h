@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/topomap/route_table.h"
 #include "exec/app/config/config.h"
 #include "exec/app/stack/task_params.h"
 #include "exec/app/stack/task_table.h"
@@ -64,6 +65,10 @@ class RobotStack {
   void SetRouteEdges(std::vector<std::pair<int32_t, int32_t>> edges) {
     route_edges_ = std::move(edges);
   }
+  // The learned place of every reference node (a saved map's): the planner then routes through
+  // the map's hierarchy (algorithms/topomap/route_table.h) instead of a flat Dijkstra; set
+  // before Build, with SetRouteEdges.
+  void SetRoutePlaces(std::vector<int32_t> place_of) { route_places_ = std::move(place_of); }
   // Explore from nothing (thesis chapter 3) instead of driving goals: the explore row hands nav
   // its goals (set before Build; needs the lasers and a controller).
   void SetExplore(bool explore) { explore_requested_ = explore; }
@@ -83,6 +88,9 @@ class RobotStack {
   tasks::ExploreTask* mutable_explore() { return explore_; }
   // The planner on a routed run, else null.
   const tasks::PlannerTask* planner() const { return planner_task_; }
+  // The route planner the planner task uses, and the hierarchy's route table (null: flat).
+  const algorithms::RoutePlanner* route_planner() const { return planner_.get(); }
+  const algorithms::HierarchicalRouteTable* route_table() const { return route_table_.get(); }
   // The global start on a map run without a start pose, else null.
   const tasks::GlobalLocTask* global_loc() const { return global_loc_; }
 
@@ -106,6 +114,8 @@ class RobotStack {
   std::vector<algorithms::Pose2d> route_tour_;
   std::vector<std::pair<int32_t, int32_t>> route_edges_;
   std::unique_ptr<algorithms::RoutePlanner> planner_;
+  std::vector<int32_t> route_places_;
+  std::unique_ptr<algorithms::HierarchicalRouteTable> route_table_;
 
   // app::ShapeFor for this stack's map and route, warning about what the config asked for but
   // will not get.

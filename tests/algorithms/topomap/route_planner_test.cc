@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "algorithms/topomap/route_planner.h"
+#include "algorithms/topomap/route_table.h"
+#include "tests/support/alloc_counter.h"
 
 namespace toponav::algorithms {
 namespace {
@@ -84,6 +86,73 @@ TEST(RoutePlannerTest, OnEdgesTheRouteAttachesWhereTheWholeWayIsShortestAndClear
   const auto round = planner.last_path();
   EXPECT_EQ(std::vector<int32_t>(round.begin(), round.end()), (std::vector<int32_t>{0, 1, 2}));
   EXPECT_EQ(out[n - 1].x_m, goal.x_m);
+}
+
+// A 7 x 5 grid of nodes 1 m apart with a wall of missing edges, in three places by x: routed
+// through the hierarchy's table, every plan is as long as the flat Dijkstra's, and planning
+// allocates nothing.
+TEST(RoutePlannerTest, ThroughTheHierarchyEveryRouteIsTheFlatOneAndAllocatesNothing) {
+  std::vector<Pose2d> nodes;
+  std::vector<int32_t> place_of;
+  for (int y = 0; y < 5; ++y) {
+    for (int x = 0; x < 7; ++x) {
+      nodes.push_back({1.0 * x, 1.0 * y, 0.0});
+      place_of.push_back(x < 2 ? 0 : x < 5 ? 1 : 2);
+    }
+  }
+  std::vector<std::pair<int32_t, int32_t>> edges;
+  for (int y = 0; y < 5; ++y) {
+    for (int x = 0; x < 7; ++x) {
+      const int32_t v = y * 7 + x;
+      // A wall between x = 3 and x = 4 except at y = 4: the routes detour through the top.
+      if (x + 1 < 7 && (x != 3 || y == 4)) edges.push_back({v, v + 1});
+      if (y + 1 < 5) edges.push_back({v, v + 7});
+    }
+  }
+  const HierarchicalRouteTable table(nodes, edges, place_of);
+  ASSERT_TRUE(table.ok()) << table.why();
+  EXPECT_EQ(table.places(), 3);
+  EXPECT_GE(table.levels(), 1);
+  EXPECT_NEAR(table.Cost(0, 6), 14.0, 1e-5);  // up 4, across 6, down 4
+  RoutePlanner flat(nodes, edges, 1.2);
+  RoutePlanner routed(nodes, edges, 1.2);
+  routed.SetRouteTable(&table);
+  std::array<Pose2d, 64> a{}, b{};
+  const std::vector<std::pair<Pose2d, Pose2d>> trips = {{{0.1, 0.2, 0}, {6.2, 0.1, 1.0}},
+                                                        {{3.0, 0.4, 0}, {4.0, 0.4, 0}},
+                                                        {{5.5, 3.3, 0}, {0.2, 1.7, 0}},
+                                                        {{2.0, 2.0, 0}, {2.6, 2.1, 0}}};
+  const auto length = [&](const RoutePlanner& p, const Pose2d& from, const Pose2d& to) {
+    double len = 0.0;
+    Pose2d at = from;
+    for (int32_t v : p.last_path()) {
+      len += std::hypot(nodes[static_cast<size_t>(v)].x_m - at.x_m,
+                        nodes[static_cast<size_t>(v)].y_m - at.y_m);
+      at = nodes[static_cast<size_t>(v)];
+    }
+    return len + std::hypot(to.x_m - at.x_m, to.y_m - at.y_m);
+  };
+  for (const auto& [from, to] : trips) {
+    const size_t nf = flat.Plan(from, to, 1.0, a);
+    size_t nr = 0;
+    {
+      testing::ScopedAllocationCount count;
+      nr = routed.Plan(from, to, 1.0, b);
+      EXPECT_EQ(count.count(), 0);
+    }
+    ASSERT_GT(nf, 0u);
+    ASSERT_GT(nr, 0u);
+    EXPECT_NEAR(length(routed, from, to), length(flat, from, to), 1e-9);
+    EXPECT_EQ(b[nr - 1].x_m, to.x_m);
+  }
+  EXPECT_EQ(routed.hierarchy_stats().routes, 4);
+  EXPECT_LE(routed.hierarchy_stats().gap_max, 1e-9);
+  EXPECT_EQ(flat.hierarchy_stats().routes, 0);
+
+  place_of[3] = -1;
+  const HierarchicalRouteTable none(nodes, edges, place_of);
+  EXPECT_FALSE(none.ok());
+  EXPECT_STREQ(none.why(), "a node without a place");
 }
 
 }  // namespace
