@@ -28,32 +28,7 @@ for w in "${worlds[@]}"; do
   [ -f "${w%.yaml}.labels.json" ] && labels=(--labels "${w%.yaml}.labels.json")
   d=$(mktemp -d)
   # Edge midpoints in the world (map frame placed by the map's world origin), seeded headings.
-  python3 - "$map" "$per" > "$d/starts.txt" <<'PY'
-import math, random, struct, sys
-b = open(sys.argv[1], "rb").read()
-at, secs = 16, {}
-while at + 16 <= len(b):
-    tag = b[at:at + 4].decode()
-    crc, ln = struct.unpack_from("<IQ", b, at + 4)
-    secs[tag] = b[at + 16:at + 16 + ln]
-    at += 16 + ln
-p = secs["NODE"]
-n, = struct.unpack_from("<I", p, 0)
-o, nodes = 4, []
-for _ in range(n):
-    x, y, yaw, place, P, D = struct.unpack_from("<dddiII", p, o)
-    o += 36 + P * 8 + D * 4
-    nodes.append((x, y))
-e = secs["EDGE"]
-m, = struct.unpack_from("<I", e, 0)
-edges = [struct.unpack_from("<II", e, 4 + i * 40) for i in range(m)]
-g = secs["META"] if "META" in secs else None
-rng = random.Random(1)
-rng.shuffle(edges)
-for a, c in edges[: int(sys.argv[2])]:
-    (x0, y0), (x1, y1) = nodes[a], nodes[c]
-    print(f"{(x0 + x1) / 2:.3f} {(y0 + y1) / 2:.3f} {rng.uniform(-math.pi, math.pi):.3f}")
-PY
+  python3 scripts/map_nodes.py starts "$map" "$per" > "$d/starts.txt"
   origin=$("$bin" map info "$map" | sed -n 's/^world origin (simulation) (\(.*\), \(.*\), \(.*\))$/\1 \2 \3/p')
   [ -n "$origin" ] || { echo "| | $name | the map has no world origin |"; continue; }
   i=0

@@ -26,27 +26,7 @@ for w in "${worlds[@]}"; do
   [ -f "${w%.yaml}.labels.json" ] && labels=(--labels "${w%.yaml}.labels.json")
   "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --mission explore \
     --save-map "$d/map.tpm" --record --out "$d/explore" > "$d/explore.log" 2>&1
-  python3 - "$d/map.tpm" "$d/tour.yaml" <<'PY'
-import struct, sys
-b = open(sys.argv[1], "rb").read()
-at, secs = 16, {}
-for _ in range(6):
-    tag = b[at:at + 4].decode()
-    crc, ln = struct.unpack_from("<IQ", b, at + 4)
-    secs[tag] = b[at + 16:at + 16 + ln]
-    at += 16 + ln
-p = secs["NODE"]
-n, = struct.unpack_from("<I", p, 0)
-o, nodes = 4, []
-for _ in range(n):
-    x, y, yaw, place, P, D = struct.unpack_from("<dddiII", p, o)
-    o += 36 + P * 8 + D * 4
-    nodes.append((x, y, yaw))
-with open(sys.argv[2], "w") as f:
-    f.write("goals:\n")
-    for x, y, yaw in reversed(nodes[1:]):
-        f.write(f"  - {{x: {x:.3f}, y: {y:.3f}, yaw: {yaw:.3f}}}\n")
-PY
+  python3 scripts/map_nodes.py tour "$d/map.tpm" "$d/tour.yaml"
   goals=$(grep -c "x:" "$d/tour.yaml" || true)
   if [ "$goals" -eq 0 ]; then
     echo "| | $name | 1 | | | 0 (one node: nothing to tour) | | | | | |"

@@ -120,27 +120,14 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
   TracePath(t);
   if (table_ != nullptr && table_->ok()) {
     // Through the hierarchy: the table's route between the ends it picks, measured against the
-    // flat route just found (the same legs and graph).
-    double flat = 0.0;
-    Pose2d at = robot;
-    for (size_t k = 0; k < path_len_; ++k) {
-      const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
-      flat += std::hypot(b.x_m - at.x_m, b.y_m - at.y_m);
-      at = b;
-    }
-    flat += std::hypot(goal.x_m - at.x_m, goal.y_m - at.y_m);
+    // flat route just found (the same legs and graph). The traced route's own length counts (its
+    // next hops come from different queries).
+    const double flat = PathLength(robot, goal);
     double length = 0.0;
     const auto [hs, ht] = TableEnds(robot, goal, &length);
     if (hs >= 0) {
       TraceTable(hs, ht);
-      double walked = 0.0;  // the traced route's own length (next hops of different queries)
-      at = robot;
-      for (size_t k = 0; k < path_len_; ++k) {
-        const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
-        walked += std::hypot(b.x_m - at.x_m, b.y_m - at.y_m);
-        at = b;
-      }
-      walked += std::hypot(goal.x_m - at.x_m, goal.y_m - at.y_m);
+      const double walked = PathLength(robot, goal);
       const double gap = flat > 0.0 ? (walked - flat) / flat : 0.0;
       ++stats_.routes;
       stats_.gap_sum += gap;
@@ -149,14 +136,8 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
   }
   // Goals along robot -> path nodes -> g*, every `spacing` along each leg and at every node,
   // each heading along its leg (eq. 5.5); the spacing widens so that the route fits `out`.
-  double length = 0.0;
+  const double length = PathLength(robot, goal);
   Pose2d from = robot;
-  for (size_t k = 0; k < path_len_; ++k) {
-    const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
-    length += std::hypot(b.x_m - from.x_m, b.y_m - from.y_m);
-    from = b;
-  }
-  length += std::hypot(goal.x_m - from.x_m, goal.y_m - from.y_m);
   const double spacing =
       std::max(goal_spacing_m, length / static_cast<double>(std::max<size_t>(1, out.size() / 2)));
   size_t count = 0;
@@ -187,6 +168,17 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
   count -= first;
   out[count++] = goal;
   return count;
+}
+
+double RoutePlanner::PathLength(const Pose2d& robot, const Pose2d& goal) const {
+  double length = 0.0;
+  Pose2d at = robot;
+  for (size_t k = 0; k < path_len_; ++k) {
+    const Pose2d& b = nodes_[static_cast<size_t>(path_[k])];
+    length += std::hypot(b.x_m - at.x_m, b.y_m - at.y_m);
+    at = b;
+  }
+  return length + std::hypot(goal.x_m - at.x_m, goal.y_m - at.y_m);
 }
 
 size_t RoutePlanner::LegCandidates(const Pose2d& at, Candidate* out) const {

@@ -78,6 +78,8 @@ class RoutePlanner {
   };
   size_t LegCandidates(const Pose2d& at, Candidate* out) const;
   std::vector<Candidate> starts_, goals_;
+  // robot -> path_ -> goal.
+  double PathLength(const Pose2d& robot, const Pose2d& goal) const;
   // path_ from the table's next hops, s first.
   void TraceTable(int32_t s, int32_t t);
   // path_ from the start back-pointers to `t`, start first.

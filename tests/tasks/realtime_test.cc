@@ -65,15 +65,27 @@ TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
   }
 }
 
+// The localization tests' setting: the camera on, the shuttle's tour and nodes surveyed along it
+// in a room with a post.
+struct LocalizationSetting {
+  LocalizationSetting() {
+    config.localization.enabled = true;
+    tour.goals = {{3.0, 0.5, 0.0}, {0.0, 0.0, M_PI}};
+    map = app::SurveyReferenceMap(world, tour, 0.2, config.robot.radius_m, 7);
+  }
+  app::Config config = WithCamera();
+  hal::sim::Scenario tour;
+  algorithms::OccupancyGrid world = RoomWithPost();
+  algorithms::ReferenceMap map;
+};
+
 TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   // laser_loc, camera_loc and ekf against nodes surveyed along the shuttle, camera on.
-  app::Config config = WithCamera();
-  config.localization.enabled = true;
-  hal::sim::Scenario tour;
-  tour.goals = {{3.0, 0.5, 0.0}, {0.0, 0.0, M_PI}};
-  const algorithms::OccupancyGrid world = RoomWithPost();
-  const algorithms::ReferenceMap map =
-      app::SurveyReferenceMap(world, tour, 0.2, config.robot.radius_m, 7);
+  const LocalizationSetting l;
+  const app::Config& config = l.config;
+  const hal::sim::Scenario& tour = l.tour;
+  const algorithms::OccupancyGrid& world = l.world;
+  const algorithms::ReferenceMap& map = l.map;
   ASSERT_GT(map.size(), 10u);
   // Routed over the nodes (the planner task and nav's route input) to a pose before the post,
   // which cuts the surveyed line.
@@ -98,15 +110,10 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
 // The global start (no start pose given): the search, one scan match per step, allocates nothing
 // from the first frame, finds the start, and the EKF then localizes and the route is driven.
 TEST(RealtimeTest, TheGlobalStartAllocatesNothingAndFindsTheStart) {
-  app::Config config = WithCamera();
-  config.localization.enabled = true;
-  hal::sim::Scenario tour;
-  tour.goals = {{3.0, 0.5, 0.0}, {0.0, 0.0, M_PI}};
-  const algorithms::OccupancyGrid world = RoomWithPost();
-  const algorithms::ReferenceMap map =
-      app::SurveyReferenceMap(world, tour, 0.2, config.robot.radius_m, 7);
+  const LocalizationSetting l;
+  const hal::sim::Scenario& tour = l.tour;
   const algorithms::Pose2d route_to{0.9, 0.15, 0.5};
-  testing::SimStack s(config, tour, world, ShuttleGoals(), &map, &route_to, false, true);
+  testing::SimStack s(l.config, tour, l.world, ShuttleGoals(), &l.map, &route_to, false, true);
   ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
   ASSERT_NE(s.stack.global_loc(), nullptr);
   s.executive.Run(20);  // the first scans and panorama (the other tasks' first frames)
