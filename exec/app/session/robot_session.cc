@@ -254,7 +254,7 @@ SessionResult RunRobot(const RunArgs& args) {
     summary["route_hierarchy"] = internal::RouteHierarchyJson(stack);
   if (stack.global_loc() != nullptr) {
     summary["global_start"] = global_watch.Json();
-    if (global_watch.rejected()) {
+    if (global_watch.rejected() && !stack.localized()) {  // no operator pose came either
       spdlog::error("{}", global_watch.message());
       result.exit_code = 2;
     }

@@ -476,7 +476,8 @@ SessionResult RunSim(const SimArgs& given) {
       g["error_rad"] = std::abs(std::remainder(p[2].get<double>() - truth.yaw_rad, 2.0 * M_PI));
     }
     summary["global_start"] = g;
-    if (run.global_watch->rejected()) result.exit_code = 2;
+    // Rejected, and no operator pose (RViz's 2D Pose Estimate) started the EKF either.
+    if (run.global_watch->rejected() && !run.stack.localized()) result.exit_code = 2;
   }
   if (!args.save_map_path.empty()) {
     summary["map"] = internal::SavedMapJson(args.save_map_path, run.saved_map, run.map_error);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "exec/time.h"
+#include "tasks/localization/ekf_task.h"
 
 namespace toponav::app {
 
@@ -153,8 +154,11 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   explore_ = parts.explore;
   planner_task_ = parts.planner_task;
   global_loc_ = parts.global_loc;
+  ekf_ = parts.ekf;
   drive_ = parts.scripted;
   return exec::Status::Ok();
 }
+
+bool RobotStack::localized() const { return ekf_ != nullptr && ekf_->started(); }
 
 }  // namespace toponav::app

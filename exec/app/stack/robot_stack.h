@@ -93,6 +93,9 @@ class RobotStack {
   const algorithms::HierarchicalRouteTable* route_table() const { return route_table_.get(); }
   // The global start on a map run without a start pose, else null.
   const tasks::GlobalLocTask* global_loc() const { return global_loc_; }
+  // Localization has a pose (the EKF started: from the start pose, the global start or an
+  // operator's initial pose); false without localization.
+  bool localized() const;
 
  private:
   std::unique_ptr<hal::kobuki::KobukiBase> base_;
@@ -108,6 +111,7 @@ class RobotStack {
   bool operator_requested_ = false;
   bool global_start_requested_ = false;
   const tasks::GlobalLocTask* global_loc_ = nullptr;
+  const tasks::EkfTask* ekf_ = nullptr;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;
   bool has_route_ = false;

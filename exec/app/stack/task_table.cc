@@ -73,6 +73,7 @@ TaskPtr MakeEkf(const exec::TaskSpec&, TaskParts* p) {
       p->map_start, FrameSeconds(*p), WithCameraLocalization(p->shape), EkfParamsFrom(*p->config));
   if (p->shape.operator_in) t->TakeOperatorPoses();
   if (p->shape.global_start) t->AwaitGlobalStart();
+  p->ekf = t.get();
   return t;
 }
 TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {

@@ -23,6 +23,7 @@
 
 namespace toponav::tasks {
 class ExploreTask;
+class EkfTask;
 class GlobalLocTask;
 class NavTask;
 class PlannerTask;
@@ -75,6 +76,7 @@ struct TaskParts {
   tasks::ExploreTask* explore = nullptr;
   const tasks::PlannerTask* planner_task = nullptr;
   const tasks::GlobalLocTask* global_loc = nullptr;
+  const tasks::EkfTask* ekf = nullptr;
 };
 
 struct TaskRow {
