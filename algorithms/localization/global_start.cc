@@ -15,17 +15,6 @@ ScanMatchParams GlobalMatchParams(const GlobalStartParams& p) {
   return m;
 }
 
-// The match's covariance, from the node's frame to the map's.
-Eigen::Matrix3d ToMapFrame(const Eigen::Matrix3d& covariance, double node_yaw_rad) {
-  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
-  const double c = std::cos(node_yaw_rad), s = std::sin(node_yaw_rad);
-  rot(0, 0) = c;
-  rot(0, 1) = -s;
-  rot(1, 0) = s;
-  rot(1, 1) = c;
-  return rot * covariance * rot.transpose();
-}
-
 }  // namespace
 
 const char* ToString(GlobalStartState state) {
@@ -133,8 +122,8 @@ bool GlobalStart::Next() {
       if (m.ok && m.covariance.allFinite() && m.rms_m <= params_.max_rms_m &&
           fraction >= params_.min_inlier_fraction && matches_.size() < matches_.capacity()) {
         const double score = fraction - SeenThrough(node, m.pose);
-        matches_.push_back(
-            {Compose(node.pose, m.pose), ToMapFrame(m.covariance, node.pose.yaw_rad), score, k});
+        matches_.push_back({Compose(node.pose, m.pose),
+                            CovarianceInParentFrame(m.covariance, node.pose.yaw_rad), score, k});
         ++result_.accepted;
       }
     }
@@ -165,11 +154,6 @@ double GlobalStart::SeenThrough(const ReferenceNode& node, const Pose2d& pose) c
   return considered == 0 ? 0.0 : static_cast<double>(through) / static_cast<double>(considered);
 }
 
-double GlobalStart::AppearanceAt(const Pose2d& pose) const {
-  const int k = NearestNode(*map_, pose.x_m, pose.y_m, std::numeric_limits<double>::infinity());
-  return k < 0 ? std::numeric_limits<double>::infinity() : distance_[static_cast<size_t>(k)];
-}
-
 bool GlobalStart::Distinct(const Pose2d& a, const Pose2d& b) const {
   return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) > params_.distinct_m ||
          std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2.0 * M_PI)) > params_.distinct_rad;
@@ -196,18 +180,12 @@ void GlobalStart::Decide() {
   result_.covariance = chosen->covariance;
   result_.best_node = chosen->node;
   result_.best_score = chosen->score;
-  bool ambiguous = false;
   if (other != nullptr) {
     result_.runner_up = other->pose;
     result_.runner_up_node = other->node;
     result_.runner_up_score = other->score;
-    ambiguous = true;
   }
-  if (result_.camera) {
-    result_.best_appearance = AppearanceAt(chosen->pose);
-    if (other != nullptr) result_.runner_up_appearance = AppearanceAt(other->pose);
-  }
-  result_.state = ambiguous ? GlobalStartState::kAmbiguous : GlobalStartState::kLocated;
+  result_.state = other != nullptr ? GlobalStartState::kAmbiguous : GlobalStartState::kLocated;
 }
 
 }  // namespace toponav::algorithms

@@ -75,8 +75,6 @@ struct GlobalStartResult {
   Pose2d runner_up;  // the best distinct alternative (when ambiguous: the other pose)
   int runner_up_node = -1;
   double runner_up_score = 0.0;
-  // With the camera: the appearance distance of the node nearest each pose (reported only).
-  double best_appearance = 0.0, runner_up_appearance = 0.0;
   int candidates = 0;  // to try in all
   int tried = 0;       // candidates matched so far
   int accepted = 0;    // matches that passed the rms and inlier tests
@@ -110,8 +108,6 @@ class GlobalStart {
     int node = -1;
   };
   void Decide();
-  // The appearance distance of the map node nearest `pose` (camera).
-  double AppearanceAt(const Pose2d& pose) const;
   bool Distinct(const Pose2d& a, const Pose2d& b) const;
   // The fraction of the node's points the current scan sees through, at `pose` (the current
   // scan's pose in the node's frame).

@@ -277,4 +277,15 @@ MatchResult ScanMatcher::Match(const Pose2d& guess) {
   return refined;
 }
 
+Eigen::Matrix3d CovarianceInParentFrame(const Eigen::Matrix3d& covariance,
+                                        double reference_yaw_rad) {
+  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
+  const double c = std::cos(reference_yaw_rad), s = std::sin(reference_yaw_rad);
+  rot(0, 0) = c;
+  rot(0, 1) = -s;
+  rot(1, 0) = s;
+  rot(1, 1) = c;
+  return rot * covariance * rot.transpose();
+}
+
 }  // namespace toponav::algorithms

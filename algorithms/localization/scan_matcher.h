@@ -73,6 +73,11 @@ struct LineCorrespondence {
   double nx, ny;  // unit normal of the reference line at q
 };
 
+// A match's covariance (over x, y, yaw in the reference's frame) in the frame the reference node
+// is placed in at heading `reference_yaw_rad` (the map's): R C R^T with R the rotation about z.
+Eigen::Matrix3d CovarianceInParentFrame(const Eigen::Matrix3d& covariance,
+                                        double reference_yaw_rad);
+
 class ScanMatcher {
  public:
   explicit ScanMatcher(const ScanMatchParams& params = {});

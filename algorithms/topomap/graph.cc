@@ -16,6 +16,19 @@ Graph::Graph(int32_t num_nodes, const std::vector<Arc>& arcs)
   }
 }
 
+bool HasEqualReverseArcs(const Graph& graph) {
+  for (int32_t u = 0; u < graph.num_nodes(); ++u) {
+    for (int64_t a = graph.begin(u); a < graph.end(u); ++a) {
+      const int32_t v = graph.head(a);
+      bool reverse = false;
+      for (int64_t b = graph.begin(v); b < graph.end(v) && !reverse; ++b)
+        reverse = graph.head(b) == u && graph.cost(b) == graph.cost(a);
+      if (!reverse) return false;
+    }
+  }
+  return true;
+}
+
 size_t Graph::memory_bytes() const {
   return offsets_.size() * sizeof(int64_t) + heads_.size() * sizeof(int32_t) +
          costs_.size() * sizeof(double) + (x.size() + y.size()) * sizeof(double);

@@ -42,4 +42,7 @@ class Graph {
   std::vector<double> costs_;
 };
 
+// True when every arc has a reverse arc of the same cost (the graph is undirected).
+bool HasEqualReverseArcs(const Graph& graph);
+
 }  // namespace toponav::algorithms

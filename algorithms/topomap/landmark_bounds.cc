@@ -34,19 +34,6 @@ double Difference(float a, float b) {
 
 }  // namespace
 
-bool HasEqualReverseArcs(const Graph& graph) {
-  for (int32_t u = 0; u < graph.num_nodes(); ++u) {
-    for (int64_t a = graph.begin(u); a < graph.end(u); ++a) {
-      const int32_t v = graph.head(a);
-      bool found = false;
-      for (int64_t b = graph.begin(v); b < graph.end(v) && !found; ++b)
-        found = graph.head(b) == u && graph.cost(b) == graph.cost(a);
-      if (!found) return false;
-    }
-  }
-  return true;
-}
-
 LandmarkBounds::LandmarkBounds(const Graph& graph, int count) {
   const auto n = static_cast<size_t>(graph.num_nodes());
   count_ = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(count, 0)), n));
@@ -112,6 +99,9 @@ double LandmarkBounds::LowerBound(int32_t s, int32_t t) const {
     best = std::max({best, Difference(ft[k], fs[k]), Difference(bs[k], bt[k])});
   return best;
 }
+
+CostLowerBound::CostLowerBound(const Graph& graph, const LandmarkBounds* landmarks)
+    : g_(graph), landmarks_(landmarks), scale_(LeastCostPerLength(graph)) {}
 
 double CostLowerBound::operator()(int32_t s, int32_t t) const {
   double bound = landmarks_ != nullptr ? landmarks_->LowerBound(s, t) : 0.0;

@@ -47,14 +47,12 @@ class LandmarkBounds {
 
 // The lower bound the certified search and its bounded A* use: the landmark bound and, on a
 // graph with coordinates, the straight-line bound k |p(s) - p(t)| with k the least cost per
-// metre over the arcs (ShortestPathSearch::heuristic_scale; 0: none). Both are consistent
+// metre over the arcs (LeastCostPerLength, shortest_path.h; 0: none). Both are consistent
 // (|bound(u, t) - bound(v, t)| <= d(u, v)), so A* with them as potentials stays correct.
 class CostLowerBound {
  public:
-  CostLowerBound(const Graph& graph, const LandmarkBounds* landmarks, double straight_line_scale)
-      : g_(graph),
-        landmarks_(landmarks),
-        scale_(graph.has_coordinates() ? straight_line_scale : 0) {}
+  // `landmarks` may be null (the straight line alone).
+  CostLowerBound(const Graph& graph, const LandmarkBounds* landmarks);
   double operator()(int32_t s, int32_t t) const;
 
  private:
@@ -62,8 +60,5 @@ class CostLowerBound {
   const LandmarkBounds* landmarks_;
   double scale_;
 };
-
-// True when every arc has a reverse arc of the same cost (the graph is undirected).
-bool HasEqualReverseArcs(const Graph& graph);
 
 }  // namespace toponav::algorithms

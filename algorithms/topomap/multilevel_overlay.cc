@@ -333,9 +333,13 @@ void MultiLevelOverlay::Relax(int32_t from, int32_t to, double nd, int8_t via) {
   if (nd >= dist_[static_cast<size_t>(to)]) return;
   if (!std::isfinite(dist_[static_cast<size_t>(to)])) touched_.push_back(to);
   dist_[static_cast<size_t>(to)] = nd;
-  double& pi = potential_[static_cast<size_t>(to)];
-  if (std::isnan(pi)) pi = bound_ == nullptr ? 0.0 : (*bound_)(NodeOf(to), bound_target_);
-  key_[static_cast<size_t>(to)] = nd + pi;
+  double key = nd;
+  if (bound_ != nullptr) {  // A*: the potential, computed once per node and query
+    double& pi = potential_[static_cast<size_t>(to)];
+    if (std::isnan(pi)) pi = (*bound_)(NodeOf(to), bound_target_);
+    key += pi;
+  }
+  key_[static_cast<size_t>(to)] = key;
   parent_[static_cast<size_t>(to)] = from;
   via_[static_cast<size_t>(to)] = via;
   heap_.Update(to);

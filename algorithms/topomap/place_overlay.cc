@@ -36,7 +36,7 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
   for (int32_t p = 0; p < num_active_; ++p) active_[static_cast<size_t>(p)] = 1;
   IndexMembers();
   const std::vector<uint8_t> crosses = ScanArcs();
-  symmetric_ = IsSymmetric();
+  symmetric_ = HasEqualReverseArcs(g_);
   size_t entries = 0;
   for (int32_t p = 0; p < num_active_; ++p) {
     std::vector<int32_t> nodes;
@@ -99,19 +99,6 @@ std::vector<uint8_t> PlaceOverlay::ScanArcs() {
     adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
   }
   return crosses;
-}
-
-bool PlaceOverlay::IsSymmetric() const {
-  for (int32_t u = 0; u < g_.num_nodes(); ++u) {
-    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-      const int32_t v = g_.head(a);
-      bool reverse = false;
-      for (int64_t b = g_.begin(v); b < g_.end(v) && !reverse; ++b)
-        reverse = g_.head(b) == u && g_.cost(b) == g_.cost(a);
-      if (!reverse) return false;
-    }
-  }
-  return true;
 }
 
 void PlaceOverlay::SetTransitions(int32_t place, std::vector<int32_t> nodes) {

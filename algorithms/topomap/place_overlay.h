@@ -150,11 +150,9 @@ class PlaceOverlay {
   // Sets a place's transition list (node order), local indices, place arcs and cut arcs.
   void SetTransitions(int32_t place, std::vector<int32_t> nodes);
   // Construction steps: every place's members (and centroids with coordinates); one pass over
-  // the arcs (adjacency, single-precision exactness, which nodes are transition nodes);
-  // whether every arc has its reverse at the same cost.
+  // the arcs (adjacency, single-precision exactness, which nodes are transition nodes).
   void IndexMembers();
   std::vector<uint8_t> ScanArcs();
-  bool IsSymmetric() const;
   // Cliques, tables and interval of a place. Rows and columns of the nodes in `kept` (its
   // previous transition list) are copied from the previous clique and tables; the others are
   // searched (forward for rows, reversed for columns).

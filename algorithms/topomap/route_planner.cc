@@ -93,27 +93,30 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
   std::fill(dist_.begin(), dist_.end(), std::numeric_limits<double>::infinity());
   std::fill(parent_.begin(), parent_.end(), -1);
   heap_.clear();
+  // The legs' candidates once, for the flat search and the hierarchy's table alike.
+  starts_n_ = LegCandidates(robot, starts_.data());
+  goals_n_ = LegCandidates(goal, goals_.data());
   // Start nodes: in reach of the robot with a clear leg (any in reach when none has one).
-  for (int checked = leg_clear_ ? 1 : 0; checked >= 0 && heap_.empty(); --checked) {
-    for (size_t i = 0; i < nodes_.size(); ++i) {
-      const double d = std::hypot(nodes_[i].x_m - robot.x_m, nodes_[i].y_m - robot.y_m);
-      if (d > reach_m_ || (checked && !leg_clear_(static_cast<int32_t>(i), robot.x_m, robot.y_m)))
-        continue;
-      dist_[i] = d;
-      heap_.emplace_back(d, static_cast<int32_t>(i));
-    }
+  const auto starts_end = starts_.begin() + static_cast<std::ptrdiff_t>(starts_n_);
+  const bool clear_start =
+      std::any_of(starts_.begin(), starts_end, [](const Candidate& c) { return c.clear; });
+  for (size_t i = 0; i < starts_n_; ++i) {
+    if (clear_start && !starts_[i].clear) continue;
+    dist_[static_cast<size_t>(starts_[i].node)] = starts_[i].d;
+    heap_.emplace_back(starts_[i].d, starts_[i].node);
   }
   std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
   if (!Relax(-1)) return 0;
+  // The goal node: the least total length over those with a clear leg (any when none has one).
   int32_t t = -1;
-  for (int checked = leg_clear_ ? 1 : 0; checked >= 0 && t < 0; --checked) {
+  for (int clear = 1; clear >= 0 && t < 0; --clear) {
     double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < nodes_.size(); ++i) {
-      const double d = std::hypot(nodes_[i].x_m - goal.x_m, nodes_[i].y_m - goal.y_m);
-      if (d > reach_m_ || dist_[i] + d >= best) continue;
-      if (checked && !leg_clear_(static_cast<int32_t>(i), goal.x_m, goal.y_m)) continue;
-      best = dist_[i] + d;
-      t = static_cast<int32_t>(i);
+    for (size_t j = 0; j < goals_n_; ++j) {
+      if (clear && !goals_[j].clear) continue;
+      const double total = dist_[static_cast<size_t>(goals_[j].node)] + goals_[j].d;
+      if (!(total < best)) continue;
+      best = total;
+      t = goals_[j].node;
     }
   }
   if (t < 0) return 0;
@@ -124,7 +127,7 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
     // next hops come from different queries).
     const double flat = PathLength(robot, goal);
     double length = 0.0;
-    const auto [hs, ht] = TableEnds(robot, goal, &length);
+    const auto [hs, ht] = TableEnds(&length);
     if (hs >= 0) {
       TraceTable(hs, ht);
       const double walked = PathLength(robot, goal);
@@ -192,12 +195,10 @@ size_t RoutePlanner::LegCandidates(const Pose2d& at, Candidate* out) const {
   return count;
 }
 
-std::pair<int32_t, int32_t> RoutePlanner::TableEnds(const Pose2d& robot, const Pose2d& goal,
-                                                    double* length) {
-  // The legs as PlanOnEdges takes them (clear ones first, any in reach when none is), for the
-  // pair of least total length robot -> s -> ... -> t -> goal.
-  const size_t ns = LegCandidates(robot, starts_.data());
-  const size_t nt = LegCandidates(goal, goals_.data());
+std::pair<int32_t, int32_t> RoutePlanner::TableEnds(double* length) const {
+  // The legs PlanOnEdges found (clear ones first, any in reach when none is), for the pair of
+  // least total length robot -> s -> ... -> t -> goal.
+  const size_t ns = starts_n_, nt = goals_n_;
   int32_t best_s = -1, best_t = -1;
   double best = std::numeric_limits<double>::infinity();
   for (int clear_s = 1; clear_s >= 0 && best_s < 0; --clear_s) {

@@ -67,9 +67,9 @@ class RoutePlanner {
                      std::span<Pose2d> out);
   // Dijkstra from the seeded heap until it is empty, or `target` is settled (-1: never).
   bool Relax(int32_t target);
-  // The route's start and goal nodes through the table (with the leg checks), -1 when none;
-  // *length gets robot -> s -> ... -> t -> goal.
-  std::pair<int32_t, int32_t> TableEnds(const Pose2d& robot, const Pose2d& goal, double* length);
+  // The route's start and goal nodes through the table, from the last plan's leg candidates
+  // (-1 when none); *length gets robot -> s -> ... -> t -> goal.
+  std::pair<int32_t, int32_t> TableEnds(double* length) const;
   // The nodes within reach_m_ of `at` with their distance and whether the leg is clear.
   struct Candidate {
     int32_t node = -1;
@@ -77,7 +77,8 @@ class RoutePlanner {
     bool clear = false;
   };
   size_t LegCandidates(const Pose2d& at, Candidate* out) const;
-  std::vector<Candidate> starts_, goals_;
+  std::vector<Candidate> starts_, goals_;  // sized to the nodes; the last plan's legs
+  size_t starts_n_ = 0, goals_n_ = 0;
   // robot -> path_ -> goal.
   double PathLength(const Pose2d& robot, const Pose2d& goal) const;
   // path_ from the table's next hops, s first.

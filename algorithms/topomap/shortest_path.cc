@@ -12,24 +12,26 @@ constexpr double kInf = kInfiniteCost;
 
 }  // namespace
 
+double LeastCostPerLength(const Graph& graph) {
+  if (!graph.has_coordinates()) return 0.0;
+  double k = kInf;
+  for (int32_t u = 0; u < graph.num_nodes(); ++u) {
+    for (int64_t a = graph.begin(u); a < graph.end(u); ++a) {
+      const int32_t v = graph.head(a);
+      const double len =
+          std::hypot(graph.x[static_cast<size_t>(u)] - graph.x[static_cast<size_t>(v)],
+                     graph.y[static_cast<size_t>(u)] - graph.y[static_cast<size_t>(v)]);
+      if (len > 1e-12) k = std::min(k, graph.cost(a) / len);
+    }
+  }
+  return std::isfinite(k) ? k : 0.0;
+}
+
 ShortestPathSearch::ShortestPathSearch(const Graph& graph)
     : g_(graph),
       dist_(static_cast<size_t>(graph.num_nodes()), kInf),
-      parent_(static_cast<size_t>(graph.num_nodes()), -1) {
-  if (graph.has_coordinates()) {
-    double k = kInf;
-    for (int32_t u = 0; u < graph.num_nodes(); ++u) {
-      for (int64_t a = graph.begin(u); a < graph.end(u); ++a) {
-        const int32_t v = graph.head(a);
-        const double len =
-            std::hypot(graph.x[static_cast<size_t>(u)] - graph.x[static_cast<size_t>(v)],
-                       graph.y[static_cast<size_t>(u)] - graph.y[static_cast<size_t>(v)]);
-        if (len > 1e-12) k = std::min(k, graph.cost(a) / len);
-      }
-    }
-    heuristic_scale_ = std::isfinite(k) ? k : 0.0;
-  }
-}
+      parent_(static_cast<size_t>(graph.num_nodes()), -1),
+      heuristic_scale_(LeastCostPerLength(graph)) {}
 
 void ShortestPathSearch::Reset() {
   for (int32_t v : touched_) {

@@ -32,6 +32,10 @@ struct SearchFilter {
   }
 };
 
+// The least cost per unit of length over the arcs (0 without coordinates or positive lengths):
+// every path from s to t costs at least this times |p(s) - p(t)|.
+double LeastCostPerLength(const Graph& graph);
+
 class ShortestPathSearch {
  public:
   explicit ShortestPathSearch(const Graph& graph);

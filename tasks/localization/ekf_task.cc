@@ -10,6 +10,8 @@ namespace toponav::tasks {
 
 using algorithms::Between;
 using algorithms::Pose2d;
+// The messages' row-major 3 x 3 covariances.
+using RowMajor3d = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 
 EkfTask::EkfTask(const Pose2d& start, double frame_s, bool camera_fix,
                  const algorithms::PoseEkfParams& params)
@@ -41,9 +43,7 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
   if (!started_ && global_in_.has_value() &&
       global_in_.value().state == static_cast<uint8_t>(algorithms::GlobalStartState::kLocated)) {
     const GlobalStartMsg& g = global_in_.value();
-    Eigen::Matrix3d r;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r(i, j) = g.covariance[static_cast<size_t>(3 * i + j)];
+    Eigen::Matrix3d r = RowMajor3d(g.covariance.data());
     for (int i = 0; i < 3; ++i) r(i, i) = std::max(r(i, i), kMinResetVariance);
     ekf_.Reset({g.x_m, g.y_m, g.yaw_rad}, r);
     last_fused_ = ctx.now;
@@ -65,9 +65,7 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
     if (!in.has_value() || in.seq() == *seq) return;
     *seq = in.seq();
     const PoseFixMsg& f = in.value();
-    Eigen::Matrix3d r;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r(i, j) = f.covariance[static_cast<size_t>(3 * i + j)];
+    const Eigen::Matrix3d r = RowMajor3d(f.covariance.data());
     if (ekf_.UpdatePose({f.x_m, f.y_m, f.yaw_rad}, r) == algorithms::EkfInput::kAccepted) {
       last_fused_ = ctx.now;
     }

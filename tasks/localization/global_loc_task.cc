@@ -1,5 +1,6 @@
 #include "tasks/localization/global_loc_task.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 
 namespace toponav::tasks {
@@ -49,9 +50,7 @@ void GlobalLocTask::Publish(const exec::StepContext& ctx) {
   out_.x_m = r.pose.x_m;
   out_.y_m = r.pose.y_m;
   out_.yaw_rad = r.pose.yaw_rad;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      out_.covariance[static_cast<size_t>(3 * i + j)] = r.covariance(i, j);
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out_.covariance.data()) = r.covariance;
   out_.best_node = r.best_node;
   out_.best_score = r.best_score;
   out_.runner_up_x_m = r.runner_up.x_m;

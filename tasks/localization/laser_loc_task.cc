@@ -59,13 +59,7 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
   const algorithms::MatchResult m = matcher_.Match(Between(node.pose, prior));
   if (!m.ok || !m.covariance.allFinite()) return exec::StepStatus::kDegraded;
   const Pose2d fix = Compose(node.pose, m.pose);
-  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
-  const double c = std::cos(node.pose.yaw_rad), s = std::sin(node.pose.yaw_rad);
-  rot(0, 0) = c;
-  rot(0, 1) = -s;
-  rot(1, 0) = s;
-  rot(1, 1) = c;
-  Eigen::Matrix3d r = rot * m.covariance * rot.transpose();
+  Eigen::Matrix3d r = algorithms::CovarianceInParentFrame(m.covariance, node.pose.yaw_rad);
   r(0, 0) += 1e-4;
   r(1, 1) += 1e-4;
   r(2, 2) += 2.5e-5;
@@ -73,8 +67,7 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
   msg.x_m = fix.x_m;
   msg.y_m = fix.y_m;
   msg.yaw_rad = fix.yaw_rad;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) msg.covariance[static_cast<size_t>(3 * i + j)] = r(i, j);
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(msg.covariance.data()) = r;
   msg.node = static_cast<uint32_t>(k);
   msg.quality = static_cast<uint32_t>(m.disks_matched);
   fix_out_.Publish(msg, ctx.now);

@@ -127,8 +127,7 @@ void AddCertifiedSearch(const algorithms::Graph& graph, const HierBenchArgs& arg
   m->landmarks =
       std::make_unique<algorithms::LandmarkBounds>(graph, LandmarkCount(graph, args.landmarks));
   m->landmarks_s = exec::ToSeconds(exec::MonotonicNow() - t0);
-  const double scale = algorithms::ShortestPathSearch(graph).heuristic_scale();
-  m->bound = std::make_unique<algorithms::CostLowerBound>(graph, m->landmarks.get(), scale);
+  m->bound = std::make_unique<algorithms::CostLowerBound>(graph, m->landmarks.get());
   m->certified = std::make_unique<algorithms::CertifiedSearch>(
       m->rhps.get(), m->overlay.get(), m->cells.get(), m->bound.get(), args.factor);
 }

@@ -76,7 +76,7 @@ struct Hierarchy {
         cells((places.SetHierarchy(&hierarchy), places), hierarchy, 1),
         rhps(&places, &hierarchy, cells),
         landmarks(g.graph, 8),
-        bound(g.graph, &landmarks, ShortestPathSearch(g.graph).heuristic_scale()) {}
+        bound(g.graph, &landmarks) {}
   PlaceOverlay places;
   SlinkHierarchy hierarchy;
   MultiLevelOverlay cells;
