@@ -15,11 +15,23 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, double 
       origin_y_m_(origin_y_m),
       cells_(static_cast<size_t>(width) * static_cast<size_t>(height), 0) {}
 
+namespace {
+
+// floor(v) as a cell index. Far outside any grid (or NaN) it is clamped to +-2^30, still outside
+// every grid: the cast of a larger value to int is undefined.
+int CellIndex(double v) {
+  constexpr double kFar = 1 << 30;
+  const double c = std::floor(v);
+  return c >= -kFar && c <= kFar ? static_cast<int>(c) : (c > 0 ? 1 << 30 : -(1 << 30));
+}
+
+}  // namespace
+
 int OccupancyGrid::CellX(double x_m) const {
-  return static_cast<int>(std::floor((x_m - origin_x_m_) / resolution_m_));
+  return CellIndex((x_m - origin_x_m_) / resolution_m_);
 }
 int OccupancyGrid::CellY(double y_m) const {
-  return static_cast<int>(std::floor((y_m - origin_y_m_) / resolution_m_));
+  return CellIndex((y_m - origin_y_m_) / resolution_m_);
 }
 
 double OccupancyGrid::CastRay(double x_m, double y_m, double angle_rad, double max_range_m) const {

@@ -82,6 +82,10 @@ for d in 1e12 inf nan -1 0 abc; do
   expect2 "sim --duration-s $d" "duration" "$bin" sim --out o --duration-s "$d"
   expect2 "sim --speed $d" "speed" "$bin" sim --out o --duration-s 1 --speed "$d"
   expect2 "replay --speed $d" "speed" "$bin" replay rec/run.bag --speed "$d"
+  expect2 "bench hier --factor $d" "--factor" "$bin" bench hier --generate 200 --random 3 --factor "$d"
+done
+for d in 1e12 inf nan abc 5.9; do  # 5.9: in the empty room's wall
+  expect2 "sim --start $d" "--start" "$bin" sim --out o --duration-s 1 --start "$d,0,0"
 done
 printf 'ros:\n  cmd_vel_timeout_s: .nan\n' > ros_nan.yaml
 printf 'ros:\n  accept_cmd_vel: maybe\n' > ros_word.yaml

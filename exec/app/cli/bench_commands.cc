@@ -224,7 +224,7 @@ void AddBenchHier(CLI::App* bench, Commands* commands) {
       ->check(CLI::IsMember({"fifth", "third", "sqrt"}));
   sub->add_option("--factor", a->factor,
                   "certified search: every route within this factor of optimal (default 1.05)")
-      ->check(CLI::Range(1.0, 100.0));
+      ->check(FiniteNumber(1.0, /*lo_open=*/false, 100.0, "factor", "[1, 100]", "F"));
   sub->add_option(
          "--landmarks", a->landmarks,
          "certified search: landmarks of its lower bound (default: 16, fewer on big graphs)")

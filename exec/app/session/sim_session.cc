@@ -73,7 +73,10 @@ exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
     // No world given: an empty 12 m x 12 m room with walls, the robot in the middle.
     *world = hal::sim::EmptyRoom();
     scenario->source = "(no scenario)";
-    return exec::Status::Ok();
+    if (!args.has_start) return exec::Status::Ok();
+    scenario->start = args.start;
+    scenario->source = "--start";
+    return hal::sim::CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
   }
   if (exec::Status s = hal::sim::LoadWorld(scenario->world_path, scenario->resolution_m, world);
       !s.ok()) {
