@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "exec/status.h"
@@ -22,6 +23,14 @@ inline Status CheckInputFile(const std::string& path, const std::string& what) {
     return Status::Error(path + ": cannot read " + what + ": is a directory");
   }
   return Status::Ok();
+}
+
+// Ok for text without NUL bytes. YAML forbids them, and the parser stops at the first one, so
+// random bytes such as "#\0..." would otherwise read as an empty, valid document.
+inline Status CheckNoNulBytes(std::string_view text, const std::string& name) {
+  const size_t at = text.find('\0');
+  if (at == std::string_view::npos) return Status::Ok();
+  return Status::Error(name + ": byte " + std::to_string(at) + " is NUL: not a text file");
 }
 
 }  // namespace toponav::exec

@@ -38,6 +38,7 @@ cp random.yaml random.log
 cp random.yaml random.map
 cp random.yaml random.world
 printf 'robot:\n  max_speed_mps: fast\n' > wrong_type.yaml
+printf '#\000\377' > nul.yaml  # random bytes read as an empty config before: the parser stopped at NUL
 printf 'robot:\n  max_speed_mps: .nan\n' > nan.yaml
 printf 'executive:\n  frame_ms: 1e400\n' > huge.yaml
 printf 'nav:\n  guide_cell_m: inf\n' > guide_inf.yaml
@@ -62,7 +63,7 @@ printf 'devices:\n  base: {port: %s/no_such_port}\n  camera: {enabled: false}\n'
 head -c 3000 rec/run.bag > truncated.bag
 
 for f in missing.yaml dir.yaml random.yaml wrong_type.yaml nan.yaml huge.yaml guide_inf.yaml \
-  guide_huge.yaml ekf_nan.yaml; do
+  guide_huge.yaml ekf_nan.yaml nul.yaml; do
   expect2 "check-config $f" "$f" "$bin" check-config "$f"
   expect2 "bench ekf --config $f" "$f" "$bin" bench ekf --config "$f" --bag "$src/../shared/data/ekf_odom_imu_bags/robot_localization_test2_jackal.bag"
   expect2 "sim --config $f" "$f" "$bin" sim --config "$f" --out o --duration-s 1

@@ -249,6 +249,7 @@ void ReadDevices(ConfigReader& r, Config* c) {
 }  // namespace
 
 exec::Status ParseConfig(const std::string& text, const std::string& name, Config* c) {
+  if (exec::Status s = exec::CheckNoNulBytes(text, name); !s.ok()) return s;
   YAML::Node root;
   try {
     root = YAML::Load(text);
