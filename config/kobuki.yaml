@@ -52,8 +52,7 @@ nav:                      # navigation to the goal sequence (thesis chapter 2)
   tau_alpha_rad: 0.03     # to within this of its heading
 
 localization:             # camera + laser localization fused by the EKF (thesis chapter 4)
-  enabled: true           # needs a reference map: in simulation, a survey of the scenario's tour
-  node_spacing_m: 0.2
+  enabled: true           # on a saved map (--map M from --mission explore --save-map M)
   laser_every: 2          # every 2nd merged scan: 5 Hz
   camera_every_frames: 25 # 2 Hz
 

@@ -15,7 +15,10 @@ sim() {
   echo "$name $("$bin" sim "$@" --out "$out/$name" | hash)"
 }
 sim demo --config config/kobuki.yaml --scenario config/scenarios/demo.yaml --record
-sim route --config config/kobuki.yaml --scenario config/scenarios/route.yaml --record
+sim explore_map --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --mission explore \
+  --save-map "$out/two_rooms.tpm"
+sim route --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --map "$out/two_rooms.tpm" \
+  --route-to 3.5,1.8,0 --duration-s 60 --record
 sim plain --duration-s 5 --record
 sim world_map_server --world config/worlds/two_rooms.yaml --duration-s 10
 sim world_movingai --world "$shared/movingai/arena.map" --duration-s 10

@@ -45,7 +45,7 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/nav/guide_task_test.cc tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc
              tasks/operator/operator_task_test.cc tasks/drive/hold_task_test.cc)
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
-toponav_test(stack_test LIBS toponav_app SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
+toponav_test(stack_test LIBS toponav_app toponav_survey SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)
 toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc app/datasets/floor_labels_test.cc
              app/mapfile/map_file_test.cc
@@ -87,7 +87,7 @@ add_test(NAME cli.bad_inputs_exit_2_naming_the_file
 set_tests_properties(cli.bad_inputs_exit_2_naming_the_file PROPERTIES TIMEOUT 300)
 # check-config checks the table sim runs: an unwired or unschedulable one is refused by both.
 add_test(NAME cli.check_config_as_sim_with_a_scenario
-         COMMAND sh -c "${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/route.yaml | grep -q '^planner ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -q '^ekf '")
+         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\nmission: {kind: map, map: m.tpm, route_to: {x: 1, y: 1}}\\n' > on_map.yaml && ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario on_map.yaml | grep -q '^planner ' && ! ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -q '^planner ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario on_map.yaml | grep -q '^ekf '")
 set_tests_properties(cli.check_config_as_sim_with_a_scenario PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Formatting is part of the build's contract (.clang-format at the root).
@@ -232,16 +232,13 @@ set_tests_properties(hier.gen_graph_from_cold_floor PROPERTIES WORKING_DIRECTORY
 set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel_pairs
   loc.scan_match_breezyslam_runs loc.scan_match_bad_log_exits_2 nav.bench_v_trap_reactive_succeeds
   PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# The main job's localization (config/kobuki.yaml enables it): the fused map pose stays within
-# 2 cm of the truth on average over the demo tour, and the run replays bit for bit.
-add_test(NAME loc.sim_demo_fused_error
-         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_loc --record > /dev/null && ${TOPONAV_BIN} replay w_loc/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_loc/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"error_m_mean\"] < 0.02 and l[\"error_rad_mean\"] < 0.01 and l[\"fused\"] > 100 else 1)'")
-set_tests_properties(loc.sim_demo_fused_error PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# Navigation along a route on the topological map (section 5.7): the robot is routed over the
-# surveyed nodes to route_to, arrives at every planned goal, and the run replays bit for bit.
-add_test(NAME nav.route_over_topological_map
-         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/route.yaml --out w_route --record > /dev/null && ${TOPONAV_BIN} replay w_route/run.bag --verify > /dev/null && python3 -c 'import json,sys; r=json.load(open(\"w_route/summary.json\"))[\"route\"]; sys.exit(0 if r[\"goals_planned\"] > 2 and r[\"goals_arrived\"] == r[\"goals_planned\"] and r[\"final_position_error_m\"] < 0.15 else 1)'")
-set_tests_properties(nav.route_over_topological_map PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The main job's localization, as scripts/demo.sh runs it: the robot explores the built-in world
+# (rooms painted apart), then localizes on the map it saved (no start pose, no ground truth) over
+# the demo tour; the fused map pose stays within 2 cm / 0.01 rad of the truth on average, and the
+# tour replays bit for bit.
+add_test(NAME loc.demo_tour_on_the_explored_map_fused_error
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --mission explore --save-map w_loc_map.tpm --out w_loc_explore > /dev/null && ${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --map w_loc_map.tpm --goals ${CMAKE_SOURCE_DIR}/config/scenarios/demo_tour.yaml --duration-s 300 --out w_loc --record > /dev/null && ${TOPONAV_BIN} replay w_loc/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_loc/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"error_m_mean\"] < 0.02 and l[\"error_rad_mean\"] < 0.01 and l[\"fused\"] > 100 else 1)'")
+set_tests_properties(loc.demo_tour_on_the_explored_map_fused_error PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The ROS 1 bridge (`--ros`), against a private master: a C++ peer node (C++17, ROS headers)
 # receives the topics, sends a goal and sees the robot arrive; the run replays to its hash; a

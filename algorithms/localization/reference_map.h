@@ -1,7 +1,7 @@
 // The reference nodes localization matches against (issue "Localization", item 1): each node has
 // its pose in the map frame, the laser scan seen there (its disks are built when it is used) and
-// its appearance (DFC and descriptor). For now nodes come from a survey drive
-// (exec/app/session/reference_survey.h); exploration will produce them later.
+// its appearance (DFC and descriptor). The robot's nodes come from the map it explored (the map
+// file, exec/app/mapfile); bench loc's from the thesis protocol's survey at known poses.
 #pragma once
 
 #include <cmath>

@@ -12,7 +12,7 @@ RoutePlanner::RoutePlanner(std::span<const Pose2d> nodes, double max_edge_m)
   const size_t n = nodes_.size();
   offsets_.assign(n + 1, 0);
   // Edges between nodes within max_edge_m (both directions), in CSR form. A node grid makes this
-  // O(n) for the survey's evenly spread nodes; the quadratic scan is fine up to a few thousand.
+  // O(n) for evenly spread nodes; the quadratic scan is fine up to a few thousand.
   std::vector<std::vector<std::pair<int32_t, double>>> adj(n);
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {

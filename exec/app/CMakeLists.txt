@@ -27,7 +27,7 @@ toponav_library(toponav_app app_core
   session/emulate.cc
   session/explore_meter.cc
   session/global_start_watch.cc
-  session/reference_survey.cc
+  session/reference_map_json.cc
   session/replay_session.cc
   session/robot_session.cc
   session/ros_session.cc
@@ -46,6 +46,11 @@ target_link_libraries(toponav_app PUBLIC
   toponav_tasks toponav_hal toponav_algorithms toponav_log toponav_exec
   PkgConfig::ROS1 yaml-cpp spdlog::spdlog opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 
+# The thesis protocol's reference nodes surveyed from the simulator's ground truth: for bench loc
+# and the tests that need a map with known poses, never for a mission (no robot path links it).
+toponav_library(toponav_survey bench bench/reference_survey.cc)
+target_link_libraries(toponav_survey PUBLIC toponav_hal toponav_algorithms toponav_exec)
+
 # The benchmarks and their peers (PCL's ICP): only the binary and the tests that measure link it.
 toponav_library(toponav_bench bench
   bench/bench_ekf.cc
@@ -63,7 +68,7 @@ toponav_library(toponav_bench bench
 )
 # GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).
 set_source_files_properties(bench/pcl_icp.cc PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
-target_link_libraries(toponav_bench PUBLIC toponav_app PkgConfig::PCL_REGISTRATION)
+target_link_libraries(toponav_bench PUBLIC toponav_app toponav_survey PkgConfig::PCL_REGISTRATION)
 
 add_executable(toponav main.cc
   cli/bench_commands.cc

@@ -50,8 +50,8 @@ struct Scenario {
   double resolution_m = 0.05;
   algorithms::Pose2d start;
   std::vector<algorithms::Pose2d> goals;
-  // With route_to, the goals are the survey tour that maps the place, and the robot is then
-  // routed to route_to over that topological map (thesis section 5.7).
+  // A routed mission's last goal in the world (set from `mission:` or --route-to with --map;
+  // a top-level route_to key is refused: routing needs a saved map).
   bool has_route_to = false;
   algorithms::Pose2d route_to;
   std::vector<SimObstacle> obstacles;

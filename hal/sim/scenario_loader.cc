@@ -223,8 +223,12 @@ exec::Status LoadScenario(const std::string& path, Scenario* s) {
     ok = ok && c.Number(root["resolution_m"], "resolution_m", &s->resolution_m, 0.001, 10);
   if (root["start"]) ok = ok && c.Pose(root["start"], "start", &s->start);
   if (root["route_to"]) {
-    ok = ok && c.Pose(root["route_to"], "route_to", &s->route_to);
-    s->has_route_to = true;
+    // Routing needs the topological map an exploration saved; the old form surveyed one from the
+    // simulator's ground truth.
+    c.Fail(root["route_to"], "route_to",
+           "routes over a saved map: give it as mission: {kind: map, map: M.tpm, route_to: "
+           "{x, y, yaw}} with a map saved by --mission explore --save-map M.tpm");
+    return exec::Status::Error(c.error);
   }
   if (root["mission"]) {
     ok = ok &&

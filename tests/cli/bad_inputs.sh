@@ -209,9 +209,14 @@ else
   failures=$((failures + 1))
   echo "FAIL sim --mission explore --save-map good.tpm wrote no map"
 fi
-for f in random.tpm empty.tpm dir.tpm missing.tpm; do
+for f in random.tpm empty.tpm dir.tpm missing.tpm truncated.tpm flipped.tpm; do
   expect2 "map info $f" "$f" "$bin" map info "$f"
+  expect2 "bench loc --map $f" "$f" "$bin" bench loc --scenario "$src/config/scenarios/demo.yaml" --map "$f"
 done
+# The old routed scenario (a top-level route_to over nodes surveyed from ground truth) is refused.
+printf 'world: %s\nroute_to: {x: 1, y: 1}\n' "$src/config/worlds/two_rooms.yaml" > old_route.yaml
+expect2 "sim --scenario old_route.yaml" "old_route.yaml:2: key 'route_to' routes over a saved map" \
+  "$bin" sim --scenario old_route.yaml --out o
 expect2 "sim --save-map without --mission explore" "--save-map" "$bin" sim --save-map m.tpm --out o
 # A scenario's mission block: the file, the line and the key.
 w="$src/config/worlds/two_rooms.yaml"

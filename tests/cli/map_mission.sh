@@ -63,5 +63,15 @@ r = json.load(open(sys.argv[1] + "/s_route/summary.json"))["route"]
 assert abs(r["route_to"][0] - 8.525) < 1e-6 and abs(r["route_to"][1] - 4.825) < 1e-6, r
 assert r["final_position_error_m"] < 0.3, r
 PY
+# The thesis's localization protocol on the nodes the robot explored (bench loc --map): the laser
+# matches every test pose to its nearest node within 2 cm of the truth, node errors included.
+"$bin" bench loc --scenario "$src/config/scenarios/demo.yaml" --map "$out/map.tpm" --json \
+  2> /dev/null > "$out/loc.json"
+python3 - "$out" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1] + "/loc.json"))
+assert d["reference_nodes"].startswith("map ") and d["test_poses"] >= 20, d
+assert d["laser"]["ok_rate"] >= 0.9 and d["laser"]["error_m_mean"] < 0.02, d["laser"]
+PY
 "$bin" replay "$out/explore/run.bag" --verify | grep -q "every channel hash matches"
 "$bin" replay "$out/tour/run.bag" --verify | grep -q "every channel hash matches"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "algorithms/localization/global_start.h"
-#include "exec/app/session/reference_survey.h"
+#include "exec/app/bench/reference_survey.h"
 #include "tests/support/alloc_counter.h"
 #include "tests/support/sim_stack.h"
 

@@ -12,8 +12,10 @@
 #include "algorithms/localization/pose_ekf.h"
 #include "algorithms/localization/scan_matcher.h"
 #include "exec/app/bench/pcl_icp.h"
+#include "exec/app/bench/reference_survey.h"
 #include "exec/app/bench/sample_stats.h"
-#include "exec/app/session/reference_survey.h"
+#include "exec/app/mapfile/map_file.h"
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/session.h"
 #include "exec/clock.h"
 #include "exec/rng.h"
@@ -93,21 +95,37 @@ struct LocBench {
     return fix;
   }
 
-  // The laser against k* from a perturbed guess, and PCL's ICP from the same guess.
+  // The laser from a guess perturbed by --perturb-m (any direction) and +-perturb-rad, against
+  // k* (the survey, as the thesis) or, on a saved map, against the node nearest the guess (as the
+  // stack's laser_loc picks it); PCL's ICP from the same guess.
   struct LaserFix {
     Pose2d guess, pose;
     algorithms::MatchResult match;
+    const algorithms::ReferenceNode* ref = nullptr;
   };
-  LaserFix Laser(const Pose2d& truth, const algorithms::ReferenceNode& ref) {
+  LaserFix Laser(const Pose2d& truth, const algorithms::ReferenceNode* camera_ref) {
     std::vector<double> scan_x, scan_y;
     SimulatedScan(world.grid, truth, &rng, &scan_x, &scan_y);
-    const Pose2d rel_truth = Between(ref.pose, truth);
     const double dir = rng.Uniform(0.0, 2.0 * M_PI);
-    const Pose2d rel_guess{
-        rel_truth.x_m + args.perturb_m * std::cos(dir),
-        rel_truth.y_m + args.perturb_m * std::sin(dir),
-        WrapAngle(rel_truth.yaw_rad + (rng.Uniform() < 0.5 ? -1 : 1) * args.perturb_rad)};
+    const double turn = (rng.Uniform() < 0.5 ? -1 : 1) * args.perturb_rad;
+    const algorithms::ReferenceNode* r = camera_ref;
+    Pose2d rel_guess;
+    if (r != nullptr) {
+      const Pose2d rel_truth = Between(r->pose, truth);
+      rel_guess = {rel_truth.x_m + args.perturb_m * std::cos(dir),
+                   rel_truth.y_m + args.perturb_m * std::sin(dir),
+                   WrapAngle(rel_truth.yaw_rad + turn)};
+    } else {
+      const Pose2d guess{truth.x_m + args.perturb_m * std::cos(dir),
+                         truth.y_m + args.perturb_m * std::sin(dir),
+                         WrapAngle(truth.yaw_rad + turn)};
+      r = &nodes[static_cast<size_t>(
+          std::max(0, algorithms::NearestNode(nodes, guess.x_m, guess.y_m, 1e9)))];
+      rel_guess = Between(r->pose, guess);
+    }
+    const algorithms::ReferenceNode& ref = *r;
     LaserFix fix;
+    fix.ref = r;
     fix.guess = Compose(ref.pose, rel_guess);
     stats.guess_t.Add(std::hypot(fix.guess.x_m - truth.x_m, fix.guess.y_m - truth.y_m));
     double t0 = CpuUs();
@@ -139,7 +157,7 @@ struct LocBench {
     }
     if (laser.match.ok) {
       // The match's covariance, rotated into the world frame, floored at 1 cm / 0.005 rad.
-      const double yaw = cam.ref->pose.yaw_rad;
+      const double yaw = laser.ref->pose.yaw_rad;
       Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
       rot.topLeftCorner<2, 2>() << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
       Eigen::Matrix3d r = rot * laser.match.covariance * rot.transpose();
@@ -151,17 +169,49 @@ struct LocBench {
     stats.fused_r.Add(std::abs(WrapAngle(ekf.pose().yaw_rad - truth.yaw_rad)));
   }
 
-  // One test pose between consecutive nodes a and b (false: none there).
-  bool TestPose(const Pose2d& a, const Pose2d& b, Pose2d* truth) {
-    if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > 1.5 * args.spacing_m) return false;
+  // A test pose at `fraction` of the way from node a to node b, moved sideways by up to 5 cm and
+  // turned by up to 0.3 rad from a's heading (false: inside an obstacle).
+  bool TestPose(const Pose2d& a, const Pose2d& b, double fraction, Pose2d* truth) {
     const double side = rng.Uniform(-0.05, 0.05);
     const double yaw = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
-    *truth = {0.5 * (a.x_m + b.x_m) - side * std::sin(yaw),
-              0.5 * (a.y_m + b.y_m) + side * std::cos(yaw),
+    *truth = {a.x_m + fraction * (b.x_m - a.x_m) - side * std::sin(yaw),
+              a.y_m + fraction * (b.y_m - a.y_m) + side * std::cos(yaw),
               WrapAngle(a.yaw_rad + rng.Uniform(-0.3, 0.3))};
     return !world.grid.DiskOverlaps(truth->x_m, truth->y_m, args.config.robot.radius_m);
   }
+
+  void Measure(const Pose2d& truth) {
+    ++stats.tests;
+    const CameraFix cam = Camera(truth);
+    const LaserFix laser = Laser(truth, args.map.empty() ? cam.ref : nullptr);
+    Fuse(truth, cam, laser);
+  }
 };
+
+// The nodes of a saved map in the world (by its world origin) and its edges as node pairs.
+bool LoadMapNodes(const std::string& path, algorithms::ReferenceMap* nodes,
+                  std::vector<std::pair<size_t, size_t>>* edges) {
+  algorithms::TopoMap topo;
+  if (exec::Status s = mapfile::ReadMapFile(path, &topo); !s.ok()) {
+    spdlog::error("{}", s.message());
+    return false;
+  }
+  if (!topo.has_world_origin) {
+    spdlog::error("{}: the map has no world origin (not from a simulated run)", path);
+    return false;
+  }
+  *nodes = mapfile::ReferenceMapFrom(topo);
+  for (size_t i = 0; i < nodes->size(); ++i) {
+    if (topo.nodes[i].descriptor.size() != mapfile::kDfcValues) {
+      spdlog::error("{}: node {} has no appearance descriptor (explored without the camera)", path,
+                    i);
+      return false;
+    }
+    (*nodes)[i].pose = Compose(topo.world_origin, (*nodes)[i].pose);
+  }
+  for (const algorithms::TopoEdge& e : topo.edges) edges->emplace_back(e.from, e.to);
+  return true;
+}
 
 nlohmann::json LocJson(const BenchLocArgs& args, const hal::sim::Scenario& scenario,
                        const hal::sim::World& world, size_t nodes, const LocStats& st) {
@@ -171,6 +221,7 @@ nlohmann::json LocJson(const BenchLocArgs& args, const hal::sim::Scenario& scena
   return {
       {"scenario", scenario.source},
       {"world", world.source},
+      {"reference_nodes", args.map.empty() ? "survey at known poses" : "map " + args.map},
       {"nodes", nodes},
       {"node_spacing_m", args.spacing_m},
       {"test_poses", st.tests},
@@ -215,21 +266,36 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
   hal::sim::Scenario scenario;
   hal::sim::World world;
   if (!ProbeSimWorld(probe, "the tour needs goals", &scenario, &world)) return 2;
-  // Reference nodes along the tour: the survey the stack's localization uses.
-  const algorithms::ReferenceMap nodes = SurveyReferenceMap(world.grid, scenario, args.spacing_m,
-                                                            args.config.robot.radius_m, args.seed);
+  // Reference nodes: the saved map's, or along the tour at known poses as the thesis's protocol
+  // has them.
+  algorithms::ReferenceMap nodes;
+  std::vector<std::pair<size_t, size_t>> edges;
+  if (!args.map.empty()) {
+    if (!LoadMapNodes(args.map, &nodes, &edges)) return 2;
+  } else {
+    nodes = SurveyReferenceMap(world.grid, scenario, args.spacing_m, args.config.robot.radius_m,
+                               args.seed);
+    for (size_t k = 0; k + 1 < nodes.size(); ++k) {
+      const Pose2d& a = nodes[k].pose;
+      const Pose2d& b = nodes[k + 1].pose;
+      if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) <= 1.5 * args.spacing_m)
+        edges.emplace_back(k, k + 1);
+    }
+  }
   if (nodes.size() < 3) {
-    spdlog::error("{}: the tour is too short for reference nodes", scenario.source);
+    spdlog::error("{}: too few reference nodes ({})", args.map.empty() ? scenario.source : args.map,
+                  nodes.size());
     return 2;
   }
   LocBench bench(args, world, nodes);
-  for (size_t k = 0; k + 1 < nodes.size(); ++k) {
-    Pose2d truth;
-    if (!bench.TestPose(nodes[k].pose, nodes[k + 1].pose, &truth)) continue;
-    ++bench.stats.tests;
-    const LocBench::CameraFix cam = bench.Camera(truth);
-    const LocBench::LaserFix laser = bench.Laser(truth, *cam.ref);
-    bench.Fuse(truth, cam, laser);
+  // Survey: one test pose halfway between consecutive nodes; a map: three along each edge.
+  const std::vector<double> fractions =
+      args.map.empty() ? std::vector<double>{0.5} : std::vector<double>{0.25, 0.5, 0.75};
+  for (const auto& [a, b] : edges) {
+    for (double f : fractions) {
+      Pose2d truth;
+      if (bench.TestPose(nodes[a].pose, nodes[b].pose, f, &truth)) bench.Measure(truth);
+    }
   }
   *out = LocJson(args, scenario, world, nodes.size(), bench.stats);
   return 0;

@@ -9,6 +9,11 @@
 //   fused:  the EKF started at the perturbed guess (odometry) and updated with the camera pose
 //           and the laser pose with their covariances.
 // Errors are against ground truth; CPU time per stage is reported as p50 / p99.
+//
+// With `map` (a map file saved by `sim --mission explore --save-map`), the reference nodes are
+// the ones the exploring robot recorded, at the poses its own pose graph gave them (placed in the
+// world by the map's world origin), and the test poses lie along the map's edges at 1/4, 1/2 and
+// 3/4 of each: localization on the robot's own map, whose node errors the errors include.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +26,8 @@ namespace toponav::app::bench {
 
 struct BenchLocArgs {
   Config config;
-  std::string scenario;  // default: config/scenarios/demo.yaml's tour
+  std::string scenario;  // the world (and, without `map`, the tour carrying the nodes)
+  std::string map;       // empty: the survey at known poses
   double spacing_m = 0.2;
   double perturb_m = 0.3;
   double perturb_rad = 0.3;

@@ -153,6 +153,9 @@ void AddBenchLoc(CLI::App* bench, Commands* commands) {
       AddBench(bench, "loc", "localization, thesis protocol in simulation (section 4.5)", o);
   sub->add_option("--scenario", o->args.scenario, "scenario whose tour carries the nodes")
       ->required();
+  sub->add_option("--map", o->args.map,
+                  "the nodes of this saved map (--mission explore --save-map) instead of the "
+                  "survey at known poses");
   sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
   sub->add_option("--spacing-m", o->args.spacing_m, "reference node spacing (0.2)");
   sub->add_option("--perturb-m", o->args.perturb_m, "laser guess perturbation (m)");

@@ -19,8 +19,9 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
     std::cerr << s.message() << "\n";
     return 2;
   }
-  // `run` has no goals and no map; `sim` drives the scenario's goals over a map surveyed along
-  // them, routed when the scenario has route_to.
+  // `run` has no goals and no map. `sim` drives the scenario's goals on odometry; its mission
+  // explores (`mission: {kind: explore}`), or localizes on a saved map and routes over it
+  // (`kind: map`).
   StackShape shape = ShapeFor(config, 0, false, false);
   if (!scenario_path.empty()) {
     // The world and scenario exactly as `sim` prepares them (and refuses them).
@@ -33,9 +34,10 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
       std::cerr << s.message() << "\n";
       return 2;
     }
-    const size_t goals = scenario.goals.size();
-    shape =
-        ShapeFor(config, goals, config.localization.enabled && goals > 0, scenario.has_route_to);
+    const hal::sim::ScenarioMission& m = scenario.mission;
+    const bool on_map = m.present && m.kind == "map";
+    const bool explore = m.present && m.kind == "explore";
+    shape = ShapeFor(config, on_map ? 1 : scenario.goals.size(), on_map, on_map, explore);
   }
   std::vector<exec::TaskSpec> table = TaskTableFor(shape);
   // An override names its own file and line.

@@ -26,8 +26,8 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
   sim->add_option("--labels", o->args.labels_path,
                   "room labels (labels.json): the simulated camera paints each room its own way");
   sim->add_option("--map", o->args.map_path,
-                  "a saved map (--save-map): localize on it and route over it, instead of a "
-                  "survey of the scenario's tour");
+                  "a saved map (--save-map): localize on it and route over it (without one "
+                  "the goals are driven on odometry)");
   sim->add_option("--goals", o->args.goals_path,
                   "with --map: a goal list YAML (goals: [{x, y, yaw}, ...], map frame)");
   AddPoseOption(sim, "--route-to", "with --map: route to X,Y,YAW (map frame) through the map",

@@ -137,7 +137,6 @@ void ReadNav(ConfigReader& r, Config* c) {
 // localization.* and sim.*
 void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Bool("localization.enabled", &c->localization.enabled);
-  r.Double("localization.node_spacing_m", &c->localization.node_spacing_m, 0.05, 5.0);
   r.Int("localization.laser_every", &c->localization.laser_every, 1, 100);
   r.Int("localization.camera_every_frames", &c->localization.camera_every_frames, 1, 1000);
   LocalizationConfig& l = c->localization;

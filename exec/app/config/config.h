@@ -103,12 +103,10 @@ struct NavConfig {
   int guide_expansions = 2500;  // per 200 ms step: about 1 ms
 };
 
-// Localization against reference nodes (thesis chapter 4). In simulation the nodes come from a
-// survey along the scenario's tour; on the robot there is no map source yet, so it stays off
-// there with a warning.
+// Localization against reference nodes (thesis chapter 4): the nodes of a map saved by an
+// exploration (--map M). With no map it stays off, with a warning.
 struct LocalizationConfig {
   bool enabled = false;
-  double node_spacing_m = 0.2;   // the thesis's spacing
   int laser_every = 2;           // every 2nd merged scan: 5 Hz
   int camera_every_frames = 25;  // at most 2 Hz
   // The EKF's process noise and gate (algorithms/localization/pose_ekf.h); these defaults are

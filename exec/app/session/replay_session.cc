@@ -12,7 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "exec/app/session/reference_survey.h"
+#include "exec/app/session/reference_map_json.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"

@@ -56,7 +56,7 @@ struct SimArgs : MissionArgs, RosArgs {
   bool has_start = false;  // --start: overrides the scenario's (or the free spot's) start
   algorithms::Pose2d start;
   // In sim the map is saved whenever nodes were added in the last 2 % of the run, and at its
-  // end; a saved map replaces the survey of the scenario's tour.
+  // end.
   // Room labels (labels.json, as the floor plans have them): the simulated camera paints each
   // room its own way (paint seed kRoomPaintSeed: the world's look, the same in every run).
   std::string labels_path;

@@ -15,7 +15,7 @@
 #include "algorithms/topomap/hierarchy_check.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
-#include "exec/app/session/reference_survey.h"
+#include "exec/app/session/reference_map_json.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"

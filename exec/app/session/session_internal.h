@@ -53,7 +53,7 @@ nlohmann::json SavedMapJson(const std::string& path, const algorithms::TopoMap& 
 std::string SavedMapLine(const std::string& path, const algorithms::TopoMap& map);
 
 // A routed run's meta record (replay rebuilds the same planner from it): the reference map, the
-// start in its frame, the tour and the route edges (when not a survey's proximity graph).
+// start in its frame, the tour and the route edges (the ones the exploring robot drove).
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,
                   const std::vector<algorithms::Pose2d>& tour,
                   const std::vector<std::pair<int32_t, int32_t>>& edges, nlohmann::json* meta);

@@ -123,7 +123,7 @@ class TourMeter final : public exec::FrameObserver {
 
 class LocMeter final : public exec::FrameObserver {
  public:
-  // `map_in_world`: the map frame in the simulated world (identity for a survey's map).
+  // `map_in_world`: the map frame in the simulated world (a saved map's world origin).
   LocMeter(const exec::ChannelBus& bus, const hal::sim::SimEnvironment* sim,
            const algorithms::Pose2d& map_in_world = {})
       : pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)),

@@ -5,7 +5,7 @@
 
 #include "exec/app/report/explore_png.h"
 #include "exec/app/report/run_png.h"
-#include "exec/app/session/reference_survey.h"
+#include "exec/app/session/reference_map_json.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/sim_run.h"
 #include "exec/task_stats.h"
@@ -213,8 +213,8 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   picture.has_truth = true;
   picture.appeared = AppearedObstacles(run, run.Seconds(result.frames));
   if (const tasks::NavTask* nav = run.stack.nav(); nav != nullptr) {
-    // The controller's frame -> world: through the start pose from odom; a survey's map frame is
-    // the world's, a saved map's sits at its world origin.
+    // The controller's frame -> world: through the start pose from odom; a saved map's frame
+    // sits at its world origin.
     const algorithms::Pose2d origin = nav->use_map_pose() ? run.map_in_world : run.scenario.start;
     if (nav->reactive() != nullptr) {
       for (const algorithms::Disk& d : nav->reactive()->obstacles()) {

@@ -15,7 +15,6 @@
 #include "exec/app/datasets/floor_labels.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
-#include "exec/app/session/reference_survey.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/sim_run.h"
 #include "exec/app/session/telemetry.h"
@@ -242,15 +241,6 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     run->stack.SetRouteEdges(run->route_edges);
     run->stack.SetRoutePlaces(run->route_places);
     run->stack.SetRoute(run->route_tour_map);
-  } else if (config.localization.enabled && !run->scenario.goals.empty()) {
-    // Localization's reference nodes: a survey along the tour (the map frame is the world's).
-    run->map =
-        SurveyReferenceMap(run->world.grid, run->scenario, config.localization.node_spacing_m,
-                           config.robot.radius_m, config.executive.seed);
-    run->map_start = run->scenario.start;
-    run->route_to_map = run->scenario.route_to;
-    run->stack.SetLocalization(&run->map, run->scenario.start);
-    if (run->scenario.has_route_to) run->stack.SetRoute(run->scenario.route_to);
   }
   if (exec::Status s =
           internal::BuildAndStart(config, ports, run->waypoints, &run->stack, run->executive.get());

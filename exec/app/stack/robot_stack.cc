@@ -39,9 +39,12 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
     spdlog::warn("{}: exploring needs the lasers and a navigation controller: not exploring",
                  config.source);
   }
-  if (config.localization.enabled && !shape.localization) {
-    spdlog::warn("{}: localization.enabled, but {}: localization is off", config.source,
-                 shape.lasers ? "there is no reference map" : "the lasers are disabled");
+  if (config.localization.enabled && !shape.localization && !shape.explore) {
+    // Exploring builds the map instead; otherwise the goals are driven on odometry.
+    spdlog::warn("{}: localization.enabled, but {}: localization is off, driving on odometry",
+                 config.source,
+                 shape.lasers ? "there is no map (--map M, saved by --mission explore --save-map M)"
+                              : "the lasers are disabled");
   }
   if (shape.drive == DriveKind::kHold) {
     spdlog::info(

@@ -61,7 +61,7 @@ class RobotStack {
     has_route_ = !route_tour_.empty();
   }
   // Route over these edges of the reference map (node index pairs: a map the robot explored)
-  // instead of joining nearby nodes (a survey's); set before Build.
+  // instead of joining nearby nodes (a map without edges); set before Build.
   void SetRouteEdges(std::vector<std::pair<int32_t, int32_t>> edges) {
     route_edges_ = std::move(edges);
   }

@@ -97,8 +97,8 @@ std::vector<exec::TaskSpec> TaskTableFor(const StackShape& shape);
 // The present rows themselves.
 std::vector<const TaskRow*> PresentRows(const StackShape& shape);
 // The shape a session gives the stack: `goals` to drive to, whether there is a reference map
-// (simulation surveys one along a scenario's tour; the robot has none yet), whether a route was
-// asked for (a scenario's route_to). RobotStack::Build and `check-config` both use it, so that
+// (a map saved by an exploration, --map), whether a route was asked for (--goals or --route-to
+// with it). RobotStack::Build and `check-config` both use it, so that
 // check-config checks the very table the session will run.
 // `explore`: the mission is exploration (a controller drives, localization is off: the map is
 // being made).

@@ -166,11 +166,21 @@ TEST(RecordReplayTest, TheBagCarriesScanMapPoseAndRouteInStandardTypes) {
   SimArgs args;
   ASSERT_TRUE(
       LoadConfig(std::string(TOPONAV_SOURCE_DIR) + "/config/kobuki.yaml", &args.config).ok());
-  args.scenario_path = std::string(TOPONAV_SOURCE_DIR) + "/config/scenarios/route.yaml";
+  args.world_path = std::string(TOPONAV_SOURCE_DIR) + "/config/worlds/two_rooms.yaml";
+  args.quiet = true;
+  // Explore the world and save its map, then route over the map to the far room, recorded.
+  SimArgs explore = args;
+  explore.mission = "explore";
+  explore.save_map_path = (dir / "map.tpm").string();
+  explore.out_dir = (dir / "explore").string();
+  ASSERT_EQ(RunSim(explore).exit_code, 0);
+  args.map_path = explore.save_map_path;
+  args.has_route_to = true;
+  args.route_to = {3.5, 1.8, 0.0};
+  args.has_map_start = true;  // where the exploration started: no global start to wait for
   args.out_dir = dir.string();
   args.duration_s = 6.0;
   args.record = true;
-  args.quiet = true;
   ASSERT_EQ(RunSim(args).exit_code, 0);
   exec::log::BagReader reader;
   ASSERT_TRUE(reader.Open((dir / "run.bag").string()).ok());

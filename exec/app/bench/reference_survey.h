@@ -1,17 +1,17 @@
-// The survey drive that gives localization its reference nodes until exploration does: poses
-// every `spacing_m` along a scenario's tour (start, then each goal), each with the 360-degree
-// laser scan (720 beams to 5.6 m, 5 mm noise) and the panorama rendered in the simulated world.
-// The map is recorded in the log's meta record, so replay uses the very same nodes.
+// The thesis protocol's reference nodes (chapter 4): poses every `spacing_m` along a scenario's
+// tour (start, then each goal), each with the 360-degree laser scan (720 beams to 5.6 m, 5 mm
+// noise) and the panorama rendered in the simulated world at the true pose. Ground truth by
+// construction, as the thesis's references were: for `bench loc` and tests only. No mission
+// uses it (the robot localizes on the map it explored, `--map`); the robot's path does not link
+// it (toponav_survey).
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "algorithms/geometry/occupancy_grid.h"
 #include "algorithms/localization/reference_map.h"
 #include "exec/rng.h"
-#include "exec/status.h"
 #include "hal/sim/scenario.h"
 
 namespace toponav::app {
@@ -24,9 +24,5 @@ void SimulatedScan(const algorithms::OccupancyGrid& world, const algorithms::Pos
 algorithms::ReferenceMap SurveyReferenceMap(const algorithms::OccupancyGrid& world,
                                             const hal::sim::Scenario& scenario, double spacing_m,
                                             double robot_radius_m, uint64_t seed);
-
-nlohmann::json ReferenceMapJson(const algorithms::ReferenceMap& map);
-// Refuses (naming the entry) a malformed map.
-exec::Status ReferenceMapFromJson(const nlohmann::json& j, algorithms::ReferenceMap* map);
 
 }  // namespace toponav::app
