@@ -3,8 +3,8 @@
 # tables like thesis tables 2.1 and 2.3: time, normalized path length and arrival heading error
 # for the reactive navigator and A* + DWA, per scenario and averaged. With --barn DIR it runs
 # every BARN world in DIR instead and prints the challenge's success, collisions, time and score.
-# With --config F every run uses that config (for example config/kobuki.yaml: camera and
-# localization on, the controllers then drive on the localized map pose).
+# With --config F every run uses that config (config/kobuki.yaml: the camera on; localization
+# needs a saved map, which bench nav does not take, so the controllers drive on odometry).
 #   scripts/bench_nav.sh [SCENARIO_DIR] [--barn WORLD_DIR] [--config F] [--json OUT.json]
 set -euo pipefail
 cd "$(dirname "$0")/.."

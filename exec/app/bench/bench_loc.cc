@@ -263,9 +263,24 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
   SimArgs probe;
   probe.config = args.config;
   probe.scenario_path = args.scenario;
+  probe.world_path = args.world;
   hal::sim::Scenario scenario;
   hal::sim::World world;
-  if (!ProbeSimWorld(probe, "the tour needs goals", &scenario, &world)) return 2;
+  if (args.map.empty() && (args.scenario.empty() || !args.world.empty())) {
+    spdlog::error(
+        "bench loc: give --scenario S (its tour carries the nodes), or --map M with "
+        "--world W or --scenario S");
+    return 2;
+  }
+  if (!args.map.empty()) {
+    // The map's nodes: the scenario (or --world) only gives the world.
+    if (exec::Status s = PrepareSimWorld(probe, &scenario, &world); !s.ok()) {
+      spdlog::error("{}", s.message());
+      return 2;
+    }
+  } else if (!ProbeSimWorld(probe, "the tour needs goals", &scenario, &world)) {
+    return 2;
+  }
   // Reference nodes: the saved map's, or along the tour at known poses as the thesis's protocol
   // has them.
   algorithms::ReferenceMap nodes;

@@ -27,6 +27,7 @@ namespace toponav::app::bench {
 struct BenchLocArgs {
   Config config;
   std::string scenario;  // the world (and, without `map`, the tour carrying the nodes)
+  std::string world;     // with `map`: the world instead of the scenario's
   std::string map;       // empty: the survey at known poses
   double spacing_m = 0.2;
   double perturb_m = 0.3;

@@ -151,8 +151,8 @@ void AddBenchLoc(CLI::App* bench, Commands* commands) {
   auto o = std::make_shared<BenchOptions<bench::BenchLocArgs>>();
   CLI::App* sub =
       AddBench(bench, "loc", "localization, thesis protocol in simulation (section 4.5)", o);
-  sub->add_option("--scenario", o->args.scenario, "scenario whose tour carries the nodes")
-      ->required();
+  sub->add_option("--scenario", o->args.scenario, "scenario whose tour carries the nodes");
+  sub->add_option("--world", o->args.world, "with --map: the world (instead of --scenario)");
   sub->add_option("--map", o->args.map,
                   "the nodes of this saved map (--mission explore --save-map) instead of the "
                   "survey at known poses");
