@@ -213,6 +213,9 @@ for f in random.tpm empty.tpm dir.tpm missing.tpm truncated.tpm flipped.tpm; do
   expect2 "map info $f" "$f" "$bin" map info "$f"
   expect2 "bench loc --map $f" "$f" "$bin" bench loc --scenario "$src/config/scenarios/demo.yaml" --map "$f"
 done
+expect2 "bench loc --map without a world" "--map M with --world W" "$bin" bench loc --map m.tpm
+expect2 "bench loc --world without a map" "--map M with --world W" "$bin" bench loc \
+  --world "$src/config/worlds/two_rooms.yaml"
 # The old routed scenario (a top-level route_to over nodes surveyed from ground truth) is refused.
 printf 'world: %s\nroute_to: {x: 1, y: 1}\n' "$src/config/worlds/two_rooms.yaml" > old_route.yaml
 expect2 "sim --scenario old_route.yaml" "old_route.yaml:2: key 'route_to' routes over a saved map" \

@@ -266,7 +266,7 @@ int BenchLoc(const BenchLocArgs& args, nlohmann::json* out) {
   probe.world_path = args.world;
   hal::sim::Scenario scenario;
   hal::sim::World world;
-  if (args.map.empty() && (args.scenario.empty() || !args.world.empty())) {
+  if ((args.scenario.empty() && args.world.empty()) || (args.map.empty() && !args.world.empty())) {
     spdlog::error(
         "bench loc: give --scenario S (its tour carries the nodes), or --map M with "
         "--world W or --scenario S");
