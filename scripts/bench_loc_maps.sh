@@ -12,8 +12,8 @@ fp=../shared/data/floorplans/explore_bench
 worlds=(config/worlds/two_rooms.yaml "$fp"/room_with_corner.yaml "$fp"/loop_with_corridor.yaml
         "$fp"/corridor.yaml "$fp"/loop.yaml)
 mkdir -p "$out"
-printf '| set | world | nodes | test poses | camera local (m) | laser ok | laser mean (m / rad) | PCL ICP mean (m / rad) | fused mean (m / rad) | laser p50 (ms) | ICP p50 (ms) |\n'
-printf '|---|---|---|---|---|---|---|---|---|---|---|\n'
+printf '| set | world | nodes | map node error (m) | test poses | camera local (m) | laser ok | laser mean (m / rad) | PCL ICP mean (m / rad) | fused mean (m / rad) | laser p50 (ms) | ICP p50 (ms) |\n'
+printf '|---|---|---|---|---|---|---|---|---|---|---|---|\n'
 for w in "${worlds[@]}"; do
   name=$(basename "$w" .yaml)
   d="$out/$name"
@@ -23,11 +23,13 @@ for w in "${worlds[@]}"; do
   "$bin" bench loc --world "$w" --map "$d/map.tpm" --json 2> /dev/null > "$d/loc.json"
   set=report
   [ "$name" = two_rooms ] && set=tuning
-  python3 - "$d/loc.json" "$set" "$name" <<'PY'
+  python3 - "$d/loc.json" "$set" "$name" "$d/explore/summary.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
+# The map's own error: its nodes against the truth where they were recorded (the explore run's).
+node_err = json.load(open(sys.argv[4]))["exploration"]["node_error_m_mean"]
 c, l, p, f, st = d["camera"], d["laser"], d["pcl_icp"], d["fused"], d["stages"]
-print(f"| {sys.argv[2]} | {sys.argv[3]} | {d['nodes']} | {d['test_poses']} | "
+print(f"| {sys.argv[2]} | {sys.argv[3]} | {d['nodes']} | {node_err:.3f} | {d['test_poses']} | "
       f"{c['local_interpolation_error_m_mean']:.3f} | {l['ok_rate']:.2f} | "
       f"{l['error_m_mean']:.4f} / {l['error_rad_mean']:.4f} | "
       f"{p['error_m_mean']:.4f} / {p['error_rad_mean']:.4f} | "
