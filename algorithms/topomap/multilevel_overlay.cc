@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <thread>
 
 namespace toponav::algorithms {
@@ -33,7 +34,7 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
   old.tid_node = std::move(tid_node_);
   old.levels = old.cells.size();
   customized_ = 0;
-  const size_t largest_place = NumberTransitions();
+  const size_t largest_place = NumberTransitions(old.tid_node);
   const std::vector<int8_t> transition_level = BuildCuts();
   LayOutCells(transition_level);
   for (int l = 2; l <= h_.num_levels(); ++l) CustomizeLevel(l, changed, &old);
@@ -48,10 +49,15 @@ void MultiLevelOverlay::Rebuild(const std::vector<std::vector<int32_t>>* changed
   query_cells_t_.resize(cells_.size());
 }
 
-size_t MultiLevelOverlay::NumberTransitions() {
+size_t MultiLevelOverlay::NumberTransitions(const std::vector<int32_t>& previous) {
+  // Only the previous transition nodes are reset (not the whole node array).
+  if (tid_.size() != static_cast<size_t>(g_.num_nodes())) {
+    tid_.assign(static_cast<size_t>(g_.num_nodes()), -1);
+  } else {
+    for (int32_t v : previous) tid_[static_cast<size_t>(v)] = -1;
+  }
   tid_node_.clear();
   tid_place_.clear();
-  tid_.assign(static_cast<size_t>(g_.num_nodes()), -1);
   touched_.clear();
   const auto levels = static_cast<size_t>(h_.num_levels());
   const int32_t num_places = h_.num_places();  // the mapped places (PlaceOverlay::num_active)
@@ -83,39 +89,45 @@ std::vector<int8_t> MultiLevelOverlay::BuildCuts() {
   // crossing level of the arcs into or out of it.
   std::vector<int8_t> transition_level(k, 0);
   cut_begin_.assign(k + 1, 0);
-  struct Cut {
-    int32_t head;
-    double cost;
-    int8_t level;
-  };
-  std::vector<Cut> cuts;
+  // Written in place (an update reuses the arrays' memory: fresh pages cost more than the work).
+  cut_head_.clear();
+  cut_cost_.clear();
+  cut_level_.clear();
   for (size_t i = 0; i < k; ++i) {
     const int32_t u = tid_node_[i];
     const int32_t pu = tid_place_[i];
-    const size_t first = cuts.size();
-    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-      const int32_t v = tid_[static_cast<size_t>(g_.head(a))];
-      if (v < 0 || tid_place_[static_cast<size_t>(v)] == pu) continue;
+    const size_t first = cut_head_.size();
+    // The place overlay's list of u's arcs to other mapped places: both ends are transition
+    // nodes, so no scan of u's arcs inside its place.
+    const auto local = static_cast<size_t>(places_.local_index(u));
+    const std::span<const int32_t> heads = places_.cut_heads(pu, local);
+    const std::span<const double> costs = places_.cut_costs(pu, local);
+    for (size_t a = 0; a < heads.size(); ++a) {
+      const int32_t v = tid_[static_cast<size_t>(heads[a])];
+      if (v < 0) continue;  // a place the hierarchy has not taken yet
       const int32_t pv = tid_place_[static_cast<size_t>(v)];
       int level = 1;
       while (level < levels && CellOfPlace(level + 1, pu) != CellOfPlace(level + 1, pv)) ++level;
       const auto l8 = static_cast<int8_t>(level);
-      cuts.push_back({v, g_.cost(a), l8});
+      // Highest level first, in arc order within a level (an insertion: stable, in place; a
+      // node has a handful of such arcs).
+      size_t at = cut_head_.size();
+      cut_head_.push_back(v);
+      cut_cost_.push_back(costs[a]);
+      cut_level_.push_back(l8);
+      for (; at > first && cut_level_[at - 1] < l8; --at) {
+        cut_head_[at] = cut_head_[at - 1];
+        cut_cost_[at] = cut_cost_[at - 1];
+        cut_level_[at] = cut_level_[at - 1];
+      }
+      cut_head_[at] = v;
+      cut_cost_[at] = costs[a];
+      cut_level_[at] = l8;
       transition_level[i] = std::max(transition_level[i], l8);
       transition_level[static_cast<size_t>(v)] =
           std::max(transition_level[static_cast<size_t>(v)], l8);
     }
-    std::stable_sort(cuts.begin() + static_cast<ptrdiff_t>(first), cuts.end(),
-                     [](const Cut& x, const Cut& y) { return x.level > y.level; });
-    cut_begin_[i + 1] = static_cast<int64_t>(cuts.size());
-  }
-  cut_head_.clear();
-  cut_cost_.clear();
-  cut_level_.clear();
-  for (const Cut& c : cuts) {
-    cut_head_.push_back(c.head);
-    cut_cost_.push_back(c.cost);
-    cut_level_.push_back(c.level);
+    cut_begin_[i + 1] = static_cast<int64_t>(cut_head_.size());
   }
   return transition_level;
 }
@@ -130,23 +142,31 @@ void MultiLevelOverlay::LayOutCells(const std::vector<int8_t>& transition_level)
   for (int32_t p = 0; p < num_places; ++p) {
     Cell& cell = cells_[0][static_cast<size_t>(p)];
     cell.interval = places_.interval(p);
+    cell.transition.reserve(places_.transition_nodes(p).size());
     for (int32_t v : places_.transition_nodes(p)) {
       const int32_t t = tid_[static_cast<size_t>(v)];
       transition_index_[static_cast<size_t>(t) * levels] = places_.local_index(v);
       cell.transition.push_back(t);
     }
   }
-  // Levels 2..L: the transition nodes whose arcs cross that level.
+  // Levels 2..L: the transition nodes whose arcs cross that level, in tid order. Each level's
+  // nodes are among the level below's, so the list only shrinks going up.
+  std::vector<int32_t> crossing;
+  for (size_t i = 0; i < k; ++i) {
+    if (transition_level[i] >= 2) crossing.push_back(static_cast<int32_t>(i));
+  }
   for (size_t l = 2; l <= levels; ++l) {
     auto& cells = cells_[l - 1];
     cells.resize(static_cast<size_t>(h_.level_size(static_cast<int>(l) - 1)));
-    for (size_t i = 0; i < k; ++i) {
-      if (static_cast<size_t>(transition_level[i]) < l) continue;
-      auto& b = cells[static_cast<size_t>(CellOfTid(static_cast<int>(l), static_cast<int32_t>(i)))]
-                    .transition;
-      transition_index_[i * levels + l - 1] = static_cast<int32_t>(b.size());
-      b.push_back(static_cast<int32_t>(i));
+    size_t kept = 0;
+    for (const int32_t i : crossing) {
+      if (static_cast<size_t>(transition_level[static_cast<size_t>(i)]) < l) continue;
+      crossing[kept++] = i;
+      auto& b = cells[static_cast<size_t>(CellOfTid(static_cast<int>(l), i))].transition;
+      transition_index_[static_cast<size_t>(i) * levels + l - 1] = static_cast<int32_t>(b.size());
+      b.push_back(i);
     }
+    crossing.resize(kept);
   }
 }
 

@@ -101,8 +101,9 @@ class MultiLevelOverlay {
     size_t levels = 0;
   };
   void Rebuild(const std::vector<std::vector<int32_t>>* changed);
-  // Ancestors and transition ids; returns the largest place's node count.
-  size_t NumberTransitions();
+  // Ancestors and transition ids (resetting the `previous` ones); returns the largest place's node
+  // count.
+  size_t NumberTransitions(const std::vector<int32_t>& previous);
   // The arcs between places (CSR per tid) and each tid's highest crossing level.
   std::vector<int8_t> BuildCuts();
   // Every level's cells and their transition nodes.

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "algorithms/topomap/graph.h"
@@ -130,6 +131,17 @@ class PlaceOverlay {
   }
   const std::vector<int32_t>& transition_nodes(int32_t place) const {
     return transition_[static_cast<size_t>(place)];
+  }
+  // The arcs from transition node `i` of `place` (transition_nodes() order) to the other mapped
+  // places, in the graph's arc order: their heads and costs (kept as the places change, so an
+  // update need not scan the graph's arcs again).
+  std::span<const int32_t> cut_heads(int32_t place, size_t i) const {
+    const PlaceCuts& c = cuts_[static_cast<size_t>(place)];
+    return {c.head.data() + c.begin[i], c.head.data() + c.begin[i + 1]};
+  }
+  std::span<const double> cut_costs(int32_t place, size_t i) const {
+    const PlaceCuts& c = cuts_[static_cast<size_t>(place)];
+    return {c.cost.data() + c.begin[i], c.cost.data() + c.begin[i + 1]};
   }
   size_t memory_bytes() const;
 
