@@ -8,13 +8,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out/bench_loc_maps}"
 bin=${TOPONAV_BIN:-build/toponav}
-fp=../shared/data/floorplans/explore_bench
-worlds=(config/worlds/two_rooms.yaml "$fp"/room_with_corner.yaml "$fp"/loop_with_corridor.yaml
-        "$fp"/corridor.yaml "$fp"/loop.yaml)
+source scripts/mission_worlds.sh
 mkdir -p "$out"
 printf '| set | world | nodes | map node error (m) | test poses | camera local (m) | laser ok | laser mean (m / rad) | PCL ICP mean (m / rad) | fused mean (m / rad) | laser p50 (ms) | ICP p50 (ms) |\n'
 printf '|---|---|---|---|---|---|---|---|---|---|---|---|\n'
-for w in "${worlds[@]}"; do
+for w in "${mission_worlds[@]}"; do
   name=$(basename "$w" .yaml)
   d="$out/$name"
   echo "exploring $name ..." >&2

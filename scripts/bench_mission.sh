@@ -10,14 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out/bench_mission}"
 bin=${TOPONAV_BIN:-build/toponav}
-fp=../shared/data/floorplans
-worlds=(config/worlds/two_rooms.yaml "$fp"/explore_bench/room_with_corner.yaml
-        "$fp"/explore_bench/loop_with_corridor.yaml "$fp"/explore_bench/corridor.yaml
-        "$fp"/explore_bench/loop.yaml)
+source scripts/mission_worlds.sh
 mkdir -p "$out"
 printf '| set | world | nodes | places | levels | tour goals | arrived | collisions | arrival error (m) | loc error mean / max (m) | replays |\n'
 printf '|---|---|---|---|---|---|---|---|---|---|---|\n'
-for w in "${worlds[@]}"; do
+for w in "${mission_worlds[@]}"; do
   name=$(basename "$w" .yaml)
   d="$out/$name"
   rm -rf "$d"
