@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -31,6 +33,17 @@ inline Status CheckNoNulBytes(std::string_view text, const std::string& name) {
   const size_t at = text.find('\0');
   if (at == std::string_view::npos) return Status::Ok();
   return Status::Error(name + ": byte " + std::to_string(at) + " is NUL: not a text file");
+}
+
+// Reads the text file at `path` (a `what` file) into *text: refused, naming the file, when it is
+// missing, a directory, unreadable or holds a NUL byte (named by its offset).
+inline Status ReadTextFile(const std::string& path, const std::string& what, std::string* text) {
+  if (Status s = CheckInputFile(path, what); !s.ok()) return s;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(path + ": cannot read " + what);
+  text->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) return Status::Error(path + ": cannot read " + what);
+  return CheckNoNulBytes(*text, path);
 }
 
 }  // namespace toponav::exec

@@ -123,11 +123,10 @@ bool ReadFault(Ctx& c, const YAML::Node& n, const std::string& key, SimFault* f)
 
 // Reads `path` (a `what` file) into *root, or says why with the file and line.
 exec::Status LoadYaml(const std::string& path, const std::string& what, YAML::Node* root) {
-  if (exec::Status st = exec::CheckInputFile(path, what); !st.ok()) return st;
+  std::string text;
+  if (exec::Status st = exec::ReadTextFile(path, what, &text); !st.ok()) return st;
   try {
-    *root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return exec::Status::Error(path + ": cannot read " + what);
+    *root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     return exec::Status::Error(path + ":" + std::to_string(e.mark.line + 1) +
                                ": YAML syntax error: " + e.msg);

@@ -134,8 +134,10 @@ exec::Status LoadImage(const std::string& path, int* width, int* height,
 
 exec::Status LoadMapServer(const std::string& yaml_path, World* world) {
   YAML::Node y;
+  std::string text;
+  if (exec::Status s = exec::ReadTextFile(yaml_path, "map_server YAML", &text); !s.ok()) return s;
   try {
-    y = YAML::LoadFile(yaml_path);
+    y = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     return Error(yaml_path + ":" + std::to_string(e.mark.line + 1), e.msg);
   }

@@ -52,10 +52,11 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
     xs_[i] = scan.x_m[i];
     ys_[i] = scan.y_m[i];
   }
-  if (!matcher_.SetReference(node.xs, node.ys) ||
-      !matcher_.SetCurrent({xs_.data(), n}, {ys_.data(), n})) {
-    return exec::StepStatus::kDegraded;
+  if (k != reference_node_) {
+    reference_node_ = matcher_.SetReference(node.xs, node.ys) ? k : -1;
+    if (reference_node_ < 0) return exec::StepStatus::kDegraded;
   }
+  if (!matcher_.SetCurrent({xs_.data(), n}, {ys_.data(), n})) return exec::StepStatus::kDegraded;
   const algorithms::MatchResult m = matcher_.Match(Between(node.pose, prior));
   if (!m.ok || !m.covariance.allFinite()) return exec::StepStatus::kDegraded;
   const Pose2d fix = Compose(node.pose, m.pose);

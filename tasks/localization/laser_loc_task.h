@@ -1,6 +1,7 @@
 // laser_loc: laser pose correction against the reference map (thesis section 4.3).
 // Works in frames where a new merged scan arrived, at most every `laser_every` scans. Picks the
-// reference node nearest the map pose, matches the scan to it (disks, then the allocation-free
+// reference node nearest the map pose (its reference structures built once while it stays the
+// nearest), matches the scan to it (disks, then the allocation-free
 // refinement, heading searched within +-0.6 rad of the prior) and publishes the pose with the
 // match's covariance (rotated to the map frame, floored at 1 cm / 0.005 rad).
 //   inputs   scan (ScanMsg), map_pose (MapPoseMsg)
@@ -39,6 +40,9 @@ class LaserLocTask final : public exec::Task {
   uint64_t last_scan_seq_ = 0;
   uint64_t scans_ = 0;
   uint64_t fixes_ = 0;
+  // The node the matcher holds as its reference (its disks, hashes and normals built): kept
+  // while the robot stays nearest to it, so most fixes only cover the current scan.
+  int reference_node_ = -1;
 };
 
 }  // namespace toponav::tasks

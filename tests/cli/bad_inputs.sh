@@ -69,14 +69,14 @@ for f in missing.yaml dir.yaml random.yaml wrong_type.yaml nan.yaml huge.yaml gu
   expect2 "sim --config $f" "$f" "$bin" sim --config "$f" --out o --duration-s 1
   expect2 "run --config $f" "$f" "$bin" run --config "$f" --duration-s 1 --out o
 done
-for f in missing.yaml dir.yaml random.yaml missing_world.yaml; do
+for f in missing.yaml dir.yaml random.yaml missing_world.yaml nul.yaml; do
   expect2 "sim --scenario $f" "$f" "$bin" sim --scenario "$f" --out o
   expect2 "emulate --scenario $f" "$f" "$bin" emulate --scenario "$f" --dir emu --duration-s 1
   expect2 "bench nav --scenario $f" "$f" "$bin" bench nav --scenario "$f" --out o
   expect2 "bench loc --scenario $f" "$f" "$bin" bench loc --scenario "$f"
   expect2 "check-config --scenario $f" "$f" "$bin" check-config "$src/config/kobuki.yaml" --scenario "$f"
 done
-for f in missing.yaml dir.yaml empty.yaml random.yaml origin2.yaml resolution_word.yaml bad_png.yaml random.map random.world; do
+for f in missing.yaml dir.yaml empty.yaml random.yaml nul.yaml origin2.yaml resolution_word.yaml bad_png.yaml random.map random.world; do
   expect2 "sim --world $f" "$f" "$bin" sim --world "$f" --out o --duration-s 1
 done
 for d in 1e12 inf nan -1 0 abc; do
