@@ -33,6 +33,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/navigation/route_grid_test.cc
              algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
              algorithms/localization/appearance_test.cc algorithms/localization/global_start_test.cc
+             algorithms/localization/point_hash_test.cc
              algorithms/exploration/exploration_test.cc algorithms/exploration/pose_graph_test.cc
              algorithms/places/places_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.

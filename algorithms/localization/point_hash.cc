@@ -58,22 +58,66 @@ int PointHash::Nearest(double x_m, double y_m, double radius_m, double* dist_m) 
   const int reach = std::max(1, static_cast<int>(std::ceil(radius_m / cell_m_)));
   double best2 = radius_m * radius_m;
   int best = -1;
-  for (int y = std::max(0, cy - reach); y <= std::min(side_y_ - 1, cy + reach); ++y) {
-    for (int x = std::max(0, cx - reach); x <= std::min(side_x_ - 1, cx + reach); ++x) {
-      const int c = y * side_x_ + x;
-      for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
-        const int32_t i = order_[k];
-        const double dx = xs_[i] - x_m, dy = ys_[i] - y_m;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 < best2) {
-          best2 = d2;
-          best = i;
-        }
+  int32_t best_k = std::numeric_limits<int32_t>::max();
+  // One cell's points; a tie goes to the point first in cell order (the lower k), as a scan of
+  // the whole square in row order would pick it.
+  auto visit = [&](int x, int y) {
+    const int c = y * side_x_ + x;
+    for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
+      const int32_t i = order_[k];
+      const double dx = xs_[i] - x_m, dy = ys_[i] - y_m;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best2 || (d2 == best2 && best >= 0 && k < best_k)) {
+        best2 = d2;
+        best = i;
+        best_k = k;
+      }
+    }
+  };
+  const int y_lo = std::max(0, cy - reach), y_hi = std::min(side_y_ - 1, cy + reach);
+  const int x_lo = std::max(0, cx - reach), x_hi = std::min(side_x_ - 1, cx + reach);
+  // Ring r: the cells r steps (Chebyshev) from the query's. Every point beyond ring r is at least
+  // r cells from the query, so once the best is nearer than that, the search is over.
+  for (int r = 0; r <= reach; ++r) {
+    const double gap_m = (r - 1) * cell_m_;
+    if (r >= 2 && best >= 0 && best2 < gap_m * gap_m) break;
+    for (int y = std::max(y_lo, cy - r); y <= std::min(y_hi, cy + r); ++y) {
+      const bool edge_row = y == cy - r || y == cy + r;
+      if (edge_row) {
+        for (int x = std::max(x_lo, cx - r); x <= std::min(x_hi, cx + r); ++x) visit(x, y);
+      } else {
+        if (cx - r >= x_lo && cx - r <= x_hi) visit(cx - r, y);
+        if (r > 0 && cx + r >= x_lo && cx + r <= x_hi) visit(cx + r, y);
       }
     }
   }
   if (dist_m != nullptr && best >= 0) *dist_m = std::sqrt(best2);
   return best;
+}
+
+bool PointHash::AnyWithin(double x_m, double y_m, double radius_m) const {
+  if (n_ == 0) return false;
+  const int cx = static_cast<int>(std::floor((x_m - x0_) / cell_m_));
+  const int cy = static_cast<int>(std::floor((y_m - y0_) / cell_m_));
+  const int reach = std::max(1, static_cast<int>(std::ceil(radius_m / cell_m_)));
+  const double r2 = radius_m * radius_m;
+  // The query's own cell first, where a hit is likeliest; then the rest of the square.
+  auto hit = [&](int x, int y) {
+    const int c = y * side_x_ + x;
+    for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
+      const int32_t i = order_[k];
+      const double dx = xs_[i] - x_m, dy = ys_[i] - y_m;
+      if (dx * dx + dy * dy < r2) return true;
+    }
+    return false;
+  };
+  if (cx >= 0 && cx < side_x_ && cy >= 0 && cy < side_y_ && hit(cx, cy)) return true;
+  for (int y = std::max(0, cy - reach); y <= std::min(side_y_ - 1, cy + reach); ++y) {
+    for (int x = std::max(0, cx - reach); x <= std::min(side_x_ - 1, cx + reach); ++x) {
+      if ((x != cx || y != cy) && hit(x, y)) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace toponav::algorithms

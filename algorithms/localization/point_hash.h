@@ -17,8 +17,13 @@ class PointHash {
   // Indexes the points with cells of at least `cell_m` (larger when the points span more than
   // max_cells_per_side cells). Points beyond max_points are ignored.
   void Build(std::span<const double> xs, std::span<const double> ys, double cell_m);
-  // The nearest indexed point within `radius_m` (<= the cell size) of (x, y), or -1.
+  // The nearest indexed point within `radius_m` of (x, y), or -1 (ties: the first in cell order).
+  // Cells are searched in rings outwards from the query's, stopping once no farther ring can
+  // hold a nearer point, so a radius of several cells costs little when a point is near.
   int Nearest(double x_m, double y_m, double radius_m, double* dist_m = nullptr) const;
+  // Whether any indexed point lies within `radius_m` of (x, y): Nearest(...) >= 0, stopping at
+  // the first one found.
+  bool AnyWithin(double x_m, double y_m, double radius_m) const;
   size_t size() const { return n_; }
   double cell_m() const { return cell_m_; }
 

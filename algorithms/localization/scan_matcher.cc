@@ -115,7 +115,7 @@ int ScanMatcher::CountMatches(const Pose2d& robot, double theta, double radius_m
   for (size_t k = 0; k < cur_disk_n_; ++k) {
     const double dx = moved_x_[k] - robot.x_m, dy = moved_y_[k] - robot.y_m;
     const double x = robot.x_m + c * dx - s * dy, y = robot.y_m + s * dx + c * dy;
-    if (ref_disk_hash_.Nearest(x, y, radius_m) >= 0) ++count;
+    if (ref_disk_hash_.AnyWithin(x, y, radius_m)) ++count;
   }
   return count;
 }
