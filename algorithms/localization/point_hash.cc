@@ -76,11 +76,10 @@ int PointHash::Nearest(double x_m, double y_m, double radius_m, double* dist_m) 
   };
   const int y_lo = std::max(0, cy - reach), y_hi = std::min(side_y_ - 1, cy + reach);
   const int x_lo = std::max(0, cx - reach), x_hi = std::min(side_x_ - 1, cx + reach);
-  // Ring r: the cells r steps (Chebyshev) from the query's. Every point beyond ring r is at least
-  // r cells from the query, so once the best is nearer than that, the search is over.
+  // Ring r: the cells r steps (Chebyshev) from the query's. Once rings 0..r are searched, every
+  // other point lies outside their square, so at least the query's distance to the square's
+  // edge away (less a rounding margin): a best nearer than that ends the search.
   for (int r = 0; r <= reach; ++r) {
-    const double gap_m = (r - 1) * cell_m_;
-    if (r >= 2 && best >= 0 && best2 < gap_m * gap_m) break;
     for (int y = std::max(y_lo, cy - r); y <= std::min(y_hi, cy + r); ++y) {
       const bool edge_row = y == cy - r || y == cy + r;
       if (edge_row) {
@@ -90,6 +89,12 @@ int PointHash::Nearest(double x_m, double y_m, double radius_m, double* dist_m) 
         if (r > 0 && cx + r >= x_lo && cx + r <= x_hi) visit(cx + r, y);
       }
     }
+    if (best < 0) continue;
+    const double left = x0_ + (cx - r) * cell_m_, right = x0_ + (cx + r + 1) * cell_m_;
+    const double bottom = y0_ + (cy - r) * cell_m_, top = y0_ + (cy + r + 1) * cell_m_;
+    const double gap_m =
+        std::min({x_m - left, right - x_m, y_m - bottom, top - y_m}) - 1e-9 * cell_m_;
+    if (gap_m > 0.0 && best2 < gap_m * gap_m) break;
   }
   if (dist_m != nullptr && best >= 0) *dist_m = std::sqrt(best2);
   return best;
