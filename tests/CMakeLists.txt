@@ -88,7 +88,7 @@ add_test(NAME cli.bad_inputs_exit_2_naming_the_file
 set_tests_properties(cli.bad_inputs_exit_2_naming_the_file PROPERTIES TIMEOUT 300)
 # check-config checks the table sim runs: an unwired or unschedulable one is refused by both.
 add_test(NAME cli.check_config_as_sim_with_a_scenario
-         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\nmission: {kind: map, map: m.tpm, route_to: {x: 1, y: 1}}\\n' > on_map.yaml && ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario on_map.yaml | grep -q '^planner ' && ! ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -q '^planner ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario on_map.yaml | grep -q '^ekf '")
+         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\nmission: {kind: map, map: m.tpm, route_to: {x: 1, y: 1}}\\n' > on_map.yaml && ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario on_map.yaml | grep -q '^planner ' && ! ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -qE '^(planner|ekf|laser_loc) ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario on_map.yaml | grep -q '^ekf '")
 set_tests_properties(cli.check_config_as_sim_with_a_scenario PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Formatting is part of the build's contract (.clang-format at the root).
@@ -115,6 +115,12 @@ add_test(NAME sim.world_cold_png
          COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/floorplans/cold/Freiburg/seq1/map.yaml --out w_cold --duration-s 5)
 add_test(NAME sim.demo_scenario_reaches_every_goal_without_collision
          COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_demo --record | grep -q 'goals 10/10, collisions 0' && ${TOPONAV_BIN} replay w_demo/run.bag --verify >/dev/null")
+# No mission localizes on ground truth: with goals but no map, localization stays off and says so
+# (no laser_loc, camera_loc or ekf row; no localization section), and the goals are driven on
+# odometry.
+add_test(NAME sim.without_a_map_no_localization_and_it_says_so
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --duration-s 3 --out w_nomap 2>&1 | grep -q 'localization is off, driving on odometry' && python3 -c 'import json,sys; d=json.load(open(\"w_nomap/summary.json\")); names=[t[\"name\"] for t in d[\"tasks\"]]; sys.exit(0 if \"localization\" not in d and not set(names) & {\"laser_loc\", \"camera_loc\", \"ekf\"} and \"drive\" in names else 1)'")
+set_tests_properties(sim.without_a_map_no_localization_and_it_says_so PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sim.goal_inside_obstacle_exits_2
          COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad 2>err.txt; rc=$?; grep -q 'goals\\[0\\]' err.txt && test $rc -eq 2")
 add_test(NAME sim.bad_scenario_key_exits_2
