@@ -157,10 +157,8 @@ struct LocBench {
     }
     if (laser.match.ok) {
       // The match's covariance, rotated into the world frame, floored at 1 cm / 0.005 rad.
-      const double yaw = laser.ref->pose.yaw_rad;
-      Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
-      rot.topLeftCorner<2, 2>() << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
-      Eigen::Matrix3d r = rot * laser.match.covariance * rot.transpose();
+      Eigen::Matrix3d r =
+          algorithms::CovarianceInParentFrame(laser.match.covariance, laser.ref->pose.yaw_rad);
       r += Eigen::Vector3d(1e-4, 1e-4, 2.5e-5).asDiagonal();
       ekf.UpdatePose(laser.pose, r);
     }
