@@ -29,6 +29,7 @@ robot:
   max_accel_mps2: 0.5
   max_yaw_accel_radps2: 3.5
   use_gyro_heading: true  # heading from the gyro (as kobuki_ros), position from the wheels
+  gyro_bias_tau_s: 60     # the gyro bias is learned while the wheels are still (0: off)
   radius_m: 0.177
   laser_front: { x_m: 0.10, y_m: 0.0, yaw_rad: 0.0 }
   laser_rear: { x_m: -0.10, y_m: 0.0, yaw_rad: 3.14159265 }

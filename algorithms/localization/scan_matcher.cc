@@ -11,6 +11,39 @@ namespace {
 constexpr size_t kMaxDisks = 2048;
 constexpr int kNormalSpan = 8;  // neighbours on each side along the scan
 
+// The translation direction the refinement's information h leaves unconstrained, if any: the
+// smaller eigenvalue of h's translation block with the heading marginalized out (the Schur
+// complement h_tt - h_ty h_yy^-1 h_yt) below min_info. `free_translation` when both are.
+struct Degeneracy {
+  double min_info = 0.0;  // the smaller eigenvalue
+  bool degenerate = false;
+  bool free_translation = false;
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();  // unit, the unconstrained direction
+};
+
+Degeneracy FindDegeneracy(const Eigen::Matrix3d& h, double min_info) {
+  Degeneracy d;
+  Eigen::Matrix2d ht = h.topLeftCorner<2, 2>();
+  if (h(2, 2) > 1e-12) ht -= h.topRightCorner<2, 1>() * h.bottomLeftCorner<1, 2>() / h(2, 2);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(ht);
+  d.min_info = eig.eigenvalues()[0];
+  d.v = eig.eigenvectors().col(0).normalized();
+  if (d.min_info >= min_info) return d;
+  d.degenerate = true;
+  d.free_translation = eig.eigenvalues()[1] < min_info;
+  return d;
+}
+
+// The basis of the directions a step may take: x, y, yaw, or the constrained translation
+// direction (perpendicular to d.v) and yaw.
+Eigen::Matrix<double, 3, 2> ConstrainedBasis(const Degeneracy& d) {
+  Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+  b(0, 0) = -d.v.y();
+  b(1, 0) = d.v.x();
+  b(2, 1) = 1.0;
+  return b;
+}
+
 }  // namespace
 
 ScanMatcher::ScanMatcher(const ScanMatchParams& params)
@@ -103,10 +136,16 @@ void ScanMatcher::ComputeNormals() {
       ny = cxx < cyy ? 0.0 : 1.0;
     }
     const double len = std::hypot(nx, ny);
-    ref_nx_[i] = nx / len;
-    ref_ny_[i] = ny / len;
+    // Oriented towards the reference's origin: the side of the surface the laser saw.
+    const double sign = nx * ref_x_[i] + ny * ref_y_[i] > 0.0 ? -1.0 : 1.0;
+    ref_nx_[i] = sign * nx / len;
+    ref_ny_[i] = sign * ny / len;
     ref_normal_ok_[i] = 1;
   }
+}
+
+bool ScanMatcher::FacesSensor(size_t j, const Pose2d& pose) const {
+  return ref_nx_[j] * (pose.x_m - ref_x_[j]) + ref_ny_[j] * (pose.y_m - ref_y_[j]) > 0.0;
 }
 
 int ScanMatcher::CountMatches(const Pose2d& robot, double theta, double radius_m) const {
@@ -207,7 +246,7 @@ size_t ScanMatcher::Correspondences(const Pose2d& pose, double radius_m,
     const double x = pose.x_m + c * cur_x_[i] - s * cur_y_[i];
     const double y = pose.y_m + s * cur_x_[i] + c * cur_y_[i];
     const int j = ref_hash_.Nearest(x, y, radius_m);
-    if (j < 0 || !ref_normal_ok_[j]) continue;
+    if (j < 0 || !ref_normal_ok_[j] || !FacesSensor(static_cast<size_t>(j), pose)) continue;
     out[n++] = {cur_x_[i], cur_y_[i], ref_x_[j], ref_y_[j], ref_nx_[j], ref_ny_[j]};
   }
   return n;
@@ -221,6 +260,7 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
   Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
   double sum_wr2 = 0.0;
   int used = 0;
+  Degeneracy degeneracy;
   const double huber = params_.huber_m;
   for (int it = 0; it < params_.refine_iterations; ++it) {
     const double frac = std::min(1.0, it / (0.5 * params_.refine_iterations));
@@ -236,7 +276,7 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
       const double px = cur_x_[i], py = cur_y_[i];
       const double x = pose.x_m + c * px - s * py, y = pose.y_m + s * px + c * py;
       const int j = ref_hash_.Nearest(x, y, radius);
-      if (j < 0 || !ref_normal_ok_[j]) continue;
+      if (j < 0 || !ref_normal_ok_[j] || !FacesSensor(static_cast<size_t>(j), pose)) continue;
       const double nx = ref_nx_[j], ny = ref_ny_[j];
       const double r = nx * (x - ref_x_[j]) + ny * (y - ref_y_[j]);
       const double w = std::abs(r) <= huber ? 1.0 : huber / std::abs(r);
@@ -253,7 +293,21 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
       out.ok = false;
       return out;
     }
-    const Eigen::Vector3d step = -(h + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(g);
+    degeneracy = FindDegeneracy(h, params_.degenerate_info);
+    out.min_info = degeneracy.min_info;
+    if (degeneracy.free_translation) {
+      out.ok = false;  // nothing in the scan pins the position
+      return out;
+    }
+    Eigen::Vector3d step;
+    if (degeneracy.degenerate) {
+      // Gauss-Newton restricted to the constrained directions: no step along v.
+      const Eigen::Matrix<double, 3, 2> b = ConstrainedBasis(degeneracy);
+      const Eigen::Matrix2d hr = b.transpose() * h * b + 1e-9 * Eigen::Matrix2d::Identity();
+      step = -b * hr.ldlt().solve(b.transpose() * g);
+    } else {
+      step = -(h + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(g);
+    }
     if (!step.allFinite()) return out;
     pose.x_m += step[0];
     pose.y_m += step[1];
@@ -261,7 +315,18 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
     if (frac >= 1.0 && std::hypot(step[0], step[1]) < 1e-6 && std::abs(step[2]) < 1e-7) break;
   }
   const double sigma2 = std::max(sum_wr2 / std::max(1, used - 3), 1e-6);
-  out.covariance = sigma2 * (h + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
+  if (degeneracy.degenerate) {
+    const Eigen::Matrix<double, 3, 2> b = ConstrainedBasis(degeneracy);
+    const Eigen::Matrix2d hr = b.transpose() * h * b + 1e-9 * Eigen::Matrix2d::Identity();
+    const Eigen::Vector3d w(degeneracy.v.x(), degeneracy.v.y(), 0.0);
+    out.covariance = sigma2 * b * hr.inverse() * b.transpose() +
+                     params_.degenerate_sigma_m * params_.degenerate_sigma_m * w * w.transpose();
+    out.degenerate = true;
+    out.degenerate_dx = degeneracy.v.x();
+    out.degenerate_dy = degeneracy.v.y();
+  } else {
+    out.covariance = sigma2 * (h + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
+  }
   out.rms_m = std::sqrt(sum_wr2 / std::max(1, used));
   out.pose = pose;
   out.ok = out.inliers >= std::max(10, static_cast<int>(0.3 * static_cast<double>(cur_n_)));
@@ -270,7 +335,18 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
 
 MatchResult ScanMatcher::Match(const Pose2d& guess) {
   const MatchResult disks = MatchDisks(guess);
-  MatchResult refined = Refine(disks.ok ? disks.pose : guess);
+  const Pose2d start = disks.ok ? disks.pose : guess;
+  MatchResult refined = Refine(start);
+  if (refined.degenerate) {
+    // Along the direction the scans do not constrain (a corridor's axis), the disks slid as
+    // freely as the refinement would: take the guess's position along it and refine again.
+    Pose2d kept = start;
+    const double along = refined.degenerate_dx * (guess.x_m - start.x_m) +
+                         refined.degenerate_dy * (guess.y_m - start.y_m);
+    kept.x_m += along * refined.degenerate_dx;
+    kept.y_m += along * refined.degenerate_dy;
+    refined = Refine(kept);
+  }
   refined.disks_current = disks.disks_current;
   refined.disks_reference = disks.disks_reference;
   refined.disks_matched = disks.disks_matched;

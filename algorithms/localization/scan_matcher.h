@@ -17,9 +17,18 @@
 //     r_i = n_i . (R(theta) p_i + t - q_i)
 // with q_i the nearest reference point and n_i the normal of the reference scan's local line
 // there (PCA of its neighbours along the scan), Huber weights and a correspondence radius that
-// shrinks from correspond_m to correspond_min_m. The same residual is PointToLineCost, which
-// ceres_refine.h solves with Ceres; a test checks that both agree. The covariance is
-// sigma^2 (J^T W J)^-1 with sigma^2 the weighted residual variance.
+// shrinks from correspond_m to correspond_min_m; a pair counts only when the current scan's origin
+// is on the side of the reference line that the reference laser saw. The same residual is
+// PointToLineCost, which ceres_refine.h solves with Ceres; a test checks that both agree. The
+// covariance is sigma^2 (J^T W J)^-1 with sigma^2 the weighted residual variance.
+//
+// Degeneracy (beyond the thesis; Zhang, Kaess and Singh, "On degeneracy of optimization-based
+// state estimation problems", ICRA 2016): in a corridor the lines' normals all lie across it, so
+// J^T W J's translation block (heading marginalized) has an eigenvalue near 0 along the axis. The
+// point-to-line steps then slide along it by noise (0.2-0.45 m between nodes 5 m apart, measured
+// from the true pose on the Explore-Bench loop), and sigma^2 (J^T W J)^-1 still reports
+// millimetres. Below degenerate_info the step is restricted to the constrained directions, the
+// guess's position along the axis is kept, and the covariance says the match does not know it.
 // All buffers are sized at construction; nothing allocates after it.
 #pragma once
 
@@ -50,6 +59,12 @@ struct ScanMatchParams {
   double correspond_min_m = 0.15;
   double huber_m = 0.05;
   double normal_radius_m = 0.3;  // reference neighbours used for a normal
+  // Beyond the thesis: a translation direction with less information than this (in points whose
+  // line normal lies along it, the heading marginalized out) is unconstrained by the scans (a
+  // corridor's axis). The refinement does not step along it, Match keeps the guess's position
+  // along it, and the covariance gives it degenerate_sigma_m. 0: off.
+  double degenerate_info = 2.0;
+  double degenerate_sigma_m = 1.0;
   size_t max_points = 4096;
 };
 
@@ -64,6 +79,13 @@ struct MatchResult {
   double rms_m = 0.0;  // weighted residual RMS
   int iterations = 0;
   bool ok = false;
+  // The refinement found a direction the scans do not constrain (see degenerate_info): its unit
+  // vector in the reference frame.
+  bool degenerate = false;
+  double degenerate_dx = 0.0, degenerate_dy = 0.0;
+  // The translation information's smaller eigenvalue (heading marginalized; in points whose
+  // normal lies along it) at the refinement's last step.
+  double min_info = 0.0;
 };
 
 // One reference-point correspondence of the refinement (also what the Ceres variant solves).
@@ -102,6 +124,9 @@ class ScanMatcher {
 
  private:
   int CountMatches(const Pose2d& robot, double theta, double radius_m) const;
+  // Reference point j's surface faces the current scan's origin at `pose`: the two lasers saw the
+  // same side of it (a thin wall seen from both sides must not pair its two faces).
+  bool FacesSensor(size_t j, const Pose2d& pose) const;
   void ComputeNormals();
 
   ScanMatchParams params_;

@@ -22,9 +22,19 @@ const OdometryEstimate& WheelOdometry::Update(uint16_t left_ticks, uint16_t righ
   last_left_ = left_ticks;
   last_right_ = right_ticks;
   const double ds = 0.5 * (dl + dr);
+  const bool still = dl == 0.0 && dr == 0.0;
+  still_s_ = still ? still_s_ + std::max(0.0, dt_s) : 0.0;
   double dyaw = (dr - dl) / params_.wheel_base_m;
   if (params_.use_gyro_heading && gyro_ok) {
-    if (have_gyro_) dyaw = WrapAngle(*gyro_angle_rad - last_gyro_rad_);
+    if (have_gyro_) {
+      const double dgyro = WrapAngle(*gyro_angle_rad - last_gyro_rad_);
+      if (params_.gyro_bias_tau_s > 0.0 && still_s_ > params_.rest_settle_s && dt_s > 0.0) {
+        rest_used_s_ += dt_s;
+        bias_radps_ +=
+            (dgyro - bias_radps_ * dt_s) / std::min(params_.gyro_bias_tau_s, rest_used_s_);
+      }
+      dyaw = dgyro - bias_radps_ * std::max(0.0, dt_s);
+    }
     last_gyro_rad_ = *gyro_angle_rad;
     have_gyro_ = true;
   }

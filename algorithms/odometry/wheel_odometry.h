@@ -4,7 +4,15 @@
 //   delta ticks = (int16)((current - last) & 0xFFFF)   (valid while |delta| < 32768)
 //   dL, dR = ticks * m_per_tick;  ds = (dL + dR) / 2;  dyaw = (dR - dL) / b
 //   x += ds cos(yaw + dyaw / 2);  y += ds sin(yaw + dyaw / 2);  yaw += dyaw
-// With the gyro, dyaw is the change of the gyro angle instead (relative to the first reading).
+// With the gyro, dyaw is the change of the gyro angle instead (relative to the first reading),
+// less the gyro's bias b times dt.
+//
+// Beyond kobuki_ros: the bias is estimated at rest (a zero-velocity update). While neither wheel
+// has moved for rest_settle_s, the gyro's change is bias and noise, and
+//   b += (dgyro - b dt) / min(tau, T_rest)
+// with T_rest the rest time seen so far: the mean rate at rest until tau, then an exponential
+// average with time constant tau that follows a slowly drifting bias. (A gyro bias of 0.05 deg/s,
+// uncorrected, turns the heading by 9 degrees over a 3-minute excursion between vantage points.)
 #pragma once
 
 #include <cstdint>
@@ -18,6 +26,8 @@ struct WheelOdometryParams {
   double wheel_base_m = 0.230;
   double m_per_tick = 8.5292e-5;
   bool use_gyro_heading = true;
+  double gyro_bias_tau_s = 60.0;  // the at-rest bias average's time constant (0: no estimate)
+  double rest_settle_s = 0.1;     // wheels still this long before the gyro counts as at rest
 };
 
 struct OdometryEstimate {
@@ -40,6 +50,8 @@ class WheelOdometry {
   const OdometryEstimate& Update(uint16_t left_ticks, uint16_t right_ticks,
                                  std::optional<double> gyro_angle_rad, double dt_s);
   const OdometryEstimate& estimate() const { return estimate_; }
+  double gyro_bias_radps() const { return bias_radps_; }
+  double rest_used_s() const { return rest_used_s_; }  // rest time the bias was averaged over
 
  private:
   WheelOdometryParams params_;
@@ -49,6 +61,9 @@ class WheelOdometry {
   uint16_t last_right_ = 0;
   double last_gyro_rad_ = 0.0;
   bool have_gyro_ = false;
+  double still_s_ = 0.0;  // how long neither wheel has moved
+  double bias_radps_ = 0.0;
+  double rest_used_s_ = 0.0;
 };
 
 }  // namespace toponav::algorithms

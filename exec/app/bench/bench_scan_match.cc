@@ -41,7 +41,9 @@ Pose2d RunMethod(int method, algorithms::ScanMatcher* m, const LogScan& ref, con
   const algorithms::MatchResult disks = m->MatchDisks(guess);
   const Pose2d start = disks.ok ? disks.pose : guess;
   if (method == 0) return start;
-  if (method == 1) return m->Refine(start).pose;
+  if (method == 1)
+    return m->Match(guess).pose;  // the stack's: disks, then refinement (and the
+                                  // corridor-axis re-start, scan_matcher.h)
   return algorithms::RefineWithCeres(*m, start).pose;
 }
 

@@ -68,6 +68,7 @@ void ReadRobot(ConfigReader& r, Config* c) {
   r.Double("robot.max_accel_mps2", &c->robot.max_accel_mps2, 0.01, 10.0);
   r.Double("robot.max_yaw_accel_radps2", &c->robot.max_yaw_accel_radps2, 0.01, 50.0);
   r.Bool("robot.use_gyro_heading", &c->robot.use_gyro_heading);
+  r.Double("robot.gyro_bias_tau_s", &c->robot.gyro_bias_tau_s, 0.0, 1e5);
   r.Double("robot.radius_m", &c->robot.radius_m, 0.05, 1.0);
   r.Double("robot.laser_front.x_m", &c->robot.laser_front_x_m, -1.0, 1.0);
   r.Double("robot.laser_front.y_m", &c->robot.laser_front_y_m, -1.0, 1.0);

@@ -37,6 +37,7 @@ struct RobotConfig {
   double max_accel_mps2 = 0.5;
   double max_yaw_accel_radps2 = 3.5;
   bool use_gyro_heading = true;
+  double gyro_bias_tau_s = 60.0;  // the gyro bias learned at rest (wheel_odometry.h); 0: off
   double radius_m = 0.177;
   double laser_front_x_m = 0.10;  // mounting poses in base_link
   double laser_front_y_m = 0.0;

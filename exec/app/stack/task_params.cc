@@ -19,6 +19,7 @@ algorithms::WheelOdometryParams OdometryParamsFrom(const Config& config) {
   odo.wheel_base_m = r.wheel_base_m;
   odo.m_per_tick = 2.0 * M_PI * r.wheel_radius_m / r.ticks_per_rev;
   odo.use_gyro_heading = r.use_gyro_heading;
+  odo.gyro_bias_tau_s = r.gyro_bias_tau_s;
   return odo;
 }
 

@@ -61,6 +61,55 @@ TEST(ScanMatcherTest, FullHeadingSearchRecoversAnyInitialHeading) {
   EXPECT_LT(std::hypot(r.pose.x_m - p.truth.x_m, r.pose.y_m - p.truth.y_m), 0.02);
 }
 
+// A featureless corridor (walls 2 m apart, longer than the laser's 5.6 m range): nothing fixes
+// the position along it. The match keeps the guess's (here 0.3 m off the truth along the axis),
+// fixes the rest, flags the axis and gives it a 1 m sigma; without that the refinement slides
+// with the normals' noise and claims millimetres.
+TEST(ScanMatcherTest, AlongAFeaturelessCorridorTheGuessStandsAndTheCovarianceSaysSo) {
+  const std::vector<std::array<double, 4>> corridor = {{-30, 1, 30, 1}, {-30, -1, 30, -1}};
+  const Pose2d ref{0.0, 0.0, 0.0}, cur{2.0, 0.1, 0.05};
+  Pair p;
+  testing::SegmentScan(ref, corridor, 5.6, 0.003, &p.rx, &p.ry);
+  testing::SegmentScan(cur, corridor, 5.6, 0.003, &p.cx, &p.cy);
+  p.truth = Between(ref, cur);
+  ScanMatcher m;
+  ASSERT_TRUE(m.SetReference(p.rx, p.ry));
+  ASSERT_TRUE(m.SetCurrent(p.cx, p.cy));
+  const Pose2d guess{p.truth.x_m + 0.3, p.truth.y_m + 0.05, p.truth.yaw_rad + 0.02};
+  const MatchResult r = m.Match(guess);
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.degenerate);
+  EXPECT_GT(std::abs(r.degenerate_dx), 0.99);  // the axis is x
+  EXPECT_LT(r.min_info, ScanMatchParams{}.degenerate_info);
+  EXPECT_NEAR(r.pose.x_m, guess.x_m, 0.01);    // along the axis: the guess's
+  EXPECT_NEAR(r.pose.y_m, p.truth.y_m, 0.01);  // across it and the heading: the scans'
+  EXPECT_NEAR(r.pose.yaw_rad, p.truth.yaw_rad, 0.005);
+  EXPECT_GT(r.covariance(0, 0), 0.9);  // (1 m)^2 along the axis
+  EXPECT_LT(r.covariance(1, 1), 1e-3);
+  EXPECT_EQ(Eigen::LLT<Eigen::Matrix3d>(r.covariance).info(), Eigen::Success);
+}
+
+// A thin wall (0.2 m thick) in a room, the reference on one side of it and the current scan on
+// the other: each laser sees its own face. Pairing the two faces would pull the match 0.2 m
+// across the wall; only points whose reference surface faces the current laser pair up.
+TEST(ScanMatcherTest, TheTwoFacesOfAThinWallAreNotPaired) {
+  const std::vector<std::array<double, 4>> room = {
+      {-4, -3, 4, -3},   {4, -3, 4, 3},       {4, 3, -4, 3},       {-4, 3, -4, -3},
+      {-1, 0.1, 1, 0.1}, {-1, -0.1, 1, -0.1}, {-1, -0.1, -1, 0.1}, {1, -0.1, 1, 0.1}};
+  const Pose2d ref{0.0, 1.0, 0.0}, cur{0.3, -1.0, 0.2};
+  Pair p;
+  testing::SegmentScan(ref, room, 5.6, 0.002, &p.rx, &p.ry);
+  testing::SegmentScan(cur, room, 5.6, 0.002, &p.cx, &p.cy);
+  p.truth = Between(ref, cur);
+  ScanMatcher m;
+  ASSERT_TRUE(m.SetReference(p.rx, p.ry));
+  ASSERT_TRUE(m.SetCurrent(p.cx, p.cy));
+  const MatchResult r = m.Match({p.truth.x_m + 0.05, p.truth.y_m + 0.1, p.truth.yaw_rad + 0.02});
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT(std::hypot(r.pose.x_m - p.truth.x_m, r.pose.y_m - p.truth.y_m), 0.01);
+  EXPECT_LT(std::abs(WrapAngle(r.pose.yaw_rad - p.truth.yaw_rad)), 0.005);
+}
+
 TEST(ScanMatcherTest, CeresAndTheAllocationFreeRefinementAgree) {
   const Pair p = MakePair({0.5, 0.5, 0.3}, {0.8, 0.4, 0.1});
   ScanMatcher m;

@@ -41,5 +41,42 @@ TEST(WheelOdometryTest, PureRotationFromWheelsAndFromGyro) {
   EXPECT_NEAR(g.pose.yaw_rad, 2 * M_PI - 6.0, 1e-12);
 }
 
+// A gyro with a constant bias, read as the Kobuki reports it (centidegrees): 10 s at rest, then
+// 60 s of driving straight ahead. The heading must hold within what the rest period's
+// quantization leaves (a 0.01 deg step over 9.7 s of rest), while without the estimate it turns by
+// bias * time.
+double HeadingAfterRestThenDrive(double tau_s, double* bias_out) {
+  WheelOdometryParams p;
+  p.gyro_bias_tau_s = tau_s;
+  WheelOdometry odo(p);
+  const double bias_radps = 0.05 * M_PI / 180.0, dt_s = 0.02;
+  double truth_gyro_rad = 0.0;
+  uint16_t ticks = 0;
+  auto reported = [&] { return std::round(truth_gyro_rad * 18000.0 / M_PI) * M_PI / 18000.0; };
+  odo.Update(ticks, ticks, reported(), 0.0);
+  for (int k = 0; k < 500; ++k) {  // at rest
+    truth_gyro_rad += bias_radps * dt_s;
+    odo.Update(ticks, ticks, reported(), dt_s);
+  }
+  for (int k = 0; k < 3000; ++k) {  // straight ahead, 0.3 m/s
+    truth_gyro_rad += bias_radps * dt_s;
+    ticks = static_cast<uint16_t>(ticks + 70);
+    odo.Update(ticks, ticks, reported(), dt_s);
+  }
+  *bias_out = odo.gyro_bias_radps();
+  return odo.estimate().pose.yaw_rad;
+}
+
+TEST(WheelOdometryTest, TheGyroBiasIsLearnedAtRestAndTakenOut) {
+  double bias = 0.0;
+  const double with = HeadingAfterRestThenDrive(60.0, &bias);
+  EXPECT_NEAR(bias, 0.05 * M_PI / 180.0, 0.1 * 0.05 * M_PI / 180.0);
+  // The rest ends with the heading it began: up to one 0.01 deg step plus 60 s of the residual.
+  EXPECT_LT(std::abs(with), 0.01 * M_PI / 180.0 + 60.0 * 0.1 * 0.05 * M_PI / 180.0);
+  const double without = HeadingAfterRestThenDrive(0.0, &bias);
+  EXPECT_EQ(bias, 0.0);
+  EXPECT_NEAR(without, 70.0 * 0.05 * M_PI / 180.0, 0.01 * M_PI / 180.0);
+}
+
 }  // namespace
 }  // namespace toponav::algorithms
