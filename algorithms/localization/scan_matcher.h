@@ -62,8 +62,11 @@ struct ScanMatchParams {
   // Beyond the thesis: a translation direction with less information than this (in points whose
   // line normal lies along it, the heading marginalized out) is unconstrained by the scans (a
   // corridor's axis). The refinement does not step along it, Match keeps the guess's position
-  // along it, and the covariance gives it degenerate_sigma_m. 0: off.
-  double degenerate_info = 2.0;
+  // along it, and the covariance gives it degenerate_sigma_m. For a guess that is better along
+  // such a direction than the scans (odometry between nearby nodes: exploration uses 2); 0, the
+  // default: off (from a guess 0.3 m off, the Intel corridors' weak features still place 3 % more
+  // pairs than the guess would).
+  double degenerate_info = 0.0;
   double degenerate_sigma_m = 1.0;
   size_t max_points = 4096;
 };

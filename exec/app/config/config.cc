@@ -188,6 +188,7 @@ void ReadExplore(ConfigReader& r, Config* c) {
   r.Bool("explore.pose_graph", &e.pose_graph);
   r.Int("explore.loop_candidates", &e.loop_candidates, 0, 8);
   r.Double("explore.loop_near_m", &e.loop_near_m, 0.1, 50.0);
+  r.Double("explore.match_degenerate_info", &e.match_degenerate_info, 0.0, 1e4);
   r.Double("explore.sim_duration_s", &e.sim_duration_s, 1.0, 1e6);
   r.Double("explore.potential_scale", &e.potential_scale, 0.0, 1e6);
   r.Double("explore.gain_scale", &e.gain_scale, 0.0, 1e6);

@@ -140,10 +140,11 @@ struct ExploreConfig {
   double timeout_s = 180.0;  // no new vantage point (or frontier goal) for this long: the end
   double fault_timeout_s = 10.0;
   int max_nodes = 400;
-  bool pose_graph = true;          // optimize the node graph when a loop closes (explored_map.h)
-  int loop_candidates = 3;         // nearest other nodes matched at each new node
-  double loop_near_m = 3.0;        // within this distance of the new node's estimate
-  double sim_duration_s = 1800.0;  // sim --mission explore: the run's limit
+  bool pose_graph = true;    // optimize the node graph when a loop closes (explored_map.h)
+  int loop_candidates = 3;   // nearest other nodes matched at each new node
+  double loop_near_m = 3.0;  // within this distance of the new node's estimate
+  double match_degenerate_info = 2.0;  // scan_matcher.h degenerate_info for node matches (0: off)
+  double sim_duration_s = 1800.0;      // sim --mission explore: the run's limit
   // The frontier peer (explore_lite's explore.launch)
   double potential_scale = 3.0;
   double gain_scale = 1.0;

@@ -167,6 +167,7 @@ tasks::ExploreTaskParams ExploreParamsFrom(const Config& config) {
   p.map.pose_graph = e.pose_graph;
   p.map.loop_candidates = static_cast<size_t>(e.loop_candidates);
   p.map.near_m = e.loop_near_m;
+  p.map.match.degenerate_info = e.match_degenerate_info;
   p.fault_timeout_s = e.fault_timeout_s;
   p.scan_timeout_s = config.safety.laser_timeout_s;
   return p;

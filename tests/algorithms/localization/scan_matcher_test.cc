@@ -72,7 +72,9 @@ TEST(ScanMatcherTest, AlongAFeaturelessCorridorTheGuessStandsAndTheCovarianceSay
   testing::SegmentScan(ref, corridor, 5.6, 0.003, &p.rx, &p.ry);
   testing::SegmentScan(cur, corridor, 5.6, 0.003, &p.cx, &p.cy);
   p.truth = Between(ref, cur);
-  ScanMatcher m;
+  ScanMatchParams params;
+  params.degenerate_info = 2.0;  // exploration's (explore.match_degenerate_info)
+  ScanMatcher m(params);
   ASSERT_TRUE(m.SetReference(p.rx, p.ry));
   ASSERT_TRUE(m.SetCurrent(p.cx, p.cy));
   const Pose2d guess{p.truth.x_m + 0.3, p.truth.y_m + 0.05, p.truth.yaw_rad + 0.02};
@@ -80,7 +82,7 @@ TEST(ScanMatcherTest, AlongAFeaturelessCorridorTheGuessStandsAndTheCovarianceSay
   ASSERT_TRUE(r.ok);
   EXPECT_TRUE(r.degenerate);
   EXPECT_GT(std::abs(r.degenerate_dx), 0.99);  // the axis is x
-  EXPECT_LT(r.min_info, ScanMatchParams{}.degenerate_info);
+  EXPECT_LT(r.min_info, params.degenerate_info);
   EXPECT_NEAR(r.pose.x_m, guess.x_m, 0.01);    // along the axis: the guess's
   EXPECT_NEAR(r.pose.y_m, p.truth.y_m, 0.01);  // across it and the heading: the scans'
   EXPECT_NEAR(r.pose.yaw_rad, p.truth.yaw_rad, 0.005);
