@@ -15,9 +15,6 @@ namespace {
 algorithms::ScanMatchParams TaskMatchParams() {
   algorithms::ScanMatchParams p;
   p.heading_window_rad = 0.6;  // the EKF's prior is trusted to this
-  // Along a corridor's axis the prior is better than the scans: keep it, and say so in the fix's
-  // covariance (scan_matcher.h), so that the EKF does not follow the match's slide.
-  p.degenerate_info = 2.0;
   return p;
 }
 
