@@ -261,6 +261,9 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
   double sum_wr2 = 0.0;
   int used = 0;
   Degeneracy degeneracy;
+  // With a degenerate h: the constrained directions b and the information along them, b^T h b.
+  Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Matrix2d hr = Eigen::Matrix2d::Identity();
   const double huber = params_.huber_m;
   for (int it = 0; it < params_.refine_iterations; ++it) {
     const double frac = std::min(1.0, it / (0.5 * params_.refine_iterations));
@@ -302,8 +305,8 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
     Eigen::Vector3d step;
     if (degeneracy.degenerate) {
       // Gauss-Newton restricted to the constrained directions: no step along v.
-      const Eigen::Matrix<double, 3, 2> b = ConstrainedBasis(degeneracy);
-      const Eigen::Matrix2d hr = b.transpose() * h * b + 1e-9 * Eigen::Matrix2d::Identity();
+      b = ConstrainedBasis(degeneracy);
+      hr = b.transpose() * h * b + 1e-9 * Eigen::Matrix2d::Identity();
       step = -b * hr.ldlt().solve(b.transpose() * g);
     } else {
       step = -(h + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(g);
@@ -315,9 +318,7 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
     if (frac >= 1.0 && std::hypot(step[0], step[1]) < 1e-6 && std::abs(step[2]) < 1e-7) break;
   }
   const double sigma2 = std::max(sum_wr2 / std::max(1, used - 3), 1e-6);
-  if (degeneracy.degenerate) {
-    const Eigen::Matrix<double, 3, 2> b = ConstrainedBasis(degeneracy);
-    const Eigen::Matrix2d hr = b.transpose() * h * b + 1e-9 * Eigen::Matrix2d::Identity();
+  if (degeneracy.degenerate) {  // b and hr are the last step's, of this h
     const Eigen::Vector3d w(degeneracy.v.x(), degeneracy.v.y(), 0.0);
     out.covariance = sigma2 * b * hr.inverse() * b.transpose() +
                      params_.degenerate_sigma_m * params_.degenerate_sigma_m * w * w.transpose();

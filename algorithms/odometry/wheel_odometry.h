@@ -51,7 +51,6 @@ class WheelOdometry {
                                  std::optional<double> gyro_angle_rad, double dt_s);
   const OdometryEstimate& estimate() const { return estimate_; }
   double gyro_bias_radps() const { return bias_radps_; }
-  double rest_used_s() const { return rest_used_s_; }  // rest time the bias was averaged over
 
  private:
   WheelOdometryParams params_;
