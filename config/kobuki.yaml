@@ -56,6 +56,7 @@ localization:             # camera + laser localization fused by the EKF (thesis
   enabled: true           # on a saved map (--map M from --mission explore --save-map M)
   laser_every: 2          # every 2nd merged scan: 5 Hz
   camera_every_frames: 25 # 2 Hz
+  match_degenerate_info: 2  # along a corridor's axis keep the EKF's prior, once anchored (0: off)
 
 sim:
   duration_s: 60

@@ -31,12 +31,16 @@ for w in "${worlds[@]}"; do
   python3 scripts/map_nodes.py starts "$map" "$per" > "$d/starts.txt"
   origin=$("$bin" map info "$map" | sed -n 's/^world origin (simulation) (\(.*\), \(.*\), \(.*\))$/\1 \2 \3/p')
   [ -n "$origin" ] || { echo "| | $name | the map has no world origin |"; continue; }
+  # Each search tries every node from 5 seeds, one match per 100 ms step, up to 3 times when
+  # ambiguous: 1.5 s per node, plus the first scans.
+  nodes=$("$bin" map info "$map" | sed -n 's/^nodes \([0-9]*\) .*/\1/p')
+  duration=$((20 + 3 * nodes / 2))
   i=0
   while read -r mx my yaw; do
     read -r ox oy oyaw <<<"$origin"
     start=$(python3 -c "import math; c,s=math.cos($oyaw),math.sin($oyaw); print(f'{$ox + c*$mx - s*$my:.3f},{$oy + s*$mx + c*$my:.3f},{$oyaw + $yaw:.3f}')")
     "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --map "$map" \
-      --start "$start" --route-to 0,0,0 --duration-s 20 --out "$d/$i" > "$d/$i.log" 2>&1 || true
+      --start "$start" --route-to 0,0,0 --duration-s "$duration" --out "$d/$i" > "$d/$i.log" 2>&1 || true
     i=$((i + 1))
   done < "$d/starts.txt"
   set=report

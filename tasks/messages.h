@@ -192,6 +192,9 @@ struct MapPoseMsg {
   uint64_t gated = 0;     // rejected by the Mahalanobis gate
   uint64_t invalid = 0;   // refused as NaN or with an absurd covariance
   bool degraded = false;  // no measurement fused for 5 s: odometry only
+  // Times the filter was started afresh: a global start, an operator's pose, a re-acquisition
+  // (pose_ekf.h). Before the first, nothing is published.
+  uint64_t restarts = 0;
 
   void HashInto(exec::Hasher& h) const {
     h.Add(x_m);
@@ -204,6 +207,7 @@ struct MapPoseMsg {
     h.Add(gated);
     h.Add(invalid);
     h.Add(degraded);
+    h.Add(restarts);
   }
 };
 

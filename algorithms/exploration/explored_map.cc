@@ -82,6 +82,7 @@ void ExploredMap::SetAnchor(const Pose2d& pose, const Pose2d& odom, int32_t node
 
 bool ExploredMap::Track(const Pose2d& odom, std::span<const float> xs_in,
                         std::span<const float> ys_in) {
+  FinishAdd();
   int32_t near = -1;
   if (NearestOthers(Estimate(odom), -1, -1, 1, &near) == 0) return false;
   return Reanchor(near, odom, xs_in, ys_in);
@@ -89,6 +90,7 @@ bool ExploredMap::Track(const Pose2d& odom, std::span<const float> xs_in,
 
 bool ExploredMap::Reanchor(int32_t node, const Pose2d& odom, std::span<const float> xs_in,
                            std::span<const float> ys_in) {
+  FinishAdd();
   if (node < 0 || static_cast<size_t>(node) >= nodes_.size()) return false;
   const ExploredNode& n = nodes_[static_cast<size_t>(node)];
   const Pose2d estimate = Compose(anchor_pose_, Between(anchor_odom_, odom));
@@ -109,6 +111,14 @@ bool ExploredMap::Reanchor(int32_t node, const Pose2d& odom, std::span<const flo
 
 int ExploredMap::Add(const Pose2d& odom, std::span<const float> xs, std::span<const float> ys,
                      int32_t parent, uint32_t base) {
+  const int k = BeginAdd(odom, xs, ys, parent, base);
+  FinishAdd();
+  return k;
+}
+
+int ExploredMap::BeginAdd(const Pose2d& odom, std::span<const float> xs, std::span<const float> ys,
+                          int32_t parent, uint32_t base) {
+  FinishAdd();
   if (nodes_.size() >= params_.max_nodes) return -1;
   const size_t k = nodes_.size();
   ExploredNode node;
@@ -127,64 +137,93 @@ int ExploredMap::Add(const Pose2d& odom, std::span<const float> xs, std::span<co
   if (parent < 0 || static_cast<size_t>(parent) >= k) {
     added.pose = odom;  // the first node: odometry's frame is the map's
     added.parent = -1;
-  } else {
-    const Pose2d estimate = Compose(anchor_pose_, Between(anchor_odom_, odom));
-    added.pose = estimate;
-    // Laser pose correction against the parent and the nearest other nodes within reach; the
-    // match with the most inliers places the node, and every good match is a constraint.
-    int32_t refs[1 + kMaxLoopCandidates];
-    refs[0] = parent;
-    const size_t n_refs = 1 + NearestOthers(estimate, parent, static_cast<int32_t>(k),
-                                            params_.loop_candidates, refs + 1);
-    Pose2d relatives[1 + kMaxLoopCandidates];
-    Eigen::Matrix3d covariances[1 + kMaxLoopCandidates];
-    bool good[1 + kMaxLoopCandidates] = {};
-    int best_inliers = -1;
-    if (matcher_.SetCurrent(this->xs(k), this->ys(k))) {
-      for (size_t m = 0; m < n_refs; ++m) {
-        const ExploredNode& r = nodes_[static_cast<size_t>(refs[m])];
-        int inliers = 0;
-        good[m] = GoodMatch(static_cast<size_t>(refs[m]), Between(r.pose, estimate), &relatives[m],
-                            &inliers, &covariances[m]);
-        if (good[m] && inliers > best_inliers) {
-          best_inliers = inliers;
-          added.pose = Compose(r.pose, relatives[m]);
-        }
-      }
-    }
-    if (best_inliers >= 0) {
-      added.matched = true;
-      ++matched_;
-    }
-    const Pose2d& parent_pose = nodes_[static_cast<size_t>(parent)].pose;
-    // Odometry along every edge: it holds what a match cannot see (along a corridor).
-    const Pose2d odometry = Between(parent_pose, estimate);
-    const double length_m =
-        std::max(std::hypot(odometry.x_m, odometry.y_m), path_m_ - anchor_path_m_);
-    constraints_.push_back(
-        {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), odometry,
-         SqrtInformation(params_.odom_sigma_m + params_.odom_sigma_per_m * length_m,
-                         params_.odom_sigma_rad + params_.odom_sigma_rad_per_m * length_m),
-         false});
-    if (good[0]) {
-      constraints_.push_back(
-          {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), relatives[0],
-           SqrtInformation(covariances[0], params_.match_floor_m, params_.match_floor_rad), false});
-    }
-    for (size_t m = 1; m < n_refs; ++m) {
-      if (!good[m]) continue;
-      constraints_.push_back(
-          {static_cast<uint32_t>(refs[m]), static_cast<uint32_t>(k), relatives[m],
-           SqrtInformation(covariances[m], params_.match_floor_m, params_.match_floor_rad), true});
-      ++loop_closures_;
-      loop_pending_ = true;
-    }
-    const Pose2d relative = Between(parent_pose, added.pose);
-    edges_.push_back({static_cast<uint32_t>(parent), static_cast<uint32_t>(k), relative,
-                      std::hypot(relative.x_m, relative.y_m)});
+    SetAnchor(added.pose, odom, static_cast<int32_t>(k));
+    return static_cast<int>(k);
   }
-  SetAnchor(added.pose, odom, static_cast<int32_t>(k));
+  // Laser pose correction against the parent and the nearest other nodes within reach, one
+  // match per StepAdd; the match with the most inliers places the node, and every good match is
+  // a constraint.
+  Pending& p = pending_;
+  p = Pending{};
+  p.active = true;
+  p.node = k;
+  p.odom = odom;
+  p.path_m = path_m_;
+  p.estimate = Compose(anchor_pose_, Between(anchor_odom_, odom));
+  p.length_m = std::max(std::hypot(p.estimate.x_m - nodes_[static_cast<size_t>(parent)].pose.x_m,
+                                   p.estimate.y_m - nodes_[static_cast<size_t>(parent)].pose.y_m),
+                        path_m_ - anchor_path_m_);
+  added.pose = p.estimate;
+  p.refs[0] = parent;
+  p.n_refs = 1 + NearestOthers(p.estimate, parent, static_cast<int32_t>(k), params_.loop_candidates,
+                               p.refs + 1);
+  p.scan_ok = matcher_.SetCurrent(this->xs(k), this->ys(k));
   return static_cast<int>(k);
+}
+
+bool ExploredMap::StepAdd() {
+  Pending& p = pending_;
+  if (!p.active) return false;
+  if (p.scan_ok && p.next < p.n_refs) {
+    const size_t m = p.next++;
+    const ExploredNode& r = nodes_[static_cast<size_t>(p.refs[m])];
+    p.good[m] = GoodMatch(static_cast<size_t>(p.refs[m]), Between(r.pose, p.estimate),
+                          &p.relatives[m], &p.inliers[m], &p.covariances[m]);
+    if (p.next < p.n_refs) return true;
+  }
+  CompleteAdd();
+  return false;
+}
+
+void ExploredMap::FinishAdd() {
+  while (StepAdd()) {
+  }
+}
+
+void ExploredMap::CompleteAdd() {
+  Pending& p = pending_;
+  p.active = false;
+  const size_t k = p.node;
+  ExploredNode& added = nodes_[k];
+  const int32_t parent = p.refs[0];
+  int best_inliers = -1;
+  for (size_t m = 0; m < p.n_refs; ++m) {
+    if (p.good[m] && p.inliers[m] > best_inliers) {
+      best_inliers = p.inliers[m];
+      added.pose = Compose(nodes_[static_cast<size_t>(p.refs[m])].pose, p.relatives[m]);
+    }
+  }
+  if (best_inliers >= 0) {
+    added.matched = true;
+    ++matched_;
+  }
+  const Pose2d& parent_pose = nodes_[static_cast<size_t>(parent)].pose;
+  // Odometry along every edge: it holds what a match cannot see (along a corridor).
+  const Pose2d odometry = Between(parent_pose, p.estimate);
+  constraints_.push_back(
+      {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), odometry,
+       SqrtInformation(params_.odom_sigma_m + params_.odom_sigma_per_m * p.length_m,
+                       params_.odom_sigma_rad + params_.odom_sigma_rad_per_m * p.length_m),
+       false});
+  if (p.good[0]) {
+    constraints_.push_back(
+        {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), p.relatives[0],
+         SqrtInformation(p.covariances[0], params_.match_floor_m, params_.match_floor_rad), false});
+  }
+  for (size_t m = 1; m < p.n_refs; ++m) {
+    if (!p.good[m]) continue;
+    constraints_.push_back(
+        {static_cast<uint32_t>(p.refs[m]), static_cast<uint32_t>(k), p.relatives[m],
+         SqrtInformation(p.covariances[m], params_.match_floor_m, params_.match_floor_rad), true});
+    ++loop_closures_;
+    loop_pending_ = true;
+  }
+  const Pose2d relative = Between(parent_pose, added.pose);
+  edges_.push_back({static_cast<uint32_t>(parent), static_cast<uint32_t>(k), relative,
+                    std::hypot(relative.x_m, relative.y_m)});
+  // The anchor: the node, as of the odometry and path when it was recorded.
+  SetAnchor(added.pose, p.odom, static_cast<int32_t>(k));
+  anchor_path_m_ = p.path_m;
 }
 
 size_t ConstraintCapacity(const ExploredMapParams& params) {
@@ -203,6 +242,7 @@ void PoseGraphJob::Run() {
 }
 
 void ExploredMap::PrepareJob(PoseGraphJob* job) {
+  FinishAdd();
   loop_pending_ = false;
   job->nodes = std::min(nodes_.size(), job->poses.size());
   for (size_t i = 0; i < job->nodes; ++i) job->before[i] = job->poses[i] = nodes_[i].pose;
@@ -212,6 +252,7 @@ void ExploredMap::PrepareJob(PoseGraphJob* job) {
 }
 
 void ExploredMap::ApplyJob(const PoseGraphJob& job) {
+  FinishAdd();
   if (!job.result.ok || job.nodes == 0 || job.nodes > nodes_.size()) return;
   ++optimizations_;
   for (size_t i = 0; i < job.nodes; ++i) nodes_[i].pose = job.poses[i];

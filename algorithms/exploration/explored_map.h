@@ -91,6 +91,18 @@ class ExploredMap {
   // Adds a node; returns its index, or -1 when the map is full.
   int Add(const Pose2d& odom, std::span<const float> xs, std::span<const float> ys, int32_t parent,
           uint32_t base);
+  // The same spread over steps, so that a fixed-rate task stays within its budget: BeginAdd
+  // records the node at its odometry estimate, each StepAdd makes one of its laser matches
+  // (parent, then loop candidates) and the last one places the node and adds its constraints
+  // and edge (true while matches are left). Anything else that needs the matcher or the graph
+  // (Track, Reanchor, PrepareJob, ApplyJob, the next BeginAdd) finishes a pending node first.
+  int BeginAdd(const Pose2d& odom, std::span<const float> xs, std::span<const float> ys,
+               int32_t parent, uint32_t base);
+  bool StepAdd();
+  void FinishAdd();
+  bool adding() const { return pending_.active; }
+  // The nodes placed so far (nodes() also holds a node being added, at its odometry estimate).
+  size_t complete_nodes() const { return nodes_.size() - (pending_.active ? 1 : 0); }
   const std::vector<ExploredNode>& nodes() const { return nodes_; }
   const std::vector<ExploredEdge>& edges() const { return edges_; }
   // The robot is back at `node` (odometry `odom`, scan xs/ys): the next node's odometry counts
@@ -141,6 +153,22 @@ class ExploredMap {
   // Sets the anchor, keeping it relative to `node` so that an optimization moves it along.
   void SetAnchor(const Pose2d& pose, const Pose2d& odom, int32_t node);
   std::vector<double> scratch_x_, scratch_y_;  // Reanchor's current scan
+  // A node being added (BeginAdd .. StepAdd): its matches so far.
+  struct Pending {
+    bool active = false;
+    bool scan_ok = false;
+    size_t node = 0;
+    Pose2d odom, estimate;
+    double path_m = 0.0, length_m = 0.0;
+    int32_t refs[1 + kMaxLoopCandidates] = {};
+    size_t n_refs = 0, next = 0;
+    Pose2d relatives[1 + kMaxLoopCandidates];
+    Eigen::Matrix3d covariances[1 + kMaxLoopCandidates];
+    bool good[1 + kMaxLoopCandidates] = {};
+    int inliers[1 + kMaxLoopCandidates] = {};
+  };
+  Pending pending_;
+  void CompleteAdd();
   // Matches the current points (already set) against `reference`'s scan from `guess`; true and
   // *out when good.
   bool GoodMatch(size_t reference, const Pose2d& guess, Pose2d* out, int* inliers,

@@ -8,6 +8,8 @@
 namespace toponav::algorithms {
 namespace {
 
+constexpr double kNoReturn = std::numeric_limits<double>::infinity();
+
 ScanMatchParams GlobalMatchParams(const GlobalStartParams& p) {
   ScanMatchParams m;
   m.heading_window_rad = M_PI;  // the DFC heading only seeds the search: any heading
@@ -39,8 +41,68 @@ GlobalStart::GlobalStart(const ReferenceMap* map, const GlobalStartParams& param
   order_.resize(n);
   distance_.assign(n, 0.0);
   heading_.assign(n, 0.0);
+  rank_.assign(n, -1);
   bin_range_.assign(kBins, 0.0);
-  matches_.reserve(static_cast<size_t>(std::max(1, params_.max_candidates)) * kSeeds.size());
+  MakeSeeds();
+  seed_order_.reserve(seeds_.size());
+  matches_.reserve(std::max<size_t>(1, seeds_.size()));
+}
+
+void GlobalStart::MakeSeeds() {
+  const size_t n = map_ == nullptr ? 0 : map_->size();
+  if (n == 0) return;
+  // Each node's nearest return per bearing bin (its frame): what its scan saw free.
+  std::vector<float> node_range(n * kBins, static_cast<float>(kNoReturn));
+  const auto range = [&](size_t k, size_t bin) -> float& { return node_range[k * kBins + bin]; };
+  double x0 = (*map_)[0].pose.x_m, x1 = x0, y0 = (*map_)[0].pose.y_m, y1 = y0;
+  for (size_t k = 0; k < n; ++k) {
+    const ReferenceNode& node = (*map_)[k];
+    for (size_t i = 0; i < node.xs.size() && i < node.ys.size(); ++i) {
+      float& r = range(k, Bin(node.xs[i], node.ys[i]));
+      r = std::min(r, static_cast<float>(std::hypot(node.xs[i], node.ys[i])));
+    }
+    x0 = std::min(x0, node.pose.x_m);
+    x1 = std::max(x1, node.pose.x_m);
+    y0 = std::min(y0, node.pose.y_m);
+    y1 = std::max(y1, node.pose.y_m);
+  }
+  const double reach = params_.seed_reach_m, step = std::max(0.1, params_.seed_spacing_m);
+  std::vector<std::vector<Seed>> per_node(n);
+  for (size_t k = 0; k < n; ++k) per_node[k].push_back({static_cast<int>(k), 0.0, 0.0});
+  std::vector<std::pair<double, size_t>> nearest(n);
+  const auto nx = static_cast<long>(std::ceil((x1 - x0 + 2.0 * reach) / step));
+  const auto ny = static_cast<long>(std::ceil((y1 - y0 + 2.0 * reach) / step));
+  for (long iy = 0; iy <= ny; ++iy) {
+    for (long ix = 0; ix <= nx; ++ix) {
+      const double gx = x0 - reach + static_cast<double>(ix) * step;
+      const double gy = y0 - reach + static_cast<double>(iy) * step;
+      for (size_t k = 0; k < n; ++k) {
+        const Pose2d& p = (*map_)[k].pose;
+        nearest[k] = {std::hypot(gx - p.x_m, gy - p.y_m), k};
+      }
+      const size_t m = std::min<size_t>(3, n);
+      std::partial_sort(nearest.begin(), nearest.begin() + static_cast<long>(m), nearest.end());
+      for (size_t j = 0; j < m && nearest[j].first <= reach; ++j) {
+        const size_t k = nearest[j].second;
+        const Pose2d local = Between((*map_)[k].pose, {gx, gy, 0.0});
+        const double r = std::hypot(local.x_m, local.y_m);
+        if (r < 0.5 * step) break;  // the node's own seed covers it
+        const double seen = range(k, Bin(local.x_m, local.y_m));
+        if (seen != kNoReturn && seen < r + params_.seed_clearance_m) continue;
+        per_node[k].push_back({static_cast<int>(k), local.x_m, local.y_m});
+        break;
+      }
+    }
+  }
+  for (const std::vector<Seed>& v : per_node) {
+    for (const Seed& seed : v) {
+      if (seeds_.size() < params_.max_seeds) {
+        seeds_.push_back(seed);
+      } else {
+        ++seeds_dropped_;
+      }
+    }
+  }
 }
 
 bool GlobalStart::Begin(std::span<const double> xs, std::span<const double> ys,
@@ -95,35 +157,48 @@ bool GlobalStart::Begin(std::span<const double> xs, std::span<const double> ys,
   }
   result_.candidates =
       static_cast<int>(std::min<size_t>(count, static_cast<size_t>(params_.max_candidates)));
+  // This search's seeds: the candidates', best-looking node first (seeds_ is by node, so the
+  // matcher's reference changes once per node).
+  std::fill(rank_.begin(), rank_.end(), -1);
+  for (int r = 0; r < result_.candidates; ++r)
+    rank_[static_cast<size_t>(order_[static_cast<size_t>(r)])] = r;
+  seed_order_.clear();
+  for (size_t i = 0; i < seeds_.size(); ++i) {
+    if (rank_[static_cast<size_t>(seeds_[i].node)] >= 0) seed_order_.push_back(i);
+  }
+  std::stable_sort(seed_order_.begin(), seed_order_.end(), [&](size_t a, size_t b) {
+    return rank_[static_cast<size_t>(seeds_[a].node)] < rank_[static_cast<size_t>(seeds_[b].node)];
+  });
+  result_.seeds = static_cast<int>(seed_order_.size());
+  reference_node_ = -1;
   result_.state = GlobalStartState::kSearching;
   return true;
 }
 
 bool GlobalStart::Next() {
   if (result_.state != GlobalStartState::kSearching) return false;
-  const size_t seeds = kSeeds.size();
-  const size_t total = static_cast<size_t>(result_.candidates) * seeds;
+  const size_t total = seed_order_.size();
   if (next_ < total) {
-    const size_t i = next_++;
-    const int k = order_[i / seeds];
+    const Seed& seed = seeds_[seed_order_[next_++]];
+    const int k = seed.node;
     const ReferenceNode& node = (*map_)[static_cast<size_t>(k)];
-    if (i % seeds == 0) {
+    if (k != reference_node_) {
       ++result_.tried;
+      reference_node_ = k;
       reference_ok_ = matcher_.SetReference(node.xs, node.ys);
     }
     if (reference_ok_) {
-      // Seeds about the node (its frame): the robot may stand metres from its nearest node.
-      const auto& [sx, sy] = kSeeds[i % seeds];
-      const Pose2d guess{sx * params_.seed_offset_m, sy * params_.seed_offset_m,
-                         heading_[static_cast<size_t>(k)]};
+      const Pose2d guess{seed.x_m, seed.y_m, heading_[static_cast<size_t>(k)]};
       const MatchResult m = matcher_.Match(guess);
       const double fraction =
           m.points > 0 ? static_cast<double>(m.inliers) / static_cast<double>(m.points) : 0.0;
+      const Pose2d pose = Compose(node.pose, m.pose);
       if (m.ok && m.covariance.allFinite() && m.rms_m <= params_.max_rms_m &&
-          fraction >= params_.min_inlier_fraction && matches_.size() < matches_.capacity()) {
+          fraction >= params_.min_inlier_fraction && matches_.size() < matches_.capacity() &&
+          NearestIsCandidate(pose)) {
         const double score = fraction - SeenThrough(node, m.pose);
-        matches_.push_back({Compose(node.pose, m.pose),
-                            CovarianceInParentFrame(m.covariance, node.pose.yaw_rad), score, k});
+        matches_.push_back(
+            {pose, CovarianceInParentFrame(m.covariance, node.pose.yaw_rad), score, k});
         ++result_.accepted;
       }
     }
@@ -131,6 +206,21 @@ bool GlobalStart::Next() {
   if (next_ < total) return true;
   Decide();
   return false;
+}
+
+bool GlobalStart::NearestIsCandidate(const Pose2d& pose) const {
+  size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < rank_.size(); ++k) {
+    const Pose2d& p = (*map_)[k].pose;
+    const double d2 =
+        (p.x_m - pose.x_m) * (p.x_m - pose.x_m) + (p.y_m - pose.y_m) * (p.y_m - pose.y_m);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = k;
+    }
+  }
+  return rank_[best] >= 0;
 }
 
 size_t GlobalStart::Bin(double x_m, double y_m) {

@@ -8,16 +8,32 @@
 //    is cheap here and a missed true node is not), and at least the min_candidates most alike
 //    (where all nodes look alike the test is noise); the complete interpolation (the
 //    1 / d^2-weighted mean of every node's position) is reported beside them. Without the
-//    camera: every node, in map order. At most max_candidates.
+//    camera: every node, in map order. At most max_candidates. By default min_candidates is
+//    every node (up to an explored map's 400): the camera only orders them, most alike first.
+//    A start whose true place is never tried cannot be found ambiguous, and where the rooms look
+//    alike (or there is one paint everywhere) the camera may rank the true place last
+//    (AStartWhoseTruePlaceTheCameraRanksLastIsNotLocatedElsewhere).
 // 2. Each candidate node k is matched by the laser: the current scan against k's own scan, from
-//    k's position and from seed_offset_m ahead, behind, left and right of it (the robot may stand
-//    metres from its nearest node), with the DFC phase heading (eqs. 4.8-4.12; 0 without the
-//    camera) and a search over every heading; the match must have rms <= max_rms_m and an
-//    inlier fraction (points within 3 Huber widths of the reference's lines) >=
-//    min_inlier_fraction. Its score is that fraction minus the fraction of the node's points
-//    that the current scan sees through (its return in that bearing lies more than
-//    seen_through_m beyond the point): the second term is what tells a room from its mirror
-//    image, whose furniture stands where the current scan sees free space.
+//    each of k's seeds, with the DFC phase heading (eqs. 4.8-4.12; 0 without the camera) and a
+//    search over every heading. The seeds cover the free space the map's scans saw, not only
+//    the nodes' surroundings: the robot may stand metres from its nearest node, and seeds near
+//    the nodes alone miss it (SeedsReachAStartMetresFromItsNode). The seeds are the
+//    points of a seed_spacing_m grid (below the matcher's match_start_m convergence radius from
+//    any point) within seed_reach_m of a node, each given to the nearest of its three nearest
+//    nodes whose scan sees it free (its return in that bearing is seed_clearance_m beyond it, or
+//    there is none), plus each node's own position; made once, for the map. A match counts only
+//    where the nearest node is a candidate (the camera ruled the others' regions out). The match
+//    must have rms <= max_rms_m and an inlier fraction (points within 3 Huber widths of the
+//    reference's lines, over all the scan's points) >= min_inlier_fraction. Its score is that
+//    fraction minus the fraction of the node's points that the current scan sees through (its
+//    return in that bearing lies more than seen_through_m beyond the point): the second term is
+//    what tells a room from its mirror image, whose furniture stands where the current scan sees
+//    free space. A limit: a start metres from its nodes fits any one of them worse than a twin
+//    place standing at a node fits that node, so in a place of look-alike parts the twin can win
+//    with no runner-up (on the Explore-Bench loop, a ring symmetric under a quarter turn, a true
+//    corner fitted its node 0.87 and a twin corner its own 0.98). Scoring against every node's
+//    points fits both alike, but it fits the built-in world's mirror-image rooms alike too (0.95
+//    against 1.00), which the node's own score tells apart: not adopted.
 // 3. The best fit is the start, unless another match at least distinct_m or distinct_rad away
 //    scores >= ambiguity_ratio of it (a room and its mirror image fit the laser about equally):
 //    then the start is ambiguous, and rejected. The camera does not overrule the laser here: on
@@ -44,16 +60,19 @@
 namespace toponav::algorithms {
 
 struct GlobalStartParams {
-  int max_candidates = 32;
-  int min_candidates = 12;
+  int max_candidates = 400;  // an explored map's max_nodes
+  int min_candidates = 400;  // every node (see step 1)
   double tau_candidate = 0.5;
   double max_rms_m = 0.08;
   double min_inlier_fraction = 0.6;
   double ambiguity_ratio = 0.95;  // tuned on the built-in world (scripts/bench_global_start.sh)
   double distinct_m = 0.75;
   double distinct_rad = 0.5;
-  double match_start_m = 1.0;  // each seed's match converges from this far
-  double seed_offset_m = 1.5;
+  double match_start_m = 1.0;    // each seed's match converges from this far
+  double seed_spacing_m = 1.25;  // grid; at most spacing / sqrt(2) = 0.88 m from a free point
+  double seed_reach_m = 4.0;     // seeds this near a node
+  double seed_clearance_m = 0.2;
+  size_t max_seeds = 6000;  // beyond this the grid's last seeds are dropped (seeds_dropped())
   double seen_through_m = 0.3;
 };
 
@@ -77,6 +96,7 @@ struct GlobalStartResult {
   double runner_up_score = 0.0;
   int candidates = 0;  // to try in all
   int tried = 0;       // candidates matched so far
+  int seeds = 0;       // matches to make in all (the candidates' seeds)
   int accepted = 0;    // matches that passed the rms and inlier tests
   double interpolation_x_m = 0.0, interpolation_y_m = 0.0;  // complete interpolation (camera)
   bool camera = false;
@@ -99,8 +119,19 @@ class GlobalStart {
     return result_;
   }
   const GlobalStartResult& result() const { return result_; }
+  // Seeds of the whole map (step 2), and those the max_seeds cap left out.
+  size_t seeds_total() const { return seeds_.size(); }
+  size_t seeds_dropped() const { return seeds_dropped_; }
 
  private:
+  struct Seed {
+    int node = -1;
+    double x_m = 0.0, y_m = 0.0;  // in the node's frame
+  };
+  void MakeSeeds();
+  // The node nearest `pose` (map frame) is a candidate: a match that converged into the region
+  // of a node the camera ruled out is not counted (the camera excluded that region).
+  bool NearestIsCandidate(const Pose2d& pose) const;
   struct Match {
     Pose2d pose;
     Eigen::Matrix3d covariance;
@@ -121,10 +152,12 @@ class GlobalStart {
   std::vector<int> order_;        // candidate nodes, best appearance first
   std::vector<double> distance_;  // per node: appearance distance
   std::vector<double> heading_;   // per node: the DFC heading difference (current - node)
-  // The seeds of each candidate, in units of seed_offset_m in the node's frame.
-  static constexpr std::array<std::pair<double, double>, 5> kSeeds = {
-      {{0.0, 0.0}, {1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}};
-  std::vector<Match> matches_;  // accepted, capacity max_candidates x seeds
+  std::vector<Seed> seeds_;       // by node, each node's own position first
+  size_t seeds_dropped_ = 0;
+  std::vector<int> rank_;           // per node: its place in order_ when a candidate, else -1
+  std::vector<size_t> seed_order_;  // this search's seeds (the candidates'), best node first
+  int reference_node_ = -1;         // the node whose scan the matcher holds
+  std::vector<Match> matches_;      // accepted, capacity one per seed
   bool reference_ok_ = false;
   std::vector<double> bin_range_;  // the current scan's nearest return per bearing bin
   size_t next_ = 0;

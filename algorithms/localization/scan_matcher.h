@@ -123,6 +123,9 @@ class ScanMatcher {
   size_t Correspondences(const Pose2d& pose, double radius_m,
                          std::span<LineCorrespondence> out) const;
   const ScanMatchParams& params() const { return params_; }
+  // Turns the degeneracy handling on (ScanMatchParams::degenerate_info) or off (0) for the
+  // following matches: laser_loc keeps it off until its prior has been anchored.
+  void set_degenerate_info(double info) { params_.degenerate_info = info; }
   size_t current_points() const { return cur_n_; }
 
  private:

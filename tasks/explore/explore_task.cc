@@ -34,7 +34,7 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
 }
 
 void ExploreTask::StepPoseGraph(bool submit) {
-  if (!worker_) return;
+  if (!worker_ || map_.adding()) return;  // the graph waits for the node being added
   if (worker_->in_flight() && ++job_steps_ >= kTakeAfterSteps) {
     worker_->Take();
     map_.ApplyJob(*job_);
@@ -49,6 +49,7 @@ void ExploreTask::StepPoseGraph(bool submit) {
 }
 
 void ExploreTask::FinishPoseGraph() {
+  map_.FinishAdd();
   if (!worker_ || !worker_->in_flight()) return;
   worker_->Take();
   map_.ApplyJob(*job_);
@@ -114,7 +115,8 @@ void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duratio
     }
   }
   const std::span<const float> xs(scan.x_m.data(), scan.count), ys(scan.y_m.data(), scan.count);
-  const int node = map_.Add(odom, xs, ys, parent, static_cast<uint32_t>(base));
+  // Its laser matches follow, one per step (ExploredMap::StepAdd), within the row's budget.
+  const int node = map_.BeginAdd(odom, xs, ys, parent, static_cast<uint32_t>(base));
   if (base < node_of_base_.size()) node_of_base_[base] = node;
   if (node < 0) return;
   const size_t k = static_cast<size_t>(node);
@@ -133,7 +135,11 @@ void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duratio
       node_frame_[k] = static_cast<int32_t>(place_frames_) - 1;
     }
   }
-  const algorithms::ExploredNode& n = map_.nodes()[k];
+  if (!map_.adding()) NodePlaced();  // the first node: nothing to match
+}
+
+void ExploreTask::NodePlaced() {
+  const algorithms::ExploredNode& n = map_.nodes().back();
   status_.nodes = static_cast<uint32_t>(map_.nodes().size());
   status_.node_x_m = n.pose.x_m;
   status_.node_y_m = n.pose.y_m;
@@ -149,6 +155,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   const ScanMsg& scan = scan_in_.value();
   const OdometryMsg& odom = odom_in_.value();
   if (status_.finished) {
+    if (map_.adding() && !map_.StepAdd()) NodePlaced();  // the last node's matches
     StepPoseGraph(/*submit=*/true);  // the last loop closures still reach the map
     status_out_.Publish(status_, ctx.now);
     return exec::StepStatus::kOk;
@@ -192,6 +199,8 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
     if (out.new_base) {
       AddNode(in.pose, scan, ctx.now);
       steps_since_track_ = 0;
+    } else if (map_.adding()) {
+      if (!map_.StepAdd()) NodePlaced();
     } else if (in.scan_new && ++steps_since_track_ >= kTrackEverySteps && !map_.nodes().empty() &&
                std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps) {
       // Laser pose correction against the nearest node when the robot is still (a scan taken

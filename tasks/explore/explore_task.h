@@ -11,9 +11,11 @@
 //             (chapter 4) and place detection (appendix D)
 //   frame     odom (the place's frame: the robot's own odometry, never ground truth)
 //   outputs   route (RouteMsg: one goal, or none to stop), explore (ExploreStatusMsg)
-//   map       a node at each new vantage point; every kTrackEverySteps steps that the robot is
-//             still, the scan is matched against the nearest node, so that a node's pose never
-//             rests on a long stretch of odometry (explored_map.h).
+//   map       a node at each new vantage point, its laser matches (parent, loop candidates)
+//             one per step after it (ExploredMap::StepAdd: all at once took 8-19 ms of CPU on
+//             the COLD floors, against the row's 8 ms); every kTrackEverySteps steps that the
+//             robot is still, the scan is matched against the nearest node, so that a node's pose
+//             never rests on a long stretch of odometry (explored_map.h).
 //   faults    while the merged scan is stale (a laser dropped, or none for scan_timeout_s) the
 //   explorer is held and the
 //             safety task stops the robot; it resumes with the scan, and ends (end kFault) after
@@ -87,6 +89,8 @@ class ExploreTask final : public exec::Task {
  private:
   void Publish(const algorithms::ExploreOutput& out, exec::Duration now);
   void AddNode(const algorithms::Pose2d& odom, const ScanMsg& scan, exec::Duration now);
+  // The node being added got its last laser match: the status shows where it was placed.
+  void NodePlaced();
   // A frame of the appearance stream when the robot moved place_spacing_m since the last (or
   // `dfc`, a node's, is given); nothing without a panorama under 1 s old.
   void RecordPlaceFrame(const algorithms::Pose2d& odom, const ScanMsg& scan, exec::Duration now,

@@ -37,6 +37,7 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
                               std::max(op.pose_var_y, kMinResetVariance),
                               std::max(op.pose_var_yaw, kMinResetVariance));
     ekf_.Reset({op.pose_x_m, op.pose_y_m, op.pose_yaw_rad}, var.asDiagonal());
+    ++restarts_;
     last_fused_ = ctx.now;  // not degraded: the operator said where it is
     started_ = true;
   }
@@ -46,6 +47,7 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
     Eigen::Matrix3d r = RowMajor3d(g.covariance.data());
     for (int i = 0; i < 3; ++i) r(i, i) = std::max(r(i, i), kMinResetVariance);
     ekf_.Reset({g.x_m, g.y_m, g.yaw_rad}, r);
+    ++restarts_;
     last_fused_ = ctx.now;
     started_ = true;
   }
@@ -90,6 +92,7 @@ exec::StepStatus EkfTask::Step(const exec::StepContext& ctx) {
   msg.gated = ekf_.gated();
   msg.invalid = ekf_.invalid();
   msg.degraded = exec::ToSeconds(ctx.now - last_fused_) > 5.0;
+  msg.restarts = restarts_ + ekf_.reacquisitions();
   pose_out_.Publish(msg, ctx.now);
   return msg.degraded ? exec::StepStatus::kDegraded : exec::StepStatus::kOk;
 }

@@ -49,6 +49,7 @@ class EkfTask final : public exec::Task {
   bool started_ = true;
   bool operator_poses_ = false;
   uint64_t operator_seen_ = 0;
+  uint64_t restarts_ = 0;  // operator poses and global starts taken (MapPoseMsg::restarts)
   exec::Writer<MapPoseMsg> pose_out_;
   OdometryMsg last_odom_;
   bool have_odom_ = false;

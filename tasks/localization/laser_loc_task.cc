@@ -20,12 +20,14 @@ algorithms::ScanMatchParams TaskMatchParams() {
 
 }  // namespace
 
-LaserLocTask::LaserLocTask(const algorithms::ReferenceMap* map, int laser_every)
+LaserLocTask::LaserLocTask(const algorithms::ReferenceMap* map, int laser_every,
+                           double degenerate_info)
     : map_(map),
       every_(std::max(1, laser_every)),
       matcher_(TaskMatchParams()),
       xs_(ScanMsg::kMaxPoints),
-      ys_(ScanMsg::kMaxPoints) {}
+      ys_(ScanMsg::kMaxPoints),
+      degenerate_info_(std::max(0.0, degenerate_info)) {}
 
 exec::Status LaserLocTask::Wire(exec::ChannelBus& bus) {
   scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
@@ -42,6 +44,10 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
   if (scans_++ % static_cast<uint64_t>(every_) != 0) return exec::StepStatus::kOk;
   if (!pose_in_.has_value() || map_ == nullptr || map_->empty()) return exec::StepStatus::kNoInput;
   const MapPoseMsg& prior_msg = pose_in_.value();
+  if (prior_msg.restarts != restarts_seen_) {  // a new start: not anchored until matched again
+    restarts_seen_ = prior_msg.restarts;
+    anchored_ = false;
+  }
   const Pose2d prior{prior_msg.x_m, prior_msg.y_m, prior_msg.yaw_rad};
   const int k = algorithms::NearestNode(*map_, prior.x_m, prior.y_m, 1.0);
   if (k < 0) return exec::StepStatus::kDegraded;
@@ -57,8 +63,11 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
     if (reference_node_ < 0) return exec::StepStatus::kDegraded;
   }
   if (!matcher_.SetCurrent({xs_.data(), n}, {ys_.data(), n})) return exec::StepStatus::kDegraded;
+  matcher_.set_degenerate_info(anchored_ ? degenerate_info_ : 0.0);
   const algorithms::MatchResult m = matcher_.Match(Between(node.pose, prior));
   if (!m.ok || !m.covariance.allFinite()) return exec::StepStatus::kDegraded;
+  if (degenerate_info_ > 0.0 && m.min_info >= degenerate_info_) anchored_ = true;
+  if (m.degenerate) ++degenerate_fixes_;
   const Pose2d fix = Compose(node.pose, m.pose);
   Eigen::Matrix3d r = algorithms::CovarianceInParentFrame(m.covariance, node.pose.yaw_rad);
   r(0, 0) += 1e-4;

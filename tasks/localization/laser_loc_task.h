@@ -4,6 +4,12 @@
 // nearest), matches the scan to it (disks, then the allocation-free
 // refinement, heading searched within +-0.6 rad of the prior) and publishes the pose with the
 // match's covariance (rotated to the map frame, floored at 1 cm / 0.005 rad).
+// Corridors (scan_matcher.h, degenerate_info): along a direction the scan does not constrain the
+// match would slide while claiming millimetres, so there the EKF's prior is kept and the fix's
+// covariance says it does not know. The prior is worth keeping only once it has been anchored: a
+// match constraining every direction has been published since the filter last started afresh
+// (MapPoseMsg::restarts). Until then, after a global start a few decimetres off for instance,
+// every direction is matched, so that weak features still pull the estimate.
 //   inputs   scan (ScanMsg), map_pose (MapPoseMsg)
 //   outputs  laser_fix (PoseFixMsg)
 //   missing  no node within 1 m, too few points or a poor match: nothing is published
@@ -24,10 +30,15 @@ namespace toponav::tasks {
 
 class LaserLocTask final : public exec::Task {
  public:
-  LaserLocTask(const algorithms::ReferenceMap* map, int laser_every = 2);
+  // degenerate_info: ScanMatchParams's, once anchored (0: never).
+  LaserLocTask(const algorithms::ReferenceMap* map, int laser_every = 2,
+               double degenerate_info = 0.0);
   exec::Status Wire(exec::ChannelBus& bus) override;
   exec::StepStatus Step(const exec::StepContext& ctx) override;
   uint64_t fixes() const { return fixes_; }
+  // Fixes whose match kept the prior along an unconstrained direction.
+  uint64_t degenerate_fixes() const { return degenerate_fixes_; }
+  bool anchored() const { return anchored_; }
 
  private:
   const algorithms::ReferenceMap* map_;
@@ -40,6 +51,10 @@ class LaserLocTask final : public exec::Task {
   uint64_t last_scan_seq_ = 0;
   uint64_t scans_ = 0;
   uint64_t fixes_ = 0;
+  uint64_t degenerate_fixes_ = 0;
+  double degenerate_info_;
+  bool anchored_ = false;
+  uint64_t restarts_seen_ = 0;
   // The node the matcher holds as its reference (its disks, hashes and normals built): kept
   // while the robot stays nearest to it, so most fixes only cover the current scan.
   int reference_node_ = -1;

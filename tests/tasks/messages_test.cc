@@ -118,7 +118,7 @@ TEST(MessageHash, MapPose) {
       {[](auto& m) { m.x_m = 1; }, [](auto& m) { m.y_m = 1; }, [](auto& m) { m.yaw_rad = 1; },
        [](auto& m) { m.var_x = 1; }, [](auto& m) { m.var_y = 1; }, [](auto& m) { m.var_yaw = 1; },
        [](auto& m) { m.fused = 1; }, [](auto& m) { m.gated = 1; }, [](auto& m) { m.invalid = 1; },
-       [](auto& m) { m.degraded = true; }});
+       [](auto& m) { m.degraded = true; }, [](auto& m) { m.restarts = 1; }});
 }
 
 TEST(MessageHash, Route) {

@@ -118,6 +118,9 @@ struct LocalizationConfig {
   double ekf_q_yaw_per_s = 1e-6;     // and per second (rad^2/s)
   double ekf_gate_chi2 = 16.27;      // 3 dof, 99.9 %
   int ekf_reacquire_after = 0;       // gated absolute fixes in a row before re-acquiring (0: never)
+  // laser_loc keeps the EKF's prior along a direction the scan constrains with less than this
+  // (scan_matcher.h degenerate_info; a corridor's axis), once anchored (laser_loc_task.h); 0: off.
+  double match_degenerate_info = 2.0;
 };
 
 // Exploration (thesis chapter 3; the README lists every key): the thesis's parameters of

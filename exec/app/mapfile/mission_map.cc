@@ -104,7 +104,7 @@ algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& 
     map.has_world_origin = true;
     map.world_origin = *world_origin;
   }
-  for (size_t i = 0; i < explored.nodes().size(); ++i) {
+  for (size_t i = 0; i < explored.complete_nodes(); ++i) {  // not one being added
     algorithms::TopoNode n;
     n.pose = explored.nodes()[i].pose;
     n.xs.assign(explored.xs(i).begin(), explored.xs(i).end());
@@ -112,7 +112,7 @@ algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& 
     if (const algorithms::Dfc* dfc = appearance(i); dfc != nullptr) n.descriptor = DfcValues(*dfc);
     map.nodes.push_back(std::move(n));
   }
-  for (const algorithms::ExploredEdge& e : explored.edges()) {
+  for (const algorithms::ExploredEdge& e : explored.edges()) {  // every edge's nodes are complete
     map.edges.push_back({e.from, e.to, e.relative, e.cost_m});
   }
   AddVisibilityEdges(&map, config.robot.radius_m, config.explore.tau_max_m,

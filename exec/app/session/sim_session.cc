@@ -341,7 +341,7 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   const tasks::ExploreTask* ex = run->stack.explore();
   const bool save = !args.save_map_path.empty();
   if ((!save && !run->bridge) || ex == nullptr || ex->vantage() == nullptr) return;
-  const size_t nodes = ex->map().nodes().size();
+  const size_t nodes = ex->map().complete_nodes();
   if (nodes == *saved_nodes) return;
   run->saved_map = mapfile::MissionMap(*ex, run->config, &run->scenario.start);
   if (run->bridge) {  // /map and /toponav/topomap grow as the robot explores

@@ -53,7 +53,8 @@ TaskPtr MakeCamera(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::CameraTask>(p->camera);
 }
 TaskPtr MakeLaserLoc(const exec::TaskSpec&, TaskParts* p) {
-  return std::make_unique<tasks::LaserLocTask>(p->map, p->config->localization.laser_every);
+  const LocalizationConfig& l = p->config->localization;
+  return std::make_unique<tasks::LaserLocTask>(p->map, l.laser_every, l.match_degenerate_info);
 }
 TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::CameraLocTask>(p->map,

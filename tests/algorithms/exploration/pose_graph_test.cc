@@ -145,5 +145,55 @@ TEST(ExploredMapLoopTest, ReturningToAnEarlierNodeClosesTheLoopAndTheGraphMovesT
   EXPECT_LT(error(2), 0.05);
 }
 
+// Adding a node over steps (BeginAdd, then one laser match per StepAdd, for the explore row's
+// budget) builds the same map as Add: the same poses, constraints and edges. While the node's
+// matches are pending it is held at its odometry estimate, without edge or constraints, and is
+// not yet a complete node.
+TEST(ExploredMapLoopTest, AddingANodeOverStepsBuildsTheSameMapAsAtOnce) {
+  ExploredMapParams params;
+  params.max_nodes = 8;
+  params.max_points = 720;
+  ExploredMap at_once(params), stepped(params);
+  std::vector<float> xs, ys;
+  const std::vector<Pose2d> truth = {{-1.5, -1.0, 0.0}, {0.0, -1.0, 0.0}, {-1.4, -0.9, 0.0}};
+  const std::vector<Pose2d> odom = {{-1.5, -1.0, 0.0}, {0.0, -0.8, 0.0}, {-1.4, -0.5, 0.0}};
+  for (size_t i = 0; i < truth.size(); ++i) {
+    RoomScan(truth[i], &xs, &ys);
+    const int32_t parent = static_cast<int32_t>(i) - 1;
+    at_once.SetPathLength(1.5 * static_cast<double>(i));
+    stepped.SetPathLength(1.5 * static_cast<double>(i));
+    ASSERT_EQ(at_once.Add(odom[i], xs, ys, parent, static_cast<uint32_t>(i)), static_cast<int>(i));
+    const size_t edges_before = stepped.edges().size();
+    ASSERT_EQ(stepped.BeginAdd(odom[i], xs, ys, parent, static_cast<uint32_t>(i)),
+              static_cast<int>(i));
+    int steps = 0;
+    if (i > 0) {
+      EXPECT_TRUE(stepped.adding());
+      EXPECT_EQ(stepped.complete_nodes(), i);
+      EXPECT_EQ(stepped.edges().size(), edges_before);  // no edge until it is placed
+      while (stepped.StepAdd()) ++steps;
+      ++steps;
+      // One match per step: the parent, then each loop candidate (node 2 has one other node).
+      EXPECT_EQ(steps, static_cast<int>(i));
+    }
+    EXPECT_FALSE(stepped.adding());
+    EXPECT_EQ(stepped.complete_nodes(), i + 1);
+  }
+  ASSERT_EQ(stepped.nodes().size(), at_once.nodes().size());
+  for (size_t i = 0; i < at_once.nodes().size(); ++i) {
+    EXPECT_EQ(stepped.nodes()[i].pose.x_m, at_once.nodes()[i].pose.x_m) << i;
+    EXPECT_EQ(stepped.nodes()[i].pose.y_m, at_once.nodes()[i].pose.y_m) << i;
+    EXPECT_EQ(stepped.nodes()[i].pose.yaw_rad, at_once.nodes()[i].pose.yaw_rad) << i;
+  }
+  EXPECT_EQ(stepped.constraints().size(), at_once.constraints().size());
+  EXPECT_EQ(stepped.edges().size(), at_once.edges().size());
+  EXPECT_EQ(stepped.loop_closures(), at_once.loop_closures());
+  EXPECT_GE(stepped.loop_closures(), 1u);
+  // The anchor too: the estimate from the same odometry agrees.
+  const Pose2d next{-1.0, -0.5, 0.1};
+  EXPECT_EQ(stepped.Estimate(next).x_m, at_once.Estimate(next).x_m);
+  EXPECT_EQ(stepped.Estimate(next).y_m, at_once.Estimate(next).y_m);
+}
+
 }  // namespace
 }  // namespace toponav::algorithms

@@ -90,12 +90,14 @@ TEST(EkfTask, AnOperatorInitialPoseResetsTheFilterOnce) {
   EXPECT_NEAR(p.var_x, 0.25, 1e-6);  // plus one prediction's process noise
   EXPECT_NEAR(p.var_y, EkfTask::kMinResetVariance, 1e-6);
   EXPECT_EQ(task.resets(), 1U);
+  EXPECT_EQ(p.restarts, 1U);  // laser_loc's anchoring starts over
   // The same count again does not reset: odometry moves the pose on from there.
   odom.Publish({0.1, 0.0, 0.0, 0.0, 0.0}, TaskHarness::At(2));
   (void)h.Step(2);
   const MapPoseMsg q = h.Output<MapPoseMsg>(kChannelMapPose).value();
   EXPECT_NEAR(q.x_m, 3.0 + 0.1 * std::cos(1.0), 1e-6);
   EXPECT_EQ(task.resets(), 1U);
+  EXPECT_EQ(q.restarts, 1U);
 }
 
 }  // namespace

@@ -20,9 +20,7 @@ algorithms::ReferenceMap OneNode(const Pose2d& pose) {
   return map;
 }
 
-ScanMsg ScanFrom(const Pose2d& pose) {
-  std::vector<double> xs, ys;
-  testing::RoomScan(pose, &xs, &ys);
+ScanMsg ToMsg(const std::vector<double>& xs, const std::vector<double>& ys) {
   ScanMsg m;
   m.count = static_cast<uint32_t>(std::min(xs.size(), ScanMsg::kMaxPoints));
   for (size_t i = 0; i < m.count; ++i) {
@@ -32,14 +30,22 @@ ScanMsg ScanFrom(const Pose2d& pose) {
   return m;
 }
 
+ScanMsg ScanFrom(const Pose2d& pose) {
+  std::vector<double> xs, ys;
+  testing::RoomScan(pose, &xs, &ys);
+  return ToMsg(xs, ys);
+}
+
 struct LaserLocRig {
-  explicit LaserLocRig(const algorithms::ReferenceMap* map, int every) : task(map, every) {}
+  explicit LaserLocRig(const algorithms::ReferenceMap* map, int every, double degenerate = 0.0)
+      : task(map, every, degenerate) {}
   LaserLocTask task;
   TaskHarness h{&task, "laser_loc"};
   exec::Writer<ScanMsg> scan = h.Input<ScanMsg>(kChannelScan);
   exec::Writer<MapPoseMsg> pose = h.Input<MapPoseMsg>(kChannelMapPose);
-  void Prior(const Pose2d& p, int64_t frame) {
+  void Prior(const Pose2d& p, int64_t frame, uint64_t restarts = 0) {
     MapPoseMsg m;
+    m.restarts = restarts;
     m.x_m = p.x_m;
     m.y_m = p.y_m;
     m.yaw_rad = p.yaw_rad;
@@ -86,6 +92,74 @@ TEST(LaserLocTask, NoNodeNearbyIsDegradedWithoutAFix) {
   r.scan.Publish(ScanFrom({4.0, -1.5, 0.0}), TaskHarness::At(0));
   EXPECT_EQ(r.h.Step(0), exec::StepStatus::kDegraded);
   EXPECT_FALSE(r.h.Output<PoseFixMsg>(kChannelLaserFix).has_value());
+}
+
+// A map of two nodes: the L-shaped room (every direction constrained) and, far from it, a
+// featureless corridor (walls 2 m apart, longer than the laser's reach) along x.
+struct RoomAndCorridor {
+  RoomAndCorridor() : map(OneNode({1.0, 1.0, 0.0})) {
+    map.resize(2);
+    map[1].pose = corridor_node;
+    testing::SegmentScan(corridor_node, walls, 5.6, 0.003, &map[1].xs, &map[1].ys);
+  }
+  ScanMsg CorridorScan(const Pose2d& truth) const {
+    std::vector<double> xs, ys;
+    testing::SegmentScan(truth, walls, 5.6, 0.003, &xs, &ys);
+    return ToMsg(xs, ys);
+  }
+  const std::vector<std::array<double, 4>> walls = {{0, 1, 60, 1}, {0, -1, 60, -1}};
+  const Pose2d corridor_node{30.0, 0.0, 0.0};
+  algorithms::ReferenceMap map;
+};
+
+// Along a corridor's axis the prior is kept (and the fix says it does not know it) only once a
+// match constraining every direction has anchored it since the filter's last start: before, and
+// after a restart (a global start decimetres off), the corridor is matched in every direction.
+TEST(LaserLocTask, AlongACorridorThePriorIsKeptOnlyOnceAnchored) {
+  const RoomAndCorridor world;
+  LaserLocRig r(&world.map, 1, 2.0);
+  const Pose2d truth{30.6, 0.05, 0.02}, prior{30.9, 0.0, 0.0};  // 0.3 m off along the axis
+  r.Prior(prior, 0);
+  r.scan.Publish(world.CorridorScan(truth), TaskHarness::At(0));
+  EXPECT_EQ(r.h.Step(0), exec::StepStatus::kOk);
+  EXPECT_FALSE(r.task.anchored());
+  EXPECT_EQ(r.task.degenerate_fixes(), 0U);  // not anchored: matched in every direction
+
+  r.Prior({1.05, 1.0, 0.0}, 1);  // in the room: anchored
+  r.scan.Publish(ScanFrom({1.1, 0.95, 0.03}), TaskHarness::At(1));
+  EXPECT_EQ(r.h.Step(1), exec::StepStatus::kOk);
+  EXPECT_TRUE(r.task.anchored());
+
+  r.Prior(prior, 2);  // back in the corridor: the prior stands along the axis
+  r.scan.Publish(world.CorridorScan(truth), TaskHarness::At(2));
+  EXPECT_EQ(r.h.Step(2), exec::StepStatus::kOk);
+  EXPECT_EQ(r.task.degenerate_fixes(), 1U);
+  const auto fix = r.h.Output<PoseFixMsg>(kChannelLaserFix);
+  ASSERT_TRUE(fix.has_value());
+  EXPECT_NEAR(fix.value().x_m, prior.x_m, 0.01);
+  EXPECT_NEAR(fix.value().y_m, truth.y_m, 0.01);  // across it: the scan's
+  EXPECT_GT(fix.value().covariance[0], 0.9);      // (1 m)^2 along the axis (x)
+  EXPECT_LT(fix.value().covariance[4], 1e-3);
+
+  r.Prior(prior, 3, 1);  // the filter started afresh: not anchored any more
+  r.scan.Publish(world.CorridorScan(truth), TaskHarness::At(3));
+  EXPECT_EQ(r.h.Step(3), exec::StepStatus::kOk);
+  EXPECT_FALSE(r.task.anchored());
+  EXPECT_EQ(r.task.degenerate_fixes(), 1U);
+}
+
+// Off (degenerate_info 0): the corridor never keeps the prior, anchored or not.
+TEST(LaserLocTask, WithTheCorridorHandlingOffThePriorIsNeverKept) {
+  const RoomAndCorridor world;
+  LaserLocRig r(&world.map, 1, 0.0);
+  r.Prior({1.05, 1.0, 0.0}, 0);
+  r.scan.Publish(ScanFrom({1.1, 0.95, 0.03}), TaskHarness::At(0));
+  (void)r.h.Step(0);
+  r.Prior({30.9, 0.0, 0.0}, 1);
+  r.scan.Publish(world.CorridorScan({30.6, 0.05, 0.02}), TaskHarness::At(1));
+  EXPECT_EQ(r.h.Step(1), exec::StepStatus::kOk);
+  EXPECT_FALSE(r.task.anchored());
+  EXPECT_EQ(r.task.degenerate_fixes(), 0U);
 }
 
 }  // namespace
