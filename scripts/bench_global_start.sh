@@ -31,8 +31,9 @@ for w in "${worlds[@]}"; do
   python3 scripts/map_nodes.py starts "$map" "$per" > "$d/starts.txt"
   origin=$("$bin" map info "$map" | sed -n 's/^world origin (simulation) (\(.*\), \(.*\), \(.*\))$/\1 \2 \3/p')
   [ -n "$origin" ] || { echo "| | $name | the map has no world origin |"; continue; }
-  # Each search tries every node from 5 seeds, one match per 100 ms step, up to 3 times when
-  # ambiguous: 1.5 s per node, plus the first scans.
+  # Each search tries the seeds of every node (global_start.h: a 1.25 m grid over the free space
+  # the nodes saw), one match per 100 ms step, up to 3 times when ambiguous: 1.5 s
+  # per node leaves room for that, plus the first scans.
   nodes=$("$bin" map info "$map" | sed -n 's/^nodes \([0-9]*\) .*/\1/p')
   duration=$((20 + 3 * nodes / 2))
   i=0
