@@ -74,7 +74,7 @@ add_test(NAME cli.check_config_ok COMMAND ${TOPONAV_BIN} check-config ${CMAKE_SO
 add_test(NAME cli.check_config_bad_exits_2
          COMMAND sh -c "printf 'robot:\\n  max_speed_mps: 9\\n' > bad.yaml; ${TOPONAV_BIN} check-config bad.yaml; test $? -eq 2")
 add_test(NAME cli.over_budget_table_exits_2
-         COMMAND sh -c "printf 'tasks:\\n  safety: {budget_us: 15900}\\n' > over.yaml; ${TOPONAV_BIN} sim --config over.yaml --out o 2>err.txt; rc=$?; grep -q 'frame 0' err.txt && grep -q safety err.txt && test $rc -eq 2")
+         COMMAND sh -c "printf 'tasks:\\n  safety: {budget_us: 15900}\\n' > over.yaml; ${TOPONAV_BIN} sim --config over.yaml --out o 2>err_over.txt; rc=$?; grep -q 'frame 0' err_over.txt && grep -q safety err_over.txt && test $rc -eq 2")
 add_test(NAME cli.sim_record_replay_verify
          COMMAND sh -c "${TOPONAV_BIN} sim --out cli_sim --duration-s 5 --record >/dev/null && ${TOPONAV_BIN} replay cli_sim/run.bag --verify | grep -q '^run_hash '")
 add_test(NAME cli.unknown_option_exits_2
@@ -122,9 +122,9 @@ add_test(NAME sim.without_a_map_no_localization_and_it_says_so
          COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --duration-s 3 --out w_nomap 2>&1 | grep -q 'localization is off, driving on odometry' && python3 -c 'import json,sys; d=json.load(open(\"w_nomap/summary.json\")); names=[t[\"name\"] for t in d[\"tasks\"]]; sys.exit(0 if \"localization\" not in d and not set(names) & {\"laser_loc\", \"camera_loc\", \"ekf\"} and \"drive\" in names else 1)'")
 set_tests_properties(sim.without_a_map_no_localization_and_it_says_so PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sim.goal_inside_obstacle_exits_2
-         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad 2>err.txt; rc=$?; grep -q 'goals\\[0\\]' err.txt && test $rc -eq 2")
+         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad_goal 2>err_goal.txt; rc=$?; grep -q 'goals\\[0\\]' err_goal.txt && test $rc -eq 2")
 add_test(NAME sim.bad_scenario_key_exits_2
-         COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
+         COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad_key 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
 # A building the robot has not mapped (COLD Saarbrücken seq1, 4 goals in other rooms): the guide's
 # route gets it to at least 3 (without the guide: 1), with no collision.
 add_test(NAME nav.building_tour_with_guide

@@ -166,8 +166,11 @@ bool GlobalStart::Begin(std::span<const double> xs, std::span<const double> ys,
   for (size_t i = 0; i < seeds_.size(); ++i) {
     if (rank_[static_cast<size_t>(seeds_[i].node)] >= 0) seed_order_.push_back(i);
   }
-  std::stable_sort(seed_order_.begin(), seed_order_.end(), [&](size_t a, size_t b) {
-    return rank_[static_cast<size_t>(seeds_[a].node)] < rank_[static_cast<size_t>(seeds_[b].node)];
+  // std::sort sorts in place (std::stable_sort would allocate); the index breaks ties.
+  std::sort(seed_order_.begin(), seed_order_.end(), [&](size_t a, size_t b) {
+    const int ra = rank_[static_cast<size_t>(seeds_[a].node)];
+    const int rb = rank_[static_cast<size_t>(seeds_[b].node)];
+    return ra < rb || (ra == rb && a < b);
   });
   result_.seeds = static_cast<int>(seed_order_.size());
   reference_node_ = -1;
