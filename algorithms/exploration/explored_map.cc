@@ -146,13 +146,9 @@ int ExploredMap::BeginAdd(const Pose2d& odom, std::span<const float> xs, std::sp
   Pending& p = pending_;
   p = Pending{};
   p.active = true;
-  p.node = k;
   p.odom = odom;
   p.path_m = path_m_;
   p.estimate = Compose(anchor_pose_, Between(anchor_odom_, odom));
-  p.length_m = std::max(std::hypot(p.estimate.x_m - nodes_[static_cast<size_t>(parent)].pose.x_m,
-                                   p.estimate.y_m - nodes_[static_cast<size_t>(parent)].pose.y_m),
-                        path_m_ - anchor_path_m_);
   added.pose = p.estimate;
   p.refs[0] = parent;
   p.n_refs = 1 + NearestOthers(p.estimate, parent, static_cast<int32_t>(k), params_.loop_candidates,
@@ -183,7 +179,7 @@ void ExploredMap::FinishAdd() {
 void ExploredMap::CompleteAdd() {
   Pending& p = pending_;
   p.active = false;
-  const size_t k = p.node;
+  const size_t k = nodes_.size() - 1;  // nothing is added while a node is pending
   ExploredNode& added = nodes_[k];
   const int32_t parent = p.refs[0];
   int best_inliers = -1;
@@ -199,11 +195,14 @@ void ExploredMap::CompleteAdd() {
   }
   const Pose2d& parent_pose = nodes_[static_cast<size_t>(parent)].pose;
   // Odometry along every edge: it holds what a match cannot see (along a corridor).
+  // (The anchor has not moved since BeginAdd: whatever would move it finishes this node first.)
   const Pose2d odometry = Between(parent_pose, p.estimate);
+  const double length_m =
+      std::max(std::hypot(odometry.x_m, odometry.y_m), p.path_m - anchor_path_m_);
   constraints_.push_back(
       {static_cast<uint32_t>(parent), static_cast<uint32_t>(k), odometry,
-       SqrtInformation(params_.odom_sigma_m + params_.odom_sigma_per_m * p.length_m,
-                       params_.odom_sigma_rad + params_.odom_sigma_rad_per_m * p.length_m),
+       SqrtInformation(params_.odom_sigma_m + params_.odom_sigma_per_m * length_m,
+                       params_.odom_sigma_rad + params_.odom_sigma_rad_per_m * length_m),
        false});
   if (p.good[0]) {
     constraints_.push_back(

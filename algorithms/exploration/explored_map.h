@@ -157,9 +157,8 @@ class ExploredMap {
   struct Pending {
     bool active = false;
     bool scan_ok = false;
-    size_t node = 0;
     Pose2d odom, estimate;
-    double path_m = 0.0, length_m = 0.0;
+    double path_m = 0.0;  // the odometry's path length at BeginAdd
     int32_t refs[1 + kMaxLoopCandidates] = {};
     size_t n_refs = 0, next = 0;
     Pose2d relatives[1 + kMaxLoopCandidates];

@@ -52,15 +52,12 @@ void GlobalStart::MakeSeeds() {
   const size_t n = map_ == nullptr ? 0 : map_->size();
   if (n == 0) return;
   // Each node's nearest return per bearing bin (its frame): what its scan saw free.
-  std::vector<float> node_range(n * kBins, static_cast<float>(kNoReturn));
-  const auto range = [&](size_t k, size_t bin) -> float& { return node_range[k * kBins + bin]; };
+  std::vector<double> node_range(n * kBins);
+  const auto range = [&](size_t k, size_t bin) { return node_range[k * kBins + bin]; };
   double x0 = (*map_)[0].pose.x_m, x1 = x0, y0 = (*map_)[0].pose.y_m, y1 = y0;
   for (size_t k = 0; k < n; ++k) {
     const ReferenceNode& node = (*map_)[k];
-    for (size_t i = 0; i < node.xs.size() && i < node.ys.size(); ++i) {
-      float& r = range(k, Bin(node.xs[i], node.ys[i]));
-      r = std::min(r, static_cast<float>(std::hypot(node.xs[i], node.ys[i])));
-    }
+    NearestPerBin(node.xs, node.ys, std::span<double>(node_range).subspan(k * kBins, kBins));
     x0 = std::min(x0, node.pose.x_m);
     x1 = std::max(x1, node.pose.x_m);
     y0 = std::min(y0, node.pose.y_m);
@@ -116,12 +113,7 @@ bool GlobalStart::Begin(std::span<const double> xs, std::span<const double> ys,
     result_.state = GlobalStartState::kNotFound;
     return false;
   }
-  // The current scan's nearest return per bearing bin, for the free-space test.
-  std::fill(bin_range_.begin(), bin_range_.end(), std::numeric_limits<double>::infinity());
-  for (size_t i = 0; i < xs.size() && i < ys.size(); ++i) {
-    const size_t b = Bin(xs[i], ys[i]);
-    bin_range_[b] = std::min(bin_range_[b], std::hypot(xs[i], ys[i]));
-  }
+  NearestPerBin(xs, ys, bin_range_);  // the current scan's, for the free-space test
   std::iota(order_.begin(), order_.end(), 0);
   size_t count = n;
   result_.camera = current != nullptr && current_dfc != nullptr;
@@ -212,18 +204,17 @@ bool GlobalStart::Next() {
 }
 
 bool GlobalStart::NearestIsCandidate(const Pose2d& pose) const {
-  size_t best = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < rank_.size(); ++k) {
-    const Pose2d& p = (*map_)[k].pose;
-    const double d2 =
-        (p.x_m - pose.x_m) * (p.x_m - pose.x_m) + (p.y_m - pose.y_m) * (p.y_m - pose.y_m);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = k;
-    }
+  const int k = NearestNode(*map_, pose.x_m, pose.y_m, std::numeric_limits<double>::infinity());
+  return k >= 0 && rank_[static_cast<size_t>(k)] >= 0;
+}
+
+void GlobalStart::NearestPerBin(std::span<const double> xs, std::span<const double> ys,
+                                std::span<double> range_m) {
+  std::fill(range_m.begin(), range_m.end(), kNoReturn);
+  for (size_t i = 0; i < xs.size() && i < ys.size(); ++i) {
+    double& r = range_m[Bin(xs[i], ys[i])];
+    r = std::min(r, std::hypot(xs[i], ys[i]));
   }
-  return rank_[best] >= 0;
 }
 
 size_t GlobalStart::Bin(double x_m, double y_m) {

@@ -145,6 +145,10 @@ class GlobalStart {
   double SeenThrough(const ReferenceNode& node, const Pose2d& pose) const;
   static constexpr size_t kBins = 720;
   static size_t Bin(double x_m, double y_m);
+  // The nearest return per bearing bin (kBins of range_m) of points in their laser's frame;
+  // infinity where there is none.
+  static void NearestPerBin(std::span<const double> xs, std::span<const double> ys,
+                            std::span<double> range_m);
 
   const ReferenceMap* map_;
   GlobalStartParams params_;
