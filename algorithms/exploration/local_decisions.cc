@@ -102,7 +102,7 @@ void LocalDecider::CountAttempts(const LaserBubble& b, const Pose2d& x, double b
 }
 
 void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
-                                std::span<const ViewDirection> unexplored,
+                                double step_m, std::span<const ViewDirection> unexplored,
                                 std::vector<MoveDirection>* out) {
   const double bin_rad = 2.0 * M_PI / b.bins();
   if (len * bin_rad < params_.tau_l_rad) return;  // too narrow for a passage
@@ -123,9 +123,10 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
         const double bin = centre + sign * off;
         if (bin < lo || bin > hi || (off == 0 && sign < 0)) continue;
         const double robot_bearing = WrapAngle(bin * bin_rad);
-        // The passage check: the first step tau_s + 2 rho_r clear of every return.
+        // The passage check: the first step (tau_s, or short_step_m) + 2 rho_r clear of every
+        // return.
         const double clear_m = ClearLength(b, robot_bearing);
-        if (clear_m < params_.tau_s_m + 2.0 * params_.robot_radius_m) continue;
+        if (clear_m < step_m + 2.0 * params_.robot_radius_m) continue;
         MoveDirection d;
         d.bearing_rad = WrapAngle(x.yaw_rad + robot_bearing);
         d.free_m = clear_m;
@@ -145,8 +146,12 @@ void LocalDecider::AddComponent(const LaserBubble& b, const Pose2d& x, int first
 size_t LocalDecider::Decide(const LaserBubble& b, const Pose2d& x, uint32_t base,
                             std::span<const ViewDirection> unexplored,
                             std::span<const Pose2d> bases, std::span<const double> taken,
-                            std::vector<MoveDirection>* out, bool overlap_test) {
+                            std::vector<MoveDirection>* out, DecisionPass pass) {
   out->clear();
+  const bool overlap_test = pass == DecisionPass::kFull;
+  const double step_m = pass == DecisionPass::kShortStep
+                            ? std::min(params_.short_step_m, params_.tau_s_m)
+                            : params_.tau_s_m;
   MarkCandidates(b, x, base, unexplored);
   const int n = b.bins();
   for (int i = 0; i < n; ++i) {
@@ -158,7 +163,7 @@ size_t LocalDecider::Decide(const LaserBubble& b, const Pose2d& x, uint32_t base
   int start = 0;
   while (start < n && kappa_[static_cast<size_t>(start)]) ++start;
   if (start == n) {
-    AddComponent(b, x, 0, n, unexplored, out);
+    AddComponent(b, x, 0, n, step_m, unexplored, out);
   } else {
     int i = 0;
     while (i < n) {
@@ -168,7 +173,7 @@ size_t LocalDecider::Decide(const LaserBubble& b, const Pose2d& x, uint32_t base
       }
       int len = 0;
       while (i + len < n && kappa_[static_cast<size_t>(b.Wrap(start + i + len))]) ++len;
-      AddComponent(b, x, start + i, len, unexplored, out);
+      AddComponent(b, x, start + i, len, step_m, unexplored, out);
       i += len;
     }
   }

@@ -21,7 +21,9 @@
 //    direction u(A) = the mean of its bins' directions. A direction whose first step tau_s + rho_r
 //    is not clear of every return by rho_r + clearance is dropped (the passage check); the
 //    direction's free depth is the length of that clear passage, so a move never runs past a
-//    door jamb that the ray itself grazes by. Beyond the
+//    door jamb that the ray itself grazes by. In the last pass (DecisionPass::kShortStep) the
+//    first step need only be short_step_m (a robot started in clutter, whose every tau_s step
+//    grazes a chair, still gets out). Beyond the
 //    thesis: the piece's directions every sample_step_rad are tried too, and u(A) is the passable
 //    one of highest utility (the mean of a wide piece that holds a door points at a wall).
 // 4. Utility (3.5.2, eqs. 3.9-3.10): xi(A) = sum of psi(b_m) over the entries of U_k whose
@@ -30,6 +32,7 @@
 // Buffers are sized at construction; Decide does not allocate.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -37,6 +40,11 @@
 #include "algorithms/exploration/view_directions.h"
 
 namespace toponav::algorithms {
+
+// The explorer's passes (vantage_explorer.h): the thesis's decision, then without the overlap
+// test, then also with a short first step; each is tried only when the one before found no
+// direction at any base point.
+enum class DecisionPass : uint8_t { kFull = 0, kNoOverlap = 1, kShortStep = 2 };
 
 struct LocalParams {
   double eps_minus_rad = 0.0;        // eps_-
@@ -52,6 +60,9 @@ struct LocalParams {
   double min_utility_m = 1.0;
   // Beyond the thesis: directions of a piece tried for u(A) besides its mean.
   double sample_step_rad = 3.0 * M_PI / 180.0;
+  // Beyond the thesis: the first step the passage check asks for in the last pass (instead of
+  // tau_s).
+  double short_step_m = 0.6;
 };
 
 struct MoveDirection {
@@ -67,11 +78,12 @@ class LocalDecider {
   // The movement directions of base point `base` (pose `x`, bubble `b`), best first, into *out
   // (cleared; at most its capacity). `unexplored` is U_k, `bases` every base point so far (the
   // overlap test skips `base` itself), `taken` the directions already taken from it. Without
-  // `overlap_test` the Upsilon test is skipped (the explorer's second pass, vantage_explorer.h).
+  // kFull the Upsilon test is skipped, and with kShortStep the passage check asks for
+  // short_step_m instead of tau_s (the explorer's later passes, vantage_explorer.h).
   size_t Decide(const LaserBubble& b, const Pose2d& x, uint32_t base,
                 std::span<const ViewDirection> unexplored, std::span<const Pose2d> bases,
                 std::span<const double> taken, std::vector<MoveDirection>* out,
-                bool overlap_test = true);
+                DecisionPass pass = DecisionPass::kFull);
   // xi for a move from `x` (bubble `b`) along `bearing_rad`, as in step 4.
   double Utility(const LaserBubble& b, const Pose2d& x, double bearing_rad,
                  std::span<const ViewDirection> unexplored);
@@ -99,7 +111,7 @@ class LocalDecider {
   // How far along the bearing a disk of radius rho_r + clearance can go before it touches a
   // return (the free depth of the passage, not of the ray).
   double ClearLength(const LaserBubble& b, double bearing_robot_rad) const;
-  void AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len,
+  void AddComponent(const LaserBubble& b, const Pose2d& x, int first, int len, double step_m,
                     std::span<const ViewDirection> unexplored, std::vector<MoveDirection>* out);
 
   BubbleParams bubble_params_;

@@ -112,19 +112,19 @@ void VantageExplorer::Decide(const Pose2d& robot, double now_s, ExploreOutput* o
       unexplored_.end());
   given_up_ += before - unexplored_.size();
   if (unexplored_.empty()) return Finish(ExploreEnd::kCovered, out);
-  if (DecideHere(robot, now_s, true, out)) return;
+  if (DecideHere(robot, now_s, DecisionPass::kFull, out)) return;
   // No movement direction here: back-trace. The thesis goes back to x_{k-1}; we go back to the
   // nearest base point that still has a movement direction (x_{k-1} first), rather than walking
   // the whole chain back one base point at a time. The search spreads over Steps.
-  StartSearch(robot, true);
+  StartSearch(robot, DecisionPass::kFull);
   out->has_goal = false;  // hold still while searching
 }
 
-bool VantageExplorer::DecideHere(const Pose2d& robot, double now_s, bool overlap_test,
+bool VantageExplorer::DecideHere(const Pose2d& robot, double now_s, DecisionPass pass,
                                  ExploreOutput* out) {
   const size_t k = static_cast<size_t>(current_);
   decider_.Decide(bubbles_[k], bases_[k], static_cast<uint32_t>(k), unexplored_, bases_, taken_[k],
-                  &directions_, overlap_test);
+                  &directions_, pass);
   state_since_s_ = now_s;
   out->publish = true;
   return MoveAlongBest(robot, out);
@@ -151,7 +151,7 @@ bool VantageExplorer::MoveAlongBest(const Pose2d& robot, ExploreOutput* out) {
   return true;
 }
 
-void VantageExplorer::StartSearch(const Pose2d& robot, bool overlap_test) {
+void VantageExplorer::StartSearch(const Pose2d& robot, DecisionPass pass) {
   const int32_t except = current_;
   const int32_t parent = parents_[static_cast<size_t>(except)];
   order_.clear();
@@ -163,7 +163,7 @@ void VantageExplorer::StartSearch(const Pose2d& robot, bool overlap_test) {
   }
   std::sort(order_.begin(), order_.end());
   search_next_ = 0;
-  search_overlap_test_ = overlap_test;
+  search_pass_ = pass;
   state_ = ExploreState::kSearching;
 }
 
@@ -173,7 +173,7 @@ int32_t VantageExplorer::SearchStep() {
     if (taken_[b].size() >= taken_[b].capacity()) continue;
     if (failed_returns_[b] >= params_.max_attempts) continue;
     if (decider_.Decide(bubbles_[b], bases_[b], static_cast<uint32_t>(b), unexplored_, bases_,
-                        taken_[b], &elsewhere_directions_, search_overlap_test_) > 0) {
+                        taken_[b], &elsewhere_directions_, search_pass_) > 0) {
       return static_cast<int32_t>(b);
     }
   }
@@ -183,11 +183,17 @@ int32_t VantageExplorer::SearchStep() {
 void VantageExplorer::AfterSearch(int32_t found, const Pose2d& robot, double now_s,
                                   ExploreOutput* out) {
   if (found >= 0) return ReturnTo(found, now_s, out);
-  if (!search_overlap_test_) return Finish(ExploreEnd::kNoDirection, out);
-  // Second pass (beyond the thesis): the overlap test can exclude the only way to what is left
-  // (a corridor opening beyond an earlier base point); try again without it, here first.
-  if (DecideHere(robot, now_s, false, out)) return;
-  StartSearch(robot, false);
+  // The next pass (beyond the thesis), here first: without the overlap test, which can exclude
+  // the only way to what is left (a corridor opening beyond an earlier base point); then, at the
+  // first base point only, also with a short first step (a start in a cluttered passage: later
+  // base points were reached by a move, and what their full steps cannot reach is left, as the
+  // short steps would chase slivers at the end of every exploration).
+  const bool last = search_pass_ == DecisionPass::kShortStep ||
+                    (search_pass_ == DecisionPass::kNoOverlap && bases_.size() > 1);
+  if (last) return Finish(ExploreEnd::kNoDirection, out);
+  const auto next = static_cast<DecisionPass>(static_cast<uint8_t>(search_pass_) + 1);
+  if (DecideHere(robot, now_s, next, out)) return;
+  StartSearch(robot, next);
 }
 
 void VantageExplorer::ReturnTo(int32_t base, double now_s, ExploreOutput* out) {

@@ -23,8 +23,10 @@
 //     point that has one (not the whole chain back, one base point at a time), searched at
 //     search_per_step base points per Step so that no step overruns the task's budget. When none
 //     has, a second pass drops the overlap test (it can exclude the only way to what is left: a
-//     corridor opening beyond an earlier base point); when no base point has one even then, it
-//     ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
+//     corridor opening beyond an earlier base point); at the first base point, a third pass also
+//     asks the passage check for a short first step only (short_step_m, not tau_s: a start in a
+//     cluttered passage, where every 2 m step grazes a chair); when no base point has one even
+//     then, it ends (ExploreEnd::kNoDirection, U_k's entries counted as unreachable).
 // A return that ends away from its base point (the navigator gave up) settles where the robot
 // is, so that the next decision is made from a bubble the robot stands in; a base point that
 // max_attempts returns did not reach is no longer a back-trace target.
@@ -131,12 +133,12 @@ class VantageExplorer {
   bool IsVantagePoint(const ExploreInput& in);
   // Decides at x_k (with or without the overlap test) and moves along the best direction; false
   // when there is none.
-  bool DecideHere(const Pose2d& robot, double now_s, bool overlap_test, ExploreOutput* out);
+  bool DecideHere(const Pose2d& robot, double now_s, DecisionPass pass, ExploreOutput* out);
   // Moves along the best of directions_ from x_k; false when there is none (or the base point's
   // memory of taken directions is full).
   bool MoveAlongBest(const Pose2d& robot, ExploreOutput* out);
   // Orders the other base points for the back-trace search: x_{k-1} first, then by distance.
-  void StartSearch(const Pose2d& robot, bool overlap_test);
+  void StartSearch(const Pose2d& robot, DecisionPass pass);
   // Decides at up to search_per_step more of them; the first with a direction, -1 for none yet
   // (the pass is over once search_next_ reaches the end of order_).
   int32_t SearchStep();
@@ -160,7 +162,7 @@ class VantageExplorer {
   std::vector<MoveDirection> elsewhere_directions_;
   std::vector<std::pair<double, int32_t>> order_;  // the back-trace search's
   size_t search_next_ = 0;
-  bool search_overlap_test_ = true;
+  DecisionPass search_pass_ = DecisionPass::kFull;
   LaserBubble current_bubble_;
   LaserBubble moved_bubble_;
   size_t explored_count_ = 0;

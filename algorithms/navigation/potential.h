@@ -16,8 +16,14 @@
 // Obstacle term, eq. 2.5 in log space with the errata fix: ln beta = sum_o ln(s_o / (s_o + S))
 // with s_o = |c - o|^2 - (rho + rho_o + margin)^2 and S = influence^2. Each factor tends to 1
 // (its log to 0) far from the obstacle, so the product neither under- nor overflows and far
-// obstacles drop out smoothly (those with s_o > 25 S are skipped). s_o <= 0 is inside: blocked.
+// obstacles drop out smoothly (those with s_o > 25 S are skipped).
 //   grad ln beta = sum_o 2 (c - o) S / (s_o (s_o + S))
+// s_o <= 0 is inside, where the potential is undefined: blocked. The way out is the shortest way
+// out of the deepest disk; beyond the thesis, when that goes deeper into another disk the robot
+// is in, the nearest bearing that deepens none (within pi/2 of each one's outward normal c - o),
+// so a robot started in a nook between a wall and a chair leaves along the wall instead of
+// pushing into the chair; when no bearing is such (wedged between opposite sides), the shortest
+// way out of the deepest.
 #pragma once
 
 #include <optional>

@@ -180,6 +180,7 @@ void ReadExplore(ConfigReader& r, Config* c) {
   r.Double("explore.tau_l_deg", &e.tau_l_deg, 0.1, 180.0);
   r.Double("explore.tau_u_deg", &e.tau_u_deg, 1.0, 360.0);
   r.Double("explore.min_utility_m", &e.min_utility_m, 0.0, 1000.0);
+  r.Double("explore.short_step_m", &e.short_step_m, 0.05, 20.0);
   if (e.tau_l_deg > e.tau_u_deg) r.Error("explore.tau_l_deg", "must not exceed explore.tau_u_deg");
   r.Double("explore.min_move_m", &e.min_move_m, 0.05, 20.0);
   r.Double("explore.settle_s", &e.settle_s, 0.0, 10.0);

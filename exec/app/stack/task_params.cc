@@ -148,6 +148,7 @@ tasks::ExploreTaskParams ExploreParamsFrom(const Config& config) {
   v.local.tau_u_rad = e.tau_u_deg * kDeg;
   v.local.robot_radius_m = config.robot.radius_m;
   v.local.min_utility_m = e.min_utility_m;
+  v.local.short_step_m = e.short_step_m;
   v.min_move_m = e.min_move_m;
   v.settle_s = e.settle_s;
   v.no_progress_s = e.timeout_s;

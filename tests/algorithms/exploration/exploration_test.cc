@@ -353,6 +353,36 @@ TEST(VantageExplorerTest, AClosedRoomEndsCoveredOrWithNoDirectionNotByTimeout) {
   EXPECT_EQ(bases.size(), 1u);  // nothing to see beyond the walls: no move
 }
 
+// A start in a cluttered passage (as in COLD Saarbruecken seq2): a 1.3 m corridor with a chair
+// leg 1.4 m ahead and one 1.4 m behind. No direction has a clear tau_s step, so the thesis's
+// decision (and the second pass) has none; the first base point's short-step pass gets out.
+TEST(VantageExplorerTest, AStartInAClutteredPassageLeavesByAShortStep) {
+  OccupancyGrid world(60, 260, 0.05, -1.5, -6.5);
+  for (double y = -6.0; y <= 6.0; y += 0.05) {
+    world.FillDisk(-0.75, y, 0.1);
+    world.FillDisk(0.75, y, 0.1);
+  }
+  for (double x = -0.75; x <= 0.75; x += 0.05) {
+    world.FillDisk(x, -6.0, 0.1);
+    world.FillDisk(x, 6.0, 0.1);
+  }
+  world.FillDisk(0.0, 1.4, 0.05);
+  world.FillDisk(0.0, -1.4, 0.05);
+  for (bool short_step : {false, true}) {
+    VantageParams p;
+    if (!short_step) p.local.short_step_m = p.local.tau_s_m;  // the pass is then the second's
+    VantageExplorer ex(p);
+    const std::vector<Pose2d> bases = ExploreByTeleport(world, {0.0, 0.0, 0.0}, &ex, 3000);
+    EXPECT_EQ(ex.state(), ExploreState::kFinished) << short_step;
+    if (short_step) {
+      EXPECT_GE(bases.size(), 3u);  // out of the clutter and on along the corridor
+    } else {
+      EXPECT_EQ(bases.size(), 1u);
+      EXPECT_EQ(ex.end(), ExploreEnd::kNoDirection);
+    }
+  }
+}
+
 TEST(VantageExplorerTest, NoNewBasePointBeforeTheTimeoutEndsIt) {
   VantageParams p;
   p.no_progress_s = 5.0;

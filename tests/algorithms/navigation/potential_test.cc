@@ -53,6 +53,37 @@ TEST(PotentialTest, HeadingTermIsNonNegativeAndPrefersApproachAlongTheHeading) {
   EXPECT_GT(std::cos(in.bearing_rad - M_PI), 0.9);
 }
 
+TEST(PotentialTest, BlockedInANookTheWayOutGoesDeeperIntoNoDisk) {
+  // A start 0.21 m from a wall on the north-east and 0.3 m from a chair to the south (as in COLD
+  // Saarbruecken seq2): inside both inflated disks. Leaving the deepest (the wall) by the
+  // shortest way heads south-west, into the chair; the way out must deepen neither disk and,
+  // of those bearings, be the nearest to that shortest way.
+  const Pose2d w{-3.0, 0.3, M_PI};
+  const std::vector<Disk> nook = {{0.15, 0.15, 0.12, 0}, {0.0, -0.3, 0.12, 0}};
+  const PotentialParams p;
+  const GradientResult g = NegativeGradientBearing(0.0, 0.0, w, nook, p);
+  ASSERT_TRUE(g.blocked);
+  for (const Disk& o : nook) {
+    const double ox = -o.x_m, oy = -o.y_m;  // outward normal at the robot (0, 0)
+    EXPECT_GE(std::cos(g.bearing_rad) * ox + std::sin(g.bearing_rad) * oy, -1e-9);
+  }
+  // The arc of such bearings is [3pi/4, pi] (from the wall's normal -3pi/4 and the chair's
+  // pi/2); its end nearest the wall's normal is pi, wherever the waypoint is.
+  EXPECT_NEAR(WrapAngle(g.bearing_rad - M_PI), 0.0, 1e-9);
+  const GradientResult east = NegativeGradientBearing(0.0, 0.0, {3.0, 0.0, 0.0}, nook, p);
+  EXPECT_NEAR(WrapAngle(east.bearing_rad - M_PI), 0.0, 1e-9);
+  // Between two disks on opposite sides the way out is sideways; with a third across that,
+  // every bearing deepens one: the shortest way out of the deepest (the first), as before.
+  const std::vector<Disk> between = {{0.3, 0.0, 0.1, 0}, {-0.31, 0.0, 0.1, 0}};
+  const GradientResult side = NegativeGradientBearing(0.0, 0.05, w, between, p);
+  ASSERT_TRUE(side.blocked);
+  EXPECT_GT(std::sin(side.bearing_rad), 0.98);
+  const std::vector<Disk> wedge = {{0.3, 0.0, 0.1, 0}, {-0.31, 0.0, 0.1, 0}, {0.0, 0.37, 0.1, 0}};
+  const GradientResult in = NegativeGradientBearing(0.0, 0.05, w, wedge, p);
+  ASSERT_TRUE(in.blocked);
+  EXPECT_NEAR(WrapAngle(in.bearing_rad - std::atan2(0.05, -0.3)), 0.0, 1e-9);
+}
+
 TEST(PotentialControlTest, NeverReversesAndTurnsHardWhenFacingAway) {
   const ReactiveParams p;
   const NavCommand ahead = PotentialControl(0.0, 0.0, 5.0, p);
