@@ -57,6 +57,7 @@ localization:             # camera + laser localization fused by the EKF (thesis
   laser_every: 2          # every 2nd merged scan: 5 Hz
   camera_every_frames: 25 # 2 Hz
   match_degenerate_info: 2  # along a corridor's axis keep the EKF's prior, once anchored (0: off)
+  match_spacing_m: 0.03   # refine with scan points at least this far apart (0: every point)
 
 sim:
   duration_s: 60

@@ -9,8 +9,8 @@ namespace toponav::algorithms {
 PointHash::PointHash(size_t max_points, int max_cells_per_side)
     : max_points_(max_points),
       max_side_(max_cells_per_side),
-      xs_(max_points),
-      ys_(max_points),
+      cell_x_(max_points),
+      cell_y_(max_points),
       start_(static_cast<size_t>(max_cells_per_side) * max_cells_per_side + 1),
       order_(max_points),
       cell_of_(max_points),
@@ -24,8 +24,6 @@ void PointHash::Build(std::span<const double> xs, std::span<const double> ys, do
   }
   double min_x = xs[0], max_x = xs[0], min_y = ys[0], max_y = ys[0];
   for (size_t i = 0; i < n_; ++i) {
-    xs_[i] = xs[i];
-    ys_[i] = ys[i];
     min_x = std::min(min_x, xs[i]);
     max_x = std::max(max_x, xs[i]);
     min_y = std::min(min_y, ys[i]);
@@ -40,15 +38,20 @@ void PointHash::Build(std::span<const double> xs, std::span<const double> ys, do
   const size_t cells = static_cast<size_t>(side_x_) * side_y_;
   std::fill(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells + 1), 0);
   for (size_t i = 0; i < n_; ++i) {
-    const int cx = std::min(side_x_ - 1, static_cast<int>((xs_[i] - x0_) / cell_m_));
-    const int cy = std::min(side_y_ - 1, static_cast<int>((ys_[i] - y0_) / cell_m_));
+    const int cx = std::min(side_x_ - 1, static_cast<int>((xs[i] - x0_) / cell_m_));
+    const int cy = std::min(side_y_ - 1, static_cast<int>((ys[i] - y0_) / cell_m_));
     cell_of_[i] = cy * side_x_ + cx;
     ++start_[cell_of_[i] + 1];
   }
   for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   // Counting sort of the points by cell (stable, so the result is deterministic).
   std::copy(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells), cursor_.begin());
-  for (size_t i = 0; i < n_; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<int32_t>(i);
+  for (size_t i = 0; i < n_; ++i) {
+    const int32_t k = cursor_[cell_of_[i]]++;
+    order_[k] = static_cast<int32_t>(i);
+    cell_x_[k] = xs[i];
+    cell_y_[k] = ys[i];
+  }
 }
 
 int PointHash::Nearest(double x_m, double y_m, double radius_m, double* dist_m) const {
@@ -64,12 +67,11 @@ int PointHash::Nearest(double x_m, double y_m, double radius_m, double* dist_m) 
   auto visit = [&](int x, int y) {
     const int c = y * side_x_ + x;
     for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
-      const int32_t i = order_[k];
-      const double dx = xs_[i] - x_m, dy = ys_[i] - y_m;
+      const double dx = cell_x_[k] - x_m, dy = cell_y_[k] - y_m;
       const double d2 = dx * dx + dy * dy;
       if (d2 < best2 || (d2 == best2 && best >= 0 && k < best_k)) {
         best2 = d2;
-        best = i;
+        best = order_[k];
         best_k = k;
       }
     }
@@ -110,8 +112,7 @@ bool PointHash::AnyWithin(double x_m, double y_m, double radius_m) const {
   auto hit = [&](int x, int y) {
     const int c = y * side_x_ + x;
     for (int32_t k = start_[c]; k < start_[c + 1]; ++k) {
-      const int32_t i = order_[k];
-      const double dx = xs_[i] - x_m, dy = ys_[i] - y_m;
+      const double dx = cell_x_[k] - x_m, dy = cell_y_[k] - y_m;
       if (dx * dx + dy * dy < r2) return true;
     }
     return false;

@@ -34,7 +34,9 @@ class PointHash {
   double cell_m_ = 1.0;
   double x0_ = 0.0, y0_ = 0.0;
   int side_x_ = 0, side_y_ = 0;
-  std::vector<double> xs_, ys_;
+  // The points sorted by cell (CSR), so that a cell's points are read in one run of memory:
+  // cell_x_[k], cell_y_[k] is point order_[k].
+  std::vector<double> cell_x_, cell_y_;
   std::vector<int32_t> start_;  // per cell, CSR offsets into order_
   std::vector<int32_t> order_;
   std::vector<int32_t> cell_of_;

@@ -88,15 +88,23 @@ bool ScanMatcher::SetReference(std::span<const double> xs, std::span<const doubl
 }
 
 bool ScanMatcher::SetCurrent(std::span<const double> xs, std::span<const double> ys) {
-  cur_n_ = std::min({xs.size(), ys.size(), params_.max_points});
-  for (size_t i = 0; i < cur_n_; ++i) {
-    cur_x_[i] = xs[i];
-    cur_y_[i] = ys[i];
+  const size_t n = std::min({xs.size(), ys.size(), params_.max_points});
+  const double spacing2 = params_.refine_spacing_m * params_.refine_spacing_m;
+  cur_n_ = 0;
+  for (size_t i = 0; i < n; ++i) {
     fx_[i] = static_cast<float>(xs[i]);
     fy_[i] = static_cast<float>(ys[i]);
+    // The refinement's points: in scan order, each at least refine_spacing_m from the last kept.
+    if (cur_n_ > 0) {
+      const double dx = xs[i] - cur_x_[cur_n_ - 1], dy = ys[i] - cur_y_[cur_n_ - 1];
+      if (dx * dx + dy * dy < spacing2) continue;
+    }
+    cur_x_[cur_n_] = xs[i];
+    cur_y_[cur_n_] = ys[i];
+    ++cur_n_;
   }
-  cur_disk_n_ = CoverWithDisks({fx_.data(), cur_n_}, {fy_.data(), cur_n_}, {}, params_.covering, 0,
-                               cur_disks_);
+  cur_disk_n_ =
+      CoverWithDisks({fx_.data(), n}, {fy_.data(), n}, {}, params_.covering, 0, cur_disks_);
   return cur_n_ >= 10 && cur_disk_n_ > 0;
 }
 

@@ -69,6 +69,10 @@ struct ScanMatchParams {
   double degenerate_info = 0.0;
   double degenerate_sigma_m = 1.0;
   size_t max_points = 4096;
+  // Beyond the thesis: the refinement uses the current scan's points at least this far apart in
+  // scan order (0: every point). Near a wall a URG-04LX's returns are a centimetre apart; a
+  // thinned scan constrains the pose as well and costs a fraction (the laser_loc task's budget).
+  double refine_spacing_m = 0.0;
 };
 
 struct MatchResult {

@@ -12,19 +12,20 @@ using algorithms::Pose2d;
 
 namespace {
 
-algorithms::ScanMatchParams TaskMatchParams() {
+algorithms::ScanMatchParams TaskMatchParams(double refine_spacing_m) {
   algorithms::ScanMatchParams p;
   p.heading_window_rad = 0.6;  // the EKF's prior is trusted to this
+  p.refine_spacing_m = std::max(0.0, refine_spacing_m);
   return p;
 }
 
 }  // namespace
 
 LaserLocTask::LaserLocTask(const algorithms::ReferenceMap* map, int laser_every,
-                           double degenerate_info)
+                           double degenerate_info, double refine_spacing_m)
     : map_(map),
       every_(std::max(1, laser_every)),
-      matcher_(TaskMatchParams()),
+      matcher_(TaskMatchParams(refine_spacing_m)),
       xs_(ScanMsg::kMaxPoints),
       ys_(ScanMsg::kMaxPoints),
       degenerate_info_(std::max(0.0, degenerate_info)) {}

@@ -3,7 +3,8 @@
 // reference node nearest the map pose (its reference structures built once while it stays the
 // nearest), matches the scan to it (disks, then the allocation-free
 // refinement, heading searched within +-0.6 rad of the prior) and publishes the pose with the
-// match's covariance (rotated to the map frame, floored at 1 cm / 0.005 rad).
+// match's covariance (rotated to the map frame, floored at 1 cm / 0.005 rad). The refinement
+// may thin the scan (refine_spacing_m): a URG-04LX's returns near a wall are a centimetre apart.
 // Corridors (scan_matcher.h, degenerate_info): along a direction the scan does not constrain the
 // match would slide while claiming millimetres, so there the EKF's prior is kept and the fix's
 // covariance says it does not know. The prior is worth keeping only once it has been anchored: a
@@ -30,9 +31,10 @@ namespace toponav::tasks {
 
 class LaserLocTask final : public exec::Task {
  public:
-  // degenerate_info: ScanMatchParams's, once anchored (0: never).
+  // degenerate_info: ScanMatchParams's, once anchored (0: never); refine_spacing_m:
+  // ScanMatchParams's (0: every point).
   LaserLocTask(const algorithms::ReferenceMap* map, int laser_every = 2,
-               double degenerate_info = 0.0);
+               double degenerate_info = 0.0, double refine_spacing_m = 0.0);
   exec::Status Wire(exec::ChannelBus& bus) override;
   exec::StepStatus Step(const exec::StepContext& ctx) override;
   uint64_t fixes() const { return fixes_; }

@@ -148,6 +148,7 @@ void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Double("localization.ekf_gate_chi2", &l.ekf_gate_chi2, 0.1, 1e6);
   r.Int("localization.ekf_reacquire_after", &l.ekf_reacquire_after, 0, 100000);
   r.Double("localization.match_degenerate_info", &l.match_degenerate_info, 0.0, 1e4);
+  r.Double("localization.match_spacing_m", &l.match_spacing_m, 0.0, 1.0);
   r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
   r.Double("sim.laser_noise_stddev_m", &c->sim.laser_noise_stddev_m, 0.0, 0.5);
   r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);

@@ -121,6 +121,9 @@ struct LocalizationConfig {
   // laser_loc keeps the EKF's prior along a direction the scan constrains with less than this
   // (scan_matcher.h degenerate_info; a corridor's axis), once anchored (laser_loc_task.h); 0: off.
   double match_degenerate_info = 2.0;
+  // laser_loc refines with the scan's points at least this far apart (scan_matcher.h
+  // refine_spacing_m; 0: every point).
+  double match_spacing_m = 0.03;
 };
 
 // Exploration (thesis chapter 3; the README lists every key): the thesis's parameters of

@@ -54,7 +54,8 @@ TaskPtr MakeCamera(const exec::TaskSpec&, TaskParts* p) {
 }
 TaskPtr MakeLaserLoc(const exec::TaskSpec&, TaskParts* p) {
   const LocalizationConfig& l = p->config->localization;
-  return std::make_unique<tasks::LaserLocTask>(p->map, l.laser_every, l.match_degenerate_info);
+  return std::make_unique<tasks::LaserLocTask>(p->map, l.laser_every, l.match_degenerate_info,
+                                               l.match_spacing_m);
 }
 TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::CameraLocTask>(p->map,

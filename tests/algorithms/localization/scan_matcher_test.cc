@@ -50,6 +50,36 @@ TEST(ScanMatcherTest, RecoversThePoseFrom30cmAnd03rad) {
   EXPECT_LT(r.covariance(0, 0), 1e-3);
 }
 
+// The laser_loc task thins the scan for the refinement (refine_spacing_m): a thinned scan has
+// no two kept points closer than the spacing along the scan, and is matched as accurately.
+TEST(ScanMatcherTest, AThinnedScanIsRefinedAsAccuratelyWithFewerPoints) {
+  const Pair p = MakePair({0.0, 0.0, 0.0}, {0.5, 0.2, 0.15});
+  const Pose2d guess{p.truth.x_m + 0.1, p.truth.y_m - 0.05, p.truth.yaw_rad + 0.05};
+  ScanMatchParams thin;
+  thin.refine_spacing_m = 0.05;
+  ScanMatcher all_points, thinned(thin);
+  for (ScanMatcher* m : {&all_points, &thinned}) {
+    ASSERT_TRUE(m->SetReference(p.rx, p.ry));
+    ASSERT_TRUE(m->SetCurrent(p.cx, p.cy));
+  }
+  const MatchResult a = all_points.Match(guess), t = thinned.Match(guess);
+  ASSERT_TRUE(a.ok);
+  ASSERT_TRUE(t.ok);
+  EXPECT_EQ(a.points, static_cast<int>(p.cx.size()));
+  EXPECT_LT(t.points, a.points * 3 / 4);  // the walls within 2 m are sampled every 1-2 cm
+  // Every kept point is at least the spacing from the one kept before it, in scan order.
+  double x = p.cx[0], y = p.cy[0];
+  int kept = 1;
+  for (size_t i = 1; i < p.cx.size(); ++i) {
+    if (std::hypot(p.cx[i] - x, p.cy[i] - y) < thin.refine_spacing_m) continue;
+    x = p.cx[i], y = p.cy[i];
+    ++kept;
+  }
+  EXPECT_EQ(t.points, kept);
+  EXPECT_LT(std::hypot(t.pose.x_m - p.truth.x_m, t.pose.y_m - p.truth.y_m), 0.01);
+  EXPECT_LT(std::abs(WrapAngle(t.pose.yaw_rad - p.truth.yaw_rad)), 0.005);
+}
+
 TEST(ScanMatcherTest, FullHeadingSearchRecoversAnyInitialHeading) {
   const Pair p = MakePair({0.0, 0.0, 0.0}, {0.3, -0.2, 2.4});
   ScanMatcher m;
