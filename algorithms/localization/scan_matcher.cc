@@ -103,6 +103,7 @@ bool ScanMatcher::SetCurrent(std::span<const double> xs, std::span<const double>
     cur_y_[cur_n_] = ys[i];
     ++cur_n_;
   }
+  point_weight_ = static_cast<double>(n) / static_cast<double>(std::max<size_t>(1, cur_n_));
   cur_disk_n_ =
       CoverWithDisks({fx_.data(), n}, {fy_.data(), n}, {}, params_.covering, 0, cur_disks_);
   return cur_n_ >= 10 && cur_disk_n_ > 0;
@@ -304,7 +305,9 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
       out.ok = false;
       return out;
     }
-    degeneracy = FindDegeneracy(h, params_.degenerate_info);
+    // The information in the whole scan's points' worth (each kept point stands for
+    // point_weight_ of them), so that thinning does not make a direction look unconstrained.
+    degeneracy = FindDegeneracy(point_weight_ * h, params_.degenerate_info);
     out.min_info = degeneracy.min_info;
     if (degeneracy.free_translation) {
       out.ok = false;  // nothing in the scan pins the position
@@ -328,13 +331,13 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
   const double sigma2 = std::max(sum_wr2 / std::max(1, used - 3), 1e-6);
   if (degeneracy.degenerate) {  // b and hr are the last step's, of this h
     const Eigen::Vector3d w(degeneracy.v.x(), degeneracy.v.y(), 0.0);
-    out.covariance = sigma2 * b * hr.inverse() * b.transpose() +
+    out.covariance = sigma2 / point_weight_ * b * hr.inverse() * b.transpose() +
                      params_.degenerate_sigma_m * params_.degenerate_sigma_m * w * w.transpose();
     out.degenerate = true;
     out.degenerate_dx = degeneracy.v.x();
     out.degenerate_dy = degeneracy.v.y();
   } else {
-    out.covariance = sigma2 * (h + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
+    out.covariance = sigma2 / point_weight_ * (h + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
   }
   out.rms_m = std::sqrt(sum_wr2 / std::max(1, used));
   out.pose = pose;

@@ -63,7 +63,8 @@ struct ScanMatchParams {
   // line normal lies along it, the heading marginalized out) is unconstrained by the scans (a
   // corridor's axis). The refinement does not step along it, Match keeps the guess's position
   // along it, and the covariance gives it degenerate_sigma_m. For a guess that is better along
-  // such a direction than the scans (odometry between nearby nodes: exploration uses 2); 0, the
+  // such a direction than the scans (odometry between nearby nodes: exploration uses 2); counted
+  // over the whole scan when refine_spacing_m thins it; 0, the
   // default: off (from a guess 0.3 m off, the Intel corridors' weak features still place 3 % more
   // pairs than the guess would).
   double degenerate_info = 0.0;
@@ -151,6 +152,7 @@ class ScanMatcher {
   PointHash ref_hash_;
   std::vector<double> cur_x_, cur_y_;
   size_t cur_n_ = 0;
+  double point_weight_ = 1.0;  // the current scan's points per point kept for the refinement
   std::vector<double> moved_x_, moved_y_;  // current disks during stage 1
 };
 

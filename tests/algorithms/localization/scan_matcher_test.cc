@@ -51,7 +51,9 @@ TEST(ScanMatcherTest, RecoversThePoseFrom30cmAnd03rad) {
 }
 
 // The laser_loc task thins the scan for the refinement (refine_spacing_m): a thinned scan has
-// no two kept points closer than the spacing along the scan, and is matched as accurately.
+// no two kept points closer than the spacing along the scan, is matched as accurately, and
+// counts as the whole scan's information (its covariance and its corridor test are not those of
+// a scan with fewer returns).
 TEST(ScanMatcherTest, AThinnedScanIsRefinedAsAccuratelyWithFewerPoints) {
   const Pair p = MakePair({0.0, 0.0, 0.0}, {0.5, 0.2, 0.15});
   const Pose2d guess{p.truth.x_m + 0.1, p.truth.y_m - 0.05, p.truth.yaw_rad + 0.05};
@@ -78,6 +80,12 @@ TEST(ScanMatcherTest, AThinnedScanIsRefinedAsAccuratelyWithFewerPoints) {
   EXPECT_EQ(t.points, kept);
   EXPECT_LT(std::hypot(t.pose.x_m - p.truth.x_m, t.pose.y_m - p.truth.y_m), 0.01);
   EXPECT_LT(std::abs(WrapAngle(t.pose.yaw_rad - p.truth.yaw_rad)), 0.005);
+  for (int i = 0; i < 3; ++i) {
+    const double ratio = t.covariance(i, i) / a.covariance(i, i);
+    EXPECT_GT(ratio, 0.5) << i;
+    EXPECT_LT(ratio, 2.0) << i;  // unscaled it is 3.3: 1.7 times the points ratio, 1.9
+  }
+  EXPECT_NEAR(t.min_info, a.min_info, 0.5 * a.min_info) << a.points << " " << t.points;
 }
 
 TEST(ScanMatcherTest, FullHeadingSearchRecoversAnyInitialHeading) {
