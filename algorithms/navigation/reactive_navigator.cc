@@ -187,10 +187,13 @@ bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
   const double gy = std::clamp(goal_.y_m, robot.y_m - half, robot.y_m + half);
   int gcx, gcy, rcx, rcy;
   if (!cell_of(gx, gy, &gcx, &gcy) || !cell_of(robot.x_m, robot.y_m, &rcx, &rcy)) return false;
-  // Dijkstra from the goal over free cells (8-connected).
+  // Dijkstra from the goal over free cells (8-connected), until the robot's cell is settled: the
+  // descent below only steps to cells cheaper than the robot's, all settled by then (a cell
+  // still queued costs at least as much), so it is the descent of the whole wavefront.
   std::fill(wave_cost_.begin(), wave_cost_.end(), std::numeric_limits<float>::infinity());
   wave_heap_.clear();
   const int32_t goal_idx = gcy * n + gcx;
+  const int32_t robot_idx = rcy * n + rcx;
   wave_cost_[goal_idx] = 0.0f;
   wave_heap_.emplace_back(0.0f, goal_idx);
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
@@ -201,12 +204,13 @@ bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
     const auto [c, idx] = wave_heap_.back();
     wave_heap_.pop_back();
     if (c > wave_cost_[idx]) continue;
+    if (idx == robot_idx) break;
     const int x = idx % n, y = idx / n;
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= n || ny >= n) continue;
       const int32_t nidx = ny * n + nx;
-      if (wave_blocked_[nidx] && nidx != rcy * n + rcx) continue;
+      if (wave_blocked_[nidx] && nidx != robot_idx) continue;
       const float nc = c + kLen[k];
       if (nc >= wave_cost_[nidx]) continue;
       if (wave_heap_.size() == wave_heap_.capacity()) return false;
@@ -215,7 +219,7 @@ bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
       std::push_heap(wave_heap_.begin(), wave_heap_.end(), std::greater<>());
     }
   }
-  int32_t at = rcy * n + rcx;
+  int32_t at = robot_idx;
   if (!std::isfinite(wave_cost_[at])) return false;
   // Descend the wavefront; keep the furthest point that is visible and accessible.
   bool found = false;
