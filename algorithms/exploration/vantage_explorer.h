@@ -131,8 +131,8 @@ class VantageExplorer {
   // Local then global decisions at base point current_; fills *out with the goal or the end.
   void Decide(const Pose2d& robot, double now_s, ExploreOutput* out);
   bool IsVantagePoint(const ExploreInput& in);
-  // Decides at x_k (with or without the overlap test) and moves along the best direction; false
-  // when there is none.
+  // Decides at x_k in the given pass (local_decisions.h) and moves along the best direction;
+  // false when there is none.
   bool DecideHere(const Pose2d& robot, double now_s, DecisionPass pass, ExploreOutput* out);
   // Moves along the best of directions_ from x_k; false when there is none (or the base point's
   // memory of taken directions is full).

@@ -141,8 +141,9 @@ struct ExploreConfig {
   double tau_l_deg = 5.0;
   double tau_u_deg = 45.0;
   double min_utility_m = 1.0;  // beyond the thesis: xi below this is no movement direction
-  double short_step_m =
-      0.6;  // beyond the thesis: the first base point's last pass (local_decisions.h)
+  // Beyond the thesis: the first step the first base point's last pass asks for
+  // (local_decisions.h).
+  double short_step_m = 0.6;
   double min_move_m = 0.5;
   double settle_s = 0.5;
   double timeout_s = 180.0;  // no new vantage point (or frontier goal) for this long: the end
