@@ -3,6 +3,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -44,8 +45,10 @@ double BarnReferenceLength(const std::string& world_path) {
 
 }  // namespace
 
-double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& start,
-                          const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+namespace {
+
+// 1 for the cells whose centre keeps clearance_m from every wall.
+std::vector<uint8_t> FreeCells(const algorithms::OccupancyGrid& world, double clearance_m) {
   const int w = world.width(), h = world.height();
   const double res = world.resolution_m();
   std::vector<uint8_t> free(static_cast<size_t>(w) * h, 0);
@@ -56,6 +59,68 @@ double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorith
       free[static_cast<size_t>(y) * w + x] = world.DiskOverlaps(cx, cy, clearance_m) ? 0 : 1;
     }
   }
+  return free;
+}
+
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+}  // namespace
+
+std::vector<bool> ReachableGoals(const algorithms::OccupancyGrid& world,
+                                 const algorithms::Pose2d& start,
+                                 const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+  std::vector<bool> out(goals.size(), false);
+  const int w = world.width();
+  const int sx = world.CellX(start.x_m), sy = world.CellY(start.y_m);
+  if (!world.InBounds(sx, sy)) return out;
+  const std::vector<uint8_t> free = FreeCells(world, clearance_m);
+  // The start's component over free cells by the legs' moves (8-connected, no corner cutting);
+  // the start cell itself may sit within the clearance.
+  std::vector<uint8_t> seen(free.size(), 0);
+  std::vector<int> stack{sy * w + sx};
+  seen[static_cast<size_t>(stack[0])] = 1;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int x = i % w, y = i / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!world.InBounds(nx, ny)) continue;
+      const size_t j = static_cast<size_t>(ny) * w + nx;
+      if (!free[j] || seen[j]) continue;
+      if (k >= 4 &&
+          (!free[static_cast<size_t>(y) * w + nx] || !free[static_cast<size_t>(ny) * w + x]))
+        continue;
+      seen[j] = 1;
+      stack.push_back(static_cast<int>(j));
+    }
+  }
+  for (size_t g = 0; g < goals.size(); ++g) {
+    const int gx = world.CellX(goals[g].x_m), gy = world.CellY(goals[g].y_m);
+    if (!world.InBounds(gx, gy)) continue;
+    const size_t gi = static_cast<size_t>(gy) * w + gx;
+    if (seen[gi]) {
+      out[g] = true;
+      continue;
+    }
+    if (free[gi]) continue;  // a free cell outside the start's component
+    // A goal within the clearance: reachable when a move from the component enters its cell.
+    for (int k = 0; k < 8 && !out[g]; ++k) {
+      const int nx = gx + kDx[k], ny = gy + kDy[k];
+      if (!world.InBounds(nx, ny) || !seen[static_cast<size_t>(ny) * w + nx]) continue;
+      out[g] = k < 4 ||
+               (free[static_cast<size_t>(gy) * w + nx] && free[static_cast<size_t>(ny) * w + gx]);
+    }
+  }
+  return out;
+}
+
+double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& start,
+                          const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+  const int w = world.width();
+  const double res = world.resolution_m();
+  const std::vector<uint8_t> free = FreeCells(world, clearance_m);
   const auto leg = [&](const algorithms::Pose2d& a, const algorithms::Pose2d& b) {
     const int ax = world.CellX(a.x_m), ay = world.CellY(a.y_m);
     const int bx = world.CellX(b.x_m), by = world.CellY(b.y_m);
@@ -66,8 +131,6 @@ double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorith
     const int src = ay * w + ax, dst = by * w + bx;
     dist[src] = 0.0;
     q.emplace(0.0, src);
-    static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-    static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     while (!q.empty()) {
       const auto [d, i] = q.top();
       q.pop();
@@ -180,6 +243,8 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
   // from the walls of the world as it is at the start (obstacles that appear later are not in it).
   const double shortest =
       ShortestTourLength(world.grid, scenario.start, scenario.goals, args.config.robot.radius_m);
+  const std::vector<bool> reachable =
+      ReachableGoals(world.grid, scenario.start, scenario.goals, args.config.robot.radius_m);
   std::vector<std::string> planners;
   if (args.planner == "both" || args.planner == "reactive") planners.push_back("reactive");
   if (args.planner == "both" || args.planner == "astar-dwa") planners.push_back("astar-dwa");
@@ -200,11 +265,20 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
     }
     nlohmann::json run = RunJson(planner, r, shortest, sim.out_dir);
     if (barn) run["barn"] = BarnJson(r, scenario.world_path, shortest);
+    // Arrivals among the goals the true map lets the robot reach (odometry drift still moves
+    // the goals it is given; see docs/benchmarks.md).
+    size_t arrived_reachable = 0;
+    for (size_t g = 0; g < r.goals.size() && g < reachable.size(); ++g) {
+      arrived_reachable += reachable[g] && r.goals[g].outcome == "arrived" ? 1 : 0;
+    }
+    run["goals_arrived_reachable"] = arrived_reachable;
     runs.push_back(run);
   }
   *out = {{"scenario", scenario.source},
           {"world", world.source},
           {"goals", scenario.goals.size()},
+          {"goals_reachable", std::count(reachable.begin(), reachable.end(), true)},
+          {"goal_reachable", reachable},
           {"v_max_mps", args.config.nav.v_max_mps},
           {"peer", "astar-dwa (thesis section 2.5, appendix A)"},
           {"runs", runs}};

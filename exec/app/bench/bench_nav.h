@@ -29,4 +29,11 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out);
 double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& start,
                           const std::vector<algorithms::Pose2d>& goals, double clearance_m);
 
+// For each goal, whether the robot's disk can get there from `start` on the same grid (the
+// goal's own cell may sit within the clearance, as in ShortestTourLength): one flood from the
+// start. It tells a goal no planner could reach apart from a planner's failure.
+std::vector<bool> ReachableGoals(const algorithms::OccupancyGrid& world,
+                                 const algorithms::Pose2d& start,
+                                 const std::vector<algorithms::Pose2d>& goals, double clearance_m);
+
 }  // namespace toponav::app::bench

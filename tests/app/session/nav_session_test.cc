@@ -69,5 +69,24 @@ TEST(NavSessionTest, ShortestTourGoesAroundWalls) {
   EXPECT_LT(bench::ShortestTourLength(g, {1.0, 1.0, 0.0}, {{3.0, 1.0, 0.0}}, 0.2), 0.0);
 }
 
+TEST(NavSessionTest, ReachableGoalsTellsASealedRoomAndAGapTooNarrowApart) {
+  // A 4 m x 4 m grid cut by a wall at x = 2 with a 0.3 m gap at y = 3.0-3.3: the robot's 0.4 m
+  // disk cannot pass it, so the right half is out of reach; a goal against the wall on the
+  // left (its cell within the clearance) is reachable.
+  algorithms::OccupancyGrid g(80, 80, 0.05, 0.0, 0.0);
+  for (int y = 0; y < 80; ++y) {
+    if (y < 60 || y >= 66) g.Set(40, y, true);
+  }
+  const std::vector<algorithms::Pose2d> goals = {
+      {1.0, 3.0, 0.0}, {3.0, 1.0, 0.0}, {1.92, 1.0, 0.0}, {9.0, 9.0, 0.0}};
+  const std::vector<bool> r = bench::ReachableGoals(g, {1.0, 1.0, 0.0}, goals, 0.2);
+  EXPECT_EQ(r, (std::vector<bool>{true, false, false, false}));
+  // Within the clearance (0.18 m from the wall) but one move from the component.
+  EXPECT_TRUE(bench::ReachableGoals(g, {1.0, 1.0, 0.0}, {{1.82, 1.0, 0.0}}, 0.2)[0]);
+  // A gap the disk fits (0.6 m): the right half is reached.
+  for (int y = 56; y < 70; ++y) g.Set(40, y, false);
+  EXPECT_TRUE(bench::ReachableGoals(g, {1.0, 1.0, 0.0}, {{3.0, 1.0, 0.0}}, 0.2)[0]);
+}
+
 }  // namespace
 }  // namespace toponav::app
