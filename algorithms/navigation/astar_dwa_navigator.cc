@@ -6,13 +6,32 @@
 
 namespace toponav::algorithms {
 
+namespace {
+
+// Eq. A.1 with the goal's heading vector computed once per search.
+struct Heuristic {
+  Heuristic(const Pose2d& goal, double bias, double floor_m)
+      : x_m(goal.x_m),
+        y_m(goal.y_m),
+        cos_yaw(std::cos(goal.yaw_rad)),
+        sin_yaw(std::sin(goal.yaw_rad)),
+        tau_b(bias),
+        min_dist_m(floor_m) {}
+  double operator()(double cx_m, double cy_m) const {
+    const double dx = x_m - cx_m, dy = y_m - cy_m;
+    const double d = std::hypot(dx, dy);
+    if (d < 1e-9) return 0.0;
+    const double dot = (cos_yaw * dx + sin_yaw * dy) / d;
+    return d + tau_b / std::max(d, min_dist_m) * (1.0 - dot);
+  }
+  double x_m, y_m, cos_yaw, sin_yaw, tau_b, min_dist_m;
+};
+
+}  // namespace
+
 double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, double tau_b,
                                   double min_dist_m) {
-  const double dx = goal.x_m - x_m, dy = goal.y_m - y_m;
-  const double d = std::hypot(dx, dy);
-  if (d < 1e-9) return 0.0;
-  const double dot = (std::cos(goal.yaw_rad) * dx + std::sin(goal.yaw_rad) * dy) / d;
-  return d + tau_b / std::max(d, min_dist_m) * (1.0 - dot);
+  return Heuristic(goal, tau_b, min_dist_m)(x_m, y_m);
 }
 
 AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin)
@@ -87,6 +106,7 @@ bool AstarDwaNavigator::Plan(const Pose2d& start) {
   int sx = costmap_.CellX(start.x_m), sy = costmap_.CellY(start.y_m);
   const int gx = costmap_.CellX(target.x_m), gy = costmap_.CellY(target.y_m);
   if (!costmap_.InBounds(sx, sy) || !costmap_.InBounds(gx, gy)) return false;
+  const Heuristic heuristic(target, params_.tau_b, res);
   if (++generation_ == 0) {
     std::fill(visit_.begin(), visit_.end(), 0);
     generation_ = 1;
@@ -115,8 +135,7 @@ bool AstarDwaNavigator::Plan(const Pose2d& start) {
     }
     const int x = idx % n, y = idx / n;
     const float g_here = g_[idx];
-    const double h_here = TargetOrientationHeuristic(
-        costmap_.CellCentreX(x), costmap_.CellCentreY(y), target, params_.tau_b, res);
+    const double h_here = heuristic(costmap_.CellCentreX(x), costmap_.CellCentreY(y));
     if (f > g_here + static_cast<float>(h_here) + 1e-4f) continue;  // stale entry
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
@@ -129,8 +148,7 @@ bool AstarDwaNavigator::Plan(const Pose2d& start) {
       visit_[nidx] = generation_;
       g_[nidx] = ng;
       parent_[nidx] = idx;
-      const double h = TargetOrientationHeuristic(
-          costmap_.CellCentreX(nx), costmap_.CellCentreY(ny), target, params_.tau_b, res);
+      const double h = heuristic(costmap_.CellCentreX(nx), costmap_.CellCentreY(ny));
       if (heap_.size() + 1 > heap_.capacity()) return false;  // never grow in a task
       push(ng + static_cast<float>(h), nidx);
     }
