@@ -44,6 +44,8 @@ AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d&
   visit_.assign(cells, 0);
   heap_.reserve(8 * cells);
   path_.resize(cells);
+  scan_x_.resize(kMaxScanPoints);
+  scan_y_.resize(kMaxScanPoints);
 }
 
 void AstarDwaNavigator::SetGoal(const Pose2d& goal, bool any_heading) {
@@ -86,10 +88,34 @@ void AstarDwaNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
     planned_ = false;
   }
   costmap_.AddScan(robot, xs, ys);
+  scan_n_ = 0;
+  for (size_t i = 0; i < std::min(xs.size(), ys.size()) && scan_n_ < kMaxScanPoints; ++i) {
+    if (xs[i] * xs[i] + ys[i] * ys[i] > kNearScan_m * kNearScan_m) continue;
+    scan_x_[scan_n_] = xs[i];
+    scan_y_[scan_n_] = ys[i];
+    ++scan_n_;
+  }
 }
 
 bool AstarDwaNavigator::Free(int cx, int cy) const {
   return costmap_.InBounds(cx, cy) && costmap_.Distance(cx, cy) >= params_.robot_radius_m;
+}
+
+bool AstarDwaNavigator::GovernorHolds(double forward_m, double dyaw_rad, double v_mps) const {
+  const double r = params_.robot_radius_m;
+  const double half_w = r + params_.governor_margin_m;
+  const double v0 = std::max(v_mps, 0.0);
+  const double stop_m = params_.governor_stop_m + v0 * v0 / (2.0 * params_.accel_mps2);
+  const double c = std::cos(dyaw_rad), s = std::sin(dyaw_rad);
+  for (size_t i = 0; i < scan_n_; ++i) {
+    // The point in the turned robot's frame, then FrontClearance's test.
+    const double px = scan_x_[i] - forward_m;
+    const double x = c * px + s * scan_y_[i];
+    const double y = -s * px + c * scan_y_[i];
+    if (x <= 0.0 || std::abs(y) >= half_w) continue;
+    if (x - std::sqrt(std::max(0.0, r * r - y * y)) < stop_m) return true;
+  }
+  return false;
 }
 
 double AstarDwaNavigator::StepCost(int cx, int cy, double length_m) const {
@@ -232,8 +258,11 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
   // The dynamic window, sampled vx_samples x vth_samples; the cheapest rollout that does not
   // collide wins.
   const double dt = params_.control_dt_s;
-  const double v_lo = std::max(0.0, v_now_mps - params_.accel_mps2 * dt);
-  const double v_hi = std::min(params_.v_max_mps, v_now_mps + params_.accel_mps2 * dt);
+  double v_lo = std::max(0.0, v_now_mps - params_.accel_mps2 * dt);
+  double v_hi = std::min(params_.v_max_mps, v_now_mps + params_.accel_mps2 * dt);
+  // Held by the governor: turns in place only.
+  const bool held = params_.respect_governor && GovernorHolds(0.0, 0.0, v_now_mps);
+  if (held) v_lo = v_hi = 0.0;
   const double w_lo =
       std::max(-params_.omega_max_radps, omega_now_radps - params_.yaw_accel_radps2 * dt);
   const double w_hi =
@@ -245,7 +274,15 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
     for (int iw = 0; iw < params_.vth_samples; ++iw) {
       const double w =
           params_.vth_samples > 1 ? w_lo + (w_hi - w_lo) * iw / (params_.vth_samples - 1) : 0.0;
-      const double cost = RolloutCost(robot, v, w, nearest, local);
+      double cost = RolloutCost(robot, v, w, nearest, local);
+      if (held && std::isfinite(cost)) {
+        // The same place for every turn: rank by the heading it ends at.
+        const double yaw = WrapAngle(robot.yaw_rad + w * params_.sim_time_s);
+        const double to_goal =
+            std::atan2(path_[local].y_m - robot.y_m, path_[local].x_m - robot.x_m);
+        cost += (GovernorHolds(0.0, w * params_.sim_time_s, 0.0) ? 100.0 : 0.0) +
+                std::abs(WrapAngle(to_goal - yaw));
+      }
       if (cost < best_cost) {
         best_cost = cost;
         cmd.v_mps = v;

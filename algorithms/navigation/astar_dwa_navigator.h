@@ -19,6 +19,16 @@
 // point guide_horizon_m along it instead of the goal (picked up at the next replan), and the
 // costmap window follows the robot (recentred when the robot comes within
 // recentre_margin_m of its edge): the baseline's A* then stays bounded on building-sized maps.
+// Beyond the thesis, the safety governor's rule (velocity_governor.h): it holds forward speed
+// while an obstacle lies within governor_stop_m (plus the braking distance) ahead of the robot's
+// round front, in a band governor_margin_m wider than the robot on each side. DWA's round
+// footprint passes such places (a door jamb 0.2 m beside the robot), and DWA would keep asking
+// for a speed the governor keeps at 0. So DWA applies the governor's test to the last scan (the
+// points the governor tests, those within kNearScan_m): held where the robot is, it samples no
+// forward speed, and its turns in place score a turn after which the region is free first, then
+// the least heading error to the local goal. Off by default (respect_governor,
+// nav.dwa_respects_governor): measured in docs/benchmarks.md, it gains goals on the building
+// tours and loses some in the thesis's dense scenarios.
 // Buffers are sized at construction; Step and OnScan do not allocate.
 #pragma once
 
@@ -52,6 +62,9 @@ struct AstarDwaParams {
   double goal_bias = 24.0;
   double occdist_scale = 0.01;
   double lookahead_m = 1.0;
+  bool respect_governor = false;
+  double governor_stop_m = 0.08;    // safety.stop_distance_m
+  double governor_margin_m = 0.03;  // kFrontLateralMargin_m
   double guide_horizon_m = 8.0;
   double recentre_margin_m = 4.0;
   size_t max_guide_points = 512;
@@ -93,6 +106,10 @@ class AstarDwaNavigator {
   // and occupancy (Base Local Planner's weights); +inf when the rollout collides.
   double RolloutCost(const Pose2d& robot, double v, double w, size_t nearest, size_t local) const;
   bool Free(int cx, int cy) const;
+  // Whether the governor would hold forward speed moving at v_mps with the robot moved by
+  // forward_m along its heading, then turned by dyaw_rad, from where the last scan was taken:
+  // a scan point in its region ahead.
+  bool GovernorHolds(double forward_m, double dyaw_rad, double v_mps) const;
   double StepCost(int cx, int cy, double length_m) const;
 
   AstarDwaParams params_;
@@ -110,6 +127,11 @@ class AstarDwaNavigator {
   uint32_t generation_ = 0;
   std::vector<std::pair<float, int32_t>> heap_;
   std::vector<Pose2d> path_;
+  static constexpr size_t kMaxScanPoints = 4096;
+  static constexpr double kNearScan_m = 0.8;  // beyond any region the governor tests
+  // The last scan's points within kNearScan_m (base_link), kMaxScanPoints at most.
+  std::vector<float> scan_x_, scan_y_;
+  size_t scan_n_ = 0;
   size_t path_len_ = 0;
 };
 

@@ -53,6 +53,9 @@ struct GovernorOutput {
   StopReason reason = StopReason::kNone;
 };
 
+// The band FrontClearance looks along: the robot's width plus this on each side.
+inline constexpr double kFrontLateralMargin_m = 0.03;
+
 // Free distance ahead: the smallest x - radius over points (x, y) in base_link with x > 0 and
 // |y| < radius + lateral_margin_m; 1e9 when there is none.
 double FrontClearance(const float* xs, const float* ys, size_t count, double robot_radius_m,

@@ -24,8 +24,9 @@ exec::StepStatus SafetyTask::Step(const exec::StepContext& ctx) {
   if (scan_in_.has_value()) {
     const ScanMsg& scan = scan_in_.value();
     in.laser_age_s = exec::ToSeconds(ctx.now - scan_in_.stamp());
-    in.front_clearance_m = algorithms::FrontClearance(scan.x_m.data(), scan.y_m.data(), scan.count,
-                                                      robot_radius_m_, 0.03);
+    in.front_clearance_m =
+        algorithms::FrontClearance(scan.x_m.data(), scan.y_m.data(), scan.count, robot_radius_m_,
+                                   algorithms::kFrontLateralMargin_m);
   }
   previous_ = algorithms::GovernVelocity(in, previous_, limits_, frame_s_);
   VelocityMsg out;

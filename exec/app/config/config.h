@@ -95,6 +95,9 @@ struct NavConfig {
   double sim_time_s = 3.0;
   double tau_b = 0.5;
   double costmap_size_m = 24.0;
+  // DWA samples no forward speed where the safety governor would hold it, and turns in place
+  // (algorithms/navigation/astar_dwa_navigator.h); off: the baseline as the thesis ran it.
+  bool dwa_respects_governor = false;
   // The guide (beyond the thesis): a route over what the lasers have mapped, for both
   // controllers (algorithms/navigation/route_grid.h).
   bool guide = true;

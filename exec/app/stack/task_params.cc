@@ -1,5 +1,7 @@
 #include "exec/app/stack/task_params.h"
 
+#include "algorithms/safety/velocity_governor.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -94,6 +96,9 @@ tasks::NavTaskParams NavParamsFrom(const Config& config,
   ad.path_bias = n.path_bias;
   ad.goal_bias = n.goal_bias;
   ad.costmap.size_m = n.costmap_size_m;
+  ad.respect_governor = n.dwa_respects_governor;
+  ad.governor_stop_m = config.safety.stop_distance_m;
+  ad.governor_margin_m = algorithms::kFrontLateralMargin_m;
   ad.arrival = arrival;
   p.guide = n.guide;
   return p;

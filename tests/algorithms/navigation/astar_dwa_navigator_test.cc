@@ -62,5 +62,31 @@ TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
   EXPECT_TRUE(arrived);
 }
 
+TEST(AstarDwaTest, WhereTheGovernorWouldHoldItTurnsInPlaceInsteadOfCreeping) {
+  // A post 0.05 m ahead of the robot's centre and 0.19 m to its left: outside the round
+  // footprint (0.197 m > 0.177 m), inside the governor's band (|y| < 0.207 m, 0.05 m < 0.08 m
+  // from the front). The goal is 3 m ahead. Without the post DWA drives forward; with it, it
+  // asks for no forward speed and turns away from the post (right), where the band is clear.
+  for (const bool post : {false, true}) {
+    AstarDwaParams p;
+    p.costmap.size_m = 8.0;
+    p.respect_governor = true;
+    AstarDwaNavigator nav(p, {0.0, 0.0, 0.0});
+    const Pose2d robot{0.0, 0.0, 0.0};
+    std::vector<float> xs, ys;
+    if (post) xs = {0.05f}, ys = {0.19f};
+    nav.OnScan(robot, xs, ys, 0);
+    nav.SetGoal({3.0, 0.0, 0.0});
+    NavCommand c;
+    for (int i = 0; i < 3; ++i) c = nav.Step(robot, 0.0, 0.0, static_cast<int64_t>(i * 0.04e9));
+    if (!post) {
+      EXPECT_GT(c.v_mps, 0.0);
+      continue;
+    }
+    EXPECT_EQ(c.v_mps, 0.0);
+    EXPECT_LT(c.omega_radps, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace toponav::algorithms
