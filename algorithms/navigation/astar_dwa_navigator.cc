@@ -1,5 +1,7 @@
 #include "algorithms/navigation/astar_dwa_navigator.h"
 
+#include "algorithms/safety/velocity_governor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,6 +48,8 @@ AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d&
   path_.resize(cells);
   scan_x_.resize(kMaxScanPoints);
   scan_y_.resize(kMaxScanPoints);
+  turned_x_.resize(kMaxScanPoints);
+  turned_y_.resize(kMaxScanPoints);
 }
 
 void AstarDwaNavigator::SetGoal(const Pose2d& goal, bool any_heading) {
@@ -101,21 +105,16 @@ bool AstarDwaNavigator::Free(int cx, int cy) const {
   return costmap_.InBounds(cx, cy) && costmap_.Distance(cx, cy) >= params_.robot_radius_m;
 }
 
-bool AstarDwaNavigator::GovernorHolds(double forward_m, double dyaw_rad, double v_mps) const {
-  const double r = params_.robot_radius_m;
-  const double half_w = r + params_.governor_margin_m;
-  const double v0 = std::max(v_mps, 0.0);
-  const double stop_m = params_.governor_stop_m + v0 * v0 / (2.0 * params_.accel_mps2);
+bool AstarDwaNavigator::GovernorHolds(double dyaw_rad, double v_mps) {
+  // The scan's points in the frame of the robot turned by dyaw_rad, then the governor's own test.
   const double c = std::cos(dyaw_rad), s = std::sin(dyaw_rad);
   for (size_t i = 0; i < scan_n_; ++i) {
-    // The point in the turned robot's frame, then FrontClearance's test.
-    const double px = scan_x_[i] - forward_m;
-    const double x = c * px + s * scan_y_[i];
-    const double y = -s * px + c * scan_y_[i];
-    if (x <= 0.0 || std::abs(y) >= half_w) continue;
-    if (x - std::sqrt(std::max(0.0, r * r - y * y)) < stop_m) return true;
+    turned_x_[i] = static_cast<float>(c * scan_x_[i] + s * scan_y_[i]);
+    turned_y_[i] = static_cast<float>(-s * scan_x_[i] + c * scan_y_[i]);
   }
-  return false;
+  const double clearance_m = FrontClearance(turned_x_.data(), turned_y_.data(), scan_n_,
+                                            params_.robot_radius_m, params_.governor_margin_m);
+  return clearance_m < HoldClearance(params_.governor_stop_m, v_mps, params_.accel_mps2);
 }
 
 double AstarDwaNavigator::StepCost(int cx, int cy, double length_m) const {
@@ -261,7 +260,10 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
   double v_lo = std::max(0.0, v_now_mps - params_.accel_mps2 * dt);
   double v_hi = std::min(params_.v_max_mps, v_now_mps + params_.accel_mps2 * dt);
   // Held by the governor: turns in place only.
-  const bool held = params_.respect_governor && GovernorHolds(0.0, 0.0, v_now_mps);
+  const bool held = params_.respect_governor && GovernorHolds(0.0, v_now_mps);
+  // Held, the turns are ranked by their heading error to the local goal.
+  const double to_goal_rad =
+      held ? std::atan2(path_[local].y_m - robot.y_m, path_[local].x_m - robot.x_m) : 0.0;
   if (held) v_lo = v_hi = 0.0;
   const double w_lo =
       std::max(-params_.omega_max_radps, omega_now_radps - params_.yaw_accel_radps2 * dt);
@@ -278,10 +280,8 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
       if (held && std::isfinite(cost)) {
         // The same place for every turn: rank by the heading it ends at.
         const double yaw = WrapAngle(robot.yaw_rad + w * params_.sim_time_s);
-        const double to_goal =
-            std::atan2(path_[local].y_m - robot.y_m, path_[local].x_m - robot.x_m);
-        cost += (GovernorHolds(0.0, w * params_.sim_time_s, 0.0) ? 100.0 : 0.0) +
-                std::abs(WrapAngle(to_goal - yaw));
+        cost += (GovernorHolds(w * params_.sim_time_s, 0.0) ? 100.0 : 0.0) +
+                std::abs(WrapAngle(to_goal_rad - yaw));
       }
       if (cost < best_cost) {
         best_cost = cost;

@@ -106,10 +106,9 @@ class AstarDwaNavigator {
   // and occupancy (Base Local Planner's weights); +inf when the rollout collides.
   double RolloutCost(const Pose2d& robot, double v, double w, size_t nearest, size_t local) const;
   bool Free(int cx, int cy) const;
-  // Whether the governor would hold forward speed moving at v_mps with the robot moved by
-  // forward_m along its heading, then turned by dyaw_rad, from where the last scan was taken:
-  // a scan point in its region ahead.
-  bool GovernorHolds(double forward_m, double dyaw_rad, double v_mps) const;
+  // Whether the governor would hold forward speed moving at v_mps with the robot turned by
+  // dyaw_rad from where the last scan was taken (its FrontClearance and HoldClearance).
+  bool GovernorHolds(double dyaw_rad, double v_mps);
   double StepCost(int cx, int cy, double length_m) const;
 
   AstarDwaParams params_;
@@ -131,6 +130,7 @@ class AstarDwaNavigator {
   static constexpr double kNearScan_m = 0.8;  // beyond any region the governor tests
   // The last scan's points within kNearScan_m (base_link), kMaxScanPoints at most.
   std::vector<float> scan_x_, scan_y_;
+  std::vector<float> turned_x_, turned_y_;  // GovernorHolds' scratch, as many
   size_t scan_n_ = 0;
   size_t path_len_ = 0;
 };

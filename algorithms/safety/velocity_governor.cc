@@ -25,6 +25,11 @@ const char* ToString(StopReason reason) {
   return "unknown";
 }
 
+double HoldClearance(double stop_distance_m, double v_mps, double max_accel_mps2) {
+  const double v0 = std::max(v_mps, 0.0);
+  return stop_distance_m + v0 * v0 / (2.0 * max_accel_mps2);
+}
+
 GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& previous,
                               const GovernorLimits& limits, double dt_s) {
   GovernorOutput out;
@@ -50,10 +55,10 @@ GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& pre
     target_v = std::clamp(in.cmd_v_mps, -limits.max_speed_mps, limits.max_speed_mps);
     target_w =
         std::clamp(in.cmd_omega_radps, -limits.max_yaw_rate_radps, limits.max_yaw_rate_radps);
-    // Brake when the clearance is down to the margin plus the braking distance v^2 / (2 a).
-    const double v0 = std::max(previous.v_mps, 0.0);
-    const double braking_m = v0 * v0 / (2.0 * limits.max_accel_mps2);
-    if (target_v > 0.0 && in.front_clearance_m < limits.stop_distance_m + braking_m) {
+    // Brake when the clearance is down to the margin plus the braking distance.
+    if (target_v > 0.0 &&
+        in.front_clearance_m <
+            HoldClearance(limits.stop_distance_m, previous.v_mps, limits.max_accel_mps2)) {
       target_v = 0.0;
       out.reason = StopReason::kObstacle;
     }

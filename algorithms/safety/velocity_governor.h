@@ -61,6 +61,10 @@ inline constexpr double kFrontLateralMargin_m = 0.03;
 double FrontClearance(const float* xs, const float* ys, size_t count, double robot_radius_m,
                       double lateral_margin_m);
 
+// The front clearance below which forward speed is held at 0 for a robot moving at v_mps: the
+// stop margin plus the braking distance v^2 / (2 a) (v < 0 counts as 0).
+double HoldClearance(double stop_distance_m, double v_mps, double max_accel_mps2);
+
 GovernorOutput GovernVelocity(const GovernorInput& in, const GovernorOutput& previous,
                               const GovernorLimits& limits, double dt_s);
 

@@ -47,80 +47,82 @@ double BarnReferenceLength(const std::string& world_path) {
 
 namespace {
 
-// 1 for the cells whose centre keeps clearance_m from every wall.
-std::vector<uint8_t> FreeCells(const algorithms::OccupancyGrid& world, double clearance_m) {
-  const int w = world.width(), h = world.height();
-  const double res = world.resolution_m();
-  std::vector<uint8_t> free(static_cast<size_t>(w) * h, 0);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const double cx = world.origin_x_m() + (x + 0.5) * res;
-      const double cy = world.origin_y_m() + (y + 0.5) * res;
-      free[static_cast<size_t>(y) * w + x] = world.DiskOverlaps(cx, cy, clearance_m) ? 0 : 1;
-    }
-  }
-  return free;
-}
-
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-}  // namespace
+// The cells whose centre keeps clearance_m from every wall, and the 8-connected moves over them
+// that ShortestTourLength and ReachableGoals share.
+struct FreeGrid {
+  FreeGrid(const algorithms::OccupancyGrid& grid, double clearance_m)
+      : world(grid), w(grid.width()), free(static_cast<size_t>(grid.width()) * grid.height(), 0) {
+    const double res = grid.resolution_m();
+    for (int y = 0; y < grid.height(); ++y) {
+      for (int x = 0; x < w; ++x) {
+        const double cx = grid.origin_x_m() + (x + 0.5) * res;
+        const double cy = grid.origin_y_m() + (y + 0.5) * res;
+        free[Index(x, y)] = grid.DiskOverlaps(cx, cy, clearance_m) ? 0 : 1;
+      }
+    }
+  }
+  size_t Index(int x, int y) const { return static_cast<size_t>(y) * w + x; }
+  // Move k from (x, y): a diagonal may not cut a corner (both cells beside it free).
+  bool NoCornerCut(int x, int y, int k) const {
+    return k < 4 || (free[Index(x + kDx[k], y)] && free[Index(x, y + kDy[k])]);
+  }
+  const algorithms::OccupancyGrid& world;
+  int w;
+  std::vector<uint8_t> free;
+};
 
-std::vector<bool> ReachableGoals(const algorithms::OccupancyGrid& world,
-                                 const algorithms::Pose2d& start,
-                                 const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+std::vector<bool> ReachableOn(const FreeGrid& g, const algorithms::Pose2d& start,
+                              const std::vector<algorithms::Pose2d>& goals) {
   std::vector<bool> out(goals.size(), false);
-  const int w = world.width();
+  const algorithms::OccupancyGrid& world = g.world;
   const int sx = world.CellX(start.x_m), sy = world.CellY(start.y_m);
   if (!world.InBounds(sx, sy)) return out;
-  const std::vector<uint8_t> free = FreeCells(world, clearance_m);
-  // The start's component over free cells by the legs' moves (8-connected, no corner cutting);
-  // the start cell itself may sit within the clearance.
-  std::vector<uint8_t> seen(free.size(), 0);
-  std::vector<int> stack{sy * w + sx};
-  seen[static_cast<size_t>(stack[0])] = 1;
+  // The start's component over free cells by the legs' moves; the start cell itself may sit
+  // within the clearance.
+  std::vector<uint8_t> seen(g.free.size(), 0);
+  std::vector<size_t> stack{g.Index(sx, sy)};
+  seen[stack[0]] = 1;
   while (!stack.empty()) {
-    const int i = stack.back();
+    const size_t i = stack.back();
     stack.pop_back();
-    const int x = i % w, y = i / w;
+    const int x = static_cast<int>(i % g.w), y = static_cast<int>(i / g.w);
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (!world.InBounds(nx, ny)) continue;
-      const size_t j = static_cast<size_t>(ny) * w + nx;
-      if (!free[j] || seen[j]) continue;
-      if (k >= 4 &&
-          (!free[static_cast<size_t>(y) * w + nx] || !free[static_cast<size_t>(ny) * w + x]))
-        continue;
+      const size_t j = g.Index(nx, ny);
+      if (!g.free[j] || seen[j] || !g.NoCornerCut(x, y, k)) continue;
       seen[j] = 1;
-      stack.push_back(static_cast<int>(j));
+      stack.push_back(j);
     }
   }
-  for (size_t g = 0; g < goals.size(); ++g) {
-    const int gx = world.CellX(goals[g].x_m), gy = world.CellY(goals[g].y_m);
+  for (size_t k = 0; k < goals.size(); ++k) {
+    const int gx = world.CellX(goals[k].x_m), gy = world.CellY(goals[k].y_m);
     if (!world.InBounds(gx, gy)) continue;
-    const size_t gi = static_cast<size_t>(gy) * w + gx;
+    const size_t gi = g.Index(gx, gy);
     if (seen[gi]) {
-      out[g] = true;
+      out[k] = true;
       continue;
     }
-    if (free[gi]) continue;  // a free cell outside the start's component
-    // A goal within the clearance: reachable when a move from the component enters its cell.
-    for (int k = 0; k < 8 && !out[g]; ++k) {
-      const int nx = gx + kDx[k], ny = gy + kDy[k];
-      if (!world.InBounds(nx, ny) || !seen[static_cast<size_t>(ny) * w + nx]) continue;
-      out[g] = k < 4 ||
-               (free[static_cast<size_t>(gy) * w + nx] && free[static_cast<size_t>(ny) * w + gx]);
+    if (g.free[gi]) continue;  // a free cell outside the start's component
+    // A goal within the clearance: reachable when a move from the component enters its cell
+    // (the moves are symmetric, so the move from the goal's cell back is tested).
+    for (int m = 0; m < 8 && !out[k]; ++m) {
+      const int nx = gx + kDx[m], ny = gy + kDy[m];
+      out[k] = world.InBounds(nx, ny) && seen[g.Index(nx, ny)] && g.NoCornerCut(gx, gy, m);
     }
   }
   return out;
 }
 
-double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& start,
-                          const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
-  const int w = world.width();
+double ShortestTourOn(const FreeGrid& g, const algorithms::Pose2d& start,
+                      const std::vector<algorithms::Pose2d>& goals) {
+  const algorithms::OccupancyGrid& world = g.world;
+  const int w = g.w;
   const double res = world.resolution_m();
-  const std::vector<uint8_t> free = FreeCells(world, clearance_m);
+  const std::vector<uint8_t>& free = g.free;
   const auto leg = [&](const algorithms::Pose2d& a, const algorithms::Pose2d& b) {
     const int ax = world.CellX(a.x_m), ay = world.CellY(a.y_m);
     const int bx = world.CellX(b.x_m), by = world.CellY(b.y_m);
@@ -143,7 +145,7 @@ double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorith
         const int j = ny * w + nx;
         // The end cells may sit within the clearance (a goal near a wall); the rest may not.
         if (!free[j] && j != dst) continue;
-        if (k >= 4 && (!free[y * w + nx] || !free[ny * w + x])) continue;
+        if (!g.NoCornerCut(x, y, k)) continue;
         const double nd = d + (k < 4 ? res : res * M_SQRT2);
         if (nd < dist[j]) {
           dist[j] = nd;
@@ -155,13 +157,26 @@ double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorith
   };
   double total = 0.0;
   algorithms::Pose2d from = start;
-  for (const algorithms::Pose2d& g : goals) {
-    const double l = leg(from, g);
+  for (const algorithms::Pose2d& goal : goals) {
+    const double l = leg(from, goal);
     if (l < 0.0) return -1.0;
     total += l;
-    from = g;
+    from = goal;
   }
   return total;
+}
+
+}  // namespace
+
+std::vector<bool> ReachableGoals(const algorithms::OccupancyGrid& world,
+                                 const algorithms::Pose2d& start,
+                                 const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+  return ReachableOn(FreeGrid(world, clearance_m), start, goals);
+}
+
+double ShortestTourLength(const algorithms::OccupancyGrid& world, const algorithms::Pose2d& start,
+                          const std::vector<algorithms::Pose2d>& goals, double clearance_m) {
+  return ShortestTourOn(FreeGrid(world, clearance_m), start, goals);
 }
 
 namespace {
@@ -241,10 +256,10 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
   const bool barn = scenario.world_path.ends_with(".world");
   // The reference for the normalized path length: the shortest path keeping the robot's radius
   // from the walls of the world as it is at the start (obstacles that appear later are not in it).
-  const double shortest =
-      ShortestTourLength(world.grid, scenario.start, scenario.goals, args.config.robot.radius_m);
-  const std::vector<bool> reachable =
-      ReachableGoals(world.grid, scenario.start, scenario.goals, args.config.robot.radius_m);
+  // One free grid for both (a building's is millions of cells).
+  const FreeGrid free(world.grid, args.config.robot.radius_m);
+  const double shortest = ShortestTourOn(free, scenario.start, scenario.goals);
+  const std::vector<bool> reachable = ReachableOn(free, scenario.start, scenario.goals);
   std::vector<std::string> planners;
   if (args.planner == "both" || args.planner == "reactive") planners.push_back("reactive");
   if (args.planner == "both" || args.planner == "astar-dwa") planners.push_back("astar-dwa");
