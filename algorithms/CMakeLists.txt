@@ -34,6 +34,7 @@ toponav_library(toponav_algorithms algorithms
   topomap/hierarchy_check.cc
   topomap/landmark_bounds.cc
   topomap/multilevel_overlay.cc
+  topomap/online_hierarchy.cc
   topomap/place_overlay.cc
   topomap/place_refine.cc
   topomap/place_route.cc

@@ -26,6 +26,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/topomap/place_overlay_test.cc algorithms/topomap/multilevel_overlay_test.cc
              algorithms/topomap/slink_hierarchy_test.cc algorithms/topomap/route_planner_test.cc
              algorithms/topomap/hierarchy_check_test.cc algorithms/topomap/certified_search_test.cc
+             algorithms/topomap/online_hierarchy_test.cc
              algorithms/navigation/covering_disks_test.cc algorithms/navigation/potential_test.cc
              algorithms/navigation/obstacle_memory_test.cc
              algorithms/navigation/reactive_navigator_test.cc

@@ -47,6 +47,7 @@ PlaceOverlay::PlaceOverlay(const Graph& graph, std::vector<int32_t> place_of, in
     SetTransitions(p, std::move(nodes));
   }
   tables_ =
+      table_bytes > 0 &&
       (symmetric_ ? 1 : 2) * entries * (single_ ? sizeof(float) : sizeof(double)) <= table_bytes;
   for (int32_t p = 0; p < num_active_; ++p) UpdatePlace(p, {}, {});
 }
@@ -342,6 +343,84 @@ std::vector<PlaceEdge> PlaceOverlay::AddPlace() {
     if (Active(q) && q != p) edges.push_back({q, p, PlaceDistance(p, q)});
   }
   return edges;
+}
+
+bool PlaceOverlay::Grow(std::span<const int32_t> new_node_places, int32_t num_places) {
+  const size_t old_nodes = place_of_.size(), nodes = static_cast<size_t>(g_.num_nodes());
+  if (tables_ || nodes != old_nodes + new_node_places.size() || num_places < num_places_)
+    return false;
+  for (int32_t p : new_node_places) {
+    if (p < num_active_ || p >= num_places) return false;
+  }
+  const auto places = static_cast<size_t>(num_places);
+  num_places_ = num_places;
+  active_.resize(places, 0);
+  adjacent_.resize(places);
+  cx_.resize(places, 0.0);
+  cy_.resize(places, 0.0);
+  transition_.resize(places);
+  clique_.resize(places);
+  intervals_.resize(places);
+  place_arcs_.resize(places);
+  allowed_.resize(places, 0);
+  members_.resize(places);
+  to_border_.resize(places);
+  from_border_.resize(places);
+  cuts_.resize(places);
+  place_of_.insert(place_of_.end(), new_node_places.begin(), new_node_places.end());
+  local_index_.resize(nodes, -1);
+  index_in_place_.resize(nodes, -1);
+  std::vector<int32_t> grown;  // the places that gained nodes
+  for (size_t v = old_nodes; v < nodes; ++v) {
+    auto& m = members_[Place(static_cast<int32_t>(v))];
+    index_in_place_[v] = static_cast<int32_t>(m.size());
+    m.push_back(static_cast<int32_t>(v));
+    grown.push_back(place_of_[v]);
+  }
+  std::sort(grown.begin(), grown.end());
+  grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+  if (g_.has_coordinates()) {
+    for (int32_t p : grown) {
+      const auto& m = members_[static_cast<size_t>(p)];
+      double x = 0.0, y = 0.0;
+      for (int32_t v : m) {
+        x += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
+        y += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
+      }
+      cx_[static_cast<size_t>(p)] = x;
+      cy_[static_cast<size_t>(p)] = y;
+    }
+  }
+  // The new arcs (each has a new node at one end: the new nodes' own, and the old nodes' arcs
+  // to new ones) join places; one-way arcs into a new node are found from the old side.
+  std::vector<int32_t> touched;
+  auto join = [&](int32_t u, int32_t v) {
+    const auto pu = static_cast<int32_t>(Place(u)), pv = static_cast<int32_t>(Place(v));
+    if (pu == pv) return;
+    adjacent_[static_cast<size_t>(pu)].push_back(pv);
+    adjacent_[static_cast<size_t>(pv)].push_back(pu);
+    touched.push_back(pu);
+    touched.push_back(pv);
+  };
+  for (size_t v = old_nodes; v < nodes; ++v) {
+    const auto u = static_cast<int32_t>(v);
+    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) join(u, g_.head(a));
+  }
+  symmetric_ = HasEqualReverseArcs(g_);
+  if (!symmetric_) {
+    for (int32_t u = 0; u < static_cast<int32_t>(old_nodes); ++u) {
+      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
+        if (static_cast<size_t>(g_.head(a)) >= old_nodes) join(u, g_.head(a));
+      }
+    }
+  }
+  for (int32_t p : touched) {
+    auto& adj = adjacent_[static_cast<size_t>(p)];
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+  }
+  search_.Resize();
+  return true;
 }
 
 double PlaceOverlay::PlaceDistance(int32_t p, int32_t q) const {

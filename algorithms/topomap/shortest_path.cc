@@ -33,6 +33,13 @@ ShortestPathSearch::ShortestPathSearch(const Graph& graph)
       parent_(static_cast<size_t>(graph.num_nodes()), -1),
       heuristic_scale_(LeastCostPerLength(graph)) {}
 
+void ShortestPathSearch::Resize() {
+  Reset();
+  dist_.resize(static_cast<size_t>(g_.num_nodes()), kInf);
+  parent_.resize(static_cast<size_t>(g_.num_nodes()), -1);
+  heuristic_scale_ = LeastCostPerLength(g_);
+}
+
 void ShortestPathSearch::Reset() {
   for (int32_t v : touched_) {
     dist_[static_cast<size_t>(v)] = kInf;

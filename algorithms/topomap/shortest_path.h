@@ -39,6 +39,9 @@ double LeastCostPerLength(const Graph& graph);
 class ShortestPathSearch {
  public:
   explicit ShortestPathSearch(const Graph& graph);
+  // After the graph (the same object) was rebuilt with more nodes: sizes the labels for them
+  // and recomputes A*'s cost-per-length scale.
+  void Resize();
 
   using Filter = SearchFilter;
 
