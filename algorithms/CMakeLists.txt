@@ -27,6 +27,7 @@ toponav_library(toponav_algorithms algorithms
   perception/scan_merge.cc
   places/place_detector.cc
   places/place_features.cc
+  places/place_learner.cc
   places/place_memory.cc
   safety/velocity_governor.cc
   topomap/certified_search.cc

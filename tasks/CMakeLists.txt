@@ -7,6 +7,7 @@ toponav_library(toponav_tasks tasks
   drive/hold_task.cc
   drive/scripted_drive_task.cc
   explore/explore_task.cc
+  explore/place_job.cc
   laser/laser_task.cc
   localization/camera_loc_task.cc
   localization/ekf_task.cc

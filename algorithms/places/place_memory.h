@@ -50,6 +50,7 @@ class PlaceMemory {
   void Update(int32_t place, std::span<const float> mean, int frames);
 
   size_t size() const { return frames_.size(); }
+  int dims() const { return params_.dims; }
   std::span<const float> mean(int32_t place) const;
   int frames(int32_t place) const { return frames_[static_cast<size_t>(place)]; }
   // The pointer representation: place i joins the cluster of pi(i) > i at height lambda(i)

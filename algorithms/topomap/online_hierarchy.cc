@@ -73,12 +73,12 @@ void OnlineHierarchy::Rebuild() {
   ++rebuilds_;
 }
 
-double OnlineHierarchy::Cost(int32_t s, int32_t t) {
+double OnlineHierarchy::Cost(int32_t s, int32_t t) const {
   if (!exact_ || s < 0 || t < 0 || s >= nodes() || t >= nodes()) return kInfiniteCost;
   return exact_->Cost(s, t);
 }
 
-HierPath OnlineHierarchy::Path(int32_t s, int32_t t) {
+HierPath OnlineHierarchy::Path(int32_t s, int32_t t) const {
   if (!exact_ || s < 0 || t < 0 || s >= nodes() || t >= nodes()) return {};
   return exact_->Path(s, t);
 }

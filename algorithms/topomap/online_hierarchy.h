@@ -57,9 +57,10 @@ class OnlineHierarchy {
   int64_t places_added_in_place() const { return added_in_place_; }
   int64_t rebuilds() const { return rebuilds_; }
 
-  // The exact route through the hierarchy (+inf, not found: no route or no such node).
-  double Cost(int32_t s, int32_t t);
-  HierPath Path(int32_t s, int32_t t);
+  // The exact route through the hierarchy (+inf, not found: no route or no such node). Queries
+  // share one workspace: not thread-safe, even though const.
+  double Cost(int32_t s, int32_t t) const;
+  HierPath Path(int32_t s, int32_t t) const;
 
  private:
   bool Valid(std::span<const int32_t> places, std::span<const OnlineEdge> edges) const;

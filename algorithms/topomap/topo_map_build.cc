@@ -76,56 +76,37 @@ void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescri
 
 void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
                  std::span<const int32_t> node_frame, TopoMap* map) {
-  TopoBuildParams p = params;
-  p.detector.dims = PlaceFeatureDims(p.detect_features);
-  p.memory.dims = PlaceFeatureDims(p.memory_features);
-  p.detector.payload_dims = p.memory.dims;
-  PlaceDetector detector(p.detector);
-  PlaceMemory memory(p.memory);
+  PlaceLearner learner(params);
   const size_t frames = stream.depths.size();
   std::vector<int32_t> frame_place(frames, -1);
-
-  // Detected place -> memory entry; its frames take the entry as their place.
-  auto take = [&](const DetectedPlace& d) {
-    const Recognition r = memory.Recognize(d.payload_mean);
-    int32_t entry = r.place;
-    if (entry >= 0) {
-      memory.Update(entry, d.payload_mean, d.frames);
-    } else {
-      entry = memory.Learn(d.payload_mean, d.frames);
-    }
-    if (entry < 0) return;  // the memory is full: these nodes are placed by their neighbours
-    for (uint32_t i = d.first; i <= d.last && i < frames; ++i) frame_place[i] = entry;
+  // A detected place's frames take the memory place that took it (none: the memory is full,
+  // and these nodes are placed by their neighbours).
+  auto take = [&](const LearnedPlace& l) {
+    if (l.entry < 0) return;
+    for (uint32_t i = l.first; i <= l.last && i < frames; ++i) frame_place[i] = l.entry;
   };
   const AppearanceDescriptor none{};
-  std::vector<float> detect(static_cast<size_t>(p.detector.dims));
-  std::vector<float> payload(static_cast<size_t>(p.memory.dims));
-  std::array<float, kBubbleBins> scratch{};
-  auto features = [&](size_t i) {
-    const AppearanceDescriptor& camera = stream.cameras.empty() ? none : stream.cameras[i];
-    PlaceFeatures(p.detect_features, camera, stream.depths[i], scratch, detect);
-    PlaceFeatures(p.memory_features, camera, stream.depths[i], scratch, payload);
+  auto camera = [&](size_t i) -> const AppearanceDescriptor& {
+    return stream.cameras.empty() ? none : stream.cameras[i];
   };
-  DetectedPlace place;
+  LearnedPlace place;
   for (size_t i = 0; i < frames; ++i) {
-    features(i);
-    PlaceFrame frame;
-    frame.features = detect;
-    frame.payload = payload;
-    frame.index = static_cast<uint32_t>(i);
-    if (detector.Add(frame, &place)) take(place);
+    if (learner.Add(camera(i), stream.depths[i], static_cast<uint32_t>(i), &place)) take(place);
   }
-  if (detector.Flush(&place)) take(place);
-  if (memory.size() == 0 && frames > 0) {
+  if (learner.Flush(&place)) take(place);
+  if (learner.memory().size() == 0 && frames > 0) {
     // Not one place reached plenitude: the whole map is one place.
-    features(0);
-    memory.Learn(payload, static_cast<int>(frames));
+    learner.LearnFrame(camera(0), stream.depths[0], static_cast<int>(frames));
     frame_place[0] = 0;
   }
   for (size_t i = 0; i < map->nodes.size(); ++i) {
     const int32_t f = i < node_frame.size() ? node_frame[i] : -1;
     map->nodes[i].place = f >= 0 && static_cast<size_t>(f) < frames ? frame_place[f] : -1;
   }
+  PlacesFromEntries(learner.memory(), params.criterion, map);
+}
+
+void PlacesFromEntries(const PlaceMemory& memory, LevelCriterion criterion, TopoMap* map) {
   if (memory.size() > 0 && !map->nodes.empty() &&
       std::all_of(map->nodes.begin(), map->nodes.end(),
                   [](const TopoNode& n) { return n.place < 0; })) {
@@ -165,7 +146,7 @@ void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
   }
   TopoMemory& tm = map->memory;
   tm = TopoMemory{};
-  tm.dims = static_cast<uint32_t>(p.memory.dims);
+  tm.dims = static_cast<uint32_t>(memory.dims());
   for (size_t k = 0; k < n; ++k) {
     const std::span<const float> m = memory.mean(static_cast<int32_t>(k));
     tm.means.emplace_back(m.begin(), m.end());
@@ -178,7 +159,7 @@ void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
   const std::vector<PlaceEdge> edges = PlaceEdges(*map);
   map->levels.clear();
   if (map->places.empty()) return;
-  const SlinkHierarchy slink(static_cast<int32_t>(map->places.size()), edges, p.criterion);
+  const SlinkHierarchy slink(static_cast<int32_t>(map->places.size()), edges, criterion);
   for (int i = 0; i < slink.num_levels(); ++i) {
     TopoLevel level;
     level.height_m = slink.level_height(i);

@@ -23,6 +23,7 @@
 #include "algorithms/localization/appearance.h"
 #include "algorithms/places/place_detector.h"
 #include "algorithms/places/place_features.h"
+#include "algorithms/places/place_learner.h"
 #include "algorithms/places/place_memory.h"
 #include "algorithms/topomap/slink_hierarchy.h"
 #include "algorithms/topomap/topo_map.h"
@@ -31,10 +32,7 @@ namespace toponav::algorithms {
 
 inline constexpr int kBubbleBins = 72;  // 5 degree bins for the depth profile
 
-struct TopoBuildParams {
-  PlaceFeatureParams detect_features, memory_features;
-  PlaceDetectorParams detector;  // dims and payload_dims set from the features
-  PlaceMemoryParams memory;      // dims set from memory_features
+struct TopoBuildParams : PlaceLearnerParams {
   LevelCriterion criterion = LevelCriterion::kThird;
 };
 
@@ -57,6 +55,9 @@ struct PlaceStream {
 // (node i takes the place of frame node_frame[i]) and map->edges.
 void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
                  std::span<const int32_t> node_frame, TopoMap* map);
+// The last steps of both, for places learned elsewhere (as the robot explored): every node's
+// place is its entry in `memory` (or -1); fills map->places, map->memory and map->levels.
+void PlacesFromEntries(const PlaceMemory& memory, LevelCriterion criterion, TopoMap* map);
 // The same with the nodes themselves as the stream (their scans' depths; `cameras` empty or one
 // descriptor per node).
 void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescriptor> cameras,

@@ -21,6 +21,7 @@ toponav_library(toponav_app app_core
   report/explore_png.cc
   report/hierarchy_png.cc
   report/run_png.cc
+  report/sample_stats.cc
   ros/bridge_messages.cc
   ros/ros_bridge.cc
   ros/ros_node.cc
@@ -63,7 +64,6 @@ toponav_library(toponav_bench bench
   bench/bench_nav.cc
   bench/bench_scan_match.cc
   bench/pcl_icp.cc
-  bench/sample_stats.cc
   bench/sim_probe.cc
 )
 # GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).

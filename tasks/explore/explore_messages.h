@@ -23,6 +23,15 @@ struct ExploreStatusMsg {
   uint32_t fault_steps = 0;                                   // steps held for a stale scan
   uint32_t loop_closures = 0;  // constraints to a node other than the parent
   uint32_t optimizations = 0;  // pose graph results applied to the map
+  // The places learned online (place_job.h) as of the last result taken: places of the
+  // hierarchy, its SLINK levels, places detected and of them recognized, the nodes placed, and a
+  // digest of the places and levels (replay must give the same).
+  uint32_t places = 0;
+  uint32_t place_levels = 0;
+  uint32_t places_detected = 0;
+  uint32_t places_recognized = 0;
+  uint32_t nodes_placed = 0;
+  uint64_t places_digest = 0;
 
   void HashInto(exec::Hasher& h) const {
     h.Add(method);
@@ -41,6 +50,12 @@ struct ExploreStatusMsg {
     h.Add(fault_steps);
     h.Add(loop_closures);
     h.Add(optimizations);
+    h.Add(places);
+    h.Add(place_levels);
+    h.Add(places_detected);
+    h.Add(places_recognized);
+    h.Add(nodes_placed);
+    h.Add(places_digest);
   }
 };
 inline constexpr const char* kChannelExplore = "explore";

@@ -31,6 +31,42 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
     job_ = std::make_unique<algorithms::PoseGraphJob>(params_.map);
     worker_ = std::make_unique<exec::Worker>([job = job_.get()] { job->Run(); });
   }
+  if (params_.method == ExploreMethod::kVantage && params_.with_camera && params_.places_online) {
+    place_job_ = std::make_unique<PlaceJob>(params_.places, params_.map.max_nodes, frame_desc_,
+                                            frame_depths_);
+    place_worker_ = std::make_unique<exec::Worker>([job = place_job_.get()] { job->Run(); });
+  }
+}
+
+void ExploreTask::TakePlaces() {
+  place_worker_->Take();
+  const algorithms::OnlineHierarchy& h = place_job_->hierarchy();
+  status_.places = static_cast<uint32_t>(h.places());
+  status_.place_levels = static_cast<uint32_t>(h.levels());
+  status_.places_detected = static_cast<uint32_t>(place_job_->detected());
+  status_.places_recognized = static_cast<uint32_t>(place_job_->recognized());
+  status_.nodes_placed = static_cast<uint32_t>(h.nodes());
+  status_.places_digest = place_job_->Digest();
+}
+
+void ExploreTask::StepPlaces() {
+  if (!place_worker_) return;
+  if (place_worker_->in_flight() && ++place_steps_ >= kTakeAfterSteps) TakePlaces();
+  if (!place_worker_->in_flight() && place_frames_ > place_frames_handed_) {
+    place_job_->Prepare(place_frames_, map_, node_frame_, /*last=*/false);
+    place_worker_->Submit();
+    place_steps_ = 0;
+    place_frames_handed_ = place_frames_;
+  }
+}
+
+void ExploreTask::FinishPlaces() {
+  if (!place_worker_ || places_finished_) return;
+  if (place_worker_->in_flight()) TakePlaces();
+  place_job_->Prepare(place_frames_, map_, node_frame_, /*last=*/true);
+  place_worker_->Submit();
+  TakePlaces();
+  places_finished_ = true;
 }
 
 void ExploreTask::StepPoseGraph(bool submit) {
@@ -157,6 +193,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   if (status_.finished) {
     if (map_.adding() && !map_.StepAdd()) NodePlaced();  // the last node's matches
     StepPoseGraph(/*submit=*/true);  // the last loop closures still reach the map
+    StepPlaces();
     status_out_.Publish(status_, ctx.now);
     return exec::StepStatus::kOk;
   }
@@ -218,6 +255,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
     status_.unexplored = static_cast<uint32_t>(vantage_->unexplored().size());
     status_.finished = vantage_->state() == algorithms::ExploreState::kFinished;
     StepPoseGraph(/*submit=*/true);
+    StepPlaces();
   } else {
     out = frontier_->Step(in);
     status_.state = static_cast<uint8_t>(frontier_->state());

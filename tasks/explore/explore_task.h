@@ -33,6 +33,7 @@
 #include "exec/task.h"
 #include "exec/worker.h"
 #include "tasks/explore/explore_messages.h"
+#include "tasks/explore/place_job.h"
 #include "tasks/messages.h"
 #include "tasks/nav/nav_messages.h"
 
@@ -53,6 +54,10 @@ struct ExploreTaskParams {
   double place_spacing_m = 0.4;
   size_t max_place_frames = 4000;
   double max_range_m = 5.6;  // the scan depths' clamp
+  // With the camera and vantage points: learn the places from that stream as the robot goes,
+  // and grow the hierarchy over them (place_job.h), on a second worker.
+  bool places_online = false;
+  algorithms::PlaceLearnerParams places;
 };
 
 class ExploreTask final : public exec::Task {
@@ -69,6 +74,12 @@ class ExploreTask final : public exec::Task {
   // Waits for a pose graph job in flight and applies it (at the end of a run, before the map is
   // saved; never in a frame).
   void FinishPoseGraph();
+  // The same for the place job, then its last run over the whole stream: the open place is
+  // flushed and every node placed (after FinishPoseGraph; never in a frame).
+  void FinishPlaces();
+  // The places learned online and their hierarchy, once FinishPlaces ran (null before, or when
+  // not learning online: while the run goes on the job belongs to the worker).
+  const PlaceJob* finished_places() const { return places_finished_ ? place_job_.get() : nullptr; }
   // The appearance stream (with the camera): frames recorded, each frame's descriptor and scan
   // depths, and the frame recorded at each node (-1: none).
   size_t place_frames() const { return place_frames_; }
@@ -135,6 +146,15 @@ class ExploreTask final : public exec::Task {
   algorithms::Pose2d last_pose_;
   bool have_last_pose_ = false;
   static constexpr int kTakeAfterSteps = 5;  // 1 s at 5 Hz
+  // The place job (place_job.h): handed the stream's new frames when the last result was
+  // taken, taken kTakeAfterSteps releases later, like the pose graph's.
+  void StepPlaces();
+  void TakePlaces();
+  std::unique_ptr<PlaceJob> place_job_;
+  std::unique_ptr<exec::Worker> place_worker_;
+  int place_steps_ = 0;
+  size_t place_frames_handed_ = 0;
+  bool places_finished_ = false;
 };
 
 }  // namespace toponav::tasks

@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "exec/app/bench/sample_stats.h"
+#include "exec/app/report/sample_stats.h"
 #include "exec/app/session/session.h"
 #include "exec/clock.h"
 #include "exec/executive.h"

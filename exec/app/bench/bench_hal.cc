@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "exec/app/bench/sample_stats.h"
+#include "exec/app/report/sample_stats.h"
 #include "exec/app/session/session.h"
 #include "exec/clock.h"
 #include "hal/kobuki/kobuki_protocol.h"

@@ -15,7 +15,7 @@
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
-#include "exec/app/bench/sample_stats.h"
+#include "exec/app/report/sample_stats.h"
 #include "exec/app/datasets/dimacs.h"
 #include "exec/app/datasets/indoor_graph.h"
 #include "exec/app/datasets/movingai.h"

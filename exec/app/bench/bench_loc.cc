@@ -13,7 +13,7 @@
 #include "algorithms/localization/scan_matcher.h"
 #include "exec/app/bench/pcl_icp.h"
 #include "exec/app/bench/reference_survey.h"
-#include "exec/app/bench/sample_stats.h"
+#include "exec/app/report/sample_stats.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/session.h"

@@ -15,7 +15,7 @@
 #include "algorithms/places/place_detector.h"
 #include "algorithms/places/place_features.h"
 #include "algorithms/places/place_memory.h"
-#include "exec/app/bench/sample_stats.h"
+#include "exec/app/report/sample_stats.h"
 #include "exec/app/datasets/floor_labels.h"
 #include "exec/app/report/canvas.h"
 #include "exec/app/stack/task_params.h"

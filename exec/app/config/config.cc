@@ -229,6 +229,7 @@ void ReadPlaces(ConfigReader& r, Config* c) {
   r.Double("places.memory_w_laser", &p.memory_w_laser, 0.0, 1e3);
   r.Double("places.frame_spacing_m", &p.frame_spacing_m, 0.05, 10.0);
   r.Int("places.max_frames", &p.max_frames, 1, 100000);
+  r.Bool("places.online", &p.online);
 }
 
 // ros.*: the ROS bridge

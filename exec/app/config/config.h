@@ -200,6 +200,9 @@ struct PlacesConfig {
   // much travel (the tuning's COLD node sequences are 0.4 m apart), at most max_frames.
   double frame_spacing_m = 0.4;
   int max_frames = 4000;
+  // Learn the places as the robot explores and grow the hierarchy over them (issue 14): the
+  // saved map keeps those places. Off: the places are found in the stream after the mission.
+  bool online = true;
 };
 
 struct SimConfig {

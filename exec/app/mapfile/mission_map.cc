@@ -10,12 +10,8 @@
 namespace toponav::app::mapfile {
 
 algorithms::TopoBuildParams TopoBuildParamsFrom(const Config& config) {
-  const PlacesParams p = PlacesParamsFrom(config);
   algorithms::TopoBuildParams b;
-  b.detect_features = p.detect_features;
-  b.memory_features = p.memory_features;
-  b.detector = p.detector;
-  b.memory = p.memory;
+  static_cast<algorithms::PlaceLearnerParams&>(b) = PlacesParamsFrom(config);
   return b;
 }
 
@@ -94,6 +90,19 @@ algorithms::ReferenceMap ReferenceMapFrom(const algorithms::TopoMap& map) {
   return ref;
 }
 
+algorithms::PlaceStream PlaceStreamOf(const tasks::ExploreTask& explore,
+                                      std::vector<int32_t>* node_frame) {
+  algorithms::PlaceStream stream;
+  for (size_t i = 0; i < explore.place_frames(); ++i) {
+    stream.cameras.push_back(explore.frame_descriptor(i));
+    stream.depths.push_back(explore.frame_depths(i));
+  }
+  node_frame->clear();
+  for (size_t i = 0; i < explore.map().complete_nodes(); ++i)
+    node_frame->push_back(explore.node_frame(i));
+  return stream;
+}
+
 algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& config,
                                const algorithms::Pose2d* world_origin) {
   const algorithms::ExploredMap& explored = explore.map();
@@ -117,14 +126,16 @@ algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& 
   }
   AddVisibilityEdges(&map, config.robot.radius_m, config.explore.tau_max_m,
                      config.explore.tau_max_m);
-  if (explore.place_frames() > 0) {
-    algorithms::PlaceStream stream;
+  if (const tasks::PlaceJob* online = explore.finished_places();
+      online != nullptr && online->learner().memory().size() > 0 &&
+      online->node_entry().size() == map.nodes.size()) {
+    // The places the robot learned as it explored (place_job.h).
+    for (size_t i = 0; i < map.nodes.size(); ++i) map.nodes[i].place = online->node_entry()[i];
+    algorithms::PlacesFromEntries(online->learner().memory(), TopoBuildParamsFrom(config).criterion,
+                                  &map);
+  } else if (explore.place_frames() > 0) {
     std::vector<int32_t> node_frame;
-    for (size_t i = 0; i < explore.place_frames(); ++i) {
-      stream.cameras.push_back(explore.frame_descriptor(i));
-      stream.depths.push_back(explore.frame_depths(i));
-    }
-    for (size_t i = 0; i < map.nodes.size(); ++i) node_frame.push_back(explore.node_frame(i));
+    const algorithms::PlaceStream stream = PlaceStreamOf(explore, &node_frame);
     algorithms::BuildPlaces(TopoBuildParamsFrom(config), stream, node_frame, &map);
   } else {
     algorithms::BuildPlaces(TopoBuildParamsFrom(config), {}, &map);

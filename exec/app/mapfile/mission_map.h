@@ -23,6 +23,11 @@ algorithms::TopoBuildParams TopoBuildParamsFrom(const Config& config);
 // descriptor), its edges and visibility edges, and the places detected on its appearance stream
 // (the frames it recorded every places.frame_spacing_m; without the camera, the nodes' scans).
 // `world_origin` (simulation only, may be null): the map frame in the world, for meters.
+// The appearance stream the explore task recorded, and the frame recorded at each of its map's
+// complete nodes (-1: none).
+algorithms::PlaceStream PlaceStreamOf(const tasks::ExploreTask& explore,
+                                      std::vector<int32_t>* node_frame);
+
 algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& config,
                                const algorithms::Pose2d* world_origin);
 

@@ -271,6 +271,7 @@ SessionResult RunRobot(const RunArgs& args) {
   if (stack.explore() != nullptr && (save || recorder)) {
     // Built once the base is stopped: a file write has no place between real-time frames.
     stack.mutable_explore()->FinishPoseGraph();
+    stack.mutable_explore()->FinishPlaces();
     const algorithms::TopoMap m = mapfile::MissionMap(*stack.explore(), config, nullptr);
     std::vector<uint8_t> grid;  // the explored grid, once
     if (recorder && internal::MapGridMessage(m, config, recorder->BagTimeNs(end), &grid)) {

@@ -5,6 +5,8 @@
 
 #include "exec/app/report/explore_png.h"
 #include "exec/app/report/run_png.h"
+#include "exec/app/report/sample_stats.h"
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/reference_map_json.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/sim_run.h"
@@ -59,6 +61,62 @@ nlohmann::json NavigationJson(const SimRun& run, SessionResult* result) {
           {"goals", goals}};
 }
 
+// summary.json's `exploration.online_places`: the places learned as the robot explored and the
+// hierarchy grown over them (tasks/explore/place_job.h). Its routes are checked against a flat
+// Dijkstra on the same graph (up to 8 targets per node), its places against those the recorded
+// stream gives after the mission (the same detector and memory over the same frames; only the
+// nodes between places may differ, by the rule that places them).
+nlohmann::json OnlinePlacesJson(const SimRun& run, const tasks::PlaceJob* job) {
+  const algorithms::OnlineHierarchy& h = job->hierarchy();
+  nlohmann::json j = {{"places", h.places()},
+                      {"levels", h.levels()},
+                      {"nodes_placed", h.nodes()},
+                      {"places_detected", job->detected()},
+                      {"places_recognized", job->recognized()},
+                      {"added_in_place", h.places_added_in_place()},
+                      {"rebuilds", h.rebuilds()},
+                      {"add_place_us_p50", Quantile(job->in_place_us(), 0.5)},
+                      {"add_place_us_p99", Quantile(job->in_place_us(), 0.99)},
+                      {"rebuild_us_p50", Quantile(job->rebuild_us(), 0.5)},
+                      {"rebuild_us_p99", Quantile(job->rebuild_us(), 0.99)}};
+  const algorithms::ShortestPathSearch::Filter all;
+  algorithms::ShortestPathSearch flat(h.graph());
+  int64_t pairs = 0;
+  double max_gap = 0.0;
+  const int32_t n = h.nodes();
+  for (int32_t s = 0; s < n; ++s) {
+    const std::vector<double>& d = flat.DistancesFrom(s, all);
+    for (int32_t k = 1; k <= 8 && k < n; ++k) {
+      const int32_t t = (s + k * 7919) % n;
+      if (t == s || !std::isfinite(d[static_cast<size_t>(t)])) continue;
+      const double c = h.Cost(s, t);
+      max_gap = std::max(max_gap, (c - d[static_cast<size_t>(t)]) /
+                                      std::max(d[static_cast<size_t>(t)], 1e-9));
+      ++pairs;
+    }
+  }
+  j["route_pairs_checked"] = pairs;
+  j["route_max_gap_to_dijkstra"] = max_gap;
+  // The same stream after the mission (BuildPlaces' rule for the nodes between places).
+  const tasks::ExploreTask& ex = *run.stack.explore();
+  std::vector<int32_t> node_frame;
+  const algorithms::PlaceStream stream = mapfile::PlaceStreamOf(ex, &node_frame);
+  algorithms::TopoMap after;
+  after.nodes.resize(node_frame.size());
+  for (const algorithms::ExploredEdge& e : ex.map().edges()) {
+    after.edges.push_back({e.from, e.to, e.relative, e.cost_m});
+  }
+  algorithms::BuildPlaces(mapfile::TopoBuildParamsFrom(run.config), stream, node_frame, &after);
+  int64_t same = 0;
+  const std::vector<int32_t>& online = job->node_entry();
+  for (size_t i = 0; i < after.nodes.size() && i < online.size(); ++i) {
+    const int32_t p = after.nodes[i].place;
+    same += p >= 0 && after.places[static_cast<size_t>(p)].memory == online[i];
+  }
+  j["nodes_placed_as_after_mission"] = same;
+  return j;
+}
+
 // summary.json's `exploration`: the explorer's own account and the meter's figures against truth.
 nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
   const tasks::ExploreTask& ex = *run.stack.explore();
@@ -87,6 +145,8 @@ nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
     j["explore_us_p99"] = static_cast<double>(h.Percentile(0.99)) / 1000.0;
     j["explore_budget_us"] = executive.table()[i].budget_us;
   }
+  if (const tasks::PlaceJob* job = ex.finished_places(); job != nullptr)
+    j["online_places"] = OnlinePlacesJson(run, job);
   result->exploration = j;
   return j;
 }

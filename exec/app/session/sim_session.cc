@@ -394,7 +394,11 @@ void RunFrames(const SimArgs& args, SimRun* run) {
     if (settle == 0) break;
   }
   // A pose graph job still in flight reaches the map: after the last frame, so the run is the same.
-  if (tasks::ExploreTask* ex = run->stack.mutable_explore(); ex != nullptr) ex->FinishPoseGraph();
+  // Then the place job's last run: every node gets its place.
+  if (tasks::ExploreTask* ex = run->stack.mutable_explore(); ex != nullptr) {
+    ex->FinishPoseGraph();
+    ex->FinishPlaces();
+  }
   saved_nodes = static_cast<size_t>(-1);
   SaveMap(args, run, &saved_nodes);  // the end, even with no node since the last save
 }

@@ -7,9 +7,7 @@
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/localization/pose_ekf.h"
 #include "algorithms/odometry/wheel_odometry.h"
-#include "algorithms/places/place_detector.h"
-#include "algorithms/places/place_features.h"
-#include "algorithms/places/place_memory.h"
+#include "algorithms/places/place_learner.h"
 #include "algorithms/safety/velocity_governor.h"
 #include "exec/app/config/config.h"
 #include "exec/app/stack/task_table.h"
@@ -36,11 +34,7 @@ tasks::GuideTaskParams GuideParamsFrom(const Config& config);
 tasks::ExploreTaskParams ExploreParamsFrom(const Config& config);
 
 // places.*: the features for detection and for the place memory, the detector, the memory.
-struct PlacesParams {
-  algorithms::PlaceFeatureParams detect_features, memory_features;
-  algorithms::PlaceDetectorParams detector;
-  algorithms::PlaceMemoryParams memory;
-};
+using PlacesParams = algorithms::PlaceLearnerParams;
 PlacesParams PlacesParamsFrom(const Config& config);
 tasks::NavTaskParams NavParamsFrom(const Config& config,
                                    const std::vector<algorithms::Pose2d>& goals, DriveKind kind,

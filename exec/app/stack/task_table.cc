@@ -90,6 +90,8 @@ TaskPtr MakeExplore(const exec::TaskSpec&, TaskParts* p) {
   params.place_spacing_m = p->config->places.frame_spacing_m;
   params.max_place_frames = static_cast<size_t>(p->config->places.max_frames);
   params.max_range_m = p->config->explore.tau_max_m;
+  params.places = PlacesParamsFrom(*p->config);
+  params.places_online = p->config->places.online;
   auto e = std::make_unique<tasks::ExploreTask>(params);
   p->explore = e.get();
   return e;

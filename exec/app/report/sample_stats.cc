@@ -1,9 +1,9 @@
-#include "exec/app/bench/sample_stats.h"
+#include "exec/app/report/sample_stats.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace toponav::app::bench {
+namespace toponav::app {
 
 double Mean(const std::vector<double>& sample) {
   double sum = 0.0;
@@ -18,4 +18,4 @@ double Quantile(std::vector<double> sample, double q) {
   return sample[static_cast<size_t>(std::llround(rank))];
 }
 
-}  // namespace toponav::app::bench
+}  // namespace toponav::app

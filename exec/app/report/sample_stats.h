@@ -1,11 +1,11 @@
-// Summary statistics of a sample of measurements, for the benchmark reports: the mean and the
+// Summary statistics of a sample of measurements, for the benchmarks and the run reports: the mean and the
 // nearest-rank quantile (q in [0, 1]: element round(q * (n - 1)) of the sorted sample, so
 // q = 0.5 is the median and q = 1 the maximum). Both are 0 for an empty sample.
 #pragma once
 
 #include <vector>
 
-namespace toponav::app::bench {
+namespace toponav::app {
 
 double Mean(const std::vector<double>& sample);
 double Quantile(std::vector<double> sample, double q);
@@ -14,8 +14,8 @@ double Quantile(std::vector<double> sample, double q);
 struct Series {
   std::vector<double> v;
   void Add(double x) { v.push_back(x); }
-  double Mean() const { return bench::Mean(v); }
+  double Mean() const { return app::Mean(v); }
   double Q(double q) const { return Quantile(v, q); }
 };
 
-}  // namespace toponav::app::bench
+}  // namespace toponav::app
