@@ -2,8 +2,11 @@
 
 namespace toponav::algorithms {
 
-Graph::Graph(int32_t num_nodes, const std::vector<Arc>& arcs)
-    : num_nodes_(num_nodes), offsets_(static_cast<size_t>(num_nodes) + 1, 0) {
+Graph::Graph(int32_t num_nodes, const std::vector<Arc>& arcs) { Assign(num_nodes, arcs); }
+
+void Graph::Assign(int32_t num_nodes, const std::vector<Arc>& arcs) {
+  num_nodes_ = num_nodes;
+  offsets_.assign(static_cast<size_t>(num_nodes) + 1, 0);
   for (const Arc& a : arcs) ++offsets_[static_cast<size_t>(a.from) + 1];
   for (size_t i = 1; i < offsets_.size(); ++i) offsets_[i] += offsets_[i - 1];
   heads_.resize(arcs.size());

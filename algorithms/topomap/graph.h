@@ -19,6 +19,8 @@ class Graph {
   Graph() = default;
   // Builds the arrays from an arc list (any order). Node ids are 0..num_nodes-1.
   Graph(int32_t num_nodes, const std::vector<Arc>& arcs);
+  // The same, in place: the arrays keep their storage (a graph rebuilt as it grows).
+  void Assign(int32_t num_nodes, const std::vector<Arc>& arcs);
 
   int32_t num_nodes() const { return num_nodes_; }
   int64_t num_arcs() const { return static_cast<int64_t>(heads_.size()); }

@@ -4,16 +4,16 @@
 
 namespace toponav::algorithms {
 
-bool OnlineHierarchy::Valid(std::span<const int32_t> places,
-                            std::span<const OnlineEdge> edges) const {
+bool OnlineHierarchy::Valid(std::span<const int32_t> places, std::span<const Arc> arcs) const {
   int32_t next = places_;
   for (int32_t p : places) {
     if (p < 0 || p > next) return false;
     if (p == next) ++next;
   }
   const auto n = static_cast<int64_t>(place_of_.size() + places.size());
-  for (const OnlineEdge& e : edges) {
-    if (e.a < 0 || e.b < 0 || e.a >= n || e.b >= n || !std::isfinite(e.cost) || e.cost < 0.0)
+  for (const Arc& a : arcs) {
+    if (a.from < 0 || a.to < 0 || a.from >= n || a.to >= n || !std::isfinite(a.cost) ||
+        a.cost < 0.0)
       return false;
   }
   return true;
@@ -21,9 +21,9 @@ bool OnlineHierarchy::Valid(std::span<const int32_t> places,
 
 OnlineHierarchy::Grew OnlineHierarchy::Add(std::span<const Pose2d> positions,
                                            std::span<const int32_t> places,
-                                           std::span<const OnlineEdge> edges) {
-  if (positions.size() != places.size() || !Valid(places, edges)) return Grew::kRejected;
-  if (positions.empty() && edges.empty()) return Grew::kNothing;
+                                           std::span<const Arc> arcs) {
+  if (positions.size() != places.size() || !Valid(places, arcs)) return Grew::kRejected;
+  if (positions.empty() && arcs.empty()) return Grew::kNothing;
   const auto old_nodes = static_cast<int32_t>(place_of_.size());
   const int32_t old_places = places_;
   for (size_t i = 0; i < positions.size(); ++i) {
@@ -32,29 +32,25 @@ OnlineHierarchy::Grew OnlineHierarchy::Add(std::span<const Pose2d> positions,
     place_of_.push_back(places[i]);
     places_ = std::max(places_, places[i] + 1);
   }
-  for (const OnlineEdge& e : edges) {
-    if (e.a == e.b) continue;
-    arcs_.push_back({e.a, e.b, e.cost});
-    arcs_.push_back({e.b, e.a, e.cost});
-  }
-  // In place: an overlay to grow, every new node in a new place, every new edge at a new node.
+  arcs_.insert(arcs_.end(), arcs.begin(), arcs.end());
+  // In place: an overlay to grow, every new node in a new place, every new arc at a new node.
   bool in_place = overlay_ != nullptr;
   for (int32_t p : places) in_place = in_place && p >= old_places;
-  for (const OnlineEdge& e : edges) in_place = in_place && std::max(e.a, e.b) >= old_nodes;
+  for (const Arc& a : arcs) in_place = in_place && std::max(a.from, a.to) >= old_nodes;
   RebuildGraph();
-  if (in_place && GrowInPlace(places)) return Grew::kInPlace;
+  if (in_place && GrowInPlace(places, arcs)) return Grew::kInPlace;
   Rebuild();
   return Grew::kRebuilt;
 }
 
 void OnlineHierarchy::RebuildGraph() {
-  graph_ = Graph(static_cast<int32_t>(place_of_.size()), arcs_);
-  graph_.x = x_;
-  graph_.y = y_;
+  graph_.Assign(static_cast<int32_t>(place_of_.size()), arcs_);
+  graph_.x.assign(x_.begin(), x_.end());
+  graph_.y.assign(y_.begin(), y_.end());
 }
 
-bool OnlineHierarchy::GrowInPlace(std::span<const int32_t> places) {
-  if (!overlay_->Grow(places, places_)) return false;
+bool OnlineHierarchy::GrowInPlace(std::span<const int32_t> places, std::span<const Arc> arcs) {
+  if (!overlay_->Grow(places, places_, arcs)) return false;
   while (overlay_->num_active() < places_) {
     const std::vector<PlaceEdge> edges = overlay_->AddPlace();
     exact_->Update(slink_->AddPlace(edges));

@@ -4,13 +4,14 @@
 // them (multilevel_overlay.h).
 //
 // Add hands over what the robot learned since the last call: new nodes (their positions and
-// places) and new edges (with their costs, kept as given: a later pose correction does not
-// change a cost the cliques already hold). When every new node is in a new place and every new
-// edge has a new node at one end, the hierarchy grows in place: PlaceOverlay::Grow, then per new
-// place PlaceOverlay::AddPlace, SlinkHierarchy::AddPlace and MultiLevelOverlay::Update, which
-// re-customizes only the cells whose members or transition nodes changed. Otherwise (a revisited
-// place took new nodes, an edge closed a loop between old nodes) everything is built again. Both
-// give the same routes: the exact search's cost is the optimum either way.
+// places) and new arcs (with their costs, kept as given: a later pose correction does not
+// change a cost the cliques already hold; an edge driven both ways is two arcs). When every new
+// node is in a new place and every new arc has a new node at one end, the hierarchy grows in place:
+// PlaceOverlay::Grow, then per new place PlaceOverlay::AddPlace, SlinkHierarchy::AddPlace and
+// MultiLevelOverlay::Update, which re-customizes only the cells whose members or transition nodes
+// changed. Otherwise (a revisited place took new nodes, an arc closed a loop between old nodes)
+// everything is built again. Both give the same routes: the exact search's cost is the optimum
+// either way.
 //
 // Allocates: it runs beside the executive (the exploration task's worker), not in a frame.
 #pragma once
@@ -28,12 +29,6 @@
 
 namespace toponav::algorithms {
 
-struct OnlineEdge {
-  int32_t a = 0;  // node ids (old or new)
-  int32_t b = 0;
-  double cost = 0.0;  // both ways
-};
-
 class OnlineHierarchy {
  public:
   enum class Grew : uint8_t { kNothing, kInPlace, kRebuilt, kRejected };
@@ -42,10 +37,11 @@ class OnlineHierarchy {
       : criterion_(criterion) {}
 
   // Appends nodes (`positions[i]`, `places[i]`: an existing place, or the next new one:
-  // places() for the first, then on) and edges. kRejected, with nothing changed, for a place id
-  // out of that order, an edge to a node that does not exist or a negative or non-finite cost.
+  // places() for the first, then on) and arcs between any nodes, old or new. kRejected, with
+  // nothing changed, for a place id out of that order, an arc to a node that does not exist or
+  // a negative or non-finite cost.
   Grew Add(std::span<const Pose2d> positions, std::span<const int32_t> places,
-           std::span<const OnlineEdge> edges);
+           std::span<const Arc> arcs);
 
   int32_t nodes() const { return static_cast<int32_t>(place_of_.size()); }
   int32_t places() const { return places_; }
@@ -63,8 +59,8 @@ class OnlineHierarchy {
   HierPath Path(int32_t s, int32_t t) const;
 
  private:
-  bool Valid(std::span<const int32_t> places, std::span<const OnlineEdge> edges) const;
-  bool GrowInPlace(std::span<const int32_t> places);
+  bool Valid(std::span<const int32_t> places, std::span<const Arc> arcs) const;
+  bool GrowInPlace(std::span<const int32_t> places, std::span<const Arc> arcs);
   void Rebuild();
   void RebuildGraph();
 

@@ -345,12 +345,18 @@ std::vector<PlaceEdge> PlaceOverlay::AddPlace() {
   return edges;
 }
 
-bool PlaceOverlay::Grow(std::span<const int32_t> new_node_places, int32_t num_places) {
+bool PlaceOverlay::Grow(std::span<const int32_t> new_node_places, int32_t num_places,
+                        std::span<const Arc> new_arcs) {
   const size_t old_nodes = place_of_.size(), nodes = static_cast<size_t>(g_.num_nodes());
   if (tables_ || nodes != old_nodes + new_node_places.size() || num_places < num_places_)
     return false;
   for (int32_t p : new_node_places) {
     if (p < num_active_ || p >= num_places) return false;
+  }
+  for (const Arc& a : new_arcs) {
+    if (a.from < 0 || a.to < 0 || static_cast<size_t>(std::max(a.from, a.to)) >= nodes ||
+        static_cast<size_t>(std::max(a.from, a.to)) < old_nodes)
+      return false;
   }
   const auto places = static_cast<size_t>(num_places);
   num_places_ = num_places;
@@ -391,8 +397,8 @@ bool PlaceOverlay::Grow(std::span<const int32_t> new_node_places, int32_t num_pl
       cy_[static_cast<size_t>(p)] = y;
     }
   }
-  // The new arcs (each has a new node at one end: the new nodes' own, and the old nodes' arcs
-  // to new ones) join places; one-way arcs into a new node are found from the old side.
+  // The new arcs join places, and keep the distances symmetric only when each has its reverse
+  // of the same cost (which is new too: it has the same ends).
   std::vector<int32_t> touched;
   auto join = [&](int32_t u, int32_t v) {
     const auto pu = static_cast<int32_t>(Place(u)), pv = static_cast<int32_t>(Place(v));
@@ -402,17 +408,13 @@ bool PlaceOverlay::Grow(std::span<const int32_t> new_node_places, int32_t num_pl
     touched.push_back(pu);
     touched.push_back(pv);
   };
-  for (size_t v = old_nodes; v < nodes; ++v) {
-    const auto u = static_cast<int32_t>(v);
-    for (int64_t a = g_.begin(u); a < g_.end(u); ++a) join(u, g_.head(a));
-  }
-  symmetric_ = HasEqualReverseArcs(g_);
-  if (!symmetric_) {
-    for (int32_t u = 0; u < static_cast<int32_t>(old_nodes); ++u) {
-      for (int64_t a = g_.begin(u); a < g_.end(u); ++a) {
-        if (static_cast<size_t>(g_.head(a)) >= old_nodes) join(u, g_.head(a));
-      }
-    }
+  for (const Arc& a : new_arcs) join(a.from, a.to);
+  for (size_t i = 0; i < new_arcs.size() && symmetric_; ++i) {
+    const Arc& a = new_arcs[i];
+    bool reverse = false;
+    for (int64_t b = g_.begin(a.to); b < g_.end(a.to) && !reverse; ++b)
+      reverse = g_.head(b) == a.from && g_.cost(b) == a.cost;
+    symmetric_ = reverse;
   }
   for (int32_t p : touched) {
     auto& adj = adjacent_[static_cast<size_t>(p)];

@@ -73,10 +73,12 @@ class PlaceOverlay {
   // The graph given at construction (the same object) was rebuilt with more nodes, as when the
   // robot maps on: the old nodes keep their ids and their arcs among themselves, the new nodes
   // (num_nodes before .. after) are in `new_node_places` order, every one in a place not mapped
-  // yet (>= num_active(), < num_places, which may grow), and every new arc has a new node at
-  // one end. The new places are then mapped by AddPlace, in order. False (nothing changed) when
-  // the sizes or places break these rules, or with border tables (not kept up here).
-  bool Grow(std::span<const int32_t> new_node_places, int32_t num_places);
+  // yet (>= num_active(), < num_places, which may grow), and `new_arcs` are the graph's new
+  // arcs, each with a new node at one end. The new places are then mapped by AddPlace, in
+  // order. Costs O(new nodes and arcs), not O(graph). False (nothing changed) when the sizes,
+  // places or arcs break these rules, or with border tables (not kept up here).
+  bool Grow(std::span<const int32_t> new_node_places, int32_t num_places,
+            std::span<const Arc> new_arcs);
 
   // Distance tables between every node and its place's transition nodes (inside the place), in
   // transition_nodes() order; built when `table_bytes` at construction was enough for them

@@ -31,13 +31,13 @@ ShortestPathSearch::ShortestPathSearch(const Graph& graph)
     : g_(graph),
       dist_(static_cast<size_t>(graph.num_nodes()), kInf),
       parent_(static_cast<size_t>(graph.num_nodes()), -1),
-      heuristic_scale_(LeastCostPerLength(graph)) {}
+      heuristic_scale_(-1.0) {}
 
 void ShortestPathSearch::Resize() {
   Reset();
   dist_.resize(static_cast<size_t>(g_.num_nodes()), kInf);
   parent_.resize(static_cast<size_t>(g_.num_nodes()), -1);
-  heuristic_scale_ = LeastCostPerLength(g_);
+  heuristic_scale_ = -1.0;
 }
 
 void ShortestPathSearch::Reset() {
@@ -112,6 +112,7 @@ const std::vector<double>& ShortestPathSearch::DistancesFrom(int32_t s, const Fi
 PathResult ShortestPathSearch::AStar(int32_t s, int32_t t) {
   if (!g_.has_coordinates()) return Dijkstra(s, t);
   Reset();
+  if (heuristic_scale_ < 0.0) heuristic_scale_ = LeastCostPerLength(g_);
   const double tx = g_.x[static_cast<size_t>(t)], ty = g_.y[static_cast<size_t>(t)];
   auto h = [&](int32_t v) {
     return heuristic_scale_ *

@@ -40,7 +40,7 @@ class ShortestPathSearch {
  public:
   explicit ShortestPathSearch(const Graph& graph);
   // After the graph (the same object) was rebuilt with more nodes: sizes the labels for them
-  // and recomputes A*'s cost-per-length scale.
+  // (A*'s cost-per-length scale is found again at its next query).
   void Resize();
 
   using Filter = SearchFilter;
@@ -56,6 +56,7 @@ class ShortestPathSearch {
 
   // The labels of the last search (+inf where it did not reach), valid until the next one.
   const std::vector<double>& distances() const { return dist_; }
+  // A*'s cost per unit of straight-line length (found at the first A* query; -1 before).
   double heuristic_scale() const { return heuristic_scale_; }
 
  private:
@@ -65,7 +66,7 @@ class ShortestPathSearch {
   std::vector<double> dist_;
   std::vector<int32_t> parent_;
   std::vector<int32_t> touched_;
-  double heuristic_scale_ = 0.0;
+  double heuristic_scale_ = -1.0;  // found at the first A* query (an O(arcs) pass)
 };
 
 }  // namespace toponav::algorithms

@@ -52,13 +52,13 @@ void PlaceJob::Take(const LearnedPlace& place) {
 
 int32_t PlaceJob::EntryOf(size_t node, int32_t frame) const {
   const int32_t parent = node_parent_[node];
-  const int32_t parent_entry =
-      parent >= 0 && static_cast<size_t>(parent) < node_entry_.size()
-          ? node_entry_[static_cast<size_t>(parent)]
-          : (node_entry_.empty() ? -1 : node_entry_.back());
+  const int32_t parent_entry = parent >= 0 && static_cast<size_t>(parent) < node_entry_.size()
+                                   ? node_entry_[static_cast<size_t>(parent)]
+                                   : (node_entry_.empty() ? -1 : node_entry_.back());
   if (frame < 0) return parent_entry;
   if (frame > closed_frame_) return finished_ ? parent_entry : -2;
-  if (frame_entry_[static_cast<size_t>(frame)] >= 0) return frame_entry_[static_cast<size_t>(frame)];
+  if (frame_entry_[static_cast<size_t>(frame)] >= 0)
+    return frame_entry_[static_cast<size_t>(frame)];
   // Between places: the place that follows (taken_ is in stream order).
   for (const LearnedPlace& p : taken_) {
     if (static_cast<int64_t>(p.first) > frame) return p.entry >= 0 ? p.entry : parent_entry;
@@ -74,7 +74,7 @@ void PlaceJob::PlaceNewNodes() {
   for (size_t i = first; i < nodes_in_; ++i) {
     int32_t entry = EntryOf(i, node_frame_[i]);
     if (entry == -2) break;  // its place has not closed yet
-    if (entry < 0) {  // no frame and no parent's place: the first place, once there is one
+    if (entry < 0) {         // no frame and no parent's place: the first place, once there is one
       if (learner_.memory().size() == 0) break;
       entry = 0;
     }
@@ -86,16 +86,18 @@ void PlaceJob::PlaceNewNodes() {
     positions.push_back(node_pose_[i]);
     places.push_back(place);
   }
-  std::vector<algorithms::OnlineEdge> edges;
+  std::vector<algorithms::Arc> arcs;  // each edge both ways
   const auto placed = static_cast<int32_t>(node_entry_.size());
-  while (edges_done_ < edges_in_ && std::max(edges_[edges_done_].from, edges_[edges_done_].to) <
-                                        placed) {
+  while (edges_done_ < edges_in_ &&
+         std::max(edges_[edges_done_].from, edges_[edges_done_].to) < placed) {
     const Edge& e = edges_[edges_done_++];
-    edges.push_back({e.from, e.to, e.cost_m});
+    if (e.from == e.to) continue;
+    arcs.push_back({e.from, e.to, e.cost_m});
+    arcs.push_back({e.to, e.from, e.cost_m});
   }
   const int32_t places_before = hierarchy_.places();
   const exec::Duration t0 = exec::ThreadCpuNow();
-  const OnlineHierarchy::Grew grew = hierarchy_.Add(positions, places, edges);
+  const OnlineHierarchy::Grew grew = hierarchy_.Add(positions, places, arcs);
   const double us = exec::ToMicroseconds(exec::ThreadCpuNow() - t0);
   const int32_t added = hierarchy_.places() - places_before;
   if (grew == OnlineHierarchy::Grew::kInPlace && added > 0) {
@@ -117,8 +119,8 @@ void PlaceJob::Run() {
       // Not one place reached plenitude: the whole stream is one place.
       place.first = 0;
       place.last = static_cast<uint32_t>(frames_done_ - 1);
-      place.entry = learner_.LearnFrame(frame_desc_[0], frame_depths_[0],
-                                        static_cast<int>(frames_done_));
+      place.entry =
+          learner_.LearnFrame(frame_desc_[0], frame_depths_[0], static_cast<int>(frames_done_));
       place.recognized = false;
       Take(place);
     }

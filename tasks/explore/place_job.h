@@ -82,11 +82,11 @@ class PlaceJob {
   size_t edges_in_ = 0;
   // The job's own state.
   size_t frames_done_ = 0;
-  std::vector<int32_t> frame_entry_;                // per frame: the entry of its place, -1
-  std::vector<algorithms::LearnedPlace> taken_;     // in order
-  int64_t closed_frame_ = -1;                       // the last frame of the last place taken
-  std::vector<int32_t> node_entry_;                 // per placed node
-  std::vector<int32_t> place_of_entry_;             // entry -> the hierarchy's place, -1
+  std::vector<int32_t> frame_entry_;             // per frame: the entry of its place, -1
+  std::vector<algorithms::LearnedPlace> taken_;  // in order
+  int64_t closed_frame_ = -1;                    // the last frame of the last place taken
+  std::vector<int32_t> node_entry_;              // per placed node
+  std::vector<int32_t> place_of_entry_;          // entry -> the hierarchy's place, -1
   size_t edges_done_ = 0;
   int64_t detected_ = 0, recognized_ = 0;
   bool finished_ = false;

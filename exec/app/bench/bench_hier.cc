@@ -12,14 +12,15 @@
 #include "algorithms/topomap/certified_search.h"
 #include "algorithms/topomap/landmark_bounds.h"
 #include "algorithms/topomap/multilevel_overlay.h"
+#include "algorithms/topomap/online_hierarchy.h"
 #include "algorithms/topomap/place_overlay.h"
 #include "algorithms/topomap/rhps.h"
 #include "algorithms/topomap/shortest_path.h"
-#include "exec/app/report/sample_stats.h"
 #include "exec/app/datasets/dimacs.h"
 #include "exec/app/datasets/indoor_graph.h"
 #include "exec/app/datasets/movingai.h"
 #include "exec/app/report/hierarchy_png.h"
+#include "exec/app/report/sample_stats.h"
 #include "exec/app/session/session.h"
 #include "exec/clock.h"
 #include "exec/rng.h"
@@ -334,6 +335,72 @@ void WritePictures(const std::string& dir, const PlaceGraph& g, const HierMap& m
   }
 }
 
+// The map grown online, as a robot would learn it (algorithms/topomap/online_hierarchy.h): the
+// places handed over one at a time in index order, each with its nodes (renumbered in that
+// order) and its arcs to the places before it. Per place, the thread CPU time of
+// OnlineHierarchy::Add, the ground graph's rebuild included. Then queries against a flat
+// Dijkstra on the same graph check what was grown. Only on graphs with coordinates (eq. 5.4)
+// of at most kMaxNodes nodes: every Add rebuilds the ground graph's arrays.
+nlohmann::json OnlineGrowthJson(const PlaceGraph& g, algorithms::LevelCriterion criterion,
+                                const std::vector<Query>& queries) {
+  constexpr int32_t kMaxNodes = 50'000;
+  const algorithms::Graph& graph = g.graph;
+  if (!graph.has_coordinates() || graph.num_nodes() > kMaxNodes || g.num_places < 2)
+    return {{"skipped", "needs coordinates and at most 50000 nodes"}};
+  const auto n = static_cast<size_t>(graph.num_nodes());
+  std::vector<std::vector<int32_t>> members(static_cast<size_t>(g.num_places));
+  for (size_t v = 0; v < n; ++v)
+    members[static_cast<size_t>(g.place_of[v])].push_back(static_cast<int32_t>(v));
+  std::vector<int32_t> online_id(n, -1);
+  int32_t next = 0;
+  for (const auto& m : members) {
+    for (int32_t v : m) online_id[static_cast<size_t>(v)] = next++;
+  }
+  // Each arc goes with the later of its two places.
+  std::vector<std::vector<algorithms::Arc>> arcs_of(members.size());
+  for (int32_t u = 0; u < graph.num_nodes(); ++u) {
+    for (int64_t a = graph.begin(u); a < graph.end(u); ++a) {
+      const int32_t v = graph.head(a);
+      const int32_t step =
+          std::max(g.place_of[static_cast<size_t>(u)], g.place_of[static_cast<size_t>(v)]);
+      arcs_of[static_cast<size_t>(step)].push_back(
+          {online_id[static_cast<size_t>(u)], online_id[static_cast<size_t>(v)], graph.cost(a)});
+    }
+  }
+  algorithms::OnlineHierarchy online(criterion);
+  std::vector<double> add_us;
+  for (size_t p = 0; p < members.size(); ++p) {
+    std::vector<algorithms::Pose2d> positions;
+    for (int32_t v : members[p])
+      positions.push_back({graph.x[static_cast<size_t>(v)], graph.y[static_cast<size_t>(v)], 0.0});
+    const std::vector<int32_t> places(positions.size(), static_cast<int32_t>(p));
+    const exec::Duration t0 = exec::ThreadCpuNow();
+    const auto grew = online.Add(positions, places, arcs_of[p]);
+    const double us = exec::ToMicroseconds(exec::ThreadCpuNow() - t0);
+    if (grew == algorithms::OnlineHierarchy::Grew::kInPlace) add_us.push_back(us);
+  }
+  // The grown map's routes against a flat Dijkstra on the same graph.
+  algorithms::ShortestPathSearch flat(online.graph());
+  double max_gap = 0.0;
+  size_t checked = 0;
+  for (size_t q = 0; q < queries.size() && checked < 200; ++q) {
+    const int32_t s = online_id[static_cast<size_t>(queries[q].s)];
+    const int32_t t = online_id[static_cast<size_t>(queries[q].t)];
+    const algorithms::PathResult d = flat.Dijkstra(s, t);
+    if (!d.found) continue;
+    ++checked;
+    max_gap = std::max(max_gap, (online.Cost(s, t) - d.cost) / std::max(d.cost, 1e-9));
+  }
+  return {{"places_added_in_place", online.places_added_in_place()},
+          {"rebuilds", online.rebuilds()},
+          {"levels", online.levels()},
+          {"add_place_us_p50", Quantile(add_us, 0.5)},
+          {"add_place_us_p99", Quantile(add_us, 0.99)},
+          {"add_place_us_max", Quantile(add_us, 1.0)},
+          {"queries_checked", checked},
+          {"max_gap_to_dijkstra", max_gap}};
+}
+
 double MegaBytes(long kb) { return static_cast<double>(kb) / 1024.0; }
 
 }  // namespace
@@ -394,6 +461,7 @@ int BenchHierCommand(const HierBenchArgs& args) {
       {"peak_rss_mb", MegaBytes(PeakRssKb())},
       {"methods", MethodsJson(methods, queries.size())}};
   out.update(LevelsJson(*map.hierarchy, *map.cells));
+  out["online"] = OnlineGrowthJson(g, CriterionFrom(args.criterion), queries);
   if (reference_total > 0) {
     out["movingai_exact_matches"] = reference_matches;
     out["movingai_problems"] = reference_total;

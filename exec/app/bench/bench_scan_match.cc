@@ -15,8 +15,8 @@
 #include "algorithms/localization/ceres_refine.h"
 #include "algorithms/localization/scan_matcher.h"
 #include "exec/app/bench/pcl_icp.h"
-#include "exec/app/report/sample_stats.h"
 #include "exec/app/datasets/laser_logs.h"
+#include "exec/app/report/sample_stats.h"
 
 namespace toponav::app::bench {
 

@@ -1,5 +1,5 @@
-// Summary statistics of a sample of measurements, for the benchmarks and the run reports: the mean and the
-// nearest-rank quantile (q in [0, 1]: element round(q * (n - 1)) of the sorted sample, so
+// Summary statistics of a sample of measurements, for the benchmarks and the run reports: the mean
+// and the nearest-rank quantile (q in [0, 1]: element round(q * (n - 1)) of the sorted sample, so
 // q = 0.5 is the median and q = 1 the maximum). Both are 0 for an empty sample.
 #pragma once
 

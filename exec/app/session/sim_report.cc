@@ -3,10 +3,10 @@
 #include <cmath>
 #include <iostream>
 
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/report/explore_png.h"
 #include "exec/app/report/run_png.h"
 #include "exec/app/report/sample_stats.h"
-#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/reference_map_json.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/sim_run.h"
@@ -90,8 +90,8 @@ nlohmann::json OnlinePlacesJson(const SimRun& run, const tasks::PlaceJob* job) {
       const int32_t t = (s + k * 7919) % n;
       if (t == s || !std::isfinite(d[static_cast<size_t>(t)])) continue;
       const double c = h.Cost(s, t);
-      max_gap = std::max(max_gap, (c - d[static_cast<size_t>(t)]) /
-                                      std::max(d[static_cast<size_t>(t)], 1e-9));
+      max_gap = std::max(
+          max_gap, (c - d[static_cast<size_t>(t)]) / std::max(d[static_cast<size_t>(t)], 1e-9));
       ++pairs;
     }
   }
