@@ -184,15 +184,22 @@ void BuildLocalPlace(const Graph& g, const std::vector<int32_t>& members,
   }
 }
 
+// Dijkstra inside the place from `source`. With `wanted` (per local node, 1 for the nodes whose
+// distance is needed; `wanted_count` of them), it stops once those are settled: the other labels
+// are then upper bounds only.
 void LocalDistances(const LocalPlace& lp, int32_t source, std::vector<double>* dist,
-                    IndexedMinHeap* heap) {
+                    IndexedMinHeap* heap, const std::vector<uint8_t>* wanted = nullptr,
+                    size_t wanted_count = 0) {
   dist->assign(lp.offsets.size() - 1, kInf);
   double* d = dist->data();
   heap->Reset(dist->size(), d);
   d[source] = 0.0;
   heap->Update(source);
+  size_t settled = 0;
   while (!heap->empty()) {
     const int32_t u = heap->Pop();
+    if (wanted != nullptr && (*wanted)[static_cast<size_t>(u)] != 0 && ++settled == wanted_count)
+      return;
     for (int32_t a = lp.offsets[static_cast<size_t>(u)]; a < lp.offsets[static_cast<size_t>(u) + 1];
          ++a) {
       const int32_t v = lp.heads[static_cast<size_t>(a)];
@@ -258,11 +265,18 @@ void PlaceOverlay::UpdatePlace(int32_t place, const std::vector<int32_t>& kept,
     // d(node -> it). The reversed pass is needed for the tables or for the kept rows, unless
     // the arcs are symmetric (then the column is the row).
     const bool reversed = !symmetric_ && (tables_ || any_kept);
+    // Without tables only the transition nodes' distances are kept: each search stops there.
+    std::vector<uint8_t> wanted;
+    if (!tables_) {
+      wanted.assign(m.size(), 0);
+      for (int32_t v : t) wanted[static_cast<size_t>(index_in_place_[static_cast<size_t>(v)])] = 1;
+    }
     for (int pass = 0; pass < (reversed ? 2 : 1); ++pass) {
       BuildLocalPlace(g_, m, place_of_, index_in_place_, pass == 1, &lp);
       for (size_t i = 0; i < k; ++i) {
         if (old_pos[i] >= 0) continue;
-        LocalDistances(lp, index_in_place_[static_cast<size_t>(t[i])], &dist, &heap);
+        LocalDistances(lp, index_in_place_[static_cast<size_t>(t[i])], &dist, &heap,
+                       tables_ ? nullptr : &wanted, k);
         for (size_t j = 0; j < k; ++j) {
           const double d = dist[static_cast<size_t>(index_in_place_[static_cast<size_t>(t[j])])];
           (pass == 0 ? c[i * k + j] : c[j * k + i]) = d;
