@@ -25,8 +25,16 @@ printf 'goals:\n  - {x: -2.0, y: -1.8, yaw: 1.57}\n  - {x: 3.5, y: 1.8, yaw: 0.0
 python3 - "$out" <<'PY'
 import json, sys
 out = sys.argv[1]
-n = json.load(open(out + "/explore/summary.json"))["map"]
+e = json.load(open(out + "/explore/summary.json"))
+n = e["map"]
 assert n["nodes"] >= 5 and n["error"] == "", n
+# The places were learned as the robot explored: the hierarchy grew in place at least once, every
+# node got a place (the one the recorded stream gives after the mission), and the grown
+# hierarchy's routes are a flat Dijkstra's; the saved map keeps those places.
+o = e["exploration"]["online_places"]
+assert o["nodes_placed"] == n["nodes"] == o["nodes_placed_as_after_mission"], o
+assert o["added_in_place"] >= 1 and o["places"] == n["places"] >= 2, (o, n)
+assert o["route_pairs_checked"] > 0 and o["route_max_gap_to_dijkstra"] < 1e-9, o
 s = json.load(open(out + "/tour/summary.json"))
 t = s["tour"]
 assert t["goals_arrived"] == 2, t
