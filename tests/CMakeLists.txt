@@ -45,7 +45,8 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/localization/ekf_task_test.cc tasks/localization/laser_loc_task_test.cc
              tasks/monitor/monitor_task_test.cc tasks/nav/nav_task_test.cc
              tasks/nav/guide_task_test.cc tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc
-             tasks/operator/operator_task_test.cc tasks/drive/hold_task_test.cc)
+             tasks/operator/operator_task_test.cc tasks/drive/hold_task_test.cc
+             tasks/explore/place_job_test.cc)
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
 toponav_test(stack_test LIBS toponav_app toponav_survey SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
              app/stack/task_table_test.cc)
