@@ -22,6 +22,7 @@ toponav_library(toponav_app app_core
   report/hierarchy_png.cc
   report/run_png.cc
   report/sample_stats.cc
+  report/place_scores.cc
   ros/bridge_messages.cc
   ros/ros_bridge.cc
   ros/ros_node.cc

@@ -23,6 +23,7 @@ struct ExploreStatusMsg {
   uint32_t fault_steps = 0;                                   // steps held for a stale scan
   uint32_t loop_closures = 0;  // constraints to a node other than the parent
   uint32_t optimizations = 0;  // pose graph results applied to the map
+  uint32_t frames = 0;         // appearance frames recorded for place detection
   // The places learned online (place_job.h) as of the last result taken: places of the
   // hierarchy, its SLINK levels, places detected and of them recognized, the nodes placed, and a
   // digest of the places and levels (replay must give the same).
@@ -50,6 +51,7 @@ struct ExploreStatusMsg {
     h.Add(fault_steps);
     h.Add(loop_closures);
     h.Add(optimizations);
+    h.Add(frames);
     h.Add(places);
     h.Add(place_levels);
     h.Add(places_detected);

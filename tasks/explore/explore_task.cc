@@ -136,6 +136,7 @@ void ExploreTask::RecordPlaceFrame(const Pose2d& odom, const ScanMsg& scan, exec
   algorithms::BubbleDepths(place_bubble_, frame_depths_[place_frames_]);
   last_frame_odom_ = odom;
   ++place_frames_;
+  status_.frames = static_cast<uint32_t>(place_frames_);
 }
 
 void ExploreTask::AddNode(const Pose2d& odom, const ScanMsg& scan, exec::Duration now) {

@@ -49,6 +49,8 @@ class PlaceJob {
   // Node i's place-memory entry, for the nodes placed so far (hierarchy().nodes() of them).
   const std::vector<int32_t>& node_entry() const { return node_entry_; }
   size_t frames_done() const { return frames_done_; }
+  // Every place detected so far, in stream order, with the memory place that took it.
+  const std::vector<algorithms::LearnedPlace>& taken() const { return taken_; }
   int64_t detected() const { return detected_; }
   int64_t recognized() const { return recognized_; }
   bool finished() const { return finished_; }

@@ -17,6 +17,7 @@
 #include "algorithms/places/place_memory.h"
 #include "exec/app/datasets/floor_labels.h"
 #include "exec/app/report/canvas.h"
+#include "exec/app/report/place_scores.h"
 #include "exec/app/report/sample_stats.h"
 #include "exec/app/stack/task_params.h"
 #include "hal/sim/sim_camera.h"
@@ -32,72 +33,14 @@ double MicrosSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
-// The true room of each node (indices into map.rooms(), -1 for none): the polygon holding it,
-// else rooms.dat's name, else the previous node's; doorways merged into the next room entered.
-std::vector<int32_t> TrueRooms(const algorithms::RoomMap& map,
-                               const std::vector<datasets::TopoNode>& nodes) {
-  std::map<std::string, int32_t> index;
-  for (size_t r = 0; r < map.rooms().size(); ++r)
-    index[map.rooms()[r].name] = static_cast<int32_t>(r);
-  std::vector<int32_t> truth(nodes.size(), -1);
-  for (size_t k = 0; k < nodes.size(); ++k) {
-    int32_t r = map.RoomAt(nodes[k].x_m, nodes[k].y_m);
-    if (r < 0 && index.count(nodes[k].room)) r = index[nodes[k].room];
-    if (r < 0 && k > 0) r = truth[k - 1];
-    truth[k] = r;
-  }
-  auto doorway = [&](int32_t r) {
-    return r >= 0 && datasets::IsDoorway(map.rooms()[static_cast<size_t>(r)].name);
-  };
-  int32_t next = -1;
-  for (size_t k = nodes.size(); k-- > 0;) {
-    if (doorway(truth[k])) {
-      if (next >= 0) truth[k] = next;
-    } else {
-      next = truth[k];
-    }
-  }
-  // A doorway at the end of the tour joins the room before it.
-  for (size_t k = 1; k < nodes.size(); ++k)
-    if (doorway(truth[k]) && !doorway(truth[k - 1])) truth[k] = truth[k - 1];
-  return truth;
-}
-
-// Boundary F1: detected place starts against true room changes, one to one within +-1 node.
-double BoundaryF1(const std::vector<int>& truth, const std::vector<int>& detected, double* p,
-                  double* r) {
-  std::vector<bool> used(truth.size(), false);
-  int matched = 0;
-  for (int d : detected) {
-    for (size_t i = 0; i < truth.size(); ++i) {
-      if (!used[i] && std::abs(truth[i] - d) <= 1) {
-        used[i] = true;
-        ++matched;
-        break;
-      }
-    }
-  }
-  *p = detected.empty() ? (truth.empty() ? 1.0 : 0.0)
-                        : static_cast<double>(matched) / static_cast<double>(detected.size());
-  *r = truth.empty() ? 1.0 : static_cast<double>(matched) / static_cast<double>(truth.size());
-  return *p + *r > 0.0 ? 2.0 * *p * *r / (*p + *r) : 0.0;
-}
-
 cv::Scalar PlaceColour(int32_t id) {
   return id < 0 ? cv::Scalar(160, 160, 160) : report::CategoryColour(id);
 }
 
-struct PlaceRecord {
-  uint32_t first, last;
-  int32_t room;       // majority true room
-  int32_t memory_id;  // the place memory's id (recognized or learned)
-  bool revisit, recognized, correct;
-};
-
 void DrawTour(const std::string& path, const algorithms::OccupancyGrid& world,
               const algorithms::RoomMap& map, const std::vector<datasets::TopoNode>& nodes,
               const std::vector<int32_t>& node_place, const std::vector<int>& true_starts,
-              const std::vector<PlaceRecord>& places) {
+              const std::vector<report::PlaceRecord>& places) {
   report::Bounds b;
   for (const auto& n : nodes) b.Grow(n.x_m, n.y_m);
   report::Canvas c(b.min_x - 2.0, b.max_x + 2.0, b.min_y - 2.0, b.max_y + 2.0);
@@ -123,7 +66,7 @@ void DrawTour(const std::string& path, const algorithms::OccupancyGrid& world,
     const auto& n = nodes[static_cast<size_t>(k)];
     cv::circle(img, c.Px(n.x_m, n.y_m), 8, {0, 0, 220}, 1, cv::LINE_AA);
   }
-  for (const PlaceRecord& p : places) {
+  for (const report::PlaceRecord& p : places) {
     const auto& n = nodes[p.first];
     cv::drawMarker(img, c.Px(n.x_m, n.y_m), {0, 0, 0}, cv::MARKER_TILTED_CROSS, 12, 2);
   }
@@ -181,39 +124,34 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   }
   if (csv)
     std::fprintf(csv, "node,id,x_m,y_m,room,camera_step,laser_step,grey_mean,grey_variance\n");
-  const std::vector<int32_t> truth = TrueRooms(map, nodes);
+  std::vector<std::pair<double, double>> node_xy;
+  std::vector<std::string> node_rooms;
+  for (const datasets::TopoNode& n : nodes) {
+    node_xy.push_back({n.x_m, n.y_m});
+    node_rooms.push_back(n.room);
+  }
+  const std::vector<int32_t> truth = report::TrueRooms(map, node_xy, node_rooms);
 
   Series detect_us, add_us;
   DetectedPlace detected;
   detected.mean.reserve(static_cast<size_t>(dims));
-  std::vector<PlaceRecord> places;
-  std::vector<int32_t> memory_room;  // the room each memory place was learned in
-  std::set<int32_t> rooms_seen;      // majority rooms of earlier detected places
+  std::vector<algorithms::LearnedPlace> learned;
   std::vector<float> memory_features(static_cast<size_t>(memory_dims));
   detected.payload_mean.reserve(static_cast<size_t>(memory_dims));
   auto on_place = [&](const DetectedPlace& d) {
     const std::span<const float> place_mean = d.payload_mean;
-    std::map<int32_t, int> votes;
-    for (uint32_t k = d.first; k <= d.last; ++k) ++votes[truth[k]];
-    int32_t room = -1;
-    int best = -1;
-    for (const auto& [r, v] : votes)
-      if (v > best) best = v, room = r;
-    PlaceRecord rec{d.first, d.last, room, -1, rooms_seen.count(room) > 0, false, false};
+    algorithms::LearnedPlace l{d.first, d.last, -1, false};
     const Clock::time_point t0 = Clock::now();
     const algorithms::Recognition r = memory.Recognize(place_mean);
     if (r.place >= 0) {
       memory.Update(r.place, place_mean, d.frames);
-      rec.memory_id = r.place;
-      rec.recognized = true;
-      rec.correct = memory_room[static_cast<size_t>(r.place)] == room;
+      l.entry = r.place;
+      l.recognized = true;
     } else {
-      rec.memory_id = memory.Learn(place_mean, d.frames);
-      if (rec.memory_id >= 0) memory_room.push_back(room);
+      l.entry = memory.Learn(place_mean, d.frames);
     }
     add_us.Add(MicrosSince(t0));
-    rooms_seen.insert(room);
-    places.push_back(rec);
+    learned.push_back(l);
   };
   for (size_t k = 0; k < nodes.size(); ++k) {
     const datasets::TopoNode& n = nodes[k];
@@ -264,67 +202,17 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   if (csv) std::fclose(csv);
 
   // Scores.
-  std::vector<int> true_starts, detected_starts;
-  for (size_t k = 1; k < truth.size(); ++k)
-    if (truth[k] != truth[k - 1]) true_starts.push_back(static_cast<int>(k));
-  for (const PlaceRecord& p : places)
-    if (p.first > 0) detected_starts.push_back(static_cast<int>(p.first));
-  double bp = 0.0, br = 0.0;
-  const double f1 = BoundaryF1(true_starts, detected_starts, &bp, &br);
-  // Segments: maximal runs of one true room.
-  std::vector<std::pair<int, int>> segments;
-  for (size_t k = 0; k < truth.size(); ++k) {
-    if (k == 0 || truth[k] != truth[k - 1])
-      segments.push_back({static_cast<int>(k), static_cast<int>(k)});
-    segments.back().second = static_cast<int>(k);
-  }
-  auto overlaps = [](int a0, int a1, int b0, int b1) { return a0 <= b1 && b0 <= a1; };
-  double over = 0.0, under = 0.0;
-  for (const auto& [s0, s1] : segments) {
-    int c = 0;
-    for (const PlaceRecord& p : places)
-      c += overlaps(s0, s1, static_cast<int>(p.first), static_cast<int>(p.last));
-    over += std::max(0, c - 1);
-  }
-  for (const PlaceRecord& p : places) {
-    int c = 0;
-    for (const auto& [s0, s1] : segments)
-      c += overlaps(s0, s1, static_cast<int>(p.first), static_cast<int>(p.last));
-    under += std::max(0, c - 1);
-  }
-  int revisits = 0, recognized = 0, correct = 0, correct_on_revisit = 0;
-  for (const PlaceRecord& p : places) {
-    revisits += p.revisit;
-    recognized += p.recognized;
-    correct += p.correct;
-    correct_on_revisit += p.correct && p.revisit;
-  }
+  const std::vector<report::PlaceRecord> places = report::RecordPlaces(truth, learned);
+  const std::vector<int> true_starts = report::TrueStarts(truth);
   std::vector<int32_t> node_place(nodes.size(), -1);
   for (size_t i = 0; i < places.size(); ++i)
     for (uint32_t k = places[i].first; k <= places[i].last; ++k)
       node_place[k] = static_cast<int32_t>(i);
-  std::set<int32_t> visited(truth.begin(), truth.end());
-  visited.erase(-1);
   nlohmann::json& j = *out;
   j["world"] = args.world;
   j["topomap"] = args.topomap;
   j["nodes"] = nodes.size();
-  j["rooms_visited"] = visited.size();
-  j["room_visits"] = segments.size();
-  j["places_detected"] = places.size();
-  j["boundary_f1"] = f1;
-  j["boundary_precision"] = bp;
-  j["boundary_recall"] = br;
-  j["over_segmentation"] = segments.empty() ? 0.0 : over / static_cast<double>(segments.size());
-  j["under_segmentation"] = places.empty() ? 0.0 : under / static_cast<double>(places.size());
-  j["revisits"] = revisits;
-  j["recognized"] = recognized;
-  j["recognition_precision"] = recognized > 0
-                                   ? nlohmann::json(static_cast<double>(correct) / recognized)
-                                   : nlohmann::json(nullptr);
-  j["recognition_recall"] = revisits > 0
-                                ? nlohmann::json(static_cast<double>(correct_on_revisit) / revisits)
-                                : nlohmann::json(nullptr);
+  j.update(report::PlaceScoresJson(truth, places));
   j["learned"] = memory.size();
   j["uninformative"] = detector.uninformative();
   j["unassigned"] = detector.unassigned();

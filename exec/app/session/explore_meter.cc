@@ -75,6 +75,7 @@ void ExploreMeter::OnFrameEnd(int64_t frame, exec::Duration now, const std::vect
       node_truth_.push_back({p.x_m, p.y_m, p.yaw_rad});
       ++last_count_;
     }
+    while (frame_truth_.size() < st.frames) frame_truth_.push_back({p.x_m, p.y_m, p.yaw_rad});
   }
   if (frame % every_frames_ != 0) return;
   seen_count_ += MarkView(p.x_m, p.y_m, 360, &seen_, 1);

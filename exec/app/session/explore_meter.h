@@ -49,6 +49,8 @@ class ExploreMeter final : public exec::FrameObserver {
   // The true poses where nodes (vantage) or goals (frontier) were recorded.
   const std::vector<algorithms::Pose2d>& node_truth() const { return node_truth_; }
   const std::vector<algorithms::Pose2d>& track() const { return track_; }
+  // The true pose where each appearance frame (for place detection) was recorded.
+  const std::vector<algorithms::Pose2d>& frame_truth() const { return frame_truth_; }
   double path_m() const { return path_m_; }
 
  private:
@@ -82,6 +84,7 @@ class ExploreMeter final : public exec::FrameObserver {
   std::vector<algorithms::Pose2d> node_truth_;
   std::vector<algorithms::Pose2d> track_;
   uint32_t last_count_ = 0;
+  std::vector<algorithms::Pose2d> frame_truth_;
   double path_m_ = 0.0;
   double last_x_, last_y_;
   int collisions_at_start_ = 0;

@@ -5,6 +5,7 @@
 
 #include "exec/app/mapfile/mission_map.h"
 #include "exec/app/report/explore_png.h"
+#include "exec/app/report/place_scores.h"
 #include "exec/app/report/run_png.h"
 #include "exec/app/report/sample_stats.h"
 #include "exec/app/session/reference_map_json.h"
@@ -114,6 +115,19 @@ nlohmann::json OnlinePlacesJson(const SimRun& run, const tasks::PlaceJob* job) {
     same += p >= 0 && after.places[static_cast<size_t>(p)].memory == online[i];
   }
   j["nodes_placed_as_after_mission"] = same;
+  // With --labels: the places against the floor's rooms, frame by frame (report/place_scores.h),
+  // each frame's room where the robot truly was when it was recorded.
+  if (run.rooms && run.explore_meter) {
+    const std::vector<algorithms::Pose2d>& truth_pose = run.explore_meter->frame_truth();
+    std::vector<std::pair<double, double>> xy;
+    for (size_t f = 0; f < truth_pose.size() && f < job->frames_done(); ++f)
+      xy.push_back({truth_pose[f].x_m, truth_pose[f].y_m});
+    const std::vector<int32_t> truth = report::TrueRooms(*run.rooms, xy, {});
+    nlohmann::json rooms =
+        report::PlaceScoresJson(truth, report::RecordPlaces(truth, job->taken()));
+    rooms["frames"] = xy.size();
+    j["against_rooms"] = rooms;
+  }
   return j;
 }
 
