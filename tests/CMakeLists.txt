@@ -129,6 +129,12 @@ add_test(NAME sim.bad_scenario_key_exits_2
          COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad_key 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
 # A building the robot has not mapped (COLD Saarbrücken seq1, 4 goals in other rooms): the guide's
 # route gets it to at least 3 (without the guide: 1), with no collision.
+# Places learned online on the robot's own exploration of the two rooms, scored against their
+# labels frame by frame: the rooms are found (boundary recall 1.0 on this world), a revisit is
+# recognized, and a bad pair of options exits 2.
+add_test(NAME places.bench_explore_scores_the_online_places
+         COMMAND sh -c "${TOPONAV_BIN} bench places --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --explore --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --out w_places_explore --json | python3 -c 'import json,sys; d=json.load(sys.stdin); ok=d[\"explore\"] and d[\"rooms_visited\"] >= 2 and d[\"boundary_recall\"] > 0.5 and d[\"recognized\"] >= 1 and d[\"added_in_place\"] >= 1; sys.exit(0 if ok else 1)' && { ${TOPONAV_BIN} bench places --world x.yaml --labels y.json 2>/dev/null; test $? -eq 2; }")
+set_tests_properties(places.bench_explore_scores_the_online_places PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME nav.building_tour_with_guide
          COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_saarbrucken_seq1.yaml --out w_building | grep -Eq 'goals [34]/4, collisions 0'")
 set_tests_properties(nav.building_tour_with_guide PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -111,7 +111,10 @@ void PlaceJob::Run() {
   LearnedPlace place;
   for (; frames_done_ < frames_in_; ++frames_done_) {
     const auto f = static_cast<uint32_t>(frames_done_);
-    if (learner_.Add(frame_desc_[f], frame_depths_[f], f, &place)) Take(place);
+    const exec::Duration t0 = exec::ThreadCpuNow();
+    const bool ended = learner_.Add(frame_desc_[f], frame_depths_[f], f, &place);
+    detect_us_.push_back(exec::ToMicroseconds(exec::ThreadCpuNow() - t0));
+    if (ended) Take(place);
   }
   if (last_ && !finished_) {
     if (learner_.Flush(&place)) Take(place);

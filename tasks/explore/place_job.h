@@ -58,6 +58,9 @@ class PlaceJob {
   // measurement for the summary, never logged (it differs from run to run).
   const std::vector<double>& in_place_us() const { return in_place_us_; }
   const std::vector<double>& rebuild_us() const { return rebuild_us_; }
+  // Per frame, the thread CPU time of its features, detection and (when a place ends with it)
+  // recognition or learning, in us (the same kind of measurement).
+  const std::vector<double>& detect_us() const { return detect_us_; }
   // A digest of the places and their SLINK levels, for the exploration status (and the log).
   uint64_t Digest() const;
 
@@ -93,7 +96,7 @@ class PlaceJob {
   int64_t detected_ = 0, recognized_ = 0;
   bool finished_ = false;
   algorithms::OnlineHierarchy hierarchy_;
-  std::vector<double> in_place_us_, rebuild_us_;
+  std::vector<double> in_place_us_, rebuild_us_, detect_us_;
 };
 
 }  // namespace toponav::tasks

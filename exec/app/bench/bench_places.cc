@@ -19,6 +19,7 @@
 #include "exec/app/report/canvas.h"
 #include "exec/app/report/place_scores.h"
 #include "exec/app/report/sample_stats.h"
+#include "exec/app/session/session.h"
 #include "exec/app/stack/task_params.h"
 #include "hal/sim/sim_camera.h"
 #include "hal/sim/world_loader.h"
@@ -81,7 +82,44 @@ void DrawTour(const std::string& path, const algorithms::OccupancyGrid& world,
 
 }  // namespace
 
+// --explore: the exploration's own stream (summary.json's exploration.online_places).
+int BenchPlacesExplore(const BenchPlacesArgs& args, nlohmann::json* out) {
+  SimArgs sim;
+  sim.config = args.config;
+  sim.world_path = args.world;
+  sim.labels_path = args.labels;
+  sim.mission = "explore";
+  sim.has_start = args.has_start;
+  sim.start = {args.start[0], args.start[1], args.start[2]};
+  sim.out_dir = args.out_dir;
+  sim.quiet = true;
+  const SessionResult r = RunSim(sim);
+  if (r.exit_code == 2) return 2;
+  const nlohmann::json& e = r.exploration;
+  if (e.is_null() || !e.contains("online_places") ||
+      !e["online_places"].contains("against_rooms")) {
+    spdlog::error(
+        "bench places --explore: {}: no places were learned online (the camera and "
+        "places.online are needed)",
+        args.world);
+    return 1;
+  }
+  const nlohmann::json& o = e["online_places"];
+  nlohmann::json& j = *out;
+  j["world"] = args.world;
+  j["explore"] = true;
+  j["nodes"] = e["nodes"];
+  j["coverage"] = e["coverage"];
+  j.update(o["against_rooms"]);
+  for (const char* key : {"learned", "detect_us_p99", "add_place_us_p50", "add_place_us_p99",
+                          "rebuild_us_p50", "rebuild_us_p99", "added_in_place", "rebuilds"}) {
+    j[key] = o[key];
+  }
+  return 0;
+}
+
 int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
+  if (args.explore) return BenchPlacesExplore(args, out);
   hal::sim::World world;
   if (exec::Status s = hal::sim::LoadWorld(args.world, 0.1, &world); !s.ok()) {
     spdlog::error("{}", s.message());

@@ -19,10 +19,16 @@ namespace toponav::app::bench {
 
 struct BenchPlacesArgs {
   Config config;
-  std::string world;       // map_server YAML
-  std::string labels;      // labels.json
-  std::string topomap;     // nodes.dat (rooms.dat beside it)
-  std::string png;         // the tour coloured by detected place, when set
+  std::string world;    // map_server YAML
+  std::string labels;   // labels.json
+  std::string topomap;  // nodes.dat (rooms.dat beside it)
+  // Instead of a node sequence: the robot explores the floor from nothing (sim --mission
+  // explore --labels), and the places it learned online are scored on its own appearance stream.
+  bool explore = false;
+  bool has_start = false;
+  double start[3] = {0.0, 0.0, 0.0};         // world frame; else the world's default start
+  std::string out_dir = "out/bench_places";  // the exploration's run (summary.json, run.png)
+  std::string png;                           // the tour coloured by detected place, when set
   std::string frames_csv;  // per node: true room and feature steps, when set (for tuning)
   uint64_t seed = 1;       // paint and pixel noise
 };

@@ -134,15 +134,40 @@ void AddBenchPlaces(CLI::App* bench, Commands* commands) {
                "place detection, recognition and learning (appendix D) on a labelled floor", o);
   sub->add_option("--world", o->args.world, "floor map: map_server .yaml")->required();
   sub->add_option("--labels", o->args.labels, "labels.json: the rooms' polygons")->required();
-  sub->add_option("--topomap", o->args.topomap, "nodes.dat: a real robot's node sequence")
-      ->required();
+  CLI::Option* topomap =
+      sub->add_option("--topomap", o->args.topomap, "nodes.dat: a real robot's node sequence");
+  CLI::Option* explore =
+      sub->add_flag("--explore", o->args.explore,
+                    "explore the floor from nothing instead, and score the places learned online "
+                    "on the robot's own appearance stream");
+  topomap->excludes(explore);
+  explore->excludes(topomap);
+  auto start = std::make_shared<std::vector<double>>();
+  sub->add_option("--start", *start, "with --explore: start pose X,Y,YAW (world frame)")
+      ->delimiter(',')
+      ->expected(3);
+  sub->add_option("--out", o->args.out_dir, "with --explore: the exploration's run folder");
   sub->add_option("--png", o->args.png, "write the tour coloured by place");
   sub->add_option("--frames-csv", o->args.frames_csv,
                   "write each node's true room and feature steps (CSV, for tuning)");
   sub->add_option("--seed", o->args.seed, "seed of the rooms' paint and the pixel noise");
   sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
-  commands->Add(sub, [o] {
+  commands->Add(sub, [o, start] {
     if (!LoadOrDefault(o->config, &o->args.config)) return 2;
+    if (o->args.topomap.empty() && !o->args.explore) {
+      spdlog::error("bench places: give --topomap NODES.dat or --explore");
+      return 2;
+    }
+    if (!start->empty()) {
+      for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite((*start)[static_cast<size_t>(i)])) {
+          spdlog::error("bench places: --start: not a finite number");
+          return 2;
+        }
+        o->args.start[i] = (*start)[static_cast<size_t>(i)];
+      }
+      o->args.has_start = true;
+    }
     return RunAndPrint(bench::BenchPlaces, o->args, o->json);
   });
 }

@@ -74,6 +74,8 @@ nlohmann::json OnlinePlacesJson(const SimRun& run, const tasks::PlaceJob* job) {
                       {"nodes_placed", h.nodes()},
                       {"places_detected", job->detected()},
                       {"places_recognized", job->recognized()},
+                      {"learned", job->learner().memory().size()},
+                      {"detect_us_p99", Quantile(job->detect_us(), 0.99)},
                       {"added_in_place", h.places_added_in_place()},
                       {"rebuilds", h.rebuilds()},
                       {"add_place_us_p50", Quantile(job->in_place_us(), 0.5)},
