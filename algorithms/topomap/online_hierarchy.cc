@@ -24,29 +24,19 @@ OnlineHierarchy::Grew OnlineHierarchy::Add(std::span<const Pose2d> positions,
                                            std::span<const Arc> arcs) {
   if (positions.size() != places.size() || !Valid(places, arcs)) return Grew::kRejected;
   if (positions.empty() && arcs.empty()) return Grew::kNothing;
-  const auto old_nodes = static_cast<int32_t>(place_of_.size());
-  const int32_t old_places = places_;
   for (size_t i = 0; i < positions.size(); ++i) {
-    x_.push_back(positions[i].x_m);
-    y_.push_back(positions[i].y_m);
+    graph_.x.push_back(positions[i].x_m);
+    graph_.y.push_back(positions[i].y_m);
     place_of_.push_back(places[i]);
     places_ = std::max(places_, places[i] + 1);
   }
   arcs_.insert(arcs_.end(), arcs.begin(), arcs.end());
-  // In place: an overlay to grow, every new node in a new place, every new arc at a new node.
-  bool in_place = overlay_ != nullptr;
-  for (int32_t p : places) in_place = in_place && p >= old_places;
-  for (const Arc& a : arcs) in_place = in_place && std::max(a.from, a.to) >= old_nodes;
-  RebuildGraph();
-  if (in_place && GrowInPlace(places, arcs)) return Grew::kInPlace;
+  graph_.Assign(static_cast<int32_t>(place_of_.size()), arcs_);
+  // In place when PlaceOverlay::Grow accepts it: every new node in a new place, every new arc
+  // at a new node.
+  if (overlay_ != nullptr && GrowInPlace(places, arcs)) return Grew::kInPlace;
   Rebuild();
   return Grew::kRebuilt;
-}
-
-void OnlineHierarchy::RebuildGraph() {
-  graph_.Assign(static_cast<int32_t>(place_of_.size()), arcs_);
-  graph_.x.assign(x_.begin(), x_.end());
-  graph_.y.assign(y_.begin(), y_.end());
 }
 
 bool OnlineHierarchy::GrowInPlace(std::span<const int32_t> places, std::span<const Arc> arcs) {

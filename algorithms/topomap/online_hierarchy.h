@@ -62,14 +62,12 @@ class OnlineHierarchy {
   bool Valid(std::span<const int32_t> places, std::span<const Arc> arcs) const;
   bool GrowInPlace(std::span<const int32_t> places, std::span<const Arc> arcs);
   void Rebuild();
-  void RebuildGraph();
 
   LevelCriterion criterion_;
-  std::vector<Arc> arcs_;
-  std::vector<double> x_, y_;
+  std::vector<Arc> arcs_;  // every arc so far, the ground graph's input
   std::vector<int32_t> place_of_;
   int32_t places_ = 0;
-  Graph graph_;  // the overlay and the search hold references to this object
+  Graph graph_;  // its positions grow with the nodes; the overlay holds a reference to it
   std::unique_ptr<PlaceOverlay> overlay_;
   std::unique_ptr<SlinkHierarchy> slink_;
   std::unique_ptr<MultiLevelOverlay> exact_;

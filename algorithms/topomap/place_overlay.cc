@@ -60,13 +60,18 @@ void PlaceOverlay::IndexMembers() {
     m.push_back(v);
   }
   if (!g_.has_coordinates()) return;
-  for (int32_t p = 0; p < num_places_; ++p) {
-    const auto& m = members_[static_cast<size_t>(p)];
-    for (int32_t v : m) {
-      cx_[static_cast<size_t>(p)] += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
-      cy_[static_cast<size_t>(p)] += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
-    }
+  for (int32_t p = 0; p < num_places_; ++p) SetCentroid(p);
+}
+
+void PlaceOverlay::SetCentroid(int32_t place) {
+  const auto& m = members_[static_cast<size_t>(place)];
+  double x = 0.0, y = 0.0;
+  for (int32_t v : m) {
+    x += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
+    y += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
   }
+  cx_[static_cast<size_t>(place)] = x;
+  cy_[static_cast<size_t>(place)] = y;
 }
 
 std::vector<uint8_t> PlaceOverlay::ScanArcs() {
@@ -400,16 +405,7 @@ bool PlaceOverlay::Grow(std::span<const int32_t> new_node_places, int32_t num_pl
   std::sort(grown.begin(), grown.end());
   grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
   if (g_.has_coordinates()) {
-    for (int32_t p : grown) {
-      const auto& m = members_[static_cast<size_t>(p)];
-      double x = 0.0, y = 0.0;
-      for (int32_t v : m) {
-        x += g_.x[static_cast<size_t>(v)] / static_cast<double>(m.size());
-        y += g_.y[static_cast<size_t>(v)] / static_cast<double>(m.size());
-      }
-      cx_[static_cast<size_t>(p)] = x;
-      cy_[static_cast<size_t>(p)] = y;
-    }
+    for (int32_t p : grown) SetCentroid(p);
   }
   // The new arcs join places, and keep the distances symmetric only when each has its reverse
   // of the same cost (which is new too: it has the same ends).

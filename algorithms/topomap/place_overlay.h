@@ -173,6 +173,8 @@ class PlaceOverlay {
   // Construction steps: every place's members (and centroids with coordinates); one pass over
   // the arcs (adjacency, single-precision exactness, which nodes are transition nodes).
   void IndexMembers();
+  // The place's centroid from its members (eq. 5.4's point; with coordinates only).
+  void SetCentroid(int32_t place);
   std::vector<uint8_t> ScanArcs();
   // Cliques, tables and interval of a place. Rows and columns of the nodes in `kept` (its
   // previous transition list) are copied from the previous clique and tables; the others are
