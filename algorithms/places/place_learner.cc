@@ -33,27 +33,27 @@ bool PlaceLearner::Add(const AppearanceDescriptor& camera, std::span<const float
   frame.payload = payload_;
   frame.index = index;
   if (!detector_.Add(frame, &place_)) return false;
-  *out = Take(place_);
+  *out = TakePlace(place_, &memory_);
   return true;
 }
 
 bool PlaceLearner::Flush(LearnedPlace* out) {
   if (!detector_.Flush(&place_)) return false;
-  *out = Take(place_);
+  *out = TakePlace(place_, &memory_);
   return true;
 }
 
-LearnedPlace PlaceLearner::Take(const DetectedPlace& place) {
+LearnedPlace TakePlace(const DetectedPlace& place, PlaceMemory* memory) {
   LearnedPlace learned;
   learned.first = place.first;
   learned.last = place.last;
-  const Recognition r = memory_.Recognize(place.payload_mean);
+  const Recognition r = memory->Recognize(place.payload_mean);
   if (r.place >= 0) {
-    memory_.Update(r.place, place.payload_mean, place.frames);
+    memory->Update(r.place, place.payload_mean, place.frames);
     learned.entry = r.place;
     learned.recognized = true;
   } else {
-    learned.entry = memory_.Learn(place.payload_mean, place.frames);
+    learned.entry = memory->Learn(place.payload_mean, place.frames);
   }
   return learned;
 }

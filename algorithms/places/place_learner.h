@@ -32,6 +32,9 @@ struct LearnedPlace {
   bool recognized = false;       // an earlier place (updated), else learned now
 };
 
+// A detected place into the memory: recognized (eqs. D.1-D.2) and updated, or learned.
+LearnedPlace TakePlace(const DetectedPlace& place, PlaceMemory* memory);
+
 class PlaceLearner {
  public:
   explicit PlaceLearner(const PlaceLearnerParams& params);
@@ -41,8 +44,6 @@ class PlaceLearner {
            LearnedPlace* out);
   // The end of the stream: the open place, when it reaches plenitude.
   bool Flush(LearnedPlace* out);
-  // A detected place into the memory: recognized and updated, or learned.
-  LearnedPlace Take(const DetectedPlace& place);
   // Learns one place from this frame's memory features standing for `frames` frames (a stream
   // in which no place reached plenitude is one place); its entry, or -1.
   int32_t LearnFrame(const AppearanceDescriptor& camera, std::span<const float> depths_m,

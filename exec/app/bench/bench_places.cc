@@ -14,6 +14,7 @@
 #include "algorithms/localization/appearance.h"
 #include "algorithms/places/place_detector.h"
 #include "algorithms/places/place_features.h"
+#include "algorithms/places/place_learner.h"
 #include "algorithms/places/place_memory.h"
 #include "exec/app/datasets/floor_labels.h"
 #include "exec/app/report/canvas.h"
@@ -177,19 +178,9 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   std::vector<float> memory_features(static_cast<size_t>(memory_dims));
   detected.payload_mean.reserve(static_cast<size_t>(memory_dims));
   auto on_place = [&](const DetectedPlace& d) {
-    const std::span<const float> place_mean = d.payload_mean;
-    algorithms::LearnedPlace l{d.first, d.last, -1, false};
     const Clock::time_point t0 = Clock::now();
-    const algorithms::Recognition r = memory.Recognize(place_mean);
-    if (r.place >= 0) {
-      memory.Update(r.place, place_mean, d.frames);
-      l.entry = r.place;
-      l.recognized = true;
-    } else {
-      l.entry = memory.Learn(place_mean, d.frames);
-    }
+    learned.push_back(algorithms::TakePlace(d, &memory));
     add_us.Add(MicrosSince(t0));
-    learned.push_back(l);
   };
   for (size_t k = 0; k < nodes.size(); ++k) {
     const datasets::TopoNode& n = nodes[k];
