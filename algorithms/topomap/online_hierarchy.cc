@@ -1,6 +1,9 @@
 #include "algorithms/topomap/online_hierarchy.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "algorithms/topomap/shortest_path.h"
 
 namespace toponav::algorithms {
 
@@ -67,6 +70,21 @@ double OnlineHierarchy::Cost(int32_t s, int32_t t) const {
 HierPath OnlineHierarchy::Path(int32_t s, int32_t t) const {
   if (!exact_ || s < 0 || t < 0 || s >= nodes() || t >= nodes()) return {};
   return exact_->Path(s, t);
+}
+
+double MaxGapToDijkstra(const OnlineHierarchy& hierarchy,
+                        std::span<const std::pair<int32_t, int32_t>> pairs, int64_t* checked) {
+  ShortestPathSearch flat(hierarchy.graph());
+  double max_gap = 0.0;
+  *checked = 0;
+  for (const auto& [s, t] : pairs) {
+    if (s < 0 || t < 0 || s >= hierarchy.nodes() || t >= hierarchy.nodes()) continue;
+    const PathResult d = flat.Dijkstra(s, t);
+    if (!d.found) continue;
+    ++*checked;
+    max_gap = std::max(max_gap, (hierarchy.Cost(s, t) - d.cost) / std::max(d.cost, 1e-9));
+  }
+  return max_gap;
 }
 
 }  // namespace toponav::algorithms

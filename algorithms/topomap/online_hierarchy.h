@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
@@ -74,5 +75,11 @@ class OnlineHierarchy {
   int64_t added_in_place_ = 0;
   int64_t rebuilds_ = 0;
 };
+
+// The largest relative gap (cost - Dijkstra) / Dijkstra of the hierarchy's routes against a
+// flat Dijkstra on its own ground graph, over the pairs given (those with no route skipped);
+// *checked gets how many had one.
+double MaxGapToDijkstra(const OnlineHierarchy& hierarchy,
+                        std::span<const std::pair<int32_t, int32_t>> pairs, int64_t* checked);
 
 }  // namespace toponav::algorithms

@@ -379,18 +379,14 @@ nlohmann::json OnlineGrowthJson(const PlaceGraph& g, algorithms::LevelCriterion 
     const double us = exec::ToMicroseconds(exec::ThreadCpuNow() - t0);
     if (grew == algorithms::OnlineHierarchy::Grew::kInPlace) add_us.push_back(us);
   }
-  // The grown map's routes against a flat Dijkstra on the same graph.
-  algorithms::ShortestPathSearch flat(online.graph());
-  double max_gap = 0.0;
-  size_t checked = 0;
-  for (size_t q = 0; q < queries.size() && checked < 200; ++q) {
-    const int32_t s = online_id[static_cast<size_t>(queries[q].s)];
-    const int32_t t = online_id[static_cast<size_t>(queries[q].t)];
-    const algorithms::PathResult d = flat.Dijkstra(s, t);
-    if (!d.found) continue;
-    ++checked;
-    max_gap = std::max(max_gap, (online.Cost(s, t) - d.cost) / std::max(d.cost, 1e-9));
+  // The grown map's routes against a flat Dijkstra on the same graph (the first 200 queries).
+  std::vector<std::pair<int32_t, int32_t>> pairs;
+  for (size_t q = 0; q < queries.size() && q < 200; ++q) {
+    pairs.push_back({online_id[static_cast<size_t>(queries[q].s)],
+                     online_id[static_cast<size_t>(queries[q].t)]});
   }
+  int64_t checked = 0;
+  const double max_gap = algorithms::MaxGapToDijkstra(online, pairs, &checked);
   return {{"places_added_in_place", online.places_added_in_place()},
           {"rebuilds", online.rebuilds()},
           {"levels", online.levels()},

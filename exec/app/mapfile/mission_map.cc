@@ -90,6 +90,10 @@ algorithms::ReferenceMap ReferenceMapFrom(const algorithms::TopoMap& map) {
   return ref;
 }
 
+namespace {
+
+// The appearance stream the explore task recorded, and the frame recorded at each of its map's
+// complete nodes (-1: none).
 algorithms::PlaceStream PlaceStreamOf(const tasks::ExploreTask& explore,
                                       std::vector<int32_t>* node_frame) {
   algorithms::PlaceStream stream;
@@ -103,8 +107,10 @@ algorithms::PlaceStream PlaceStreamOf(const tasks::ExploreTask& explore,
   return stream;
 }
 
+}  // namespace
+
 algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& config,
-                               const algorithms::Pose2d* world_origin) {
+                               const algorithms::Pose2d* world_origin, MapPlaces places) {
   const algorithms::ExploredMap& explored = explore.map();
   auto appearance = [&explore](size_t i) { return explore.appearance(i); };
   algorithms::TopoMap map;
@@ -126,7 +132,8 @@ algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& 
   }
   AddVisibilityEdges(&map, config.robot.radius_m, config.explore.tau_max_m,
                      config.explore.tau_max_m);
-  if (const tasks::PlaceJob* online = explore.finished_places();
+  if (const tasks::PlaceJob* online =
+          places == MapPlaces::kLearnedOnline ? explore.finished_places() : nullptr;
       online != nullptr && online->learner().memory().size() > 0 &&
       online->node_entry().size() == map.nodes.size()) {
     // The places the robot learned as it explored (place_job.h).

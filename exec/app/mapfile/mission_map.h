@@ -23,13 +23,13 @@ algorithms::TopoBuildParams TopoBuildParamsFrom(const Config& config);
 // descriptor), its edges and visibility edges, and the places detected on its appearance stream
 // (the frames it recorded every places.frame_spacing_m; without the camera, the nodes' scans).
 // `world_origin` (simulation only, may be null): the map frame in the world, for meters.
-// The appearance stream the explore task recorded, and the frame recorded at each of its map's
-// complete nodes (-1: none).
-algorithms::PlaceStream PlaceStreamOf(const tasks::ExploreTask& explore,
-                                      std::vector<int32_t>* node_frame);
-
+// Where the map's places come from: those the robot learned as it explored (when the explore
+// task learned them online and is finished), or those the recorded stream gives after the
+// mission (also the fallback).
+enum class MapPlaces { kLearnedOnline, kAfterMission };
 algorithms::TopoMap MissionMap(const tasks::ExploreTask& explore, const Config& config,
-                               const algorithms::Pose2d* world_origin);
+                               const algorithms::Pose2d* world_origin,
+                               MapPlaces places = MapPlaces::kLearnedOnline);
 
 // A node's appearance in the file: the DFC coefficients a, b, c, d for m, n = 0..10 (484 values,
 // appearance.h), from which the descriptor I and the heading follow.

@@ -82,34 +82,20 @@ nlohmann::json OnlinePlacesJson(const SimRun& run, const tasks::PlaceJob* job) {
                       {"add_place_us_p99", Quantile(job->in_place_us(), 0.99)},
                       {"rebuild_us_p50", Quantile(job->rebuild_us(), 0.5)},
                       {"rebuild_us_p99", Quantile(job->rebuild_us(), 0.99)}};
-  const algorithms::ShortestPathSearch::Filter all;
-  algorithms::ShortestPathSearch flat(h.graph());
-  int64_t pairs = 0;
-  double max_gap = 0.0;
+  std::vector<std::pair<int32_t, int32_t>> pairs;  // up to 8 targets per node
   const int32_t n = h.nodes();
   for (int32_t s = 0; s < n; ++s) {
-    const std::vector<double>& d = flat.DistancesFrom(s, all);
     for (int32_t k = 1; k <= 8 && k < n; ++k) {
       const int32_t t = (s + k * 7919) % n;
-      if (t == s || !std::isfinite(d[static_cast<size_t>(t)])) continue;
-      const double c = h.Cost(s, t);
-      max_gap = std::max(
-          max_gap, (c - d[static_cast<size_t>(t)]) / std::max(d[static_cast<size_t>(t)], 1e-9));
-      ++pairs;
+      if (t != s) pairs.push_back({s, t});
     }
   }
-  j["route_pairs_checked"] = pairs;
-  j["route_max_gap_to_dijkstra"] = max_gap;
-  // The same stream after the mission (BuildPlaces' rule for the nodes between places).
-  const tasks::ExploreTask& ex = *run.stack.explore();
-  std::vector<int32_t> node_frame;
-  const algorithms::PlaceStream stream = mapfile::PlaceStreamOf(ex, &node_frame);
-  algorithms::TopoMap after;
-  after.nodes.resize(node_frame.size());
-  for (const algorithms::ExploredEdge& e : ex.map().edges()) {
-    after.edges.push_back({e.from, e.to, e.relative, e.cost_m});
-  }
-  algorithms::BuildPlaces(mapfile::TopoBuildParamsFrom(run.config), stream, node_frame, &after);
+  int64_t checked = 0;
+  j["route_max_gap_to_dijkstra"] = algorithms::MaxGapToDijkstra(h, pairs, &checked);
+  j["route_pairs_checked"] = checked;
+  // The map as the after-mission build would save it (its rule for the nodes between places).
+  const algorithms::TopoMap after = mapfile::MissionMap(*run.stack.explore(), run.config, nullptr,
+                                                        mapfile::MapPlaces::kAfterMission);
   int64_t same = 0;
   const std::vector<int32_t>& online = job->node_entry();
   for (size_t i = 0; i < after.nodes.size() && i < online.size(); ++i) {
