@@ -53,7 +53,8 @@ toponav_test(stack_test LIBS toponav_app toponav_survey SOURCES tasks/safety_sta
 toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc app/datasets/floor_labels_test.cc
              app/mapfile/map_file_test.cc
              app/session/record_replay_test.cc)
-toponav_test(bench_test LIBS toponav_bench SOURCES app/session/nav_session_test.cc)
+toponav_test(bench_test LIBS toponav_bench SOURCES app/session/nav_session_test.cc
+             app/bench/bench_ekf_test.cc)
 
 # Layering: a wrong-direction include must not build (WILL_FAIL), the control must.
 function(toponav_layering_test name view file expect_fail)

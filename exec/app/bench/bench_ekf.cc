@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "algorithms/localization/pose_ekf.h"
 #include "exec/clock.h"
@@ -14,57 +17,97 @@ namespace toponav::app::bench {
 
 namespace {
 
-bool SkipHeader(exec::log::RosCursor* c, double* stamp_s) {
+// std_msgs/Header: seq, stamp, frame_id (kept when `frame` is not null).
+bool SkipHeader(exec::log::RosCursor* c, double* stamp_s, std::string* frame) {
   uint32_t seq, sec, nsec;
-  std::string frame;
-  if (!c->U32(&seq) || !c->U32(&sec) || !c->U32(&nsec) || !c->String(&frame)) return false;
+  std::string id;
+  if (!c->U32(&seq) || !c->U32(&sec) || !c->U32(&nsec) || !c->String(&id)) return false;
   *stamp_s = sec + nsec * 1e-9;
+  if (frame != nullptr) *frame = std::move(id);
   return true;
 }
 
 struct Sample {
   double t_s = 0.0;
   bool imu = false;
-  double v_mps = 0.0;        // odometry
-  double omega_radps = 0.0;  // imu
-  double yaw_rad = 0.0;      // imu orientation
-  double yaw_var = -1.0;     // its variance (< 0: none given)
-  double pitch_rad = 0.0;    // imu orientation
+  double v_mps = 0.0;  // odometry: forward speed in the base frame
+  // IMU, in its own frame: the orientation (of that frame in the world), whether it is given
+  // (sensor_msgs/Imu: element 0 of its covariance is -1 when not), its covariance, the rate.
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  bool has_orientation = false;
+  Eigen::Matrix3d orientation_cov = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rate_radps = Eigen::Vector3d::Zero();
 };
 
 // nav_msgs/Odometry: header, child_frame_id, pose (7 + 36 doubles), twist (6 + 36 doubles).
-bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s) {
+bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s, std::string* child) {
   exec::log::RosCursor c(data.data(), data.size());
-  std::string child;
-  if (!SkipHeader(&c, &s->t_s) || !c.String(&child) || !c.Skip(8 * (7 + 36))) return false;
+  if (!SkipHeader(&c, &s->t_s, nullptr) || !c.String(child) || !c.Skip(8 * (7 + 36))) {
+    return false;
+  }
   return c.F64(&s->v_mps);
 }
 
 // sensor_msgs/Imu: header, orientation (4) + covariance (9), angular_velocity (3) + ...
-bool ParseImu(const std::vector<uint8_t>& data, Sample* s) {
+bool ParseImu(const std::vector<uint8_t>& data, Sample* s, std::string* frame) {
   exec::log::RosCursor c(data.data(), data.size());
-  double qx, qy, qz, qw, cov[9], wx, wy;
-  if (!SkipHeader(&c, &s->t_s) || !c.F64(&qx) || !c.F64(&qy) || !c.F64(&qz) || !c.F64(&qw)) {
-    return false;
+  double q[4], cov[9], w[3];
+  if (!SkipHeader(&c, &s->t_s, frame)) return false;
+  for (double& v : q) {
+    if (!c.F64(&v)) return false;
   }
   for (double& v : cov) {
     if (!c.F64(&v)) return false;
   }
-  s->yaw_rad = std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz));
-  s->yaw_var = cov[8];
-  s->pitch_rad = std::asin(std::clamp(2.0 * (qw * qy - qz * qx), -1.0, 1.0));
-  if (!c.F64(&wx) || !c.F64(&wy)) return false;
+  for (double& v : w) {
+    if (!c.F64(&v)) return false;
+  }
+  const Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
+  const double norm = orientation.norm();
+  s->has_orientation = cov[0] >= 0.0 && std::isfinite(norm) && std::abs(norm - 1.0) < 0.1;
+  if (s->has_orientation) s->orientation = orientation.normalized();
+  s->orientation_cov = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cov);
+  s->rate_radps = {w[0], w[1], w[2]};
   s->imu = true;
-  return c.F64(&s->omega_radps);
+  return true;
+}
+
+// tf2_msgs/TFMessage: the transform parent -> child whose child is `child`, if the message has it.
+bool FindTransform(const std::vector<uint8_t>& data, const std::string& child, std::string* parent,
+                   Eigen::Quaterniond* rotation) {
+  exec::log::RosCursor c(data.data(), data.size());
+  uint32_t n = 0;
+  if (!c.U32(&n)) return false;
+  for (uint32_t i = 0; i < n; ++i) {
+    double stamp_s, t[3], q[4];
+    std::string frame, child_frame;
+    if (!SkipHeader(&c, &stamp_s, &frame) || !c.String(&child_frame)) return false;
+    for (double& v : t) {
+      if (!c.F64(&v)) return false;
+    }
+    for (double& v : q) {
+      if (!c.F64(&v)) return false;
+    }
+    const Eigen::Quaterniond r(q[3], q[0], q[1], q[2]);
+    if (child_frame == child && std::abs(r.norm() - 1.0) < 0.1) {
+      *parent = frame;
+      *rotation = r.normalized();
+      return true;
+    }
+  }
+  return false;
 }
 
 // This thread's CPU time, the clock the executive's statistics use.
 double ThreadCpuUs() { return exec::ToMicroseconds(exec::ThreadCpuNow()); }
 
-// The odometry and IMU samples of the bag's first topic of each type, in time order.
+// The odometry and IMU samples of the bag's first topic of each type, in time order, and the
+// IMU's mounting as the bag's transforms give it (base frame -> IMU frame), if they do.
 struct BagSamples {
   std::vector<Sample> samples;
   std::string odom_topic, imu_topic;
+  std::string base_frame, imu_frame;  // the odometry's child frame, the IMU's frame
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> transforms;  // (topic, message)
   size_t bad = 0;  // messages of those topics that did not parse
 };
 exec::Status ReadSamples(const std::string& bag, BagSamples* out) {
@@ -73,17 +116,25 @@ exec::Status ReadSamples(const std::string& bag, BagSamples* out) {
   exec::log::BagMessage m;
   while (reader.Next(&m)) {
     if (m.connection == nullptr) continue;
-    const bool odom = m.connection->datatype == "nav_msgs/Odometry";
-    const bool imu = m.connection->datatype == "sensor_msgs/Imu";
+    const std::string& type = m.connection->datatype;
+    if (type == "tf2_msgs/TFMessage" && out->transforms.size() < 1000) {
+      out->transforms.emplace_back(m.topic, m.data);
+      continue;
+    }
+    const bool odom = type == "nav_msgs/Odometry";
+    const bool imu = type == "sensor_msgs/Imu";
     if (!odom && !imu) continue;
     std::string& topic = odom ? out->odom_topic : out->imu_topic;
     if (topic.empty()) topic = m.topic;
     if (m.topic != topic) continue;
     Sample s;
-    if (!(odom ? ParseOdometry(m.data, &s) : ParseImu(m.data, &s))) {
+    std::string frame;
+    if (!(odom ? ParseOdometry(m.data, &s, &frame) : ParseImu(m.data, &s, &frame))) {
       ++out->bad;
       continue;
     }
+    std::string& first = odom ? out->base_frame : out->imu_frame;
+    if (first.empty()) first = frame;
     out->samples.push_back(s);
   }
   if (!reader.status().ok()) return reader.status();
@@ -95,48 +146,165 @@ exec::Status ReadSamples(const std::string& bag, BagSamples* out) {
   return exec::Status::Ok();
 }
 
-// The EKF over the samples: predicted at each IMU sample with the latest odometry speed, the
-// IMU's absolute yaw fused when it carries a variance.
+// Where the IMU sits on the base: the rotation of its frame in the base frame.
+struct ImuMount {
+  Eigen::Matrix3d base_from_imu = Eigen::Matrix3d::Identity();
+  std::string source = "identity (none given, none in the bag)";
+};
+ImuMount MountFor(const BenchEkfArgs& args, const BagSamples& in) {
+  ImuMount mount;
+  if (args.imu_mount_rpy_rad.size() == 3) {
+    mount.base_from_imu = (Eigen::AngleAxisd(args.imu_mount_rpy_rad[2], Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(args.imu_mount_rpy_rad[1], Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(args.imu_mount_rpy_rad[0], Eigen::Vector3d::UnitX()))
+                              .toRotationMatrix();
+    mount.source = "--imu-mount-rpy";
+    return mount;
+  }
+  if (in.imu_frame.empty() || in.imu_frame == in.base_frame) return mount;
+  for (const auto& [topic, data] : in.transforms) {
+    std::string parent;
+    Eigen::Quaterniond r;
+    if (FindTransform(data, in.imu_frame, &parent, &r) && parent == in.base_frame) {
+      mount.base_from_imu = r.toRotationMatrix();
+      mount.source = topic + " " + parent + " -> " + in.imu_frame;
+      return mount;
+    }
+  }
+  return mount;
+}
+
+// An IMU sample seen from the base: R_world_base = R_world_imu * R_base_imu^T, the rate
+// w_base = R_base_imu * w_imu, the orientation error rotated the same way.
+struct BaseImu {
+  bool has_heading = false;
+  double yaw_rad = 0.0, yaw_var = 0.0;
+  double omega_radps = 0.0;  // yaw rate about the base's z axis
+  double horizontal = 1.0;   // the horizontal part of the base's x axis (cos of its pitch)
+  double roll_rad = 0.0, pitch_rad = 0.0;
+};
+BaseImu ToBase(const Sample& s, const Eigen::Matrix3d& base_from_imu) {
+  BaseImu b;
+  b.omega_radps = (base_from_imu * s.rate_radps).z();
+  if (!s.has_orientation) return b;
+  const Eigen::Matrix3d r = s.orientation.toRotationMatrix() * base_from_imu.transpose();
+  b.yaw_rad = std::atan2(r(1, 0), r(0, 0));
+  b.horizontal = std::hypot(r(0, 0), r(1, 0));
+  b.pitch_rad = std::atan2(-r(2, 0), b.horizontal);
+  b.roll_rad = std::atan2(r(2, 1), r(2, 2));
+  b.yaw_var = (base_from_imu * s.orientation_cov * base_from_imu.transpose())(2, 2);
+  b.has_heading = std::isfinite(b.yaw_var) && b.yaw_var > 0.0;
+  return b;
+}
+
+// One step of the run, for --trace-csv.
+struct TraceRow {
+  double t_s, v_mps;
+  BaseImu imu;
+  algorithms::Pose2d estimate;
+  double yaw_sd_rad;
+  int heading;  // 0 fused, 1 gated, 2 refused or none given
+};
+
+// How much the IMU's yaw rate and its heading each say the base turned, over 1 s windows: a
+// mounting that is wrong shows as a gyro that misses the heading's turns.
+struct TurnCheck {
+  double gyro_rad = 0.0, heading_rad = 0.0;
+  double window_gyro = 0.0, window_heading = 0.0, window_s = 0.0;
+  void Add(double omega_radps, double dyaw_rad, double dt_s) {
+    window_gyro += omega_radps * dt_s;
+    window_heading += dyaw_rad;
+    window_s += dt_s;
+    if (window_s < 1.0) return;
+    gyro_rad += std::abs(window_gyro);
+    heading_rad += std::abs(window_heading);
+    window_gyro = window_heading = window_s = 0.0;
+  }
+};
+
+// The EKF over the samples: predicted at each IMU sample with the latest odometry speed and the
+// IMU's yaw rate, the IMU's absolute heading fused when it carries a variance. It starts from
+// the first absolute heading, with that heading's variance.
 struct EkfRun {
   explicit EkfRun(const algorithms::PoseEkfParams& params) : ekf(params) {}
   algorithms::PoseEkf ekf;
+  bool trace = false;
+  std::vector<TraceRow> rows;
   std::vector<double> step_us;
   size_t steps = 0;
   size_t yaw_updates = 0;
+  TurnCheck turns;
 };
-void RunEkf(const std::vector<Sample>& samples, EkfRun* run) {
+void RunEkf(const std::vector<Sample>& samples, const Eigen::Matrix3d& base_from_imu, EkfRun* run) {
   algorithms::PoseEkf& ekf = run->ekf;
-  ekf.Reset({}, Eigen::Matrix3d::Identity() * 1e-9);
-  double v = 0.0, last_t = -1.0;
-  bool have_v = false, started = false;
-  for (const Sample& s : samples) {
-    if (s.imu && !started) {
-      // The IMU's orientation is absolute (robot_localization fuses it so): start from it, with
-      // its own variance when it gives one.
-      Eigen::Matrix3d p0 = Eigen::Matrix3d::Identity() * 1e-9;
-      if (s.yaw_var > 0.0) p0(2, 2) = s.yaw_var;
-      ekf.Reset({0.0, 0.0, s.yaw_rad}, p0);
-      started = true;
-    }
+  const auto first_heading = std::find_if(samples.begin(), samples.end(), [&](const Sample& s) {
+    return s.imu && ToBase(s, base_from_imu).has_heading;
+  });
+  Eigen::Matrix3d p0 = Eigen::Matrix3d::Identity() * 1e-9;
+  double yaw0_rad = 0.0;
+  if (first_heading != samples.end()) {
+    const BaseImu b = ToBase(*first_heading, base_from_imu);
+    yaw0_rad = b.yaw_rad;
+    p0(2, 2) = b.yaw_var;
+  }
+  ekf.Reset({0.0, 0.0, yaw0_rad}, p0);
+  double v = 0.0, last_t = -1.0, last_yaw = 0.0;
+  bool have_v = false, have_yaw = false;
+  for (auto it = samples.begin(); it != samples.end(); ++it) {
+    const Sample& s = *it;
     if (!s.imu) {
       v = s.v_mps;
       have_v = true;
       continue;
     }
-    if (last_t >= 0.0 && have_v) {
+    const BaseImu b = ToBase(s, base_from_imu);
+    if (last_t >= 0.0 && have_v && it > first_heading) {
+      const double dt_s = s.t_s - last_t;
       const double t0 = ThreadCpuUs();
       // On a slope the wheels' speed is along the ground: its horizontal part drives the 2D
-      // state (the bag's robot climbs about 0.74 m).
-      ekf.Predict(v * std::cos(s.pitch_rad), s.omega_radps, s.t_s - last_t);
-      if (s.yaw_var > 0.0 &&
-          ekf.UpdateYaw(s.yaw_rad, s.yaw_var) == algorithms::EkfInput::kAccepted) {
-        ++run->yaw_updates;
-      }
+      // state (the Jackal bag's robot climbs about 0.74 m).
+      ekf.Predict(v * b.horizontal, b.omega_radps, dt_s);
+      algorithms::EkfInput heading = algorithms::EkfInput::kInvalid;
+      if (b.has_heading) heading = ekf.UpdateYaw(b.yaw_rad, b.yaw_var);
+      if (heading == algorithms::EkfInput::kAccepted) ++run->yaw_updates;
       run->step_us.push_back(ThreadCpuUs() - t0);
       ++run->steps;
+      if (b.has_heading && have_yaw) {
+        run->turns.Add(b.omega_radps, algorithms::WrapAngle(b.yaw_rad - last_yaw), dt_s);
+      }
+      if (run->trace) {
+        run->rows.push_back({s.t_s, v, b, ekf.pose(), std::sqrt(ekf.covariance()(2, 2)),
+                             static_cast<int>(heading)});
+      }
+    }
+    if (b.has_heading) {
+      last_yaw = b.yaw_rad;
+      have_yaw = true;
     }
     last_t = s.t_s;
   }
+}
+
+std::vector<double> RollPitchYaw(const Eigen::Matrix3d& r) {
+  return {std::atan2(r(2, 1), r(2, 2)), std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0))),
+          std::atan2(r(1, 0), r(0, 0))};
+}
+
+exec::Status WriteTrace(const std::string& path, const std::vector<TraceRow>& rows) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return exec::Status::Error(path + ": cannot write the trace");
+  std::fprintf(f,
+               "t_s,v_mps,omega_radps,imu_roll_rad,imu_pitch_rad,imu_yaw_rad,imu_yaw_var,x_m,y_m,"
+               "yaw_rad,yaw_sd_rad,heading\n");
+  static constexpr const char* kHeading[] = {"fused", "gated", "none"};
+  for (const TraceRow& r : rows) {
+    std::fprintf(f, "%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6f,%.6f,%.6f,%.6g,%s\n", r.t_s, r.v_mps,
+                 r.imu.omega_radps, r.imu.roll_rad, r.imu.pitch_rad, r.imu.yaw_rad, r.imu.yaw_var,
+                 r.estimate.x_m, r.estimate.y_m, r.estimate.yaw_rad, r.yaw_sd_rad,
+                 kHeading[r.heading]);
+  }
+  if (std::fclose(f) != 0) return exec::Status::Error(path + ": cannot write the trace");
+  return exec::Status::Ok();
 }
 
 }  // namespace
@@ -147,10 +315,32 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
     spdlog::error("{}", s.message());
     return 2;
   }
+  for (double a : args.imu_mount_rpy_rad) {
+    if (!std::isfinite(a) || std::abs(a) > 2.0 * M_PI) {
+      spdlog::error("--imu-mount-rpy: {} is not an angle in [-2 pi, 2 pi] rad", a);
+      return 2;
+    }
+  }
   algorithms::PoseEkfParams params = args.ekf;
   params.reacquire_after = args.reacquire_after;
+  const ImuMount mount = MountFor(args, in);
   EkfRun run(params);
-  RunEkf(in.samples, &run);
+  run.trace = !args.trace_csv.empty();
+  RunEkf(in.samples, mount.base_from_imu, &run);
+  const TurnCheck& turns = run.turns;
+  if (turns.heading_rad > 1.0 &&
+      !(turns.gyro_rad > 0.5 * turns.heading_rad && turns.gyro_rad < 2.0 * turns.heading_rad)) {
+    spdlog::warn(
+        "{}: the IMU's yaw rate turns {:.2f} rad where its heading turns {:.2f} rad: is the "
+        "mounting right ({})? Give it with --imu-mount-rpy",
+        args.bag, turns.gyro_rad, turns.heading_rad, mount.source);
+  }
+  if (run.trace) {
+    if (exec::Status s = WriteTrace(args.trace_csv, run.rows); !s.ok()) {
+      spdlog::error("{}", s.message());
+      return 2;
+    }
+  }
   std::vector<double>& step_us = run.step_us;
   std::sort(step_us.begin(), step_us.end());
   const auto q = [&](double f) {
@@ -163,6 +353,11 @@ int BenchEkf(const BenchEkfArgs& args, nlohmann::json* out) {
           {"odometry_topic", in.odom_topic},
           {"imu_topic", in.imu_topic},
           {"unreadable_messages", in.bad},
+          {"base_frame", in.base_frame},
+          {"imu_frame", in.imu_frame},
+          {"imu_mount", {{"source", mount.source}, {"rpy_rad", RollPitchYaw(mount.base_from_imu)}}},
+          {"gyro_turn_rad", turns.gyro_rad},
+          {"heading_turn_rad", turns.heading_rad},
           {"final_x_m", p.x_m},
           {"final_y_m", p.y_m},
           {"final_yaw_rad", p.yaw_rad},

@@ -201,6 +201,11 @@ void AddBenchEkf(CLI::App* bench, Commands* commands) {
                   "consecutive gated absolute headings before re-acquiring (0: never; 25)")
       ->check(CLI::Range(0, 100000));
   sub->add_option("--config", o->config, "config YAML: localization.ekf_* (default: built-in)");
+  sub->add_option("--imu-mount-rpy", o->args.imu_mount_rpy_rad,
+                  "the IMU frame's rotation in the base frame: ROLL PITCH YAW (rad; default: the "
+                  "bag's tf, else none)")
+      ->expected(3);
+  sub->add_option("--trace-csv", o->args.trace_csv, "write each step's inputs and estimate here");
   commands->Add(sub, [o] {
     Config config;
     if (!LoadOrDefault(o->config, &config)) return 2;

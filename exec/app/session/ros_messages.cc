@@ -9,6 +9,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -51,6 +52,7 @@ const exec::log::RosMessageType& LaserScanType() { return TypeOf<sensor_msgs::La
 const exec::log::RosMessageType& PoseWithCovarianceType() {
   return TypeOf<geometry_msgs::PoseWithCovarianceStamped>();
 }
+const exec::log::RosMessageType& ImuType() { return TypeOf<sensor_msgs::Imu>(); }
 const exec::log::RosMessageType& PathType() { return TypeOf<nav_msgs::Path>(); }
 const exec::log::RosMessageType& OccupancyGridType() { return TypeOf<nav_msgs::OccupancyGrid>(); }
 
@@ -92,6 +94,37 @@ void SerializeTransform(const PlanarState& s, const char* parent, const char* ch
 }
 
 }  // namespace
+
+void SerializeImu(const ImuReading& r, std::vector<uint8_t>* out) {
+  sensor_msgs::Imu m;
+  m.header.stamp = Stamp(r.time_ns);
+  m.header.frame_id = r.frame;
+  m.orientation.x = r.orientation_xyzw[0];
+  m.orientation.y = r.orientation_xyzw[1];
+  m.orientation.z = r.orientation_xyzw[2];
+  m.orientation.w = r.orientation_xyzw[3];
+  for (int i = 0; i < 9; ++i) m.orientation_covariance[i] = r.orientation_cov[i];
+  m.angular_velocity.x = r.rate_radps[0];
+  m.angular_velocity.y = r.rate_radps[1];
+  m.angular_velocity.z = r.rate_radps[2];
+  m.linear_acceleration_covariance[0] = -1.0;
+  Serialize(m, out);
+}
+
+void SerializeRotation(int64_t time_ns, const char* parent, const char* child,
+                       const double rotation_xyzw[4], std::vector<uint8_t>* out) {
+  tf2_msgs::TFMessage m;
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = Stamp(time_ns);
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.rotation.x = rotation_xyzw[0];
+  t.transform.rotation.y = rotation_xyzw[1];
+  t.transform.rotation.z = rotation_xyzw[2];
+  t.transform.rotation.w = rotation_xyzw[3];
+  m.transforms.push_back(t);
+  Serialize(m, out);
+}
 
 void SerializeTf(const PlanarState& s, std::vector<uint8_t>* out) {
   SerializeTransform(s, "odom", "base_link", out);

@@ -64,6 +64,22 @@ void SerializeLaserScanIn(int64_t time_ns, const char* frame, const float* xs_m,
 // geometry_msgs/PoseWithCovarianceStamped in "map" (the variances on the x, y and yaw diagonal).
 void SerializeMapPose(const PlanarState& s, double var_x, double var_y, double var_yaw,
                       std::vector<uint8_t>* out);
+// sensor_msgs/Imu in `frame`: the orientation (x, y, z, w) with its covariance (row-major, element
+// 0 being -1 when there is none) and the angular velocity; no acceleration. Not a telemetry topic:
+// it writes the synthetic odometry + IMU bags that `bench ekf`'s tests read.
+struct ImuReading {
+  int64_t time_ns = 0;
+  const char* frame = "imu_link";
+  double orientation_xyzw[4] = {0.0, 0.0, 0.0, 1.0};
+  double orientation_cov[9] = {};
+  double rate_radps[3] = {};
+};
+const exec::log::RosMessageType& ImuType();
+void SerializeImu(const ImuReading& r, std::vector<uint8_t>* out);
+// tf2_msgs/TFMessage with one transform parent -> child: a rotation (x, y, z, w), no translation
+// (a sensor's mounting, as on /tf_static).
+void SerializeRotation(int64_t time_ns, const char* parent, const char* child,
+                       const double rotation_xyzw[4], std::vector<uint8_t>* out);
 // nav_msgs/Path in `frame` through the given poses.
 void SerializePath(int64_t time_ns, const char* frame, const double* xs_m, const double* ys_m,
                    const double* yaws_rad, uint32_t count, std::vector<uint8_t>* out);
