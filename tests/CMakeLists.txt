@@ -219,6 +219,11 @@ add_test(NAME hier.bench_writes_pictures
          COMMAND sh -c "mkdir -p hier_png && ${TOPONAV_BIN} bench hier --generate 3000 --random 20 --png hier_png --json | grep -q '\"levels\":\\[' && test -s hier_png/dendrogram.png && test -s hier_png/levels.png")
 set_tests_properties(hier.bench_writes_pictures PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# Keyframe localization (no map): the robot localizes on its own scans, replays bit-exact, and
+# the map pose stays within centimetres of the truth on the demo's tour.
+add_test(NAME cli.keyframe_localization_replays_bit_exact
+         COMMAND sh -c "printf 'localization:\\n  enabled: true\\n  keyframes: true\\n' > kf.yaml && ${TOPONAV_BIN} sim --config kf.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_kf --record --duration-s 60 > /dev/null && ${TOPONAV_BIN} replay w_kf/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_kf/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"keyframes\"][\"nodes\"] >= 5 and l[\"error_m_mean\"] < 0.03 and l[\"fused\"] > 100 else 1)'")
+
 # Localization on real data: the EKF on the shared bag ends within robot_localization's
 # tolerance of its end position; the laser pose correction recovers most Intel pairs and beats
 # PCL's ICP there; the BreezySLAM URG-04LX log loads and matches; bad logs exit 2.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
@@ -22,7 +23,7 @@ struct ReferenceNode {
 using ReferenceMap = std::vector<ReferenceNode>;
 
 // The node nearest (x, y) within max_m, or -1.
-inline int NearestNode(const ReferenceMap& map, double x_m, double y_m, double max_m) {
+inline int NearestNode(std::span<const ReferenceNode> map, double x_m, double y_m, double max_m) {
   int best = -1;
   double best_d = max_m;
   for (size_t i = 0; i < map.size(); ++i) {

@@ -19,16 +19,49 @@ algorithms::ScanMatchParams TaskMatchParams(double refine_spacing_m) {
   return p;
 }
 
+// A scan with fewer returns is no keyframe (a blinded laser, an open hall): a poor reference.
+constexpr size_t kMinKeyframePoints = 100;
+
 }  // namespace
 
 LaserLocTask::LaserLocTask(const algorithms::ReferenceMap* map, int laser_every,
-                           double degenerate_info, double refine_spacing_m)
+                           double degenerate_info, double refine_spacing_m,
+                           const LaserKeyframeParams& keyframes)
     : map_(map),
+      kf_(keyframes),
       every_(std::max(1, laser_every)),
       matcher_(TaskMatchParams(refine_spacing_m)),
       xs_(ScanMsg::kMaxPoints),
       ys_(ScanMsg::kMaxPoints),
-      degenerate_info_(std::max(0.0, degenerate_info)) {}
+      degenerate_info_(std::max(0.0, degenerate_info)) {
+  if (kf_.enabled) {
+    own_.resize(static_cast<size_t>(std::max(1, kf_.capacity)));
+    for (algorithms::ReferenceNode& n : own_) {
+      n.xs.reserve(ScanMsg::kMaxPoints);
+      n.ys.reserve(ScanMsg::kMaxPoints);
+    }
+    anchored_ = true;  // the map is the robot's own: its frame is where the EKF started
+  }
+}
+
+std::span<const algorithms::ReferenceNode> LaserLocTask::Nodes() const {
+  if (kf_.enabled) return keyframe_map();
+  if (map_ == nullptr) return {};
+  return {map_->data(), map_->size()};
+}
+
+bool LaserLocTask::AddKeyframe(const Pose2d& pose, size_t n) {
+  if (keyframes_ >= own_.size()) {
+    ++keyframes_refused_;
+    return false;
+  }
+  algorithms::ReferenceNode& node = own_[keyframes_];
+  node.pose = pose;
+  node.xs.assign(xs_.begin(), xs_.begin() + static_cast<std::ptrdiff_t>(n));  // within capacity
+  node.ys.assign(ys_.begin(), ys_.begin() + static_cast<std::ptrdiff_t>(n));
+  ++keyframes_;
+  return true;
+}
 
 exec::Status LaserLocTask::Wire(exec::ChannelBus& bus) {
   scan_in_ = bus.Subscribe<ScanMsg>(kChannelScan);
@@ -43,22 +76,32 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
   }
   last_scan_seq_ = scan_in_.seq();
   if (scans_++ % static_cast<uint64_t>(every_) != 0) return exec::StepStatus::kOk;
-  if (!pose_in_.has_value() || map_ == nullptr || map_->empty()) return exec::StepStatus::kNoInput;
+  if (!pose_in_.has_value() || (!kf_.enabled && (map_ == nullptr || map_->empty()))) {
+    return exec::StepStatus::kNoInput;
+  }
   const MapPoseMsg& prior_msg = pose_in_.value();
   if (prior_msg.restarts != restarts_seen_) {  // a new start: not anchored until matched again
     restarts_seen_ = prior_msg.restarts;
-    anchored_ = false;
+    anchored_ = kf_.enabled;
   }
   const Pose2d prior{prior_msg.x_m, prior_msg.y_m, prior_msg.yaw_rad};
-  const int k = algorithms::NearestNode(*map_, prior.x_m, prior.y_m, 1.0);
-  if (k < 0) return exec::StepStatus::kDegraded;
-  const algorithms::ReferenceNode& node = (*map_)[static_cast<size_t>(k)];
   const ScanMsg& scan = scan_in_.value();
   const size_t n = std::min<size_t>(scan.count, xs_.size());
   for (size_t i = 0; i < n; ++i) {
     xs_[i] = scan.x_m[i];
     ys_[i] = scan.y_m[i];
   }
+  const std::span<const algorithms::ReferenceNode> nodes = Nodes();
+  const int k = algorithms::NearestNode(nodes, prior.x_m, prior.y_m, 1.0);
+  if (k < 0) {
+    if (!kf_.enabled || n < kMinKeyframePoints) return exec::StepStatus::kDegraded;
+    // The first node, or lost for a metre: a node at the EKF's own pose.
+    const bool first = keyframes_ == 0;
+    if (!AddKeyframe(prior, n)) return exec::StepStatus::kDegraded;
+    if (!first) ++keyframes_unmatched_;
+    return exec::StepStatus::kOk;
+  }
+  const algorithms::ReferenceNode& node = nodes[static_cast<size_t>(k)];
   if (k != reference_node_) {
     reference_node_ = matcher_.SetReference(node.xs, node.ys) ? k : -1;
     if (reference_node_ < 0) return exec::StepStatus::kDegraded;
@@ -83,6 +126,10 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
   msg.quality = static_cast<uint32_t>(m.disks_matched);
   fix_out_.Publish(msg, ctx.now);
   ++fixes_;
+  if (kf_.enabled && n >= kMinKeyframePoints &&
+      std::hypot(m.pose.x_m, m.pose.y_m) >= kf_.spacing_m) {
+    (void)AddKeyframe(fix, n);  // the next scans match against it
+  }
   return exec::StepStatus::kOk;
 }
 

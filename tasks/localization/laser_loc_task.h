@@ -15,11 +15,23 @@
 //   outputs  laser_fix (PoseFixMsg)
 //   missing  no node within 1 m, too few points or a poor match: nothing is published
 //            (kDegraded).
+//
+// Keyframes (beyond the thesis; a building the robot has not mapped, no map given): the reference
+// nodes are the robot's own scans. The first scan becomes node 0 at the EKF's start pose (the map
+// frame is the odom frame at the start); after a fix at least `spacing_m` from the node it
+// matched, the scan becomes a new node at the fix's pose; with no node within 1 m (the matches
+// failed for a while) a new node starts at the EKF's pose. Each later scan is matched against
+// the nearest node, so the odometry's drift is corrected against what the robot saw there
+// (heading from the gyro's bias above all), and a place revisited is matched against the nodes
+// it left there. What remains is the matches' own error, accumulated from node to node in a
+// building seen for the first time (no loop closure). At most `capacity` nodes, every node's
+// scan reserved at construction; when full, no new node (counted).
 // Rate and budget: the task table (exec/app/stack/task_table.cc). Everything is sized at
 // construction; Step allocates nothing and throws nothing.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "algorithms/localization/reference_map.h"
@@ -29,21 +41,45 @@
 
 namespace toponav::tasks {
 
+struct LaserKeyframeParams {
+  bool enabled = false;
+  double spacing_m = 0.8;
+  int capacity = 1000;
+};
+
 class LaserLocTask final : public exec::Task {
  public:
   // degenerate_info: ScanMatchParams's, once anchored (0: never); refine_spacing_m:
   // ScanMatchParams's (0: every point).
   LaserLocTask(const algorithms::ReferenceMap* map, int laser_every = 2,
-               double degenerate_info = 0.0, double refine_spacing_m = 0.0);
+               double degenerate_info = 0.0, double refine_spacing_m = 0.0,
+               const LaserKeyframeParams& keyframes = {});
   exec::Status Wire(exec::ChannelBus& bus) override;
   exec::StepStatus Step(const exec::StepContext& ctx) override;
   uint64_t fixes() const { return fixes_; }
   // Fixes whose match kept the prior along an unconstrained direction.
   uint64_t degenerate_fixes() const { return degenerate_fixes_; }
   bool anchored() const { return anchored_; }
+  // Keyframe mode: the nodes made so far (the first `keyframes()` of keyframe_map()), those started
+  // without a match (no node within 1 m), and the new nodes refused because the map was full.
+  size_t keyframes() const { return keyframes_; }
+  std::span<const algorithms::ReferenceNode> keyframe_map() const {
+    return {own_.data(), keyframes_};
+  }
+  uint64_t keyframes_unmatched() const { return keyframes_unmatched_; }
+  uint64_t keyframes_refused() const { return keyframes_refused_; }
 
  private:
+  // The nodes matched against: the given map's, or the first keyframes_ of own_.
+  std::span<const algorithms::ReferenceNode> Nodes() const;
+  // A new keyframe from the scan in xs_/ys_ (its first n points) at `pose`; false when full.
+  bool AddKeyframe(const algorithms::Pose2d& pose, size_t n);
+
   const algorithms::ReferenceMap* map_;
+  LaserKeyframeParams kf_;
+  algorithms::ReferenceMap own_;  // keyframe mode: capacity nodes, each scan reserved
+  size_t keyframes_ = 0;
+  uint64_t keyframes_unmatched_ = 0, keyframes_refused_ = 0;
   int every_;
   algorithms::ScanMatcher matcher_;
   std::vector<double> xs_, ys_;

@@ -43,8 +43,8 @@ struct SimStack {
                     const std::vector<algorithms::Pose2d>& goals = {},
                     const algorithms::ReferenceMap* map = nullptr,
                     const algorithms::Pose2d* route_to = nullptr, bool explore = false,
-                    bool global_start = false)
-      : sim(hal::sim::SimEnvironmentParams{}, std::move(world), scenario, 7),
+                    bool global_start = false, const hal::sim::SimEnvironmentParams& env = {})
+      : sim(env, std::move(world), scenario, 7),
         base_gate(sim.base_port()),
         front_gate(sim.front_laser_port()),
         rear_gate(sim.rear_laser_port()),

@@ -107,6 +107,38 @@ TEST(RealtimeTest, LocalizationTasksAllocateNothingAfterStart) {
   EXPECT_EQ(s.stack.nav()->arrived(), s.stack.nav()->goals_total());
 }
 
+// Keyframes (no map): laser_loc makes its nodes from the scans as the robot shuttles, into
+// buffers reserved at construction, and the EKF, fusing the fixes, keeps the map pose (the odom
+// frame at the start) on the truth while a strong gyro bias turns the odometry away from it.
+TEST(RealtimeTest, KeyframeLocalizationAllocatesNothingAndHoldsAgainstTheGyroBias) {
+  app::Config config;
+  config.localization.enabled = true;
+  config.localization.keyframes = true;
+  config.robot.gyro_bias_tau_s = 0.0;  // the bias is not learned: the odometry turns with it
+  hal::sim::SimEnvironmentParams env;
+  env.base.gyro_bias_dps = 0.2;
+  testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals(), nullptr, nullptr, false, false,
+                      env);
+  ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
+  ASSERT_NE(s.stack.laser_loc(), nullptr);
+  s.executive.Run(100);
+  const int64_t allocations = AllocationsIn(&s.executive, 3000);
+  EXPECT_EQ(allocations, 0);
+  const tasks::LaserLocTask& loc = *s.stack.laser_loc();
+  EXPECT_GE(loc.keyframes(), 3u);
+  EXPECT_GT(loc.fixes(), 100u);
+  const auto pose = s.executive.bus().Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose);
+  const auto odom = s.executive.bus().Peek<tasks::OdometryMsg>(tasks::kChannelOdom);
+  ASSERT_TRUE(pose.has_value() && odom.has_value());
+  const hal::sim::SimPose& t = s.sim.pose();  // the start is the world origin
+  EXPECT_LT(std::hypot(pose.value().x_m - t.x_m, pose.value().y_m - t.y_m), 0.05);
+  EXPECT_LT(std::abs(std::remainder(pose.value().yaw_rad - t.yaw_rad, 2 * M_PI)), 0.025);
+  // 62 s at 0.2 deg/s (four times the simulated Kobuki's): the odometry's heading is off by
+  // about 0.2 rad.
+  EXPECT_GT(std::abs(std::remainder(odom.value().yaw_rad - t.yaw_rad, 2 * M_PI)), 0.15);
+  EXPECT_GE(s.stack.nav()->arrived(), 2u);
+}
+
 // The global start (no start pose given): the search, one scan match per step, allocates nothing
 // from the first frame, finds the start, and the EKF then localizes and the route is driven.
 TEST(RealtimeTest, TheGlobalStartAllocatesNothingAndFindsTheStart) {

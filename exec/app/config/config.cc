@@ -150,6 +150,9 @@ void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Int("localization.ekf_reacquire_after", &l.ekf_reacquire_after, 0, 100000);
   r.Double("localization.match_degenerate_info", &l.match_degenerate_info, 0.0, 1e4);
   r.Double("localization.match_spacing_m", &l.match_spacing_m, 0.0, 1.0);
+  r.Bool("localization.keyframes", &l.keyframes);
+  r.Double("localization.keyframe_spacing_m", &l.keyframe_spacing_m, 0.1, 5.0);
+  r.Int("localization.keyframes_max", &l.keyframes_max, 1, 100000);
   r.Double("sim.duration_s", &c->sim.duration_s, 0.02, 1e6);
   r.Double("sim.laser_noise_stddev_m", &c->sim.laser_noise_stddev_m, 0.0, 0.5);
   r.Double("sim.wheel_slip_stddev", &c->sim.wheel_slip_stddev, 0.0, 0.5);

@@ -127,6 +127,12 @@ struct LocalizationConfig {
   // laser_loc refines with the scan's points at least this far apart (scan_matcher.h
   // refine_spacing_m; 0: every point).
   double match_spacing_m = 0.03;
+  // With no map: laser_loc's reference nodes are the robot's own scans, one every
+  // keyframe_spacing_m, at most keyframes_max (tasks/localization/laser_loc_task.h), and the
+  // stack drives on the EKF's pose in the odom frame at the start. Off: no map, no localization.
+  bool keyframes = false;
+  double keyframe_spacing_m = 0.8;
+  int keyframes_max = 1000;
 };
 
 // Exploration (thesis chapter 3; the README lists every key): the thesis's parameters of

@@ -281,7 +281,11 @@ void AttachObservers(SimRun* run) {
     run->global_watch = std::make_unique<internal::GlobalStartWatch>(&run->stack, run->frame_ms);
     executive.AddObserver(run->global_watch.get());
   }
-  if (!run->map.empty()) {
+  if (run->stack.laser_loc() != nullptr && !run->on_map) {
+    // Keyframes: the map frame is the odom frame at the start, the start pose in the world.
+    run->map_in_world = run->scenario.start;
+  }
+  if (!run->map.empty() || run->stack.laser_loc() != nullptr) {
     run->loc_meter = std::make_unique<LocMeter>(executive.bus(), run->sim.get(), run->map_in_world);
     executive.AddObserver(run->loc_meter.get());
   }

@@ -23,7 +23,14 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
                               has_route_ || (operator_requested_ && have_map), explore_requested_);
   shape.operator_in = operator_requested_;
   shape.global_start = global_start_requested_ && shape.localization;
-  if (shape.localization && shape.camera) {
+  if (shape.keyframes) {
+    spdlog::info(
+        "{}: no map: localization.keyframes, laser_loc makes its nodes from the scans, every "
+        "{} m; driving on the map pose (the odom frame at the start){}",
+        config.source, config.localization.keyframe_spacing_m,
+        shape.camera ? "; camera localization needs a map's appearance: off" : "");
+    shape.map_appearance = false;
+  } else if (shape.localization && shape.camera) {
     // Camera localization needs the nodes' appearance (a map explored without the camera has
     // none): the EKF then fuses the laser alone.
     const algorithms::Dfc none{};
@@ -41,10 +48,11 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   }
   if (config.localization.enabled && !shape.localization && !shape.explore) {
     // Exploring builds the map instead; otherwise the goals are driven on odometry.
-    spdlog::warn("{}: localization.enabled, but {}: localization is off, driving on odometry",
-                 config.source,
-                 shape.lasers ? "there is no map (--map M, saved by --mission explore --save-map M)"
-                              : "the lasers are disabled");
+    spdlog::warn(
+        "{}: localization.enabled, but {}: localization is off, driving on odometry", config.source,
+        shape.lasers ? "there is no map (--map M, saved by --mission explore --save-map M; "
+                       "or localization.keyframes: true)"
+                     : "the lasers are disabled");
   }
   if (shape.drive == DriveKind::kHold) {
     spdlog::info(
@@ -157,6 +165,7 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   explore_ = parts.explore;
   planner_task_ = parts.planner_task;
   global_loc_ = parts.global_loc;
+  laser_loc_ = parts.laser_loc;
   ekf_ = parts.ekf;
   drive_ = parts.scripted;
   return exec::Status::Ok();

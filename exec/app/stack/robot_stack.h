@@ -19,6 +19,7 @@
 #include "tasks/drive/scripted_drive_task.h"
 #include "tasks/explore/explore_task.h"
 #include "tasks/localization/global_loc_task.h"
+#include "tasks/localization/laser_loc_task.h"
 #include "tasks/nav/nav_task.h"
 #include "tasks/nav/planner_task.h"
 
@@ -93,6 +94,7 @@ class RobotStack {
   const algorithms::HierarchicalRouteTable* route_table() const { return route_table_.get(); }
   // The global start on a map run without a start pose, else null.
   const tasks::GlobalLocTask* global_loc() const { return global_loc_; }
+  const tasks::LaserLocTask* laser_loc() const { return laser_loc_; }
   // Localization has a pose (the EKF started: from the start pose, the global start or an
   // operator's initial pose); false without localization.
   bool localized() const;
@@ -111,6 +113,7 @@ class RobotStack {
   bool operator_requested_ = false;
   bool global_start_requested_ = false;
   const tasks::GlobalLocTask* global_loc_ = nullptr;
+  const tasks::LaserLocTask* laser_loc_ = nullptr;
   const tasks::EkfTask* ekf_ = nullptr;
   const algorithms::ReferenceMap* map_ = nullptr;
   algorithms::Pose2d map_start_;

@@ -54,8 +54,14 @@ TaskPtr MakeCamera(const exec::TaskSpec&, TaskParts* p) {
 }
 TaskPtr MakeLaserLoc(const exec::TaskSpec&, TaskParts* p) {
   const LocalizationConfig& l = p->config->localization;
-  return std::make_unique<tasks::LaserLocTask>(p->map, l.laser_every, l.match_degenerate_info,
-                                               l.match_spacing_m);
+  tasks::LaserKeyframeParams keyframes;
+  keyframes.enabled = p->shape.keyframes;
+  keyframes.spacing_m = l.keyframe_spacing_m;
+  keyframes.capacity = l.keyframes_max;
+  auto t = std::make_unique<tasks::LaserLocTask>(p->map, l.laser_every, l.match_degenerate_info,
+                                                 l.match_spacing_m, keyframes);
+  p->laser_loc = t.get();
+  return t;
 }
 TaskPtr MakeCameraLoc(const exec::TaskSpec&, TaskParts* p) {
   return std::make_unique<tasks::CameraLocTask>(p->map,
@@ -147,7 +153,7 @@ bool WithCamera(const StackShape& s) { return s.camera; }
 bool WithOperator(const StackShape& s) { return s.operator_in; }
 bool WithLocalization(const StackShape& s) { return s.localization; }
 bool WithCameraLocalization(const StackShape& s) {
-  return s.localization && s.camera && s.map_appearance;
+  return s.localization && s.camera && s.map_appearance && !s.keyframes;
 }
 bool WithRoute(const StackShape& s) { return s.route; }
 bool WithGlobalStart(const StackShape& s) { return s.localization && s.global_start; }
@@ -246,7 +252,9 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   const bool asked = shape.explore || (route_requested && have_map);
   shape.drive = DriveKindFor(config, asked ? std::max<size_t>(goals, 1) : goals);
   if (!IsController(shape.drive)) shape.explore = false;
-  shape.localization = config.localization.enabled && shape.lasers && have_map && !shape.explore;
+  shape.localization = config.localization.enabled && shape.lasers &&
+                       (have_map || config.localization.keyframes) && !shape.explore;
+  shape.keyframes = shape.localization && !have_map;
   shape.route = shape.localization && route_requested && IsController(shape.drive);
   shape.guide = config.nav.guide;
   return shape;

@@ -25,6 +25,7 @@ namespace toponav::tasks {
 class ExploreTask;
 class EkfTask;
 class GlobalLocTask;
+class LaserLocTask;
 class NavTask;
 class PlannerTask;
 class ScriptedDriveTask;
@@ -46,7 +47,8 @@ inline bool IsController(DriveKind d) {
 struct StackShape {
   bool lasers = true;
   bool camera = false;
-  bool localization = false;   // needs the lasers and a reference map
+  bool localization = false;   // needs the lasers and a reference map, or keyframes
+  bool keyframes = false;      // no map: laser_loc makes its nodes (localization.keyframes)
   bool map_appearance = true;  // the reference map's nodes have appearance (camera_loc needs it)
   bool route = false;          // the planner row: needs localization and a controller
   bool guide = false;          // the guide row (nav.guide): with a controller
@@ -77,6 +79,7 @@ struct TaskParts {
   const tasks::PlannerTask* planner_task = nullptr;
   const tasks::GlobalLocTask* global_loc = nullptr;
   const tasks::EkfTask* ekf = nullptr;
+  const tasks::LaserLocTask* laser_loc = nullptr;
 };
 
 struct TaskRow {

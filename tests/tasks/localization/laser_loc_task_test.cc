@@ -164,3 +164,76 @@ TEST(LaserLocTask, WithTheCorridorHandlingOffThePriorIsNeverKept) {
 
 }  // namespace
 }  // namespace toponav::tasks
+
+namespace toponav::tasks {
+namespace {
+
+// Keyframes: with no map the first scan becomes node 0 at the prior; later scans are matched
+// against the nearest node and a fix 0.8 m from it becomes a new node at the fix's pose. The
+// prior drifts (0.1 rad and 0.2 m by the end of a 3 m walk) while the fixes stay on the truth.
+// With room for three nodes, the walk's end (beyond 1 m of the third) gets no fix.
+TEST(LaserLocTask, KeyframesFollowTheTruthWhileThePriorDrifts) {
+  LaserKeyframeParams kf;
+  kf.enabled = true;
+  kf.spacing_m = 0.8;
+  kf.capacity = 3;
+  LaserLocTask task(nullptr, 1, 0.0, 0.0, kf);
+  TaskHarness h{&task, "laser_loc"};
+  exec::Writer<ScanMsg> scan = h.Input<ScanMsg>(kChannelScan);
+  exec::Writer<MapPoseMsg> pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  double worst_m = 0.0, worst_rad = 0.0;
+  for (int k = 0; k <= 30; ++k) {
+    const Pose2d truth{-1.0 + 0.1 * k, -1.0, 0.0};
+    const double drift = k / 30.0;
+    MapPoseMsg prior;
+    prior.x_m = truth.x_m + 0.2 * drift;
+    prior.y_m = truth.y_m - 0.1 * drift;
+    prior.yaw_rad = 0.1 * drift;
+    pose.Publish(prior, TaskHarness::At(k));
+    scan.Publish(ScanFrom(truth), TaskHarness::At(k));
+    (void)h.Step(k);
+    if (k == 0) {
+      EXPECT_EQ(task.keyframes(), 1u);
+      EXPECT_EQ(task.fixes(), 0u);  // node 0 is the prior itself
+      continue;
+    }
+    const auto fix = h.Output<PoseFixMsg>(kChannelLaserFix);
+    ASSERT_TRUE(fix.has_value());
+    const double last_node_x = task.keyframes() == 3 ? task.keyframe_map()[2].pose.x_m : 1e9;
+    if (prior.x_m - last_node_x > 1.0) {  // over 1 m from the last node: the map is full
+      EXPECT_LT(fix.stamp(), TaskHarness::At(k)) << "a fix at step " << k;
+      continue;
+    }
+    ASSERT_EQ(fix.stamp(), TaskHarness::At(k)) << "no fix at step " << k;
+    worst_m =
+        std::max(worst_m, std::hypot(fix.value().x_m - truth.x_m, fix.value().y_m - truth.y_m));
+    worst_rad = std::max(worst_rad, std::abs(fix.value().yaw_rad - truth.yaw_rad));
+  }
+  EXPECT_LT(worst_m, 0.01);
+  EXPECT_LT(worst_rad, 0.005);
+  // Nodes at -1.0, -0.2 and 0.6 m (or a step later); the fourth is refused: the map is full.
+  ASSERT_EQ(task.keyframes(), 3u);
+  EXPECT_GE(task.keyframes_refused(), 1u);
+  EXPECT_EQ(task.keyframes_unmatched(), 0u);
+  for (size_t i = 1; i < 3; ++i) {
+    const Pose2d& p = task.keyframe_map()[i].pose;
+    EXPECT_NEAR(p.x_m, -1.0 + 0.8 * static_cast<double>(i), 0.11);
+    EXPECT_NEAR(p.y_m, -1.0, 0.01);  // at the fix, not at the drifted prior
+    EXPECT_NEAR(p.yaw_rad, 0.0, 0.005);
+  }
+}
+
+// Without a map and without keyframes, laser_loc has nothing to match against.
+TEST(LaserLocTask, NoMapAndNoKeyframesPublishesNothing) {
+  LaserLocTask task(nullptr, 1);
+  TaskHarness h{&task, "laser_loc"};
+  exec::Writer<ScanMsg> scan = h.Input<ScanMsg>(kChannelScan);
+  exec::Writer<MapPoseMsg> pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  pose.Publish(MapPoseMsg{}, TaskHarness::At(0));
+  scan.Publish(ScanFrom({0.0, 0.0, 0.0}), TaskHarness::At(0));
+  EXPECT_EQ(h.Step(0), exec::StepStatus::kNoInput);
+  EXPECT_EQ(task.keyframes(), 0u);
+}
+
+}  // namespace
+}  // namespace toponav::tasks
