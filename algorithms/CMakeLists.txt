@@ -17,6 +17,7 @@ toponav_library(toponav_algorithms algorithms
   localization/pose_ekf.cc
   localization/scan_matcher.cc
   navigation/astar_dwa_navigator.cc
+  navigation/costmap_astar.cc
   navigation/covering_disks.cc
   navigation/local_costmap.cc
   navigation/obstacle_memory.cc

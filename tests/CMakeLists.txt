@@ -219,6 +219,11 @@ add_test(NAME hier.bench_writes_pictures
          COMMAND sh -c "mkdir -p hier_png && ${TOPONAV_BIN} bench hier --generate 3000 --random 20 --png hier_png --json | grep -q '\"levels\":\\[' && test -s hier_png/dendrogram.png && test -s hier_png/levels.png")
 set_tests_properties(hier.bench_writes_pictures PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# A* + DWA with its A* on the drive task's worker: the plans are taken at a fixed release, so a
+# recorded run replays bit-exact whatever the worker's speed.
+add_test(NAME cli.astar_on_worker_replays_bit_exact
+         COMMAND sh -c "printf 'nav:\\n  controller: astar-dwa\\n  astar_on_worker: true\\n' > aw.yaml && ${TOPONAV_BIN} sim --config aw.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/nav/place1_sparse1.yaml --out w_aw --record --duration-s 40 | grep -q 'goals [1-3]/3' && ${TOPONAV_BIN} replay w_aw/run.bag --verify > /dev/null")
+
 # Keyframe localization (no map): the robot localizes on its own scans, replays bit-exact, and
 # the map pose stays within centimetres of the truth on the demo's tour.
 add_test(NAME cli.keyframe_localization_replays_bit_exact

@@ -8,44 +8,12 @@
 
 namespace toponav::algorithms {
 
-namespace {
-
-// Eq. A.1 with the goal's heading vector computed once per search.
-struct Heuristic {
-  Heuristic(const Pose2d& goal, double bias, double floor_m)
-      : x_m(goal.x_m),
-        y_m(goal.y_m),
-        cos_yaw(std::cos(goal.yaw_rad)),
-        sin_yaw(std::sin(goal.yaw_rad)),
-        tau_b(bias),
-        min_dist_m(floor_m) {}
-  double operator()(double cx_m, double cy_m) const {
-    const double dx = x_m - cx_m, dy = y_m - cy_m;
-    const double d = std::hypot(dx, dy);
-    if (d < 1e-9) return 0.0;
-    const double dot = (cos_yaw * dx + sin_yaw * dy) / d;
-    return d + tau_b / std::max(d, min_dist_m) * (1.0 - dot);
-  }
-  double x_m, y_m, cos_yaw, sin_yaw, tau_b, min_dist_m;
-};
-
-}  // namespace
-
-double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, double tau_b,
-                                  double min_dist_m) {
-  return Heuristic(goal, tau_b, min_dist_m)(x_m, y_m);
-}
-
 AstarDwaNavigator::AstarDwaNavigator(const AstarDwaParams& params, const Pose2d& origin)
     : params_(params),
       costmap_(params.costmap, origin.x_m, origin.y_m),
-      guide_(params.max_guide_points) {
-  const size_t cells = static_cast<size_t>(costmap_.size()) * costmap_.size();
-  g_.assign(cells, 0.0f);
-  parent_.assign(cells, -1);
-  visit_.assign(cells, 0);
-  heap_.reserve(8 * cells);
-  path_.resize(cells);
+      guide_(params.max_guide_points),
+      astar_(params.defer_plan ? 0 : static_cast<size_t>(costmap_.size()) * costmap_.size()) {
+  path_.resize(static_cast<size_t>(costmap_.size()) * costmap_.size());
   scan_x_.resize(kMaxScanPoints);
   scan_y_.resize(kMaxScanPoints);
   turned_x_.resize(kMaxScanPoints);
@@ -59,6 +27,10 @@ void AstarDwaNavigator::SetGoal(const Pose2d& goal, bool any_heading) {
   planned_ = false;
   path_len_ = 0;
   guide_.Clear();
+  ++goal_id_;  // a plan asked for the goal before is not this goal's
+  request_pending_ = false;
+  replan_now_ = false;
+  plan_failed_ = false;
 }
 
 void AstarDwaNavigator::SetGuide(std::span<const Pose2d> route) { guide_.Set(route); }
@@ -89,7 +61,7 @@ void AstarDwaNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
   if (std::abs(robot.x_m - costmap_.CentreX()) > edge ||
       std::abs(robot.y_m - costmap_.CentreY()) > edge) {
     costmap_.Recentre(robot.x_m, robot.y_m);
-    planned_ = false;
+    replan_now_ = true;  // the path (odom frame) still holds until the new one comes
   }
   costmap_.AddScan(robot, xs, ys);
   scan_n_ = 0;
@@ -117,76 +89,43 @@ bool AstarDwaNavigator::GovernorHolds(double dyaw_rad, double v_mps) {
   return clearance_m < HoldClearance(params_.governor_stop_m, v_mps, params_.accel_mps2);
 }
 
-double AstarDwaNavigator::StepCost(int cx, int cy, double length_m) const {
-  const double d = costmap_.Distance(cx, cy);
-  const double near = std::max(0.0, 1.0 - d / params_.inflation_m);
-  return length_m * (1.0 + params_.cost_scale * near);
+AstarCost AstarDwaNavigator::Cost() const {
+  return {params_.robot_radius_m, params_.inflation_m, params_.cost_scale, params_.tau_b};
 }
 
 bool AstarDwaNavigator::Plan(const Pose2d& start) {
-  path_len_ = 0;
-  const Pose2d target = PlanTarget(start);
-  const int n = costmap_.size();
-  const double res = costmap_.resolution_m();
-  int sx = costmap_.CellX(start.x_m), sy = costmap_.CellY(start.y_m);
-  const int gx = costmap_.CellX(target.x_m), gy = costmap_.CellY(target.y_m);
-  if (!costmap_.InBounds(sx, sy) || !costmap_.InBounds(gx, gy)) return false;
-  const Heuristic heuristic(target, params_.tau_b, res);
-  if (++generation_ == 0) {
-    std::fill(visit_.begin(), visit_.end(), 0);
-    generation_ = 1;
+  if (!astar_.Plan(costmap_, start, PlanTarget(start), Cost())) {
+    path_len_ = 0;
+    return false;
   }
-  heap_.clear();
-  const auto push = [&](float f, int32_t idx) {
-    heap_.emplace_back(f, idx);
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-  };
-  const int32_t start_idx = static_cast<int32_t>(costmap_.Index(sx, sy));
-  const int32_t goal_idx = static_cast<int32_t>(costmap_.Index(gx, gy));
-  g_[start_idx] = 0.0f;
-  parent_[start_idx] = -1;
-  visit_[start_idx] = generation_;
-  push(0.0f, start_idx);
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  bool found = false;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const auto [f, idx] = heap_.back();
-    heap_.pop_back();
-    if (idx == goal_idx) {
-      found = true;
-      break;
-    }
-    const int x = idx % n, y = idx / n;
-    const float g_here = g_[idx];
-    const double h_here = heuristic(costmap_.CellCentreX(x), costmap_.CellCentreY(y));
-    if (f > g_here + static_cast<float>(h_here) + 1e-4f) continue;  // stale entry
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      // The start cell may sit inside the margin (the robot is where it is); others may not.
-      if (!Free(nx, ny)) continue;
-      if (k >= 4 && (!Free(x + kDx[k], y) || !Free(x, y + kDy[k]))) continue;  // no corner cut
-      const int32_t nidx = static_cast<int32_t>(costmap_.Index(nx, ny));
-      const float ng = g_here + static_cast<float>(StepCost(nx, ny, k < 4 ? res : res * M_SQRT2));
-      if (visit_[nidx] == generation_ && ng >= g_[nidx]) continue;
-      visit_[nidx] = generation_;
-      g_[nidx] = ng;
-      parent_[nidx] = idx;
-      const double h = heuristic(costmap_.CellCentreX(nx), costmap_.CellCentreY(ny));
-      if (heap_.size() + 1 > heap_.capacity()) return false;  // never grow in a task
-      push(ng + static_cast<float>(h), nidx);
-    }
-  }
-  if (!found) return false;
-  // Walk back from the goal, then reverse.
-  for (int32_t idx = goal_idx; idx >= 0 && path_len_ < path_.size(); idx = parent_[idx]) {
-    path_[path_len_++] = {costmap_.CellCentreX(idx % n), costmap_.CellCentreY(idx / n), 0.0};
-    if (idx == start_idx) break;
-  }
-  std::reverse(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(path_len_));
-  path_[path_len_ - 1] = target;
+  Adopt(astar_.path());
   return true;
+}
+
+void AstarDwaNavigator::Adopt(std::span<const Pose2d> path) {
+  path_len_ = std::min(path.size(), path_.size());
+  std::copy_n(path.begin(), path_len_, path_.begin());
+}
+
+bool AstarDwaNavigator::TakePlanRequest(PlanRequest* out) {
+  if (!request_pending_) return false;
+  *out = request_;
+  request_pending_ = false;
+  in_flight_ = true;
+  return true;
+}
+
+void AstarDwaNavigator::AdoptPlan(const PlanRequest& request, bool found,
+                                  std::span<const Pose2d> path) {
+  in_flight_ = false;
+  if (request.goal_id != goal_id_ || !has_goal_) return;  // planned for a goal since replaced
+  planned_ = found;
+  plan_failed_ = !found;
+  if (found) {
+    Adopt(path);
+  } else {
+    path_len_ = 0;
+  }
 }
 
 bool AstarDwaNavigator::PathBlocked() const {
@@ -243,13 +182,24 @@ NavCommand AstarDwaNavigator::Step(const Pose2d& robot, double v_now_mps, double
   NavCommand cmd;
   if (!has_goal_) return cmd;
   if (arrival_.Step(robot, goal_, params_.arrival, params_.omega_max_radps, &cmd)) return cmd;
-  if (!planned_ || now_ns - last_plan_ns_ >= static_cast<int64_t>(params_.replan_s * 1e9) ||
-      PathBlocked()) {
-    planned_ = Plan(robot);
-    last_plan_ns_ = now_ns;
+  if (!planned_ || replan_now_ ||
+      now_ns - last_plan_ns_ >= static_cast<int64_t>(params_.replan_s * 1e9) || PathBlocked()) {
+    if (!params_.defer_plan) {
+      planned_ = Plan(robot);
+      last_plan_ns_ = now_ns;
+      replan_now_ = false;
+    } else if (!request_pending_ && !in_flight_) {
+      // Asked of the drive task's worker; the path there is followed meanwhile.
+      request_ = {robot, PlanTarget(robot), goal_id_};
+      request_pending_ = true;
+      last_plan_ns_ = now_ns;
+      replan_now_ = false;
+    }
   }
   if (!planned_ || path_len_ == 0) {
-    cmd.state = NavState::kBlocked;
+    // Deferred, standing still while a goal's first plan is made is no blockage.
+    const bool awaiting = params_.defer_plan && !plan_failed_ && (request_pending_ || in_flight_);
+    cmd.state = awaiting ? NavState::kDriving : NavState::kBlocked;
     return cmd;
   }
   size_t nearest = 0, local = 0;

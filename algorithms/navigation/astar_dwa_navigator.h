@@ -29,6 +29,9 @@
 // the least heading error to the local goal. Off by default (respect_governor,
 // nav.dwa_respects_governor): measured in docs/benchmarks.md, it gains goals on the building
 // tours and loses some in the thesis's dense scenarios.
+// A* itself is costmap_astar.h. With defer_plan, Step does not plan: when a plan is due it
+// leaves a PlanRequest (start, target) for the drive task, which plans on a copy of the costmap
+// on its worker and hands the path back with AdoptPlan; DWA follows the path it has meanwhile.
 // Buffers are sized at construction; Step and OnScan do not allocate.
 #pragma once
 
@@ -37,6 +40,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/navigation/costmap_astar.h"
 #include "algorithms/navigation/local_costmap.h"
 #include "algorithms/navigation/nav_types.h"
 #include "algorithms/navigation/route_points.h"
@@ -63,7 +67,8 @@ struct AstarDwaParams {
   double occdist_scale = 0.01;
   double lookahead_m = 1.0;
   bool respect_governor = false;
-  double governor_stop_m = 0.08;    // safety.stop_distance_m
+  bool defer_plan = false;        // the drive task plans on its worker (TakePlanRequest, AdoptPlan)
+  double governor_stop_m = 0.08;  // safety.stop_distance_m
   double governor_margin_m = 0.03;  // kFrontLateralMargin_m
   double guide_horizon_m = 8.0;
   double recentre_margin_m = 4.0;
@@ -71,10 +76,6 @@ struct AstarDwaParams {
   CostmapParams costmap;
   ArrivalParams arrival;
 };
-
-// Eq. A.1.
-double TargetOrientationHeuristic(double x_m, double y_m, const Pose2d& goal, double tau_b,
-                                  double min_dist_m);
 
 class AstarDwaNavigator {
  public:
@@ -95,6 +96,15 @@ class AstarDwaNavigator {
   const LocalCostmap& costmap() const { return costmap_; }
   // Plans from `start` to the goal; false when no path exists.
   bool Plan(const Pose2d& start);
+  // With defer_plan: the plan Step asked for since the last call (then in flight until
+  // AdoptPlan), and its result. A result for a goal since replaced is dropped.
+  struct PlanRequest {
+    Pose2d start, target;
+    uint32_t goal_id = 0;
+  };
+  bool TakePlanRequest(PlanRequest* out);
+  void AdoptPlan(const PlanRequest& request, bool found, std::span<const Pose2d> path);
+  AstarCost Cost() const;
 
  private:
   bool PathBlocked() const;
@@ -109,7 +119,7 @@ class AstarDwaNavigator {
   // Whether the governor would hold forward speed moving at v_mps with the robot turned by
   // dyaw_rad from where the last scan was taken (its FrontClearance and HoldClearance).
   bool GovernorHolds(double dyaw_rad, double v_mps);
-  double StepCost(int cx, int cy, double length_m) const;
+  void Adopt(std::span<const Pose2d> path);
 
   AstarDwaParams params_;
   LocalCostmap costmap_;
@@ -119,13 +129,12 @@ class AstarDwaNavigator {
   ArrivalTracker arrival_;
   int64_t last_plan_ns_ = 0;
   bool planned_ = false;
-  // A* state, one entry per cell.
-  std::vector<float> g_;
-  std::vector<int32_t> parent_;
-  std::vector<uint32_t> visit_;  // generation stamp: g_/parent_ valid when == generation_
-  uint32_t generation_ = 0;
-  std::vector<std::pair<float, int32_t>> heap_;
+  CostmapAstar astar_;  // sized for the costmap unless defer_plan
   std::vector<Pose2d> path_;
+  uint32_t goal_id_ = 0;
+  PlanRequest request_;
+  bool request_pending_ = false, in_flight_ = false, plan_failed_ = false;
+  bool replan_now_ = false;  // the window moved: plan again at once
   static constexpr size_t kMaxScanPoints = 4096;
   static constexpr double kNearScan_m = 0.8;  // beyond any region the governor tests
   // The last scan's points within kNearScan_m (base_link), kMaxScanPoints at most.

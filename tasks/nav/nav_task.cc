@@ -36,6 +36,17 @@ NavTask::NavTask(const NavTaskParams& params)
     reactive_ = std::make_unique<algorithms::ReactiveNavigator>(params_.reactive);
   } else {
     astar_ = std::make_unique<algorithms::AstarDwaNavigator>(params_.astar_dwa, params_.origin);
+    if (params_.astar_dwa.defer_plan) {
+      const algorithms::LocalCostmap& map = astar_->costmap();
+      plan_job_.map = std::make_unique<algorithms::LocalCostmap>(map);
+      plan_job_.astar = std::make_unique<algorithms::CostmapAstar>(static_cast<size_t>(map.size()) *
+                                                                   static_cast<size_t>(map.size()));
+      plan_job_.cost = astar_->Cost();
+      plan_worker_ = std::make_unique<exec::Worker>([this] {
+        const algorithms::AstarDwaNavigator::PlanRequest& r = plan_job_.request;
+        plan_job_.found = plan_job_.astar->Plan(*plan_job_.map, r.start, r.target, plan_job_.cost);
+      });
+    }
   }
   status_.goals_total = static_cast<uint32_t>(params_.goals.size());
 }
@@ -197,7 +208,21 @@ void NavTask::UpdateStatusFromController() {
   }
 }
 
+void NavTask::TakePlan() {
+  if (!plan_worker_ || !plan_worker_->in_flight()) return;
+  plan_worker_->Take();
+  astar_->AdoptPlan(plan_job_.request, plan_job_.found, plan_job_.astar->path());
+}
+
+void NavTask::HandOverPlan() {
+  if (!plan_worker_ || plan_worker_->in_flight()) return;
+  if (!astar_->TakePlanRequest(&plan_job_.request)) return;
+  *plan_job_.map = astar_->costmap();  // the same size: copied without allocating
+  plan_worker_->Submit();
+}
+
 exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
+  TakePlan();
   const bool inputs = odom_in_.has_value() && scan_in_.has_value() &&
                       (!params_.use_map_pose || map_pose_in_.has_value());
   if (!inputs) {
@@ -219,6 +244,7 @@ exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
   if (params_.guide && !status_.done) TakeGuide(robot);
   const VelocityMsg cmd =
       status_.done ? VelocityMsg{} : DriveGoal(robot, odom_in_.value(), ctx.now);
+  HandOverPlan();
   UpdateStatusFromController();
   cmd_out_.Publish(cmd, ctx.now);
   status_out_.Publish(status_, ctx.now);

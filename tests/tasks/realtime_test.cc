@@ -52,9 +52,11 @@ algorithms::OccupancyGrid RoomWithPost() {
 }
 
 TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
-  for (const char* controller : {"reactive", "astar-dwa"}) {
+  for (const char* controller : {"reactive", "astar-dwa", "astar-dwa on a worker"}) {
     app::Config config;
-    config.nav.controller = *app::ParseNavController(controller);
+    const std::string name = controller;
+    config.nav.controller = *app::ParseNavController(name.substr(0, name.find(' ')));
+    config.nav.astar_on_worker = name.ends_with("worker");
     testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals());
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.nav(), nullptr);

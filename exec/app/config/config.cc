@@ -124,6 +124,7 @@ void ReadNav(ConfigReader& r, Config* c) {
   r.Double("nav.tau_b", &n.tau_b, 0.0, 100.0);
   r.Double("nav.costmap_size_m", &n.costmap_size_m, 2.0, 100.0);
   r.Bool("nav.dwa_respects_governor", &n.dwa_respects_governor);
+  r.Bool("nav.astar_on_worker", &n.astar_on_worker);
   r.Bool("nav.guide", &n.guide);
   r.Double("nav.guide_size_m", &n.guide_size_m, 4.0, 400.0);
   r.Double("nav.guide_cell_m", &n.guide_cell_m, 0.02, 1.0);

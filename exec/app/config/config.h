@@ -98,6 +98,9 @@ struct NavConfig {
   // DWA samples no forward speed where the safety governor would hold it, and turns in place
   // (algorithms/navigation/astar_dwa_navigator.h); off: the baseline as the thesis ran it.
   bool dwa_respects_governor = false;
+  // A* + DWA's A* on a worker (tasks/nav/nav_task.h): the drive row then declares DWA's budget,
+  // not the whole flood's; off: A* inside the drive step, as the thesis ran it.
+  bool astar_on_worker = false;
   // The guide (beyond the thesis): a route over what the lasers have mapped, for both
   // controllers (algorithms/navigation/route_grid.h).
   bool guide = true;

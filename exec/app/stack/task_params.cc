@@ -97,6 +97,7 @@ tasks::NavTaskParams NavParamsFrom(const Config& config,
   ad.goal_bias = n.goal_bias;
   ad.costmap.size_m = n.costmap_size_m;
   ad.respect_governor = n.dwa_respects_governor;
+  ad.defer_plan = n.astar_on_worker;
   ad.governor_stop_m = config.safety.stop_distance_m;
   ad.governor_margin_m = algorithms::kFrontLateralMargin_m;
   ad.arrival = arrival;

@@ -161,7 +161,10 @@ bool Exploring(const StackShape& s) { return s.explore; }
 bool Holding(const StackShape& s) { return s.drive == DriveKind::kHold; }
 bool Scripted(const StackShape& s) { return s.drive == DriveKind::kScripted; }
 bool Reactive(const StackShape& s) { return s.drive == DriveKind::kReactive; }
-bool AstarDwa(const StackShape& s) { return s.drive == DriveKind::kAstarDwa; }
+bool AstarDwa(const StackShape& s) { return s.drive == DriveKind::kAstarDwa && !s.astar_on_worker; }
+bool AstarDwaOnWorker(const StackShape& s) {
+  return s.drive == DriveKind::kAstarDwa && s.astar_on_worker;
+}
 bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 
 // One row per task, two lines each: {name, period_ms, offset_ms, budget_us, criticality,
@@ -172,7 +175,7 @@ bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 // too, in others (120 mod 40 = 0, 120 mod 200 != 80), before the drive row so that nav takes a
 // new goal in the frame it is given.
 // clang-format off
-const std::array<TaskRow, 18> kRows = {{
+const std::array<TaskRow, 19> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
      "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
     {{"operator",     100,    0,    100, kNormal,     kSkipNext},
@@ -204,6 +207,8 @@ const std::array<TaskRow, 18> kRows = {{
      "odom, scan, guide", "cmd_vel, nav", Reactive, MakeNav},
     {{"drive",         40,   20,  12000, kNormal,     kSkipNext},
      "odom, scan, guide", "cmd_vel, nav", AstarDwa, MakeNav},
+    {{"drive",         40,   20,   6000, kNormal,     kSkipNext},
+     "odom, scan, guide (A* on a worker)", "cmd_vel, nav", AstarDwaOnWorker, MakeNav},
     {{"safety",        20,    0,    200, kCritical,   kRunLate},
      "cmd_vel, base_state, scan", "safe_cmd", Always, MakeSafety},
     {{"monitor",     1000,   40,    300, kBackground, kSkipNext},
@@ -257,6 +262,7 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   shape.keyframes = shape.localization && !have_map;
   shape.route = shape.localization && route_requested && IsController(shape.drive);
   shape.guide = config.nav.guide;
+  shape.astar_on_worker = config.nav.astar_on_worker;
   return shape;
 }
 

@@ -47,14 +47,15 @@ inline bool IsController(DriveKind d) {
 struct StackShape {
   bool lasers = true;
   bool camera = false;
-  bool localization = false;   // needs the lasers and a reference map, or keyframes
-  bool keyframes = false;      // no map: laser_loc makes its nodes (localization.keyframes)
-  bool map_appearance = true;  // the reference map's nodes have appearance (camera_loc needs it)
-  bool route = false;          // the planner row: needs localization and a controller
-  bool guide = false;          // the guide row (nav.guide): with a controller
-  bool explore = false;        // the explore row: a mission to explore (nav takes its goals)
-  bool operator_in = false;    // the operator row: commands from outside (the ROS bridge)
-  bool global_start = false;   // the global_loc row: no start pose given (needs localization)
+  bool localization = false;     // needs the lasers and a reference map, or keyframes
+  bool keyframes = false;        // no map: laser_loc makes its nodes (localization.keyframes)
+  bool map_appearance = true;    // the reference map's nodes have appearance (camera_loc needs it)
+  bool route = false;            // the planner row: needs localization and a controller
+  bool guide = false;            // the guide row (nav.guide): with a controller
+  bool astar_on_worker = false;  // A* + DWA's A* on the drive task's worker (nav.astar_on_worker)
+  bool explore = false;          // the explore row: a mission to explore (nav takes its goals)
+  bool operator_in = false;      // the operator row: commands from outside (the ROS bridge)
+  bool global_start = false;     // the global_loc row: no start pose given (needs localization)
   DriveKind drive = DriveKind::kHold;
 };
 
