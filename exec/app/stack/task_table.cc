@@ -207,7 +207,7 @@ const std::array<TaskRow, 19> kRows = {{
      "odom, scan, guide", "cmd_vel, nav", Reactive, MakeNav},
     {{"drive",         40,   20,  12000, kNormal,     kSkipNext},
      "odom, scan, guide", "cmd_vel, nav", AstarDwa, MakeNav},
-    {{"drive",         40,   20,   6000, kNormal,     kSkipNext},
+    {{"drive",         40,   20,   7000, kNormal,     kSkipNext},
      "odom, scan, guide (A* on a worker)", "cmd_vel, nav", AstarDwaOnWorker, MakeNav},
     {{"safety",        20,    0,    200, kCritical,   kRunLate},
      "cmd_vel, base_state, scan", "safe_cmd", Always, MakeSafety},

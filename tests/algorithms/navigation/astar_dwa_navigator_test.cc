@@ -26,13 +26,24 @@ TEST(AstarDwaTest, TargetOrientationHeuristicMatchesEquationA1) {
   EXPECT_NEAR(TargetOrientationHeuristic(2.0, 1.0, g, 0.5, 0.05), 1.0 + 0.5, 1e-12);
 }
 
+// A wall at x = 1.5 from y = -1 to 1, across the way from the origin to (3, 0).
+std::vector<Circle> WallAhead() {
+  std::vector<Circle> wall;
+  for (int i = -10; i <= 10; ++i) wall.push_back({1.5, 0.1 * i, 0.06});
+  return wall;
+}
+
+// The robot after one 0.04 s control cycle at (v, w).
+Pose2d Drive(const Pose2d& robot, double v, double w) {
+  return {robot.x_m + v * std::cos(robot.yaw_rad) * 0.04,
+          robot.y_m + v * std::sin(robot.yaw_rad) * 0.04, WrapAngle(robot.yaw_rad + w * 0.04)};
+}
+
 TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
   AstarDwaParams p;
   p.costmap.size_m = 8.0;
   AstarDwaNavigator nav(p, {0.0, 0.0, 0.0});
-  // A wall at x = 1.5 from y = -1 to 1 seen from the start.
-  std::vector<Circle> wall;
-  for (int i = -10; i <= 10; ++i) wall.push_back({1.5, 0.1 * i, 0.06});
+  const std::vector<Circle> wall = WallAhead();
   Pose2d robot{0.0, 0.0, 0.0};
   std::vector<float> xs, ys;
   ScanCircles(robot, wall, &xs, &ys);
@@ -53,8 +64,7 @@ TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
     const NavCommand c = nav.Step(robot, v, w, now);
     arrived = c.state == NavState::kArrived;
     v = c.v_mps, w = c.omega_radps;
-    robot = {robot.x_m + v * std::cos(robot.yaw_rad) * 0.04,
-             robot.y_m + v * std::sin(robot.yaw_rad) * 0.04, WrapAngle(robot.yaw_rad + w * 0.04)};
+    robot = Drive(robot, v, w);
     for (const Circle& c2 : wall) {
       ASSERT_GT(std::hypot(robot.x_m - c2.x, robot.y_m - c2.y) - c2.r, p.robot_radius_m - 0.03);
     }
@@ -73,8 +83,7 @@ TEST(AstarDwaTest, DeferredPlansComeFromACopyOfTheCostmapAndStaleOnesAreDropped)
   deferred.defer_plan = true;
   AstarDwaNavigator inline_nav(p, {0.0, 0.0, 0.0});
   AstarDwaNavigator nav(deferred, {0.0, 0.0, 0.0});
-  std::vector<Circle> wall;
-  for (int i = -10; i <= 10; ++i) wall.push_back({1.5, 0.1 * i, 0.06});
+  const std::vector<Circle> wall = WallAhead();
   Pose2d robot{0.0, 0.0, 0.0};
   std::vector<float> xs, ys;
   ScanCircles(robot, wall, &xs, &ys);
@@ -135,8 +144,7 @@ TEST(AstarDwaTest, DeferredPlansComeFromACopyOfTheCostmapAndStaleOnesAreDropped)
       pending = true;
     }
     v = c.v_mps, w = c.omega_radps;
-    robot = {robot.x_m + v * std::cos(robot.yaw_rad) * 0.04,
-             robot.y_m + v * std::sin(robot.yaw_rad) * 0.04, WrapAngle(robot.yaw_rad + w * 0.04)};
+    robot = Drive(robot, v, w);
   }
   EXPECT_TRUE(arrived);
   EXPECT_LT(std::hypot(robot.x_m - goal.x_m, robot.y_m - goal.y_m), 0.15);
