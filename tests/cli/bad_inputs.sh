@@ -216,6 +216,13 @@ done
 expect2 "bench loc --map without a world" "--map M with --world W" "$bin" bench loc --map m.tpm
 expect2 "bench loc --world without a map" "--map M with --world W" "$bin" bench loc \
   --world "$src/config/worlds/two_rooms.yaml"
+# A* + DWA inline beside keyframe localization does not fit the frame: refused by both check-config
+# and sim, naming the way out.
+printf 'nav:\n  controller: astar-dwa\nlocalization:\n  enabled: true\n  keyframes: true\n' > astar_loc.yaml
+expect2 "check-config astar-dwa inline with localization" "nav.astar_on_worker" \
+  "$bin" check-config astar_loc.yaml --scenario "$src/config/scenarios/nav/place1_sparse1.yaml"
+expect2 "sim astar-dwa inline with localization" "nav.astar_on_worker" \
+  "$bin" sim --config astar_loc.yaml --scenario "$src/config/scenarios/nav/place1_sparse1.yaml" --out o
 # The old routed scenario (a top-level route_to over nodes surveyed from ground truth) is refused.
 printf 'world: %s\nroute_to: {x: 1, y: 1}\n' "$src/config/worlds/two_rooms.yaml" > old_route.yaml
 expect2 "sim --scenario old_route.yaml" "old_route.yaml:2: key 'route_to' routes over a saved map" \

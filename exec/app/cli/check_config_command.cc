@@ -48,7 +48,7 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
   s = exec::CheckSchedulable(table, config.executive.frame_ms, config.executive.budget_margin);
   if (s.ok()) s = CheckWiring(config, shape, table);
   if (!s.ok()) {
-    std::cerr << path << ": " << s.message() << "\n";
+    std::cerr << path << ": " << s.message() << UnschedulableHint(config, s.message()) << "\n";
     return 2;
   }
   std::cout << path << ": ok"

@@ -251,7 +251,8 @@ exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
                            exec::Executive* executive) {
   if (exec::Status s = stack->Build(config, ports, waypoints, executive); !s.ok()) return s;
   if (exec::Status s = executive->Start(); !s.ok()) {
-    return exec::Status::Error(config.source + ": " + s.message());
+    return exec::Status::Error(config.source + ": " + s.message() +
+                               UnschedulableHint(config, s.message()));
   }
   return exec::Status::Ok();
 }

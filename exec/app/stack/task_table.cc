@@ -266,6 +266,15 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   return shape;
 }
 
+std::string UnschedulableHint(const Config& config, const std::string& message) {
+  if (config.nav.controller != NavControllerKind::kAstarDwa || config.nav.astar_on_worker ||
+      message.find("unschedulable") == std::string::npos) {
+    return "";
+  }
+  return " (A* + DWA plans inside its 12 ms drive row; nav.astar_on_worker: true plans on a worker "
+         "thread and declares 7 ms)";
+}
+
 exec::Status CheckWiring(const Config& config, const StackShape& shape,
                          const std::vector<exec::TaskSpec>& table) {
   const std::vector<algorithms::Pose2d> goals(IsController(shape.drive) ? 1 : 0);

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
@@ -108,6 +109,10 @@ std::vector<const TaskRow*> PresentRows(const StackShape& shape);
 // being made).
 StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool route_requested,
                     bool explore = false);
+// What to say after the executive's refusal `message` of a table: with A* + DWA planning inline
+// beside another heavy row, that nav.astar_on_worker makes room; "" otherwise.
+std::string UnschedulableHint(const Config& config, const std::string& message);
+
 // Makes every present row's task (placeholder devices, an empty map) and wires them on a bus of
 // their own: the wiring error the executive would refuse at start, before any device is opened.
 // `table` is TaskTableFor(shape) with the config's overrides applied.
