@@ -92,10 +92,12 @@ exec::StepStatus LaserLocTask::Step(const exec::StepContext& ctx) {
     ys_[i] = scan.y_m[i];
   }
   const std::span<const algorithms::ReferenceNode> nodes = Nodes();
-  const int k = algorithms::NearestNode(nodes, prior.x_m, prior.y_m, 1.0);
+  // A node is matched within 1 m, or with sparser keyframes a quarter beyond their spacing.
+  const double reach_m = kf_.enabled ? std::max(1.0, 1.25 * kf_.spacing_m) : 1.0;
+  const int k = algorithms::NearestNode(nodes, prior.x_m, prior.y_m, reach_m);
   if (k < 0) {
     if (!kf_.enabled || n < kMinKeyframePoints) return exec::StepStatus::kDegraded;
-    // The first node, or lost for a metre: a node at the EKF's own pose.
+    // The first node, or lost beyond every node's reach: a node at the EKF's own pose.
     const bool first = keyframes_ == 0;
     if (!AddKeyframe(prior, n)) return exec::StepStatus::kDegraded;
     if (!first) ++keyframes_unmatched_;

@@ -19,8 +19,9 @@
 // Keyframes (beyond the thesis; a building the robot has not mapped, no map given): the reference
 // nodes are the robot's own scans. The first scan becomes node 0 at the EKF's start pose (the map
 // frame is the odom frame at the start); after a fix at least `spacing_m` from the node it
-// matched, the scan becomes a new node at the fix's pose; with no node within 1 m (the matches
-// failed for a while) a new node starts at the EKF's pose. Each later scan is matched against
+// matched, the scan becomes a new node at the fix's pose; with no node within reach (1 m, or
+// 1.25 spacing_m when that is more; the matches failed for a while) a new node starts at the
+// EKF's pose. Each later scan is matched against
 // the nearest node, so the odometry's drift is corrected against what the robot saw there
 // (heading from the gyro's bias above all), and a place revisited is matched against the nodes
 // it left there. What remains is the matches' own error, accumulated from node to node in a

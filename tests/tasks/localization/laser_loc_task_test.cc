@@ -223,6 +223,30 @@ TEST(LaserLocTask, KeyframesFollowTheTruthWhileThePriorDrifts) {
   }
 }
 
+// Keyframes sparser than the 1 m reach: a node is still matched up to 1.25 spacings away, so
+// they are made at the fixes, none started unmatched.
+TEST(LaserLocTask, SparseKeyframesAreMatchedBeyondAMetre) {
+  LaserKeyframeParams kf;
+  kf.enabled = true;
+  kf.spacing_m = 1.5;
+  LaserLocTask task(nullptr, 1, 0.0, 0.0, kf);
+  TaskHarness h{&task, "laser_loc"};
+  exec::Writer<ScanMsg> scan = h.Input<ScanMsg>(kChannelScan);
+  exec::Writer<MapPoseMsg> pose = h.Input<MapPoseMsg>(kChannelMapPose);
+  for (int k = 0; k <= 35; ++k) {
+    const Pose2d truth{-1.0 + 0.1 * k, -1.0, 0.0};
+    MapPoseMsg prior;
+    prior.x_m = truth.x_m;
+    prior.y_m = truth.y_m;
+    pose.Publish(prior, TaskHarness::At(k));
+    scan.Publish(ScanFrom(truth), TaskHarness::At(k));
+    (void)h.Step(k);
+  }
+  EXPECT_EQ(task.keyframes(), 3u);  // at -1.0, about 0.5 and about 2.0 m
+  EXPECT_EQ(task.keyframes_unmatched(), 0u);
+  EXPECT_EQ(task.fixes(), 35u);  // every scan but the first, none beyond reach
+}
+
 // Without a map and without keyframes, laser_loc has nothing to match against.
 TEST(LaserLocTask, NoMapAndNoKeyframesPublishesNothing) {
   LaserLocTask task(nullptr, 1);
