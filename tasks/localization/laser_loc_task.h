@@ -63,6 +63,7 @@ class LaserLocTask final : public exec::Task {
   bool anchored() const { return anchored_; }
   // Keyframe mode: the nodes made so far (the first `keyframes()` of keyframe_map()), those started
   // without a match (no node within 1 m), and the new nodes refused because the map was full.
+  bool keyframe_mode() const { return kf_.enabled; }
   size_t keyframes() const { return keyframes_; }
   std::span<const algorithms::ReferenceNode> keyframe_map() const {
     return {own_.data(), keyframes_};

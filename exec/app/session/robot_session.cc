@@ -241,6 +241,9 @@ SessionResult RunRobot(const RunArgs& args) {
   result.frames = executive.frame_stats().frames;
   nlohmann::json summary = internal::SummaryJson(executive, "robot", result.wall_s);
   summary["devices"] = internal::DeviceHealthJson(stack);
+  if (nlohmann::json k = internal::KeyframesJson(stack); !k.is_null()) {
+    summary["localization"] = {{"keyframes", std::move(k)}};
+  }
   for (int i = 0; i < 3; ++i) {
     const char* name = DeviceWatch::kNames[i];
     if (!summary["devices"].contains(name)) continue;

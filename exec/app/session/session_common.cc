@@ -129,6 +129,15 @@ std::string SavedMapLine(const std::string& path, const algorithms::TopoMap& map
          " levels";
 }
 
+nlohmann::json KeyframesJson(const RobotStack& stack) {
+  const tasks::LaserLocTask* l = stack.laser_loc();
+  if (l == nullptr || !l->keyframe_mode()) return nullptr;
+  return {{"nodes", l->keyframes()},
+          {"started_unmatched", l->keyframes_unmatched()},
+          {"refused_full", l->keyframes_refused()},
+          {"fixes", l->fixes()}};
+}
+
 nlohmann::json RouteHierarchyJson(const RobotStack& stack) {
   const algorithms::RoutePlanner* planner = stack.route_planner();
   if (planner == nullptr) return nullptr;

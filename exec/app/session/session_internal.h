@@ -116,6 +116,9 @@ void Progress(const char* what, double fraction);
 // summary.json's `route_hierarchy`: how the planner routed (through the map's hierarchy or flat)
 // and the gap of its routes to the flat Dijkstra's; null without a route planner.
 nlohmann::json RouteHierarchyJson(const RobotStack& stack);
+// summary.json's `localization.keyframes` (localization.keyframes, no map): the nodes laser_loc
+// made, those started without a match, those refused when full, and its fixes; null otherwise.
+nlohmann::json KeyframesJson(const RobotStack& stack);
 
 // The global start's outcome, said once when it is known: "located at ..." or why it was
 // rejected (ambiguous: both poses; not found), with what to do about it.

@@ -231,11 +231,8 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
   summary["obstacles_appeared"] = sim.obstacles_appeared();
   if (run.loc_meter) {
     summary["localization"] = run.loc_meter->Json();
-    if (const tasks::LaserLocTask* l = run.stack.laser_loc(); l != nullptr && !run.on_map) {
-      summary["localization"]["keyframes"] = {{"nodes", l->keyframes()},
-                                              {"started_unmatched", l->keyframes_unmatched()},
-                                              {"refused_full", l->keyframes_refused()},
-                                              {"fixes", l->fixes()}};
+    if (nlohmann::json k = internal::KeyframesJson(run.stack); !k.is_null()) {
+      summary["localization"]["keyframes"] = std::move(k);
     }
     result->loc_error_m_mean = run.loc_meter->error_m_.Mean();
     result->loc_error_rad_mean = run.loc_meter->error_rad_.Mean();
