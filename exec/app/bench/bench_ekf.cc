@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -39,6 +40,14 @@ struct Sample {
   Eigen::Vector3d rate_radps = Eigen::Vector3d::Zero();
 };
 
+// n doubles in a row.
+bool F64s(exec::log::RosCursor* c, double* out, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    if (!c->F64(&out[i])) return false;
+  }
+  return true;
+}
+
 // nav_msgs/Odometry: header, child_frame_id, pose (7 + 36 doubles), twist (6 + 36 doubles).
 bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s, std::string* child) {
   exec::log::RosCursor c(data.data(), data.size());
@@ -52,15 +61,8 @@ bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s, std::string* chi
 bool ParseImu(const std::vector<uint8_t>& data, Sample* s, std::string* frame) {
   exec::log::RosCursor c(data.data(), data.size());
   double q[4], cov[9], w[3];
-  if (!SkipHeader(&c, &s->t_s, frame)) return false;
-  for (double& v : q) {
-    if (!c.F64(&v)) return false;
-  }
-  for (double& v : cov) {
-    if (!c.F64(&v)) return false;
-  }
-  for (double& v : w) {
-    if (!c.F64(&v)) return false;
+  if (!SkipHeader(&c, &s->t_s, frame) || !F64s(&c, q, 4) || !F64s(&c, cov, 9) || !F64s(&c, w, 3)) {
+    return false;
   }
   const Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
   const double norm = orientation.norm();
@@ -81,12 +83,9 @@ bool FindTransform(const std::vector<uint8_t>& data, const std::string& child, s
   for (uint32_t i = 0; i < n; ++i) {
     double stamp_s, t[3], q[4];
     std::string frame, child_frame;
-    if (!SkipHeader(&c, &stamp_s, &frame) || !c.String(&child_frame)) return false;
-    for (double& v : t) {
-      if (!c.F64(&v)) return false;
-    }
-    for (double& v : q) {
-      if (!c.F64(&v)) return false;
+    if (!SkipHeader(&c, &stamp_s, &frame) || !c.String(&child_frame) || !F64s(&c, t, 3) ||
+        !F64s(&c, q, 4)) {
+      return false;
     }
     const Eigen::Quaterniond r(q[3], q[0], q[1], q[2]);
     if (child_frame == child && std::abs(r.norm() - 1.0) < 0.1) {
@@ -174,6 +173,12 @@ ImuMount MountFor(const BenchEkfArgs& args, const BagSamples& in) {
   return mount;
 }
 
+// The roll, pitch and yaw (ZYX) of a rotation.
+std::array<double, 3> RollPitchYaw(const Eigen::Matrix3d& r) {
+  return {std::atan2(r(2, 1), r(2, 2)), std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0))),
+          std::atan2(r(1, 0), r(0, 0))};
+}
+
 // An IMU sample seen from the base: R_world_base = R_world_imu * R_base_imu^T, the rate
 // w_base = R_base_imu * w_imu, the orientation error rotated the same way.
 struct BaseImu {
@@ -188,10 +193,11 @@ BaseImu ToBase(const Sample& s, const Eigen::Matrix3d& base_from_imu) {
   b.omega_radps = (base_from_imu * s.rate_radps).z();
   if (!s.has_orientation) return b;
   const Eigen::Matrix3d r = s.orientation.toRotationMatrix() * base_from_imu.transpose();
-  b.yaw_rad = std::atan2(r(1, 0), r(0, 0));
+  const std::array<double, 3> rpy = RollPitchYaw(r);
+  b.roll_rad = rpy[0];
+  b.pitch_rad = rpy[1];
+  b.yaw_rad = rpy[2];
   b.horizontal = std::hypot(r(0, 0), r(1, 0));
-  b.pitch_rad = std::atan2(-r(2, 0), b.horizontal);
-  b.roll_rad = std::atan2(r(2, 1), r(2, 2));
   b.yaw_var = (base_from_imu * s.orientation_cov * base_from_imu.transpose())(2, 2);
   b.has_heading = std::isfinite(b.yaw_var) && b.yaw_var > 0.0;
   return b;
@@ -283,11 +289,6 @@ void RunEkf(const std::vector<Sample>& samples, const Eigen::Matrix3d& base_from
     }
     last_t = s.t_s;
   }
-}
-
-std::vector<double> RollPitchYaw(const Eigen::Matrix3d& r) {
-  return {std::atan2(r(2, 1), r(2, 2)), std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0))),
-          std::atan2(r(1, 0), r(0, 0))};
 }
 
 exec::Status WriteTrace(const std::string& path, const std::vector<TraceRow>& rows) {

@@ -281,7 +281,7 @@ void AttachObservers(SimRun* run) {
     run->global_watch = std::make_unique<internal::GlobalStartWatch>(&run->stack, run->frame_ms);
     executive.AddObserver(run->global_watch.get());
   }
-  if (run->stack.laser_loc() != nullptr && !run->on_map) {
+  if (run->stack.laser_loc() != nullptr && run->stack.laser_loc()->keyframe_mode()) {
     // Keyframes: the map frame is the odom frame at the start, the start pose in the world.
     run->map_in_world = run->scenario.start;
   }

@@ -33,6 +33,14 @@ std::vector<Circle> WallAhead() {
   return wall;
 }
 
+// What the lasers see of `wall` from `robot`, handed to the navigator.
+void SeeWall(AstarDwaNavigator* nav, const std::vector<Circle>& wall, const Pose2d& robot,
+             int64_t now_ns) {
+  std::vector<float> xs, ys;
+  ScanCircles(robot, wall, &xs, &ys);
+  nav->OnScan(robot, xs, ys, now_ns);
+}
+
 // The robot after one 0.04 s control cycle at (v, w).
 Pose2d Drive(const Pose2d& robot, double v, double w) {
   return {robot.x_m + v * std::cos(robot.yaw_rad) * 0.04,
@@ -45,9 +53,7 @@ TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
   AstarDwaNavigator nav(p, {0.0, 0.0, 0.0});
   const std::vector<Circle> wall = WallAhead();
   Pose2d robot{0.0, 0.0, 0.0};
-  std::vector<float> xs, ys;
-  ScanCircles(robot, wall, &xs, &ys);
-  nav.OnScan(robot, xs, ys, 0);
+  SeeWall(&nav, wall, robot, 0);
   nav.SetGoal({3.0, 0.0, 0.0});
   ASSERT_TRUE(nav.Plan(robot));
   double max_abs_y = 0.0;
@@ -58,8 +64,7 @@ TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
   for (int i = 0; i < 3000 && !arrived; ++i) {
     const int64_t now = static_cast<int64_t>(i * 0.04e9);
     if (i % 2 == 0) {
-      ScanCircles(robot, wall, &xs, &ys);
-      nav.OnScan(robot, xs, ys, now);
+      SeeWall(&nav, wall, robot, now);
     }
     const NavCommand c = nav.Step(robot, v, w, now);
     arrived = c.state == NavState::kArrived;
@@ -85,10 +90,8 @@ TEST(AstarDwaTest, DeferredPlansComeFromACopyOfTheCostmapAndStaleOnesAreDropped)
   AstarDwaNavigator nav(deferred, {0.0, 0.0, 0.0});
   const std::vector<Circle> wall = WallAhead();
   Pose2d robot{0.0, 0.0, 0.0};
-  std::vector<float> xs, ys;
-  ScanCircles(robot, wall, &xs, &ys);
-  inline_nav.OnScan(robot, xs, ys, 0);
-  nav.OnScan(robot, xs, ys, 0);
+  SeeWall(&inline_nav, wall, robot, 0);
+  SeeWall(&nav, wall, robot, 0);
   const Pose2d goal{3.0, 0.0, 0.0};
   inline_nav.SetGoal(goal);
   nav.SetGoal(goal);
@@ -134,8 +137,7 @@ TEST(AstarDwaTest, DeferredPlansComeFromACopyOfTheCostmapAndStaleOnesAreDropped)
       pending = false;
     }
     if (i % 2 == 0) {
-      ScanCircles(robot, wall, &xs, &ys);
-      nav.OnScan(robot, xs, ys, now);
+      SeeWall(&nav, wall, robot, now);
     }
     c = nav.Step(robot, v, w, now);
     arrived = c.state == NavState::kArrived;
