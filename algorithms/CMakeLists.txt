@@ -30,6 +30,7 @@ toponav_library(toponav_algorithms algorithms
   places/place_features.cc
   places/place_learner.cc
   places/place_memory.cc
+  places/visual_connectivity.cc
   safety/velocity_governor.cc
   topomap/certified_search.cc
   topomap/graph.cc

@@ -36,7 +36,8 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/localization/appearance_test.cc algorithms/localization/global_start_test.cc
              algorithms/localization/point_hash_test.cc
              algorithms/exploration/exploration_test.cc algorithms/exploration/pose_graph_test.cc
-             algorithms/places/places_test.cc)
+             algorithms/places/places_test.cc
+             algorithms/places/visual_connectivity_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
 toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/base/base_rx_task_test.cc tasks/base/base_tx_task_test.cc

@@ -82,9 +82,21 @@ bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
   if (!(frame.grey_mean >= params_.min_mean && frame.grey_mean <= params_.max_mean &&
         frame.grey_variance >= params_.min_variance)) {
     ++uninformative_;
+    boundary_waits_ = boundary_waits_ || frame.boundary;
     return false;
   }
   const std::span<const float> f = frame.features;
+  if ((frame.boundary || boundary_waits_) && place_.frames > 0) {
+    boundary_waits_ = false;
+    place_.Absorb(window_);
+    window_.Clear();
+    const bool detected = Emit(place_, out);
+    place_.Clear();
+    place_.Add(frame);
+    std::copy(f.begin(), f.end(), reference_.begin());
+    return detected;
+  }
+  boundary_waits_ = false;
   if (place_.frames == 0) {
     place_.Add(frame);
     std::copy(f.begin(), f.end(), reference_.begin());
@@ -139,6 +151,7 @@ bool PlaceDetector::Flush(DetectedPlace* out) {
   const bool detected = place_.frames > 0 && Emit(place_, out);
   place_.Clear();
   gap_ = 0;
+  boundary_waits_ = false;
   return detected;
 }
 

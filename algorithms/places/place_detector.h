@@ -18,6 +18,10 @@
 //     tau_w frames the place ends where the window began, and the window's frames start the
 //     next place; beyond the thesis, with tau_m > 0, a full window whose mean is within tau_m of
 //     the place's mean is a transient too.
+//   - Beyond the thesis, a boundary frame (PlaceFrame::boundary: the visual connectivity to the
+//     place was lost, place_learner.h) ends the place before it at once, the open window's
+//     frames joining the place they were seen in, and starts the next place; on an
+//     uninformative frame the boundary waits for the next informative one.
 //   - Plenitude: a place that ends with fewer than tau_p frames is not detected (its frames are
 //     counted as unassigned): the robot has not seen enough of it to know it.
 // Each detected place carries its first and last frame index, its frame count, the mean of its
@@ -51,7 +55,8 @@ struct PlaceFrame {
   std::span<const float> payload;   // payload_dims values (averaged, not tested)
   double grey_mean = 128.0;
   double grey_variance = 1000.0;
-  uint32_t index = 0;  // position in the stream (a node id, a frame count)
+  uint32_t index = 0;     // position in the stream (a node id, a frame count)
+  bool boundary = false;  // a place starts here (the visual connectivity to the last was lost)
 };
 
 struct DetectedPlace {
@@ -92,6 +97,7 @@ class PlaceDetector {
   Run place_, window_;
   std::vector<float> reference_;
   int gap_ = 0;
+  bool boundary_waits_ = false;  // a boundary fell on an uninformative frame
   int uninformative_ = 0, unassigned_ = 0;
 };
 

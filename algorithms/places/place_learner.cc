@@ -1,5 +1,9 @@
 #include "algorithms/places/place_learner.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace toponav::algorithms {
 namespace {
 
@@ -17,7 +21,8 @@ PlaceLearner::PlaceLearner(const PlaceLearnerParams& params)
       detector_(params_.detector),
       memory_(params_.memory),
       detect_(static_cast<size_t>(params_.detector.dims)),
-      payload_(static_cast<size_t>(params_.memory.dims)) {}
+      payload_(static_cast<size_t>(params_.memory.dims)),
+      recent_(static_cast<size_t>(std::max(1, params_.boundary.frames))) {}
 
 void PlaceLearner::Features(const AppearanceDescriptor& camera, std::span<const float> depths_m) {
   scratch_.resize(depths_m.size());
@@ -26,20 +31,85 @@ void PlaceLearner::Features(const AppearanceDescriptor& camera, std::span<const 
 }
 
 bool PlaceLearner::Add(const AppearanceDescriptor& camera, std::span<const float> depths_m,
-                       uint32_t index, LearnedPlace* out) {
-  Features(camera, depths_m);
-  PlaceFrame frame;
-  frame.features = detect_;
-  frame.payload = payload_;
-  frame.index = index;
-  if (!detector_.Add(frame, &place_)) return false;
-  *out = TakePlace(place_, &memory_);
+                       const FramePose& pose, uint32_t index, LearnedPlace* out) {
+  if (!Detect(camera, depths_m, pose, index)) return false;
+  *out = TakeDetected();
   return true;
 }
 
+bool PlaceLearner::Detect(const AppearanceDescriptor& camera, std::span<const float> depths_m,
+                          const FramePose& pose, uint32_t index) {
+  Features(camera, depths_m);
+  if (params_.boundary.tau_v <= 0.0) {
+    PlaceFrame frame;
+    frame.features = detect_;
+    frame.payload = payload_;
+    frame.index = index;
+    return detector_.Add(frame, &place_);
+  }
+  bool candidate = false, confirms = false;
+  TestConnectivity(depths_m, pose, &candidate, &confirms);
+  const bool ended = has_pending_ && FeedPending(pending_candidate_ && confirms);
+  // This frame waits for the next one.
+  pending_detect_.assign(detect_.begin(), detect_.end());
+  pending_payload_.assign(payload_.begin(), payload_.end());
+  pending_index_ = index;
+  pending_candidate_ = candidate;
+  has_pending_ = true;
+  previous_detect_.assign(detect_.begin(), detect_.end());
+  return ended;
+}
+
+void PlaceLearner::TestConnectivity(std::span<const float> depths_m, const FramePose& pose,
+                                    bool* candidate, bool* confirms) {
+  const VisibilityBoundaryParams& b = params_.boundary;
+  const DepthView here{pose.pose, depths_m, pose.bin0_rad};
+  double best = -std::numeric_limits<double>::infinity(), best_before = best;
+  const size_t ring = recent_.size();
+  for (size_t j = 1; j <= recent_count_; ++j) {
+    const View& v = recent_[(recent_head_ + ring - (j - 1)) % ring];
+    const double c =
+        Connectivity(here, DepthView{v.pose.pose, v.depths_m, v.pose.bin0_rad}, b.connectivity);
+    best = std::max(best, c);
+    if (j >= 2) best_before = std::max(best_before, c);
+  }
+  double step = 0.0;
+  if (previous_detect_.size() == detect_.size()) {
+    for (size_t i = 0; i < detect_.size(); ++i) {
+      const double d = static_cast<double>(detect_[i]) - previous_detect_[i];
+      step += d * d;
+    }
+    step = std::sqrt(step);
+  }
+  connectivity_ = recent_count_ > 0 ? best : 1.0;
+  *candidate = recent_count_ > 0 && best - b.w_step * step < b.tau_v;
+  *confirms = recent_count_ < 2 || best_before < b.tau_v + b.confirm;
+  recent_head_ = (recent_head_ + 1) % ring;
+  View& slot = recent_[recent_head_];
+  slot.pose = pose;
+  slot.depths_m.assign(depths_m.begin(), depths_m.end());
+  recent_count_ = std::min(recent_count_ + 1, ring);
+}
+
+bool PlaceLearner::FeedPending(bool boundary) {
+  PlaceFrame frame;
+  frame.features = pending_detect_;
+  frame.payload = pending_payload_;
+  frame.index = pending_index_;
+  frame.boundary = boundary;
+  return detector_.Add(frame, &place_);
+}
+
 bool PlaceLearner::Flush(LearnedPlace* out) {
+  if (has_pending_) {
+    has_pending_ = false;
+    if (FeedPending(pending_candidate_)) {
+      *out = TakeDetected();
+      return true;
+    }
+  }
   if (!detector_.Flush(&place_)) return false;
-  *out = TakePlace(place_, &memory_);
+  *out = TakeDetected();
   return true;
 }
 

@@ -69,6 +69,7 @@ void BuildPlaces(const TopoBuildParams& params, std::span<const AppearanceDescri
     bubble.Build(n.xs, n.ys);
     BubbleDepths(bubble, depths);
     stream.depths.push_back(depths);
+    stream.poses.push_back(n.pose);
     node_frame[i] = static_cast<int32_t>(i);
   }
   BuildPlaces(params, stream, node_frame, map);
@@ -91,9 +92,13 @@ void BuildPlaces(const TopoBuildParams& params, const PlaceStream& stream,
   };
   LearnedPlace place;
   for (size_t i = 0; i < frames; ++i) {
-    if (learner.Add(camera(i), stream.depths[i], static_cast<uint32_t>(i), &place)) take(place);
+    const Pose2d pose = i < stream.poses.size() ? stream.poses[i] : Pose2d{};
+    if (learner.Add(camera(i), stream.depths[i], BubbleFramePose(pose), static_cast<uint32_t>(i),
+                    &place)) {
+      take(place);
+    }
   }
-  if (learner.Flush(&place)) take(place);
+  while (learner.Flush(&place)) take(place);
   if (learner.memory().size() == 0 && frames > 0) {
     // Not one place reached plenitude: the whole map is one place.
     learner.LearnFrame(camera(0), stream.depths[0], static_cast<int>(frames));

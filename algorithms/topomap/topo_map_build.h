@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -49,7 +50,11 @@ std::vector<PlaceEdge> PlaceEdges(const TopoMap& map);
 struct PlaceStream {
   std::vector<AppearanceDescriptor> cameras;  // one per frame, or empty (no camera)
   std::vector<std::array<float, kBubbleBins>> depths;
+  std::vector<Pose2d> poses;  // where each frame was seen from (the bubble's robot frame)
 };
+
+// The pose of a bubble's depth profile (BubbleDepths) seen from `pose`.
+inline FramePose BubbleFramePose(const Pose2d& pose) { return {pose, M_PI / kBubbleBins}; }
 
 // Fills map->places, map->memory, map->levels and every node's place from the stream's places
 // (node i takes the place of frame node_frame[i]) and map->edges.

@@ -19,6 +19,7 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
       has_dfc_(node_dfc_.size(), 0),
       frame_desc_(params.with_camera ? params.max_place_frames : 0),
       frame_depths_(frame_desc_.size()),
+      frame_pose_(frame_desc_.size()),
       node_frame_(params.map.max_nodes, -1),
       place_bubble_({algorithms::kBubbleBins, params.max_range_m, 0.1}) {
   if (params_.method == ExploreMethod::kVantage) {
@@ -33,7 +34,7 @@ ExploreTask::ExploreTask(const ExploreTaskParams& params)
   }
   if (params_.method == ExploreMethod::kVantage && params_.with_camera && params_.places_online) {
     place_job_ = std::make_unique<PlaceJob>(params_.places, params_.map.max_nodes, frame_desc_,
-                                            frame_depths_);
+                                            frame_depths_, frame_pose_);
     place_worker_ = std::make_unique<exec::Worker>([job = place_job_.get()] { job->Run(); });
   }
 }
@@ -134,6 +135,7 @@ void ExploreTask::RecordPlaceFrame(const Pose2d& odom, const ScanMsg& scan, exec
   place_bubble_.Build(std::span<const float>(scan.x_m.data(), scan.count),
                       std::span<const float>(scan.y_m.data(), scan.count));
   algorithms::BubbleDepths(place_bubble_, frame_depths_[place_frames_]);
+  frame_pose_[place_frames_] = odom;
   last_frame_odom_ = odom;
   ++place_frames_;
   status_.frames = static_cast<uint32_t>(place_frames_);

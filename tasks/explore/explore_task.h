@@ -89,6 +89,7 @@ class ExploreTask final : public exec::Task {
   const std::array<float, algorithms::kBubbleBins>& frame_depths(size_t i) const {
     return frame_depths_[i];
   }
+  const algorithms::Pose2d& frame_pose(size_t i) const { return frame_pose_[i]; }
   int32_t node_frame(size_t node) const {
     return node < node_frame_.size() ? node_frame_[node] : -1;
   }
@@ -121,7 +122,8 @@ class ExploreTask final : public exec::Task {
   std::vector<uint8_t> has_dfc_;
   std::vector<algorithms::AppearanceDescriptor> frame_desc_;  // max_place_frames
   std::vector<std::array<float, algorithms::kBubbleBins>> frame_depths_;
-  std::vector<int32_t> node_frame_;  // max_nodes
+  std::vector<algorithms::Pose2d> frame_pose_;  // the odometry pose each frame was seen from
+  std::vector<int32_t> node_frame_;             // max_nodes
   size_t place_frames_ = 0;
   algorithms::Pose2d last_frame_odom_;
   algorithms::Dfc frame_dfc_;             // scratch: the last stream frame's DFC

@@ -13,10 +13,12 @@ using algorithms::OnlineHierarchy;
 
 PlaceJob::PlaceJob(const algorithms::PlaceLearnerParams& params, size_t max_nodes,
                    std::span<const algorithms::AppearanceDescriptor> frame_descriptors,
-                   std::span<const std::array<float, algorithms::kBubbleBins>> frame_depths)
+                   std::span<const std::array<float, algorithms::kBubbleBins>> frame_depths,
+                   std::span<const algorithms::Pose2d> frame_poses)
     : learner_(params),
       frame_desc_(frame_descriptors),
       frame_depths_(frame_depths),
+      frame_poses_(frame_poses),
       node_pose_(max_nodes),
       node_parent_(max_nodes, -1),
       node_frame_(max_nodes, -1),
@@ -112,12 +114,13 @@ void PlaceJob::Run() {
   for (; frames_done_ < frames_in_; ++frames_done_) {
     const auto f = static_cast<uint32_t>(frames_done_);
     const exec::Duration t0 = exec::ThreadCpuNow();
-    const bool ended = learner_.Add(frame_desc_[f], frame_depths_[f], f, &place);
+    const bool ended = learner_.Add(frame_desc_[f], frame_depths_[f],
+                                    algorithms::BubbleFramePose(frame_poses_[f]), f, &place);
     detect_us_.push_back(exec::ToMicroseconds(exec::ThreadCpuNow() - t0));
     if (ended) Take(place);
   }
   if (last_ && !finished_) {
-    if (learner_.Flush(&place)) Take(place);
+    while (learner_.Flush(&place)) Take(place);
     if (learner_.memory().size() == 0 && frames_done_ > 0) {
       // Not one place reached plenitude: the whole stream is one place.
       place.first = 0;

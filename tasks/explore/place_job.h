@@ -33,7 +33,8 @@ class PlaceJob {
   // which the task no longer writes).
   PlaceJob(const algorithms::PlaceLearnerParams& params, size_t max_nodes,
            std::span<const algorithms::AppearanceDescriptor> frame_descriptors,
-           std::span<const std::array<float, algorithms::kBubbleBins>> frame_depths);
+           std::span<const std::array<float, algorithms::kBubbleBins>> frame_depths,
+           std::span<const algorithms::Pose2d> frame_poses);
 
   // In the task's release: what the next Run reads. `frames`: the stream's length now;
   // `node_frame[i]`: the frame recorded at node i (-1: none); `last`: the end of the run (the
@@ -73,6 +74,7 @@ class PlaceJob {
   algorithms::PlaceLearner learner_;
   std::span<const algorithms::AppearanceDescriptor> frame_desc_;
   std::span<const std::array<float, algorithms::kBubbleBins>> frame_depths_;
+  std::span<const algorithms::Pose2d> frame_poses_;
   // The task's copy (Prepare).
   size_t frames_in_ = 0;
   bool last_ = false;

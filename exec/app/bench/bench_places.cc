@@ -143,10 +143,8 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   }
   const PlacesParams params = PlacesParamsFrom(args.config);
   const algorithms::PlaceFeatureParams& fp = params.detect_features;
-  const algorithms::PlaceFeatureParams& fm = params.memory_features;
-  const int dims = params.detector.dims, memory_dims = params.memory.dims;
-  algorithms::PlaceDetector detector(params.detector);
-  algorithms::PlaceMemory memory(params.memory);
+  const int dims = params.detector.dims;
+  algorithms::PlaceLearner learner(params);
 
   hal::sim::SimCamera camera(hal::sim::SimCameraParams{}, args.seed);
   camera.SetRoomPaint(&map, args.seed);
@@ -154,7 +152,7 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   hal::Panorama pano;
   algorithms::Dfc dfc;
   constexpr int kBins = 360;
-  std::vector<float> depths(kBins), scratch(kBins), features(static_cast<size_t>(dims));
+  std::vector<float> depths(kBins);
   std::vector<float> previous(static_cast<size_t>(dims), 0.0f);
   std::FILE* csv = args.frames_csv.empty() ? nullptr : std::fopen(args.frames_csv.c_str(), "w");
   if (!args.frames_csv.empty() && csv == nullptr) {
@@ -162,7 +160,9 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     return 2;
   }
   if (csv)
-    std::fprintf(csv, "node,id,x_m,y_m,room,camera_step,laser_step,grey_mean,grey_variance\n");
+    std::fprintf(csv,
+                 "node,id,x_m,y_m,room,camera_step,laser_step,grey_mean,grey_variance,"
+                 "connectivity\n");
   std::vector<std::pair<double, double>> node_xy;
   std::vector<std::string> node_rooms;
   for (const datasets::TopoNode& n : nodes) {
@@ -172,14 +172,10 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   const std::vector<int32_t> truth = report::TrueRooms(map, node_xy, node_rooms);
 
   Series detect_us, add_us;
-  DetectedPlace detected;
-  detected.mean.reserve(static_cast<size_t>(dims));
   std::vector<algorithms::LearnedPlace> learned;
-  std::vector<float> memory_features(static_cast<size_t>(memory_dims));
-  detected.payload_mean.reserve(static_cast<size_t>(memory_dims));
-  auto on_place = [&](const DetectedPlace& d) {
+  auto on_place = [&] {
     const Clock::time_point t0 = Clock::now();
-    learned.push_back(algorithms::TakePlace(d, &memory));
+    learned.push_back(learner.TakeDetected());
     add_us.Add(MicrosSince(t0));
   };
   for (size_t k = 0; k < nodes.size(); ++k) {
@@ -204,14 +200,12 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
       depths[static_cast<size_t>(i)] = static_cast<float>(
           world.grid.CastRay(n.x_m, n.y_m, yaw + 2.0 * M_PI * i / kBins, fp.max_range_m));
     }
+    // Bin i looks along yaw + 2 pi i / kBins (bin0_rad 0).
+    const algorithms::FramePose pose{{n.x_m, n.y_m, yaw}, 0.0};
     const Clock::time_point t0 = Clock::now();
-    algorithms::PlaceFeatures(fp, descriptor, depths, scratch, features);
-    algorithms::PlaceFeatures(fm, descriptor, depths, scratch, memory_features);
-    algorithms::PlaceFrame frame{features, memory_features, sum / count,
-                                 sum2 / count - (sum / count) * (sum / count),
-                                 static_cast<uint32_t>(k)};
-    const bool ended = detector.Add(frame, &detected);
+    const bool ended = learner.Detect(descriptor, depths, pose, static_cast<uint32_t>(k));
     detect_us.Add(MicrosSince(t0));
+    const std::span<const float> features = learner.features();
     if (csv) {
       // The feature distance to the previous node, camera and laser parts apart (for tuning).
       double dc = 0.0, dl = 0.0;
@@ -220,14 +214,22 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
         (i + algorithms::kLaserQuantiles < features.size() ? dc : dl) += d * d;
       }
       const int32_t room = truth[k];
-      std::fprintf(csv, "%zu,%d,%.3f,%.3f,%s,%.4f,%.4f,%.2f,%.2f\n", k, n.id, n.x_m, n.y_m,
+      std::fprintf(csv, "%zu,%d,%.3f,%.3f,%s,%.4f,%.4f,%.2f,%.2f,%.3f\n", k, n.id, n.x_m, n.y_m,
                    room >= 0 ? map.rooms()[static_cast<size_t>(room)].name.c_str() : "none",
-                   std::sqrt(dc), std::sqrt(dl), frame.grey_mean, frame.grey_variance);
+                   std::sqrt(dc), std::sqrt(dl), sum / count,
+                   sum2 / count - (sum / count) * (sum / count), learner.connectivity());
       std::copy(features.begin(), features.end(), previous.begin());
     }
-    if (ended) on_place(detected);
+    if (ended) on_place();
   }
-  if (detector.Flush(&detected)) on_place(detected);
+  // The end of the stream: the frame held back for its boundary test, then the open place.
+  for (;;) {
+    const Clock::time_point t0 = Clock::now();
+    algorithms::LearnedPlace place;
+    if (!learner.Flush(&place)) break;
+    learned.push_back(place);
+    add_us.Add(MicrosSince(t0));
+  }
   if (csv) std::fclose(csv);
 
   // Scores.
@@ -242,9 +244,9 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   j["topomap"] = args.topomap;
   j["nodes"] = nodes.size();
   j.update(report::PlaceScoresJson(truth, places));
-  j["learned"] = memory.size();
-  j["uninformative"] = detector.uninformative();
-  j["unassigned"] = detector.unassigned();
+  j["learned"] = learner.memory().size();
+  j["uninformative"] = learner.detector().uninformative();
+  j["unassigned"] = learner.detector().unassigned();
   j["detect_us_p99"] = detect_us.Q(0.99);
   j["add_place_us_p50"] = add_us.Q(0.5);
   j["add_place_us_p99"] = add_us.Q(0.99);

@@ -197,11 +197,18 @@ struct PlacesConfig {
   double tau_m = 0.04;         // and to the place's mean (0: not tested; beyond the thesis)
   int tau_w = 5;               // window: incoherent frames that end a place
   int tau_n = 1;               // gap: coherent frames that close the window
-  int tau_p = 4;               // plenitude: frames a place needs
-  double tau_r = 0.08;         // recognition cost threshold (eq. D.2)
-  int harmonics = 1;           // camera features: DFC magnitudes I(m, n), m, n < harmonics
-  double w_camera = 1.0;       // feature weights (place_features.h)
-  double w_laser = 0.0;        // the laser's depth profile did not help on the tuning split
+  int tau_p = 2;               // plenitude: frames a place needs
+  // Beyond the thesis: a place also ends where the visual connectivity of the laser views to the
+  // last tau_v_frames frames, less w_step times the feature step, drops below tau_v (0: off),
+  // confirmed by the next frame (place_learner.h).
+  double tau_v = 0.6;
+  int tau_v_frames = 4;
+  double tau_v_confirm = 0.1;
+  double w_step = 2.0;
+  double tau_r = 0.08;    // recognition cost threshold (eq. D.2)
+  int harmonics = 1;      // camera features: DFC magnitudes I(m, n), m, n < harmonics
+  double w_camera = 1.0;  // feature weights (place_features.h)
+  double w_laser = 0.0;   // the laser's depth profile did not help on the tuning split
   int max_places = 512;
   int memory_harmonics = 2;     // the place memory's features (recognition): I(0, n), n below
   double memory_w_laser = 0.0;  // and the laser's weight there

@@ -100,6 +100,7 @@ algorithms::PlaceStream PlaceStreamOf(const tasks::ExploreTask& explore,
   for (size_t i = 0; i < explore.place_frames(); ++i) {
     stream.cameras.push_back(explore.frame_descriptor(i));
     stream.depths.push_back(explore.frame_depths(i));
+    stream.poses.push_back(explore.frame_pose(i));
   }
   node_frame->clear();
   for (size_t i = 0; i < explore.map().complete_nodes(); ++i)

@@ -205,6 +205,11 @@ PlacesParams PlacesParamsFrom(const Config& config) {
   p.memory.dims = algorithms::PlaceFeatureDims(p.memory_features);
   d.payload_dims = p.memory.dims;  // the detector averages the memory's features per place
   p.memory.tau_r = pc.tau_r;
+  p.boundary.tau_v = pc.tau_v;
+  p.boundary.frames = pc.tau_v_frames;
+  p.boundary.confirm = pc.tau_v_confirm;
+  p.boundary.w_step = pc.w_step;
+  p.boundary.connectivity.max_range_m = config.explore.tau_max_m;
   p.memory.max_places = static_cast<size_t>(pc.max_places);
   return p;
 }

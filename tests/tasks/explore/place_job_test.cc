@@ -19,6 +19,7 @@ struct Walk {
   std::vector<AppearanceDescriptor> desc = std::vector<AppearanceDescriptor>(kFrames);
   std::vector<std::array<float, kBubbleBins>> depths =
       std::vector<std::array<float, kBubbleBins>>(kFrames);
+  std::vector<Pose2d> poses = std::vector<Pose2d>(kFrames);
   std::vector<int32_t> node_frame;
   algorithms::ExploredMap map{algorithms::ExploredMapParams{}};
 
@@ -28,6 +29,7 @@ struct Walk {
       desc[static_cast<size_t>(f)][0] = room_b ? 400.0 : 50.0;
       desc[static_cast<size_t>(f)][1] = room_b ? 30.0 : 5.0;
       depths[static_cast<size_t>(f)].fill(2.0f);
+      poses[static_cast<size_t>(f)] = Pose2d{0.5 * f / kEvery, 0.0, 0.0};
     }
   }
   static bool RoomB(int node) { return node * kEvery >= 12 && node * kEvery < 24; }
@@ -65,12 +67,12 @@ algorithms::PlaceLearnerParams Params() {
 TEST(PlaceJobTest, HandOffsAsTheRobotGoesGiveTheSamePlacesAsOneAtTheEnd) {
   Walk whole;
   whole.AddNodesBefore(Walk::kFrames);
-  PlaceJob at_once(Params(), 64, whole.desc, whole.depths);
+  PlaceJob at_once(Params(), 64, whole.desc, whole.depths, whole.poses);
   at_once.Prepare(Walk::kFrames, whole.map, whole.node_frame, /*last=*/true);
   at_once.Run();
 
   Walk walk;
-  PlaceJob online(Params(), 64, walk.desc, walk.depths);
+  PlaceJob online(Params(), 64, walk.desc, walk.depths, walk.poses);
   walk.AddNodesBefore(10);
   online.Prepare(10, walk.map, walk.node_frame, false);
   online.Run();
