@@ -63,13 +63,22 @@ bool PlaceLearner::Detect(const AppearanceDescriptor& camera, std::span<const fl
 void PlaceLearner::TestConnectivity(std::span<const float> depths_m, const FramePose& pose,
                                     bool* candidate, bool* confirms) {
   const VisibilityBoundaryParams& b = params_.boundary;
-  const DepthView here{pose.pose, depths_m, pose.bin0_rad};
+  // This frame's view and returns, projected once.
+  here_.pose = pose;
+  here_.depths_m.assign(depths_m.begin(), depths_m.end());
+  here_.xs.resize(depths_m.size());
+  here_.ys.resize(depths_m.size());
+  auto view_of = [](const View& v) { return DepthView{v.pose.pose, v.depths_m, v.pose.bin0_rad}; };
+  auto returns_x = [](const View& v) { return std::span<const float>(v.xs.data(), v.returns); };
+  auto returns_y = [](const View& v) { return std::span<const float>(v.ys.data(), v.returns); };
+  here_.returns = ViewReturns(view_of(here_), b.connectivity, here_.xs, here_.ys);
   double best = -std::numeric_limits<double>::infinity(), best_before = best;
   const size_t ring = recent_.size();
   for (size_t j = 1; j <= recent_count_; ++j) {
     const View& v = recent_[(recent_head_ + ring - (j - 1)) % ring];
-    const double c =
-        Connectivity(here, DepthView{v.pose.pose, v.depths_m, v.pose.bin0_rad}, b.connectivity);
+    const double c = std::min(
+        VisibilityOfReturns(returns_x(here_), returns_y(here_), view_of(v), b.connectivity),
+        VisibilityOfReturns(returns_x(v), returns_y(v), view_of(here_), b.connectivity));
     best = std::max(best, c);
     if (j >= 2) best_before = std::max(best_before, c);
   }
@@ -85,9 +94,7 @@ void PlaceLearner::TestConnectivity(std::span<const float> depths_m, const Frame
   *candidate = recent_count_ > 0 && best - b.w_step * step < b.tau_v;
   *confirms = recent_count_ < 2 || best_before < b.tau_v + b.confirm;
   recent_head_ = (recent_head_ + 1) % ring;
-  View& slot = recent_[recent_head_];
-  slot.pose = pose;
-  slot.depths_m.assign(depths_m.begin(), depths_m.end());
+  std::swap(recent_[recent_head_], here_);  // the oldest view's buffers serve the next frame
   recent_count_ = std::min(recent_count_ + 1, ring);
 }
 

@@ -105,7 +105,10 @@ class PlaceLearner {
   struct View {
     FramePose pose;
     std::vector<float> depths_m;
+    std::vector<float> xs, ys;  // its returns (ViewReturns)
+    size_t returns = 0;
   };
+  View here_;  // the frame being tested
   std::vector<View> recent_;
   size_t recent_head_ = 0, recent_count_ = 0;
   // The frame that waits one frame for its boundary's confirmation.

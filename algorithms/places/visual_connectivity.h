@@ -32,6 +32,14 @@ struct DepthView {
   double bin0_rad = 0.0;
 };
 
+// The view's returns (bins nearer than the range) in the poses' frame, into xs and ys (as many
+// values as bins); the count written.
+size_t ViewReturns(const DepthView& v, const ConnectivityParams& params, std::span<float> xs,
+                   std::span<float> ys);
+// V(a -> b) from a's returns (ViewReturns), so that a frame tested against several is projected
+// once.
+double VisibilityOfReturns(std::span<const float> xs, std::span<const float> ys, const DepthView& b,
+                           const ConnectivityParams& params);
 double Visibility(const DepthView& a, const DepthView& b, const ConnectivityParams& params);
 double Connectivity(const DepthView& a, const DepthView& b, const ConnectivityParams& params);
 
