@@ -119,8 +119,17 @@ bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
     std::copy(f.begin(), f.end(), reference_.begin());
     return false;
   }
+  if (window_.frames == 0) window_connectivity_ = frame.connectivity;
   window_.Add(frame);
   if (window_.frames < params_.tau_w) return false;
+  // The window is full, but the robot still sees the place it began in: a change of look within
+  // one space (a wall painted otherwise, a view down a corridor), not a new place.
+  if (params_.tau_gate > 0.0 && window_connectivity_ >= params_.tau_gate) {
+    place_.Absorb(window_);
+    window_.Clear();
+    std::copy(f.begin(), f.end(), reference_.begin());
+    return false;
+  }
   // The window is full. Its mean still near the place's (tau_m): a transient after all.
   if (params_.tau_m > 0.0 && WindowNearPlace()) {
     place_.Absorb(window_);

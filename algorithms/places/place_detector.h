@@ -48,6 +48,9 @@ struct PlaceDetectorParams {
   int tau_w = 3;               // window: incoherent frames that end a place
   int tau_n = 2;               // gap: coherent frames that close the window as a transient
   int tau_p = 3;               // plenitude: frames a place needs
+  // Beyond the thesis: a full window ends the place only when the visual connectivity of its
+  // first frame (PlaceFrame::connectivity) is below this (0: not tested).
+  double tau_gate = 0.0;
 };
 
 struct PlaceFrame {
@@ -55,8 +58,9 @@ struct PlaceFrame {
   std::span<const float> payload;   // payload_dims values (averaged, not tested)
   double grey_mean = 128.0;
   double grey_variance = 1000.0;
-  uint32_t index = 0;     // position in the stream (a node id, a frame count)
-  bool boundary = false;  // a place starts here (the visual connectivity to the last was lost)
+  uint32_t index = 0;         // position in the stream (a node id, a frame count)
+  bool boundary = false;      // a place starts here (the visual connectivity to the last was lost)
+  double connectivity = 0.0;  // to the last frames, in [0, 1] (place_learner.h); 0: not measured
 };
 
 struct DetectedPlace {
@@ -97,7 +101,8 @@ class PlaceDetector {
   Run place_, window_;
   std::vector<float> reference_;
   int gap_ = 0;
-  bool boundary_waits_ = false;  // a boundary fell on an uninformative frame
+  bool boundary_waits_ = false;       // a boundary fell on an uninformative frame
+  double window_connectivity_ = 0.0;  // the window's first frame's
   int uninformative_ = 0, unassigned_ = 0;
 };
 

@@ -55,6 +55,7 @@ bool PlaceLearner::Detect(const AppearanceDescriptor& camera, std::span<const fl
   pending_payload_.assign(payload_.begin(), payload_.end());
   pending_index_ = index;
   pending_candidate_ = candidate;
+  pending_connectivity_ = connectivity_;
   has_pending_ = true;
   previous_detect_.assign(detect_.begin(), detect_.end());
   return ended;
@@ -104,6 +105,7 @@ bool PlaceLearner::FeedPending(bool boundary) {
   frame.payload = pending_payload_;
   frame.index = pending_index_;
   frame.boundary = boundary;
+  frame.connectivity = pending_connectivity_;
   return detector_.Add(frame, &place_);
 }
 

@@ -114,6 +114,7 @@ class PlaceLearner {
   // The frame that waits one frame for its boundary's confirmation.
   bool has_pending_ = false, pending_candidate_ = false;
   uint32_t pending_index_ = 0;
+  double pending_connectivity_ = 0.0;
   std::vector<float> pending_detect_, pending_payload_;
 };
 

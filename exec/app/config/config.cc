@@ -229,6 +229,7 @@ void ReadPlaces(ConfigReader& r, Config* c) {
   r.Int("places.tau_v_frames", &p.tau_v_frames, 1, 64);
   r.Double("places.tau_v_confirm", &p.tau_v_confirm, 0.0, 1.0);
   r.Double("places.w_step", &p.w_step, 0.0, 1e3);
+  r.Double("places.tau_gate", &p.tau_gate, 0.0, 1.0);
   r.Int("places.harmonics", &p.harmonics, 1, 10);
   r.Double("places.w_camera", &p.w_camera, 0.0, 1e3);
   r.Double("places.w_laser", &p.w_laser, 0.0, 1e3);

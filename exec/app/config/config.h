@@ -205,6 +205,7 @@ struct PlacesConfig {
   int tau_v_frames = 4;
   double tau_v_confirm = 0.1;
   double w_step = 2.0;
+  double tau_gate = 0.0;  // and a full window ends a place only below this connectivity (0: off)
   double tau_r = 0.08;    // recognition cost threshold (eq. D.2)
   int harmonics = 1;      // camera features: DFC magnitudes I(m, n), m, n < harmonics
   double w_camera = 1.0;  // feature weights (place_features.h)

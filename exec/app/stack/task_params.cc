@@ -202,6 +202,7 @@ PlacesParams PlacesParamsFrom(const Config& config) {
   d.tau_w = pc.tau_w;
   d.tau_n = pc.tau_n;
   d.tau_p = pc.tau_p;
+  d.tau_gate = pc.tau_gate;
   p.memory.dims = algorithms::PlaceFeatureDims(p.memory_features);
   d.payload_dims = p.memory.dims;  // the detector averages the memory's features per place
   p.memory.tau_r = pc.tau_r;

@@ -135,6 +135,32 @@ TEST(PlaceDetectorTest, TheMeanTestCatchesAGradualDriftThatNoSingleStepShows) {
   EXPECT_GT(Detect(&with, s).size(), 1u);
 }
 
+// The gate (tau_gate): a change of look while the laser still sees the place is no new place.
+TEST(PlaceDetectorTest, ALookThatChangesWhereTheLaserStillSeesThePlaceIsNoNewPlace) {
+  Stream s;
+  s.Add(12, 0.0f, 0.05f);
+  s.Add(10, 2.0f, 0.05f);
+  auto run = [&](double window_connectivity) {
+    PlaceDetectorParams params = Params();
+    params.tau_gate = 0.8;
+    PlaceDetector d(params);
+    std::vector<DetectedPlace> out;
+    DetectedPlace p;
+    for (size_t k = 0; k < s.frames.size(); ++k) {
+      PlaceFrame f{s.frames[k], {}, 128.0, 1000.0, static_cast<uint32_t>(k)};
+      f.connectivity = k == 12 ? window_connectivity : 0.95;
+      if (d.Add(f, &p)) out.push_back(p);
+    }
+    if (d.Flush(&p)) out.push_back(p);
+    return out;
+  };
+  const std::vector<DetectedPlace> seen = run(0.9), lost = run(0.3);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].frames, 22);
+  ASSERT_EQ(lost.size(), 2u);  // the change began where the laser lost the place
+  EXPECT_EQ(lost[1].first, 12u);
+}
+
 TEST(PlaceDetectorTest, AddingFramesAllocatesNothing) {
   Stream s;
   s.Add(30, 0.0f, 0.05f);
