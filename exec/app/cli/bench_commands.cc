@@ -149,7 +149,8 @@ void AddBenchPlaces(CLI::App* bench, Commands* commands) {
   sub->add_option("--out", o->args.out_dir, "with --explore: the exploration's run folder");
   sub->add_option("--png", o->args.png, "write the tour coloured by place");
   sub->add_option("--frames-csv", o->args.frames_csv,
-                  "write each node's true room and feature steps (CSV, for tuning)");
+                  "write each node's true room, feature steps and visual connectivity (CSV, for "
+                  "tuning)");
   sub->add_option("--seed", o->args.seed, "seed of the rooms' paint and the pixel noise");
   sub->add_option("--config", o->config, "config YAML (default: built-in defaults)");
   commands->Add(sub, [o, start] {
