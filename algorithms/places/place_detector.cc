@@ -1,5 +1,7 @@
 #include "algorithms/places/place_detector.h"
 
+#include "algorithms/places/feature_distance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -40,12 +42,7 @@ PlaceDetector::PlaceDetector(const PlaceDetectorParams& params) : params_(params
 }
 
 double PlaceDetector::DistanceToReference(std::span<const float> f) const {
-  double s = 0.0;
-  for (size_t i = 0; i < reference_.size(); ++i) {
-    const double d = static_cast<double>(f[i]) - reference_[i];
-    s += d * d;
-  }
-  return std::sqrt(s);
+  return FeatureDistance(f, reference_);
 }
 
 double PlaceDetector::DistanceToPlaceMean(std::span<const float> f) const {
@@ -122,16 +119,11 @@ bool PlaceDetector::Add(const PlaceFrame& frame, DetectedPlace* out) {
   if (window_.frames == 0) window_connectivity_ = frame.connectivity;
   window_.Add(frame);
   if (window_.frames < params_.tau_w) return false;
-  // The window is full, but the robot still sees the place it began in: a change of look within
-  // one space (a wall painted otherwise, a view down a corridor), not a new place.
-  if (params_.tau_gate > 0.0 && window_connectivity_ >= params_.tau_gate) {
-    place_.Absorb(window_);
-    window_.Clear();
-    std::copy(f.begin(), f.end(), reference_.begin());
-    return false;
-  }
-  // The window is full. Its mean still near the place's (tau_m): a transient after all.
-  if (params_.tau_m > 0.0 && WindowNearPlace()) {
+  // The window is full, yet a transient after all: the robot still sees the place the window
+  // began in (tau_gate: a change of look within one space, a wall painted otherwise, a view down
+  // a corridor), or the window's mean is still near the place's (tau_m).
+  if ((params_.tau_gate > 0.0 && window_connectivity_ >= params_.tau_gate) ||
+      (params_.tau_m > 0.0 && WindowNearPlace())) {
     place_.Absorb(window_);
     window_.Clear();
     std::copy(f.begin(), f.end(), reference_.begin());

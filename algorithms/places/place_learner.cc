@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "algorithms/places/feature_distance.h"
+
 namespace toponav::algorithms {
 namespace {
 
@@ -57,7 +59,6 @@ bool PlaceLearner::Detect(const AppearanceDescriptor& camera, std::span<const fl
   pending_candidate_ = candidate;
   pending_connectivity_ = connectivity_;
   has_pending_ = true;
-  previous_detect_.assign(detect_.begin(), detect_.end());
   return ended;
 }
 
@@ -83,14 +84,9 @@ void PlaceLearner::TestConnectivity(std::span<const float> depths_m, const Frame
     best = std::max(best, c);
     if (j >= 2) best_before = std::max(best_before, c);
   }
-  double step = 0.0;
-  if (previous_detect_.size() == detect_.size()) {
-    for (size_t i = 0; i < detect_.size(); ++i) {
-      const double d = static_cast<double>(detect_[i]) - previous_detect_[i];
-      step += d * d;
-    }
-    step = std::sqrt(step);
-  }
+  // The previous frame's features are the pending frame's (none before the first frame).
+  const double step =
+      pending_detect_.size() == detect_.size() ? FeatureDistance(detect_, pending_detect_) : 0.0;
   connectivity_ = recent_count_ > 0 ? best : 1.0;
   *candidate = recent_count_ > 0 && best - b.w_step * step < b.tau_v;
   *confirms = recent_count_ < 2 || best_before < b.tau_v + b.confirm;

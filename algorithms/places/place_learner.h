@@ -98,7 +98,7 @@ class PlaceLearner {
   PlaceLearnerParams params_;
   PlaceDetector detector_;
   PlaceMemory memory_;
-  std::vector<float> detect_, payload_, scratch_, previous_detect_;
+  std::vector<float> detect_, payload_, scratch_;
   DetectedPlace place_;
   double connectivity_ = 1.0;
   // The last J frames' views, a ring (newest at recent_head_).

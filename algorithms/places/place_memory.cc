@@ -1,5 +1,6 @@
 #include "algorithms/places/place_memory.h"
 
+#include "algorithms/places/feature_distance.h"
 #include "algorithms/topomap/union_find.h"
 
 #include <algorithm>
@@ -30,13 +31,7 @@ std::span<const float> PlaceMemory::mean(int32_t place) const {
 
 double PlaceMemory::Distance(std::span<const float> a, size_t place) const {
   const size_t d = static_cast<size_t>(params_.dims);
-  const float* b = means_.data() + place * d;
-  double s = 0.0;
-  for (size_t i = 0; i < d; ++i) {
-    const double x = static_cast<double>(a[i]) - b[i];
-    s += x * x;
-  }
-  return std::sqrt(s);
+  return FeatureDistance(a, std::span<const float>(means_.data() + place * d, d));
 }
 
 // Sibson's SLINK step: place n joins the pointer representation of places 0..n-1.

@@ -188,12 +188,6 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
       yaw = std::atan2(n.y_m - nodes[k - 1].y_m, n.x_m - nodes[k - 1].x_m);
     }
     camera.Render(world.grid, n.x_m, n.y_m, yaw, &pano);
-    double sum = 0.0, sum2 = 0.0;
-    for (uint8_t g : pano.gray) {
-      sum += g;
-      sum2 += static_cast<double>(g) * g;
-    }
-    const double count = static_cast<double>(pano.gray.size());
     dfc_computer.Compute(pano.gray, hal::Panorama::kWidth, hal::Panorama::kHeight, &dfc);
     const algorithms::AppearanceDescriptor descriptor = algorithms::Describe(dfc);
     for (int i = 0; i < kBins; ++i) {
@@ -214,6 +208,12 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
         (i + algorithms::kLaserQuantiles < features.size() ? dc : dl) += d * d;
       }
       const int32_t room = truth[k];
+      double sum = 0.0, sum2 = 0.0;  // the panorama's grey mean and variance
+      for (uint8_t g : pano.gray) {
+        sum += g;
+        sum2 += static_cast<double>(g) * g;
+      }
+      const double count = static_cast<double>(pano.gray.size());
       std::fprintf(csv, "%zu,%d,%.3f,%.3f,%s,%.4f,%.4f,%.2f,%.2f,%.3f\n", k, n.id, n.x_m, n.y_m,
                    room >= 0 ? map.rooms()[static_cast<size_t>(room)].name.c_str() : "none",
                    std::sqrt(dc), std::sqrt(dl), sum / count,
