@@ -1,6 +1,7 @@
 # The executive core: knows no robot words (design.md). exec/app/ is the composition root,
 # exec/log/ the ROS-bag log code.
 toponav_library(toponav_exec exec_core
+  atomic_file.cc
   byte_stream.cc
   channel.cc
   clock.cc

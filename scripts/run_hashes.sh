@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out/run_hashes}"
+rm -rf "$out"  # each run refuses a folder holding an earlier run's outputs
 bin=${TOPONAV_BIN:-build/toponav}  # another binary (a copy, while you rebuild)
 shared=../shared/data
 hash() { grep -o 'run_hash [0-9a-f]*' | head -1 | cut -d' ' -f2; }

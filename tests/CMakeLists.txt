@@ -78,9 +78,9 @@ add_test(NAME cli.check_config_ok COMMAND ${TOPONAV_BIN} check-config ${CMAKE_SO
 add_test(NAME cli.check_config_bad_exits_2
          COMMAND sh -c "printf 'robot:\\n  max_speed_mps: 9\\n' > bad.yaml; ${TOPONAV_BIN} check-config bad.yaml; test $? -eq 2")
 add_test(NAME cli.over_budget_table_exits_2
-         COMMAND sh -c "printf 'tasks:\\n  safety: {budget_us: 15900}\\n' > over.yaml; ${TOPONAV_BIN} sim --config over.yaml --out o 2>err_over.txt; rc=$?; grep -q 'frame 0' err_over.txt && grep -q safety err_over.txt && test $rc -eq 2")
+         COMMAND sh -c "printf 'tasks:\\n  safety: {budget_us: 15900}\\n' > over.yaml; ${TOPONAV_BIN} sim --config over.yaml --out o --overwrite 2>err_over.txt; rc=$?; grep -q 'frame 0' err_over.txt && grep -q safety err_over.txt && test $rc -eq 2")
 add_test(NAME cli.sim_record_replay_verify
-         COMMAND sh -c "${TOPONAV_BIN} sim --out cli_sim --duration-s 5 --record >/dev/null && ${TOPONAV_BIN} replay cli_sim/run.bag --verify | grep -q '^run_hash '")
+         COMMAND sh -c "${TOPONAV_BIN} sim --out cli_sim --overwrite --duration-s 5 --record >/dev/null && ${TOPONAV_BIN} replay cli_sim/run.bag --verify | grep -q '^run_hash '")
 add_test(NAME cli.unknown_option_exits_2
          COMMAND sh -c "${TOPONAV_BIN} sim --no-such-flag; test $? -eq 2")
 set_tests_properties(cli.check_config_bad_exits_2 cli.over_budget_table_exits_2
@@ -109,26 +109,27 @@ endif()
 
 # Every world format loads and runs in `toponav sim` (shared public data, read in place).
 add_test(NAME sim.world_map_server
-         COMMAND ${TOPONAV_BIN} sim --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --out w_ms --duration-s 10)
+         COMMAND ${TOPONAV_BIN} sim --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --out w_ms --overwrite --duration-s 10)
 add_test(NAME sim.world_movingai
-         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --out w_mai --duration-s 10)
+         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --out w_mai --overwrite --duration-s 10)
+# 10 s is too short for BARN's course: the run ends by its time limit and says so (exit 1).
 add_test(NAME sim.world_barn
-         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/barn/worlds_sample/world_0.world --out w_barn --duration-s 10)
+         COMMAND sh -c "${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/barn/worlds_sample/world_0.world --out w_barn --overwrite --duration-s 10 > w_barn.log; rc=$?; test $rc -eq 1 && grep -q '^outcome: time_limit (exit 1): the time limit (10 s)' w_barn.log")
 # A real building: a COLD floor, whose map_server image is an 8-bit PNG (100 m x 100 m at 2 cm).
 add_test(NAME sim.world_cold_png
-         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/floorplans/cold/Freiburg/seq1/map.yaml --out w_cold --duration-s 5)
+         COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/floorplans/cold/Freiburg/seq1/map.yaml --out w_cold --overwrite --duration-s 5)
 add_test(NAME sim.demo_scenario_reaches_every_goal_without_collision
-         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_demo --record | grep -q 'goals 10/10, collisions 0' && ${TOPONAV_BIN} replay w_demo/run.bag --verify >/dev/null")
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_demo --overwrite --record | grep -q 'goals 10/10, collisions 0' && ${TOPONAV_BIN} replay w_demo/run.bag --verify >/dev/null")
 # No mission localizes on ground truth: with goals but no map, localization stays off and says so
 # (no laser_loc, camera_loc or ekf row; no localization section), and the goals are driven on
 # odometry.
 add_test(NAME sim.without_a_map_no_localization_and_it_says_so
-         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --duration-s 3 --out w_nomap 2>&1 | grep -q 'localization is off, driving on odometry' && python3 -c 'import json,sys; d=json.load(open(\"w_nomap/summary.json\")); names=[t[\"name\"] for t in d[\"tasks\"]]; sys.exit(0 if \"localization\" not in d and not set(names) & {\"laser_loc\", \"camera_loc\", \"ekf\"} and \"drive\" in names else 1)'")
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --duration-s 3 --out w_nomap --overwrite 2>&1 | grep -q 'localization is off, driving on odometry' && python3 -c 'import json,sys; d=json.load(open(\"w_nomap/summary.json\")); names=[t[\"name\"] for t in d[\"tasks\"]]; sys.exit(0 if \"localization\" not in d and not set(names) & {\"laser_loc\", \"camera_loc\", \"ekf\"} and \"drive\" in names else 1)'")
 set_tests_properties(sim.without_a_map_no_localization_and_it_says_so PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sim.goal_inside_obstacle_exits_2
-         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad_goal 2>err_goal.txt; rc=$?; grep -q 'goals\\[0\\]' err_goal.txt && test $rc -eq 2")
+         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad_goal --overwrite 2>err_goal.txt; rc=$?; grep -q 'goals\\[0\\]' err_goal.txt && test $rc -eq 2")
 add_test(NAME sim.bad_scenario_key_exits_2
-         COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad_key 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
+         COMMAND sh -c "printf 'world: x.yaml\\nstrat: {x: 1, y: 1}\\n' > bad_key.yaml; ${TOPONAV_BIN} sim --scenario bad_key.yaml --out w_bad_key --overwrite 2>err2.txt; rc=$?; grep -q 'bad_key.yaml:2' err2.txt && test $rc -eq 2")
 # A building the robot has not mapped (COLD Saarbrücken seq1, 4 goals in other rooms): the guide's
 # route gets it to at least 3 (without the guide: 1), with no collision.
 # Places learned online on the robot's own exploration of the two rooms, scored against their
@@ -138,7 +139,7 @@ add_test(NAME places.bench_explore_scores_the_online_places
          COMMAND sh -c "${TOPONAV_BIN} bench places --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --explore --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --out w_places_explore --json | python3 -c 'import json,sys; d=json.load(sys.stdin); ok=d[\"explore\"] and d[\"rooms_visited\"] >= 2 and d[\"boundary_recall\"] > 0.5 and d[\"recognized\"] >= 1 and d[\"added_in_place\"] >= 1; sys.exit(0 if ok else 1)' && { ${TOPONAV_BIN} bench places --world x.yaml --labels y.json 2>/dev/null; test $? -eq 2; }")
 set_tests_properties(places.bench_explore_scores_the_online_places PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME nav.building_tour_with_guide
-         COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_saarbrucken_seq1.yaml --out w_building | grep -Eq 'goals [34]/4, collisions 0'")
+         COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_saarbrucken_seq1.yaml --out w_building --overwrite | grep -Eq 'goals [34]/4, collisions 0'")
 set_tests_properties(nav.building_tour_with_guide PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Exploration from nothing (thesis chapter 3) with each method, recorded and replayed.
@@ -223,12 +224,12 @@ set_tests_properties(hier.bench_writes_pictures PROPERTIES WORKING_DIRECTORY ${C
 # A* + DWA with its A* on the drive task's worker: the plans are taken at a fixed release, so a
 # recorded run replays bit-exact whatever the worker's speed.
 add_test(NAME cli.astar_on_worker_replays_bit_exact
-         COMMAND sh -c "printf 'nav:\\n  controller: astar-dwa\\n  astar_on_worker: true\\n' > aw.yaml && ${TOPONAV_BIN} sim --config aw.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/nav/place1_sparse1.yaml --out w_aw --record --duration-s 40 | grep -q 'goals [1-3]/3' && ${TOPONAV_BIN} replay w_aw/run.bag --verify > /dev/null")
+         COMMAND sh -c "printf 'nav:\\n  controller: astar-dwa\\n  astar_on_worker: true\\n' > aw.yaml && ${TOPONAV_BIN} sim --config aw.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/nav/place1_sparse1.yaml --out w_aw --overwrite --record --duration-s 40 | grep -q 'goals [1-3]/3' && ${TOPONAV_BIN} replay w_aw/run.bag --verify > /dev/null")
 
 # Keyframe localization (no map): the robot localizes on its own scans, replays bit-exact, and
 # the map pose stays within centimetres of the truth on the demo's tour.
 add_test(NAME cli.keyframe_localization_replays_bit_exact
-         COMMAND sh -c "printf 'localization:\\n  enabled: true\\n  keyframes: true\\n' > kf.yaml && ${TOPONAV_BIN} sim --config kf.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_kf --record --duration-s 60 > /dev/null && ${TOPONAV_BIN} replay w_kf/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_kf/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"keyframes\"][\"nodes\"] >= 5 and l[\"error_m_mean\"] < 0.03 and l[\"fused\"] > 100 else 1)'")
+         COMMAND sh -c "printf 'localization:\\n  enabled: true\\n  keyframes: true\\n' > kf.yaml && ${TOPONAV_BIN} sim --config kf.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --out w_kf --overwrite --record --duration-s 60 > /dev/null; test $? -eq 1 && grep -q '\"outcome\": \"time_limit\"' w_kf/summary.json && ${TOPONAV_BIN} replay w_kf/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_kf/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"keyframes\"][\"nodes\"] >= 5 and l[\"error_m_mean\"] < 0.03 and l[\"fused\"] > 100 else 1)'")
 
 # Localization on real data: the EKF on the shared bag ends within robot_localization's
 # tolerance of its end position; the laser pose correction recovers most Intel pairs and beats
@@ -264,7 +265,7 @@ set_tests_properties(loc.ekf_bag_matches_robot_localization loc.scan_match_intel
 # the demo tour; the fused map pose stays within 2 cm / 0.01 rad of the truth on average, and the
 # tour replays bit for bit.
 add_test(NAME loc.demo_tour_on_the_explored_map_fused_error
-         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --mission explore --save-map w_loc_map.tpm --out w_loc_explore > /dev/null && ${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --map w_loc_map.tpm --goals ${CMAKE_SOURCE_DIR}/config/scenarios/demo_tour.yaml --duration-s 300 --out w_loc --record > /dev/null && ${TOPONAV_BIN} replay w_loc/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_loc/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"error_m_mean\"] < 0.02 and l[\"error_rad_mean\"] < 0.01 and l[\"fused\"] > 100 else 1)'")
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --mission explore --save-map w_loc_map.tpm --out w_loc_explore --overwrite > /dev/null && ${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --map w_loc_map.tpm --goals ${CMAKE_SOURCE_DIR}/config/scenarios/demo_tour.yaml --duration-s 300 --out w_loc --overwrite --record > /dev/null && ${TOPONAV_BIN} replay w_loc/run.bag --verify > /dev/null && python3 -c 'import json,sys; l=json.load(open(\"w_loc/summary.json\"))[\"localization\"]; sys.exit(0 if l[\"error_m_mean\"] < 0.02 and l[\"error_rad_mean\"] < 0.01 and l[\"fused\"] > 100 else 1)'")
 set_tests_properties(loc.demo_tour_on_the_explored_map_fused_error PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The ROS 1 bridge (`--ros`), against a private master: a C++ peer node (C++17, ROS headers)

@@ -29,12 +29,17 @@ toponav_library(toponav_app app_core
   session/emulate.cc
   session/explore_meter.cc
   session/global_start_watch.cc
+  session/mission_outcome.cc
+  session/outcome.cc
+  session/output_folder.cc
   session/reference_map_json.cc
   session/replay_session.cc
+  session/robot_finish.cc
   session/robot_session.cc
   session/ros_session.cc
   session/ros_messages.cc
   session/session_common.cc
+  session/sim_finish.cc
   session/sim_report.cc
   session/sim_session.cc
   session/telemetry.cc

@@ -7,11 +7,13 @@
 #include <CLI/CLI.hpp>
 
 #include "exec/app/cli/command.h"
+#include "exec/app/session/output_folder.h"
 
 int main(int argc, char** argv) {
   namespace cli = toponav::app::cli;
   CLI::App app{"toponav: robot executive and topological navigation for a TurtleBot Kobuki"};
   app.require_subcommand(1);
+  cli::SetCommandLine(toponav::app::CommandLine(argc, argv));
   cli::Commands commands;
   cli::AddRunCommand(app, &commands);
   cli::AddSimCommand(app, &commands);

@@ -19,8 +19,9 @@ struct RosMessageType {
 
 class BagWriter {
  public:
-  // Opens `path` for writing with uncompressed chunks of about `chunk_kb`. Null and *error set
-  // when the file cannot be created.
+  // Opens `path` for writing with uncompressed chunks of about `chunk_kb`: written as
+  // ActivePathFor(path) and renamed to `path` by Close. Null and *error set when the file cannot
+  // be created. No exception of rosbag's ever leaves this class (its destructor included).
   static std::unique_ptr<BagWriter> Open(const std::string& path, int chunk_kb, std::string* error);
   ~BagWriter();
   BagWriter(const BagWriter&) = delete;
@@ -29,7 +30,10 @@ class BagWriter {
   // Writes one serialized message stamped `time_ns` (since the Unix epoch). False on I/O error.
   bool Write(const std::string& topic, const RosMessageType& type, int64_t time_ns,
              const uint8_t* data, size_t size, std::string* error);
+  // Ends the bag (index and header when the disk takes them) and renames it to its final name.
+  // After a failed Write the bag keeps what it had written; Close then only renames it.
   bool Close(std::string* error);
+  static std::string ActivePathFor(const std::string& path);
 
  private:
   struct Impl;

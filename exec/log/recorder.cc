@@ -63,15 +63,45 @@ ByteStream* Recorder::Tap(const std::string& name, ByteStream* inner, size_t max
 
 void Recorder::Write(const std::string& topic, const RosMessageType& type, Duration now,
                      const std::vector<uint8_t>& bytes, bool digest) {
-  if (!status_.ok() || closed_) return;
+  if (!status_.ok() || closed_) {
+    ++dropped_messages_;
+    dropped_bytes_ += static_cast<int64_t>(bytes.size());
+    return;
+  }
   if (digest) {
     frame_digest_.Add(std::string_view(topic));
     frame_digest_.AddBytes(bytes.data(), bytes.size());
   }
   std::string error;
   if (!bag_->Write(topic, type, BagTimeNs(now), bytes.data(), bytes.size(), &error)) {
-    status_ = Status::Error("recording stopped: " + error);
+    Stop(Status::Error("recording stopped at frame " + std::to_string(frame_) + ": " + error));
+    ++dropped_messages_;
+    dropped_bytes_ += static_cast<int64_t>(bytes.size());
+    return;
   }
+  ++written_messages_;
+}
+
+void Recorder::Stop(Status why) {
+  status_ = std::move(why);
+  stopped_at_frame_ = frame_;
+}
+
+void Recorder::WatchSpace(std::function<uint64_t()> free_bytes, uint64_t floor_bytes,
+                          int every_frames) {
+  free_bytes_ = std::move(free_bytes);
+  floor_bytes_ = floor_bytes;
+  space_every_frames_ = std::max(1, every_frames);
+}
+
+void Recorder::CheckSpace(int64_t frame) {
+  if (!free_bytes_ || !status_.ok() || frame % space_every_frames_ != 0) return;
+  const uint64_t left = free_bytes_();
+  if (left >= floor_bytes_) return;
+  Stop(Status::Error("recording stopped at frame " + std::to_string(frame) + ": " +
+                     std::to_string(left / 1024) + " kB left on the disk, below the " +
+                     std::to_string(floor_bytes_ / 1024) +
+                     " kB kept for the map and the summary (record.keep_free_mb)"));
 }
 
 void Recorder::WriteMeta(const std::string& json) {
@@ -98,6 +128,8 @@ void Recorder::OnIrregularSchedule(int64_t frame, Duration now,
 }
 
 void Recorder::OnFrameEnd(int64_t frame, Duration now, const std::vector<uint64_t>& hashes) {
+  frame_ = frame;
+  CheckSpace(frame);
   for (auto& tap : taps_) {
     log::DeviceBytes& msg = tap->message();
     if (!msg.reads.empty()) {
@@ -129,7 +161,7 @@ void Recorder::Close(const std::string& summary_json, Duration now) {
   info.Serialize(&scratch_);
   Write(log::kTopicSummary, log::RunInfo::kType, now, scratch_, /*digest=*/false);
   std::string error;
-  if (!bag_->Close(&error) && status_.ok()) status_ = Status::Error("closing log: " + error);
+  if (!bag_->Close(&error) && status_.ok()) Stop(Status::Error("closing log: " + error));
   closed_ = true;
 }
 

@@ -5,9 +5,12 @@
 //
 // Chunks are written uncompressed and small (`chunk_kb`), so a log cut short by a crash or power
 // loss keeps every complete chunk. I/O errors never reach the tasks: the recorder stops, keeps
-// what it wrote, and reports through status().
+// what it wrote, counts what it dropped from then on, and reports through status(); the control
+// loop runs on. With a space watch it also stops, the same way, before the disk is full.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +51,18 @@ class Recorder final : public FrameObserver {
   // Writes the summary and the index, and closes the bag.
   void Close(const std::string& summary_json, Duration now);
 
+  // Every `every_frames` frames, asks `free_bytes` (statvfs of the log's file system on the
+  // robot; a test's own function) and stops recording when fewer than `floor_bytes` are left, so
+  // that the map and the summary still fit. Call before the first frame.
+  void WatchSpace(std::function<uint64_t()> free_bytes, uint64_t floor_bytes, int every_frames);
+
   const Status& status() const { return status_; }
+  // Messages (and their bytes) not written since recording stopped.
+  int64_t dropped_messages() const { return dropped_messages_; }
+  int64_t dropped_bytes() const { return dropped_bytes_; }
+  // Messages written, and the frame at which recording stopped (-1: it did not).
+  int64_t written_messages() const { return written_messages_; }
+  int64_t stopped_at_frame() const { return stopped_at_frame_; }
   // Bag stamps are frame times from an epoch: by default a fixed 1 s (simulation: identical runs
   // give identical logs); on the robot the wall clock when the run started (SetEpochNs), so that
   // RViz, Foxglove and PlotJuggler show the run at the time it was.
@@ -61,6 +75,8 @@ class Recorder final : public FrameObserver {
   explicit Recorder(std::unique_ptr<BagWriter> bag);
   void Write(const std::string& topic, const RosMessageType& type, Duration now,
              const std::vector<uint8_t>& bytes, bool digest);
+  void Stop(Status why);
+  void CheckSpace(int64_t frame);
 
   std::unique_ptr<BagWriter> bag_;
   std::vector<std::unique_ptr<TapStream>> taps_;
@@ -72,6 +88,12 @@ class Recorder final : public FrameObserver {
   Status status_ = Status::Ok();
   bool closed_ = false;
   int64_t epoch_ns_ = kFixedEpochNs;
+  int64_t frame_ = 0;
+  int64_t dropped_messages_ = 0, dropped_bytes_ = 0, written_messages_ = 0;
+  int64_t stopped_at_frame_ = -1;
+  std::function<uint64_t()> free_bytes_;
+  uint64_t floor_bytes_ = 0;
+  int space_every_frames_ = 0;
 };
 
 }  // namespace toponav::exec::log

@@ -4,6 +4,22 @@
 
 namespace toponav::tasks {
 
+const char* TourOutcomeName(TourOutcome o) {
+  switch (o) {
+    case TourOutcome::kArrived:
+      return "arrived";
+    case TourOutcome::kFailed:
+      return "failed";
+    case TourOutcome::kNoRoute:
+      return "no route";
+    case TourOutcome::kPreempted:
+      return "preempted";
+    case TourOutcome::kPending:
+      return "pending";
+  }
+  return "?";
+}
+
 PlannerTask::PlannerTask(algorithms::RoutePlanner* planner, std::vector<algorithms::Pose2d> tour,
                          double goal_spacing_m)
     : planner_(planner),

@@ -33,6 +33,7 @@ enum class TourOutcome : uint8_t {
   kNoRoute = 3,
   kPreempted = 4
 };
+const char* TourOutcomeName(TourOutcome o);  // arrived | failed | no route | preempted | pending
 
 class PlannerTask final : public exec::Task {
  public:

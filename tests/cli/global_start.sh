@@ -5,7 +5,7 @@
 #     1 degree, route home, and the log must replay bit for bit (the search runs in a task);
 #  2. explore a plain rectangular room, whose every pose looks like its half-turn mirror image
 #     to the laser and the unpainted camera: the start must be rejected as ambiguous, naming both
-#     poses, exit 2, and the robot must not have moved.
+#     poses, outcome not_localized (exit 1), and the robot must not have moved.
 set -eu
 bin=$1 src=$2 out=$3
 rm -rf "$out"
@@ -56,14 +56,16 @@ set +e
   --route-to 0,0,0 --duration-s 60 --out "$out/box" > "$out/box.log" 2>&1
 rc=$?
 set -e
-test "$rc" -eq 2
+test "$rc" -eq 1
 grep -q "global start rejected after 3 tries: ambiguous between" "$out/box.log"
+grep -q "^outcome: not_localized (exit 1): global start rejected" "$out/box.log"
 grep -q "give --map-start" "$out/box.log"
 python3 - "$out/box/summary.json" <<'PY'
 import json, math, sys
 s = json.load(open(sys.argv[1]))
 g = s["global_start"]
 assert g["state"] == "ambiguous" and g["final"], g
+assert s["outcome"] == "not_localized" and s["exit_code"] == 1, s["outcome"]
 t = s["truth_final"]
 assert math.hypot(t["x_m"] - 2.3, t["y_m"] - 1.8) < 0.01, t  # it never moved
 assert s["duration_s"] < 30, s["duration_s"]  # the run ended when the start was rejected

@@ -31,7 +31,10 @@ test "$(truth emu0.log)" = "0 0"
 # 1b. The devices vanish mid-run (the emulator ends first): run says so at once and at the end.
 ("$bin" emulate --dir emu --duration-s 3 > emu_gone.log 2>&1 &)
 sleep 1
-"$bin" run --config robot.yaml --duration-s 5 --out gone > gone.log 2>&1
+rc=0
+"$bin" run --config robot.yaml --duration-s 5 --out gone > gone.log 2>&1 || rc=$?
+test "$rc" -eq 1  # it ran, and its devices were lost: outcome device_lost
+grep -q "^outcome: device_lost (exit 1): base: lost 1 time(s)" gone.log
 grep -q "base: lost at frame" gone.log
 grep -q "laser_front: lost 1 time(s) during the run, not connected at its end" gone.log
 grep -q "^wrote gone/summary.json, gone/run.png" gone.log
@@ -39,20 +42,32 @@ python3 -c "import json, sys; d = json.load(open('gone/summary.json'))['devices'
 # 2. Explore and save the map.
 ("$bin" emulate --dir emu --duration-s 44 > emu1.log 2>&1 &)
 sleep 1
+rc=0
 "$bin" run --config robot.yaml --duration-s 40 --mission explore --save-map map.tpm --record \
-  --out explore > explore.log 2>&1
+  --out explore > explore.log 2>&1 || rc=$?
 grep -q "^map map.tpm: " explore.log
+# The exploration ends on its own (0), or the 40 s limit cuts it, and the run says so (1).
+if [ "$rc" -eq 0 ]; then grep -q "^outcome: completed (exit 0): the exploration ended" explore.log
+else test "$rc" -eq 1 && grep -q "^outcome: time_limit (exit 1)" explore.log; fi
 "$bin" map info map.tpm > info.txt
 sleep 4
 # 3. On the map, routed to (2, -2) from where the mission started (given: the emulated room is an
 # empty square, which a global start would rightly reject as ambiguous).
+rc=0
 ("$bin" emulate --dir emu --duration-s 34 > emu2.log 2>&1 &)
 sleep 1
 "$bin" run --config robot.yaml --duration-s 30 --map map.tpm --map-start 0,0,0 \
   --route-to 2.0,-2.0,0.0 --record \
-  --out route > route.log 2>&1
-sleep 4
+  --out route > route.log 2>&1 || rc=$?
+# It arrives (below, by the emulator's truth) but on odometry alone: from the middle of the empty
+# 12 m room the URG-04LX (5.6 m) sees no wall to match, so the map run is not localized, and says
+# so (exit 1) instead of reporting a success it cannot know.
+test "$rc" -eq 1
+grep -q "^outcome: not_localized (exit 1): the localization never fused" route.log
+# The run ends 1 s after its route did; the emulator goes on to its 34 s.
+for _ in $(seq 1 40); do grep -q "^emulator done" emu2.log && break; sleep 1; done
 t=$(truth emu2.log)
+grep -q "last command v 0 m/s, w 0 rad/s" emu2.log  # the base was stopped at the end
 test -n "$t"
 echo "$t" | awk '{ d = sqrt(($1 - 2.0)^2 + ($2 + 2.0)^2); if (d > 0.3) { print "ended " d " m from the goal"; exit 1 } }'
 for r in explore route; do

@@ -5,11 +5,20 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include <spdlog/spdlog.h>
+
+#include "exec/app/session/output_folder.h"
+
 namespace toponav::app::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnStopSignal(int /*signal*/) { g_stop.store(true); }
+std::atomic<int> g_stop_signal{0};
+void OnStopSignal(int signal) {
+  int none = 0;
+  g_stop_signal.compare_exchange_strong(none, signal);  // the first signal is the one reported
+  g_stop.store(true);
+}
 
 }  // namespace
 
@@ -25,6 +34,34 @@ int Commands::RunParsed() const {
 }
 
 std::atomic<bool>* StopFlag() { return &g_stop; }
+std::atomic<int>* StopSignal() { return &g_stop_signal; }
+
+namespace {
+std::string& CommandLineStore() {
+  static std::string line = "toponav";
+  return line;
+}
+}  // namespace
+
+void SetCommandLine(std::string line) { CommandLineStore() = std::move(line); }
+const std::string& CommandLineText() { return CommandLineStore(); }
+
+void AddOverwriteOption(CLI::App* app, bool* overwrite) {
+  app->add_flag("--overwrite", *overwrite,
+                "--out may hold an earlier run's outputs: remove them first (without it such a "
+                "folder is refused)");
+}
+
+int RunInOutputFolder(const std::string& out_dir, bool overwrite, const std::function<int()>& run) {
+  std::unique_ptr<OutputFolder> claim;
+  const exec::Status s =
+      OutputFolder::Claim(out_dir, {overwrite, CommandLineText(), RunOutputs()}, &claim);
+  if (!s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
+  return run();
+}
 
 CLI::Validator FiniteNumber(double lo, bool lo_open, double hi, const std::string& what,
                             const std::string& range, const std::string& label) {
@@ -52,8 +89,14 @@ CLI::Validator Seconds(double max_s) {
 }
 
 void InstallStopSignals() {
-  std::signal(SIGINT, OnStopSignal);
-  std::signal(SIGTERM, OnStopSignal);
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
+  // A file over the process's size limit (ulimit -f) fails its write with EFBIG, like a full
+  // disk, instead of killing the robot's executive; a closed pipe on stdout fails the write too.
+  std::signal(SIGXFSZ, SIG_IGN);
+  std::signal(SIGPIPE, SIG_IGN);
 }
 
 CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::string& help,

@@ -31,10 +31,20 @@ class Commands {
   std::vector<std::pair<CLI::App*, std::function<int()>>> entries_;
 };
 
-// The one stop flag of the process: SIGINT and SIGTERM set it once InstallStopSignals ran. The
-// long-running commands (run, sim, emulate) install it and pass the flag down; the others keep
-// the default action, so Ctrl-C ends them at once.
+// The one stop flag of the process: SIGINT, SIGTERM and SIGHUP set it once InstallStopSignals
+// ran, and StopSignal holds the first of them (the run's outcome names it). The long-running
+// commands (run, sim, emulate) install it and pass the flag down; the others keep the default
+// action, so Ctrl-C ends them at once.
 std::atomic<bool>* StopFlag();
+std::atomic<int>* StopSignal();
+// The process's command line (main sets it), for the output folder's lock.
+void SetCommandLine(std::string line);
+const std::string& CommandLineText();
+
+// --overwrite, and the claim on --out DIR (session/output_folder.h) that `sim` and `run` hold for
+// the whole run: a folder in use or holding an earlier run's outputs is refused (exit 2).
+void AddOverwriteOption(CLI::App* app, bool* overwrite);
+int RunInOutputFolder(const std::string& out_dir, bool overwrite, const std::function<int()>& run);
 void InstallStopSignals();
 
 // A duration option: a finite number of seconds in (0, max_s] (CLI11's Range lets NaN through).
@@ -70,6 +80,8 @@ std::function<int()> RunConfigured(std::shared_ptr<Configured<Args>> o, Run run)
     if (!LoadOrDefault(o->config_path, &o->args.config)) return 2;
     InstallStopSignals();
     o->args.stop = StopFlag();
+    o->args.stop_signal = StopSignal();
+    o->args.command = CommandLineText();
     return run(o->args);
   };
 }

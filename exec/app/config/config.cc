@@ -56,6 +56,9 @@ void ReadExecutive(ConfigReader& r, Config* c) {
   r.Int("executive.realtime.priority", &c->executive.priority, 1, 99);
   r.Bool("executive.realtime.mlockall", &c->executive.mlockall);
   r.Int("record.chunk_kb", &c->record.chunk_kb, 1, 65536);
+  r.Double("record.log_kb_per_s", &c->record.log_kb_per_s, 0.0, 1e6);
+  r.Double("record.open_ended_s", &c->record.open_ended_s, 0.0, 1e7);
+  r.Int("record.keep_free_mb", &c->record.keep_free_mb, 0, 1 << 20);
 }
 
 // robot.*: the base's geometry and limits, the lasers' mounts

@@ -26,6 +26,12 @@ struct ExecutiveConfig {
 
 struct RecordConfig {
   int chunk_kb = 64;
+  // The disk a recording needs (session_internal.h, RecordingPlan): the log's rate, measured on
+  // the demo's runs with the camera (docs/outputs.md), the duration assumed for a run until
+  // Ctrl-C, and the room kept free for the map and the summary (recording stops there).
+  double log_kb_per_s = 400.0;
+  double open_ended_s = 600.0;
+  int keep_free_mb = 64;
 };
 
 struct RobotConfig {

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "exec/atomic_file.h"
 #include "exec/input_file.h"
 
 namespace toponav::app::mapfile {
@@ -446,29 +447,8 @@ exec::Status DecodeMap(const std::vector<uint8_t>& bytes, const std::string& nam
 }
 
 exec::Status WriteMapFile(const std::string& path, const TopoMap& map) {
-  const std::vector<uint8_t> bytes = EncodeMap(map);
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return exec::Status::Error(tmp + ": cannot write the map: " + std::strerror(errno));
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return exec::Status::Error(tmp + ": cannot write the map: " + why);
-    }
-    done += static_cast<size_t>(n);
-  }
-  const bool synced = ::fsync(fd) == 0;
-  ::close(fd);
-  if (!synced || ::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return exec::Status::Error(path + ": cannot write the map: " + why);
-  }
-  return exec::Status::Ok();
+  // A failed save leaves the previous map file as it was (atomic_file.h).
+  return exec::WriteFileAtomically(path, EncodeMap(map), "map");
 }
 
 exec::Status ReadMapFile(const std::string& path, TopoMap* out) {

@@ -14,6 +14,7 @@
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/app/report/canvas.h"
 #include "exec/app/report/hierarchy_png.h"
+#include "exec/atomic_file.h"
 
 namespace toponav::app::mapfile {
 namespace {
@@ -203,7 +204,7 @@ exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_
     return exec::Status::Error(stem + ": " + s.message() + " to export");
   }
   const std::string pgm = stem + ".pgm", yaml = stem + ".yaml";
-  std::ofstream out(pgm, std::ios::binary);
+  std::ostringstream out;
   out << "P5\n# toponav map export\n" << grid.width << " " << grid.height << "\n255\n";
   for (int row = grid.height - 1; row >= 0; --row) {  // the image's first row is the map's top
     for (int col = 0; col < grid.width; ++col) {
@@ -212,15 +213,13 @@ exec::Status ExportPgm(const TopoMap& map, const std::string& stem, double cell_
       out.put(static_cast<char>(c == 100 ? 0 : c == 0 ? 254 : 205));
     }
   }
-  if (!out.good()) return exec::Status::Error(pgm + ": cannot write");
-  out.close();
-  std::ofstream y(yaml);
+  if (exec::Status s = exec::WriteFileAtomically(pgm, out.str(), "grid image"); !s.ok()) return s;
+  std::ostringstream y;
   y << "image: " << std::filesystem::path(pgm).filename().string() << "\nresolution: " << cell_m
     << "\norigin: [" << grid.origin_x_m << ", " << grid.origin_y_m
     << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
     << "free_thresh: 0.196\n";
-  if (!y.good()) return exec::Status::Error(yaml + ": cannot write");
-  return exec::Status::Ok();
+  return exec::WriteFileAtomically(yaml, y.str(), "grid YAML");
 }
 
 }  // namespace toponav::app::mapfile

@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "exec/atomic_file.h"
 
 namespace toponav::app::report {
 
@@ -97,13 +100,19 @@ void DrawWalls(const algorithms::OccupancyGrid& g, const Bounds& crop, Canvas* c
 }
 
 bool SavePng(const std::string& path, const cv::Mat& img, std::string* error) {
+  std::vector<uint8_t> png;
   try {
-    if (cv::imwrite(path, img)) return true;
-    *error = path + ": cannot write PNG";
+    if (!cv::imencode(".png", img, png)) {
+      *error = path + ": cannot encode PNG";
+      return false;
+    }
   } catch (const cv::Exception& e) {
     *error = path + ": " + e.what();
+    return false;
   }
-  return false;
+  const exec::Status s = exec::WriteFileAtomically(path, png, "picture");
+  if (!s.ok()) *error = s.message();
+  return s.ok();
 }
 
 }  // namespace toponav::app::report

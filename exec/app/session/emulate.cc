@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "exec/app/session/output_folder.h"
 #include "exec/clock.h"
 #include "hal/sim/pty_link.h"
 #include "hal/sim/scenario_loader.h"
@@ -27,8 +28,12 @@ int RunEmulator(const EmulateArgs& args) {
   } else {
     world = hal::sim::EmptyRoom();
   }
-  std::error_code ec;
-  std::filesystem::create_directories(args.dir, ec);
+  // One emulator per folder: a second would replace the first one's device links.
+  std::unique_ptr<OutputFolder> claim;
+  if (exec::Status s = OutputFolder::Claim(args.dir, {false, args.command, {}}, &claim); !s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
   hal::sim::SimEnvironmentParams params;
   params.base.frame_s = args.config.executive.frame_ms * 1e-3;
   hal::sim::SimEnvironment sim(params, world.grid, scenario, args.config.executive.seed);
@@ -43,7 +48,12 @@ int RunEmulator(const EmulateArgs& args) {
     }
   }
   std::cout << "emulating the robot: " << base.link_path() << ", " << front.link_path() << ", "
-            << rear.link_path() << std::endl;
+            << rear.link_path() << "\n"
+            << "for `toponav run`, put these lines in its config (camera: no emulated camera):\n"
+            << "devices:\n  base: {port: " << base.link_path()
+            << "}\n  laser_front: {port: " << front.link_path()
+            << "}\n  laser_rear: {port: " << rear.link_path() << "}\n  camera: {enabled: false}"
+            << std::endl;
   exec::MonotonicClock clock;
   const int frame_ms = args.config.executive.frame_ms;
   const auto frames = static_cast<int64_t>(args.duration_s * 1000.0 / frame_ms);
@@ -54,7 +64,9 @@ int RunEmulator(const EmulateArgs& args) {
     for (hal::sim::PtyLink* link : {&base, &front, &rear}) link->Pump();
   }
   std::cout << "emulator done: truth x " << sim.pose().x_m << " m, y " << sim.pose().y_m
-            << " m, collisions " << sim.collisions() << std::endl;
+            << " m, collisions " << sim.collisions() << ", last command v "
+            << sim.base().commanded_v_mps() << " m/s, w " << sim.base().commanded_omega_radps()
+            << " rad/s" << std::endl;
   return 0;
 }
 

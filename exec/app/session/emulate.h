@@ -15,7 +15,9 @@ struct EmulateArgs {
   std::string scenario_path;  // empty: the empty 12 m room
   std::string dir = "emulated";
   double duration_s = 60.0;
-  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run
+  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM / SIGHUP: ends the run
+  const std::atomic<int>* stop_signal = nullptr;
+  std::string command;  // the command line, shown to a second emulator refused on `dir`
 };
 
 int RunEmulator(const EmulateArgs& args);

@@ -3,10 +3,14 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
 
 #include "exec/app/mapfile/map_tools.h"
 #include "exec/app/ros/bridge_messages.h"
 #include "exec/app/session/session_internal.h"
+#include "exec/atomic_file.h"
 #include "exec/clock.h"
 
 namespace toponav::app::internal {
@@ -81,13 +85,15 @@ nlohmann::json BridgeJson(const bridge::RosBridge& bridge) {
 }
 
 bool WriteBridgeTimings(const bridge::RosBridge& bridge, const std::string& path) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "topic,stamp_ns,queued_mono_ns,published_mono_ns\n";
   for (const bridge::RosBridge::Timing& t : bridge.timings()) {
     out << bridge::TopicName(static_cast<bridge::Topic>(t.topic)) << ',' << t.stamp_ns << ','
         << t.queued_ns << ',' << t.published_ns << '\n';
   }
-  return out.good();
+  const exec::Status s = exec::WriteFileAtomically(path, out.str(), "ROS timings");
+  if (!s.ok()) spdlog::error("{}", s.message());
+  return s.ok();
 }
 
 void Pacer::WaitFor(int64_t frame) {

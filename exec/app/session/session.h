@@ -1,5 +1,6 @@
 // The three ways toponav runs the same stack: on the robot, in simulation, and in replay of a
-// recorded log. Each returns the process exit code: 0 success, 1 the job failed, 2 bad input.
+// recorded log. Each returns the process exit code: 0 the mission was done, 1 it ran but failed,
+// 2 bad input, 128 + N when signal N stopped it (outcome.h has the outcomes).
 #pragma once
 
 #include <atomic>
@@ -60,7 +61,12 @@ struct SimArgs : MissionArgs, RosArgs {
   // Room labels (labels.json, as the floor plans have them): the simulated camera paints each
   // room its own way (paint seed kRoomPaintSeed: the world's look, the same in every run).
   std::string labels_path;
-  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run early
+  const std::atomic<bool>* stop = nullptr;        // set by SIGINT / SIGTERM / SIGHUP: ends the run
+  const std::atomic<int>* stop_signal = nullptr;  // which of them (the outcome names it)
+  bool overwrite = false;  // --overwrite: the CLI clears an earlier run's outputs in out_dir
+  std::string command;     // the command line, for the output folder's lock
+  bool verbose = false;    // --verbose: the task and CPU tables on stdout (always in summary.json)
+  bool record_if_space = false;  // as RunArgs
 };
 
 // On the robot the map is saved when the run ends (Ctrl-C included), once the base is stopped.
@@ -69,7 +75,14 @@ struct RunArgs : MissionArgs, RosArgs {
   std::string out_dir = "out";
   double duration_s = -1.0;  // < 0: until *stop
   bool record = false;
-  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM: ends the run, safe stop
+  // --record-if-space: too little free space for the log starts the run without recording
+  // (instead of refusing it).
+  bool record_if_space = false;
+  const std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM / SIGHUP: safe stop
+  const std::atomic<int>* stop_signal = nullptr;
+  bool overwrite = false;
+  std::string command;
+  bool verbose = false;
 };
 
 struct ReplayArgs : RosArgs {

@@ -2,6 +2,7 @@
 #include "exec/app/session/session_internal.h"
 
 #include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
@@ -19,6 +20,7 @@
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
+#include "exec/atomic_file.h"
 #include "exec/clock.h"
 #include "exec/executive.h"
 #include "exec/log/recorder.h"
@@ -227,10 +229,34 @@ nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& 
           {"tasks", exec::StatsToJson(executive.table(), executive.task_stats())}};
 }
 
-bool WriteJson(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  return static_cast<bool>(out);
+exec::Status WriteJson(const std::string& path, const nlohmann::json& j, const std::string& what) {
+  return exec::WriteFileAtomically(path, j.dump(2) + "\n", what);
+}
+
+nlohmann::json RecordingJson(const exec::log::Recorder& recorder, const std::string& path,
+                             RunOutcome* outcome) {
+  const exec::Status& s = recorder.status();
+  if (!s.ok()) {
+    spdlog::error("{}: {} ({} messages, {} kB dropped after it; the log replays up to there)", path,
+                  s.message(), recorder.dropped_messages(), recorder.dropped_bytes() / 1024);
+    outcome->Add(Outcome::kLogFailed, path + ": " + s.message());
+  }
+  return {{"path", path},
+          {"complete", s.ok()},
+          {"error", s.ok() ? std::string() : s.message()},
+          {"messages_written", recorder.written_messages()},
+          {"messages_dropped", recorder.dropped_messages()},
+          {"bytes_dropped", recorder.dropped_bytes()},
+          {"stopped_at_frame", recorder.stopped_at_frame()}};
+}
+
+int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, nlohmann::json* summary) {
+  outcome.AddTo(summary);
+  const exec::Status s = WriteJson(out_dir + "/summary.json", *summary, "summary");
+  if (s.ok()) return outcome.exit_code();
+  // Nothing on the disk says how the run ended: stderr and the exit code must.
+  spdlog::error("{}; {}", s.message(), outcome.Line());
+  return kExitOutputsLost;
 }
 
 void Progress(const char* what, double fraction) {
@@ -239,11 +265,45 @@ void Progress(const char* what, double fraction) {
   if (fraction >= 1.0) std::fprintf(stderr, "\n");
 }
 
+uint64_t RecordingBytesNeeded(const Config& config, const RecordingPlan& plan) {
+  const double s = plan.duration_s > 0 ? plan.duration_s : config.record.open_ended_s;
+  return static_cast<uint64_t>(config.record.log_kb_per_s * 1024.0 * s) +
+         static_cast<uint64_t>(config.record.keep_free_mb) * 1024U * 1024U;
+}
+
+uint64_t FreeBytes(const std::string& path) {
+  struct statvfs fs {};
+  if (::statvfs(path.c_str(), &fs) != 0) return 0;
+  return static_cast<uint64_t>(fs.f_bavail) * static_cast<uint64_t>(fs.f_frsize);
+}
+
 std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, const Config& config,
-                                                   DevicePorts* ports, exec::Status* status) {
+                                                   const RecordingPlan& plan, DevicePorts* ports,
+                                                   exec::Status* status) {
+  *status = exec::Status::Ok();
+  std::string folder = std::filesystem::path(path).parent_path().string();
+  if (folder.empty()) folder = ".";
+  const uint64_t needed = RecordingBytesNeeded(config, plan), free = FreeBytes(folder);
+  if (free < needed) {
+    const std::string why =
+        folder + ": " + std::to_string(free / (1024 * 1024)) + " MB free, the log needs about " +
+        std::to_string(needed / (1024 * 1024)) +
+        " MB (record.log_kb_per_s x the duration + record.keep_free_mb in " + config.source + ")";
+    if (!plan.if_space) {
+      *status = exec::Status::Error("cannot record: " + why +
+                                    "; free some space, shorten --duration-s, or give "
+                                    "--record-if-space to run without recording");
+      return nullptr;
+    }
+    spdlog::warn("not recording (--record-if-space): {}", why);
+    return nullptr;
+  }
   std::unique_ptr<exec::log::Recorder> recorder =
       exec::log::Recorder::Open(path, config.record.chunk_kb, status);
   if (!recorder) return nullptr;
+  const int every = exec::FramesIn(exec::Milliseconds(1000), config.executive.frame_ms);
+  recorder->WatchSpace([folder] { return FreeBytes(folder); },
+                       static_cast<uint64_t>(config.record.keep_free_mb) * 1024U * 1024U, every);
   auto tap = [&](const char* name, exec::ByteStream** port, size_t bytes) {
     if (*port != nullptr) *port = recorder->Tap(name, *port, bytes);
   };

@@ -13,6 +13,7 @@
 #include "algorithms/topomap/topo_map.h"
 #include "exec/app/config/config.h"
 #include "exec/app/ros/ros_bridge.h"
+#include "exec/app/session/outcome.h"
 #include "exec/app/session/session.h"
 #include "exec/app/stack/robot_stack.h"
 #include "exec/clock.h"
@@ -59,14 +60,36 @@ void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d&
                   const std::vector<std::pair<int32_t, int32_t>>& edges, nlohmann::json* meta);
 nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
                            double wall_s);
-bool WriteJson(const std::string& path, const nlohmann::json& j);
+// Writes `j` (indented) to `path` atomically (exec/atomic_file.h); `what` names the file's role.
+exec::Status WriteJson(const std::string& path, const nlohmann::json& j, const std::string& what);
+// summary.json's `recording` (what the log holds and dropped), and log_failed in *outcome when
+// recording stopped. Call after the recorder was closed.
+nlohmann::json RecordingJson(const exec::log::Recorder& recorder, const std::string& path,
+                             RunOutcome* outcome);
+// Puts the outcome into the summary and writes DIR/summary.json atomically; returns the exit
+// code: the outcome's, or kExitOutputsLost (the outcome then on stderr) when it cannot be written.
+int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, nlohmann::json* summary);
 // summary.json's `devices`: each driver's health at the end (frames, errors, timeouts, bytes
 // dropped on a full parser buffer).
 nlohmann::json DeviceHealthJson(const RobotStack& stack);
 
-// Opens DIR/run.bag and routes every device stream in *ports through it (null ports stay null).
+// What a recording will need of the disk: the log's rate (record.log_kb_per_s) times the run's
+// duration (record.open_ended_s for a run until Ctrl-C), plus the room kept for the map and the
+// summary (record.keep_free_mb).
+struct RecordingPlan {
+  double duration_s = -1.0;  // <= 0: until stopped
+  bool if_space = false;     // too little room: run without recording instead of refusing
+};
+uint64_t RecordingBytesNeeded(const Config& config, const RecordingPlan& plan);
+// Free bytes for an unprivileged writer on the file system holding `path` (0 when unknown).
+uint64_t FreeBytes(const std::string& path);
+// Opens PATH (DIR/run.bag) and routes every device stream in *ports through it (null ports stay
+// null), once the disk has the room the plan needs; while the run lasts the recorder stops at
+// record.keep_free_mb. Null with *status set: refused (too little room, or the file cannot be
+// created). Null with *status Ok: plan.if_space and too little room, said once.
 std::unique_ptr<exec::log::Recorder> OpenRecording(const std::string& path, const Config& config,
-                                                   DevicePorts* ports, exec::Status* status);
+                                                   const RecordingPlan& plan, DevicePorts* ports,
+                                                   exec::Status* status);
 // Builds the stack on `ports` and starts the executive (wiring and schedule checked).
 exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
                            const std::vector<algorithms::Pose2d>& waypoints, RobotStack* stack,

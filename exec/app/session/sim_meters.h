@@ -83,8 +83,11 @@ class TourMeter final : public exec::FrameObserver {
       const hal::sim::SimPose& p = sim_->pose();
       const algorithms::Pose2d g = algorithms::Compose(map_in_world_, planner_->tour()[seen_]);
       nlohmann::json e = {
-          {"goal", {g.x_m, g.y_m, g.yaw_rad}},
-          {"outcome", Name(planner_->outcomes()[seen_])},
+          {"goal", {g.x_m, g.y_m, g.yaw_rad}},  // world frame
+          {"goal_map",
+           {planner_->tour()[seen_].x_m, planner_->tour()[seen_].y_m,
+            planner_->tour()[seen_].yaw_rad}},  // as given
+          {"outcome", tasks::TourOutcomeName(planner_->outcomes()[seen_])},
           {"end_s", exec::ToSeconds(now)},
           {"position_error_m", std::hypot(p.x_m - g.x_m, p.y_m - g.y_m)},
           {"heading_error_rad", std::abs(algorithms::WrapAngle(p.yaw_rad - g.yaw_rad))}};
@@ -100,20 +103,6 @@ class TourMeter final : public exec::FrameObserver {
   }
 
  private:
-  static const char* Name(tasks::TourOutcome o) {
-    switch (o) {
-      case tasks::TourOutcome::kArrived:
-        return "arrived";
-      case tasks::TourOutcome::kFailed:
-        return "failed";
-      case tasks::TourOutcome::kNoRoute:
-        return "no route";
-      case tasks::TourOutcome::kPreempted:
-        return "preempted";
-      default:
-        return "pending";
-    }
-  }
   const tasks::PlannerTask* planner_;
   const hal::sim::SimEnvironment* sim_;
   algorithms::Pose2d map_in_world_;

@@ -22,8 +22,10 @@ nlohmann::json RouteJson(const SimRun& run) {
   nlohmann::json outcomes = nlohmann::json::array();
   for (const tasks::GoalResult& g : nt->results()) outcomes.push_back(GoalOutcomeName(g.outcome));
   const auto& p = run.sim->pose();
+  const algorithms::Pose2d& m = run.route_to_map;
   return {
-      {"route_to", {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad}},
+      {"route_to", {sc.route_to.x_m, sc.route_to.y_m, sc.route_to.yaw_rad}},  // world frame
+      {"route_to_map", run.on_map ? nlohmann::json{m.x_m, m.y_m, m.yaw_rad} : nullptr},
       {"goals_planned", nt->goals_total()},
       {"goals_arrived", nt->arrived()},
       {"outcomes", outcomes},
@@ -210,6 +212,29 @@ nlohmann::json ExploredMapJson(const SimRun& run) {
           {"constraints", constraints}};
 }
 
+// summary.json's `coordinate_frames`: where the run's frames sit in the simulated world. Goals
+// given on a map are in the map's frame; the truth, run.png and the world's picture are in the
+// world's.
+nlohmann::json FramesJson(const SimRun& run) {
+  const algorithms::Pose2d& s = run.scenario.start;
+  nlohmann::json j = {{"world", run.world.source},
+                      {"start_in_world", {s.x_m, s.y_m, s.yaw_rad}},
+                      {"odom", "starts at start_in_world"}};
+  if (run.on_map) {
+    const algorithms::Pose2d& m = run.map_in_world;
+    j["map_in_world"] = {m.x_m, m.y_m, m.yaw_rad};
+    j["start_in_map"] = {run.map_start.x_m, run.map_start.y_m, run.map_start.yaw_rad};
+    j["goals"] = "map frame (as given); tour.goals[].goal is the same goal in the world";
+  }
+  return j;
+}
+
+std::string PoseText(const algorithms::Pose2d& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "(%.3f m, %.3f m, %.3f rad)", p.x_m, p.y_m, p.yaw_rad);
+  return buf;
+}
+
 // The result and summary.json's content (without the log's name).
 nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
   const hal::sim::SimEnvironment& sim = *run.sim;
@@ -237,8 +262,9 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
     result->loc_error_m_mean = run.loc_meter->error_m_.Mean();
     result->loc_error_rad_mean = run.loc_meter->error_rad_.Mean();
   }
+  summary["coordinate_frames"] = FramesJson(run);
   const tasks::NavTask* nav = run.stack.nav();
-  if (nav != nullptr && nav->routed()) {
+  if (nav != nullptr && nav->routed() && run.stack.explore() == nullptr) {
     summary["route"] = RouteJson(run);
     result->goals_total = nav->goals_total();
     result->goals_reached = nav->arrived();
@@ -267,9 +293,12 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
 // run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
 void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   report::PictureInput picture;
-  picture.title = "toponav sim: " + run.world.source + ", " + std::to_string(result.frames) +
-                  " frames, " + std::to_string(result.goals_reached) + "/" +
-                  std::to_string(result.goals_total) + " goals, " +
+  const std::string goals = run.stack.explore() != nullptr
+                                ? std::string("exploration")
+                                : std::to_string(result.goals_reached) + "/" +
+                                      std::to_string(result.goals_total) + " goals";
+  picture.title = "toponav sim (world frame): " + run.world.source + ", " +
+                  std::to_string(result.frames) + " frames, " + goals + ", " +
                   std::to_string(result.collisions) + " collisions";
   picture.world = &run.sim->world();
   picture.track = &run.telemetry->track();
@@ -296,9 +325,10 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   std::string error;
   if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
   if (const tasks::ExploreTask* ex = run.stack.explore(); ex != nullptr) {
-    if (ex->vantage() != nullptr &&
-        !internal::WriteJson(args.out_dir + "/explored_map.json", ExploredMapJson(run))) {
-      spdlog::error("{}/explored_map.json: cannot write", args.out_dir);
+    if (ex->vantage() != nullptr) {
+      const exec::Status s =
+          internal::WriteJson(args.out_dir + "/explored_map.json", ExploredMapJson(run), "map");
+      if (!s.ok()) spdlog::error("{}", s.message());
     }
     const ExploreMeter& m = *run.explore_meter;
     report::ExplorePicture map;
@@ -339,10 +369,22 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
 
 void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   const exec::Executive& executive = *run.executive;
-  std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
-                                      executive.frame_stats());
-  std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", collisions "
-            << result.collisions << "\n";
+  if (args.verbose) {
+    std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
+                                        executive.frame_stats());
+  }
+  std::cout << "start " << PoseText(run.scenario.start) << " in the world (" << run.world.source
+            << ")";
+  if (run.on_map) {
+    std::cout << "; the map's frame sits at " << PoseText(run.map_in_world)
+              << " in the world, the start at " << PoseText(run.map_start)
+              << " in the map; goals are in the map's frame";
+  }
+  std::cout << "\n";
+  if (run.stack.explore() == nullptr) {
+    std::cout << "goals " << result.goals_reached << "/" << result.goals_total << ", ";
+  }
+  std::cout << "collisions " << result.collisions << "\n";
   if (!result.exploration.is_null()) {
     const nlohmann::json& e = result.exploration;
     std::cout << "exploration (" << e["method"].get<std::string>() << "): coverage "

@@ -77,6 +77,9 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result);
 nlohmann::json ExploredMapJson(const SimRun& run);
 // run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
 void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result);
+// The end of the run (sim_finish.cc): summary.json with the outcome, the log closed, pictures;
+// result->exit_code is the outcome's.
+void FinishSim(const SimArgs& args, SimRun* run, SessionResult* result);
 // The statistics table, goals, run hash and outputs on stdout.
 void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result);
 

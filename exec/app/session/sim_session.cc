@@ -15,6 +15,7 @@
 #include "exec/app/datasets/floor_labels.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
+#include "exec/app/session/mission_outcome.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/sim_run.h"
 #include "exec/app/session/telemetry.h"
@@ -102,10 +103,7 @@ exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
 
 namespace {
 
-using internal::Draw;
-using internal::PrintResult;
 using internal::SimRun;
-using internal::Summarize;
 
 // Goals are given in the world frame; the drive works in the odom frame, which starts at the
 // start pose.
@@ -221,12 +219,20 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
         exec::RequestRealtime(config.executive.priority, config.executive.mlockall);
     if (!refused.empty()) spdlog::warn("paced without real-time guarantees: {}", refused);
   }
+  const bool explore = args.mission == "explore";  // the options were checked by PrepareOnMap
+  const bool limited = !explore && (!args.scenario_path.empty() || IsBarnRun(args, run->scenario));
+  const double duration_s = args.duration_s > 0 ? args.duration_s
+                            : limited           ? run->scenario.time_limit_s
+                            : explore           ? config.explore.sim_duration_s
+                                                : config.sim.duration_s;
+  run->frame_ms = config.executive.frame_ms;
+  run->frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / run->frame_ms));
   if (args.record) {
     exec::Status s = exec::Status::Ok();
-    run->recorder = internal::OpenRecording(run->bag_path, config, &ports, &s);
-    if (!run->recorder) return s;
+    run->recorder = internal::OpenRecording(run->bag_path, config,
+                                            {duration_s, args.record_if_space}, &ports, &s);
+    if (!s.ok()) return s;
   }
-  const bool explore = args.mission == "explore";  // the options were checked by PrepareOnMap
   if (explore) {
     // Explore from nothing: no goals, no map, nothing from ground truth.
     run->scenario.goals.clear();
@@ -247,13 +253,6 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
       !s.ok()) {
     return s;
   }
-  const bool limited = !explore && (!args.scenario_path.empty() || IsBarnRun(args, run->scenario));
-  const double duration_s = args.duration_s > 0 ? args.duration_s
-                            : limited           ? run->scenario.time_limit_s
-                            : explore           ? config.explore.sim_duration_s
-                                                : config.sim.duration_s;
-  run->frame_ms = config.executive.frame_ms;
-  run->frames = static_cast<int64_t>(std::llround(duration_s * 1000.0 / run->frame_ms));
   return exec::Status::Ok();
 }
 
@@ -329,17 +328,6 @@ void AttachObservers(SimRun* run) {
   }
 }
 
-// True once every goal has ended (arrived or failed).
-bool AllGoalsEnded(const SimRun& run) {
-  const tasks::NavTask* nt = run.stack.nav();
-  if (nt == nullptr) return run.stack.waypoints_reached() == run.waypoints.size();
-  if (const tasks::PlannerTask* p = run.stack.planner(); p != nullptr) {
-    return p->tour_index() >= p->outcomes().size();  // every goal of the tour routed and ended
-  }
-  const size_t total = nt->routed() ? nt->goals_total() : run.waypoints.size();
-  return total > 0 && nt->arrived() + nt->failed() == total;
-}
-
 // The explore mission's map file, when asked for and when nodes were added since the last save.
 void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   const tasks::ExploreTask* ex = run->stack.explore();
@@ -377,11 +365,7 @@ void RunFrames(const SimArgs& args, SimRun* run) {
       run->pacer->WaitFor(done + i);
       run->executive->RunFrame();
       if (settle > 0) --settle;
-      const tasks::ExploreTask* ex = run->stack.explore();
-      const bool ended =
-          ex != nullptr
-              ? ex->status().finished
-              : (!run->waypoints.empty() || run->stack.planner() != nullptr) && AllGoalsEnded(*run);
+      const bool ended = MissionEnded(run->stack, run->waypoints.size(), false);
       // A rejected global start: the robot will not move, the run ends now (with ROS an
       // operator may still give the pose).
       if (run->global_watch && run->global_watch->rejected() && !run->bridge) settle = 0;
@@ -458,67 +442,11 @@ SessionResult RunSim(const SimArgs& given) {
     return result;
   }
   AttachObservers(&run);
-  if (!args.quiet) std::cout << exec::FormatTaskTable(run.executive->table()) << "\n";
+  if (args.verbose) std::cout << exec::FormatTaskTable(run.executive->table()) << "\n";
   const exec::Duration t0 = exec::MonotonicNow();
   RunFrames(args, &run);
   result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
-  nlohmann::json summary = Summarize(run, &result);
-  if (run.stack.route_planner() != nullptr) {
-    summary["route_hierarchy"] = internal::RouteHierarchyJson(run.stack);
-  }
-  if (run.global_watch) {
-    nlohmann::json g = run.global_watch->Json();
-    // Against the truth: where the simulated robot started, in the map's frame.
-    const algorithms::Pose2d truth = algorithms::Between(run.map_in_world, run.scenario.start);
-    g["truth"] = {truth.x_m, truth.y_m, truth.yaw_rad};
-    if (g["state"] == "located") {
-      const auto& p = g["pose"];
-      g["error_m"] = std::hypot(p[0].get<double>() - truth.x_m, p[1].get<double>() - truth.y_m);
-      g["error_rad"] = std::abs(std::remainder(p[2].get<double>() - truth.yaw_rad, 2.0 * M_PI));
-    }
-    summary["global_start"] = g;
-    // Rejected, and no operator pose (RViz's 2D Pose Estimate) started the EKF either.
-    if (run.global_watch->rejected() && !run.stack.localized()) result.exit_code = 2;
-  }
-  if (!args.save_map_path.empty()) {
-    summary["map"] = internal::SavedMapJson(args.save_map_path, run.saved_map, run.map_error);
-    if (!run.map_error.empty()) result.exit_code = 1;
-  }
-  if (run.recorder) {
-    const exec::Duration end = exec::Milliseconds(result.frames * run.frame_ms);
-    const tasks::ExploreTask* ex = run.stack.explore();
-    if (ex != nullptr && ex->vantage() != nullptr) {  // the explored grid, once
-      const algorithms::TopoMap explored =
-          run.saved_map.nodes.empty() ? mapfile::MissionMap(*ex, run.config, &run.scenario.start)
-                                      : run.saved_map;
-      std::vector<uint8_t> grid;
-      if (internal::MapGridMessage(explored, run.config, run.recorder->BagTimeNs(end), &grid)) {
-        run.recorder->WriteFinal("/map", OccupancyGridType(), end, grid);
-      }
-    }
-    // The log's closing record also holds the explored map, so the log alone carries it.
-    nlohmann::json closing = summary;
-    if (run.stack.explore() != nullptr) closing["explored_map"] = internal::ExploredMapJson(run);
-    run.recorder->Close(closing.dump(), exec::Milliseconds(result.frames * run.frame_ms));
-    summary["log"] = run.bag_path;
-    if (!run.recorder->status().ok()) {
-      summary["log_error"] = run.recorder->status().message();
-      spdlog::error("{}", run.recorder->status().message());
-      result.exit_code = 1;
-    }
-  }
-  if (run.pacer->on()) summary["pacing"] = run.pacer->Json();
-  if (run.bridge) {
-    run.bridge->Stop();  // every message sent is now published or counted
-    summary["ros"] = internal::BridgeJson(*run.bridge);
-    internal::WriteBridgeTimings(*run.bridge, args.out_dir + "/ros_timing.csv");
-  }
-  Draw(args, run, result);
-  if (!internal::WriteJson(args.out_dir + "/summary.json", summary)) {
-    spdlog::error("{}/summary.json: cannot write", args.out_dir);
-    result.exit_code = 1;
-  }
-  if (!args.quiet) PrintResult(args, run, result);
+  FinishSim(args, &run, &result);
   return result;
 }
 

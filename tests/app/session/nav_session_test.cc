@@ -42,7 +42,7 @@ TEST(NavSessionTest, GoalCoveredByAnObstacleFailsWithReasonAndTheNextIsReached) 
     args.out_dir = (dir / controller).string();
     args.quiet = true;
     const SessionResult r = RunSim(args);
-    ASSERT_EQ(r.exit_code, 0) << controller;
+    EXPECT_EQ(r.exit_code, 1) << controller;  // it ran, and a goal failed: outcome goal_failed
     ASSERT_EQ(r.goals.size(), 2u);
     EXPECT_NE(r.goals[0].outcome, "arrived") << controller;
     EXPECT_NE(r.goals[0].outcome, "pending") << controller;
@@ -51,6 +51,10 @@ TEST(NavSessionTest, GoalCoveredByAnObstacleFailsWithReasonAndTheNextIsReached) 
     std::ifstream in(dir / controller / "summary.json");
     const nlohmann::json summary = nlohmann::json::parse(in);
     EXPECT_EQ(summary["navigation"]["goals"][0]["outcome"], r.goals[0].outcome);
+    EXPECT_EQ(summary["outcome"], "goal_failed") << controller;
+    EXPECT_EQ(summary["exit_code"], 1);
+    EXPECT_NE(summary["end_reason"].get<std::string>().find("goal 1 of 2"), std::string::npos)
+        << summary["end_reason"];
   }
 }
 

@@ -128,15 +128,18 @@ TEST(RecordReplayTest, LogOfAKilledRecorderReadsUpToItsLastCompleteChunk) {
     Sim(dir, 3600.0, true);
     _exit(0);
   }
-  // Wait (bounded) until a few chunks are on disk, then pull the plug.
+  // Wait (bounded) until a few chunks are on disk, then pull the plug. The log is written as
+  // run.bag.active and renamed to run.bag only when the run closes it.
+  const fs::path active = dir / "run.bag.active";
   for (int i = 0; i < 2000; ++i) {
     std::error_code ec;
-    if (fs::exists(dir / "run.bag") && fs::file_size(dir / "run.bag", ec) > 2'500'000) break;
+    if (fs::exists(active) && fs::file_size(active, ec) > 2'500'000) break;
     usleep(5000);
   }
   kill(child, SIGKILL);
   waitpid(child, nullptr, 0);
-  const SessionResult r = Replay(dir / "run.bag");
+  EXPECT_FALSE(fs::exists(dir / "run.bag"));  // no half log under the final name
+  const SessionResult r = Replay(active);
   EXPECT_EQ(r.exit_code, 2);  // cut short: reported, not crashed on
   EXPECT_GT(r.frames, 500);
 }
@@ -181,7 +184,8 @@ TEST(RecordReplayTest, TheBagCarriesScanMapPoseAndRouteInStandardTypes) {
   args.out_dir = dir.string();
   args.duration_s = 6.0;
   args.record = true;
-  ASSERT_EQ(RunSim(args).exit_code, 0);
+  // 6 s is not enough to arrive: the run says so (time_limit), and its log is whole.
+  ASSERT_EQ(RunSim(args).exit_code, 1);
   exec::log::BagReader reader;
   ASSERT_TRUE(reader.Open((dir / "run.bag").string()).ok());
   std::map<std::string, int> count;
@@ -224,7 +228,7 @@ TEST(RecordReplayTest, AnExploreBagCarriesTheExploredGridOnce) {
   args.duration_s = 20.0;
   args.record = true;
   args.quiet = true;
-  ASSERT_EQ(RunSim(args).exit_code, 0);
+  ASSERT_EQ(RunSim(args).exit_code, 1);  // cut by the 20 s limit: time_limit
   exec::log::BagReader reader;
   ASSERT_TRUE(reader.Open((dir / "run.bag").string()).ok());
   int grids = 0;
