@@ -16,7 +16,7 @@ function(toponav_test name)
 endfunction()
 
 include(GoogleTest)
-toponav_test(exec_test LIBS toponav_log SOURCES exec/executive_test.cc exec/histogram_test.cc
+toponav_test(exec_test LIBS toponav_log SOURCES exec/atomic_file_test.cc exec/executive_test.cc exec/histogram_test.cc
              exec/task_table_test.cc exec/byte_stream_test.cc exec/spsc_queue_test.cc)
 toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki/kobuki_protocol_test.cc
              hal/kobuki/kobuki_base_test.cc hal/urg/scip_protocol_test.cc hal/sim/pty_test.cc
@@ -53,7 +53,8 @@ toponav_test(stack_test LIBS toponav_app toponav_survey SOURCES tasks/safety_sta
              app/stack/task_table_test.cc)
 toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc app/datasets/floor_labels_test.cc
              app/mapfile/map_file_test.cc
-             app/session/record_replay_test.cc)
+             app/session/record_replay_test.cc app/session/outcome_test.cc
+             app/session/output_folder_test.cc app/session/disk_full_test.cc)
 toponav_test(bench_test LIBS toponav_bench SOURCES app/session/nav_session_test.cc
              app/bench/bench_ekf_test.cc)
 
@@ -157,6 +158,11 @@ add_test(NAME package.deb_holds_binary_rules_unit_and_config
 set_tests_properties(package.deb_holds_binary_rules_unit_and_config PROPERTIES
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 300)
 # Hardware in the loop in real time: hold without a mission, explore and save, route on the map.
+# Faults of the laptop itself (issue 38): full disks (tmpfs), a removed or read-only folder,
+# SIGINT / SIGTERM / SIGHUP, a device unplugged while the disk is full; for sim and run.
+add_test(NAME faults.laptop_fault_matrix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_matrix.sh ${TOPONAV_BIN} fault_matrix)
+set_tests_properties(faults.laptop_fault_matrix PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME hil.missions_against_emulated_robot
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hil_mission.sh ${TOPONAV_BIN} hil_mission)
 set_tests_properties(hil.missions_against_emulated_robot PROPERTIES

@@ -74,8 +74,10 @@ void RunOutcome::AddTo(nlohmann::json* summary) const {
   (*summary)["problems"] = problems;
 }
 
-std::string RunOutcome::Line() const {
-  return std::string("outcome: ") + OutcomeName(worst_) + " (exit " + std::to_string(exit_code()) +
+std::string RunOutcome::Line(int exit_code) const {
+  const int code = exit_code < 0 ? this->exit_code() : exit_code;
+  const std::string note = code == kExitOutputsLost ? ": summary.json not written" : "";
+  return std::string("outcome: ") + OutcomeName(worst_) + " (exit " + std::to_string(code) + note +
          "): " + end_reason();
 }
 

@@ -57,8 +57,9 @@ class RunOutcome {
   bool ok() const { return worst_ == Outcome::kCompleted; }
   // summary.json's `outcome`, `end_reason`, `exit_code` and `problems`.
   void AddTo(nlohmann::json* summary) const;
-  // The last line a run prints: "outcome: goal_failed (exit 1): goal 2 of 8: no progress".
-  std::string Line() const;
+  // The last line a run prints: "outcome: goal_failed (exit 1): goal 2 of 8: no progress"; with
+  // kExitOutputsLost, "(exit 74: summary.json not written)".
+  std::string Line(int exit_code = -1) const;
 
  private:
   Outcome worst_ = Outcome::kCompleted;

@@ -116,9 +116,7 @@ int FinishRobot(const RunArgs& args, RobotRun* run, SessionResult* result) {
     std::cout << exec::FormatStatsTable(run->executive->table(), run->executive->task_stats(),
                                         run->executive->frame_stats());
   }
-  std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
-            << (run->recorder ? ", " + run->bag_path : std::string()) << "\n"
-            << outcome.Line() << std::endl;
+  std::cout << ClosingLines(args.out_dir, outcome, exit_code) << std::flush;
   return exit_code;
 }
 

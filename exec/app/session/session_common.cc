@@ -255,8 +255,20 @@ int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, nlohmann
   const exec::Status s = WriteJson(out_dir + "/summary.json", *summary, "summary");
   if (s.ok()) return outcome.exit_code();
   // Nothing on the disk says how the run ended: stderr and the exit code must.
-  spdlog::error("{}; {}", s.message(), outcome.Line());
+  spdlog::error("{}; {}", s.message(), outcome.Line(kExitOutputsLost));
   return kExitOutputsLost;
+}
+
+std::string ClosingLines(const std::string& out_dir, const RunOutcome& outcome, int exit_code) {
+  std::string wrote;
+  for (const char* name :
+       {"summary.json", "run.png", "map.png", "explored_map.json", "run.bag", "ros_timing.csv"}) {
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::path(out_dir) / name, ec)) continue;
+    wrote += (wrote.empty() ? "wrote " : ", ") + out_dir + "/" + name;
+  }
+  if (wrote.empty()) wrote = "wrote nothing into " + out_dir;
+  return wrote + "\n" + outcome.Line(exit_code) + "\n";
 }
 
 void Progress(const char* what, double fraction) {

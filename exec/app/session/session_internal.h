@@ -69,6 +69,9 @@ nlohmann::json RecordingJson(const exec::log::Recorder& recorder, const std::str
 // Puts the outcome into the summary and writes DIR/summary.json atomically; returns the exit
 // code: the outcome's, or kExitOutputsLost (the outcome then on stderr) when it cannot be written.
 int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, nlohmann::json* summary);
+// The closing lines: "wrote DIR/summary.json, ..." naming only the outputs that are there (the
+// folder was claimed empty of them), and the outcome with the exit code the process returns.
+std::string ClosingLines(const std::string& out_dir, const RunOutcome& outcome, int exit_code);
 // summary.json's `devices`: each driver's health at the end (frames, errors, timeouts, bytes
 // dropped on a full parser buffer).
 nlohmann::json DeviceHealthJson(const RobotStack& stack);

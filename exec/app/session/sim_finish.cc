@@ -89,7 +89,7 @@ void FinishSim(const SimArgs& args, SimRun* run, SessionResult* result) {
   Draw(args, *run, *result);
   if (!args.quiet) {
     PrintResult(args, *run, *result);
-    std::cout << outcome.Line() << "\n";
+    std::cout << ClosingLines(args.out_dir, outcome, result->exit_code) << std::flush;
   }
 }
 

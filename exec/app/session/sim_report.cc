@@ -326,8 +326,8 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
   if (const tasks::ExploreTask* ex = run.stack.explore(); ex != nullptr) {
     if (ex->vantage() != nullptr) {
-      const exec::Status s =
-          internal::WriteJson(args.out_dir + "/explored_map.json", ExploredMapJson(run), "map");
+      const exec::Status s = internal::WriteJson(args.out_dir + "/explored_map.json",
+                                                 ExploredMapJson(run), "explored map");
       if (!s.ok()) spdlog::error("{}", s.message());
     }
     const ExploreMeter& m = *run.explore_meter;
@@ -397,8 +397,6 @@ void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& re
     std::cout << internal::SavedMapLine(args.save_map_path, run.saved_map) << "\n";
   }
   std::cout << "run_hash " << result.run_hash << "\n";
-  std::cout << "wrote " << args.out_dir << "/summary.json, " << args.out_dir << "/run.png"
-            << (run.recorder ? ", " + run.bag_path : std::string()) << "\n";
 }
 
 }  // namespace toponav::app::internal

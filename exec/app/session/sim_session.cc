@@ -344,11 +344,13 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   }
   if (save) {
     const exec::Status s = mapfile::WriteMapFile(args.save_map_path, run->saved_map);
-    if (!s.ok()) {
-      spdlog::error("{}", s.message());
+    if (!s.ok()) {  // said once; the previous map file stays as it was
+      if (s.message() != run->map_error)
+        spdlog::error("{} (the previous map is kept)", s.message());
       run->map_error = s.message();
       return;
     }
+    run->map_error.clear();
   }
   *saved_nodes = nodes;
 }
