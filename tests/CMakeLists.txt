@@ -158,6 +158,10 @@ add_test(NAME package.deb_holds_binary_rules_unit_and_config
 set_tests_properties(package.deb_holds_binary_rules_unit_and_config PROPERTIES
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 300)
 # Hardware in the loop in real time: hold without a mission, explore and save, route on the map.
+# Runs tell the truth (issue 35): outcomes and exit codes, one run per output folder, goals in
+# the frame they were given in, labels of another floor refused, the command line's hints.
+add_test(NAME cli.outcomes_and_output_folders
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outcomes.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR} outcomes)
 # Faults of the laptop itself (issue 38): full disks (tmpfs), a removed or read-only folder,
 # SIGINT / SIGTERM / SIGHUP, a device unplugged while the disk is full; for sim and run.
 add_test(NAME faults.laptop_fault_matrix

@@ -47,6 +47,8 @@ toponav_library(toponav_app app_core
   stack/task_params.cc
   stack/task_table.cc
 )
+# The one version: the project's (CMakeLists.txt), for --version and the logs' meta record.
+target_compile_definitions(toponav_app PUBLIC TOPONAV_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(session/ros_messages.cc ros/bridge_messages.cc ros/ros_node.cc
                             PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(toponav_app PUBLIC
@@ -86,6 +88,7 @@ add_executable(toponav main.cc
   cli/map_command.cc
   cli/replay_command.cc
   cli/route_command.cc
+  cli/suggest.cc
   cli/run_command.cc
   cli/sim_command.cc
 )

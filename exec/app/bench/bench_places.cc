@@ -136,6 +136,11 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     spdlog::error("{}", s.message());
     return 2;
   }
+  if (exec::Status s = datasets::CheckLabelsCoverWorld(args.labels, map, world.grid, args.world);
+      !s.ok()) {
+    spdlog::error("{}", s.message());
+    return 2;
+  }
   std::vector<datasets::TopoNode> nodes;
   if (exec::Status s = datasets::LoadColdTopomap(args.topomap, rooms, &nodes); !s.ok()) {
     spdlog::error("{}", s.message());
@@ -170,6 +175,11 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     node_rooms.push_back(n.room);
   }
   const std::vector<int32_t> truth = report::TrueRooms(map, node_xy, node_rooms);
+  if (std::none_of(truth.begin(), truth.end(), [](int32_t r) { return r >= 0; })) {
+    spdlog::error("{}: none of its {} nodes is in a room of {}: a sequence of another floor?",
+                  args.topomap, nodes.size(), args.labels);
+    return 2;
+  }
 
   Series detect_us, add_us;
   std::vector<algorithms::LearnedPlace> learned;

@@ -19,6 +19,14 @@
 
 namespace toponav::app::cli {
 
+// Every --help ends with the exit codes and the outcomes (session/outcome.h).
+inline constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 the mission was done; 1 it ran but failed (outcome goal_failed, time_limit,\n"
+    "not_localized, device_lost, save_failed or log_failed in summary.json); 2 bad input (the\n"
+    "message names the file and the line, key or offset); 74 summary.json could not be written\n"
+    "(the outcome is on stderr); 130 SIGINT, 143 SIGTERM, 129 SIGHUP (outcome interrupted or\n"
+    "terminated: the base stopped, every file written).";
+
 // The parsed subcommand's action.
 class Commands {
  public:

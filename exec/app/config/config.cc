@@ -146,6 +146,7 @@ void ReadLocalizationAndSim(ConfigReader& r, Config* c) {
   r.Int("localization.laser_every", &c->localization.laser_every, 1, 100);
   r.Int("localization.camera_every_frames", &c->localization.camera_every_frames, 1, 1000);
   LocalizationConfig& l = c->localization;
+  r.Double("localization.give_up_s", &l.give_up_s, 0.0, 1e5);
   r.Double("localization.ekf_q_xy_per_m", &l.ekf_q_xy_per_m, 0.0, 100.0);
   r.Double("localization.ekf_q_xy_per_s", &l.ekf_q_xy_per_s, 0.0, 100.0);
   r.Double("localization.ekf_q_yaw_per_rad", &l.ekf_q_yaw_per_rad, 0.0, 100.0);

@@ -136,6 +136,9 @@ struct LocalizationConfig {
   // laser_loc refines with the scan's points at least this far apart (scan_matcher.h
   // refine_spacing_m; 0: every point).
   double match_spacing_m = 0.03;
+  // A map run that has fused no fix this long after the EKF started is ended (not_localized)
+  // instead of driving blind on odometry (mission_outcome.h); 0: never.
+  double give_up_s = 20.0;
   // With no map: laser_loc's reference nodes are the robot's own scans, one every
   // keyframe_spacing_m, at most keyframes_max (tasks/localization/laser_loc_task.h), and the
   // stack drives on the EKF's pose in the odom frame at the start. Off: no map, no localization.

@@ -126,6 +126,26 @@ exec::Status CheckRoomOverlaps(const std::string& path, const algorithms::RoomMa
   return exec::Status::Error(s.str());
 }
 
+exec::Status CheckLabelsCoverWorld(const std::string& labels_path, const algorithms::RoomMap& map,
+                                   const algorithms::OccupancyGrid& world,
+                                   const std::string& world_name) {
+  const int step = std::max(1, static_cast<int>(std::lround(0.1 / world.resolution_m())));
+  int64_t free = 0;
+  for (int cy = 0; cy < world.height(); cy += step) {
+    for (int cx = 0; cx < world.width(); cx += step) {
+      if (world.Occupied(cx, cy)) continue;
+      ++free;
+      const double x = world.origin_x_m() + (cx + 0.5) * world.resolution_m();
+      const double y = world.origin_y_m() + (cy + 0.5) * world.resolution_m();
+      if (map.RoomAt(x, y) >= 0) return exec::Status::Ok();
+    }
+  }
+  return exec::Status::Error(labels_path + ": its " + std::to_string(map.rooms().size()) +
+                             " rooms cover none of the free space of " + world_name + " (" +
+                             std::to_string(free) +
+                             " free cells sampled): labels of another floor?");
+}
+
 exec::Status LoadColdTopomap(const std::string& nodes_path,
                              const std::vector<algorithms::RoomPolygon>& rooms,
                              std::vector<TopoNode>* out) {

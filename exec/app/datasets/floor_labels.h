@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/geometry/occupancy_grid.h"
 #include "algorithms/geometry/room_map.h"
 #include "exec/status.h"
 
@@ -34,6 +35,12 @@ inline bool IsDoorway(const std::string& room_name) {
 exec::Status LoadFloorLabels(const std::string& path, std::vector<algorithms::RoomPolygon>* rooms);
 // The rooms' map, checked for overlaps (the error names both rooms and the shared area).
 exec::Status CheckRoomOverlaps(const std::string& path, const algorithms::RoomMap& map);
+
+// Labels of another floor: refused when no free cell of `world` (sampled every 10 cm) lies in
+// any room; the message names both files.
+exec::Status CheckLabelsCoverWorld(const std::string& labels_path, const algorithms::RoomMap& map,
+                                   const algorithms::OccupancyGrid& world,
+                                   const std::string& world_name);
 
 struct TopoNode {
   int id = 0;

@@ -75,7 +75,13 @@ void AssessLocalization(const MissionEnd& e, RunOutcome* out) {
   }
   const exec::Reader<tasks::MapPoseMsg> pose =
       e.bus->Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose);
-  if (!pose.has_value() || pose.value().fused == 0) {
+  if (e.localization != nullptr && e.localization->gave_up()) {
+    out->Add(Outcome::kNotLocalized,
+             "no camera or laser fix fused in the first " +
+                 Seconds(e.localization->gave_up_after_s()) +
+                 " on the map (localization.give_up_s): the run was ended instead of driving "
+                 "blind (is it this world's map, and --map-start right?)");
+  } else if (!pose.has_value() || pose.value().fused == 0) {
     out->Add(Outcome::kNotLocalized,
              "the localization never fused a camera or laser fix on the map: the scans do not "
              "match it where the robot stands (is it this world's map, and --map-start right?)");
@@ -88,6 +94,18 @@ void AssessLocalization(const MissionEnd& e, RunOutcome* out) {
 }
 
 }  // namespace
+
+LocalizationWatch::LocalizationWatch(const exec::ChannelBus& bus, double give_up_s, int frame_ms)
+    : pose_(bus.Peek<tasks::MapPoseMsg>(tasks::kChannelMapPose)),
+      give_up_s_(give_up_s),
+      frame_ms_(frame_ms) {}
+
+void LocalizationWatch::OnFrameEnd(int64_t frame, exec::Duration, const std::vector<uint64_t>&) {
+  if (gave_up_ || give_up_s_ <= 0.0 || !pose_.has_value()) return;
+  if (first_frame_ < 0) first_frame_ = frame;
+  const double ran_s = static_cast<double>(frame - first_frame_) * frame_ms_ * 1e-3;
+  gave_up_ = pose_.value().fused == 0 && ran_s >= give_up_s_;
+}
 
 std::vector<std::string> GoalOutcomes(const RobotStack& stack, size_t scripted_waypoints) {
   std::vector<std::string> out;

@@ -50,6 +50,7 @@ nlohmann::json RobotSummary(const RunArgs& args, const RobotRun& run, const Sess
   end.bus = &run.executive->bus();
   end.on_map = run.mission.on_map;
   end.goals_from_operator = run.bridge != nullptr;
+  end.localization = run.loc_watch.get();
   end.global_start_rejected = run.global_watch->rejected();
   end.global_start_message = run.global_watch->message();
   end.duration_s = summary["duration_s"].get<double>();

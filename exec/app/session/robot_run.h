@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "exec/app/session/mission_outcome.h"
 #include "exec/app/session/session.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/telemetry.h"
@@ -70,6 +71,7 @@ struct RobotRun {
   std::unique_ptr<Telemetry> telemetry;
   std::unique_ptr<DeviceWatch> watch;
   std::unique_ptr<GlobalStartWatch> global_watch;
+  std::unique_ptr<LocalizationWatch> loc_watch;  // a map run: ends it when it would drive blind
   int64_t epoch_ns = 0;  // the wall clock at the start: the bag's and ROS's stamps count from it
   int frame_ms = 20;
   double wall_s = 0.0;

@@ -145,6 +145,11 @@ void AttachObservers(const Config& config, RobotRun* run) {
   run->watch = std::make_unique<DeviceWatch>(&run->stack);
   executive.AddObserver(run->watch.get());
   run->global_watch = std::make_unique<GlobalStartWatch>(&run->stack, run->frame_ms);
+  if (run->mission.on_map) {
+    run->loc_watch = std::make_unique<LocalizationWatch>(
+        executive.bus(), config.localization.give_up_s, run->frame_ms);
+    executive.AddObserver(run->loc_watch.get());
+  }
   if (run->stack.global_loc() != nullptr) executive.AddObserver(run->global_watch.get());
   if (run->recorder) WriteRecordingHead(config, run);
 }
@@ -199,6 +204,7 @@ void RunFrames(const RunArgs& args, RobotRun* run) {
   for (int64_t n = 0; n < frames && (args.stop == nullptr || !args.stop->load()); ++n) {
     run->executive->RunFrame();
     if (settle < 0 && MissionEnded(run->stack, 0, run->bridge != nullptr)) settle = settle_frames;
+    if (run->loc_watch && run->loc_watch->gave_up()) break;  // it would drive blind
     if (settle > 0 && --settle == 0) break;
   }
   run->stack.base()->SendVelocity(0.0, 0.0);

@@ -183,7 +183,7 @@ nlohmann::json MetaJson(const Config& config, const std::string& mode,
     channels.push_back(
         {{"name", c->name()}, {"producer", executive.bus().endpoints(c->name()).producer}});
   }
-  return {{"toponav_version", "0.1.0"},
+  return {{"toponav_version", TOPONAV_VERSION},
           {"mode", mode},
           {"config_source", config.source},
           {"config_yaml", config.text},

@@ -64,6 +64,7 @@ void FinishSim(const SimArgs& args, SimRun* run, SessionResult* result) {
   end.scripted_waypoints = run->waypoints.size();
   end.on_map = run->on_map;
   end.goals_from_operator = run->bridge != nullptr;
+  end.localization = run->loc_watch.get();
   end.global_start_rejected = run->global_watch && run->global_watch->rejected();
   if (run->global_watch) end.global_start_message = run->global_watch->message();
   end.duration_s = run->Seconds(result->frames);

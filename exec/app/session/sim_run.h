@@ -14,6 +14,7 @@
 #include "algorithms/topomap/topo_map.h"
 #include "exec/app/config/config.h"
 #include "exec/app/session/explore_meter.h"
+#include "exec/app/session/mission_outcome.h"
 #include "exec/app/session/session.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/sim_meters.h"
@@ -46,7 +47,8 @@ struct SimRun {
   std::unique_ptr<NavMeter> nav_meter;
   std::unique_ptr<ExploreMeter> explore_meter;
   std::unique_ptr<TourMeter> tour_meter;
-  algorithms::TopoMap saved_map;  // the last map saved (--save-map)
+  std::unique_ptr<LocalizationWatch> loc_watch;  // a map run: ends it when it would drive blind
+  algorithms::TopoMap saved_map;                 // the last map saved (--save-map)
   // --map: the map file, and what follows from it.
   std::unique_ptr<algorithms::RoomMap> rooms;  // --labels: the rooms the camera paints
   bool on_map = false;

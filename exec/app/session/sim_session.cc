@@ -196,6 +196,11 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     if (exec::Status s = datasets::CheckRoomOverlaps(args.labels_path, *run->rooms); !s.ok()) {
       return s;
     }
+    if (exec::Status s = datasets::CheckLabelsCoverWorld(args.labels_path, *run->rooms,
+                                                         run->world.grid, run->world.source);
+        !s.ok()) {
+      return s;
+    }
     run->sim->SetRoomPaint(run->rooms.get(), kRoomPaintSeed);
   }
   hal::sim::SimEnvironment& sim = *run->sim;
@@ -275,6 +280,11 @@ void AttachObservers(SimRun* run) {
   if (const tasks::PlannerTask* planner = run->stack.planner(); planner != nullptr && run->on_map) {
     run->tour_meter = std::make_unique<TourMeter>(planner, run->sim.get(), run->map_in_world);
     executive.AddObserver(run->tour_meter.get());
+  }
+  if (run->on_map) {
+    run->loc_watch = std::make_unique<LocalizationWatch>(
+        executive.bus(), run->config.localization.give_up_s, run->frame_ms);
+    executive.AddObserver(run->loc_watch.get());
   }
   if (run->stack.global_loc() != nullptr) {
     run->global_watch = std::make_unique<internal::GlobalStartWatch>(&run->stack, run->frame_ms);
@@ -371,6 +381,7 @@ void RunFrames(const SimArgs& args, SimRun* run) {
       // A rejected global start: the robot will not move, the run ends now (with ROS an
       // operator may still give the pose).
       if (run->global_watch && run->global_watch->rejected() && !run->bridge) settle = 0;
+      if (run->loc_watch && run->loc_watch->gave_up()) settle = 0;  // it would drive blind
       // With ROS the goals keep coming: the run ends at its time limit (or Ctrl-C).
       if (settle < 0 && ended && !run->bridge) {
         settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
