@@ -13,6 +13,9 @@ executive:
 
 record:
   chunk_kb: 64            # bag chunk size: a crash loses at most the chunk being written
+  log_kb_per_s: 400       # the log's rate for the start's disk check (the demo writes ~350 kB/s)
+  open_ended_s: 600       # the duration assumed for that check in a run until Ctrl-C
+  keep_free_mb: 64        # recording stops here, leaving room for the map and the summary
 
 # Overrides of the built-in task table (see README), by task name. Keys: period_ms,
 # offset_ms, budget_us, criticality (critical|normal|background),
@@ -58,6 +61,7 @@ localization:             # camera + laser localization fused by the EKF (thesis
   camera_every_frames: 25 # 2 Hz
   match_degenerate_info: 2  # along a corridor's axis keep the EKF's prior, once anchored (0: off)
   match_spacing_m: 0.03   # refine with scan points at least this far apart (0: every point)
+  give_up_s: 20           # no fix fused this long on the map: end the run, not_localized (0: never)
 
 sim:
   duration_s: 60

@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-RelWithDebInfo}" >/dev/null
 # Two cores: two jobs keep memory and the machine responsive.
-ninja -C build -j "${JOBS:-2}"
+ninja -C build -j "${JOBS:-2}" "$@"  # targets: all by default (demo.sh: the binary alone)

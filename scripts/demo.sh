@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh
+bash scripts/build.sh toponav  # the binary alone: the tests are scripts/test.sh's
 out="${1:-out/demo}"
 bin=./build/toponav
 rm -rf "$out"
@@ -26,7 +26,7 @@ $bin sim --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --labe
 $bin replay "$out/explore/run.bag" --verify > "$out/explore_replay.log"
 echo "[2/4] the map ..."
 $bin map info "$out/map.tpm" > "$out/map_info.txt"
-$bin map png "$out/map.tpm" --out "$out/map.png" > /dev/null
+$bin map png "$out/map.tpm" --labels $labels --out "$out/map.png" > /dev/null
 $bin map export "$out/map.tpm" --pgm "$out/map_grid" > /dev/null
 echo "[3/4] localizing on the map and touring it ..."
 $bin sim --config config/kobuki.yaml --scenario config/scenarios/demo.yaml --labels $labels \

@@ -12,6 +12,7 @@ PACKAGES=(
   librosbag-storage-dev libroscpp-core-dev libroscpp-dev python3-rosmaster libros-rosgraph-msgs-dev
   libstd-msgs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
   libtf2-msgs-dev libvisualization-msgs-dev libdiagnostic-msgs-dev
+  python3-tf2-ros
 )
 
 missing=()

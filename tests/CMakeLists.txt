@@ -281,6 +281,10 @@ set_tests_properties(loc.demo_tour_on_the_explored_map_fused_error PROPERTIES WO
 # The ROS 1 bridge (`--ros`), against a private master: a C++ peer node (C++17, ROS headers)
 # receives the topics, sends a goal and sees the robot arrive; the run replays to its hash; a
 # killed master costs no frame and the bridge registers again with the next one.
+# RViz's view: every topic's frame reaches the fixed frame `map` (tf2), exploring and on a map.
+add_test(NAME ros.every_frame_resolves_to_map
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/ros_tf.sh ${TOPONAV_BIN} ${CMAKE_SOURCE_DIR} w_ros_tf)
+set_tests_properties(ros.every_frame_resolves_to_map PROPERTIES TIMEOUT 300)
 add_executable(ros_peer ros/ros_peer.cc)
 set_target_properties(ros_peer PROPERTIES CXX_STANDARD 17)
 target_compile_options(ros_peer PRIVATE -Wall -Wextra -Werror)

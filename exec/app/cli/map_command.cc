@@ -14,7 +14,7 @@ namespace toponav::app::cli {
 namespace {
 
 struct MapOptions {
-  std::string path, out, pgm;
+  std::string path, out, pgm, labels;
   double cell_m = 0.05;
   double max_range_m = 5.6;
 };
@@ -54,12 +54,21 @@ void AddMapCommand(CLI::App& app, Commands* commands) {
   CLI::App* png = map->add_subcommand("png", "nodes, edges, places coloured, and the dendrogram");
   png->add_option("map", o->path, "map file")->required();
   png->add_option("--out", o->out, "picture (default: the map's name with .png)");
+  png->add_option("--labels", o->labels,
+                  "the floor's labels.json: its rooms' outlines under the learned places");
   commands->Add(png, [o] {
     algorithms::TopoMap m;
     if (!Load(o->path, &m)) return 2;
+    std::vector<algorithms::RoomPolygon> rooms;
+    if (!o->labels.empty()) {
+      if (exec::Status s = mapfile::RoomsInMapFrame(m, o->labels, &rooms); !s.ok()) {
+        spdlog::error("{}", s.message());
+        return 2;
+      }
+    }
     std::string out = o->out.empty() ? o->path + ".png" : o->out;
     if (out.size() < 4 || out.substr(out.size() - 4) != ".png") out += ".png";
-    return Done(mapfile::WriteMapPng(m, out), out);
+    return Done(mapfile::WriteMapPng(m, out, rooms), out);
   });
 
   CLI::App* exp = map->add_subcommand("export", "a map_server YAML + PGM from the nodes' scans");

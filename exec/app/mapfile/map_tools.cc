@@ -12,6 +12,7 @@
 #include "algorithms/topomap/hierarchy_check.h"
 #include "algorithms/topomap/slink_hierarchy.h"
 #include "algorithms/topomap/topo_map_build.h"
+#include "exec/app/datasets/floor_labels.h"
 #include "exec/app/report/canvas.h"
 #include "exec/app/report/hierarchy_png.h"
 #include "exec/atomic_file.h"
@@ -93,11 +94,53 @@ std::string MapInfoText(const TopoMap& map, const std::string& name) {
   return out.str();
 }
 
-exec::Status WriteMapPng(const TopoMap& map, const std::string& png) {
+namespace {
+
+// The rooms' outlines, light, with their names at their first vertex (thinned where crowded).
+void DrawRooms(const std::vector<algorithms::RoomPolygon>& rooms, report::Canvas* c) {
+  for (const algorithms::RoomPolygon& r : rooms) {
+    const size_t n = r.vertices_m.size();
+    for (size_t i = 0; i < n; ++i) {
+      const auto& [x0, y0] = r.vertices_m[i];
+      const auto& [x1, y1] = r.vertices_m[(i + 1) % n];
+      c->Line(x0, y0, x1, y1, cv::Scalar(120, 190, 230), 1);
+    }
+    if (n == 0) continue;
+    const cv::Point at = c->Px(r.vertices_m[0].first, r.vertices_m[0].second);
+    if (c->ClaimLabel(at, 40)) {
+      cv::putText(c->img(), r.name, at + cv::Point(3, 12), cv::FONT_HERSHEY_SIMPLEX, 0.35,
+                  cv::Scalar(60, 130, 190), 1, cv::LINE_AA);
+    }
+  }
+}
+
+}  // namespace
+
+exec::Status RoomsInMapFrame(const TopoMap& map, const std::string& labels_path,
+                             std::vector<algorithms::RoomPolygon>* rooms) {
+  if (!map.has_world_origin) {
+    return exec::Status::Error(labels_path +
+                               ": the map has no world origin (not from a simulated run) to "
+                               "place the labels' rooms on it");
+  }
+  if (exec::Status s = datasets::LoadFloorLabels(labels_path, rooms); !s.ok()) return s;
+  for (algorithms::RoomPolygon& r : *rooms) {
+    for (auto& [x, y] : r.vertices_m) {
+      const Pose2d m = algorithms::Between(map.world_origin, {x, y, 0.0});
+      x = m.x_m;
+      y = m.y_m;
+    }
+  }
+  return exec::Status::Ok();
+}
+
+exec::Status WriteMapPng(const TopoMap& map, const std::string& png,
+                         const std::vector<algorithms::RoomPolygon>& rooms) {
   report::Bounds b = Extent(map, true);
   if (b.empty()) b.Grow(0.0, 0.0);
   report::Canvas c(b.min_x - 0.5, b.max_x + 0.5, b.min_y - 0.5, b.max_y + 0.5);
   c.Grid();
+  DrawRooms(rooms, &c);
   cv::Mat& img = c.img();
   for (const algorithms::TopoNode& n : map.nodes) {
     const double co = std::cos(n.pose.yaw_rad), si = std::sin(n.pose.yaw_rad);
@@ -122,14 +165,18 @@ exec::Status WriteMapPng(const TopoMap& map, const std::string& png) {
     const cv::Point at = c.Px(pl.centroid_x_m, pl.centroid_y_m);
     cv::drawMarker(img, at, report::CategoryColour(static_cast<int32_t>(p)), cv::MARKER_CROSS, 16,
                    2);
+    if (!c.ClaimLabel(at)) continue;
     cv::putText(img, "P" + std::to_string(p), at + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.45,
                 cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   c.Axes();
-  c.Title("toponav map: " + std::to_string(map.nodes.size()) + " nodes, " +
-          std::to_string(map.edges.size()) + " edges, " + std::to_string(map.places.size()) +
-          " places, " + std::to_string(map.levels.size()) + " levels");
-  c.Legend("dots: nodes coloured by place; crosses: place centroids (P k); grey: the nodes' scans");
+  c.Title("toponav map (its own frame: odom at the mission's start): " +
+          std::to_string(map.nodes.size()) + " nodes, " + std::to_string(map.edges.size()) +
+          " edges, " + std::to_string(map.places.size()) + " places, " +
+          std::to_string(map.levels.size()) + " levels");
+  c.Legend(std::string("dots: nodes coloured by place; crosses: place centroids (P k); grey: the "
+                       "nodes' scans") +
+           (rooms.empty() ? "" : "; light orange: the labelled rooms"));
   std::string error;
   if (!report::SavePng(png, img, &error)) return exec::Status::Error(error);
   if (map.places.size() >= 2) {

@@ -27,6 +27,14 @@ void Canvas::Ring(const std::array<double, 3>& c, const cv::Scalar& colour, int 
              cv::LINE_AA);
 }
 
+bool Canvas::ClaimLabel(cv::Point p, int spacing_px) {
+  for (const cv::Point& q : labels_) {
+    if (std::abs(q.x - p.x) < spacing_px && std::abs(q.y - p.y) < spacing_px / 2 + 4) return false;
+  }
+  labels_.push_back(p);
+  return true;
+}
+
 void Canvas::Grid() {
   const cv::Scalar grey(232, 232, 232);
   for (double gx = std::floor(min_x_); gx <= max_x_; gx += 1.0)
@@ -56,22 +64,51 @@ void Canvas::Axes(double step_m) {
               1, cv::LINE_AA);
 }
 
+namespace {
+
+// `text` within `max_width_px`: the font shrinks from `scale` to `min_scale`, and what still does
+// not fit is wrapped at spaces onto the next line (at most `max_lines`; the last is cut with
+// "..."). Draws the lines from `first_baseline` down, `line_px` apart.
+void PutFitted(cv::Mat* img, const std::string& text, cv::Point first_baseline, int max_width_px,
+               double scale, double min_scale, int line_px, int max_lines, const cv::Scalar& ink) {
+  int baseline = 0;
+  auto width = [&](const std::string& t, double sc) {
+    return cv::getTextSize(t, cv::FONT_HERSHEY_SIMPLEX, sc, 1, &baseline).width;
+  };
+  while (scale > min_scale && width(text, scale) > max_width_px) scale -= 0.02;
+  std::vector<std::string> lines(1);
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
+    if (!lines.back().empty() && width(joined, scale) > max_width_px) {
+      if (static_cast<int>(lines.size()) == max_lines) {
+        lines.back() += " ...";
+        break;
+      }
+      lines.push_back(word);
+    } else {
+      lines.back() = joined;
+    }
+    start = end + 1;
+  }
+  for (size_t i = 0; i < lines.size(); ++i) {
+    cv::putText(*img, lines[i], first_baseline + cv::Point(0, static_cast<int>(i) * line_px),
+                cv::FONT_HERSHEY_SIMPLEX, scale, ink, 1, cv::LINE_AA);
+  }
+}
+
+}  // namespace
+
 void Canvas::Title(const std::string& text) {
-  cv::putText(img_, text, cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
+  PutFitted(&img_, text, cv::Point(10, 16), img_.cols - 20, 0.55, 0.4, 16, 2, cv::Scalar(0, 0, 0));
 }
 
 void Canvas::Legend(const std::string& text) {
-  // Shrink the font until the legend fits the picture's width.
-  double scale = 0.42;
-  int baseline = 0;
-  while (scale > 0.25 &&
-         cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width >
-             img_.cols - 20) {
-    scale -= 0.02;
-  }
-  cv::putText(img_, text, cv::Point(10, img_.rows - 10), cv::FONT_HERSHEY_SIMPLEX, scale,
-              cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  PutFitted(&img_, text, cv::Point(10, img_.rows - 18), img_.cols - 20, 0.42, 0.32, 13, 2,
+            cv::Scalar(60, 60, 60));
 }
 
 cv::Scalar CategoryColour(int32_t k) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "algorithms/geometry/occupancy_grid.h"
 
@@ -43,11 +44,15 @@ class Canvas {
   void Title(const std::string& text);
   void Legend(const std::string& text);
   cv::Mat& img() { return img_; }
+  // True (and the spot taken) when no label was placed within `spacing_px` of `p`: where nodes
+  // crowd, only some are labelled.
+  bool ClaimLabel(cv::Point p, int spacing_px = 22);
 
  private:
   double min_x_, max_x_, min_y_, max_y_;
   double ppm_ = 1.0;
   cv::Mat img_;
+  std::vector<cv::Point> labels_;
 };
 
 // The k-th of 8 distinct colours (BGR), for places, clusters and levels.

@@ -62,6 +62,7 @@ bool WriteExplorePng(const std::string& path, const ExplorePicture& in, std::str
   for (size_t i = 0; i < in.nodes.size(); ++i) {
     const cv::Point p = c.Px(in.nodes[i].x_m, in.nodes[i].y_m);
     cv::circle(c.img(), p, 5, cv::Scalar(160, 40, 20), cv::FILLED, cv::LINE_AA);
+    if (!c.ClaimLabel(p)) continue;  // crowded: this node goes unlabelled
     cv::putText(c.img(), std::to_string(i), p + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.45,
                 cv::Scalar(120, 30, 10), 1, cv::LINE_AA);
   }

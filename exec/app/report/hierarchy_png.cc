@@ -1,5 +1,7 @@
 #include "exec/app/report/hierarchy_png.h"
 
+#include <cstdio>
+
 #include "exec/app/report/canvas.h"
 
 #include <algorithm>
@@ -9,6 +11,43 @@
 
 namespace toponav::app::report {
 namespace {}  // namespace
+
+namespace {
+
+// The dendrogram's height scale (eq. 5.4's distance, metres) on the left and its leaves' place
+// numbers along the bottom (thinned to one label per 14 px where leaves crowd).
+template <typename Px>
+void DrawDendrogramScale(cv::Mat& img, int32_t n, const std::vector<double>& x_of, double top,
+                         int W, int H, int margin, int head, Px px) {
+  const cv::Scalar ink(90, 90, 90);
+  cv::line(img, {margin - 8, H - margin}, {margin - 8, head}, ink, 1);
+  for (int t = 0; t <= 4; ++t) {
+    const double d = top * t / 4.0;
+    const int y = px(0.0, d).y;
+    cv::line(img, {margin - 12, y}, {margin - 8, y}, ink, 1);
+    char text[24];
+    std::snprintf(text, sizeof(text), "%.1f", d);
+    cv::putText(img, text, {2, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35, ink, 1, cv::LINE_AA);
+  }
+  cv::putText(img, "m", {2, head - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.35, ink, 1, cv::LINE_AA);
+  std::vector<int32_t> leaves(static_cast<size_t>(n));
+  for (int32_t leaf = 0; leaf < n; ++leaf) leaves[static_cast<size_t>(leaf)] = leaf;
+  std::sort(leaves.begin(), leaves.end(), [&](int32_t a, int32_t b) {
+    return x_of[static_cast<size_t>(a)] < x_of[static_cast<size_t>(b)];
+  });
+  int last_x = -100;
+  for (int32_t leaf : leaves) {
+    const int x = px(x_of[static_cast<size_t>(leaf)], 0.0).x;
+    if (x - last_x < 14 || x > W - 8) continue;
+    last_x = x;
+    cv::putText(img, std::to_string(leaf), {x - 4, H - margin + 14}, cv::FONT_HERSHEY_SIMPLEX, 0.3,
+                ink, 1, cv::LINE_AA);
+  }
+  cv::putText(img, "place", {W / 2 - 16, H - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.35, ink, 1,
+              cv::LINE_AA);
+}
+
+}  // namespace
 
 bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarchy& h,
                         std::string* error) {
@@ -68,6 +107,8 @@ bool WriteDendrogramPng(const std::string& path, const algorithms::SlinkHierarch
                 cv::Point(W - margin - 70 * l, y - 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 CategoryColour(l - 1), 1, cv::LINE_AA);
   }
+  DrawDendrogramScale(img, n, x_of, top, W, H, margin, head,
+                      [&](double x, double y) { return px(x, y); });
   std::string sizes;
   for (int l = 0; l < h.num_levels(); ++l)
     sizes += (l ? "/" : "") + std::to_string(h.level_size(l));

@@ -59,6 +59,7 @@ void DrawGoals(const std::vector<algorithms::Pose2d>& goals, Canvas* c) {
     const cv::Point b =
         c->Px(g.x_m + 0.35 * std::cos(g.yaw_rad), g.y_m + 0.35 * std::sin(g.yaw_rad));
     cv::arrowedLine(c->img(), a, b, cv::Scalar(0, 140, 255), 2, cv::LINE_AA, 0, 0.3);
+    if (!c->ClaimLabel(a)) continue;  // crowded goals: some unlabelled
     cv::putText(c->img(), std::to_string(i + 1), a + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX,
                 0.45, cv::Scalar(0, 110, 230), 1, cv::LINE_AA);
   }
@@ -98,12 +99,28 @@ bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* e
   return SavePng(path, c.img(), error);
 }
 
-bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano, std::string* error) {
+bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano,
+                      const std::string& caption, std::string* error) {
   const cv::Mat gray(tasks::PanoramaMsg::kHeight, tasks::PanoramaMsg::kWidth, CV_8UC1,
                      const_cast<uint8_t*>(pano.gray.data()));
   cv::Mat big;
   cv::resize(gray, big, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
-  return SavePng(path, big, error);
+  // A caption strip above (where and when), a bearing axis below (the columns' bearing).
+  constexpr int kCaptionPx = 24, kAxisPx = 22;
+  cv::Mat img(big.rows + kCaptionPx + kAxisPx, big.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::cvtColor(big, img(cv::Rect(0, kCaptionPx, big.cols, big.rows)), cv::COLOR_GRAY2BGR);
+  cv::putText(
+      img, caption + "; camera frame " + std::to_string(pano.frames) + "; below: bearing, deg",
+      cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  const int y = kCaptionPx + big.rows;
+  for (int deg = 0; deg <= 360; deg += 45) {
+    const int x = std::min(big.cols - 1, deg * big.cols / 360);
+    cv::line(img, {x, y}, {x, y + 5}, cv::Scalar(60, 60, 60), 1);
+    cv::putText(img, std::to_string(deg),
+                cv::Point(std::max(0, std::min(x - 8, big.cols - 24)), y + 18),
+                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  }
+  return SavePng(path, img, error);
 }
 
 }  // namespace toponav::app::report

@@ -40,7 +40,9 @@ struct PictureInput {
 // Draws the world (walls dark), laser points (red), ground truth (green), odometry (blue, dark
 // red where the safety task held the robot), goals (orange arrows) and a 1 m grid.
 bool WriteRunPng(const std::string& path, const PictureInput& in, std::string* error);
-// The camera's last panorama, scaled up 2x.
-bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano, std::string* error);
+// The last panorama, twice its size, with `caption` (where and when it was taken) above and the
+// bearing of its columns (degrees) below.
+bool WritePanoramaPng(const std::string& path, const tasks::PanoramaMsg& pano,
+                      const std::string& caption, std::string* error);
 
 }  // namespace toponav::app::report

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "exec/app/mapfile/map_file.h"
+#include "exec/app/mapfile/map_tools.h"
 #include "exec/app/mapfile/mission_map.h"
 #include "exec/app/report/run_png.h"
 #include "exec/app/session/mission_outcome.h"
@@ -84,6 +85,53 @@ void SaveExploredMap(const RunArgs& args, RobotRun* run, const SessionResult& re
   }
 }
 
+// The known map's walls (a map run: the nodes' scans), the run's track placed on it from where it
+// started on the map; laser points stay in the odom frame, so they are drawn without a map.
+algorithms::OccupancyGrid MapWalls(const RobotRun& run, const Config& config) {
+  mapfile::OccupancyCells cells;
+  if (!mapfile::MapOccupancy(run.mission.loaded.topo, 0.05, config.explore.tau_max_m, &cells).ok())
+    return algorithms::OccupancyGrid(0, 0, 0.05, 0.0, 0.0);
+  algorithms::OccupancyGrid g(cells.width, cells.height, cells.cell_m, cells.origin_x_m,
+                              cells.origin_y_m);
+  for (int cy = 0; cy < cells.height; ++cy) {
+    for (int cx = 0; cx < cells.width; ++cx) {
+      g.Set(cx, cy, cells.cells[static_cast<size_t>(cy) * cells.width + cx] == 100);
+    }
+  }
+  return g;
+}
+
+void DrawRun(const RunArgs& args, const RobotRun& run, const RunOutcome& outcome,
+             const SessionResult& result) {
+  report::PictureInput picture;
+  picture.title = "toponav run: " + std::to_string(result.frames) + " frames, " +
+                  OutcomeName(outcome.outcome());
+  std::vector<TrackPoint> track = run.telemetry->track();
+  algorithms::OccupancyGrid walls(0, 0, 0.05, 0.0, 0.0);
+  if (run.mission.on_map) {
+    // Where it started on the map: --map-start, or what the global start found.
+    algorithms::Pose2d start = run.mission.loaded.map_start;
+    const nlohmann::json g = run.global_watch->Json();
+    if (run.stack.global_loc() != nullptr && g.value("state", "") == "located") {
+      start = {g["pose"][0].get<double>(), g["pose"][1].get<double>(), g["pose"][2].get<double>()};
+    }
+    for (TrackPoint& p : track) {
+      const algorithms::Pose2d m = algorithms::Compose(start, {p.odom_x_m, p.odom_y_m, 0.0});
+      p.odom_x_m = m.x_m;
+      p.odom_y_m = m.y_m;
+    }
+    walls = MapWalls(run, args.config);
+    picture.world = &walls;
+    picture.title += " (map frame, over the map " + args.map_path + ")";
+  } else {
+    picture.title += " (odom frame)";
+    picture.laser_points = &run.telemetry->laser_points();
+  }
+  picture.track = &track;
+  std::string error;
+  if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
+}
+
 }  // namespace
 
 int FinishRobot(const RunArgs& args, RobotRun* run, SessionResult* result) {
@@ -106,13 +154,7 @@ int FinishRobot(const RunArgs& args, RobotRun* run, SessionResult* result) {
     exit_code = WriteSummary(args.out_dir, outcome, &summary);
   }
   if (run->bridge) WriteBridgeTimings(*run->bridge, args.out_dir + "/ros_timing.csv");
-  report::PictureInput picture;
-  picture.title = "toponav run: " + std::to_string(result->frames) + " frames, " +
-                  OutcomeName(outcome.outcome());
-  picture.track = &run->telemetry->track();
-  picture.laser_points = &run->telemetry->laser_points();
-  std::string error;
-  if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
+  DrawRun(args, *run, outcome, *result);
   if (args.verbose) {
     std::cout << exec::FormatStatsTable(run->executive->table(), run->executive->task_stats(),
                                         run->executive->frame_stats());

@@ -114,6 +114,7 @@ void WriteRecordingHead(const Config& config, RobotRun* run) {
     meta["route_places"] = l.places;
   }
   recorder.WriteMeta(meta.dump());
+  WriteStaticFrames(&recorder, config);
   std::vector<uint8_t> grid;
   if (run->mission.on_map &&
       MapGridMessage(run->mission.loaded.topo, config, run->epoch_ns, &grid)) {
@@ -129,6 +130,7 @@ void AttachObservers(const Config& config, RobotRun* run) {
       exec::FramesIn(exec::Milliseconds(100), run->frame_ms), 1 << 16);
   run->telemetry->SetScanRange(0.02, config.explore.tau_max_m);
   run->telemetry->SetMounts(config);
+  run->telemetry->SetExploring(run->stack.explore() != nullptr);
   executive.AddObserver(run->telemetry.get());
   // The bag's and ROS's stamps count from the wall clock now (the composition root may read it;
   // no task does), so ROS tools show the run at the time it was.

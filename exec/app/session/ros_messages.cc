@@ -38,6 +38,9 @@ ros::Time Stamp(int64_t ns) {
 
 geometry_msgs::Quaternion Yaw(double yaw) {
   geometry_msgs::Quaternion q;
+  // A goal of any heading (NaN: an exploration's goals) is drawn facing +x: RViz refuses a NaN
+  // quaternion, and the Path display goes to Error on it.
+  if (!std::isfinite(yaw)) yaw = 0.0;
   q.z = std::sin(0.5 * yaw);
   q.w = std::cos(0.5 * yaw);
   return q;

@@ -38,7 +38,7 @@ inline constexpr TelemetryTopic kTelemetryTopics[] = {
     {"/cmd_vel", &TwistType},        {"/scan", &LaserScanType},
     {"/scan_front", &LaserScanType}, {"/scan_rear", &LaserScanType},
     {"/map", &OccupancyGridType},    {"/toponav/map_pose", &PoseWithCovarianceType},
-    {"/toponav/route", &PathType}};
+    {"/toponav/route", &PathType},   {"/tf_static", &TfType}};
 
 // nav_msgs/Odometry in frame "odom", child "base_link".
 void SerializeOdometry(const PlanarState& s, std::vector<uint8_t>* out);

@@ -9,6 +9,7 @@
 
 #include "exec/app/mapfile/map_tools.h"
 #include "exec/app/ros/bridge_messages.h"
+#include "exec/app/session/ros_messages.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/atomic_file.h"
 #include "exec/clock.h"
@@ -24,7 +25,7 @@ std::unique_ptr<bridge::RosBridge> StartBridge(const Config& config, bool on_map
   return bridge::RosBridge::Start(options, status);
 }
 
-void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_t stamp_ns) {
+std::vector<uint8_t> StaticFramesMessage(const Config& config, int64_t stamp_ns) {
   const RobotConfig& r = config.robot;
   const std::vector<bridge::Mount> mounts = {
       {"laser_front", {r.laser_front_x_m, r.laser_front_y_m, r.laser_front_yaw_rad}, 0.0},
@@ -32,7 +33,16 @@ void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_
       {"camera", {0.0, 0.0, 0.0}, 0.0}};  // the omnidirectional camera on the base's axis
   std::vector<uint8_t> bytes;
   bridge::SerializeStaticTf(mounts, stamp_ns, &bytes);
-  bridge->SetLatched(bridge::Topic::kTfStatic, std::move(bytes));
+  return bytes;
+}
+
+void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_t stamp_ns) {
+  bridge->SetLatched(bridge::Topic::kTfStatic, StaticFramesMessage(config, stamp_ns));
+}
+
+void WriteStaticFrames(exec::log::Recorder* recorder, const Config& config) {
+  recorder->WriteTelemetry("/tf_static", TfType(), exec::Duration{0},
+                           StaticFramesMessage(config, recorder->BagTimeNs(exec::Duration{0})));
 }
 
 bool MapGridMessage(const algorithms::TopoMap& map, const Config& config, int64_t stamp_ns,

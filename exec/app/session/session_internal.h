@@ -102,8 +102,11 @@ exec::Status BuildAndStart(const Config& config, const DevicePorts& ports,
 // /cmd_vel is taken with the config's ros.accept_cmd_vel.
 std::unique_ptr<bridge::RosBridge> StartBridge(const Config& config, bool on_map, bool clock,
                                                exec::Status* status);
-// /tf_static: base_link -> laser_front, laser_rear (the config's mounts) and camera.
+// /tf_static: base_link -> laser_front, laser_rear (the config's mounts) and camera; latched on
+// the bridge, and once at the start of a log (so that a replayed bag places the lasers too).
+std::vector<uint8_t> StaticFramesMessage(const Config& config, int64_t stamp_ns);
 void PublishStaticFrames(bridge::RosBridge* bridge, const Config& config, int64_t stamp_ns);
+void WriteStaticFrames(exec::log::Recorder* recorder, const Config& config);
 // nav_msgs/OccupancyGrid of the map's node scans (5 cm cells); false when they reach no cell.
 bool MapGridMessage(const algorithms::TopoMap& map, const Config& config, int64_t stamp_ns,
                     std::vector<uint8_t>* out);

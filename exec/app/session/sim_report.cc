@@ -362,7 +362,12 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   }
   if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
       pano.has_value()) {
-    if (!report::WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), &error))
+    const hal::sim::SimPose& p = run.sim->pose();
+    char caption[160];
+    std::snprintf(caption, sizeof(caption),
+                  "last panorama, t = %.1f s, robot at (%.2f m, %.2f m, %.2f rad) in the world",
+                  run.Seconds(result.frames), p.x_m, p.y_m, p.yaw_rad);
+    if (!report::WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), caption, &error))
       spdlog::warn("{}", error);
   }
 }

@@ -270,6 +270,7 @@ void AttachObservers(SimRun* run) {
                                                static_cast<size_t>(run->frames / every + 2));
   run->telemetry->SetScanRange(0.02, run->config.explore.tau_max_m);
   run->telemetry->SetMounts(run->config);
+  run->telemetry->SetExploring(run->stack.explore() != nullptr);
   executive.AddObserver(run->telemetry.get());
   if (run->bridge) {
     run->telemetry->SetBridge(run->bridge.get(), run->config, &executive, /*clock=*/true);
@@ -330,6 +331,7 @@ void AttachObservers(SimRun* run) {
   meta["scenario"] = sc.source;
   meta["world"] = run->world.source;
   run->recorder->WriteMeta(meta.dump());
+  internal::WriteStaticFrames(run->recorder.get(), run->config);
   // The map the run localizes on, once, as an occupancy grid (frame 0's records).
   std::vector<uint8_t> grid;
   if (run->on_map &&

@@ -75,6 +75,10 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
   Emit("/odom", Topic::kOdom, OdometryType(), now, st.time_ns);
   SerializeTf(st, &buffer_);
   Emit("/tf", Topic::kTf, TfType(), now, st.time_ns);
+  if (exploring_ && !map_pose_.has_value()) {
+    SerializeTfMapOdom({st.time_ns, 0.0, 0.0, 0.0, 0.0, 0.0}, &buffer_);
+    Emit("/tf", Topic::kTf, TfType(), now, st.time_ns);
+  }
   if (safe_cmd_.has_value()) {
     SerializeTwist(safe_cmd_.value().v_mps, safe_cmd_.value().omega_radps, &buffer_);
     Emit("/cmd_vel", Topic::kCmdVel, TwistType(), now, st.time_ns);

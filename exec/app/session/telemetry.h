@@ -1,14 +1,14 @@
 // Telemetry of a run: every `every_frames` frames (10 Hz) it writes /odom, /tf (odom -> base_link)
 // and /cmd_vel to the log (when recording); /scan (sensor_msgs/LaserScan, the merged 360 degree
 // scan) when a new scan came; /toponav/map_pose (PoseWithCovarianceStamped) and /tf map -> odom
-// when localization gave a new map pose; /toponav/route (nav_msgs/Path, in map when localizing,
-// else odom) when the route changed. Stamps are frame times from the recorder's fixed epoch. It and
-// keeps the track (odometry and, in simulation, ground truth) and, once a second, the laser points
-// in the world frame for the run picture (report/run_png.h). Each laser's scan goes out in its
-// own frame too (/scan_front, /scan_rear, with SetMounts). With a ROS bridge (SetBridge) it hands
-// the same messages to the bridge, and for the bridge alone /clock (simulation and replay) and,
-// once a second, /toponav/health (diagnostic_msgs/DiagnosticArray: the executive, each task, the
-// base).
+// when localization gave a new map pose (while exploring, map -> odom as the identity);
+// /toponav/route (nav_msgs/Path, in map when localizing, else odom) when the route changed. Stamps
+// are frame times from the recorder's fixed epoch. It and keeps the track (odometry and, in
+// simulation, ground truth) and, once a second, the laser points in the world frame for the run
+// picture (report/run_png.h). Each laser's scan goes out in its own frame too (/scan_front,
+// /scan_rear, with SetMounts). With a ROS bridge (SetBridge) it hands the same messages to the
+// bridge, and for the bridge alone /clock (simulation and replay) and, once a second,
+// /toponav/health (diagnostic_msgs/DiagnosticArray: the executive, each task, the base).
 #pragma once
 
 #include <array>
@@ -55,6 +55,10 @@ class Telemetry final : public exec::FrameObserver {
   void SetMounts(const Config& config);
   // Stamps count from this epoch when there is no recorder (the recorder's otherwise).
   void SetEpochNs(int64_t epoch_ns) { epoch_ns_ = epoch_ns; }
+  // An explore mission: its map's frame is the odom frame at the mission's start, so until a map
+  // pose exists /tf carries map -> odom as the identity (RViz's fixed frame `map` then reaches
+  // every scan, the route and the growing /map).
+  void SetExploring(bool exploring) { exploring_ = exploring; }
 
  private:
   algorithms::Pose2d ToWorld(double x, double y, double yaw) const;
@@ -87,6 +91,7 @@ class Telemetry final : public exec::FrameObserver {
   bridge::RosBridge* bridge_ = nullptr;
   const exec::Executive* executive_ = nullptr;
   bool clock_ = false;
+  bool exploring_ = false;
   algorithms::Pose2d front_mount_, rear_mount_;
   std::vector<float> laser_xs_, laser_ys_;  // one laser's points in its frame
   std::vector<int64_t> last_overruns_;      // per task, at the last health report

@@ -208,6 +208,8 @@ TEST(RecordReplayTest, TheBagCarriesScanMapPoseAndRouteInStandardTypes) {
   EXPECT_GE(count["/toponav/map_pose"], 10);
   EXPECT_GE(count["/toponav/route"], 1);
   EXPECT_GE(map_to_odom, 10);
+  EXPECT_EQ(count["/tf_static"], 1);  // the lasers' mounts, once at the start: a replay places them
+  EXPECT_EQ(type["/tf_static"], "tf2_msgs/TFMessage");
   // Each laser's own scan, in its frame, beside the merged one.
   EXPECT_EQ(type["/scan_front"], "sensor_msgs/LaserScan");
   EXPECT_EQ(count["/scan_front"], count["/scan"]);
@@ -234,8 +236,12 @@ TEST(RecordReplayTest, AnExploreBagCarriesTheExploredGridOnce) {
   int grids = 0;
   std::string grid_type;
   size_t grid_bytes = 0;
+  int map_to_odom = 0, static_frames = 0;  // RViz's fixed frame `map` reaches odom while exploring
   exec::log::BagMessage msg;
   while (reader.Next(&msg)) {
+    const std::string bytes(msg.data.begin(), msg.data.end());
+    if (msg.topic == "/tf" && bytes.find("map") != std::string::npos) ++map_to_odom;
+    static_frames += msg.topic == "/tf_static" && bytes.find("laser_front") != std::string::npos;
     if (msg.topic != "/map") continue;
     ++grids;
     grid_type = msg.connection->datatype;
@@ -245,6 +251,8 @@ TEST(RecordReplayTest, AnExploreBagCarriesTheExploredGridOnce) {
   EXPECT_EQ(grids, 1);
   EXPECT_EQ(grid_type, "nav_msgs/OccupancyGrid");
   EXPECT_GT(grid_bytes, 10000U);  // a room's worth of 5 cm cells
+  EXPECT_GE(map_to_odom, 190);    // at 10 Hz for 20 s
+  EXPECT_EQ(static_frames, 1);
   EXPECT_EQ(Replay(dir / "run.bag").exit_code, 0);
 }
 
