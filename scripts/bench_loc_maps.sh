@@ -16,8 +16,9 @@ for w in "${mission_worlds[@]}"; do
   name=$(basename "$w" .yaml)
   d="$out/$name"
   echo "exploring $name ..." >&2
+  rm -rf "$d"  # a run refuses a folder holding an earlier run's outputs
   "$bin" sim --config config/kobuki.yaml --world "$w" --mission explore --save-map "$d/map.tpm" \
-    --out "$d/explore" > "$d.explore.log" 2>&1
+    --out "$d/explore" > "$d.explore.log" 2>&1 || true  # time_limit is an outcome: in its summary
   "$bin" bench loc --world "$w" --map "$d/map.tpm" --json 2> /dev/null > "$d/loc.json"
   set=report
   [ "$name" = two_rooms ] && set=tuning

@@ -22,7 +22,7 @@ for w in "${mission_worlds[@]}"; do
   labels=()
   [ -f "${w%.yaml}.labels.json" ] && labels=(--labels "${w%.yaml}.labels.json")
   "$bin" sim --config config/kobuki.yaml --world "$w" "${labels[@]}" --mission explore \
-    --save-map "$d/map.tpm" --record --out "$d/explore" > "$d/explore.log" 2>&1
+    --save-map "$d/map.tpm" --record --out "$d/explore" > "$d/explore.log" 2>&1 || true  # outcome in its summary
   python3 scripts/map_nodes.py tour "$d/map.tpm" "$d/tour.yaml"
   goals=$(grep -c "x:" "$d/tour.yaml" || true)
   if [ "$goals" -eq 0 ]; then

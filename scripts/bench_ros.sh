@@ -27,30 +27,30 @@ rosmaster --core -p "$port" > "$out/master.log" 2>&1 &
 master=$!
 trap 'kill $master 2> /dev/null || true' EXIT
 "$bin" sim --config "$cfg" --world "$world" --mission explore --save-map "$out/map.tpm" \
-  --out "$out/explore" > "$out/explore.log" 2>&1
+  --out "$out/explore" > "$out/explore.log" 2>&1 || true  # time_limit is an outcome, not an error
 echo "bench_ros: off" >&2
 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --route-to 3.5,1.8,0 \
-  --speed 1 --duration-s 30 --out "$out/off" > "$out/off.log" 2>&1
+  --speed 1 --duration-s 30 --out "$out/off" > "$out/off.log" 2>&1 || true
 echo "bench_ros: on" >&2
 timeout 60 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --route-to 3.5,1.8,0 \
   --ros --speed 1 --duration-s 30 --out "$out/on" > "$out/on.log" 2>&1 &
 sim=$!
 timeout 40 "$peer" --stay --timeout-s 31 --csv "$out/on_peer.csv" > "$out/on_peer.json" || true
-wait $sim
+wait $sim || true  # the outcome is in its summary.json
 for i in $(seq 1 "$goal_runs"); do
   echo "bench_ros: goal $i/$goal_runs" >&2
   timeout 40 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --ros --speed 1 \
     --duration-s 12 --out "$out/goal$i" > "$out/goal$i.log" 2>&1 &
   sim=$!
   timeout 20 "$peer" --goal 3.5,1.8,0 --timeout-s 10 > "$out/goal${i}_peer.json" || true
-  wait $sim
+  wait $sim || true  # the outcome is in its summary.json
 done
 echo "bench_ros: slow subscriber" >&2
 timeout 60 "$bin" sim --config "$cfg" --world "$world" --map "$out/map.tpm" --route-to 3.5,1.8,0 \
   --ros --speed 1 --duration-s 30 --out "$out/slow" > "$out/slow.log" 2>&1 &
 sim=$!
 timeout 40 "$peer" --stay --timeout-s 31 --slow-ms 300 > "$out/slow_peer.json" || true
-wait $sim
+wait $sim || true  # the outcome is in its summary.json
 python3 - "$out" "$goal_runs" <<'PY'
 import csv, json, sys
 out, runs = sys.argv[1], int(sys.argv[2])
