@@ -40,8 +40,10 @@ toponav_library(toponav_app app_core
   session/ros_messages.cc
   session/session_common.cc
   session/sim_finish.cc
+  session/sim_pictures.cc
   session/sim_report.cc
   session/sim_session.cc
+  session/sim_world.cc
   session/telemetry.cc
   stack/robot_stack.cc
   stack/task_params.cc

@@ -33,8 +33,10 @@ enum class Topic : uint32_t {
 inline constexpr size_t kTopicCount = static_cast<size_t>(Topic::kCount);
 const char* TopicName(Topic t);
 const exec::log::RosMessageType& TopicType(Topic t);
+// The route is latched too (published through the frame queue as it changes): a subscriber that
+// joins later (RViz opened mid-run) sees the route the robot is on, not nothing until it changes.
 inline bool IsLatched(Topic t) {
-  return t == Topic::kTfStatic || t == Topic::kMap || t == Topic::kTopomap;
+  return t == Topic::kTfStatic || t == Topic::kMap || t == Topic::kTopomap || t == Topic::kRoute;
 }
 
 // What came in: a goal (/move_base_simple/goal), an initial pose (/initialpose) or a velocity

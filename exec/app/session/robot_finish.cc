@@ -143,16 +143,15 @@ int FinishRobot(const RunArgs& args, RobotRun* run, SessionResult* result) {
     run->bridge->Stop();
     summary["ros"] = BridgeJson(*run->bridge);
   }
-  int exit_code = WriteSummary(args.out_dir, outcome, &summary);
+  const bool more = run->recorder || !args.save_map_path.empty();
+  int exit_code = WriteSummary(args.out_dir, outcome, !more, &summary);
   SaveExploredMap(args, run, *result, &summary, &outcome);
   if (run->recorder) {
     run->recorder->Close(summary.dump(), exec::Milliseconds(result->frames * run->frame_ms));
     summary["log"] = run->bag_path;
     summary["recording"] = RecordingJson(*run->recorder, run->bag_path, &outcome);
   }
-  if (run->recorder || !args.save_map_path.empty()) {
-    exit_code = WriteSummary(args.out_dir, outcome, &summary);
-  }
+  if (more) exit_code = WriteSummary(args.out_dir, outcome, true, &summary);
   if (run->bridge) WriteBridgeTimings(*run->bridge, args.out_dir + "/ros_timing.csv");
   DrawRun(args, *run, outcome, *result);
   if (args.verbose) {

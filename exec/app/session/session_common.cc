@@ -250,8 +250,10 @@ nlohmann::json RecordingJson(const exec::log::Recorder& recorder, const std::str
           {"stopped_at_frame", recorder.stopped_at_frame()}};
 }
 
-int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, nlohmann::json* summary) {
+int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, bool final,
+                 nlohmann::json* summary) {
   outcome.AddTo(summary);
+  (*summary)["final"] = final;
   const exec::Status s = WriteJson(out_dir + "/summary.json", *summary, "summary");
   if (s.ok()) return outcome.exit_code();
   // Nothing on the disk says how the run ended: stderr and the exit code must.

@@ -68,7 +68,10 @@ nlohmann::json RecordingJson(const exec::log::Recorder& recorder, const std::str
                              RunOutcome* outcome);
 // Puts the outcome into the summary and writes DIR/summary.json atomically; returns the exit
 // code: the outcome's, or kExitOutputsLost (the outcome then on stderr) when it cannot be written.
-int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, nlohmann::json* summary);
+// A run writes it first with `final` false (`"final": false`: the map and the log were still to
+// be written; the outcome may yet change), then again, final, once they are.
+int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, bool final,
+                 nlohmann::json* summary);
 // The closing lines: "wrote DIR/summary.json, ..." naming only the outputs that are there (the
 // folder was claimed empty of them), and the outcome with the exit code the process returns.
 std::string ClosingLines(const std::string& out_dir, const RunOutcome& outcome, int exit_code);

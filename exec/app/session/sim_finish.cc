@@ -71,21 +71,24 @@ void FinishSim(const SimArgs& args, SimRun* run, SessionResult* result) {
   end.stop = args.stop;
   end.stop_signal = args.stop_signal;
   AssessMission(end, &outcome);
+  if (run->pacer->on()) summary["pacing"] = run->pacer->Json();
+  // The outcome on the disk first; again once the map is saved and the log closed.
+  const bool more = run->recorder || run->bridge || run->stack.explore() != nullptr;
+  result->exit_code = WriteSummary(args.out_dir, outcome, !more, &summary);
+  if (run->stack.explore() != nullptr) {
+    size_t saved_nodes = static_cast<size_t>(-1);  // the last save, even with no new node
+    SaveMap(args, run, &saved_nodes);
+  }
   if (!args.save_map_path.empty()) {
     summary["map"] = SavedMapJson(args.save_map_path, run->saved_map, run->map_error);
     if (!run->map_error.empty()) outcome.Add(Outcome::kSaveFailed, run->map_error);
   }
-  if (run->pacer->on()) summary["pacing"] = run->pacer->Json();
   if (run->bridge) {
-    run->bridge->Stop();  // every message sent is now published or counted
+    run->bridge->Stop();  // every message sent (the last /map included) is published or counted
     summary["ros"] = BridgeJson(*run->bridge);
   }
-  // The outcome on the disk first; again once the log is closed, if that changed it.
-  result->exit_code = WriteSummary(args.out_dir, outcome, &summary);
-  if (run->recorder) {
-    CloseRecording(run, *result, &summary, &outcome);
-    result->exit_code = WriteSummary(args.out_dir, outcome, &summary);
-  }
+  if (run->recorder) CloseRecording(run, *result, &summary, &outcome);
+  if (more) result->exit_code = WriteSummary(args.out_dir, outcome, true, &summary);
   if (run->bridge) WriteBridgeTimings(*run->bridge, args.out_dir + "/ros_timing.csv");
   Draw(args, *run, *result);
   if (!args.quiet) {

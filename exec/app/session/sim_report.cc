@@ -155,25 +155,6 @@ nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
   return j;
 }
 
-// The obstacles that appeared by the end, as circles (a polygon's bounding circle).
-std::vector<std::array<double, 3>> AppearedObstacles(const SimRun& run, double end_s) {
-  std::vector<std::array<double, 3>> out;
-  for (const hal::sim::SimObstacle& o : run.scenario.obstacles) {
-    if (o.appear_s > end_s) continue;
-    if (o.circle) {
-      out.push_back({o.x_m, o.y_m, o.r_m});
-    } else if (!o.polygon.empty()) {
-      double cx = 0.0, cy = 0.0, r = 0.0;
-      for (const auto& v : o.polygon) cx += v.x_m, cy += v.y_m;
-      cx /= static_cast<double>(o.polygon.size());
-      cy /= static_cast<double>(o.polygon.size());
-      for (const auto& v : o.polygon) r = std::max(r, std::hypot(v.x_m - cx, v.y_m - cy));
-      out.push_back({cx, cy, r});
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 nlohmann::json ExploredMapJson(const SimRun& run) {
@@ -288,88 +269,6 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
   result->peak_rss_kb = PeakRssKb();
   summary["peak_rss_kb"] = result->peak_rss_kb;
   return summary;
-}
-
-// run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
-void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
-  report::PictureInput picture;
-  const std::string goals = run.stack.explore() != nullptr
-                                ? std::string("exploration")
-                                : std::to_string(result.goals_reached) + "/" +
-                                      std::to_string(result.goals_total) + " goals";
-  picture.title = "toponav sim (world frame): " + run.world.source + ", " +
-                  std::to_string(result.frames) + " frames, " + goals + ", " +
-                  std::to_string(result.collisions) + " collisions";
-  picture.world = &run.sim->world();
-  picture.track = &run.telemetry->track();
-  picture.laser_points = &run.telemetry->laser_points();
-  picture.goals = run.on_map ? run.tour_world : run.scenario.goals;
-  picture.has_truth = true;
-  picture.appeared = AppearedObstacles(run, run.Seconds(result.frames));
-  if (const tasks::NavTask* nav = run.stack.nav(); nav != nullptr) {
-    // The controller's frame -> world: through the start pose from odom; a saved map's frame
-    // sits at its world origin.
-    const algorithms::Pose2d origin = nav->use_map_pose() ? run.map_in_world : run.scenario.start;
-    if (nav->reactive() != nullptr) {
-      for (const algorithms::Disk& d : nav->reactive()->obstacles()) {
-        const algorithms::Pose2d w = algorithms::Compose(origin, {d.x_m, d.y_m, 0.0});
-        picture.disks.push_back({w.x_m, w.y_m, d.r_m});
-      }
-    }
-    if (nav->astar_dwa() != nullptr) {
-      for (const algorithms::Pose2d& q : nav->astar_dwa()->path()) {
-        picture.path.push_back(algorithms::Compose(origin, {q.x_m, q.y_m, 0.0}));
-      }
-    }
-  }
-  std::string error;
-  if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
-  if (const tasks::ExploreTask* ex = run.stack.explore(); ex != nullptr) {
-    if (ex->vantage() != nullptr) {
-      const exec::Status s = internal::WriteJson(args.out_dir + "/explored_map.json",
-                                                 ExploredMapJson(run), "explored map");
-      if (!s.ok()) spdlog::error("{}", s.message());
-    }
-    const ExploreMeter& m = *run.explore_meter;
-    report::ExplorePicture map;
-    const nlohmann::json& e = result.exploration;
-    map.title = "toponav explore (" + e.value("method", std::string()) + "): " + run.world.source +
-                ", " + std::to_string(e.value("nodes", 0)) + " nodes, coverage " +
-                std::to_string(e.value("coverage", 0.0)).substr(0, 5) + ", overlap " +
-                std::to_string(e.value("overlap", 0.0)).substr(0, 4);
-    map.world = &run.sim->world();
-    map.cover = &m.coverage_cells();
-    map.overlap = &m.overlap_cells();
-    map.width = m.cover_width();
-    map.height = m.cover_height();
-    map.cell_m = m.cover_cell_m();
-    map.origin_x_m = m.cover_origin_x_m();
-    map.origin_y_m = m.cover_origin_y_m();
-    map.track = m.track();
-    if (ex->vantage() != nullptr) {
-      // The estimates live in the odom frame, which starts at the start pose.
-      for (const algorithms::ExploredNode& n : ex->map().nodes()) {
-        map.nodes.push_back(algorithms::Compose(run.scenario.start, n.pose));
-      }
-      for (const algorithms::ExploredEdge& ed : ex->map().edges())
-        map.edges.push_back({ed.from, ed.to});
-    } else {
-      for (const algorithms::Pose2d& g : ex->frontier()->goals()) {
-        map.nodes.push_back(algorithms::Compose(run.scenario.start, g));
-      }
-    }
-    if (!report::WriteExplorePng(args.out_dir + "/map.png", map, &error)) spdlog::warn("{}", error);
-  }
-  if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
-      pano.has_value()) {
-    const hal::sim::SimPose& p = run.sim->pose();
-    char caption[160];
-    std::snprintf(caption, sizeof(caption),
-                  "last panorama, t = %.1f s, robot at (%.2f m, %.2f m, %.2f rad) in the world",
-                  run.Seconds(result.frames), p.x_m, p.y_m, p.yaw_rad);
-    if (!report::WritePanoramaPng(args.out_dir + "/panorama.png", pano.value(), caption, &error))
-      spdlog::warn("{}", error);
-  }
 }
 
 void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result) {

@@ -79,6 +79,13 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result);
 nlohmann::json ExploredMapJson(const SimRun& run);
 // run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
 void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result);
+// The explore mission's map file (--save-map) and, with --ros, /map: when nodes were added since
+// the save that counted *saved_nodes (static_cast<size_t>(-1): whatever was added), atomically; a
+// failed save keeps the previous file and sets run->map_error (sim_session.cc).
+void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes);
+// A BARN world given alone (--world *.world): the challenge's start, goal and 100 s
+// (sim_world.cc).
+bool IsBarnRun(const SimArgs& args, const hal::sim::Scenario& scenario);
 // The end of the run (sim_finish.cc): summary.json with the outcome, the log closed, pictures;
 // result->exit_code is the outcome's.
 void FinishSim(const SimArgs& args, SimRun* run, SessionResult* result);

@@ -35,74 +35,6 @@ namespace toponav::app {
 
 namespace {
 
-// Spirals out from the grid's centre to the nearest cell with `clearance_m` free around it.
-// A BARN world given alone (--world *.world): the challenge's start, goal and 100 s.
-bool IsBarnRun(const SimArgs& args, const hal::sim::Scenario& scenario) {
-  return args.scenario_path.empty() && scenario.world_path.ends_with(".world");
-}
-
-bool FindFreeSpot(const algorithms::OccupancyGrid& g, double clearance_m, algorithms::Pose2d* out) {
-  const int cx = g.width() / 2, cy = g.height() / 2;
-  const int max_r = std::max(g.width(), g.height());
-  const int step = std::max(1, static_cast<int>(0.1 / g.resolution_m()));
-  for (int r = 0; r < max_r; r += step) {
-    for (int dy = -r; dy <= r; dy += step) {
-      for (int dx = -r; dx <= r; dx += step) {
-        if (std::max(std::abs(dx), std::abs(dy)) != r && r != 0) continue;
-        const double x = g.origin_x_m() + (cx + dx + 0.5) * g.resolution_m();
-        const double y = g.origin_y_m() + (cy + dy + 0.5) * g.resolution_m();
-        if (!g.DiskOverlaps(x, y, clearance_m)) {
-          *out = {x, y, 0.0};
-          return true;
-        }
-      }
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
-exec::Status PrepareSimWorld(const SimArgs& args, hal::sim::Scenario* scenario,
-                             hal::sim::World* world) {
-  if (!args.scenario_path.empty()) {
-    if (exec::Status s = hal::sim::LoadScenario(args.scenario_path, scenario); !s.ok()) return s;
-  }
-  if (!args.world_path.empty()) scenario->world_path = args.world_path;
-  if (scenario->world_path.empty()) {
-    // No world given: an empty 12 m x 12 m room with walls, the robot in the middle.
-    *world = hal::sim::EmptyRoom();
-    scenario->source = "(no scenario)";
-    if (!args.has_start) return exec::Status::Ok();
-    scenario->start = args.start;
-    scenario->source = "--start";
-    return hal::sim::CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
-  }
-  if (exec::Status s = hal::sim::LoadWorld(scenario->world_path, scenario->resolution_m, world);
-      !s.ok()) {
-    // Name the scenario that referred to the world, unless --world gave it.
-    if (!args.world_path.empty()) return s;
-    return exec::Status::Error(scenario->source + ": key 'world': " + s.message());
-  }
-  if (IsBarnRun(args, *scenario)) {
-    scenario->start = {-2.25, 3.0, M_PI / 2};  // the BARN challenge's start, goal and limit
-    scenario->goals = {{-2.25, 13.0, M_PI / 2}};
-    scenario->time_limit_s = 100.0;
-  } else if (args.scenario_path.empty()) {
-    // A world without a scenario: start at the free spot nearest the world's centre.
-    if (!FindFreeSpot(world->grid, args.config.robot.radius_m + 0.1, &scenario->start)) {
-      return exec::Status::Error(scenario->world_path + ": no free spot for the robot");
-    }
-  }
-  if (args.has_start) {
-    scenario->start = args.start;
-    if (args.scenario_path.empty()) scenario->source = "--start";
-  }
-  return hal::sim::CheckScenarioAgainstWorld(*scenario, *world, args.config.robot.radius_m);
-}
-
-namespace {
-
 using internal::SimRun;
 
 // Goals are given in the world frame; the drive works in the odom frame, which starts at the
@@ -225,7 +157,8 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
     if (!refused.empty()) spdlog::warn("paced without real-time guarantees: {}", refused);
   }
   const bool explore = args.mission == "explore";  // the options were checked by PrepareOnMap
-  const bool limited = !explore && (!args.scenario_path.empty() || IsBarnRun(args, run->scenario));
+  const bool limited =
+      !explore && (!args.scenario_path.empty() || internal::IsBarnRun(args, run->scenario));
   const double duration_s = args.duration_s > 0 ? args.duration_s
                             : limited           ? run->scenario.time_limit_s
                             : explore           ? config.explore.sim_duration_s
@@ -340,6 +273,49 @@ void AttachObservers(SimRun* run) {
   }
 }
 
+// Runs to the time limit, or 1 s past the last goal, or until *stop; progress on stderr.
+void RunFrames(const SimArgs& args, SimRun* run) {
+  const int64_t step = std::max<int64_t>(1, run->frames / 50);
+  int64_t done = 0;
+  int64_t settle = -1;
+  size_t saved_nodes = 0;
+  while (done < run->frames && (args.stop == nullptr || !args.stop->load())) {
+    const int64_t n = std::min(step, run->frames - done);
+    for (int64_t i = 0; i < n && settle != 0; ++i) {
+      run->pacer->WaitFor(done + i);
+      run->executive->RunFrame();
+      if (settle > 0) --settle;
+      const bool ended = MissionEnded(run->stack, run->waypoints.size(), false);
+      // A rejected global start: the robot will not move, the run ends now (with ROS an
+      // operator may still give the pose).
+      if (run->global_watch && run->global_watch->rejected() && !run->bridge) settle = 0;
+      if (run->loc_watch && run->loc_watch->gave_up()) settle = 0;  // it would drive blind
+      // With ROS the goals keep coming: the run ends at its time limit (or Ctrl-C).
+      if (settle < 0 && ended && !run->bridge) {
+        settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
+      }
+    }
+    done += n;
+    internal::SaveMap(args, run, &saved_nodes);  // a crash loses at most the last 2 % of the run
+    if (!args.quiet) {
+      internal::Progress("sim", static_cast<double>(done) / static_cast<double>(run->frames));
+    }
+    if (settle == 0) break;
+  }
+  // A pose graph job still in flight reaches the map: after the last frame, so the run is the same.
+  // Then the place job's last run: every node gets its place.
+  if (tasks::ExploreTask* ex = run->stack.mutable_explore(); ex != nullptr) {
+    ex->FinishPoseGraph();
+    ex->FinishPlaces();
+  }
+  // The last save (even with no node since the previous one) is FinishSim's, after the summary.
+}
+
+// summary.json's `route`: a routed run's goals and where it ended against route_to.
+}  // namespace
+
+namespace internal {
+
 // The explore mission's map file, when asked for and when nodes were added since the last save.
 void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   const tasks::ExploreTask* ex = run->stack.explore();
@@ -367,47 +343,7 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes) {
   *saved_nodes = nodes;
 }
 
-// Runs to the time limit, or 1 s past the last goal, or until *stop; progress on stderr.
-void RunFrames(const SimArgs& args, SimRun* run) {
-  const int64_t step = std::max<int64_t>(1, run->frames / 50);
-  int64_t done = 0;
-  int64_t settle = -1;
-  size_t saved_nodes = 0;
-  while (done < run->frames && (args.stop == nullptr || !args.stop->load())) {
-    const int64_t n = std::min(step, run->frames - done);
-    for (int64_t i = 0; i < n && settle != 0; ++i) {
-      run->pacer->WaitFor(done + i);
-      run->executive->RunFrame();
-      if (settle > 0) --settle;
-      const bool ended = MissionEnded(run->stack, run->waypoints.size(), false);
-      // A rejected global start: the robot will not move, the run ends now (with ROS an
-      // operator may still give the pose).
-      if (run->global_watch && run->global_watch->rejected() && !run->bridge) settle = 0;
-      if (run->loc_watch && run->loc_watch->gave_up()) settle = 0;  // it would drive blind
-      // With ROS the goals keep coming: the run ends at its time limit (or Ctrl-C).
-      if (settle < 0 && ended && !run->bridge) {
-        settle = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
-      }
-    }
-    done += n;
-    SaveMap(args, run, &saved_nodes);  // a crash loses at most the last 2 % of the run
-    if (!args.quiet) {
-      internal::Progress("sim", static_cast<double>(done) / static_cast<double>(run->frames));
-    }
-    if (settle == 0) break;
-  }
-  // A pose graph job still in flight reaches the map: after the last frame, so the run is the same.
-  // Then the place job's last run: every node gets its place.
-  if (tasks::ExploreTask* ex = run->stack.mutable_explore(); ex != nullptr) {
-    ex->FinishPoseGraph();
-    ex->FinishPlaces();
-  }
-  saved_nodes = static_cast<size_t>(-1);
-  SaveMap(args, run, &saved_nodes);  // the end, even with no node since the last save
-}
-
-// summary.json's `route`: a routed run's goals and where it ended against route_to.
-}  // namespace
+}  // namespace internal
 
 // Prepare, run, summarize, draw.
 namespace {
