@@ -77,6 +77,8 @@ struct RobotRun {
   double wall_s = 0.0;
 };
 
+// The line a robot run prints at its start: where its frames start (robot_session.cc).
+std::string StartLine(const RobotRun& run);
 // After the frames: the base stopped, summary.json (with the outcome) first, then the map and
 // the log, then the picture; returns the exit code.
 int FinishRobot(const RunArgs& args, RobotRun* run, SessionResult* result);

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -193,6 +194,28 @@ exec::Status OpenRobot(const RunArgs& args, RobotRun* run) {
   return exec::Status::Ok();
 }
 
+}  // namespace
+
+// Where the run's frames start: a robot knows no world, only the map (or its odom frame).
+std::string StartLine(const RobotRun& run) {
+  if (!run.mission.on_map) {
+    return "start: the odom frame's origin (no map); an explored map's frame is this odom frame";
+  }
+  if (run.mission.loaded.global_start) {
+    return "start: on the map, found by the global start before anything moves; goals are in the "
+           "map's frame";
+  }
+  const algorithms::Pose2d& p = run.mission.loaded.map_start;
+  char line[160];
+  std::snprintf(line, sizeof(line),
+                "start: (%.3f m, %.3f m, %.3f rad) in the map (--map-start); goals are in the "
+                "map's frame",
+                p.x_m, p.y_m, p.yaw_rad);
+  return line;
+}
+
+namespace {
+
 // Until the duration, a signal, or 1 s after the mission ended (an exploration that finished, a
 // tour whose goals all ended); then the base gets a zero velocity, whatever ended the run.
 void RunFrames(const RunArgs& args, RobotRun* run) {
@@ -226,6 +249,7 @@ SessionResult RunRobot(const RunArgs& args) {
     return result;
   }
   if (args.verbose) std::cout << exec::FormatTaskTable(run.executive->table()) << "\n";
+  std::cout << internal::StartLine(run) << std::endl;
   internal::RunFrames(args, &run);
   result.exit_code = internal::FinishRobot(args, &run, &result);
   return result;
