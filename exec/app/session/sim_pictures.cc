@@ -96,6 +96,46 @@ void ToMapFrame(const algorithms::Pose2d& map_in_world, const algorithms::Occupa
   p->laser_points = &out->points;
 }
 
+// An explore mission's explored_map.json and map.png (coverage, nodes and edges, world frame).
+void DrawExploration(const SimArgs& args, const SimRun& run, const tasks::ExploreTask& ex,
+                     const SessionResult& result) {
+  std::string error;
+  if (ex.vantage() != nullptr) {
+    const exec::Status s = internal::WriteJson(args.out_dir + "/explored_map.json",
+                                               ExploredMapJson(run), "explored map");
+    if (!s.ok()) spdlog::error("{}", s.message());
+  }
+  const ExploreMeter& m = *run.explore_meter;
+  report::ExplorePicture map;
+  const nlohmann::json& e = result.exploration;
+  map.title = "toponav explore, world frame (" + e.value("method", std::string()) +
+              "): " + run.world.source + ", " + std::to_string(e.value("nodes", 0)) +
+              " nodes, coverage " + std::to_string(e.value("coverage", 0.0)).substr(0, 5) +
+              ", overlap " + std::to_string(e.value("overlap", 0.0)).substr(0, 4);
+  map.world = &run.sim->world();
+  map.cover = &m.coverage_cells();
+  map.overlap = &m.overlap_cells();
+  map.width = m.cover_width();
+  map.height = m.cover_height();
+  map.cell_m = m.cover_cell_m();
+  map.origin_x_m = m.cover_origin_x_m();
+  map.origin_y_m = m.cover_origin_y_m();
+  map.track = m.track();
+  if (ex.vantage() != nullptr) {
+    // The estimates live in the odom frame, which starts at the start pose.
+    for (const algorithms::ExploredNode& n : ex.map().nodes()) {
+      map.nodes.push_back(algorithms::Compose(run.scenario.start, n.pose));
+    }
+    for (const algorithms::ExploredEdge& ed : ex.map().edges())
+      map.edges.push_back({ed.from, ed.to});
+  } else {
+    for (const algorithms::Pose2d& g : ex.frontier()->goals()) {
+      map.nodes.push_back(algorithms::Compose(run.scenario.start, g));
+    }
+  }
+  if (!report::WriteExplorePng(args.out_dir + "/map.png", map, &error)) spdlog::warn("{}", error);
+}
+
 }  // namespace
 
 // run.png (map, track, laser points, goals, disks or the A* path) and panorama.png.
@@ -139,40 +179,7 @@ void Draw(const SimArgs& args, const SimRun& run, const SessionResult& result) {
   std::string error;
   if (!report::WriteRunPng(args.out_dir + "/run.png", picture, &error)) spdlog::warn("{}", error);
   if (const tasks::ExploreTask* ex = run.stack.explore(); ex != nullptr) {
-    if (ex->vantage() != nullptr) {
-      const exec::Status s = internal::WriteJson(args.out_dir + "/explored_map.json",
-                                                 ExploredMapJson(run), "explored map");
-      if (!s.ok()) spdlog::error("{}", s.message());
-    }
-    const ExploreMeter& m = *run.explore_meter;
-    report::ExplorePicture map;
-    const nlohmann::json& e = result.exploration;
-    map.title = "toponav explore, world frame (" + e.value("method", std::string()) +
-                "): " + run.world.source + ", " + std::to_string(e.value("nodes", 0)) +
-                " nodes, coverage " + std::to_string(e.value("coverage", 0.0)).substr(0, 5) +
-                ", overlap " + std::to_string(e.value("overlap", 0.0)).substr(0, 4);
-    map.world = &run.sim->world();
-    map.cover = &m.coverage_cells();
-    map.overlap = &m.overlap_cells();
-    map.width = m.cover_width();
-    map.height = m.cover_height();
-    map.cell_m = m.cover_cell_m();
-    map.origin_x_m = m.cover_origin_x_m();
-    map.origin_y_m = m.cover_origin_y_m();
-    map.track = m.track();
-    if (ex->vantage() != nullptr) {
-      // The estimates live in the odom frame, which starts at the start pose.
-      for (const algorithms::ExploredNode& n : ex->map().nodes()) {
-        map.nodes.push_back(algorithms::Compose(run.scenario.start, n.pose));
-      }
-      for (const algorithms::ExploredEdge& ed : ex->map().edges())
-        map.edges.push_back({ed.from, ed.to});
-    } else {
-      for (const algorithms::Pose2d& g : ex->frontier()->goals()) {
-        map.nodes.push_back(algorithms::Compose(run.scenario.start, g));
-      }
-    }
-    if (!report::WriteExplorePng(args.out_dir + "/map.png", map, &error)) spdlog::warn("{}", error);
+    DrawExploration(args, run, *ex, result);
   }
   if (auto pano = run.executive->bus().Peek<tasks::PanoramaMsg>(tasks::kChannelPanorama);
       pano.has_value()) {

@@ -86,6 +86,9 @@ void SaveMap(const SimArgs& args, SimRun* run, size_t* saved_nodes);
 // A BARN world given alone (--world *.world): the challenge's start, goal and 100 s
 // (sim_world.cc).
 bool IsBarnRun(const SimArgs& args, const hal::sim::Scenario& scenario);
+// --labels: the floor's rooms, checked against each other and against the world (labels of
+// another floor are refused), painted apart for the simulated camera (sim_world.cc).
+exec::Status PaintRooms(const SimArgs& args, SimRun* run);
 // The end of the run (sim_finish.cc): summary.json with the outcome, the log closed, pictures;
 // result->exit_code is the outcome's.
 void FinishSim(const SimArgs& args, SimRun* run, SessionResult* result);

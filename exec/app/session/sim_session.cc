@@ -121,20 +121,7 @@ exec::Status PrepareSimRun(const SimArgs& args, SimRun* run) {
   run->sim = std::make_unique<hal::sim::SimEnvironment>(
       EnvironmentParamsFrom(config), run->world.grid, run->scenario, config.executive.seed);
   run->executive->SetEnvironment(run->sim.get());
-  if (!args.labels_path.empty()) {
-    std::vector<algorithms::RoomPolygon> polygons;
-    if (exec::Status s = datasets::LoadFloorLabels(args.labels_path, &polygons); !s.ok()) return s;
-    run->rooms = std::make_unique<algorithms::RoomMap>(polygons);
-    if (exec::Status s = datasets::CheckRoomOverlaps(args.labels_path, *run->rooms); !s.ok()) {
-      return s;
-    }
-    if (exec::Status s = datasets::CheckLabelsCoverWorld(args.labels_path, *run->rooms,
-                                                         run->world.grid, run->world.source);
-        !s.ok()) {
-      return s;
-    }
-    run->sim->SetRoomPaint(run->rooms.get(), kRoomPaintSeed);
-  }
+  if (exec::Status s = internal::PaintRooms(args, run); !s.ok()) return s;
   hal::sim::SimEnvironment& sim = *run->sim;
   DevicePorts ports{sim.base_port(), sim.front_laser_port(), sim.rear_laser_port(),
                     sim.camera_port()};

@@ -2,6 +2,7 @@
 // and goal, or an empty room; the start where the robot fits.
 #include <cmath>
 
+#include "exec/app/datasets/floor_labels.h"
 #include "exec/app/session/session.h"
 #include "exec/app/session/sim_run.h"
 #include "hal/sim/scenario_loader.h"
@@ -13,6 +14,25 @@ namespace internal {
 
 bool IsBarnRun(const SimArgs& args, const hal::sim::Scenario& scenario) {
   return args.scenario_path.empty() && scenario.world_path.ends_with(".world");
+}
+
+// --labels: the floor's rooms, checked against each other and the world, painted apart for the
+// simulated camera.
+exec::Status PaintRooms(const SimArgs& args, SimRun* run) {
+  if (args.labels_path.empty()) return exec::Status::Ok();
+  std::vector<algorithms::RoomPolygon> polygons;
+  if (exec::Status s = datasets::LoadFloorLabels(args.labels_path, &polygons); !s.ok()) return s;
+  run->rooms = std::make_unique<algorithms::RoomMap>(polygons);
+  if (exec::Status s = datasets::CheckRoomOverlaps(args.labels_path, *run->rooms); !s.ok()) {
+    return s;
+  }
+  if (exec::Status s = datasets::CheckLabelsCoverWorld(args.labels_path, *run->rooms,
+                                                       run->world.grid, run->world.source);
+      !s.ok()) {
+    return s;
+  }
+  run->sim->SetRoomPaint(run->rooms.get(), kRoomPaintSeed);
+  return exec::Status::Ok();
 }
 
 }  // namespace internal
