@@ -20,9 +20,9 @@ peer=${ROS_PEER_BIN:-build/tests/ros_peer}
 cfg=config/kobuki.yaml
 world=config/worlds/two_rooms.yaml
 rm -rf "$out"
-mkdir -p "$out/ros/log"
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$out/ros" ROS_LOG_DIR="$out/ros/log"
+. scripts/ros_env.sh
+private_ros "$out"
+# Not niced (start_master's): the figures here are the master's and the bridge's own.
 rosmaster --core -p "$port" > "$out/master.log" 2>&1 &
 master=$!
 trap 'kill $master 2> /dev/null || true' EXIT

@@ -10,16 +10,16 @@ out="${1:-docs/rviz_explore.png}"
 wait_s="${2:-40}"
 bin=build/toponav
 work=$(mktemp -d)
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$work/ros" ROS_LOG_DIR="$work/ros/log"
+. scripts/ros_env.sh
+private_ros "$work"
 display=":$((90 + RANDOM % 9))"
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2> /dev/null || true; done; }
 trap cleanup EXIT
 Xvfb "$display" -screen 0 1280x800x24 > "$work/xvfb.log" 2>&1 &
 pids+=($!)
-rosmaster --core -p "$port" > "$work/master.log" 2>&1 &
-pids+=($!)
+start_master
+pids+=("$master_pid")
 sleep 2
 "$bin" sim --config config/kobuki.yaml --world config/worlds/two_rooms.yaml --mission explore \
   --ros --speed 1 --duration-s $((wait_s + 20)) --out "$work/explore" > "$work/sim.log" 2>&1 &

@@ -93,12 +93,19 @@ rc=0; "$bin" sim --config scripted.yaml --duration-s 5 --out s_ro/run > s_ro.log
 check sim read_only_folder "$rc" 2 s_ro/run/summary.json - s_ro.log
 grep -q "s_ro/run: cannot create the output folder: Read-only file system" s_ro.log || fail "sim read_only_folder: not named"
 
-for sig in INT TERM HUP; do
+# signalled KIND SIG OUT COMMAND...: COMMAND (recording into OUT) stopped by SIG after 2 s must
+# end with the signal's exit code and outcome, and its log must replay bit for bit.
+signalled() {
+  local kind=$1 sig=$2 dir=$3 want o pid rc
+  shift 3
   case $sig in INT) want=130 o=interrupted ;; TERM) want=143 o=terminated ;; HUP) want=129 o=terminated ;; esac
-  "$bin" sim --config scripted.yaml --speed 1 --duration-s 60 --record --out "s_$sig" > "s_$sig.log" 2>&1 &
+  "$@" --record --out "$dir" > "$dir.log" 2>&1 &
   pid=$!; sleep 2; kill -s "$sig" $pid; wait $pid; rc=$?
-  check sim "SIG$sig" "$rc" "$want" "s_$sig/summary.json" "$o" "s_$sig.log"
-  replays "s_$sig/run.bag" whole
+  check "$kind" "SIG$sig" "$rc" "$want" "$dir/summary.json" "$o" "$dir.log"
+  replays "$dir/run.bag" whole
+}
+for sig in INT TERM HUP; do
+  signalled sim "$sig" "s_$sig" "$bin" sim --config scripted.yaml --speed 1 --duration-s 60
 done
 
 # ---- run, over the emulated robot ----
@@ -149,12 +156,8 @@ rc=0; "$bin" run --config robot.yaml --duration-s 2 --out r_ro/run > r_ro.log 2>
 check run read_only_folder "$rc" 2 r_ro/run/summary.json - r_ro.log
 
 for sig in INT TERM HUP; do
-  case $sig in INT) want=130 o=interrupted ;; TERM) want=143 o=terminated ;; HUP) want=129 o=terminated ;; esac
   emu 6 "r_$sig.emu"
-  "$bin" run --config robot.yaml --record --out "r_$sig" > "r_$sig.log" 2>&1 &
-  pid=$!; sleep 2; kill -s "$sig" $pid; wait $pid; rc=$?
-  check run "SIG$sig" "$rc" "$want" "r_$sig/summary.json" "$o" "r_$sig.log"
-  replays "r_$sig/run.bag" whole
+  signalled run "$sig" "r_$sig" "$bin" run --config robot.yaml
   stopped "r_$sig.emu" "SIG$sig"
 done
 

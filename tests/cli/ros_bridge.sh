@@ -13,16 +13,11 @@
 set -eu
 bin=$1 peer=$2 src=$3 out=$4
 rm -rf "$out"
-mkdir -p "$out/ros/log"
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$out/ros" ROS_LOG_DIR="$out/ros/log"
-unset ROS_HOSTNAME || true
+# private_ros and start_master (a niced master, as the peers below: the test's helpers must not
+# take the paced run's CPU).
+. "$src/scripts/ros_env.sh"
+private_ros "$out"
 master_pid="" sim_pid=""
-start_master() {
-  # Niced, as the peers below: the test's helpers must not take the paced run's CPU.
-  nice -n 19 rosmaster --core -p "$port" >> "$out/master.log" 2>&1 &
-  master_pid=$!
-}
 cleanup() {
   [ -n "$sim_pid" ] && kill "$sim_pid" 2> /dev/null || true
   [ -n "$master_pid" ] && kill "$master_pid" 2> /dev/null || true

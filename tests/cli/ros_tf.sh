@@ -8,10 +8,8 @@
 set -eu
 bin=$1 src=$2 out=$3
 rm -rf "$out"
-mkdir -p "$out/ros/log"
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$out/ros" ROS_LOG_DIR="$out/ros/log"
-unset ROS_HOSTNAME || true
+. "$src/scripts/ros_env.sh"
+private_ros "$out"
 master_pid="" sim_pid=""
 cleanup() {
   [ -n "$sim_pid" ] && kill "$sim_pid" 2> /dev/null || true
@@ -26,8 +24,7 @@ fail() {
 cfg="$src/config/kobuki.yaml"
 world="$src/config/worlds/two_rooms.yaml"
 check="/usr/bin/python3 $src/tests/ros/tf_check.py"
-nice -n 19 rosmaster --core -p "$port" >> "$out/master.log" 2>&1 &
-master_pid=$!
+start_master
 topics="/scan /scan_front /scan_rear /odom /toponav/route /map"
 
 # 1. Exploring: the map grows in the frame `map`, the robot in `odom` under it.

@@ -11,18 +11,14 @@
 #include <vector>
 
 #include "tests/support/file_size_limit.h"
+#include "tests/support/temp_dir.h"
 
 namespace toponav::exec {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("toponav_atomic_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return toponav::testing::TempDir("atomic_file", name); }
 
 std::string Read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -46,10 +46,16 @@ std::string& CommandLineStore() {
 void SetCommandLine(std::string line) { CommandLineStore() = std::move(line); }
 const std::string& CommandLineText() { return CommandLineStore(); }
 
-void AddOverwriteOption(CLI::App* app, bool* overwrite) {
+void AddOutputOptions(CLI::App* app, bool* overwrite, bool* verbose, bool* record_if_space) {
   app->add_flag("--overwrite", *overwrite,
                 "--out may hold an earlier run's outputs: remove them first (without it such a "
                 "folder is refused)");
+  app->add_flag("--verbose", *verbose,
+                "print the task table at the start and the per-task CPU table at the end (both "
+                "are in summary.json either way)");
+  app->add_flag("--record-if-space", *record_if_space,
+                "with --record: when the disk lacks the room the log needs, run without recording "
+                "(and say so) instead of refusing");
 }
 
 int RunInOutputFolder(const std::string& out_dir, bool overwrite, const std::function<int()>& run) {

@@ -49,9 +49,10 @@ std::atomic<int>* StopSignal();
 void SetCommandLine(std::string line);
 const std::string& CommandLineText();
 
-// --overwrite, and the claim on --out DIR (session/output_folder.h) that `sim` and `run` hold for
-// the whole run: a folder in use or holding an earlier run's outputs is refused (exit 2).
-void AddOverwriteOption(CLI::App* app, bool* overwrite);
+// The claim on --out DIR (session/output_folder.h) that `sim` and `run` hold for the whole run:
+// a folder in use or holding an earlier run's outputs is refused (exit 2).
+// --overwrite, --verbose and --record-if-space: the options `sim` and `run` share.
+void AddOutputOptions(CLI::App* app, bool* overwrite, bool* verbose, bool* record_if_space);
 int RunInOutputFolder(const std::string& out_dir, bool overwrite, const std::function<int()>& run);
 void InstallStopSignals();
 

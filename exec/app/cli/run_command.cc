@@ -27,14 +27,8 @@ void AddRunCommand(CLI::App& app, Commands* commands) {
                 "with --map: where the robot stands in the map (without it the robot finds "
                 "itself on the map by camera and laser, or says why it cannot)",
                 &o->args.map_start, &o->args.has_map_start);
-  run->add_flag("--record-if-space", o->args.record_if_space,
-                "with --record: when the disk lacks the room the log needs, run without recording "
-                "(and say so) instead of refusing");
   AddRosOptions(run, &o->args, false);
-  AddOverwriteOption(run, &o->args.overwrite);
-  run->add_flag("--verbose", o->args.verbose,
-                "print the task table at the start and the per-task CPU table at the end (both "
-                "are in summary.json either way)");
+  AddOutputOptions(run, &o->args.overwrite, &o->args.verbose, &o->args.record_if_space);
   commands->Add(run, RunConfigured(o, [](const RunArgs& a) {
                   return RunInOutputFolder(a.out_dir, a.overwrite,
                                            [&a] { return RunRobot(a).exit_code; });

@@ -41,14 +41,8 @@ void AddSimCommand(CLI::App& app, Commands* commands) {
                 "with --map and no --map-start, the map is placed by its world origin)",
                 &o->args.start, &o->args.has_start);
   sim->add_flag("--record", o->args.record, "record a ROS 1 bag (DIR/run.bag)");
-  sim->add_flag("--record-if-space", o->args.record_if_space,
-                "with --record: when the disk lacks the room the log needs, run without recording "
-                "(and say so) instead of refusing");
   AddRosOptions(sim, &o->args, true);
-  AddOverwriteOption(sim, &o->args.overwrite);
-  sim->add_flag("--verbose", o->args.verbose,
-                "print the task table at the start and the per-task CPU table at the end (both "
-                "are in summary.json either way)");
+  AddOutputOptions(sim, &o->args.overwrite, &o->args.verbose, &o->args.record_if_space);
   commands->Add(sim, RunConfigured(o, [](const SimArgs& a) {
                   return RunInOutputFolder(a.out_dir, a.overwrite,
                                            [&a] { return RunSim(a).exit_code; });

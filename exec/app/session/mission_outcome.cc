@@ -39,11 +39,11 @@ void AssessGoals(const MissionEnd& e, RunOutcome* out) {
   size_t arrived = 0, pending = 0;
   std::string first_failed;
   for (size_t i = 0; i < goals.size(); ++i) {
-    if (goals[i] == "arrived" || goals[i] == "preempted") {
-      arrived += goals[i] == "arrived";
+    if (goals[i] == "arrived") {
+      ++arrived;
     } else if (goals[i] == "pending") {
       ++pending;
-    } else if (first_failed.empty()) {
+    } else if (goals[i] != "preempted" && first_failed.empty()) {  // preempted: not a failure
       first_failed =
           "goal " + std::to_string(i + 1) + " of " + std::to_string(goals.size()) + ": " + goals[i];
     }

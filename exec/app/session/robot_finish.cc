@@ -111,9 +111,9 @@ void DrawRun(const RunArgs& args, const RobotRun& run, const RunOutcome& outcome
   if (run.mission.on_map) {
     // Where it started on the map: --map-start, or what the global start found.
     algorithms::Pose2d start = run.mission.loaded.map_start;
-    const nlohmann::json g = run.global_watch->Json();
-    if (run.stack.global_loc() != nullptr && g.value("state", "") == "located") {
-      start = {g["pose"][0].get<double>(), g["pose"][1].get<double>(), g["pose"][2].get<double>()};
+    if (const tasks::GlobalLocTask* g = run.stack.global_loc();
+        g != nullptr && g->last().final && !run.global_watch->rejected()) {
+      start = {g->last().x_m, g->last().y_m, g->last().yaw_rad};
     }
     for (TrackPoint& p : track) {
       const algorithms::Pose2d m = algorithms::Compose(start, {p.odom_x_m, p.odom_y_m, 0.0});

@@ -16,6 +16,7 @@
 #include "algorithms/topomap/hierarchy_check.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/mission_map.h"
+#include "exec/app/session/output_folder.h"
 #include "exec/app/session/reference_map_json.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/telemetry.h"
@@ -263,8 +264,7 @@ int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, bool fin
 
 std::string ClosingLines(const std::string& out_dir, const RunOutcome& outcome, int exit_code) {
   std::string wrote;
-  for (const char* name :
-       {"summary.json", "run.png", "map.png", "explored_map.json", "run.bag", "ros_timing.csv"}) {
+  for (const std::string& name : RunOutputs()) {
     std::error_code ec;
     if (!std::filesystem::exists(std::filesystem::path(out_dir) / name, ec)) continue;
     wrote += (wrote.empty() ? "wrote " : ", ") + out_dir + "/" + name;

@@ -32,11 +32,9 @@ algorithms::Pose2d Telemetry::ToWorld(double x, double y, double yaw) const {
   return {origin_.x_m + c * x - s * y, origin_.y_m + s * x + c * y, origin_.yaw_rad + yaw};
 }
 
-void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
-                           const std::vector<uint64_t>& /*hashes*/) {
-  if (safe_cmd_.has_value() && safe_cmd_.value().stop_reason != 0) ++stop_frames_;
-  if (frame % every_frames_ != 0 || !odom_.has_value()) return;
-  const tasks::OdometryMsg& o = odom_.value();
+// The run picture's track point, and once a second the latest merged scan in the world frame
+// (ground truth pose in simulation).
+void Telemetry::RecordTrack(int64_t frame, exec::Duration now, const tasks::OdometryMsg& o) {
   const algorithms::Pose2d ow = ToWorld(o.x_m, o.y_m, o.yaw_rad);
   TrackPoint p;
   p.t_s = exec::ToSeconds(now);
@@ -49,7 +47,6 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
   p.stop_reason = safe_cmd_.has_value() ? safe_cmd_.value().stop_reason : 0;
   track_.push_back(p);
 
-  // Once a second, the latest merged scan in the world frame (ground truth pose in simulation).
   if (scan_.has_value() && scan_.seq() != last_scan_seq_ && frame % (10 * every_frames_) == 0 &&
       laser_points_.size() + tasks::ScanMsg::kMaxPoints < laser_points_.capacity()) {
     last_scan_seq_ = scan_.seq();
@@ -64,6 +61,14 @@ void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
                                  static_cast<float>(base.y_m + s * scan.x_m[i] + c * scan.y_m[i]));
     }
   }
+}
+
+void Telemetry::OnFrameEnd(int64_t frame, exec::Duration now,
+                           const std::vector<uint64_t>& /*hashes*/) {
+  if (safe_cmd_.has_value() && safe_cmd_.value().stop_reason != 0) ++stop_frames_;
+  if (frame % every_frames_ != 0 || !odom_.has_value()) return;
+  const tasks::OdometryMsg& o = odom_.value();
+  RecordTrack(frame, now, o);
   if (recorder_ == nullptr && bridge_ == nullptr) return;
   using bridge::Topic;
   PlanarState st{BagTimeNs(now), o.x_m, o.y_m, o.yaw_rad, o.v_mps, o.omega_radps};

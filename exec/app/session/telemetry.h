@@ -62,6 +62,7 @@ class Telemetry final : public exec::FrameObserver {
 
  private:
   algorithms::Pose2d ToWorld(double x, double y, double yaw) const;
+  void RecordTrack(int64_t frame, exec::Duration now, const tasks::OdometryMsg& o);
   int64_t BagTimeNs(exec::Duration now) const {
     return recorder_ != nullptr ? recorder_->BagTimeNs(now) : now.count() + epoch_ns_;
   }

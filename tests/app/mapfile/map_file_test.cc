@@ -12,6 +12,7 @@
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/map_tools.h"
+#include "tests/support/temp_dir.h"
 
 namespace toponav::app::mapfile {
 namespace {
@@ -19,13 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using algorithms::TopoMap;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("toponav_mapfile_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return toponav::testing::TempDir("map_file", name); }
 
 // A scan from (ox, 0) inside a circular room of radius r centred at the origin (720 beams).
 void RingScan(double ox, double r, std::vector<float>* xs, std::vector<float>* ys) {

@@ -12,18 +12,14 @@
 #include "exec/app/session/outcome.h"
 #include "exec/app/session/session.h"
 #include "tests/support/file_size_limit.h"
+#include "tests/support/temp_dir.h"
 
 namespace toponav::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("toponav_full_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return toponav::testing::TempDir("disk_full", name); }
 
 SimArgs Scripted(const fs::path& dir, bool record) {
   SimArgs args;

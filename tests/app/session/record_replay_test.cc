@@ -12,6 +12,7 @@
 
 #include "exec/app/session/session.h"
 #include "exec/log/bag_reader.h"
+#include "tests/support/temp_dir.h"
 
 namespace toponav::app {
 namespace {
@@ -19,10 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("toponav_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return toponav::testing::TempDir("record_replay", name);
 }
 
 SessionResult Sim(const fs::path& dir, double seconds, bool record, uint64_t seed = 1) {
