@@ -65,6 +65,13 @@ TEST(OutputFolderTest, EarlierOutputsAreRefusedOrClearedWithOverwrite) {
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not an output: kept
 }
 
+TEST(OutputFolderTest, AnEmptyNameIsRefusedAsSuch) {
+  std::unique_ptr<OutputFolder> claim;
+  const exec::Status s = OutputFolder::Claim("", Opts(), &claim);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "--out: the output folder's name is empty");
+}
+
 TEST(OutputFolderTest, AFolderThatCannotBeCreatedIsNamed) {
   const fs::path file = TempDir("file");
   fs::create_directories(file.parent_path());
