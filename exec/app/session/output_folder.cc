@@ -81,7 +81,8 @@ std::string CommandLine(int argc, char** argv) {
 
 exec::Status OutputFolder::Claim(const std::string& path, const Options& options,
                                  std::unique_ptr<OutputFolder>* out) {
-  if (path.empty()) return exec::Status::Error("--out: the output folder's name is empty");
+  if (path.empty())
+    return exec::Status::Error("the output folder's name (--out, or emulate's --dir) is empty");
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec) return exec::Status::Error(path + ": cannot create the output folder: " + ec.message());

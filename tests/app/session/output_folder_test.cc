@@ -69,7 +69,7 @@ TEST(OutputFolderTest, AnEmptyNameIsRefusedAsSuch) {
   std::unique_ptr<OutputFolder> claim;
   const exec::Status s = OutputFolder::Claim("", Opts(), &claim);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.message(), "--out: the output folder's name is empty");
+  EXPECT_EQ(s.message(), "the output folder's name (--out, or emulate's --dir) is empty");
 }
 
 TEST(OutputFolderTest, AFolderThatCannotBeCreatedIsNamed) {
