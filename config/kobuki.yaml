@@ -1,6 +1,8 @@
 # toponav robot configuration: a TurtleBot Kobuki with two URG-04LX lasers and an
-# omnidirectional camera. Every key is optional (defaults shown); unknown keys, wrong types and
-# values out of range are refused at load (`toponav check-config config/kobuki.yaml`).
+# omnidirectional camera. Every key is optional (the ones shown here at their defaults; all of
+# them, with ranges and units, in docs/configuration.md or `toponav check-config --list-keys`);
+# unknown keys, wrong types and values out of range are refused at load
+# (`toponav check-config config/kobuki.yaml`).
 
 executive:
   frame_ms: 20            # minor frame; every task period is a multiple of it

@@ -15,8 +15,11 @@ cxx="${CLANGXX:-clang++-14}"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I "$PWD")
 "$cxx" "${flags[@]}" tests/fuzz/kobuki_fuzz.cc hal/kobuki/kobuki_protocol.cc -o "$out/kobuki_fuzz"
 "$cxx" "${flags[@]}" tests/fuzz/scip_fuzz.cc hal/urg/scip_protocol.cc -o "$out/scip_fuzz"
-"$cxx" "${flags[@]}" tests/fuzz/config_fuzz.cc exec/app/config/config.cc \
-  exec/app/config/config_reader.cc exec/task_table.cc -lyaml-cpp -o "$out/config_fuzz"
+# The config's keys are the parameter tables in the tasks' and algorithms' headers.
+"$cxx" "${flags[@]}" -isystem /usr/include/eigen3 tests/fuzz/config_fuzz.cc \
+  exec/app/config/config.cc exec/app/config/config_fields.cc exec/app/config/config_keys.cc \
+  exec/app/config/config_reader.cc \
+  exec/task_table.cc -lyaml-cpp -o "$out/config_fuzz"
 "$cxx" "${flags[@]}" tests/fuzz/scenario_world_fuzz.cc hal/sim/scenario_loader.cc \
   hal/sim/world_loader.cc algorithms/geometry/occupancy_grid.cc -I/usr/include/opencv4 -lyaml-cpp \
   -lopencv_imgcodecs -lopencv_core -o "$out/world_fuzz"

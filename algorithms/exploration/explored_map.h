@@ -30,6 +30,7 @@
 #include "algorithms/exploration/pose_graph.h"
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/localization/scan_matcher.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -38,7 +39,9 @@ inline constexpr size_t kMaxLoopCandidates = 8;
 struct ExploredMapParams {
   size_t max_nodes = 400;
   size_t max_points = 1400;  // per node scan
-  ScanMatchParams match;
+  // Node matches: odometry between nearby nodes is better than the scans along a corridor's axis
+  // (scan_matcher.h degenerate_info).
+  ScanMatchParams match{.degenerate_info = 2.0};
   double min_inliers = 0.3;  // fraction of the scan's points
   double max_correction_m = 0.5;
   double max_correction_rad = 0.08;
@@ -53,6 +56,19 @@ struct ExploredMapParams {
   double odom_sigma_rad_per_m = 0.02;
   PoseGraphParams graph;
 };
+
+// The config keys of ExploredMapParams (algorithms/param_table.h).
+inline ParamRows<ExploredMapParams> ExploredMapParamRows() {
+  static const ParamRow<ExploredMapParams> kRows[] = {
+      {"explore.pose_graph", &ExploredMapParams::pose_graph, 0, 0, "",
+       "optimize the node graph when a loop closes"},
+      {"explore.loop_candidates", &ExploredMapParams::loop_candidates, 0, 8, "",
+       "nearest other nodes matched at each new node"},
+      {"explore.loop_near_m", &ExploredMapParams::near_m, 0.1, 50.0, "m",
+       "within this distance of the new node's estimate"},
+  };
+  return kRows;
+}
 
 // The pose graph's constraints a map of these params can hold: per node, odometry and the
 // parent's match, and one match per loop candidate.

@@ -25,6 +25,7 @@
 
 #include "algorithms/exploration/scan_grid.h"
 #include "algorithms/exploration/vantage_explorer.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -42,6 +43,26 @@ struct FrontierParams {
   size_t max_blacklist = 512;
   double no_progress_s = 180.0;  // no goal reached nor frontier shrinking: the end (kTimeout)
 };
+
+// The config keys of FrontierParams (algorithms/param_table.h).
+inline ParamRows<FrontierParams> FrontierParamRows() {
+  static const ParamRow<FrontierParams> kRows[] = {
+      {"explore.potential_scale", &FrontierParams::potential_scale, 0.0, 1e6, "",
+       "the frontier peer's weight on distance (explore_lite)"},
+      {"explore.gain_scale", &FrontierParams::gain_scale, 0.0, 1e6, "",
+       "its weight on frontier size"},
+      {"explore.min_frontier_size_m", &FrontierParams::min_frontier_size_m, 0.0, 100.0, "m",
+       "its smallest frontier"},
+      {"explore.progress_timeout_s", &FrontierParams::progress_timeout_s, 1.0, 3600.0, "s",
+       "a goal without progress this long is blacklisted"},
+      {"explore.source_scaling", &FrontierParams::source_scaling, 0, 0, "",
+       "explore_lite's second multiplication by the cell size"},
+      {"explore.grid_size_m", &FrontierParams::grid_side_m, 4.0, 400.0, "m",
+       "the peer's occupancy grid side, centred on the start (at most 4000 cells)"},
+      {"explore.grid_cell_m", &FrontierParams::cell_m, 0.02, 1.0, "m", "the peer's grid cell"},
+  };
+  return kRows;
+}
 
 struct Frontier {
   uint32_t size = 0;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -25,6 +26,14 @@ struct BubbleParams {
   double max_range_m = 5.6;    // tau_max: the URG-04LX's
   double open_margin_m = 0.1;  // a bin this close to tau_max counts as open
 };
+
+// The config keys of BubbleParams (algorithms/param_table.h).
+inline ParamRows<BubbleParams> BubbleParamRows() {
+  static const ParamRow<BubbleParams> kRows[] = {
+      {"explore.bins", &BubbleParams::bins, 36, 3600, "", "the laser bubble's pan bins"},
+  };
+  return kRows;
+}
 
 class LaserBubble {
  public:

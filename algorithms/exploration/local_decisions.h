@@ -38,6 +38,7 @@
 
 #include "algorithms/exploration/laser_bubble.h"
 #include "algorithms/exploration/view_directions.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -47,12 +48,12 @@ namespace toponav::algorithms {
 enum class DecisionPass : uint8_t { kFull = 0, kNoOverlap = 1, kShortStep = 2 };
 
 struct LocalParams {
-  double eps_minus_rad = 0.0;        // eps_-
-  double eps_plus_rad = M_PI / 2.0;  // eps_+ (<= pi / 2)
-  double tau_s_m = 2.0;              // step
-  double tau_p_m = 1.8;              // overlap threshold, < tau_s
-  double tau_l_rad = 5.0 * M_PI / 180.0;
-  double tau_u_rad = 45.0 * M_PI / 180.0;
+  double eps_minus_rad = 0.0;               // eps_-
+  double eps_plus_rad = 90.0 * kRadPerDeg;  // eps_+ (<= pi / 2)
+  double tau_s_m = 2.0;                     // step
+  double tau_p_m = 1.8;                     // overlap threshold, < tau_s
+  double tau_l_rad = 5.0 * kRadPerDeg;
+  double tau_u_rad = 45.0 * kRadPerDeg;
   double robot_radius_m = 0.18;
   double clearance_m = 0.08;  // kept from every return by the passage check
   // Beyond the thesis: a direction whose utility is below this (metres of psi) is not a
@@ -64,6 +65,24 @@ struct LocalParams {
   // tau_s).
   double short_step_m = 0.6;
 };
+
+// The config keys of LocalParams (algorithms/param_table.h).
+inline ParamRows<LocalParams> LocalParamRows() {
+  static const ParamRow<LocalParams> kRows[] = {
+      {"explore.tau_s_m", &LocalParams::tau_s_m, 0.1, 20.0, "m", "the step (section 3.7)"},
+      {"explore.tau_p_m", &LocalParams::tau_p_m, 0.01, 20.0, "m",
+       "the overlap threshold (below explore.tau_s_m; the thesis's 1.9 m)"},
+      {"explore.eps_minus_deg", &LocalParams::eps_minus_rad, 0.0, 90.0, "deg", "eps_-", kRadPerDeg},
+      {"explore.eps_plus_deg", &LocalParams::eps_plus_rad, 0.0, 90.0, "deg", "eps_+", kRadPerDeg},
+      {"explore.tau_l_deg", &LocalParams::tau_l_rad, 0.1, 180.0, "deg", "tau_l", kRadPerDeg},
+      {"explore.tau_u_deg", &LocalParams::tau_u_rad, 1.0, 360.0, "deg", "tau_u", kRadPerDeg},
+      {"explore.min_utility_m", &LocalParams::min_utility_m, 0.0, 1000.0, "m",
+       "a direction whose utility xi is below this is no movement direction"},
+      {"explore.short_step_m", &LocalParams::short_step_m, 0.05, 20.0, "m",
+       "the first step the first base point's last pass asks for"},
+  };
+  return kRows;
+}
 
 struct MoveDirection {
   double bearing_rad = 0.0;  // u(A), place frame

@@ -48,6 +48,7 @@
 #include "algorithms/exploration/laser_bubble.h"
 #include "algorithms/exploration/local_decisions.h"
 #include "algorithms/exploration/view_directions.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -71,6 +72,21 @@ struct VantageParams {
   // task's budget on big floors), the rest on the following steps.
   int search_per_step = 16;
 };
+
+// The config keys of VantageParams (algorithms/param_table.h).
+inline ParamRows<VantageParams> VantageParamRows() {
+  static const ParamRow<VantageParams> kRows[] = {
+      {"explore.min_move_m", &VantageParams::min_move_m, 0.05, 20.0, "m",
+       "a vantage point nearer than this is not a new base point"},
+      {"explore.settle_s", &VantageParams::settle_s, 0.0, 10.0, "s",
+       "at rest this long before looking around"},
+      {"explore.timeout_s", &VantageParams::no_progress_s, 1.0, 1e6, "s",
+       "no new vantage point (or frontier goal) for this long: the end"},
+      {"explore.max_nodes", &VantageParams::max_bases, 1, 5000, "",
+       "the most nodes an exploration makes"},
+  };
+  return kRows;
+}
 
 enum class ExploreState : uint8_t {
   kSettling = 0,

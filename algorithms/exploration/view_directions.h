@@ -22,6 +22,7 @@
 
 #include "algorithms/exploration/laser_bubble.h"
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -40,9 +41,18 @@ struct ViewDirection {
 };
 
 struct ViewParams {
-  double robot_radius_m = 0.18;   // rho_r
-  double tau_d_rad = M_PI / 4.0;  // the widest open segment (thesis: 45 degrees)
+  double robot_radius_m = 0.18;          // rho_r
+  double tau_d_rad = 45.0 * kRadPerDeg;  // the widest open segment (the thesis's)
 };
+
+// The config keys of ViewParams (algorithms/param_table.h).
+inline ParamRows<ViewParams> ViewParamRows() {
+  static const ParamRow<ViewParams> kRows[] = {
+      {"explore.tau_d_deg", &ViewParams::tau_d_rad, 1.0, 180.0, "deg",
+       "the widest open segment (eq. 3.4)", kRadPerDeg},
+  };
+  return kRows;
+}
 
 // Appends the obstructed and open directions of `bubble` at base point `base_pose` (index
 // `base`) to *out, never beyond its capacity (so that a reserved vector does not allocate);

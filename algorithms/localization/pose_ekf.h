@@ -26,6 +26,7 @@
 #include <cstdint>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -39,6 +40,25 @@ struct PoseEkfParams {
   double max_dt_s = 1.0;
   int reacquire_after = 0;  // consecutive gated absolute measurements before re-acquiring
 };
+
+// The config keys of PoseEkfParams (algorithms/param_table.h).
+inline ParamRows<PoseEkfParams> PoseEkfParamRows() {
+  static const ParamRow<PoseEkfParams> kRows[] = {
+      {"localization.ekf_q_xy_per_m", &PoseEkfParams::q_xy_per_m, 0.0, 100.0, "m^2/m",
+       "the EKF's position variance per metre driven"},
+      {"localization.ekf_q_xy_per_s", &PoseEkfParams::q_xy_per_s, 0.0, 100.0, "m^2/s",
+       "and per second"},
+      {"localization.ekf_q_yaw_per_rad", &PoseEkfParams::q_yaw_per_rad, 0.0, 100.0, "rad^2/rad",
+       "the EKF's heading variance per radian turned"},
+      {"localization.ekf_q_yaw_per_s", &PoseEkfParams::q_yaw_per_s, 0.0, 100.0, "rad^2/s",
+       "and per second"},
+      {"localization.ekf_gate_chi2", &PoseEkfParams::gate_chi2, 0.1, 1e6, "",
+       "the measurement gate (16.27: 3 dof, 99.9 %)"},
+      {"localization.ekf_reacquire_after", &PoseEkfParams::reacquire_after, 0, 100000, "",
+       "gated absolute fixes in a row before re-acquiring (0: never)"},
+  };
+  return kRows;
+}
 
 enum class EkfInput : uint8_t { kAccepted, kGated, kInvalid };
 

@@ -40,6 +40,7 @@
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/localization/point_hash.h"
 #include "algorithms/navigation/covering_disks.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -75,6 +76,15 @@ struct ScanMatchParams {
   // thinned scan constrains the pose as well and costs a fraction (the laser_loc task's budget).
   double refine_spacing_m = 0.0;
 };
+
+// The config keys of ScanMatchParams (algorithms/param_table.h).
+inline ParamRows<ScanMatchParams> ScanMatchParamRows() {
+  static const ParamRow<ScanMatchParams> kRows[] = {
+      {"match_degenerate_info", &ScanMatchParams::degenerate_info, 0.0, 1e4, "",
+       "a direction the scan constrains less than this keeps the guess's position (0: off)"},
+  };
+  return kRows;
+}
 
 struct MatchResult {
   Pose2d pose;  // the current scan's pose in the reference frame

@@ -44,6 +44,7 @@
 #include "algorithms/navigation/local_costmap.h"
 #include "algorithms/navigation/nav_types.h"
 #include "algorithms/navigation/route_points.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -76,6 +77,27 @@ struct AstarDwaParams {
   CostmapParams costmap;
   ArrivalParams arrival;
 };
+
+// The config keys of AstarDwaParams (algorithms/param_table.h).
+inline ParamRows<AstarDwaParams> AstarDwaParamRows() {
+  static const ParamRow<AstarDwaParams> kRows[] = {
+      {"nav.path_bias", &AstarDwaParams::path_bias, 0.0, 1000.0, "",
+       "DWA's weight on the distance to the path (table 2.2)"},
+      {"nav.goal_bias", &AstarDwaParams::goal_bias, 0.0, 1000.0, "",
+       "DWA's weight on the distance to the goal"},
+      {"nav.vx_samples", &AstarDwaParams::vx_samples, 1, 100, "", "DWA's forward speed samples"},
+      {"nav.vth_samples", &AstarDwaParams::vth_samples, 1, 100, "", "DWA's turn rate samples"},
+      {"nav.sim_time_s", &AstarDwaParams::sim_time_s, 0.1, 10.0, "s", "DWA's forward simulation"},
+      {"nav.tau_b", &AstarDwaParams::tau_b, 0.0, 100.0, "", "A*'s cost bias (eq. A.1)"},
+      {"nav.dwa_respects_governor", &AstarDwaParams::respect_governor, 0, 0, "",
+       "DWA samples no forward speed the safety governor would hold, and turns in place (off: as "
+       "the thesis ran it)"},
+      {"nav.astar_on_worker", &AstarDwaParams::defer_plan, 0, 0, "",
+       "A* on a worker: the drive row declares DWA's budget, not the flood's (off: as the thesis "
+       "ran it)"},
+  };
+  return kRows;
+}
 
 class AstarDwaNavigator {
  public:

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -31,6 +32,16 @@ struct CoveringParams {
   double rho_max_m = 0.2;       // largest disk radius
   double min_radius_m = 0.025;  // radius of a one-point disk
 };
+
+// The config keys of CoveringParams (algorithms/param_table.h).
+inline ParamRows<CoveringParams> CoveringParamRows() {
+  static const ParamRow<CoveringParams> kRows[] = {
+      {"nav.tau_d", &CoveringParams::tau_d, 0.001, 1.0, "",
+       "a segment splits at this relative range jump (eq. 2.10)"},
+      {"nav.rho_max_m", &CoveringParams::rho_max_m, 0.02, 2.0, "m", "the largest covering disk"},
+  };
+  return kRows;
+}
 
 // Covers the points (xs, ys), in scan order with segment breaks at `breaks` (indices where a new
 // laser's scan starts), with disks; writes at most out.size() disks and returns how many.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -22,6 +23,15 @@ struct CostmapParams {
   double resolution_m = 0.05;
   double max_distance_m = 1.0;  // distance transform cap
 };
+
+// The config keys of CostmapParams (algorithms/param_table.h).
+inline ParamRows<CostmapParams> CostmapParamRows() {
+  static const ParamRow<CostmapParams> kRows[] = {
+      {"nav.costmap_size_m", &CostmapParams::size_m, 2.0, 100.0, "m",
+       "the side of A* + DWA's costmap window"},
+  };
+  return kRows;
+}
 
 class LocalCostmap {
  public:

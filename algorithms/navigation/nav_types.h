@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -32,6 +33,16 @@ struct ArrivalParams {
   double align_gain = 2.0;  // omega = gain * heading error, clamped to omega_max
   double omega_min_radps = 0.15;
 };
+
+// The config keys of ArrivalParams (algorithms/param_table.h): both controllers arrive alike.
+inline ParamRows<ArrivalParams> ArrivalParamRows() {
+  static const ParamRow<ArrivalParams> kRows[] = {
+      {"nav.tau_c_m", &ArrivalParams::tau_c_m, 0.01, 2.0, "m", "arrival: within this distance"},
+      {"nav.tau_alpha_rad", &ArrivalParams::tau_alpha_rad, 0.001, 3.2, "rad",
+       "arrival: and within this heading"},
+  };
+  return kRows;
+}
 
 // The arrival rule's state. Once within tau_c the robot aligns (until it drifts beyond 2 tau_c);
 // Step then returns true with the command: turn in place, or arrived.

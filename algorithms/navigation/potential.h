@@ -31,6 +31,7 @@
 
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/navigation/covering_disks.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -42,6 +43,20 @@ struct PotentialParams {
   double margin_m = 0.05;     // added to rho + rho_o
   double influence_m = 0.15;  // S = influence^2
 };
+
+// The config keys of PotentialParams (algorithms/param_table.h).
+inline ParamRows<PotentialParams> PotentialParamRows() {
+  static const ParamRow<PotentialParams> kRows[] = {
+      {"nav.k", &PotentialParams::k, 0.1, 100.0, "", "goal weight against the obstacles (eq. 2.3)"},
+      {"nav.eta1", &PotentialParams::eta1, 0.0, 100.0, "", "eta_1 of eq. 2.4"},
+      {"nav.eta2", &PotentialParams::eta2, 0.0, 100.0, "", "eta_2 of eq. 2.4"},
+      {"nav.margin_m", &PotentialParams::margin_m, 0.0, 1.0, "m",
+       "kept beyond robot radius + disk radius by the potential (and the guide)"},
+      {"nav.influence_m", &PotentialParams::influence_m, 0.01, 5.0, "m",
+       "obstacle influence scale of the potential"},
+  };
+  return kRows;
+}
 
 struct GradientResult {
   double bearing_rad = 0.0;  // alpha_nu, the bearing of -grad phi

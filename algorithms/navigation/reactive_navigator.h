@@ -42,6 +42,7 @@
 #include "algorithms/navigation/obstacle_memory.h"
 #include "algorithms/navigation/potential.h"
 #include "algorithms/navigation/route_points.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -52,7 +53,7 @@ struct ReactiveParams {
   PotentialParams potential;
   CoveringParams covering;
   ArrivalParams arrival;
-  double delta_p_m = 0.05;        // accessibility margin beyond the robot radius (eq. 2.8)
+  double delta_p_m = 0.03;        // accessibility margin beyond the robot radius (eq. 2.8)
   int imagine_steps = 50;         // k_max (table 2.2)
   double imagine_dt_s = 0.1;      // step of the imagined motion
   double memory_horizon_s = 9.0;  // K dt (table 2.2: 300 x 0.03 s)
@@ -64,6 +65,25 @@ struct ReactiveParams {
   size_t max_guide_points = 512;  // SetGuide keeps at most this many
   double guide_near_m = 0.8;      // no route point accessible: a visible one this far along at most
 };
+
+// The config keys of ReactiveParams (algorithms/param_table.h).
+inline ParamRows<ReactiveParams> ReactiveParamRows() {
+  static const ParamRow<ReactiveParams> kRows[] = {
+      {"nav.v_max_mps", &ReactiveParams::v_max_mps, 0.01, 2.0, "m/s",
+       "top speed of both controllers (capped by robot.max_speed_mps)"},
+      {"nav.omega_max_radps", &ReactiveParams::omega_max_radps, 0.05, 10.0, "rad/s",
+       "top turn rate of both controllers (capped by robot.max_yaw_rate_radps)"},
+      {"nav.slow_radius_m", &ReactiveParams::slow_radius_m, 0.01, 10.0, "m",
+       "the speed scales down within this distance of the goal"},
+      {"nav.delta_p_m", &ReactiveParams::delta_p_m, 0.0, 1.0, "m",
+       "accessibility margin beyond the robot radius (eq. 2.8)"},
+      {"nav.imagine_steps", &ReactiveParams::imagine_steps, 1, 1000, "",
+       "k_max: steps of the imagined motion (table 2.2)"},
+      {"nav.memory_horizon_s", &ReactiveParams::memory_horizon_s, 0.0, 600.0, "s",
+       "K dt: how long obstacles are remembered (table 2.2)"},
+  };
+  return kRows;
+}
 
 class ReactiveNavigator {
  public:

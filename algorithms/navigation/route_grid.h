@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 #include "algorithms/topomap/min_heap.h"
 
 namespace toponav::algorithms {
@@ -42,6 +43,18 @@ struct RouteGridParams {
   double point_spacing_m = 0.3;  // between route points
   size_t max_points = 512;
 };
+
+// The config keys of RouteGridParams (algorithms/param_table.h).
+inline ParamRows<RouteGridParams> RouteGridParamRows() {
+  static const ParamRow<RouteGridParams> kRows[] = {
+      {"nav.guide_size_m", &RouteGridParams::size_m, 4.0, 400.0, "m",
+       "the guide grid's side, centred on the start (at most 2000 cells)"},
+      {"nav.guide_cell_m", &RouteGridParams::cell_m, 0.02, 1.0, "m", "the guide grid's cell"},
+      {"nav.guide_expansions", &RouteGridParams::max_expansions, 100, 10000000, "",
+       "the guide's search expansions per step (2500: about 1 ms)"},
+  };
+  return kRows;
+}
 
 enum class RouteSearch : uint8_t {
   kIdle = 0,         // no goal

@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -29,6 +30,19 @@ struct WheelOdometryParams {
   double gyro_bias_tau_s = 60.0;  // the at-rest bias average's time constant (0: no estimate)
   double rest_settle_s = 0.1;     // wheels still this long before the gyro counts as at rest
 };
+
+// The config keys of WheelOdometryParams (algorithms/param_table.h).
+inline ParamRows<WheelOdometryParams> WheelOdometryParamRows() {
+  static const ParamRow<WheelOdometryParams> kRows[] = {
+      {"robot.wheel_base_m", &WheelOdometryParams::wheel_base_m, 0.05, 2.0, "m",
+       "distance between the wheels' contact points"},
+      {"robot.use_gyro_heading", &WheelOdometryParams::use_gyro_heading, 0, 0, "",
+       "heading from the gyro instead of the wheels' difference"},
+      {"robot.gyro_bias_tau_s", &WheelOdometryParams::gyro_bias_tau_s, 0.0, 1e5, "s",
+       "time constant of the gyro bias learned at rest (0: not learned)"},
+  };
+  return kRows;
+}
 
 struct OdometryEstimate {
   Pose2d pose;

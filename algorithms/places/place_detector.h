@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <span>
 #include <vector>
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -43,15 +44,39 @@ struct PlaceDetectorParams {
   double min_mean = 20.0;      // grey levels
   double max_mean = 235.0;     // grey levels
   double min_variance = 25.0;  // grey levels^2
-  double tau_c = 1.0;          // coherency: feature distance to the reference frame
-  double tau_m = 0.0;          // and to the place's mean (0: not tested)
-  int tau_w = 3;               // window: incoherent frames that end a place
-  int tau_n = 2;               // gap: coherent frames that close the window as a transient
-  int tau_p = 3;               // plenitude: frames a place needs
+  double tau_c = 0.1;          // coherency: feature distance to the reference frame
+  double tau_m = 0.04;         // and to the place's mean (0: not tested)
+  int tau_w = 5;               // window: incoherent frames that end a place
+  int tau_n = 1;               // gap: coherent frames that close the window as a transient
+  int tau_p = 2;               // plenitude: frames a place needs
   // Beyond the thesis: a full window ends the place only when the visual connectivity of its
   // first frame (PlaceFrame::connectivity) is below this (0: not tested).
   double tau_gate = 0.0;
 };
+
+// The config keys of PlaceDetectorParams (algorithms/param_table.h).
+inline ParamRows<PlaceDetectorParams> PlaceDetectorParamRows() {
+  static const ParamRow<PlaceDetectorParams> kRows[] = {
+      {"places.min_mean", &PlaceDetectorParams::min_mean, 0.0, 255.0, "grey",
+       "informative: panorama grey mean at least this"},
+      {"places.max_mean", &PlaceDetectorParams::max_mean, 0.0, 255.0, "grey", "and at most this"},
+      {"places.min_variance", &PlaceDetectorParams::min_variance, 0.0, 65025.0, "grey^2",
+       "and grey variance at least this"},
+      {"places.tau_c", &PlaceDetectorParams::tau_c, 0.0, 1e6, "",
+       "coherency: feature distance to the previous frame"},
+      {"places.tau_m", &PlaceDetectorParams::tau_m, 0.0, 1e6, "",
+       "and to the place's mean (0: not tested; beyond the thesis)"},
+      {"places.tau_w", &PlaceDetectorParams::tau_w, 1, 1000, "",
+       "window: incoherent frames that end a place"},
+      {"places.tau_n", &PlaceDetectorParams::tau_n, 0, 1000, "",
+       "gap: coherent frames that close the window"},
+      {"places.tau_p", &PlaceDetectorParams::tau_p, 1, 100000, "",
+       "plenitude: frames a place needs"},
+      {"places.tau_gate", &PlaceDetectorParams::tau_gate, 0.0, 1.0, "",
+       "a full window ends a place only below this connectivity (0: off)"},
+  };
+  return kRows;
+}
 
 struct PlaceFrame {
   std::span<const float> features;  // dims values

@@ -17,6 +17,7 @@
 #include <span>
 
 #include "algorithms/localization/appearance.h"
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -25,9 +26,20 @@ inline constexpr int kLaserQuantiles = 8;
 struct PlaceFeatureParams {
   int harmonics = 1;  // I(0, n), n < harmonics (at most kDescriptorHarmonics)
   double w_camera = 1.0;
-  double w_laser = 1.0;
+  double w_laser = 0.0;  // the depth profile did not help on the tuning split
   double max_range_m = 5.6;
 };
+
+// The config keys of PlaceFeatureParams (algorithms/param_table.h).
+inline ParamRows<PlaceFeatureParams> PlaceFeatureParamRows() {
+  static const ParamRow<PlaceFeatureParams> kRows[] = {
+      {"harmonics", &PlaceFeatureParams::harmonics, 1, 10, "",
+       "camera features: DFC magnitudes I(m, n), m, n below this"},
+      {"w_camera", &PlaceFeatureParams::w_camera, 0.0, 1e3, "", "the camera features' weight"},
+      {"w_laser", &PlaceFeatureParams::w_laser, 0.0, 1e3, "", "the laser depth profile's weight"},
+  };
+  return kRows;
+}
 
 inline int PlaceFeatureDims(const PlaceFeatureParams& p) { return p.harmonics + kLaserQuantiles; }
 

@@ -21,6 +21,7 @@
 
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/localization/appearance.h"
+#include "algorithms/param_table.h"
 #include "algorithms/places/place_detector.h"
 #include "algorithms/places/place_features.h"
 #include "algorithms/places/place_memory.h"
@@ -29,12 +30,27 @@
 namespace toponav::algorithms {
 
 struct VisibilityBoundaryParams {
-  double tau_v = 0.0;    // connectivity below which a place ends (0: not tested)
+  double tau_v = 0.6;    // connectivity below which a place ends (0: not tested)
   int frames = 4;        // J: the recent frames a frame is tested against
   double confirm = 0.1;  // the next frame's test is against tau_v + confirm
   double w_step = 2.0;   // weight of the detection features' step from the previous frame
   ConnectivityParams connectivity;
 };
+
+// The config keys of VisibilityBoundaryParams (algorithms/param_table.h).
+inline ParamRows<VisibilityBoundaryParams> VisibilityBoundaryParamRows() {
+  static const ParamRow<VisibilityBoundaryParams> kRows[] = {
+      {"places.tau_v", &VisibilityBoundaryParams::tau_v, 0.0, 1.0, "",
+       "a place ends where the laser views' visual connectivity drops below this (0: off)"},
+      {"places.tau_v_frames", &VisibilityBoundaryParams::frames, 1, 64, "",
+       "the recent frames a frame's connectivity is measured against"},
+      {"places.tau_v_confirm", &VisibilityBoundaryParams::confirm, 0.0, 1.0, "",
+       "the next frame confirms below tau_v + this"},
+      {"places.w_step", &VisibilityBoundaryParams::w_step, 0.0, 1e3, "",
+       "weight of the feature step taken from the connectivity"},
+  };
+  return kRows;
+}
 
 // Where a frame was seen from: its pose (any one frame for the whole stream) and the bearing of
 // its first depth bin in the robot frame (bin i at bin0_rad + i * 2 pi / bins).
@@ -44,7 +60,10 @@ struct FramePose {
 };
 
 struct PlaceLearnerParams {
-  PlaceFeatureParams detect_features, memory_features;
+  PlaceFeatureParams detect_features;
+  // The place memory's: richer than detection's (a place is told from the others by how it
+  // looks; its start, by a cue that holds still within it).
+  PlaceFeatureParams memory_features{.harmonics = 2};
   VisibilityBoundaryParams boundary;
   PlaceDetectorParams detector;  // dims and payload_dims are set from the features
   PlaceMemoryParams memory;      // dims is set from memory_features

@@ -23,14 +23,26 @@
 #include <limits>
 #include <span>
 #include <vector>
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
 struct PlaceMemoryParams {
   int dims = 0;
-  double tau_r = 1.0;       // recognition cost threshold (eq. D.2)
+  double tau_r = 0.08;      // recognition cost threshold (eq. D.2)
   size_t max_places = 512;  // Learn fails beyond this
 };
+
+// The config keys of PlaceMemoryParams (algorithms/param_table.h).
+inline ParamRows<PlaceMemoryParams> PlaceMemoryParamRows() {
+  static const ParamRow<PlaceMemoryParams> kRows[] = {
+      {"places.tau_r", &PlaceMemoryParams::tau_r, 0.0, 1e6, "",
+       "recognition cost threshold (eq. D.2)"},
+      {"places.max_places", &PlaceMemoryParams::max_places, 1, 100000, "",
+       "the place memory's capacity"},
+  };
+  return kRows;
+}
 
 struct Recognition {
   int32_t place = -1;                                     // the recognized place, -1 for none

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include "algorithms/param_table.h"
 
 namespace toponav::algorithms {
 
@@ -36,6 +37,29 @@ struct GovernorLimits {
   bool require_laser = true;
   double stop_distance_m = 0.08;
 };
+
+// The config keys of GovernorLimits (algorithms/param_table.h).
+inline ParamRows<GovernorLimits> GovernorParamRows() {
+  static const ParamRow<GovernorLimits> kRows[] = {
+      {"robot.max_speed_mps", &GovernorLimits::max_speed_mps, 0.0, 2.0, "m/s",
+       "the base's speed limit (caps nav.v_max_mps)"},
+      {"robot.max_yaw_rate_radps", &GovernorLimits::max_yaw_rate_radps, 0.0, 10.0, "rad/s",
+       "the base's turn rate limit (caps nav.omega_max_radps)"},
+      {"robot.max_accel_mps2", &GovernorLimits::max_accel_mps2, 0.01, 10.0, "m/s^2",
+       "acceleration limit"},
+      {"robot.max_yaw_accel_radps2", &GovernorLimits::max_yaw_accel_radps2, 0.01, 50.0, "rad/s^2",
+       "angular acceleration limit"},
+      {"safety.cmd_timeout_s", &GovernorLimits::cmd_timeout_s, 0.02, 10.0, "s",
+       "a velocity command older than this stops the robot"},
+      {"safety.base_timeout_s", &GovernorLimits::base_timeout_s, 0.02, 10.0, "s",
+       "base feedback older than this stops the robot"},
+      {"safety.laser_timeout_s", &GovernorLimits::laser_timeout_s, 0.05, 10.0, "s",
+       "a merged scan older than this stops the robot (and is stale everywhere)"},
+      {"safety.stop_distance_m", &GovernorLimits::stop_distance_m, 0.0, 2.0, "m",
+       "margin kept ahead of the robot, plus the braking distance"},
+  };
+  return kRows;
+}
 
 struct GovernorInput {
   double cmd_v_mps = 0.0;

@@ -7,6 +7,8 @@
 # The robot's path: what `toponav run`, `sim` and `replay` need. No PCL, no benchmark.
 toponav_library(toponav_app app_core
   config/config.cc
+  config/config_fields.cc
+  config/config_keys.cc
   config/config_reader.cc
   datasets/dimacs.cc
   datasets/indoor_graph.cc

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "algorithms/geometry/pose2d.h"
+#include "algorithms/param_table.h"
 #include "exec/task.h"
 #include "tasks/messages.h"
 
@@ -25,6 +26,19 @@ struct ScriptedDriveParams {
   double straight_s = 4.0;
   std::vector<algorithms::Pose2d> waypoints;  // odom frame
 };
+
+// The config keys of ScriptedDriveParams (algorithms/param_table.h).
+inline algorithms::ParamRows<ScriptedDriveParams> ScriptedDriveParamRows() {
+  static const algorithms::ParamRow<ScriptedDriveParams> kRows[] = {
+      {"drive.speed_mps", &ScriptedDriveParams::speed_mps, 0.0, 2.0, "m/s",
+       "the scripted drive's speed on the straights"},
+      {"drive.yaw_rate_radps", &ScriptedDriveParams::yaw_rate_radps, 0.0, 10.0, "rad/s",
+       "its turn rate at the corners"},
+      {"drive.straight_s", &ScriptedDriveParams::straight_s, 0.1, 3600.0, "s",
+       "the length of a straight"},
+  };
+  return kRows;
+}
 
 class ScriptedDriveTask final : public exec::Task {
  public:

@@ -29,6 +29,7 @@
 #include "algorithms/exploration/frontier_explorer.h"
 #include "algorithms/exploration/vantage_explorer.h"
 #include "algorithms/localization/appearance.h"
+#include "algorithms/param_table.h"
 #include "algorithms/topomap/topo_map_build.h"
 #include "exec/task.h"
 #include "exec/worker.h"
@@ -56,9 +57,24 @@ struct ExploreTaskParams {
   double max_range_m = 5.6;  // the scan depths' clamp
   // With the camera and vantage points: learn the places from that stream as the robot goes,
   // and grow the hierarchy over them (place_job.h), on a second worker.
-  bool places_online = false;
+  bool places_online = true;
   algorithms::PlaceLearnerParams places;
 };
+
+// The config keys of ExploreTaskParams (algorithms/param_table.h).
+inline algorithms::ParamRows<ExploreTaskParams> ExploreTaskParamRows() {
+  static const algorithms::ParamRow<ExploreTaskParams> kRows[] = {
+      {"explore.fault_timeout_s", &ExploreTaskParams::fault_timeout_s, 0.1, 3600.0, "s",
+       "a fault (no scan, no odometry) this long ends the exploration"},
+      {"places.frame_spacing_m", &ExploreTaskParams::place_spacing_m, 0.05, 10.0, "m",
+       "an explore mission records a place frame every this much travel"},
+      {"places.max_frames", &ExploreTaskParams::max_place_frames, 1, 100000, "",
+       "and at most this many"},
+      {"places.online", &ExploreTaskParams::places_online, 0, 0, "",
+       "learn the places and grow the hierarchy while exploring (off: after the mission)"},
+  };
+  return kRows;
+}
 
 class ExploreTask final : public exec::Task {
  public:

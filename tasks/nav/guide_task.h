@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include "algorithms/navigation/route_grid.h"
+#include "algorithms/param_table.h"
 #include "exec/task.h"
 #include "tasks/messages.h"
 #include "tasks/nav/nav_messages.h"
@@ -31,6 +32,15 @@ struct GuideTaskParams {
   bool use_map_pose = false;
   double replan_s = 1.0;
 };
+
+// The config keys of GuideTaskParams (algorithms/param_table.h).
+inline algorithms::ParamRows<GuideTaskParams> GuideTaskParamRows() {
+  static const algorithms::ParamRow<GuideTaskParams> kRows[] = {
+      {"nav.guide_replan_s", &GuideTaskParams::replan_s, 0.1, 60.0, "s",
+       "the guide plans its route again this often"},
+  };
+  return kRows;
+}
 
 class GuideTask final : public exec::Task {
  public:

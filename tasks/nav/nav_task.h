@@ -31,6 +31,7 @@
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/navigation/astar_dwa_navigator.h"
 #include "algorithms/navigation/reactive_navigator.h"
+#include "algorithms/param_table.h"
 #include "exec/task.h"
 #include "exec/worker.h"
 #include "tasks/messages.h"
@@ -55,6 +56,17 @@ struct NavTaskParams {
   double progress_timeout_s = 20.0;
   double blocked_timeout_s = 10.0;
 };
+
+// The config keys of NavTaskParams (algorithms/param_table.h).
+inline algorithms::ParamRows<NavTaskParams> NavTaskParamRows() {
+  static const algorithms::ParamRow<NavTaskParams> kRows[] = {
+      {"nav.progress_timeout_s", &NavTaskParams::progress_timeout_s, 1.0, 3600.0, "s",
+       "a goal fails when no progress was made for this long"},
+      {"nav.blocked_timeout_s", &NavTaskParams::blocked_timeout_s, 0.1, 3600.0, "s",
+       "a goal fails when the controller saw no way forward for this long"},
+  };
+  return kRows;
+}
 
 enum class GoalOutcome : uint8_t { kPending, kArrived, kNoProgress, kBlocked };
 const char* GoalOutcomeName(GoalOutcome o);

@@ -56,7 +56,7 @@ TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
     app::Config config;
     const std::string name = controller;
     config.nav.controller = *app::ParseNavController(name.substr(0, name.find(' ')));
-    config.nav.astar_on_worker = name.ends_with("worker");
+    config.nav.task.astar_dwa.defer_plan = name.ends_with("worker");
     testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals());
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.nav(), nullptr);
@@ -116,7 +116,7 @@ TEST(RealtimeTest, KeyframeLocalizationAllocatesNothingAndHoldsAgainstTheGyroBia
   app::Config config;
   config.localization.enabled = true;
   config.localization.keyframes = true;
-  config.robot.gyro_bias_tau_s = 0.0;  // the bias is not learned: the odometry turns with it
+  config.odometry.gyro_bias_tau_s = 0.0;  // the bias is not learned: the odometry turns with it
   hal::sim::SimEnvironmentParams env;
   env.base.gyro_bias_dps = 0.2;
   testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals(), nullptr, nullptr, false, false,
@@ -177,7 +177,7 @@ algorithms::OccupancyGrid RoomWithWall() {
 TEST(RealtimeTest, ExplorationAllocatesNothingAfterStartAndKeepsItsBudget) {
   for (const char* method : {"vantage", "frontier"}) {
     app::Config config;
-    config.explore.method = method;
+    config.explore.task.method = *app::ParseExploreMethod(method);
     testing::SimStack s(config, {}, RoomWithWall(), {}, nullptr, nullptr, true);
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.explore(), nullptr);

@@ -76,7 +76,7 @@ TEST(SafetyStackTest, StaleLaserStops) {
 // and after explore.fault_timeout_s it ends with the reason.
 TEST(SafetyStackTest, ExplorationStopsOnADroppedLaserAndEndsWithTheReason) {
   app::Config config;
-  config.explore.fault_timeout_s = 5.0;
+  config.explore.task.fault_timeout_s = 5.0;
   testing::SimStack s(config, {}, testing::EmptyRoom(), {}, nullptr, nullptr, true);
   ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
   ASSERT_NE(s.stack.explore(), nullptr);

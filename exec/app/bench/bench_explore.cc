@@ -82,7 +82,7 @@ int BenchOneStart(const BenchExploreArgs& args, nlohmann::json* out) {
   for (const std::string& method : methods) {
     SimArgs sim;
     sim.config = args.config;
-    sim.config.explore.method = method;
+    sim.config.explore.task.method = *ParseExploreMethod(method);
     sim.world_path = args.world;
     sim.scenario_path = args.scenario;
     sim.has_start = args.has_start;

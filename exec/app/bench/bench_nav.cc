@@ -294,7 +294,7 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
           {"goals", scenario.goals.size()},
           {"goals_reachable", std::count(reachable.begin(), reachable.end(), true)},
           {"goal_reachable", reachable},
-          {"v_max_mps", args.config.nav.v_max_mps},
+          {"v_max_mps", args.config.nav.task.reactive.v_max_mps},
           {"peer", "astar-dwa (thesis section 2.5, appendix A)"},
           {"runs", runs}};
   return 0;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "exec/app/cli/command.h"
+#include "exec/app/config/config_fields.h"
 #include "exec/app/session/session.h"
 #include "exec/app/stack/task_table.h"
 #include "exec/task_stats.h"
@@ -63,13 +64,28 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
 void AddCheckConfigCommand(CLI::App& app, Commands* commands) {
   struct Options {
     std::string path, scenario;
+    bool list_keys = false, markdown = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* check = app.add_subcommand("check-config", "validate a config file and its task table");
-  check->add_option("file", o->path, "config YAML")->required();
+  check->add_option("file", o->path, "config YAML");
   check->add_option("--scenario", o->scenario,
                     "check the table `sim --scenario S` runs (default: the table `run` runs)");
-  commands->Add(check, [o] { return CheckConfig(o->path, o->scenario); });
+  check->add_flag("--list-keys", o->list_keys,
+                  "print every key with its default, range, unit and meaning (no file needed)");
+  check->add_flag("--markdown", o->markdown,
+                  "with --list-keys: as docs/configuration.md (generated from it)");
+  commands->Add(check, [o] {
+    if (o->list_keys) {
+      std::cout << FormatConfigKeys(o->markdown);
+      return 0;
+    }
+    if (o->path.empty()) {
+      std::cerr << "check-config: a config file is needed (or --list-keys)\n";
+      return 2;
+    }
+    return CheckConfig(o->path, o->scenario);
+  });
 }
 
 }  // namespace toponav::app::cli

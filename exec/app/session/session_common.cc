@@ -38,11 +38,11 @@ namespace internal {
 
 hal::sim::SimKobukiParams SimParamsFrom(const Config& c) {
   hal::sim::SimKobukiParams p;
-  p.max_speed_mps = c.robot.max_speed_mps;
-  p.max_yaw_rate_radps = c.robot.max_yaw_rate_radps;
-  p.max_accel_mps2 = c.robot.max_accel_mps2;
-  p.max_yaw_accel_radps2 = c.robot.max_yaw_accel_radps2;
-  p.wheel_base_m = c.robot.wheel_base_m;
+  p.max_speed_mps = c.governor.max_speed_mps;
+  p.max_yaw_rate_radps = c.governor.max_yaw_rate_radps;
+  p.max_accel_mps2 = c.governor.max_accel_mps2;
+  p.max_yaw_accel_radps2 = c.governor.max_yaw_accel_radps2;
+  p.wheel_base_m = c.odometry.wheel_base_m;
   p.wheel_radius_m = c.robot.wheel_radius_m;
   p.ticks_per_rev = c.robot.ticks_per_rev;
   p.wheel_slip_stddev = c.sim.wheel_slip_stddev;

@@ -46,7 +46,7 @@ TaskPtr MakeBaseRx(const exec::TaskSpec&, TaskParts* p) {
 }
 TaskPtr MakeLaser(const exec::TaskSpec&, TaskParts* p) {
   tasks::LaserTaskParams laser;
-  laser.stale_after_s = p->config->safety.laser_timeout_s;
+  laser.stale_after_s = p->config->governor.laser_timeout_s;
   return std::make_unique<tasks::LaserTask>(p->laser_front, p->laser_rear, laser);
 }
 TaskPtr MakeCamera(const exec::TaskSpec&, TaskParts* p) {
@@ -93,11 +93,6 @@ TaskPtr MakePlanner(const exec::TaskSpec&, TaskParts* p) {
 TaskPtr MakeExplore(const exec::TaskSpec&, TaskParts* p) {
   tasks::ExploreTaskParams params = ExploreParamsFrom(*p->config);
   params.with_camera = p->shape.camera;
-  params.place_spacing_m = p->config->places.frame_spacing_m;
-  params.max_place_frames = static_cast<size_t>(p->config->places.max_frames);
-  params.max_range_m = p->config->explore.tau_max_m;
-  params.places = PlacesParamsFrom(*p->config);
-  params.places_online = p->config->places.online;
   auto e = std::make_unique<tasks::ExploreTask>(params);
   p->explore = e.get();
   return e;
@@ -262,13 +257,13 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   shape.keyframes = shape.localization && !have_map;
   shape.route = shape.localization && route_requested && IsController(shape.drive);
   shape.guide = config.nav.guide;
-  shape.astar_on_worker = config.nav.astar_on_worker;
+  shape.astar_on_worker = config.nav.task.astar_dwa.defer_plan;
   return shape;
 }
 
 std::string UnschedulableHint(const Config& config, const std::string& message) {
-  if (config.nav.controller != NavControllerKind::kAstarDwa || config.nav.astar_on_worker ||
-      message.find("unschedulable") == std::string::npos) {
+  if (config.nav.controller != NavControllerKind::kAstarDwa ||
+      config.nav.task.astar_dwa.defer_plan || message.find("unschedulable") == std::string::npos) {
     return "";
   }
   return " (A* + DWA plans inside its 12 ms drive row; nav.astar_on_worker: true plans on a worker "

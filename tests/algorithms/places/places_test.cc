@@ -32,6 +32,7 @@ PlaceDetectorParams Params() {
   PlaceDetectorParams p;
   p.dims = kDims;
   p.tau_c = 0.5;
+  p.tau_m = 0.0;  // the mean test off (TheMeanTestCatchesAGradualDrift... turns it on)
   p.tau_w = 3;
   p.tau_n = 1;
   p.tau_p = 4;

@@ -15,7 +15,7 @@ TEST(ConfigTest, EmptyTextGivesDefaults) {
   Config c;
   ASSERT_TRUE(ParseConfig("", "t.yaml", &c).ok());
   EXPECT_EQ(c.executive.frame_ms, 20);
-  EXPECT_DOUBLE_EQ(c.robot.wheel_base_m, 0.230);
+  EXPECT_DOUBLE_EQ(c.odometry.wheel_base_m, 0.230);
 }
 
 TEST(ConfigTest, ReadsValues) {
@@ -23,7 +23,7 @@ TEST(ConfigTest, ReadsValues) {
   ASSERT_TRUE(
       ParseConfig("executive: {seed: 7}\nrobot:\n  max_speed_mps: 0.5\n", "t.yaml", &c).ok());
   EXPECT_EQ(c.executive.seed, 7U);
-  EXPECT_DOUBLE_EQ(c.robot.max_speed_mps, 0.5);
+  EXPECT_DOUBLE_EQ(c.governor.max_speed_mps, 0.5);
 }
 
 TEST(ConfigTest, ReadsTheEkfsProcessNoiseAndTheGuide) {
@@ -32,10 +32,10 @@ TEST(ConfigTest, ReadsTheEkfsProcessNoiseAndTheGuide) {
                           "nav:\n  guide: false\n  guide_cell_m: 0.2\n",
                           "t.yaml", &c)
                   .ok());
-  EXPECT_DOUBLE_EQ(c.localization.ekf_q_yaw_per_rad, 0.02);
-  EXPECT_EQ(c.localization.ekf_reacquire_after, 9);
+  EXPECT_DOUBLE_EQ(c.localization.ekf.q_yaw_per_rad, 0.02);
+  EXPECT_EQ(c.localization.ekf.reacquire_after, 9);
   EXPECT_FALSE(c.nav.guide);
-  EXPECT_DOUBLE_EQ(c.nav.guide_cell_m, 0.2);
+  EXPECT_DOUBLE_EQ(c.nav.guide_task.grid.cell_m, 0.2);
   // A guide grid too large for memory names its key.
   const exec::Status s =
       ParseConfig("nav:\n  guide_size_m: 400\n  guide_cell_m: 0.05\n", "t.yaml", &c);
@@ -49,10 +49,10 @@ TEST(ConfigTest, ReadsExplorationAndItsPeer) {
                           "  source_scaling: false\n  planner_frequency_hz: 1.0\n",
                           "t.yaml", &c)
                   .ok());
-  EXPECT_EQ(c.explore.method, "frontier");
-  EXPECT_DOUBLE_EQ(c.explore.tau_s_m, 3.0);
-  EXPECT_DOUBLE_EQ(c.explore.tau_p_m, 1.2);
-  EXPECT_FALSE(c.explore.source_scaling);
+  EXPECT_EQ(c.explore.task.method, tasks::ExploreMethod::kFrontier);
+  EXPECT_DOUBLE_EQ(c.explore.task.vantage.local.tau_s_m, 3.0);
+  EXPECT_DOUBLE_EQ(c.explore.task.vantage.local.tau_p_m, 1.2);
+  EXPECT_FALSE(c.explore.task.frontier.source_scaling);
   const tasks::ExploreTaskParams p = ExploreParamsFrom(c);
   EXPECT_EQ(p.method, tasks::ExploreMethod::kFrontier);
   EXPECT_DOUBLE_EQ(p.frontier.planner_period_s, 1.0);

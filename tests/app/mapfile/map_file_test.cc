@@ -179,6 +179,8 @@ TEST(TopoMapBuildTest, RoomsBecomePlacesAndARevisitIsRecognized) {
   p.detector.tau_w = 2;
   p.detector.tau_n = 1;
   p.detector.tau_p = 3;
+  p.detector.tau_m = 0.0;  // appearance alone: no mean test, no visual connectivity
+  p.boundary.tau_v = 0.0;
   p.memory.tau_r = 0.3;
   algorithms::BuildPlaces(p, {}, &m);
   ASSERT_EQ(m.places.size(), 2u);

@@ -37,7 +37,7 @@ TEST(NavSessionTest, GoalCoveredByAnObstacleFailsWithReasonAndTheNextIsReached) 
   for (const char* controller : {"reactive", "astar-dwa"}) {
     SimArgs args;
     args.config.nav.controller = *ParseNavController(controller);
-    args.config.nav.progress_timeout_s = 10.0;
+    args.config.nav.task.progress_timeout_s = 10.0;
     args.scenario_path = (dir / "s.yaml").string();
     args.out_dir = (dir / controller).string();
     args.quiet = true;

@@ -256,7 +256,7 @@ class PtyStackExploring : public PtyStack {
     config_ = app::Config{};
     // The pseudo-terminals run on the real clock: on a loaded machine the lasers' handshake after
     // the replug can take seconds of frames. The fault timeout must not end the mission first.
-    config_.explore.fault_timeout_s = 30.0;
+    config_.explore.task.fault_timeout_s = 30.0;
     explore_ = true;
     PtyStack::SetUp();
   }
