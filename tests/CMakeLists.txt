@@ -50,7 +50,7 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/explore/place_job_test.cc)
 # The tasks together in the simulated stack: safety end to end, allocations, CPU budgets.
 toponav_test(stack_test LIBS toponav_app toponav_survey SOURCES tasks/safety_stack_test.cc tasks/realtime_test.cc
-             app/stack/task_table_test.cc)
+             app/stack/task_table_test.cc app/stack/data_flow_test.cc)
 toponav_test(app_test LIBS toponav_app SOURCES app/config/config_test.cc app/config/config_fields_test.cc
              app/datasets/floor_labels_test.cc
              app/mapfile/map_file_test.cc

@@ -47,6 +47,7 @@ toponav_library(toponav_app app_core
   session/sim_session.cc
   session/sim_world.cc
   session/telemetry.cc
+  stack/data_flow.cc
   stack/robot_stack.cc
   stack/task_params.cc
   stack/task_table.cc

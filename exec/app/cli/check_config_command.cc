@@ -1,19 +1,22 @@
-// `toponav check-config F [--scenario S]`: validates a config file and the very task table the
-// stack will run with it, as `run` (no scenario) or as `sim --scenario S` builds it: the rows
-// present for that shape, the config's overrides, the schedulability of every frame and the
-// wiring (every channel read has a writer).
+// `toponav check-config F [--scenario S] [--describe]`: validates a config file and the very task
+// table the stack will run with it, as `run` (no scenario) or as `sim --scenario S` builds it: the
+// rows present for that shape, the config's overrides, the schedulability of every frame and the
+// wiring (every channel read has a writer); --describe prints that wiring (data_flow.h).
+// `--list-keys [--markdown]`: every config key (docs/configuration.md); `--describe --markdown`:
+// every row's data flow (the table of docs/architecture.md).
 #include <iostream>
 
 #include "exec/app/cli/command.h"
 #include "exec/app/config/config_fields.h"
 #include "exec/app/session/session.h"
+#include "exec/app/stack/data_flow.h"
 #include "exec/app/stack/task_table.h"
 #include "exec/task_stats.h"
 
 namespace toponav::app::cli {
 namespace {
 
-int CheckConfig(const std::string& path, const std::string& scenario_path) {
+int CheckConfig(const std::string& path, const std::string& scenario_path, bool describe) {
   Config config;
   exec::Status s = LoadConfig(path, &config);
   if (!s.ok()) {
@@ -47,7 +50,8 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
     return 2;
   }
   s = exec::CheckSchedulable(table, config.executive.frame_ms, config.executive.budget_margin);
-  if (s.ok()) s = CheckWiring(config, shape, table);
+  std::vector<RowFlow> flow;
+  if (s.ok()) s = DescribeFlow(config, shape, table, &flow);
   if (!s.ok()) {
     std::cerr << path << ": " << s.message() << UnschedulableHint(config, s.message()) << "\n";
     return 2;
@@ -55,7 +59,7 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
   std::cout << path << ": ok"
             << (scenario_path.empty() ? " (as run)" : " (as sim with " + scenario_path + ")")
             << "\n"
-            << exec::FormatTaskTable(table);
+            << (describe ? FormatFlow(flow) : exec::FormatTaskTable(table));
   return 0;
 }
 
@@ -64,13 +68,16 @@ int CheckConfig(const std::string& path, const std::string& scenario_path) {
 void AddCheckConfigCommand(CLI::App& app, Commands* commands) {
   struct Options {
     std::string path, scenario;
-    bool list_keys = false, markdown = false;
+    bool list_keys = false, markdown = false, describe = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* check = app.add_subcommand("check-config", "validate a config file and its task table");
   check->add_option("file", o->path, "config YAML");
   check->add_option("--scenario", o->scenario,
                     "check the table `sim --scenario S` runs (default: the table `run` runs)");
+  check->add_flag("--describe", o->describe,
+                  "print the data flow instead of the table: the channels each task provides and "
+                  "subscribes, read from its wiring, with the tasks at the other end");
   check->add_flag("--list-keys", o->list_keys,
                   "print every key with its default, range, unit and meaning (no file needed)");
   check->add_flag("--markdown", o->markdown,
@@ -80,11 +87,20 @@ void AddCheckConfigCommand(CLI::App& app, Commands* commands) {
       std::cout << FormatConfigKeys(o->markdown);
       return 0;
     }
+    if (o->describe && o->markdown && o->path.empty()) {
+      std::vector<RowFlow> flow;
+      if (exec::Status s = DescribeEveryRow(&flow); !s.ok()) {
+        std::cerr << "check-config: " << s.message() << "\n";
+        return 1;
+      }
+      std::cout << FormatFlowTable(flow);
+      return 0;
+    }
     if (o->path.empty()) {
       std::cerr << "check-config: a config file is needed (or --list-keys)\n";
       return 2;
     }
-    return CheckConfig(o->path, o->scenario);
+    return CheckConfig(o->path, o->scenario, o->describe);
   });
 }
 

@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "exec/app/stack/data_flow.h"
 #include "exec/app/stack/task_params.h"
 #include "tasks/base/base_rx_task.h"
 #include "tasks/base/base_tx_task.h"
@@ -163,7 +164,9 @@ bool AstarDwaOnWorker(const StackShape& s) {
 bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 
 // One row per task, two lines each: {name, period_ms, offset_ms, budget_us, criticality,
-// overload}, then reads, writes, the presence condition and the factory.
+// overload}, then the devices it touches, when it is present (for people; the condition is the
+// function after it) and the factory. The channels each task reads and writes are not written
+// here: they are what its Wire() asks the bus for (data_flow.h, `check-config --describe`).
 // The localization rows come after the sensors and before the drive row; they work only in
 // frames with new data. The controllers run at 25 Hz; A* + DWA replans on the whole grid, hence
 // its budget. guide runs at 5 Hz in frames the controllers do not use (80 mod 40 = 0); explore
@@ -172,44 +175,44 @@ bool Guided(const StackShape& s) { return s.guide && IsController(s.drive); }
 // clang-format off
 const std::array<TaskRow, 19> kRows = {{
     {{"base_rx",       20,    0,    400, kCritical,   kRunLate},
-     "Kobuki feedback", "base_state, odom", Always, MakeBaseRx},
+     "in: Kobuki feedback", "always", Always, MakeBaseRx},
     {{"operator",     100,    0,    100, kNormal,     kSkipNext},
-     "operator commands (ROS bridge)", "operator", WithOperator, MakeOperator},
+     "in: the ROS bridge's commands", "with --ros", WithOperator, MakeOperator},
     {{"laser",         20,    0,   1500, kCritical,   kRunLate},
-     "two URG-04LX, odom", "scan (360°, motion compensated)", WithLasers, MakeLaser},
+     "in: two URG-04LX", "with devices.lasers_enabled", WithLasers, MakeLaser},
     {{"camera",       100,   60,    500, kNormal,     kSkipNext},
-     "camera frames", "panorama", WithCamera, MakeCamera},
+     "in: omnidirectional camera", "with devices.camera.enabled", WithCamera, MakeCamera},
     {{"laser_loc",     20,    0,   3000, kNormal,     kSkipNext},
-     "scan, map_pose", "laser_fix", WithLocalization, MakeLaserLoc},
+     "", "with localization (every 2nd scan)", WithLocalization, MakeLaserLoc},
     {{"camera_loc",    20,    0,   2500, kNormal,     kSkipNext},
-     "panorama", "camera_fix", WithCameraLocalization, MakeCameraLoc},
+     "", "with localization and the camera on a map (at most 2 Hz)", WithCameraLocalization,
+     MakeCameraLoc},
     {{"global_loc",   100,   40,   7000, kBackground, kSkipNext},
-     "scan, panorama", "global_start (one node per step)", WithGlobalStart, MakeGlobalLoc},
+     "", "with --map and no --map-start (one node per step)", WithGlobalStart, MakeGlobalLoc},
     {{"ekf",           20,    0,    100, kNormal,     kRunLate},
-     "odom, laser_fix, camera_fix, operator, global_start", "map_pose", WithLocalization,
-     MakeEkf},
+     "", "with localization", WithLocalization, MakeEkf},
     {{"planner",     1000,   60,   2000, kNormal,     kSkipNext},
-     "map_pose, nav, operator", "route", WithRoute, MakePlanner},
+     "", "with --map and a route", WithRoute, MakePlanner},
     {{"guide",        200,   80,   2500, kNormal,     kSkipNext},
-     "odom, scan, nav", "guide", Guided, MakeGuide},
+     "", "with a controller and nav.guide", Guided, MakeGuide},
     {{"explore",      200,  120,   8000, kNormal,     kSkipNext},
-     "odom, scan, nav, panorama", "route, explore", Exploring, MakeExplore},
+     "", "with --mission explore", Exploring, MakeExplore},
     {{"drive",        100,   20,    100, kNormal,     kSkipNext},
-     "(operator with ros.accept_cmd_vel)", "cmd_vel (zero: no mission)", Holding, MakeHold},
+     "", "hold: no goals, no mission", Holding, MakeHold},
     {{"drive",        100,   20,    300, kNormal,     kSkipNext},
-     "odom", "cmd_vel", Scripted, MakeScriptedDrive},
+     "", "scripted (nav.controller: scripted)", Scripted, MakeScriptedDrive},
     {{"drive",         40,   20,   1000, kNormal,     kSkipNext},
-     "odom, scan, guide", "cmd_vel, nav", Reactive, MakeNav},
+     "", "reactive navigator", Reactive, MakeNav},
     {{"drive",         40,   20,  12000, kNormal,     kSkipNext},
-     "odom, scan, guide", "cmd_vel, nav", AstarDwa, MakeNav},
+     "", "A* + DWA", AstarDwa, MakeNav},
     {{"drive",         40,   20,   7000, kNormal,     kSkipNext},
-     "odom, scan, guide (A* on a worker)", "cmd_vel, nav", AstarDwaOnWorker, MakeNav},
+     "", "A* + DWA, A* on a worker", AstarDwaOnWorker, MakeNav},
     {{"safety",        20,    0,    200, kCritical,   kRunLate},
-     "cmd_vel, base_state, scan", "safe_cmd", Always, MakeSafety},
+     "", "always", Always, MakeSafety},
     {{"monitor",     1000,   40,    300, kBackground, kSkipNext},
-     "base_state, odom", "health", Always, MakeMonitor},
+     "", "always", Always, MakeMonitor},
     {{"base_tx",       20,    0,    300, kCritical,   kRunLate},
-     "safe_cmd", "Kobuki command", Always, MakeBaseTx},
+     "out: Kobuki command", "always", Always, MakeBaseTx},
 }};
 // clang-format on
 
@@ -272,21 +275,8 @@ std::string UnschedulableHint(const Config& config, const std::string& message) 
 
 exec::Status CheckWiring(const Config& config, const StackShape& shape,
                          const std::vector<exec::TaskSpec>& table) {
-  const std::vector<algorithms::Pose2d> goals(IsController(shape.drive) ? 1 : 0);
-  const algorithms::ReferenceMap map;
-  TaskParts parts;
-  parts.config = &config;
-  parts.shape = shape;
-  parts.goals = &goals;
-  parts.map = &map;
-  exec::ChannelBus bus;
-  const std::vector<const TaskRow*> rows = PresentRows(shape);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const std::unique_ptr<exec::Task> task = rows[i]->make(table[i], &parts);
-    bus.BeginTask(table[i].name);
-    if (exec::Status s = task->Wire(bus); !s.ok()) return s;
-  }
-  return bus.Validate();
+  std::vector<RowFlow> flow;
+  return DescribeFlow(config, shape, table, &flow);
 }
 
 exec::Status ApplyTaskOverrides(const Config& config, std::vector<exec::TaskSpec>* table) {

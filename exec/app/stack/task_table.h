@@ -1,9 +1,9 @@
 // The robot stack's task table, declared once (in the manner of ArduPilot's scheduler_tasks[]):
 // one row per task with its name, period, offset, budget, criticality, overload policy, the
 // condition under which the row is present, and the factory that makes the task. Rows run in
-// table order within a frame: sense, localize, decide, guard, act. The README's task table,
-// `toponav check-config` and RobotStack::Build all read this list; a task's rate is stated here
-// and nowhere else.
+// table order within a frame: sense, localize, decide, guard, act. The table in
+// docs/architecture.md, `toponav check-config` and RobotStack::Build all read this list; a task's
+// rate is stated here and nowhere else, its channels in its Wire() (data_flow.h).
 #pragma once
 
 #include <memory>
@@ -86,8 +86,8 @@ struct TaskParts {
 
 struct TaskRow {
   exec::TaskSpec spec;
-  const char* reads;   // channels (or devices) the task reads, for people
-  const char* writes;  // channels (or devices) the task writes
+  const char* devices;  // the device it reads ("in: ...") or commands ("out: ..."), or ""
+  const char* when;     // when the row is present, for people (`present` decides)
   bool (*present)(const StackShape& shape);
   // Makes the task for `spec` (the row after the config's overrides). Null on a wiring error.
   std::unique_ptr<exec::Task> (*make)(const exec::TaskSpec& spec, TaskParts* parts);

@@ -1,13 +1,10 @@
-// The declarative task table: which rows a shape gives, in which order, the overrides, and the
-// README's task table, which must say exactly what the rows say.
+// The declarative task table: which rows a shape gives, in which order, and the overrides.
 #include "exec/app/stack/task_table.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,16 +21,6 @@ StackShape Full() {
   StackShape s;
   s.lasers = s.camera = s.localization = s.route = s.guide = true;
   s.drive = DriveKind::kReactive;
-  return s;
-}
-
-// Every row at once, for the README's table (explore and planner never run together: both write
-// `route`).
-StackShape EveryRow() {
-  StackShape s = Full();
-  s.explore = true;
-  s.operator_in = true;
-  s.global_start = true;
   return s;
 }
 
@@ -161,51 +148,6 @@ TEST(TaskTable, UnknownOverrideNamesItsFileAndLine) {
   const exec::Status s = ApplyTaskOverrides(c, &table);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message().rfind("t.yaml:4: key 'tasks.plannr'", 0), 0U) << s.message();
-}
-
-// "20 ms", "1 s", "0", "400 µs (...)": the leading number in milliseconds or microseconds.
-int LeadingNumber(const std::string& cell, bool seconds_to_ms) {
-  std::istringstream in(cell);
-  int value = 0;
-  std::string unit;
-  in >> value >> unit;
-  return seconds_to_ms && unit == "s" ? value * 1000 : value;
-}
-
-std::vector<std::string> Cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line.substr(1));
-  while (std::getline(in, cell, '|')) {
-    const size_t b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
-    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  return cells;
-}
-
-TEST(TaskTable, ReadmeTableSaysWhatTheRowsSay) {
-  std::ifstream readme(TOPONAV_SOURCE_DIR "/README.md");
-  ASSERT_TRUE(readme.good());
-  std::string line;
-  while (std::getline(readme, line) && line.rfind("| task | period |", 0) != 0) {
-  }
-  std::getline(readme, line);  // |---|
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(readme, line) && line.rfind("| ", 0) == 0) rows.push_back(Cells(line));
-  std::vector<const TaskRow*> present = PresentRows(EveryRow());
-  ASSERT_EQ(rows.size(), present.size());
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const exec::TaskSpec& spec = present[i]->spec;
-    ASSERT_GE(rows[i].size(), 8U);
-    EXPECT_EQ(rows[i][0].substr(0, rows[i][0].find(' ')), spec.name);
-    EXPECT_EQ(LeadingNumber(rows[i][1], true), spec.period_ms) << spec.name;
-    EXPECT_EQ(LeadingNumber(rows[i][2], true), spec.offset_ms) << spec.name;
-    EXPECT_EQ(LeadingNumber(rows[i][3], false), spec.budget_us) << spec.name;
-    EXPECT_EQ(rows[i][4], exec::ToString(spec.criticality)) << spec.name;
-    EXPECT_EQ(rows[i][5], exec::ToString(spec.overload)) << spec.name;
-    EXPECT_EQ(rows[i][6], present[i]->reads) << spec.name;
-    EXPECT_EQ(rows[i][7], present[i]->writes) << spec.name;
-  }
 }
 
 }  // namespace
