@@ -37,8 +37,10 @@ toponav_library(toponav_algorithms algorithms
   topomap/hierarchy_check.cc
   topomap/landmark_bounds.cc
   topomap/multilevel_overlay.cc
+  topomap/multilevel_overlay_query.cc
   topomap/online_hierarchy.cc
   topomap/place_overlay.cc
+  topomap/place_overlay_update.cc
   topomap/place_refine.cc
   topomap/place_route.cc
   topomap/rhps.cc

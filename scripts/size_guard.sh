@@ -21,8 +21,9 @@ for f in "${all[@]}"; do
 done
 config='{Checks: "-*,readability-function-size", CheckOptions: [{key: readability-function-size.LineThreshold, value: 80}]}'
 # "file:line:col: warning: function 'F' exceeds ..." is followed by "...: note: N lines ...".
-out=$(printf '%s\n' "${sources[@]}" | xargs -P "${JOBS:-2}" -n 8 "$tidy" -p "$build" --quiet \
-  --config="$config" --header-filter='/(exec|hal|tasks|algorithms)/' 2>/dev/null |
+# clang-tidy exits non-zero on a file with warnings (xargs then 123): the findings decide here.
+out=$(printf '%s\n' "${sources[@]}" | { xargs -P "${JOBS:-2}" -n 8 "$tidy" -p "$build" --quiet \
+  --config="$config" --header-filter='/(exec|hal|tasks|algorithms)/' 2>/dev/null || true; } |
   awk -v root="$PWD/" '
     /warning: function .* exceeds/ { split($0, p, ": warning: "); where = p[1]; sub(root, "", where)
                                      match($0, /function \047[^\047]*\047/)

@@ -261,6 +261,28 @@ size_t ScanMatcher::Correspondences(const Pose2d& pose, double radius_m,
   return n;
 }
 
+ScanMatcher::NormalEquations ScanMatcher::Linearize(const Pose2d& pose, double radius_m) const {
+  NormalEquations eq;
+  const double huber = params_.huber_m;
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  for (size_t i = 0; i < cur_n_; ++i) {
+    const double px = cur_x_[i], py = cur_y_[i];
+    const double x = pose.x_m + c * px - s * py, y = pose.y_m + s * px + c * py;
+    const int j = ref_hash_.Nearest(x, y, radius_m);
+    if (j < 0 || !ref_normal_ok_[j] || !FacesSensor(static_cast<size_t>(j), pose)) continue;
+    const double nx = ref_nx_[j], ny = ref_ny_[j];
+    const double r = nx * (x - ref_x_[j]) + ny * (y - ref_y_[j]);
+    const double w = std::abs(r) <= huber ? 1.0 : huber / std::abs(r);
+    const Eigen::Vector3d jac(nx, ny, nx * (-s * px - c * py) + ny * (c * px - s * py));
+    eq.h += w * jac * jac.transpose();
+    eq.g += w * jac * r;
+    eq.sum_wr2 += w * r * r;
+    ++eq.used;
+    if (std::abs(r) < 3.0 * huber) ++eq.inliers;
+  }
+  return eq;
+}
+
 MatchResult ScanMatcher::Refine(const Pose2d& start) {
   MatchResult out;
   out.pose = start;
@@ -273,33 +295,16 @@ MatchResult ScanMatcher::Refine(const Pose2d& start) {
   // With a degenerate h: the constrained directions b and the information along them, b^T h b.
   Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
   Eigen::Matrix2d hr = Eigen::Matrix2d::Identity();
-  const double huber = params_.huber_m;
   for (int it = 0; it < params_.refine_iterations; ++it) {
     const double frac = std::min(1.0, it / (0.5 * params_.refine_iterations));
     const double radius =
         params_.correspond_m + frac * (params_.correspond_min_m - params_.correspond_m);
-    const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-    h.setZero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    sum_wr2 = 0.0;
-    used = 0;
-    int inliers = 0;
-    for (size_t i = 0; i < cur_n_; ++i) {
-      const double px = cur_x_[i], py = cur_y_[i];
-      const double x = pose.x_m + c * px - s * py, y = pose.y_m + s * px + c * py;
-      const int j = ref_hash_.Nearest(x, y, radius);
-      if (j < 0 || !ref_normal_ok_[j] || !FacesSensor(static_cast<size_t>(j), pose)) continue;
-      const double nx = ref_nx_[j], ny = ref_ny_[j];
-      const double r = nx * (x - ref_x_[j]) + ny * (y - ref_y_[j]);
-      const double w = std::abs(r) <= huber ? 1.0 : huber / std::abs(r);
-      const Eigen::Vector3d jac(nx, ny, nx * (-s * px - c * py) + ny * (c * px - s * py));
-      h += w * jac * jac.transpose();
-      g += w * jac * r;
-      sum_wr2 += w * r * r;
-      ++used;
-      if (std::abs(r) < 3.0 * huber) ++inliers;
-    }
-    out.inliers = inliers;
+    const NormalEquations eq = Linearize(pose, radius);
+    h = eq.h;
+    const Eigen::Vector3d& g = eq.g;
+    sum_wr2 = eq.sum_wr2;
+    used = eq.used;
+    out.inliers = eq.inliers;
     out.iterations = it + 1;
     if (used < 6) {
       out.ok = false;

@@ -149,6 +149,14 @@ class ScanMatcher {
   // same side of it (a thin wall seen from both sides must not pair its two faces).
   bool FacesSensor(size_t j, const Pose2d& pose) const;
   void ComputeNormals();
+  // One Gauss-Newton linearization of the point-to-line residuals at `pose` (Huber weights).
+  struct NormalEquations {
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    double sum_wr2 = 0.0;
+    int used = 0, inliers = 0;
+  };
+  NormalEquations Linearize(const Pose2d& pose, double radius_m) const;
 
   ScanMatchParams params_;
   std::vector<float> fx_, fy_;  // scratch for covering

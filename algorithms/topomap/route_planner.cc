@@ -137,6 +137,11 @@ size_t RoutePlanner::PlanOnEdges(const Pose2d& robot, const Pose2d& goal, double
       stats_.gap_max = std::max(stats_.gap_max, gap);
     }
   }
+  return EmitGoals(robot, goal, goal_spacing_m, out);
+}
+
+size_t RoutePlanner::EmitGoals(const Pose2d& robot, const Pose2d& goal, double goal_spacing_m,
+                               std::span<Pose2d> out) const {
   // Goals along robot -> path nodes -> g*, every `spacing` along each leg and at every node,
   // each heading along its leg (eq. 5.5); the spacing widens so that the route fits `out`.
   const double length = PathLength(robot, goal);

@@ -85,6 +85,9 @@ class RoutePlanner {
   void TraceTable(int32_t s, int32_t t);
   // path_ from the start back-pointers to `t`, start first.
   void TracePath(int32_t t);
+  // The traced path as goals along robot -> path nodes -> goal (eq. 5.5); returns how many.
+  size_t EmitGoals(const Pose2d& robot, const Pose2d& goal, double goal_spacing_m,
+                   std::span<Pose2d> out) const;
   void Build(const std::vector<std::vector<std::pair<int32_t, double>>>& adj);
 
   std::vector<Pose2d> nodes_;

@@ -17,6 +17,7 @@ toponav_library(toponav_app app_core
   datasets/floor_graph.cc
   datasets/floor_labels.cc
   mapfile/map_file.cc
+  mapfile/map_file_decode.cc
   mapfile/map_tools.cc
   mapfile/mission_map.cc
   report/canvas.cc

@@ -185,6 +185,45 @@ void ExploreTask::NodePlaced() {
   status_.node_yaw_rad = n.pose.yaw_rad;
 }
 
+algorithms::ExploreOutput ExploreTask::StepVantage(const algorithms::ExploreInput& in,
+                                                   const ScanMsg& scan, exec::Duration now) {
+  ExploreOutput out = vantage_->Step(in);
+  if (out.new_base) {
+    AddNode(in.pose, scan, now);
+    steps_since_track_ = 0;
+  } else if (map_.adding()) {
+    if (!map_.StepAdd()) NodePlaced();
+  } else if (in.scan_new && ++steps_since_track_ >= kTrackEverySteps && !map_.nodes().empty() &&
+             std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps) {
+    // Laser pose correction against the nearest node when the robot is still (a scan taken
+    // while driving is stamped apart from the odometry read here).
+    map_.Track(in.pose, in.xs, in.ys);
+    steps_since_track_ = 0;
+  }
+  if (out.returned_to >= 0 && static_cast<size_t>(out.returned_to) < node_of_base_.size() &&
+      node_of_base_[static_cast<size_t>(out.returned_to)] >= 0) {
+    map_.Reanchor(node_of_base_[static_cast<size_t>(out.returned_to)], in.pose, in.xs, in.ys);
+  }
+  status_.state = static_cast<uint8_t>(vantage_->state());
+  status_.end = static_cast<uint8_t>(vantage_->end());
+  status_.bases = static_cast<uint32_t>(vantage_->bases().size());
+  status_.unexplored = static_cast<uint32_t>(vantage_->unexplored().size());
+  status_.finished = vantage_->state() == algorithms::ExploreState::kFinished;
+  StepPoseGraph(/*submit=*/true);
+  StepPlaces();
+  return out;
+}
+
+algorithms::ExploreOutput ExploreTask::StepFrontier(const algorithms::ExploreInput& in) {
+  ExploreOutput out = frontier_->Step(in);
+  status_.state = static_cast<uint8_t>(frontier_->state());
+  status_.end = static_cast<uint8_t>(frontier_->end());
+  status_.bases = static_cast<uint32_t>(frontier_->goals().size());
+  status_.unexplored = static_cast<uint32_t>(frontier_->frontiers().size());
+  status_.finished = frontier_->state() == algorithms::ExploreState::kFinished;
+  return out;
+}
+
 exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   if (!odom_in_.has_value() || !scan_in_.has_value()) {
     status_out_.Publish(status_, ctx.now);
@@ -233,40 +272,7 @@ exec::StepStatus ExploreTask::Step(const exec::StepContext& ctx) {
   have_last_pose_ = true;
   map_.SetPathLength(path_m_);
   if (params_.with_camera) RecordPlaceFrame(in.pose, scan, ctx.now, nullptr);
-  ExploreOutput out;
-  if (vantage_) {
-    out = vantage_->Step(in);
-    if (out.new_base) {
-      AddNode(in.pose, scan, ctx.now);
-      steps_since_track_ = 0;
-    } else if (map_.adding()) {
-      if (!map_.StepAdd()) NodePlaced();
-    } else if (in.scan_new && ++steps_since_track_ >= kTrackEverySteps && !map_.nodes().empty() &&
-               std::abs(in.v_mps) < kStillMps && std::abs(in.omega_radps) < kStillRadps) {
-      // Laser pose correction against the nearest node when the robot is still (a scan taken
-      // while driving is stamped apart from the odometry read here).
-      map_.Track(in.pose, in.xs, in.ys);
-      steps_since_track_ = 0;
-    }
-    if (out.returned_to >= 0 && static_cast<size_t>(out.returned_to) < node_of_base_.size() &&
-        node_of_base_[static_cast<size_t>(out.returned_to)] >= 0) {
-      map_.Reanchor(node_of_base_[static_cast<size_t>(out.returned_to)], in.pose, in.xs, in.ys);
-    }
-    status_.state = static_cast<uint8_t>(vantage_->state());
-    status_.end = static_cast<uint8_t>(vantage_->end());
-    status_.bases = static_cast<uint32_t>(vantage_->bases().size());
-    status_.unexplored = static_cast<uint32_t>(vantage_->unexplored().size());
-    status_.finished = vantage_->state() == algorithms::ExploreState::kFinished;
-    StepPoseGraph(/*submit=*/true);
-    StepPlaces();
-  } else {
-    out = frontier_->Step(in);
-    status_.state = static_cast<uint8_t>(frontier_->state());
-    status_.end = static_cast<uint8_t>(frontier_->end());
-    status_.bases = static_cast<uint32_t>(frontier_->goals().size());
-    status_.unexplored = static_cast<uint32_t>(frontier_->frontiers().size());
-    status_.finished = frontier_->state() == algorithms::ExploreState::kFinished;
-  }
+  const ExploreOutput out = vantage_ ? StepVantage(in, scan, ctx.now) : StepFrontier(in);
   Publish(out, ctx.now);
   status_out_.Publish(status_, ctx.now);
   return exec::StepStatus::kOk;

@@ -116,6 +116,10 @@ class ExploreTask final : public exec::Task {
 
  private:
   void Publish(const algorithms::ExploreOutput& out, exec::Duration now);
+  // One step of the method: its output, the map's node work, the status.
+  algorithms::ExploreOutput StepVantage(const algorithms::ExploreInput& in, const ScanMsg& scan,
+                                        exec::Duration now);
+  algorithms::ExploreOutput StepFrontier(const algorithms::ExploreInput& in);
   void AddNode(const algorithms::Pose2d& odom, const ScanMsg& scan, exec::Duration now);
   // The node being added got its last laser match: the status shows where it was placed.
   void NodePlaced();
