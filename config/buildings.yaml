@@ -3,7 +3,7 @@
 #   earlier scans (a node every 0.8 m; tasks/localization/laser_loc_task.h), and the stack drives
 #   on the EKF's pose, whose frame is the odom frame at the start, where the tours' goals are
 #   given. Without it the goals drift against the walls with the odometry (see
-#   docs/benchmarks.md, "Real buildings").
+#   docs/benchmarks/navigation.md, "Real buildings").
 # - A* + DWA's A* on the drive task's worker (nav.astar_on_worker), so that its drive row (7 ms)
 #   fits the 20 ms frame beside localization (inline, its 12 ms does not). Chosen on the
 #   Freiburg tours (the tuning set): 38 of 44 goals against 23 inline.

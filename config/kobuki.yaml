@@ -19,7 +19,7 @@ record:
   open_ended_s: 600       # the duration assumed for that check in a run until Ctrl-C
   keep_free_mb: 64        # recording stops here, leaving room for the map and the summary
 
-# Overrides of the built-in task table (see README), by task name. Keys: period_ms,
+# Overrides of the built-in task table (docs/architecture.md), by task name. Keys: period_ms,
 # offset_ms, budget_us, criticality (critical|normal|background),
 # overload (run_late|skip_next|degrade).
 tasks:

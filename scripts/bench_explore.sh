@@ -3,7 +3,7 @@
 # and prints tables like thesis tables 3.1 and 3.2 for the vantage-point explorer and the frontier
 # peer: start, nodes, path length, coverage with and without overlap, plus T90, the path to 95 %
 # coverage, the end and the node error; then each world's averages and the vantage/frontier
-# ratios. Worlds are tagged tuning or report (docs/benchmarks.md): the three Explore-Bench worlds
+# ratios. Worlds are tagged tuning or report (docs/benchmarks/exploration.md): the three Explore-Bench worlds
 # the parameters were tuned on, and everything else.
 #   scripts/bench_explore.sh [--out DIR] [--jobs N] [--config F] [WORLD.yaml ...]
 # Default worlds: the built-in two rooms, the six Explore-Bench blueprints, Willow Garage and the

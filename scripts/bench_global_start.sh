@@ -3,7 +3,7 @@
 # edge of the map it explored (a place it can stand, between two nodes: up to metres from either)
 # with a heading from a fixed-seed generator, given the map and no --map-start, and must find
 # itself. Counts located within 0.3 m and 0.1 rad of the truth; located within 2 m and 0.5 rad
-# (the report worlds' explored maps are themselves off by a metre or more, docs/benchmarks.md,
+# (the report worlds' explored maps are themselves off by a metre or more, docs/benchmarks/mission.md,
 # and a start consistent with such a map is that far from the truth); rejected (ambiguous or not
 # found: the robot does not move, which is safe); and wrong place (beyond: the dangerous outcome).
 #   scripts/bench_global_start.sh MISSION_OUT [EDGES_PER_WORLD]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The hierarchical route search on every graph of docs/benchmarks.md, one JSON per graph in OUT
+# The hierarchical route search on every graph of docs/benchmarks/hierarchy.md, one JSON per graph in OUT
 # and a Markdown table of the certified search (issue 14, item 6) against RHPS, the exact
 # overlay and our Dijkstra, all in the same run:
 #   scripts/bench_hier.sh OUT [--big] [--quick]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The thesis's localization protocol on maps the robot explored (docs/benchmarks.md,
+# The thesis's localization protocol on maps the robot explored (docs/benchmarks/localization.md,
 # "Localization on explored maps"): explore each world from nothing with config/kobuki.yaml,
 # save its map, then `bench loc --map` on the map's nodes (test poses along its edges). Tuning
 # set: the built-in world; report set: the Explore-Bench blueprints. Prints one row per world.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole mission on several worlds (docs/benchmarks.md, "The whole mission"): explore each
+# The whole mission on several worlds (docs/benchmarks/mission.md): explore each
 # from nothing and save the map, then a second run localizes on the map and tours goals routed
 # over it: every node of the map but the first, visited last-recorded first (so that the tour
 # crosses the explored place back and forth). Both runs are recorded and their replays verified.

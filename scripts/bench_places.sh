@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Place detection, recognition and learning (thesis appendix D) along every shared COLD node
-# sequence: `toponav bench places` per sequence, then one table per split (docs/benchmarks.md,
+# sequence: `toponav bench places` per sequence, then one table per split (docs/benchmarks/places.md,
 # "Places"). Tuning split: the floors Freiburg seq1 and Saarbrucken seq1 (every sequence through
 # them); report split: the other five floors. The places.* defaults were tuned on the tuning
 # split only.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Places on the robot's own exploration (docs/benchmarks.md, "Places on the robot's own
+# Places on the robot's own exploration (docs/benchmarks/places.md, "Places on the robot's own
 # exploration"): `toponav bench places --explore` on every shared COLD floor, the robot exploring
 # from the world's default start with the camera (config/kobuki.yaml unless --config), the places
 # learned online scored against the labelled rooms frame by frame. One table, the split as in

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The ROS bridge's figures (docs/benchmarks.md, "ROS bridge"), against a private master on a free
+# The ROS bridge's figures (docs/benchmarks/ros.md), against a private master on a free
 # port, with the tests' peer node (build/tests/ros_peer) as the subscriber. On the built-in world,
 # a map explored from nothing, every run paced at the wall clock:
 #   off / on   the same routed run (--route-to) without and with --ros, a peer subscribed to

@@ -5,7 +5,8 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential dpkg-dev cmake ninja-build ccache pkg-config git clang-format clang-14 libclang-rt-14-dev
+  build-essential dpkg-dev cmake ninja-build ccache pkg-config git clang-format clang-tidy clang-14
+  libclang-rt-14-dev
   libeigen3-dev libserial-dev libopencv-dev libceres-dev libpcl-dev zlib1g-dev python3
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbz2-dev

@@ -8,6 +8,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
 tidy="${CLANG_TIDY:-clang-tidy}"
+if ! command -v "$tidy" > /dev/null || [ ! -f "$build/compile_commands.json" ]; then
+  echo "size guard: needs $tidy (scripts/setup.sh installs it) and $build/compile_commands.json" >&2
+  exit 2
+fi
 status=0
 mapfile -t sources < <(git ls-files 'exec/*.cc' 'hal/*.cc' 'tasks/*.cc' 'algorithms/*.cc')
 mapfile -t all < <(git ls-files 'exec/*.cc' 'exec/*.h' 'hal/*.cc' 'hal/*.h' 'tasks/*.cc' 'tasks/*.h' \

@@ -35,7 +35,11 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
              algorithms/localization/appearance_test.cc algorithms/localization/global_start_test.cc
              algorithms/localization/point_hash_test.cc
-             algorithms/exploration/exploration_test.cc algorithms/exploration/pose_graph_test.cc
+             algorithms/exploration/laser_bubble_test.cc algorithms/exploration/view_directions_test.cc
+             algorithms/exploration/local_decisions_test.cc
+             algorithms/exploration/vantage_explorer_test.cc algorithms/exploration/explored_map_test.cc
+             algorithms/exploration/scan_grid_test.cc algorithms/exploration/frontier_explorer_test.cc
+             algorithms/exploration/pose_graph_test.cc
              algorithms/places/places_test.cc
              algorithms/places/visual_connectivity_test.cc)
 # Every task alone on a ChannelBus (tests/support/task_harness.h), and the messages' hashes.
@@ -44,6 +48,7 @@ toponav_test(tasks_test LIBS toponav_tasks SOURCES tasks/messages_test.cc
              tasks/camera/camera_task_test.cc tasks/drive/scripted_drive_task_test.cc
              tasks/laser/laser_task_test.cc tasks/localization/camera_loc_task_test.cc
              tasks/localization/ekf_task_test.cc tasks/localization/laser_loc_task_test.cc
+             tasks/localization/global_loc_task_test.cc tasks/explore/explore_task_test.cc
              tasks/monitor/monitor_task_test.cc tasks/nav/nav_task_test.cc
              tasks/nav/guide_task_test.cc tasks/nav/planner_task_test.cc tasks/safety/safety_task_test.cc
              tasks/operator/operator_task_test.cc tasks/drive/hold_task_test.cc
@@ -108,6 +113,11 @@ if(CLANG_FORMAT)
        ${CMAKE_SOURCE_DIR}/tests/*.h ${CMAKE_SOURCE_DIR}/tests/*.cc)
   add_test(NAME format.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${TOPONAV_FORMATTED})
 endif()
+# Small units: no function outside tests over 80 lines (clang-tidy's readability-function-size),
+# no file over 400 (scripts/size_guard.sh lists the offenders). One job: it runs beside the rest.
+add_test(NAME style.size_guard
+         COMMAND env JOBS=1 bash ${CMAKE_SOURCE_DIR}/scripts/size_guard.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # Every world format loads and runs in `toponav sim` (shared public data, read in place).
 add_test(NAME sim.world_map_server

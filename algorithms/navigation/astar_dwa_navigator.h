@@ -27,12 +27,12 @@
 // points the governor tests, those within kNearScan_m): held where the robot is, it samples no
 // forward speed, and its turns in place score a turn after which the region is free first, then
 // the least heading error to the local goal. Off by default (respect_governor,
-// nav.dwa_respects_governor): measured in docs/benchmarks.md, it gains goals on the building
-// tours and loses some in the thesis's dense scenarios.
-// A* itself is costmap_astar.h. With defer_plan, Step does not plan: when a plan is due it
-// leaves a PlanRequest (start, target) for the drive task, which plans on a copy of the costmap
-// on its worker and hands the path back with AdoptPlan; DWA follows the path it has meanwhile.
-// Buffers are sized at construction; Step and OnScan do not allocate.
+// nav.dwa_respects_governor): measured in docs/benchmarks/navigation.md, it gains goals on the
+// building tours and loses some in the thesis's dense scenarios. A* itself is costmap_astar.h. With
+// defer_plan, Step does not plan: when a plan is due it leaves a PlanRequest (start, target) for
+// the drive task, which plans on a copy of the costmap on its worker and hands the path back with
+// AdoptPlan; DWA follows the path it has meanwhile. Buffers are sized at construction; Step and
+// OnScan do not allocate.
 #pragma once
 
 #include <cstdint>

@@ -74,6 +74,7 @@ toponav_library(toponav_bench bench
   bench/bench_places.cc
   bench/bench_hal.cc
   bench/bench_hier.cc
+  bench/bench_hier_input.cc
   bench/bench_loc.cc
   bench/bench_nav.cc
   bench/bench_scan_match.cc

@@ -42,7 +42,8 @@ exec::StepStatus CameraLocTask::Step(const exec::StepContext& ctx) {
   msg.x_m = r.x_m;
   msg.y_m = r.y_m;
   msg.yaw_rad = WrapAngle(k.pose.yaw_rad + algorithms::HeadingDifference(k.dfc, current_));
-  // The camera's accuracy in the simulated protocol (docs/benchmarks.md): about 0.1 m, 0.1 rad.
+  // The camera's accuracy in the simulated protocol (docs/benchmarks/localization.md): about 0.1 m,
+  // 0.1 rad.
   msg.covariance = {0.15 * 0.15, 0, 0, 0, 0.15 * 0.15, 0, 0, 0, 0.1 * 0.1};
   msg.node = static_cast<uint32_t>(r.best_node);
   msg.quality = static_cast<uint32_t>(r.candidates);

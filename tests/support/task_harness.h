@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "exec/channel.h"
 #include "exec/rng.h"
 #include "exec/task.h"
@@ -19,11 +21,16 @@ namespace toponav::testing {
 
 class TaskHarness {
  public:
-  // Wires `task` (which must outlive the harness) under `name`.
-  explicit TaskHarness(exec::Task* task, const std::string& name = "task") : task_(task), rng_(1) {
+  // Wires `task` (which must outlive the harness) under `name`; a task that fails to wire fails
+  // the test here (a test of a wiring error passes `expect_wired` false and reads wire_status).
+  explicit TaskHarness(exec::Task* task, const std::string& name = "task", bool expect_wired = true)
+      : task_(task), rng_(1) {
     bus_.BeginTask(name);
     wire_status = task_->Wire(bus_);
     bus_.BeginTask("test");
+    if (expect_wired) {
+      EXPECT_TRUE(wire_status.ok()) << name << ": " << wire_status.message();
+    }
   }
   // The test's handle to publish one of the task's inputs.
   template <exec::Hashable T>

@@ -29,8 +29,8 @@ struct BenchExploreArgs {
   bool quiet = false;  // no progress on stderr
 };
 
-// Fills *out: {"world", "start", "free_area_m2", "runs": [...]} (docs/benchmarks.md); returns
-// the exit code (2 on bad input).
+// Fills *out: {"world", "start", "free_area_m2", "runs": [...]} (docs/benchmarks/exploration.md);
+// returns the exit code (2 on bad input).
 int BenchExplore(const BenchExploreArgs& args, nlohmann::json* out);
 
 // The starts of BenchExploreArgs::starts on `world`: reachable from its central free spot by a

@@ -281,7 +281,7 @@ int BenchNav(const BenchNavArgs& args, nlohmann::json* out) {
     nlohmann::json run = RunJson(planner, r, shortest, sim.out_dir);
     if (barn) run["barn"] = BarnJson(r, scenario.world_path, shortest);
     // Arrivals among the goals the true map lets the robot reach (odometry drift still moves
-    // the goals it is given; see docs/benchmarks.md).
+    // the goals it is given; see docs/benchmarks/navigation.md).
     size_t arrived_reachable = 0;
     for (size_t g = 0; g < r.goals.size() && g < reachable.size(); ++g) {
       arrived_reachable += reachable[g] && r.goals[g].outcome == "arrived" ? 1 : 0;

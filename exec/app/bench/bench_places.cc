@@ -119,33 +119,123 @@ int BenchPlacesExplore(const BenchPlacesArgs& args, nlohmann::json* out) {
   return 0;
 }
 
-int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
-  if (args.explore) return BenchPlacesExplore(args, out);
-  hal::sim::World world;
-  if (exec::Status s = hal::sim::LoadWorld(args.world, 0.1, &world); !s.ok()) {
+namespace {
+
+// The world, its room labels (checked against each other) and the node sequence; 0, or 2 with
+// the reason logged.
+int LoadSequence(const BenchPlacesArgs& args, hal::sim::World* world,
+                 std::vector<algorithms::RoomPolygon>* rooms,
+                 std::vector<datasets::TopoNode>* nodes) {
+  if (exec::Status s = hal::sim::LoadWorld(args.world, 0.1, world); !s.ok()) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  std::vector<algorithms::RoomPolygon> rooms;
-  if (exec::Status s = datasets::LoadFloorLabels(args.labels, &rooms); !s.ok()) {
+  if (exec::Status s = datasets::LoadFloorLabels(args.labels, rooms); !s.ok()) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  const algorithms::RoomMap map(rooms);
+  const algorithms::RoomMap map(*rooms);
   if (exec::Status s = datasets::CheckRoomOverlaps(args.labels, map); !s.ok()) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  if (exec::Status s = datasets::CheckLabelsCoverWorld(args.labels, map, world.grid, args.world);
+  if (exec::Status s = datasets::CheckLabelsCoverWorld(args.labels, map, world->grid, args.world);
       !s.ok()) {
     spdlog::error("{}", s.message());
     return 2;
   }
-  std::vector<datasets::TopoNode> nodes;
-  if (exec::Status s = datasets::LoadColdTopomap(args.topomap, rooms, &nodes); !s.ok()) {
+  if (exec::Status s = datasets::LoadColdTopomap(args.topomap, *rooms, nodes); !s.ok()) {
     spdlog::error("{}", s.message());
     return 2;
   }
+  return 0;
+}
+
+// --frames-csv with its header; null (logged) when it cannot be written.
+std::FILE* OpenFramesCsv(const std::string& path) {
+  std::FILE* csv = std::fopen(path.c_str(), "w");
+  if (csv == nullptr) {
+    spdlog::error("{}: cannot write", path);
+    return nullptr;
+  }
+  std::fprintf(csv,
+               "node,id,x_m,y_m,room,camera_step,laser_step,grey_mean,grey_variance,"
+               "connectivity\n");
+  return csv;
+}
+
+// One row of --frames-csv: the feature distance to the previous node, camera and laser parts
+// apart, the panorama's grey mean and variance, the connectivity (for tuning).
+void WriteFrameRow(std::FILE* csv, size_t k, const datasets::TopoNode& n, const char* room,
+                   const hal::Panorama& pano, std::span<const float> features, double connectivity,
+                   std::vector<float>* previous) {
+  double dc = 0.0, dl = 0.0;
+  for (size_t i = 0; i < features.size(); ++i) {
+    const double d = static_cast<double>(features[i]) - (*previous)[i];
+    (i + algorithms::kLaserQuantiles < features.size() ? dc : dl) += d * d;
+  }
+  double sum = 0.0, sum2 = 0.0;
+  for (uint8_t g : pano.gray) {
+    sum += g;
+    sum2 += static_cast<double>(g) * g;
+  }
+  const double count = static_cast<double>(pano.gray.size());
+  std::fprintf(csv, "%zu,%d,%.3f,%.3f,%s,%.4f,%.4f,%.2f,%.2f,%.3f\n", k, n.id, n.x_m, n.y_m, room,
+               std::sqrt(dc), std::sqrt(dl), sum / count,
+               sum2 / count - (sum / count) * (sum / count), connectivity);
+  std::copy(features.begin(), features.end(), previous->begin());
+}
+
+// The labelled room of each node of the sequence (-1: none).
+std::vector<int32_t> NodeRooms(const algorithms::RoomMap& map,
+                               const std::vector<datasets::TopoNode>& nodes) {
+  std::vector<std::pair<double, double>> node_xy;
+  std::vector<std::string> node_rooms;
+  for (const datasets::TopoNode& n : nodes) {
+    node_xy.push_back({n.x_m, n.y_m});
+    node_rooms.push_back(n.room);
+  }
+  return report::TrueRooms(map, node_xy, node_rooms);
+}
+
+// Node k's heading: towards the next node (the robot drove there), the last keeps the previous.
+double NodeHeading(const std::vector<datasets::TopoNode>& nodes, size_t k) {
+  if (k + 1 < nodes.size()) {
+    return std::atan2(nodes[k + 1].y_m - nodes[k].y_m, nodes[k + 1].x_m - nodes[k].x_m);
+  }
+  if (k > 0) return std::atan2(nodes[k].y_m - nodes[k - 1].y_m, nodes[k].x_m - nodes[k - 1].x_m);
+  return 0.0;
+}
+
+// The learned places scored against the rooms (place_scores.h), and the tour's picture.
+void ScoreSequence(const BenchPlacesArgs& args, const hal::sim::World& world,
+                   const algorithms::RoomMap& map, const std::vector<datasets::TopoNode>& nodes,
+                   const std::vector<int32_t>& truth,
+                   const std::vector<algorithms::LearnedPlace>& learned, nlohmann::json* out) {
+  const std::vector<report::PlaceRecord> places = report::RecordPlaces(truth, learned);
+  const std::vector<int> true_starts = report::TrueStarts(truth);
+  std::vector<int32_t> node_place(nodes.size(), -1);
+  for (size_t i = 0; i < places.size(); ++i)
+    for (uint32_t k = places[i].first; k <= places[i].last; ++k)
+      node_place[k] = static_cast<int32_t>(i);
+  nlohmann::json& j = *out;
+  j["world"] = args.world;
+  j["topomap"] = args.topomap;
+  j["nodes"] = nodes.size();
+  j.update(report::PlaceScoresJson(truth, places));
+  if (!args.png.empty())
+    DrawTour(args.png, world.grid, map, nodes, node_place, true_starts, places);
+}
+
+}  // namespace
+
+int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
+  if (args.explore) return BenchPlacesExplore(args, out);
+  hal::sim::World world;
+  std::vector<algorithms::RoomPolygon> rooms;
+  std::vector<datasets::TopoNode> nodes;
+  if (const int code = LoadSequence(args, &world, &rooms, &nodes); code != 0) return code;
+  const algorithms::RoomMap map(rooms);
   const PlacesParams params = PlacesParamsFrom(args.config);
   const algorithms::PlaceFeatureParams& fp = params.detect_features;
   const int dims = params.detector.dims;
@@ -159,22 +249,9 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   constexpr int kBins = 360;
   std::vector<float> depths(kBins);
   std::vector<float> previous(static_cast<size_t>(dims), 0.0f);
-  std::FILE* csv = args.frames_csv.empty() ? nullptr : std::fopen(args.frames_csv.c_str(), "w");
-  if (!args.frames_csv.empty() && csv == nullptr) {
-    spdlog::error("{}: cannot write", args.frames_csv);
-    return 2;
-  }
-  if (csv)
-    std::fprintf(csv,
-                 "node,id,x_m,y_m,room,camera_step,laser_step,grey_mean,grey_variance,"
-                 "connectivity\n");
-  std::vector<std::pair<double, double>> node_xy;
-  std::vector<std::string> node_rooms;
-  for (const datasets::TopoNode& n : nodes) {
-    node_xy.push_back({n.x_m, n.y_m});
-    node_rooms.push_back(n.room);
-  }
-  const std::vector<int32_t> truth = report::TrueRooms(map, node_xy, node_rooms);
+  std::FILE* csv = nullptr;
+  if (!args.frames_csv.empty() && (csv = OpenFramesCsv(args.frames_csv)) == nullptr) return 2;
+  const std::vector<int32_t> truth = NodeRooms(map, nodes);
   if (std::none_of(truth.begin(), truth.end(), [](int32_t r) { return r >= 0; })) {
     spdlog::error("{}: none of its {} nodes is in a room of {}: a sequence of another floor?",
                   args.topomap, nodes.size(), args.labels);
@@ -190,13 +267,7 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   };
   for (size_t k = 0; k < nodes.size(); ++k) {
     const datasets::TopoNode& n = nodes[k];
-    // The heading: towards the next node (the robot drove there), the last keeps the previous.
-    double yaw = 0.0;
-    if (k + 1 < nodes.size()) {
-      yaw = std::atan2(nodes[k + 1].y_m - n.y_m, nodes[k + 1].x_m - n.x_m);
-    } else if (k > 0) {
-      yaw = std::atan2(n.y_m - nodes[k - 1].y_m, n.x_m - nodes[k - 1].x_m);
-    }
+    const double yaw = NodeHeading(nodes, k);
     camera.Render(world.grid, n.x_m, n.y_m, yaw, &pano);
     dfc_computer.Compute(pano.gray, hal::Panorama::kWidth, hal::Panorama::kHeight, &dfc);
     const algorithms::AppearanceDescriptor descriptor = algorithms::Describe(dfc);
@@ -211,24 +282,10 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
     detect_us.Add(MicrosSince(t0));
     const std::span<const float> features = learner.features();
     if (csv) {
-      // The feature distance to the previous node, camera and laser parts apart (for tuning).
-      double dc = 0.0, dl = 0.0;
-      for (size_t i = 0; i < features.size(); ++i) {
-        const double d = static_cast<double>(features[i]) - previous[i];
-        (i + algorithms::kLaserQuantiles < features.size() ? dc : dl) += d * d;
-      }
       const int32_t room = truth[k];
-      double sum = 0.0, sum2 = 0.0;  // the panorama's grey mean and variance
-      for (uint8_t g : pano.gray) {
-        sum += g;
-        sum2 += static_cast<double>(g) * g;
-      }
-      const double count = static_cast<double>(pano.gray.size());
-      std::fprintf(csv, "%zu,%d,%.3f,%.3f,%s,%.4f,%.4f,%.2f,%.2f,%.3f\n", k, n.id, n.x_m, n.y_m,
-                   room >= 0 ? map.rooms()[static_cast<size_t>(room)].name.c_str() : "none",
-                   std::sqrt(dc), std::sqrt(dl), sum / count,
-                   sum2 / count - (sum / count) * (sum / count), learner.connectivity());
-      std::copy(features.begin(), features.end(), previous.begin());
+      WriteFrameRow(csv, k, n,
+                    room >= 0 ? map.rooms()[static_cast<size_t>(room)].name.c_str() : "none", pano,
+                    features, learner.connectivity(), &previous);
     }
     if (ended) on_place();
   }
@@ -242,26 +299,14 @@ int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out) {
   }
   if (csv) std::fclose(csv);
 
-  // Scores.
-  const std::vector<report::PlaceRecord> places = report::RecordPlaces(truth, learned);
-  const std::vector<int> true_starts = report::TrueStarts(truth);
-  std::vector<int32_t> node_place(nodes.size(), -1);
-  for (size_t i = 0; i < places.size(); ++i)
-    for (uint32_t k = places[i].first; k <= places[i].last; ++k)
-      node_place[k] = static_cast<int32_t>(i);
+  ScoreSequence(args, world, map, nodes, truth, learned, out);
   nlohmann::json& j = *out;
-  j["world"] = args.world;
-  j["topomap"] = args.topomap;
-  j["nodes"] = nodes.size();
-  j.update(report::PlaceScoresJson(truth, places));
   j["learned"] = learner.memory().size();
   j["uninformative"] = learner.detector().uninformative();
   j["unassigned"] = learner.detector().unassigned();
   j["detect_us_p99"] = detect_us.Q(0.99);
   j["add_place_us_p50"] = add_us.Q(0.5);
   j["add_place_us_p99"] = add_us.Q(0.99);
-  if (!args.png.empty())
-    DrawTour(args.png, world.grid, map, nodes, node_place, true_starts, places);
   return 0;
 }
 

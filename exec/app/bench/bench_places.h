@@ -33,7 +33,7 @@ struct BenchPlacesArgs {
   uint64_t seed = 1;       // paint and pixel noise
 };
 
-// Fills *out (docs/benchmarks.md, "Places"); returns the exit code (2 on bad input).
+// Fills *out (docs/benchmarks/places.md); returns the exit code (2 on bad input).
 int BenchPlaces(const BenchPlacesArgs& args, nlohmann::json* out);
 
 }  // namespace toponav::app::bench

@@ -123,9 +123,10 @@ CLI::Option* AddPoseOption(CLI::App* app, const std::string& name, const std::st
 }
 
 void AddRosOptions(CLI::App* app, RosArgs* args, bool speed) {
-  app->add_flag("--ros", args->ros,
-                "bridge to the ROS 1 master of ROS_MASTER_URI: scans, odometry, TF, maps, route "
-                "and health out; /move_base_simple/goal and /initialpose in (README, \"ROS\")");
+  app->add_flag(
+      "--ros", args->ros,
+      "bridge to the ROS 1 master of ROS_MASTER_URI: scans, odometry, TF, maps, route "
+      "and health out; /move_base_simple/goal and /initialpose in (docs/robot.md, \"ROS\")");
   if (speed) {
     app->add_option("--speed", args->speed,
                     "pace the run at F times the wall clock (default with --ros: 1; without: as "

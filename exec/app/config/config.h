@@ -114,12 +114,12 @@ struct ExploreConfig {
 
 // Places (thesis appendix D, the TSC model): the place learner's own parameter structs (the
 // detector, the memory, the visibility boundary, the features; their tables list places.*).
-// Appendix D gives no values; these were tuned on the tuning split of docs/benchmarks.md.
+// Appendix D gives no values; these were tuned on the tuning split of docs/benchmarks/places.md.
 struct PlacesConfig {
   algorithms::PlaceLearnerParams learner;
 };
 
-// ros.*: the ROS bridge (`--ros`, README "ROS").
+// ros.*: the ROS bridge (`--ros`, docs/robot.md "ROS").
 struct RosConfig {
   // Take /cmd_vel (geometry_msgs/Twist) from ROS while the robot has no mission (teleoperation),
   // through the safety task's limits and hazard stops; a command older than cmd_vel_timeout_s

@@ -1,4 +1,4 @@
-// Detected places scored against the true rooms of a labelled floor (docs/benchmarks.md,
+// Detected places scored against the true rooms of a labelled floor (docs/benchmarks/places.md,
 // "Places"), for `bench places` (a real robot's node sequence) and for an exploration's own
 // appearance stream (`sim --mission explore --labels L`, summary.json's
 // exploration.online_places.against_rooms):

@@ -75,7 +75,7 @@ class RosBridge {
 
   BridgeStats stats() const;
   // Per message: topic, stamp, when it was queued and when roscpp had it (CLOCK_MONOTONIC ns):
-  // the latency figures (docs/benchmarks.md). Kept for the first kMaxTimings messages.
+  // the latency figures (docs/benchmarks/ros.md). Kept for the first kMaxTimings messages.
   struct Timing {
     uint32_t topic;
     int64_t stamp_ns, queued_ns, published_ns;

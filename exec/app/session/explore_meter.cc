@@ -83,10 +83,43 @@ void ExploreMeter::OnFrameEnd(int64_t frame, exec::Duration now, const std::vect
   if (frame % (5 * every_frames_) == 0) track_.push_back({p.x_m, p.y_m, p.yaw_rad});
 }
 
-nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
+namespace {
+
+struct NodeErrors {
+  double sum = 0.0, max = 0.0, odom_sum = 0.0, odom_max = 0.0;
+  size_t n = 0;
+};
+
+// The nodes' position error against the truth after aligning the first node, and the same for
+// the nodes' odometry alone (what laser pose correction is measured against).
+NodeErrors MeasureNodeErrors(const algorithms::ExploredMap* map,
+                             const std::vector<algorithms::Pose2d>& truth) {
+  NodeErrors e;
+  if (map == nullptr || map->nodes().empty() || truth.empty()) return e;
+  const auto& nodes = map->nodes();
+  const algorithms::Pose2d align =
+      algorithms::Compose(truth[0], algorithms::Between(nodes[0].pose, algorithms::Pose2d{}));
+  const algorithms::Pose2d align_odom =
+      algorithms::Compose(truth[0], algorithms::Between(nodes[0].odom, {}));
+  for (size_t i = 0; i < nodes.size() && i < truth.size(); ++i) {
+    const algorithms::Pose2d p = algorithms::Compose(align, nodes[i].pose);
+    const double d = std::hypot(p.x_m - truth[i].x_m, p.y_m - truth[i].y_m);
+    e.sum += d;
+    e.max = std::max(e.max, d);
+    ++e.n;
+    const algorithms::Pose2d o = algorithms::Compose(align_odom, nodes[i].odom);
+    const double od = std::hypot(o.x_m - truth[i].x_m, o.y_m - truth[i].y_m);
+    e.odom_sum += od;
+    e.odom_max = std::max(e.odom_max, od);
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<size_t> ExploreMeter::Reachable() const {
   // Reachable: cells whose centre holds the robot's disk, connected to the start.
-  const size_t n = free_.size();
-  std::vector<uint8_t> reach(n, 0);
+  std::vector<uint8_t> reach(free_.size(), 0);
   std::vector<size_t> queue;
   const int sx = static_cast<int>(std::floor((start_.x_m - origin_x_) / cell_m_));
   const int sy = static_cast<int>(std::floor((start_.y_m - origin_y_) / cell_m_));
@@ -111,6 +144,12 @@ nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
       queue.push_back(j);
     }
   }
+  return queue;
+}
+
+nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
+  const size_t n = free_.size();
+  const std::vector<size_t> queue = Reachable();
   // Seeable: the view from reachable cells every kSeeableStepM, joined with what was seen.
   std::vector<uint8_t> seeable(seen_);
   const int stride = std::max(1, static_cast<int>(std::lround(kSeeableStepM / cell_m_)));
@@ -145,28 +184,9 @@ nlohmann::json ExploreMeter::Finish(const algorithms::ExploredMap* map) {
     if (path95.is_null() && c >= 0.95) path95 = s.path_m;
     if (t99.is_null() && c >= 0.99) t99 = s.t_s;
   }
-  // Node error after aligning the first node.
-  double err_sum = 0.0, err_max = 0.0, odom_sum = 0.0, odom_max = 0.0;
-  size_t err_n = 0;
-  if (map != nullptr && !map->nodes().empty() && !node_truth_.empty()) {
-    const auto& nodes = map->nodes();
-    const algorithms::Pose2d align = algorithms::Compose(
-        node_truth_[0], algorithms::Between(nodes[0].pose, algorithms::Pose2d{}));
-    for (size_t i = 0; i < nodes.size() && i < node_truth_.size(); ++i) {
-      const algorithms::Pose2d e = algorithms::Compose(align, nodes[i].pose);
-      const double d = std::hypot(e.x_m - node_truth_[i].x_m, e.y_m - node_truth_[i].y_m);
-      err_sum += d;
-      err_max = std::max(err_max, d);
-      ++err_n;
-      // The same for odometry alone: what laser pose correction is measured against.
-      const algorithms::Pose2d o = algorithms::Compose(
-          algorithms::Compose(node_truth_[0], algorithms::Between(nodes[0].odom, {})),
-          nodes[i].odom);
-      const double od = std::hypot(o.x_m - node_truth_[i].x_m, o.y_m - node_truth_[i].y_m);
-      odom_sum += od;
-      odom_max = std::max(odom_max, od);
-    }
-  }
+  const NodeErrors e = MeasureNodeErrors(map, node_truth_);
+  const double err_sum = e.sum, err_max = e.max, odom_sum = e.odom_sum, odom_max = e.odom_max;
+  const size_t err_n = e.n;
   nlohmann::json truth = nlohmann::json::array();
   for (const algorithms::Pose2d& t : node_truth_) truth.push_back({t.x_m, t.y_m, t.yaw_rad});
   return {{"nodes_truth", truth},

@@ -1,5 +1,5 @@
 // What `sim` measures of an exploration from outside the stack, against the simulator's ground
-// truth (docs/benchmarks.md defines each figure):
+// truth (docs/benchmarks/exploration.md defines each figure):
 //   coverage   the fraction of the seeable area that the robot saw. Seeable: free cells within
 //              the laser's range and line of sight of some place the robot's disk can reach from
 //              the start (sampled every seeable_step_m, 180 rays each), joined with what it saw.
@@ -57,6 +57,8 @@ class ExploreMeter final : public exec::FrameObserver {
   // Marks in *cells (value `mark`) every cell the laser sees from (x, y); returns how many were
   // newly marked.
   size_t MarkView(double x_m, double y_m, int rays, std::vector<uint8_t>* cells, uint8_t mark);
+  // The cells whose centre holds the robot's disk, connected to the start (breadth first).
+  std::vector<size_t> Reachable() const;
   size_t Index(int cx, int cy) const {
     return static_cast<size_t>(cy) * static_cast<size_t>(width_) + static_cast<size_t>(cx);
   }

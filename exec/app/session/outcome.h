@@ -1,5 +1,5 @@
 // How a run ended, said the same way by `sim` and `run`: summary.json's `outcome` and
-// `end_reason`, the last line printed, and the process's exit code (docs/outputs.md, README
+// `end_reason`, the last line printed, and the process's exit code (docs/outputs.md, docs/cli.md
 // "Exit codes"). A run lists every problem it met (`problems`); the outcome is the gravest:
 //
 //   outcome        exit  when

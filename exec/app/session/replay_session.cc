@@ -154,6 +154,30 @@ SessionResult Fail(int exit_code, const std::string& message) {
   return result;
 }
 
+// The ROS bridge and the telemetry that publishes the replayed stack on it.
+struct ReplayRos {
+  std::unique_ptr<bridge::RosBridge> bridge;
+  std::unique_ptr<Telemetry> telemetry;
+};
+
+exec::Status AttachRos(const Config& config, const nlohmann::json& meta, exec::Executive* executive,
+                       ReplayRos* ros) {
+  exec::Status s = exec::Status::Ok();
+  ros->bridge = internal::StartBridge(config, /*on_map=*/false, /*clock=*/true, &s);
+  if (!ros->bridge) return s;
+  const int every = exec::FramesIn(exec::Milliseconds(100), config.executive.frame_ms);
+  ros->telemetry = std::make_unique<Telemetry>(executive->bus(), nullptr, nullptr,
+                                               algorithms::Pose2d{}, every, 1 << 12);
+  ros->telemetry->SetScanRange(0.02, config.explore.tau_max_m);
+  // The run's own stamps: a robot's log counts from the wall clock when it was recorded.
+  const int64_t epoch_ns = meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs);
+  ros->telemetry->SetEpochNs(epoch_ns);
+  ros->telemetry->SetBridge(ros->bridge.get(), config, executive, /*clock=*/true);
+  executive->AddObserver(ros->telemetry.get());
+  internal::PublishStaticFrames(ros->bridge.get(), config, epoch_ns);
+  return exec::Status::Ok();
+}
+
 }  // namespace
 
 SessionResult RunReplay(const ReplayArgs& args) {
@@ -195,22 +219,11 @@ SessionResult RunReplay(const ReplayArgs& args) {
   exec::log::ReplayVerifier verifier(&source, &executive.bus());
   executive.AddObserver(&verifier);
   // --ros: what the replayed stack does, published as the run did (the log's goals came from it).
-  std::unique_ptr<bridge::RosBridge> bridge;
-  std::unique_ptr<Telemetry> telemetry;
+  ReplayRos ros;
   if (args.ros) {
-    exec::Status s = exec::Status::Ok();
-    bridge = internal::StartBridge(config, /*on_map=*/false, /*clock=*/true, &s);
-    if (!bridge) return Fail(2, s.message());
-    const int every = exec::FramesIn(exec::Milliseconds(100), config.executive.frame_ms);
-    telemetry = std::make_unique<Telemetry>(executive.bus(), nullptr, nullptr, algorithms::Pose2d{},
-                                            every, 1 << 12);
-    telemetry->SetScanRange(0.02, config.explore.tau_max_m);
-    // The run's own stamps: a robot's log counts from the wall clock when it was recorded.
-    const int64_t epoch_ns = meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs);
-    telemetry->SetEpochNs(epoch_ns);
-    telemetry->SetBridge(bridge.get(), config, &executive, /*clock=*/true);
-    executive.AddObserver(telemetry.get());
-    internal::PublishStaticFrames(bridge.get(), config, epoch_ns);
+    if (exec::Status s = AttachRos(config, meta, &executive, &ros); !s.ok()) {
+      return Fail(2, s.message());
+    }
   }
   internal::Pacer pacer(args.PacedSpeed(), config.executive.frame_ms);
   const exec::Duration t0 = exec::MonotonicNow();

@@ -54,12 +54,16 @@ class NavMeter final : public exec::FrameObserver {
       ++ended_;
     }
   }
+  const std::vector<SessionResult::Goal>& results() const { return results_; }
+  double path_m() const { return path_m_; }  // of the ground truth
+  size_t goals_ended() const { return ended_; }
+  double last_end_s() const { return last_end_s_; }  // when the last goal that ended did
+
+ private:
   std::vector<SessionResult::Goal> results_;
   double path_m_ = 0.0;
   double last_end_s_ = 0.0;
   size_t ended_ = 0;
-
- private:
   exec::Reader<tasks::NavStatusMsg> nav_;
   exec::Reader<tasks::OdometryMsg> odom_;
   const hal::sim::SimEnvironment* sim_;
@@ -147,9 +151,11 @@ class LocMeter final : public exec::FrameObserver {
             {"invalid", last_.invalid},
             {"degraded_at_end", last_.degraded}};
   }
-  Series error_m_, error_rad_;
+  double error_m_mean() const { return error_m_.Mean(); }
+  double error_rad_mean() const { return error_rad_.Mean(); }
 
  private:
+  Series error_m_, error_rad_;
   exec::Reader<tasks::MapPoseMsg> pose_;
   const hal::sim::SimEnvironment* sim_;
   algorithms::Pose2d map_in_world_;

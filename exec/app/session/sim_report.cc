@@ -31,18 +31,19 @@ nlohmann::json RouteJson(const SimRun& run) {
       {"outcomes", outcomes},
       {"final_position_error_m", std::hypot(p.x_m - sc.route_to.x_m, p.y_m - sc.route_to.y_m)},
       {"final_heading_error_rad", std::abs(algorithms::WrapAngle(p.yaw_rad - sc.route_to.yaw_rad))},
-      {"path_length_m", run.nav_meter ? run.nav_meter->path_m_ : 0.0}};
+      {"path_length_m", run.nav_meter ? run.nav_meter->path_m() : 0.0}};
 }
 
 // summary.json's `navigation` and the result's per-goal outcomes and controller CPU.
 nlohmann::json NavigationJson(const SimRun& run, SessionResult* result) {
   const tasks::NavTask* nav = run.stack.nav();
-  result->goals = run.nav_meter->results_;
+  result->goals = run.nav_meter->results();
   for (size_t i = 0; i < result->goals.size(); ++i) {
     result->goals[i].outcome = tasks::GoalOutcomeName(nav->results()[i].outcome);
   }
-  result->nav_time_s = run.nav_meter->ended_ == run.waypoints.size() ? run.nav_meter->last_end_s_
-                                                                     : run.Seconds(result->frames);
+  result->nav_time_s = run.nav_meter->goals_ended() == run.waypoints.size()
+                           ? run.nav_meter->last_end_s()
+                           : run.Seconds(result->frames);
   const exec::Executive& executive = *run.executive;
   for (size_t i = 0; i < executive.table().size(); ++i) {
     if (executive.table()[i].name != "drive") continue;
@@ -240,8 +241,8 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
     if (nlohmann::json k = internal::KeyframesJson(run.stack); !k.is_null()) {
       summary["localization"]["keyframes"] = std::move(k);
     }
-    result->loc_error_m_mean = run.loc_meter->error_m_.Mean();
-    result->loc_error_rad_mean = run.loc_meter->error_rad_.Mean();
+    result->loc_error_m_mean = run.loc_meter->error_m_mean();
+    result->loc_error_rad_mean = run.loc_meter->error_rad_mean();
   }
   summary["coordinate_frames"] = FramesJson(run);
   const tasks::NavTask* nav = run.stack.nav();
@@ -256,7 +257,7 @@ nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
     }
   }
   result->controller = ToString(run.config.nav.controller);
-  result->path_length_m = run.nav_meter ? run.nav_meter->path_m_ : 0.0;
+  result->path_length_m = run.nav_meter ? run.nav_meter->path_m() : 0.0;
   if (nav != nullptr) summary["navigation"] = NavigationJson(run, result);
   if (run.explore_meter) summary["exploration"] = ExplorationJson(run, result);
   const auto& track = run.telemetry->track();

@@ -67,6 +67,66 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
   return shape;
 }
 
+void RobotStack::OpenDrivers(const Config& config, const StackShape& shape,
+                             const DevicePorts& ports, TaskParts* parts) {
+  const int frame_ms = config.executive.frame_ms;
+  base_ = std::make_unique<hal::kobuki::KobukiBase>(
+      ports.base, exec::FramesIn(exec::Milliseconds(100), frame_ms));
+  parts->base = base_.get();
+  if (shape.lasers) {
+    // Polled every frame: the handshake restarts after 1 s without a reply.
+    const int polls_per_s = exec::FramesIn(exec::Seconds(1.0), frame_ms);
+    const RobotConfig& rc = config.robot;
+    front_ =
+        std::make_unique<hal::urg::UrgLaser>(ports.laser_front, polls_per_s, rc.laser_front_x_m,
+                                             rc.laser_front_y_m, rc.laser_front_yaw_rad);
+    rear_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_rear, polls_per_s, rc.laser_rear_x_m,
+                                                 rc.laser_rear_y_m, rc.laser_rear_yaw_rad);
+    parts->laser_front = front_.get();
+    parts->laser_rear = rear_.get();
+  }
+  if (shape.camera) {
+    camera_ = std::make_unique<hal::camera::StreamCamera>(ports.camera);
+    parts->camera = camera_.get();
+  }
+}
+
+// The route planner over the map's nodes (and, with its edges, its hierarchy's route table).
+void RobotStack::BuildPlanner(const Config& config) {
+  std::vector<algorithms::Pose2d> nodes;
+  for (const algorithms::ReferenceNode& n : *map_) nodes.push_back(n.pose);
+  planner_ = route_edges_.empty() ? std::make_unique<algorithms::RoutePlanner>(nodes, 0.3)
+                                  : std::make_unique<algorithms::RoutePlanner>(
+                                        nodes, route_edges_, config.explore.tau_max_m);
+  if (!route_edges_.empty()) {
+    // A leg from a node is clear when no return of the node's scan lies within the robot's
+    // radius (plus 5 cm) of the straight way.
+    const algorithms::ReferenceMap* map = map_;
+    const double clear_m = config.robot.radius_m + 0.05;
+    planner_->SetLegCheck([map, clear_m](int32_t node, double x_m, double y_m) {
+      const algorithms::ReferenceNode& n = (*map)[static_cast<size_t>(node)];
+      const algorithms::Pose2d p = algorithms::Between(n.pose, {x_m, y_m, 0.0});
+      const double len2 = p.x_m * p.x_m + p.y_m * p.y_m;
+      for (size_t i = 0; i < n.xs.size(); ++i) {
+        const double t =
+            len2 > 0 ? std::clamp((n.xs[i] * p.x_m + n.ys[i] * p.y_m) / len2, 0.0, 1.0) : 0.0;
+        if (std::hypot(n.xs[i] - t * p.x_m, n.ys[i] - t * p.y_m) < clear_m) return false;
+      }
+      return true;
+    });
+  }
+  if (!route_edges_.empty() && route_places_.size() == nodes.size()) {
+    route_table_ =
+        std::make_unique<algorithms::HierarchicalRouteTable>(nodes, route_edges_, route_places_);
+    if (route_table_->ok()) {
+      planner_->SetRouteTable(route_table_.get());
+    } else {
+      spdlog::warn("routing with a flat Dijkstra: the map's hierarchy has no route table ({})",
+                   route_table_->why());
+    }
+  }
+}
+
 exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
                                const std::vector<algorithms::Pose2d>& waypoints,
                                exec::Executive* executive) {
@@ -91,68 +151,18 @@ exec::Status RobotStack::Build(const Config& config, const DevicePorts& ports,
   }
   if (exec::Status s = ApplyTaskOverrides(config, &table); !s.ok()) return s;
 
-  const int frame_ms = config.executive.frame_ms;
-  base_ = std::make_unique<hal::kobuki::KobukiBase>(
-      ports.base, exec::FramesIn(exec::Milliseconds(100), frame_ms));
   TaskParts parts;
   parts.config = &config;
   parts.shape = shape;
-  parts.base = base_.get();
   parts.goals = &waypoints;
   parts.operator_port = ports.operator_in;
-  if (shape.lasers) {
-    // Polled every frame: the handshake restarts after 1 s without a reply.
-    const int polls_per_s = exec::FramesIn(exec::Seconds(1.0), frame_ms);
-    const RobotConfig& rc = config.robot;
-    front_ =
-        std::make_unique<hal::urg::UrgLaser>(ports.laser_front, polls_per_s, rc.laser_front_x_m,
-                                             rc.laser_front_y_m, rc.laser_front_yaw_rad);
-    rear_ = std::make_unique<hal::urg::UrgLaser>(ports.laser_rear, polls_per_s, rc.laser_rear_x_m,
-                                                 rc.laser_rear_y_m, rc.laser_rear_yaw_rad);
-    parts.laser_front = front_.get();
-    parts.laser_rear = rear_.get();
-  }
-  if (shape.camera) {
-    camera_ = std::make_unique<hal::camera::StreamCamera>(ports.camera);
-    parts.camera = camera_.get();
-  }
+  OpenDrivers(config, shape, ports, &parts);
   if (shape.localization) {
     parts.map = map_;
     parts.map_start = map_start_;
   }
   if (shape.route) {
-    std::vector<algorithms::Pose2d> nodes;
-    for (const algorithms::ReferenceNode& n : *map_) nodes.push_back(n.pose);
-    planner_ = route_edges_.empty() ? std::make_unique<algorithms::RoutePlanner>(nodes, 0.3)
-                                    : std::make_unique<algorithms::RoutePlanner>(
-                                          nodes, route_edges_, config.explore.tau_max_m);
-    if (!route_edges_.empty()) {
-      // A leg from a node is clear when no return of the node's scan lies within the robot's
-      // radius (plus 5 cm) of the straight way.
-      const algorithms::ReferenceMap* map = map_;
-      const double clear_m = config.robot.radius_m + 0.05;
-      planner_->SetLegCheck([map, clear_m](int32_t node, double x_m, double y_m) {
-        const algorithms::ReferenceNode& n = (*map)[static_cast<size_t>(node)];
-        const algorithms::Pose2d p = algorithms::Between(n.pose, {x_m, y_m, 0.0});
-        const double len2 = p.x_m * p.x_m + p.y_m * p.y_m;
-        for (size_t i = 0; i < n.xs.size(); ++i) {
-          const double t =
-              len2 > 0 ? std::clamp((n.xs[i] * p.x_m + n.ys[i] * p.y_m) / len2, 0.0, 1.0) : 0.0;
-          if (std::hypot(n.xs[i] - t * p.x_m, n.ys[i] - t * p.y_m) < clear_m) return false;
-        }
-        return true;
-      });
-    }
-    if (!route_edges_.empty() && route_places_.size() == nodes.size()) {
-      route_table_ =
-          std::make_unique<algorithms::HierarchicalRouteTable>(nodes, route_edges_, route_places_);
-      if (route_table_->ok()) {
-        planner_->SetRouteTable(route_table_.get());
-      } else {
-        spdlog::warn("routing with a flat Dijkstra: the map's hierarchy has no route table ({})",
-                     route_table_->why());
-      }
-    }
+    BuildPlanner(config);
     parts.planner = planner_.get();
     parts.route_tour = route_tour_;
   }

@@ -127,6 +127,10 @@ class RobotStack {
   // app::ShapeFor for this stack's map and route, warning about what the config asked for but
   // will not get.
   StackShape ResolveShape(const Config& config, size_t goals) const;
+  // The device drivers over `ports`, for the rows of `shape`.
+  void OpenDrivers(const Config& config, const StackShape& shape, const DevicePorts& ports,
+                   TaskParts* parts);
+  void BuildPlanner(const Config& config);
 };
 
 }  // namespace toponav::app
