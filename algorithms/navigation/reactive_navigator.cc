@@ -56,7 +56,7 @@ void ReactiveNavigator::SetGoal(const Pose2d& goal, bool any_heading) {
 
 void ReactiveNavigator::SetGuide(std::span<const Pose2d> route) { guide_.Set(route); }
 
-size_t ReactiveNavigator::NearVisibleGuidePoint(const Pose2d& robot, size_t nearest) const {
+size_t ReactiveNavigator::NearVisibleGuidePoint(size_t nearest) const {
   // No route point is both visible and accessible (a gap the disks' margins close but the
   // guide's grid keeps open): the furthest visible one within guide_near_m along the route,
   // and the potential's repulsion keeps the robot off the disks on the way.
@@ -66,7 +66,7 @@ size_t ReactiveNavigator::NearVisibleGuidePoint(const Pose2d& robot, size_t near
     if (k > nearest) {
       along += Dist(guide_[k].x_m, guide_[k].y_m, guide_[k - 1].x_m, guide_[k - 1].y_m);
     }
-    if (Visible(robot, guide_[k].x_m, guide_[k].y_m)) chosen = k;
+    if (Visible(guide_[k].x_m, guide_[k].y_m)) chosen = k;
   }
   return chosen;
 }
@@ -79,13 +79,13 @@ bool ReactiveNavigator::GuideWaypoint(const Pose2d& robot) {
   size_t chosen = guide_.size();
   for (size_t k = nearest; k < guide_.size(); ++k) {
     const Pose2d& p = guide_[k];
-    if (Visible(robot, p.x_m, p.y_m) && Accessible(robot, p.x_m, p.y_m)) {
+    if (Visible(p.x_m, p.y_m) && Accessible(robot, p.x_m, p.y_m)) {
       chosen = k;
     } else if (chosen < guide_.size()) {
       break;
     }
   }
-  if (chosen == guide_.size()) chosen = NearVisibleGuidePoint(robot, nearest);
+  if (chosen == guide_.size()) chosen = NearVisibleGuidePoint(nearest);
   if (chosen == guide_.size()) return false;
   const Pose2d& p = guide_[chosen];
   if (chosen + 1 < guide_.size() && Dist(p.x_m, p.y_m, robot.x_m, robot.y_m) < 0.2) return false;
@@ -103,8 +103,7 @@ void ReactiveNavigator::OnScan(const Pose2d& robot, std::span<const float> xs,
   memory_.Update(robot, {scan_disks_.data(), n}, polar_, now_ns);
 }
 
-bool ReactiveNavigator::Visible(const Pose2d& robot, double px_m, double py_m) const {
-  (void)robot;                   // the scan's own pose is the viewpoint
+bool ReactiveNavigator::Visible(double px_m, double py_m) const {
   if (!has_scan_) return false;  // an empty scan (open space) sees everything
   double bx, by;
   ToFrame(scan_pose_, px_m, py_m, &bx, &by);
@@ -114,10 +113,10 @@ bool ReactiveNavigator::Visible(const Pose2d& robot, double px_m, double py_m) c
 bool ReactiveNavigator::Accessible(const Pose2d& robot, double px_m, double py_m) const {
   const double ux = px_m - robot.x_m, uy = py_m - robot.y_m;
   const double len = std::hypot(ux, uy);
+  // The robot's disk with the margin delta_p, at p and all along the way there.
   const double clearance = params_.potential.robot_radius_m + params_.delta_p_m;
-  const double stand = params_.potential.robot_radius_m + params_.delta_p_m;
   for (const Disk& o : memory_.disks()) {
-    const double sx = o.x_m - px_m, sy = o.y_m - py_m, sr = stand + o.r_m;
+    const double sx = o.x_m - px_m, sy = o.y_m - py_m, sr = clearance + o.r_m;
     if (sx * sx + sy * sy < sr * sr) return false;  // cannot stand at p
     if (len < 1e-6) continue;
     const double ox = o.x_m - robot.x_m, oy = o.y_m - robot.y_m;
@@ -233,7 +232,7 @@ bool ReactiveNavigator::WavefrontWaypoint(const Pose2d& robot) {
     }
     if (next == at) break;
     const double px = x0 + (next % n + 0.5) * cell, py = y0 + (next / n + 0.5) * cell;
-    if (!(Visible(robot, px, py) && Accessible(robot, px, py))) {
+    if (!(Visible(px, py) && Accessible(robot, px, py))) {
       if (found) break;
     } else if (Dist(px, py, robot.x_m, robot.y_m) > 0.15) {
       waypoint_ = {px, py, std::atan2(py - robot.y_m, px - robot.x_m)};
@@ -250,12 +249,12 @@ void ReactiveNavigator::UpdateWaypoint(const Pose2d& robot) {
   if (escaping_) {
     // Keep the escape waypoint until it is reached or the goal comes into reach.
     if (Dist(robot.x_m, robot.y_m, waypoint_.x_m, waypoint_.y_m) > 0.25 &&
-        !(Visible(robot, goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m))) {
+        !(Visible(goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m))) {
       return;
     }
     escaping_ = false;
   }
-  if (Visible(robot, goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m)) {
+  if (Visible(goal_.x_m, goal_.y_m) && Accessible(robot, goal_.x_m, goal_.y_m)) {
     waypoint_ = goal_;
     waypoint_is_goal_ = true;
     escaping_ = false;
@@ -285,7 +284,7 @@ void ReactiveNavigator::UpdateWaypoint(const Pose2d& robot) {
     pose.yaw_rad = WrapAngle(pose.yaw_rad + cmd.omega_radps * dt);
     best_d = std::min(best_d, Dist(pose.x_m, pose.y_m, goal_.x_m, goal_.y_m));
     if (!boundary_found) {
-      if (Visible(robot, pose.x_m, pose.y_m) && Accessible(robot, pose.x_m, pose.y_m)) {
+      if (Visible(pose.x_m, pose.y_m) && Accessible(robot, pose.x_m, pose.y_m)) {
         last_ok = pose;
       } else {
         boundary_found = true;

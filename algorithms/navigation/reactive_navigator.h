@@ -105,15 +105,16 @@ class ReactiveNavigator {
   bool escaping() const { return escaping_; }
   bool guided() const { return guided_; }  // the waypoint came from the guide this cycle
 
-  // Eq. 2.7 / 2.8 from `robot` to the odom-frame point p, against the current scan and disks.
-  bool Visible(const Pose2d& robot, double px_m, double py_m) const;
+  // Eq. 2.7: the odom-frame point p is seen from the current scan's pose (its viewpoint).
+  bool Visible(double px_m, double py_m) const;
+  // Eq. 2.8: the robot can go from `robot` straight to p and stand there, against the disks.
   bool Accessible(const Pose2d& robot, double px_m, double py_m) const;
 
  private:
   void UpdateWaypoint(const Pose2d& robot);
   bool WavefrontWaypoint(const Pose2d& robot);
   bool GuideWaypoint(const Pose2d& robot);
-  size_t NearVisibleGuidePoint(const Pose2d& robot, size_t nearest) const;
+  size_t NearVisibleGuidePoint(size_t nearest) const;
   void MarkBlockedCells(double x0_m, double y0_m);
   double VisitedCount(double x_m, double y_m) const;
   void Remember(const Pose2d& robot, int64_t now_ns);
