@@ -69,6 +69,7 @@ target_link_libraries(toponav_survey PUBLIC toponav_hal toponav_algorithms topon
 # The benchmarks and their peers (PCL's ICP): only the binary and the tests that measure link it.
 toponav_library(toponav_bench bench
   bench/bench_ekf.cc
+  bench/ros_decode.cc
   bench/bench_exec.cc
   bench/bench_explore.cc
   bench/bench_places.cc
@@ -83,6 +84,8 @@ toponav_library(toponav_bench bench
 )
 # GCC 12 warns inside Eigen's SSE code as PCL instantiates it (a known false positive).
 set_source_files_properties(bench/pcl_icp.cc PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
+# The ROS 1 message headers need C++17 (std::allocator<void>::rebind), as the bridge's do.
+set_source_files_properties(bench/ros_decode.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(toponav_bench PUBLIC toponav_app toponav_survey PkgConfig::PCL_REGISTRATION)
 
 add_executable(toponav main.cc

@@ -10,23 +10,13 @@
 #include <utility>
 
 #include "algorithms/localization/pose_ekf.h"
+#include "exec/app/bench/ros_decode.h"
 #include "exec/clock.h"
 #include "exec/log/bag_reader.h"
-#include "exec/log/ros_wire.h"
 
 namespace toponav::app::bench {
 
 namespace {
-
-// std_msgs/Header: seq, stamp, frame_id (kept when `frame` is not null).
-bool SkipHeader(exec::log::RosCursor* c, double* stamp_s, std::string* frame) {
-  uint32_t seq, sec, nsec;
-  std::string id;
-  if (!c->U32(&seq) || !c->U32(&sec) || !c->U32(&nsec) || !c->String(&id)) return false;
-  *stamp_s = sec + nsec * 1e-9;
-  if (frame != nullptr) *frame = std::move(id);
-  return true;
-}
 
 struct Sample {
   double t_s = 0.0;
@@ -40,36 +30,32 @@ struct Sample {
   Eigen::Vector3d rate_radps = Eigen::Vector3d::Zero();
 };
 
-// n doubles in a row.
-bool F64s(exec::log::RosCursor* c, double* out, size_t n) {
-  for (size_t i = 0; i < n; ++i) {
-    if (!c->F64(&out[i])) return false;
-  }
+// nav_msgs/Odometry: the stamp, the child frame and the forward speed in it.
+bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s, std::string* child) {
+  OdometryFields m;
+  if (!DecodeOdometry(data, &m)) return false;
+  s->t_s = m.t_s;
+  *child = m.child_frame;
+  s->v_mps = m.v_mps;
   return true;
 }
 
-// nav_msgs/Odometry: header, child_frame_id, pose (7 + 36 doubles), twist (6 + 36 doubles).
-bool ParseOdometry(const std::vector<uint8_t>& data, Sample* s, std::string* child) {
-  exec::log::RosCursor c(data.data(), data.size());
-  if (!SkipHeader(&c, &s->t_s, nullptr) || !c.String(child) || !c.Skip(8 * (7 + 36))) {
-    return false;
-  }
-  return c.F64(&s->v_mps);
-}
-
-// sensor_msgs/Imu: header, orientation (4) + covariance (9), angular_velocity (3) + ...
+// sensor_msgs/Imu: the stamp, the frame, the orientation (given when its covariance's element 0
+// is not -1) with its covariance, and the rate.
 bool ParseImu(const std::vector<uint8_t>& data, Sample* s, std::string* frame) {
-  exec::log::RosCursor c(data.data(), data.size());
-  double q[4], cov[9], w[3];
-  if (!SkipHeader(&c, &s->t_s, frame) || !F64s(&c, q, 4) || !F64s(&c, cov, 9) || !F64s(&c, w, 3)) {
-    return false;
-  }
+  ImuFields m;
+  if (!DecodeImu(data, &m)) return false;
+  s->t_s = m.t_s;
+  *frame = m.frame;
+  const auto& q = m.orientation_xyzw;
   const Eigen::Quaterniond orientation(q[3], q[0], q[1], q[2]);
   const double norm = orientation.norm();
-  s->has_orientation = cov[0] >= 0.0 && std::isfinite(norm) && std::abs(norm - 1.0) < 0.1;
+  s->has_orientation =
+      m.orientation_cov[0] >= 0.0 && std::isfinite(norm) && std::abs(norm - 1.0) < 0.1;
   if (s->has_orientation) s->orientation = orientation.normalized();
-  s->orientation_cov = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cov);
-  s->rate_radps = {w[0], w[1], w[2]};
+  s->orientation_cov =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.orientation_cov.data());
+  s->rate_radps = {m.rate_radps[0], m.rate_radps[1], m.rate_radps[2]};
   s->imu = true;
   return true;
 }
@@ -77,19 +63,13 @@ bool ParseImu(const std::vector<uint8_t>& data, Sample* s, std::string* frame) {
 // tf2_msgs/TFMessage: the transform parent -> child whose child is `child`, if the message has it.
 bool FindTransform(const std::vector<uint8_t>& data, const std::string& child, std::string* parent,
                    Eigen::Quaterniond* rotation) {
-  exec::log::RosCursor c(data.data(), data.size());
-  uint32_t n = 0;
-  if (!c.U32(&n)) return false;
-  for (uint32_t i = 0; i < n; ++i) {
-    double stamp_s, t[3], q[4];
-    std::string frame, child_frame;
-    if (!SkipHeader(&c, &stamp_s, &frame) || !c.String(&child_frame) || !F64s(&c, t, 3) ||
-        !F64s(&c, q, 4)) {
-      return false;
-    }
+  std::vector<TransformFields> transforms;
+  if (!DecodeTransforms(data, &transforms)) return false;
+  for (const TransformFields& t : transforms) {
+    const auto& q = t.rotation_xyzw;
     const Eigen::Quaterniond r(q[3], q[0], q[1], q[2]);
-    if (child_frame == child && std::abs(r.norm() - 1.0) < 0.1) {
-      *parent = frame;
+    if (t.child == child && std::abs(r.norm() - 1.0) < 0.1) {
+      *parent = t.parent;
       *rotation = r.normalized();
       return true;
     }
