@@ -97,7 +97,8 @@ void AddCheckConfigCommand(CLI::App& app, Commands* commands) {
       return 0;
     }
     if (o->path.empty()) {
-      std::cerr << "check-config: a config file is needed (or --list-keys)\n";
+      std::cerr << "check-config: a config file is needed (or --list-keys, or --describe "
+                   "--markdown)\n";
       return 2;
     }
     return CheckConfig(o->path, o->scenario, o->describe);

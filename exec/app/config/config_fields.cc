@@ -307,7 +307,7 @@ std::vector<ConfigField> BuildFields() {
   // explore task's, but a places key).
   std::vector<std::string> sections;
   auto rank = [&sections](const ConfigField& field) {
-    const std::string section = field.key.substr(0, field.key.find('.'));
+    const std::string section = ConfigSection(field.key);
     auto it = std::find(sections.begin(), sections.end(), section);
     if (it == sections.end()) it = sections.insert(sections.end(), section);
     return it - sections.begin();

@@ -37,6 +37,9 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
+// The section a key belongs to: "nav" for "nav.tau_c_m".
+inline std::string ConfigSection(const std::string& key) { return key.substr(0, key.find('.')); }
+
 // In the order of docs/configuration.md (by section).
 const std::vector<ConfigField>& ConfigFields();
 

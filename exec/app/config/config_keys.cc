@@ -14,9 +14,6 @@ std::string Number(double v) {
   return text;
 }
 
-// The section of a key: "nav" for "nav.tau_c_m".
-std::string SectionOf(const std::string& key) { return key.substr(0, key.find('.')); }
-
 std::string MarkdownRow(const ConfigField& f, const Config& defaults) {
   return "| `" + f.key + "` | " + FieldValueText(f, defaults) + " | " + FieldRangeText(f) + " | " +
          f.unit + " | " + f.doc + " |\n";
@@ -79,8 +76,8 @@ std::string FormatConfigKeys(bool markdown) {
          "range.\n";
   std::string section;
   for (const ConfigField& f : ConfigFields()) {
-    if (SectionOf(f.key) != section) {
-      section = SectionOf(f.key);
+    if (ConfigSection(f.key) != section) {
+      section = ConfigSection(f.key);
       out << "\n## " << section << "\n\n| key | default | range | unit | meaning |\n"
           << "|---|---|---|---|---|\n";
     }

@@ -146,6 +146,41 @@ exec::Status CheckLabelsCoverWorld(const std::string& labels_path, const algorit
                              " free cells sampled): labels of another floor?");
 }
 
+namespace {
+
+// rooms.dat beside nodes.dat, when there is one: each node's room, which must be a room of the
+// labels (or a COLD "-UN-" unknown).
+exec::Status ReadColdRooms(const std::string& nodes_path,
+                           const std::vector<algorithms::RoomPolygon>& rooms,
+                           const std::map<int, size_t>& by_id, std::vector<TopoNode>* nodes) {
+  const std::string dir = nodes_path.substr(0, nodes_path.find_last_of('/') + 1);
+  const std::string rooms_path = dir + "rooms.dat";
+  std::ifstream rin(rooms_path);
+  if (!rin) return exec::Status::Ok();
+  std::set<std::string> names;
+  for (const auto& r : rooms) names.insert(r.name);
+  std::string line;
+  for (int no = 1; std::getline(rin, line); ++no) {
+    Fields f(line);
+    if (f.AtEnd()) continue;
+    int id = 0;
+    std::string_view name;
+    if (!f.Number(&id) || !f.Word(&name) || !f.AtEnd())
+      return LineError(rooms_path, no, "expected 'NODE_ID ROOM'");
+    const auto it = by_id.find(id);
+    if (it == by_id.end())
+      return LineError(rooms_path, no, "node id " + std::to_string(id) + " is not in nodes.dat");
+    const std::string room(name);
+    if (!names.empty() && !names.count(room) && room.find("-UN-") == std::string::npos) {
+      return LineError(rooms_path, no, "room '" + Printable(room) + "' is not in the labels");
+    }
+    (*nodes)[it->second].room = room;
+  }
+  return exec::Status::Ok();
+}
+
+}  // namespace
+
 exec::Status LoadColdTopomap(const std::string& nodes_path,
                              const std::vector<algorithms::RoomPolygon>& rooms,
                              std::vector<TopoNode>* out) {
@@ -195,30 +230,7 @@ exec::Status LoadColdTopomap(const std::string& nodes_path,
     if (!by_id.count(nb))
       return LineError(nodes_path, no, "neighbour id " + std::to_string(nb) + " is not a node");
   }
-  // rooms.dat beside nodes.dat.
-  const std::string dir = nodes_path.substr(0, nodes_path.find_last_of('/') + 1);
-  const std::string rooms_path = dir + "rooms.dat";
-  std::ifstream rin(rooms_path);
-  if (rin) {
-    std::set<std::string> names;
-    for (const auto& r : rooms) names.insert(r.name);
-    for (int no = 1; std::getline(rin, line); ++no) {
-      Fields f(line);
-      if (f.AtEnd()) continue;
-      int id = 0;
-      std::string_view name;
-      if (!f.Number(&id) || !f.Word(&name) || !f.AtEnd())
-        return LineError(rooms_path, no, "expected 'NODE_ID ROOM'");
-      const auto it = by_id.find(id);
-      if (it == by_id.end())
-        return LineError(rooms_path, no, "node id " + std::to_string(id) + " is not in nodes.dat");
-      const std::string room(name);
-      if (!names.empty() && !names.count(room) && room.find("-UN-") == std::string::npos) {
-        return LineError(rooms_path, no, "room '" + Printable(room) + "' is not in the labels");
-      }
-      nodes[it->second].room = room;
-    }
-  }
+  if (exec::Status s = ReadColdRooms(nodes_path, rooms, by_id, &nodes); !s.ok()) return s;
   // The file is not in time order (about half its lines step back in time) and nodes made
   // together share a timestamp: sorted by time, ties by id.
   std::sort(nodes.begin(), nodes.end(), [](const TopoNode& a, const TopoNode& b) {

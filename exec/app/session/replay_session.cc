@@ -178,6 +178,27 @@ exec::Status AttachRos(const Config& config, const nlohmann::json& meta, exec::E
   return exec::Status::Ok();
 }
 
+// The replay's exit code: 1 when it differs from the log (with --verify), 2 when the log could
+// not be read to its end, else the recorded run hash's check (with --verify) or 0.
+int ReplayVerdict(const ReplayArgs& args, const exec::log::ReplaySource& source,
+                  const exec::log::ReplayVerifier& verifier, const std::string& run_hash,
+                  std::ostream& out) {
+  if (args.verify && !verifier.first_difference().empty()) {
+    out << "replay differs from the log at " << verifier.first_difference() << "\n";
+    return 1;
+  }
+  if (!source.status().ok()) {
+    std::cerr << source.status().message() << " (" << verifier.frames_verified()
+              << " frames verified before it)\n";
+    return 2;
+  }
+  if (args.verify) {
+    if (const int code = CheckRecordedHash(source, run_hash, out); code != 0) return code;
+    out << "verified " << verifier.frames_verified() << " frames: every channel hash matches\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 SessionResult RunReplay(const ReplayArgs& args) {
@@ -242,22 +263,8 @@ SessionResult RunReplay(const ReplayArgs& args) {
   const double simulated_s = static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3;
   out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
       << (result.wall_s > 0 ? simulated_s / result.wall_s : 0.0) << "x real time)\n";
-  if (args.verify && !verifier.first_difference().empty()) {
-    out << "replay differs from the log at " << verifier.first_difference() << "\n";
-    result.exit_code = 1;
-    return result;
-  }
-  if (!source.status().ok()) {
-    std::cerr << source.status().message() << " (" << verifier.frames_verified()
-              << " frames verified before it)\n";
-    result.exit_code = 2;
-    return result;
-  }
-  if (args.verify) {
-    result.exit_code = CheckRecordedHash(source, result.run_hash, out);
-    if (result.exit_code != 0) return result;
-    out << "verified " << verifier.frames_verified() << " frames: every channel hash matches\n";
-  }
+  result.exit_code = ReplayVerdict(args, source, verifier, result.run_hash, out);
+  if (result.exit_code != 0) return result;
   out << "run_hash " << result.run_hash << "\n";
   return result;
 }
