@@ -15,6 +15,7 @@ toponav_library(toponav_tasks tasks
   localization/laser_loc_task.cc
   monitor/monitor_task.cc
   nav/guide_task.cc
+  nav/goal_controller.cc
   nav/nav_task.cc
   nav/planner_task.cc
   operator/operator_task.cc

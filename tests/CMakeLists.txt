@@ -20,7 +20,7 @@ toponav_test(exec_test LIBS toponav_log SOURCES exec/atomic_file_test.cc exec/ex
              exec/task_table_test.cc exec/byte_stream_test.cc exec/spsc_queue_test.cc)
 toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki/kobuki_protocol_test.cc
              hal/kobuki/kobuki_base_test.cc hal/urg/scip_protocol_test.cc hal/sim/pty_test.cc
-             hal/camera/camera_test.cc)
+             hal/camera/camera_test.cc hal/sim/pgm_test.cc)
 toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/odometry/wheel_odometry_test.cc algorithms/safety/velocity_governor_test.cc
              algorithms/topomap/place_overlay_test.cc algorithms/topomap/multilevel_overlay_test.cc

@@ -47,6 +47,8 @@ toponav_library(toponav_app app_core
   session/sim_report.cc
   session/sim_session.cc
   session/sim_world.cc
+  session/session_skeleton.cc
+  session/summary_sections.cc
   session/telemetry.cc
   stack/data_flow.cc
   stack/robot_stack.cc

@@ -31,7 +31,9 @@ exec::Status LoadWorld(const std::string& path, double movingai_resolution_m, Wo
 exec::Status LoadMapServer(const std::string& yaml_path, World* world);
 exec::Status LoadMovingAi(const std::string& path, double resolution_m, World* world);
 exec::Status LoadBarn(const std::string& path, World* world);
-// A PGM image (P5 binary or P2 text), 8-bit.
+// A PGM image (P5 binary or P2 text), 8-bit, scaled to 0..255 by its max value. Read here, not
+// by OpenCV (which reads every other format, LoadImage): OpenCV 4.6 scales P2 by the max value
+// but not P5, and names no byte offset in its errors (tests/hal/sim/pgm_test.cc pins both).
 exec::Status LoadPgm(const std::string& path, int* width, int* height,
                      std::vector<uint8_t>* pixels);
 

@@ -32,22 +32,8 @@ NavTask::NavTask(const NavTaskParams& params)
     results_.clear();
     results_.reserve(RouteMsg::kMaxGoals);
   }
-  if (params_.controller == NavController::kReactive) {
-    reactive_ = std::make_unique<algorithms::ReactiveNavigator>(params_.reactive);
-  } else {
-    astar_ = std::make_unique<algorithms::AstarDwaNavigator>(params_.astar_dwa, params_.origin);
-    if (params_.astar_dwa.defer_plan) {
-      const algorithms::LocalCostmap& map = astar_->costmap();
-      plan_job_.map = std::make_unique<algorithms::LocalCostmap>(map);
-      plan_job_.astar = std::make_unique<algorithms::CostmapAstar>(static_cast<size_t>(map.size()) *
-                                                                   static_cast<size_t>(map.size()));
-      plan_job_.cost = astar_->Cost();
-      plan_worker_ = std::make_unique<exec::Worker>([this] {
-        const algorithms::AstarDwaNavigator::PlanRequest& r = plan_job_.request;
-        plan_job_.found = plan_job_.astar->Plan(*plan_job_.map, r.start, r.target, plan_job_.cost);
-      });
-    }
-  }
+  controller_ =
+      MakeGoalController(params_.controller, params_.reactive, params_.astar_dwa, params_.origin);
   status_.goals_total = static_cast<uint32_t>(params_.goals.size());
 }
 
@@ -77,8 +63,7 @@ void NavTask::StartGoal(size_t index, exec::Duration now) {
     const Pose2d robot = RobotPose();
     g.yaw_rad = std::atan2(g.y_m - robot.y_m, g.x_m - robot.x_m);
   }
-  if (reactive_) reactive_->SetGoal(g, any_heading);  // drops the guide
-  if (astar_) astar_->SetGoal(g, any_heading);
+  controller_->SetGoal(g, any_heading);  // drops the guide
   guide_.Clear();
   best_route_m_ = 1e300;
   straight_progress_at_ = now;
@@ -107,12 +92,7 @@ Pose2d NavTask::RobotPose() const {
 void NavTask::FeedScan(const Pose2d& robot, int64_t now_ns) {
   if (scan_in_.seq() == last_scan_seq_) return;
   last_scan_seq_ = scan_in_.seq();
-  const ScanMsg& scan = scan_in_.value();
-  const std::span<const float> xs(scan.x_m.data(), scan.count);
-  const std::span<const float> ys(scan.y_m.data(), scan.count);
-  const size_t breaks[1] = {scan.front_count};
-  if (reactive_) reactive_->OnScan(robot, xs, ys, breaks, now_ns);
-  if (astar_) astar_->OnScan(robot, xs, ys, now_ns);
+  controller_->OnScan(robot, scan_in_.value(), now_ns);
 }
 
 void NavTask::TakeGuide(const Pose2d& robot) {
@@ -126,8 +106,7 @@ void NavTask::TakeGuide(const Pose2d& robot) {
       n > 0 && std::abs(m.x_m[n - 1] - goal.x_m) < 1e-3 && std::abs(m.y_m[n - 1] - goal.y_m) < 1e-3;
   const size_t len = leads_to_goal ? n : 0;  // a route for an earlier goal sequence is not this one
   guide_.Assign(len, [&m](size_t i) { return Pose2d{m.x_m[i], m.y_m[i], m.yaw_rad[i]}; });
-  if (reactive_) reactive_->SetGuide(guide_.view());
-  if (astar_) astar_->SetGuide(guide_.view());
+  controller_->SetGuide(guide_.view());
   if (guide_.empty()) return;
   // A new route: progress is measured along it. A route over a metre longer than the best so far
   // (a detour found) restarts the measure; a route's arrival never counts as progress itself.
@@ -152,8 +131,7 @@ bool NavTask::TakeRoute() {
 
 VelocityMsg NavTask::DriveGoal(const Pose2d& robot, const OdometryMsg& odom, exec::Duration now) {
   const int64_t now_ns = now.count();
-  const NavCommand c = reactive_ ? reactive_->Step(robot, now_ns)
-                                 : astar_->Step(robot, odom.v_mps, odom.omega_radps, now_ns);
+  const NavCommand c = controller_->Step(robot, odom, now_ns);
   VelocityMsg cmd;
   cmd.v_mps = c.v_mps;
   cmd.omega_radps = c.omega_radps;
@@ -198,31 +176,11 @@ VelocityMsg NavTask::DriveGoal(const Pose2d& robot, const OdometryMsg& odom, exe
 
 void NavTask::UpdateStatusFromController() {
   if (status_.done) status_.state = static_cast<uint8_t>(NavState::kIdle);
-  if (reactive_) {
-    status_.waypoint_x_m = reactive_->waypoint().x_m;
-    status_.waypoint_y_m = reactive_->waypoint().y_m;
-    status_.waypoint_yaw_rad = reactive_->waypoint().yaw_rad;
-    status_.obstacles = static_cast<uint32_t>(reactive_->obstacles().size());
-  } else {
-    status_.obstacles = static_cast<uint32_t>(astar_->path().size());
-  }
-}
-
-void NavTask::TakePlan() {
-  if (!plan_worker_ || !plan_worker_->in_flight()) return;
-  plan_worker_->Take();
-  astar_->AdoptPlan(plan_job_.request, plan_job_.found, plan_job_.astar->path());
-}
-
-void NavTask::HandOverPlan() {
-  if (!plan_worker_ || plan_worker_->in_flight()) return;
-  if (!astar_->TakePlanRequest(&plan_job_.request)) return;
-  *plan_job_.map = astar_->costmap();  // the same size: copied without allocating
-  plan_worker_->Submit();
+  controller_->FillStatus(&status_);
 }
 
 exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
-  TakePlan();
+  controller_->TakePlan();
   const bool inputs = odom_in_.has_value() && scan_in_.has_value() &&
                       (!params_.use_map_pose || map_pose_in_.has_value());
   if (!inputs) {
@@ -244,7 +202,7 @@ exec::StepStatus NavTask::Step(const exec::StepContext& ctx) {
   if (params_.guide && !status_.done) TakeGuide(robot);
   const VelocityMsg cmd =
       status_.done ? VelocityMsg{} : DriveGoal(robot, odom_in_.value(), ctx.now);
-  HandOverPlan();
+  controller_->HandOverPlan();
   UpdateStatusFromController();
   cmd_out_.Publish(cmd, ctx.now);
   status_out_.Publish(status_, ctx.now);

@@ -17,11 +17,8 @@
 //             controller reports no way forward for blocked_timeout_s; the reason is kept and the
 //             next goal is taken. After the last goal: zero velocity.
 //   missing   no odometry or no scan yet: zero velocity, state idle.
-// A* + DWA with astar_dwa.defer_plan: A* runs on a worker (exec/worker.h), over a copy of the
-// costmap handed over after the controller's step that asked for a plan and taken at the next
-// release (waiting there if it is not done), so that what the controller sees never depends on
-// the worker's speed and replay stays bit-exact; DWA follows the previous path meanwhile.
-// The controllers are built at construction; Step does not allocate.
+// The controller is one of tasks/nav/goal_controller.h, built at construction; Step does not
+// allocate.
 #pragma once
 
 #include <cstdint>
@@ -31,15 +28,14 @@
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/navigation/astar_dwa_navigator.h"
 #include "algorithms/navigation/reactive_navigator.h"
+#include "algorithms/navigation/route_points.h"
 #include "algorithms/param_table.h"
 #include "exec/task.h"
-#include "exec/worker.h"
 #include "tasks/messages.h"
+#include "tasks/nav/goal_controller.h"
 #include "tasks/nav/nav_messages.h"
 
 namespace toponav::tasks {
-
-enum class NavController : uint8_t { kReactive = 0, kAstarDwa = 1 };
 
 struct NavTaskParams {
   NavController controller = NavController::kReactive;
@@ -88,8 +84,8 @@ class NavTask final : public exec::Task {
   size_t goals_total() const { return status_.goals_total; }
   bool routed() const { return params_.route_input; }
   bool use_map_pose() const { return params_.use_map_pose; }
-  const algorithms::ReactiveNavigator* reactive() const { return reactive_.get(); }
-  const algorithms::AstarDwaNavigator* astar_dwa() const { return astar_.get(); }
+  const algorithms::ReactiveNavigator* reactive() const { return controller_->reactive(); }
+  const algorithms::AstarDwaNavigator* astar_dwa() const { return controller_->astar_dwa(); }
 
  private:
   void StartGoal(size_t index, exec::Duration now);
@@ -106,23 +102,9 @@ class NavTask final : public exec::Task {
   void UpdateStatusFromController();
   // Hands a new guide route for the current goal to the controller.
   void TakeGuide(const algorithms::Pose2d& robot);
-  // A* on the worker: the plan handed over at the last release, and a new request handed over.
-  void TakePlan();
-  void HandOverPlan();
 
   NavTaskParams params_;
-  std::unique_ptr<algorithms::ReactiveNavigator> reactive_;
-  std::unique_ptr<algorithms::AstarDwaNavigator> astar_;
-  // What the worker reads and writes between HandOverPlan and TakePlan, and nothing else.
-  struct PlanJob {
-    std::unique_ptr<algorithms::LocalCostmap> map;
-    std::unique_ptr<algorithms::CostmapAstar> astar;
-    algorithms::AstarCost cost;
-    algorithms::AstarDwaNavigator::PlanRequest request;
-    bool found = false;
-  };
-  PlanJob plan_job_;
-  std::unique_ptr<exec::Worker> plan_worker_;  // last: stopped before the job's buffers go
+  std::unique_ptr<GoalController> controller_;
   std::vector<GoalResult> results_;
   exec::Reader<OdometryMsg> odom_in_;
   exec::Reader<MapPoseMsg> map_pose_in_;

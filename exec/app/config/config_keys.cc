@@ -23,7 +23,7 @@ std::string MarkdownRow(const ConfigField& f, const Config& defaults) {
 
 std::string FieldValueText(const ConfigField& field, const Config& config) {
   if (!field.words.empty()) return field.get_word(config);
-  Config& c = const_cast<Config&>(config);  // `at` reads through the same accessor it writes by
+  Config c = config;  // `at` is the accessor the reader writes by: it reads a copy here
   return std::visit(Overloaded{
                         [&](double* v) { return Number(*v / field.scale); },
                         [](int* v) { return std::to_string(*v); },

@@ -1,4 +1,5 @@
 #include "exec/app/session/session.h"
+#include "exec/app/session/session_core.h"
 #include "exec/app/session/session_internal.h"
 
 #include <sys/resource.h>
@@ -147,34 +148,23 @@ int CheckRecordedHash(const exec::log::ReplaySource& source, const std::string& 
   return 0;
 }
 
-SessionResult Fail(int exit_code, const std::string& message) {
-  std::cerr << message << "\n";
-  SessionResult result;
-  result.exit_code = exit_code;
-  return result;
-}
-
-// The ROS bridge and the telemetry that publishes the replayed stack on it.
-struct ReplayRos {
-  std::unique_ptr<bridge::RosBridge> bridge;
-  std::unique_ptr<Telemetry> telemetry;
-};
-
-exec::Status AttachRos(const Config& config, const nlohmann::json& meta, exec::Executive* executive,
-                       ReplayRos* ros) {
+// --ros: the telemetry that publishes the replayed stack on the bridge, as the run did (the
+// log's goals came from it), stamped from the run's own epoch (a robot's log counts from the
+// wall clock when it was recorded).
+exec::Status AttachRos(internal::SessionCore* core, const nlohmann::json& meta) {
   exec::Status s = exec::Status::Ok();
-  ros->bridge = internal::StartBridge(config, /*on_map=*/false, /*clock=*/true, &s);
-  if (!ros->bridge) return s;
-  const int every = exec::FramesIn(exec::Milliseconds(100), config.executive.frame_ms);
-  ros->telemetry = std::make_unique<Telemetry>(executive->bus(), nullptr, nullptr,
-                                               algorithms::Pose2d{}, every, 1 << 12);
-  ros->telemetry->SetScanRange(0.02, config.explore.tau_max_m);
-  // The run's own stamps: a robot's log counts from the wall clock when it was recorded.
-  const int64_t epoch_ns = meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs);
-  ros->telemetry->SetEpochNs(epoch_ns);
-  ros->telemetry->SetBridge(ros->bridge.get(), config, executive, /*clock=*/true);
-  executive->AddObserver(ros->telemetry.get());
-  internal::PublishStaticFrames(ros->bridge.get(), config, epoch_ns);
+  core->bridge = internal::StartBridge(core->config, /*on_map=*/false, /*clock=*/true, &s);
+  if (!core->bridge) return s;
+  exec::Executive& executive = *core->executive;
+  const int every = exec::FramesIn(exec::Milliseconds(100), core->frame_ms);
+  core->telemetry = std::make_unique<Telemetry>(executive.bus(), nullptr, nullptr,
+                                                algorithms::Pose2d{}, every, 1 << 12);
+  core->telemetry->SetScanRange(0.02, core->config.explore.tau_max_m);
+  core->epoch_ns = meta.value("bag_epoch_ns", exec::log::Recorder::kFixedEpochNs);
+  core->telemetry->SetEpochNs(core->epoch_ns);
+  core->telemetry->SetBridge(core->bridge.get(), core->config, &executive, /*clock=*/true);
+  executive.AddObserver(core->telemetry.get());
+  internal::PublishStaticFrames(core->bridge.get(), core->config, core->epoch_ns);
   return exec::Status::Ok();
 }
 
@@ -199,74 +189,92 @@ int ReplayVerdict(const ReplayArgs& args, const exec::log::ReplaySource& source,
   return 0;
 }
 
+// `toponav replay`: the log's streams in place of devices, the stack rebuilt from its meta
+// record; no outputs, its verdict is whether the replay matched the log.
+class ReplaySession final : public internal::SessionKind {
+ public:
+  explicit ReplaySession(const ReplayArgs& args)
+      : args_(args), out_(args.quiet ? &null_stream_ : &std::cout) {}
+  internal::SessionCore& core() override { return core_; }
+
+  // The log, its meta record, the recorded config, the executive over the log's streams.
+  exec::Status Open() override {
+    if (exec::Status s = source_.Open(args_.log_path); !s.ok()) return s;
+    meta_ = nlohmann::json::parse(source_.meta_json(), nullptr, false);
+    if (exec::Status s = RecordedConfig(meta_, args_.log_path, &core_.config); !s.ok()) return s;
+    for (const TelemetryTopic& t : kTelemetryTopics) source_.ExpectTopic(t.topic, t.type());
+    core_.frame_ms = core_.config.executive.frame_ms;
+    core_.executive = std::make_unique<exec::Executive>(ExecutiveOptionsFrom(core_.config), &clock_,
+                                                        &core_.meter);
+    core_.executive->SetEnvironment(&source_);
+    return RecordedWaypoints(meta_, args_.log_path, &core_.waypoints);
+  }
+
+  // The stack as the run had it: its map, route, mission and operator input.
+  exec::Status Build() override {
+    const bool operator_in = meta_.value("operator", false);
+    const DevicePorts ports = ReplayPorts(core_.config, operator_in, &source_);
+    // A run that had no reference map (an explore mission, a run without goals) localized on
+    // nothing, whatever the config says.
+    if (core_.config.localization.enabled && meta_.contains("reference_map")) {
+      if (exec::Status s = RecordedLocalization(meta_, args_.log_path, &map_, &core_.stack);
+          !s.ok()) {
+        return s;
+      }
+    }
+    core_.stack.SetExplore(meta_.value("mission", std::string()) == "explore");
+    core_.stack.SetOperatorInput(operator_in);
+    return internal::BuildAndStart(core_.config, ports, core_.waypoints, &core_.stack,
+                                   core_.executive.get());
+  }
+
+  // The verifier, and with --ros the bridge.
+  exec::Status Attach() override {
+    verifier_ = std::make_unique<exec::log::ReplayVerifier>(&source_, &core_.executive->bus());
+    core_.executive->AddObserver(verifier_.get());
+    return args_.ros ? AttachRos(&core_, meta_) : exec::Status::Ok();
+  }
+
+  void Run() override {
+    internal::Pacer pacer(args_.PacedSpeed(), core_.frame_ms);
+    int64_t shown = 0;
+    while (source_.LoadNextFrame()) {
+      pacer.WaitFor(shown);
+      core_.executive->RunFrame();
+      if (args_.verify && !verifier_->first_difference().empty()) break;
+      if (++shown % 500 == 0) internal::Progress("replay", source_.progress());
+    }
+    internal::Progress("replay", 1.0);
+  }
+
+  int Finish(SessionResult* result) override {
+    result->frames = core_.frames_run();
+    result->run_hash = HashHex(core_.executive->run_hash());
+    const double simulated_s = core_.Seconds(result->frames);
+    *out_ << "replayed " << result->frames << " frames in " << result->wall_s << " s ("
+          << (result->wall_s > 0 ? simulated_s / result->wall_s : 0.0) << "x real time)\n";
+    const int code = ReplayVerdict(args_, source_, *verifier_, result->run_hash, *out_);
+    if (code == 0) *out_ << "run_hash " << result->run_hash << "\n";
+    return code;
+  }
+
+ private:
+  ReplayArgs args_;
+  std::ostream null_stream_{nullptr};
+  std::ostream* out_;
+  exec::log::ReplaySource source_;
+  nlohmann::json meta_;
+  exec::VirtualClock clock_;
+  algorithms::ReferenceMap map_;  // the recorded reference map the stack localizes on
+  internal::SessionCore core_{"replay"};
+  std::unique_ptr<exec::log::ReplayVerifier> verifier_;
+};
+
 }  // namespace
 
 SessionResult RunReplay(const ReplayArgs& args) {
-  std::ostream null_stream(nullptr);
-  std::ostream& out = args.quiet ? null_stream : std::cout;
-  exec::log::ReplaySource source;
-  if (exec::Status s = source.Open(args.log_path); !s.ok()) return Fail(2, s.message());
-  const nlohmann::json meta = nlohmann::json::parse(source.meta_json(), nullptr, false);
-  Config config;
-  if (exec::Status s = RecordedConfig(meta, args.log_path, &config); !s.ok()) {
-    return Fail(2, s.message());
-  }
-  for (const TelemetryTopic& t : kTelemetryTopics) source.ExpectTopic(t.topic, t.type());
-  exec::VirtualClock clock;
-  exec::ThreadTimeMeter meter;
-  exec::Executive executive(ExecutiveOptionsFrom(config), &clock, &meter);
-  executive.SetEnvironment(&source);
-  std::vector<algorithms::Pose2d> waypoints;
-  if (exec::Status s = RecordedWaypoints(meta, args.log_path, &waypoints); !s.ok()) {
-    return Fail(2, s.message());
-  }
-  const bool operator_in = meta.value("operator", false);
-  const DevicePorts ports = ReplayPorts(config, operator_in, &source);
-  RobotStack stack;
-  algorithms::ReferenceMap map;
-  // A run that had no reference map (an explore mission, a run without goals) localized on
-  // nothing, whatever the config says.
-  if (config.localization.enabled && meta.contains("reference_map")) {
-    if (exec::Status s = RecordedLocalization(meta, args.log_path, &map, &stack); !s.ok()) {
-      return Fail(2, s.message());
-    }
-  }
-  stack.SetExplore(meta.value("mission", std::string()) == "explore");
-  stack.SetOperatorInput(operator_in);
-  if (exec::Status s = internal::BuildAndStart(config, ports, waypoints, &stack, &executive);
-      !s.ok()) {
-    return Fail(2, s.message());
-  }
-  exec::log::ReplayVerifier verifier(&source, &executive.bus());
-  executive.AddObserver(&verifier);
-  // --ros: what the replayed stack does, published as the run did (the log's goals came from it).
-  ReplayRos ros;
-  if (args.ros) {
-    if (exec::Status s = AttachRos(config, meta, &executive, &ros); !s.ok()) {
-      return Fail(2, s.message());
-    }
-  }
-  internal::Pacer pacer(args.PacedSpeed(), config.executive.frame_ms);
-  const exec::Duration t0 = exec::MonotonicNow();
-  int64_t shown = 0;
-  while (source.LoadNextFrame()) {
-    pacer.WaitFor(shown);
-    executive.RunFrame();
-    if (args.verify && !verifier.first_difference().empty()) break;
-    if (++shown % 500 == 0) internal::Progress("replay", source.progress());
-  }
-  internal::Progress("replay", 1.0);
-  SessionResult result;
-  result.wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
-  result.frames = executive.frame_stats().frames;
-  result.run_hash = HashHex(executive.run_hash());
-  const double simulated_s = static_cast<double>(result.frames) * config.executive.frame_ms * 1e-3;
-  out << "replayed " << result.frames << " frames in " << result.wall_s << " s ("
-      << (result.wall_s > 0 ? simulated_s / result.wall_s : 0.0) << "x real time)\n";
-  result.exit_code = ReplayVerdict(args, source, verifier, result.run_hash, out);
-  if (result.exit_code != 0) return result;
-  out << "run_hash " << result.run_hash << "\n";
-  return result;
+  ReplaySession session(args);
+  return internal::RunSession(&session);
 }
 
 }  // namespace toponav::app

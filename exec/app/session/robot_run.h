@@ -1,5 +1,5 @@
-// One run on the robot (`toponav run`) as the steps of RunRobot see it: the devices, the stack
-// and its observers, in the order they are built; the end of the run is robot_finish.cc.
+// One run on the robot (`toponav run`) on the session skeleton (session_core.h): the devices,
+// what the robot's run holds beyond the core, and its kind; its end is robot_finish.cc.
 // Internal to session/.
 #pragma once
 
@@ -9,6 +9,7 @@
 
 #include "exec/app/session/mission_outcome.h"
 #include "exec/app/session/session.h"
+#include "exec/app/session/session_core.h"
 #include "exec/app/session/session_internal.h"
 #include "exec/app/session/telemetry.h"
 #include "exec/app/stack/robot_stack.h"
@@ -48,39 +49,49 @@ class DeviceWatch final : public exec::FrameObserver {
   std::array<int, 3> losses_{};
 };
 
-// A mission's map and goals, loaded before the stack is built.
-struct RobotMission {
-  bool explore = false;
-  bool on_map = false;
-  LoadedMap loaded;
+// The robot's hardware: opened first, it outlives the stack that drives it.
+struct RobotHardware {
+  explicit RobotHardware(const Config& c) : devices(c.devices) {}
+  RobotDevices devices;
+  exec::MonotonicClock clock;
 };
 
-struct RobotRun {
-  explicit RobotRun(const Config& c) : devices(c.devices) {}
-  RobotDevices devices;
+struct RobotRun : RobotHardware, SessionCore {
+  explicit RobotRun(const Config& c) : RobotHardware(c), SessionCore("robot") {}
   DevicePorts ports;
-  std::unique_ptr<bridge::RosBridge> bridge;
   std::string realtime_refused;  // why SCHED_FIFO / mlockall was refused (empty: granted)
-  exec::MonotonicClock clock;
-  exec::ThreadTimeMeter meter;
-  std::unique_ptr<exec::Executive> executive;
-  std::unique_ptr<exec::log::Recorder> recorder;
-  std::string bag_path;
-  RobotStack stack;
-  RobotMission mission;
-  std::unique_ptr<Telemetry> telemetry;
   std::unique_ptr<DeviceWatch> watch;
-  std::unique_ptr<GlobalStartWatch> global_watch;
-  std::unique_ptr<LocalizationWatch> loc_watch;  // a map run: ends it when it would drive blind
-  int64_t epoch_ns = 0;  // the wall clock at the start: the bag's and ROS's stamps count from it
-  int frame_ms = 20;
-  double wall_s = 0.0;
+};
+
+// `toponav run` as a kind of session: the devices' Open, the frames at the wall clock's pace
+// (robot_session.cc), the devices' health, the map and the picture at the end (robot_finish.cc).
+class RobotSession final : public SessionKind {
+ public:
+  explicit RobotSession(const RunArgs& args) : args_(args), run_(args.config) {}
+  SessionCore& core() override { return run_; }
+  // The base, the bridge, real-time scheduling, the sensors, the recording and the mission's map.
+  exec::Status Open() override;
+  exec::Status Build() override;
+  // The common observers and the device watch; the start line.
+  exec::Status Attach() override;
+  // Until the duration, a signal, or 1 s after the mission ended; then the base is stopped.
+  void Run() override;
+  // A refused start: the base (if it was opened) gets a zero velocity.
+  void Refused() override;
+
+ protected:
+  void AddSections(SessionResult*, nlohmann::json* summary) override;
+  void AddOutcome(nlohmann::json* summary, RunOutcome* outcome) override;
+  void SaveMap(const SessionResult& result, nlohmann::json* summary, RunOutcome* outcome) override;
+  void Draw(const SessionResult& result, const RunOutcome& outcome) override;
+
+ private:
+  exec::Status PrepareMission();
+  RunArgs args_;
+  RobotRun run_;
 };
 
 // The line a robot run prints at its start: where its frames start (robot_session.cc).
 std::string StartLine(const RobotRun& run);
-// After the frames: the base stopped, summary.json (with the outcome) first, then the map and
-// the log, then the picture; returns the exit code.
-int FinishRobot(const RunArgs& args, RobotRun* run, SessionResult* result);
 
 }  // namespace toponav::app::internal

@@ -82,130 +82,88 @@ std::string RequestRealtime(const ExecutiveConfig& e) {
   return refused;
 }
 
-exec::Status PrepareMission(const RunArgs& given, RobotMission* m, RobotStack* stack) {
-  RunArgs args = given;
-  args.operator_goals = args.ros;  // a map run with --ros waits for goals from RViz
-  stack->SetOperatorInput(args.ros);
-  if (exec::Status s = LoadMissionMap(args, args.config, &m->loaded); !s.ok()) return s;
-  m->explore = args.mission == "explore";
-  stack->SetExplore(m->explore);
-  if (args.map_path.empty()) return exec::Status::Ok();
-  m->on_map = true;
-  stack->SetLocalization(&m->loaded.reference, m->loaded.map_start);
-  stack->SetGlobalStart(m->loaded.global_start);
-  stack->SetRouteEdges(m->loaded.edges);
-  stack->SetRoutePlaces(m->loaded.places);
-  stack->SetRoute(m->loaded.tour);
+}  // namespace
+
+exec::Status RobotSession::PrepareMission() {
+  args_.operator_goals = args_.ros;  // a map run with --ros waits for goals from RViz
+  run_.stack.SetOperatorInput(args_.ros);
+  if (exec::Status s = LoadMissionMap(args_, args_.config, &run_.loaded); !s.ok()) return s;
+  run_.explore = args_.mission == "explore";
+  run_.stack.SetExplore(run_.explore);
+  run_.on_map = !args_.map_path.empty();
+  if (run_.on_map) UseLoadedMap(&run_);
   return exec::Status::Ok();
 }
 
-// The log's meta record and, on a map run, the map it localizes on (frame 0's records).
-void WriteRecordingHead(const Config& config, RobotRun* run) {
-  exec::log::Recorder& recorder = *run->recorder;
-  run->executive->AddObserver(&recorder);
-  recorder.SetEpochNs(run->epoch_ns);
-  nlohmann::json meta = MetaJson(config, "robot", *run->executive);
-  meta["bag_epoch_ns"] = run->epoch_ns;
-  if (run->mission.explore) meta["mission"] = "explore";
-  if (run->bridge) meta["operator"] = true;  // the operator stream is in the log
-  if (run->mission.on_map) {
-    const LoadedMap& l = run->mission.loaded;
-    AddRouteMeta(l.reference, l.map_start, l.tour, l.edges, &meta);
-    if (l.global_start) meta["global_start"] = true;
-    meta["route_places"] = l.places;
-  }
-  recorder.WriteMeta(meta.dump());
-  WriteStaticFrames(&recorder, config);
-  std::vector<uint8_t> grid;
-  if (run->mission.on_map &&
-      MapGridMessage(run->mission.loaded.topo, config, run->epoch_ns, &grid)) {
-    recorder.WriteTelemetry("/map", OccupancyGridType(), exec::Duration{0}, grid);
-  }
-}
-
-// Telemetry, the ROS bridge's static frames and map, the device and global-start watches.
-void AttachObservers(const Config& config, RobotRun* run) {
-  exec::Executive& executive = *run->executive;
-  run->telemetry = std::make_unique<Telemetry>(
-      executive.bus(), run->recorder.get(), nullptr, algorithms::Pose2d{},
-      exec::FramesIn(exec::Milliseconds(100), run->frame_ms), 1 << 16);
-  run->telemetry->SetScanRange(0.02, config.explore.tau_max_m);
-  run->telemetry->SetMounts(config);
-  run->telemetry->SetExploring(run->stack.explore() != nullptr);
-  executive.AddObserver(run->telemetry.get());
-  // The bag's and ROS's stamps count from the wall clock now (the composition root may read it;
-  // no task does), so ROS tools show the run at the time it was.
-  run->epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
-  run->telemetry->SetEpochNs(run->epoch_ns);
-  if (run->bridge) {
-    run->telemetry->SetBridge(run->bridge.get(), config, &executive, /*clock=*/false);
-    PublishStaticFrames(run->bridge.get(), config, run->epoch_ns);
-    if (run->mission.on_map)
-      PublishMap(run->bridge.get(), run->mission.loaded.topo, config, run->epoch_ns);
-  }
-  run->watch = std::make_unique<DeviceWatch>(&run->stack);
-  executive.AddObserver(run->watch.get());
-  run->global_watch = std::make_unique<GlobalStartWatch>(&run->stack, run->frame_ms);
-  if (run->mission.on_map) {
-    run->loc_watch = std::make_unique<LocalizationWatch>(
-        executive.bus(), config.localization.give_up_s, run->frame_ms);
-    executive.AddObserver(run->loc_watch.get());
-  }
-  if (run->stack.global_loc() != nullptr) executive.AddObserver(run->global_watch.get());
-  if (run->recorder) WriteRecordingHead(config, run);
-}
-
-// Devices, bridge, recording and stack, in that order; the executive started.
-exec::Status OpenRobot(const RunArgs& args, RobotRun* run) {
-  const Config& config = args.config;
+// Devices, bridge, recording and mission, in that order.
+exec::Status RobotSession::Open() {
+  const Config& config = args_.config;
+  run_.config = config;
+  run_.out_dir = args_.out_dir;
+  run_.stop = args_.stop;
+  run_.stop_signal = args_.stop_signal;
+  run_.verbose = args_.verbose;
   std::string error;
   // The base first: without it nothing else is worth starting.
-  if (!run->devices.base.Open(&error)) {
+  if (!run_.devices.base.Open(&error)) {
     return exec::Status::Error("base: " + error + " (devices.base.port in " + config.source + ")");
   }
   // The bridge's threads (its own and roscpp's) start before the frame thread asks for
   // SCHED_FIFO, so they stay ordinary threads that the frames preempt.
-  if (args.ros) {
+  if (args_.ros) {
     exec::Status s = exec::Status::Ok();
-    run->bridge = StartBridge(config, !args.map_path.empty(), /*clock=*/false, &s);
-    if (!run->bridge) return s;
+    run_.bridge = StartBridge(config, !args_.map_path.empty(), /*clock=*/false, &s);
+    if (!run_.bridge) return s;
   }
-  run->realtime_refused = RequestRealtime(config.executive);
-  if (exec::Status s = run->devices.OpenSensors(config, &run->ports); !s.ok()) return s;
-  if (run->bridge) run->ports.operator_in = run->bridge->operator_stream();
-  run->executive =
-      std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run->clock, &run->meter);
-  run->frame_ms = config.executive.frame_ms;
-  if (args.record) {
+  run_.realtime_refused = RequestRealtime(config.executive);
+  if (exec::Status s = run_.devices.OpenSensors(config, &run_.ports); !s.ok()) return s;
+  if (run_.bridge) run_.ports.operator_in = run_.bridge->operator_stream();
+  run_.executive =
+      std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run_.clock, &run_.meter);
+  run_.frame_ms = config.executive.frame_ms;
+  if (args_.record) {
     exec::Status s = exec::Status::Ok();
-    run->bag_path = args.out_dir + "/run.bag";
-    run->recorder = OpenRecording(run->bag_path, config, {args.duration_s, args.record_if_space},
-                                  &run->ports, &s);
+    run_.bag_path = args_.out_dir + "/run.bag";
+    run_.recorder = OpenRecording(run_.bag_path, config, {args_.duration_s, args_.record_if_space},
+                                  &run_.ports, &s);
     if (!s.ok()) return s;
   }
-  if (exec::Status s = PrepareMission(args, &run->mission, &run->stack); !s.ok()) return s;
-  if (exec::Status s = BuildAndStart(config, run->ports, {}, &run->stack, run->executive.get());
-      !s.ok()) {
-    return s;
-  }
-  AttachObservers(config, run);
+  return PrepareMission();
+}
+
+exec::Status RobotSession::Build() {
+  return BuildAndStart(run_.config, run_.ports, {}, &run_.stack, run_.executive.get());
+}
+
+void RobotSession::Refused() {
+  if (run_.stack.base() != nullptr) run_.stack.base()->SendVelocity(0.0, 0.0);
+}
+
+// Telemetry, the ROS bridge's static frames and map, the device and global-start watches.
+exec::Status RobotSession::Attach() {
+  // The bag's and ROS's stamps count from the wall clock now (the composition root may read it;
+  // no task does), so ROS tools show the run at the time it was.
+  run_.epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  AttachCommon(&run_, nullptr, algorithms::Pose2d{}, 1 << 16);
+  run_.watch = std::make_unique<DeviceWatch>(&run_.stack);
+  run_.executive->AddObserver(run_.watch.get());
+  if (run_.recorder) WriteRecordingHead(&run_, {{"bag_epoch_ns", run_.epoch_ns}});
+  std::cout << StartLine(run_) << std::endl;
   return exec::Status::Ok();
 }
 
-}  // namespace
-
 // Where the run's frames start: a robot knows no world, only the map (or its odom frame).
 std::string StartLine(const RobotRun& run) {
-  if (!run.mission.on_map) {
+  if (!run.on_map) {
     return "start: the odom frame's origin (no map); an explored map's frame is this odom frame";
   }
-  if (run.mission.loaded.global_start) {
+  if (run.loaded.global_start) {
     return "start: on the map, found by the global start before anything moves; goals are in the "
            "map's frame";
   }
-  const algorithms::Pose2d& p = run.mission.loaded.map_start;
+  const algorithms::Pose2d& p = run.loaded.map_start;
   char line[160];
   std::snprintf(line, sizeof(line),
                 "start: (%.3f m, %.3f m, %.3f rad) in the map (--map-start); goals are in the "
@@ -214,45 +172,29 @@ std::string StartLine(const RobotRun& run) {
   return line;
 }
 
-namespace {
-
 // Until the duration, a signal, or 1 s after the mission ended (an exploration that finished, a
 // tour whose goals all ended); then the base gets a zero velocity, whatever ended the run.
-void RunFrames(const RunArgs& args, RobotRun* run) {
-  const int64_t frames = args.duration_s > 0
-                             ? static_cast<int64_t>(args.duration_s * 1000.0 / run->frame_ms)
+void RobotSession::Run() {
+  const int64_t frames = args_.duration_s > 0
+                             ? static_cast<int64_t>(args_.duration_s * 1000.0 / run_.frame_ms)
                              : INT64_MAX;
-  const int64_t settle_frames = exec::FramesIn(exec::Seconds(1.0), run->frame_ms);
-  const exec::Duration t0 = exec::MonotonicNow();
-  run->clock.Restart();  // frame 0 is now, not when the clock was built before start-up
+  const int64_t settle_frames = exec::FramesIn(exec::Seconds(1.0), run_.frame_ms);
+  run_.clock.Restart();  // frame 0 is now, not when the clock was built before start-up
   int64_t settle = -1;
-  for (int64_t n = 0; n < frames && (args.stop == nullptr || !args.stop->load()); ++n) {
-    run->executive->RunFrame();
-    if (settle < 0 && MissionEnded(run->stack, 0, run->bridge != nullptr)) settle = settle_frames;
-    if (run->loc_watch && run->loc_watch->gave_up()) break;  // it would drive blind
+  for (int64_t n = 0; n < frames && (args_.stop == nullptr || !args_.stop->load()); ++n) {
+    run_.executive->RunFrame();
+    if (settle < 0 && MissionEnded(run_.stack, 0, run_.bridge != nullptr)) settle = settle_frames;
+    if (run_.loc_watch && run_.loc_watch->gave_up()) break;  // it would drive blind
     if (settle > 0 && --settle == 0) break;
   }
-  run->stack.base()->SendVelocity(0.0, 0.0);
-  run->wall_s = exec::ToSeconds(exec::MonotonicNow() - t0);
+  run_.stack.base()->SendVelocity(0.0, 0.0);
 }
 
-}  // namespace
 }  // namespace internal
 
 SessionResult RunRobot(const RunArgs& args) {
-  internal::RobotRun run(args.config);
-  SessionResult result;
-  if (exec::Status s = internal::OpenRobot(args, &run); !s.ok()) {
-    spdlog::error("{}", s.message());
-    if (run.stack.base() != nullptr) run.stack.base()->SendVelocity(0.0, 0.0);
-    result.exit_code = 2;
-    return result;
-  }
-  if (args.verbose) std::cout << exec::FormatTaskTable(run.executive->table()) << "\n";
-  std::cout << internal::StartLine(run) << std::endl;
-  internal::RunFrames(args, &run);
-  result.exit_code = internal::FinishRobot(args, &run, &result);
-  return result;
+  internal::RobotSession session(args);
+  return internal::RunSession(&session);
 }
 
 }  // namespace toponav::app

@@ -132,33 +132,6 @@ std::string SavedMapLine(const std::string& path, const algorithms::TopoMap& map
          " levels";
 }
 
-nlohmann::json KeyframesJson(const RobotStack& stack) {
-  const tasks::LaserLocTask* l = stack.laser_loc();
-  if (l == nullptr || !l->keyframe_mode()) return nullptr;
-  return {{"nodes", l->keyframes()},
-          {"started_unmatched", l->keyframes_unmatched()},
-          {"refused_full", l->keyframes_refused()},
-          {"fixes", l->fixes()}};
-}
-
-nlohmann::json RouteHierarchyJson(const RobotStack& stack) {
-  const algorithms::RoutePlanner* planner = stack.route_planner();
-  if (planner == nullptr) return nullptr;
-  const algorithms::HierarchicalRouteTable* table = stack.route_table();
-  const auto& st = planner->hierarchy_stats();
-  nlohmann::json j = {
-      {"through_hierarchy", table != nullptr && table->ok()},
-      {"routes", st.routes},
-      {"gap_to_flat_mean", st.routes > 0 ? st.gap_sum / static_cast<double>(st.routes) : 0.0},
-      {"gap_to_flat_max", st.gap_max}};
-  if (table != nullptr) {
-    j["places"] = table->places();
-    j["overlay_levels"] = table->levels();
-    if (!table->ok()) j["why_flat"] = table->why();
-  }
-  return j;
-}
-
 void AddRouteMeta(const algorithms::ReferenceMap& map, const algorithms::Pose2d& map_start,
                   const std::vector<algorithms::Pose2d>& tour,
                   const std::vector<std::pair<int32_t, int32_t>>& edges, nlohmann::json* meta) {
@@ -194,61 +167,8 @@ nlohmann::json MetaJson(const Config& config, const std::string& mode,
           {"task_table", exec::StatsToJson(executive.table(), executive.task_stats())}};
 }
 
-nlohmann::json DeviceHealthJson(const RobotStack& stack) {
-  const hal::BaseHealth b = stack.base()->health();
-  nlohmann::json devices = {{"base",
-                             {{"connected", b.connected},
-                              {"frames_ok", b.frames_ok},
-                              {"checksum_errors", b.checksum_errors},
-                              {"malformed", b.malformed},
-                              {"timeouts", b.timeouts},
-                              {"dropped_bytes", b.dropped_bytes}}}};
-  const std::pair<const char*, const hal::urg::UrgLaser*> lasers[] = {
-      {"laser_front", stack.laser_front()}, {"laser_rear", stack.laser_rear()}};
-  for (const auto& [name, laser] : lasers) {
-    if (laser == nullptr) continue;
-    const hal::LaserHealth l = laser->health();
-    devices[name] = {{"connected", l.connected},         {"scans_ok", l.scans_ok},
-                     {"sum_errors", l.sum_errors},       {"echo_errors", l.echo_errors},
-                     {"status_errors", l.status_errors}, {"timeouts", l.timeouts},
-                     {"restarts", l.restarts},           {"dropped_bytes", l.dropped_bytes}};
-  }
-  return devices;
-}
-
-nlohmann::json SummaryJson(const exec::Executive& executive, const std::string& mode,
-                           double wall_s) {
-  const exec::FrameStats& f = executive.frame_stats();
-  return {{"mode", mode},
-          {"frames", f.frames},
-          {"missed_frames", f.missed_frames},
-          {"wall_s", wall_s},
-          {"run_hash", HashHex(executive.run_hash())},
-          {"lateness_us_p50", static_cast<double>(f.lateness_ns.Percentile(0.5)) / 1000.0},
-          {"lateness_us_p99", static_cast<double>(f.lateness_ns.Percentile(0.99)) / 1000.0},
-          {"lateness_us_max", static_cast<double>(f.lateness_ns.max()) / 1000.0},
-          {"tasks", exec::StatsToJson(executive.table(), executive.task_stats())}};
-}
-
 exec::Status WriteJson(const std::string& path, const nlohmann::json& j, const std::string& what) {
   return exec::WriteFileAtomically(path, j.dump(2) + "\n", what);
-}
-
-nlohmann::json RecordingJson(const exec::log::Recorder& recorder, const std::string& path,
-                             RunOutcome* outcome) {
-  const exec::Status& s = recorder.status();
-  if (!s.ok()) {
-    spdlog::error("{}: {} ({} messages, {} kB dropped after it; the log replays up to there)", path,
-                  s.message(), recorder.dropped_messages(), recorder.dropped_bytes() / 1024);
-    outcome->Add(Outcome::kLogFailed, path + ": " + s.message());
-  }
-  return {{"path", path},
-          {"complete", s.ok()},
-          {"error", s.ok() ? std::string() : s.message()},
-          {"messages_written", recorder.written_messages()},
-          {"messages_dropped", recorder.dropped_messages()},
-          {"bytes_dropped", recorder.dropped_bytes()},
-          {"stopped_at_frame", recorder.stopped_at_frame()}};
 }
 
 int WriteSummary(const std::string& out_dir, const RunOutcome& outcome, bool final,

@@ -194,6 +194,8 @@ nlohmann::json ExploredMapJson(const SimRun& run) {
           {"constraints", constraints}};
 }
 
+namespace {
+
 // summary.json's `coordinate_frames`: where the run's frames sit in the simulated world. Goals
 // given on a map are in the map's frame; the truth, run.png and the world's picture are in the
 // world's.
@@ -205,7 +207,8 @@ nlohmann::json FramesJson(const SimRun& run) {
   if (run.on_map) {
     const algorithms::Pose2d& m = run.map_in_world;
     j["map_in_world"] = {m.x_m, m.y_m, m.yaw_rad};
-    j["start_in_map"] = {run.map_start.x_m, run.map_start.y_m, run.map_start.yaw_rad};
+    j["start_in_map"] = {run.loaded.map_start.x_m, run.loaded.map_start.y_m,
+                         run.loaded.map_start.yaw_rad};
     j["goals"] = "map frame (as given); tour.goals[].goal is the same goal in the world";
   }
   return j;
@@ -217,72 +220,86 @@ std::string PoseText(const algorithms::Pose2d& p) {
   return buf;
 }
 
-// The result and summary.json's content (without the log's name).
-nlohmann::json Summarize(const SimRun& run, SessionResult* result) {
+// The run's scalars against the truth, and the result's figures.
+void AddTruthScalars(const SimRun& run, SessionResult* result, nlohmann::json* summary) {
   const hal::sim::SimEnvironment& sim = *run.sim;
-  result->frames = run.executive->frame_stats().frames;
-  result->run_hash = HashHex(run.executive->run_hash());
+  nlohmann::json& s = *summary;
   result->collisions = sim.collisions();
   result->goals_total = run.waypoints.size();
   result->goals_reached = run.stack.waypoints_reached();
-  nlohmann::json summary = internal::SummaryJson(*run.executive, "sim", result->wall_s);
-  summary["devices"] = internal::DeviceHealthJson(run.stack);
-  summary["duration_s"] = run.Seconds(result->frames);
-  summary["seed"] = run.config.executive.seed;
-  summary["config"] = run.config.source;
-  summary["world"] = run.world.source;
-  summary["scenario"] = run.scenario.source;
-  summary["collisions"] = result->collisions;
-  summary["goals_total"] = result->goals_total;
-  summary["goals_reached"] = result->goals_reached;
-  summary["obstacles_appeared"] = sim.obstacles_appeared();
-  if (run.loc_meter) {
-    summary["localization"] = run.loc_meter->Json();
-    if (nlohmann::json k = internal::KeyframesJson(run.stack); !k.is_null()) {
-      summary["localization"]["keyframes"] = std::move(k);
-    }
+  s["seed"] = run.config.executive.seed;
+  s["config"] = run.config.source;
+  s["world"] = run.world.source;
+  s["scenario"] = run.scenario.source;
+  s["collisions"] = result->collisions;
+  s["goals_total"] = result->goals_total;
+  s["goals_reached"] = result->goals_reached;
+  s["obstacles_appeared"] = sim.obstacles_appeared();
+  const auto& track = run.telemetry->track();
+  if (!track.empty()) {
+    s["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
+    s["truth_final"] = {
+        {"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m}, {"yaw_rad", sim.pose().yaw_rad}};
+  }
+  s["safety_stop_frames"] = run.telemetry->stop_frames();
+}
+
+// summary.json's `global_start`, against the truth: where the simulated robot started, in the
+// map's frame.
+nlohmann::json GlobalStartJson(const SimRun& run) {
+  nlohmann::json g = run.global_watch->Json();
+  const algorithms::Pose2d truth = algorithms::Between(run.map_in_world, run.scenario.start);
+  g["truth"] = {truth.x_m, truth.y_m, truth.yaw_rad};
+  if (g["state"] == "located") {
+    const auto& p = g["pose"];
+    g["error_m"] = std::hypot(p[0].get<double>() - truth.x_m, p[1].get<double>() - truth.y_m);
+    g["error_rad"] = std::abs(std::remainder(p[2].get<double>() - truth.yaw_rad, 2.0 * M_PI));
+  }
+  return g;
+}
+
+// A routed run's `route` and, on a tour, `tour`: its goals, not the last route's.
+void AddRouteSections(const SimRun& run, SessionResult* result, nlohmann::json* summary) {
+  const tasks::NavTask* nav = run.stack.nav();
+  if (nav == nullptr || !nav->routed() || run.stack.explore() != nullptr) return;
+  (*summary)["route"] = RouteJson(run);
+  result->goals_total = nav->goals_total();
+  result->goals_reached = nav->arrived();
+  if (!run.tour_meter) return;
+  const nlohmann::json tour = run.tour_meter->Json();
+  (*summary)["tour"] = tour;
+  result->goals_total = tour["goals_total"].get<size_t>();
+  result->goals_reached = tour["goals_arrived"].get<size_t>();
+}
+
+}  // namespace
+
+void AddSimSections(const SimRun& run, SessionResult* result, nlohmann::json* summary) {
+  nlohmann::json& s = *summary;
+  AddTruthScalars(run, result, summary);
+  if (run.loc_meter) {  // beside the common section's keyframes
+    if (!s["localization"].is_object()) s["localization"] = nlohmann::json::object();
+    s["localization"].update(run.loc_meter->Json());
     result->loc_error_m_mean = run.loc_meter->error_m_mean();
     result->loc_error_rad_mean = run.loc_meter->error_rad_mean();
   }
-  summary["coordinate_frames"] = FramesJson(run);
-  const tasks::NavTask* nav = run.stack.nav();
-  if (nav != nullptr && nav->routed() && run.stack.explore() == nullptr) {
-    summary["route"] = RouteJson(run);
-    result->goals_total = nav->goals_total();
-    result->goals_reached = nav->arrived();
-    if (run.tour_meter) {  // a tour: its goals, not the last route's
-      summary["tour"] = run.tour_meter->Json();
-      result->goals_total = summary["tour"]["goals_total"].get<size_t>();
-      result->goals_reached = summary["tour"]["goals_arrived"].get<size_t>();
-    }
-  }
+  if (run.global_watch) s["global_start"] = GlobalStartJson(run);
+  s["coordinate_frames"] = FramesJson(run);
+  AddRouteSections(run, result, summary);
   result->controller = ToString(run.config.nav.controller);
   result->path_length_m = run.nav_meter ? run.nav_meter->path_m() : 0.0;
-  if (nav != nullptr) summary["navigation"] = NavigationJson(run, result);
-  if (run.explore_meter) summary["exploration"] = ExplorationJson(run, result);
-  const auto& track = run.telemetry->track();
-  if (!track.empty()) {
-    summary["odom_final"] = {{"x_m", track.back().odom_x_m}, {"y_m", track.back().odom_y_m}};
-    summary["truth_final"] = {
-        {"x_m", sim.pose().x_m}, {"y_m", sim.pose().y_m}, {"yaw_rad", sim.pose().yaw_rad}};
-  }
-  summary["safety_stop_frames"] = run.telemetry->stop_frames();
+  if (run.stack.nav() != nullptr) s["navigation"] = NavigationJson(run, result);
+  if (run.explore_meter) s["exploration"] = ExplorationJson(run, result);
   result->peak_rss_kb = PeakRssKb();
-  summary["peak_rss_kb"] = result->peak_rss_kb;
-  return summary;
+  s["peak_rss_kb"] = result->peak_rss_kb;
 }
 
 void PrintResult(const SimArgs& args, const SimRun& run, const SessionResult& result) {
-  const exec::Executive& executive = *run.executive;
-  if (args.verbose) {
-    std::cout << exec::FormatStatsTable(executive.table(), executive.task_stats(),
-                                        executive.frame_stats());
-  }
   std::cout << "start " << PoseText(run.scenario.start) << " in the world (" << run.world.source
             << ")";
   if (run.on_map) {
     std::cout << "; the map's frame sits at " << PoseText(run.map_in_world)
-              << " in the world, the start at " << PoseText(run.map_start)
+              << " in the world, the start at " << PoseText(run.loaded.map_start)
               << " in the map; goals are in the map's frame";
   }
   std::cout << "\n";
