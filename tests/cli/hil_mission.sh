@@ -15,9 +15,13 @@ printf 'devices:\n  base: {port: emu/kobuki}\n  laser_front: {port: emu/laser_fr
 truth() {  # the emulator's final ground truth: "X Y"
   sed -n 's/^emulator done: truth x \([-0-9.e]*\) m, y \([-0-9.e]*\) m.*/\1 \2/p' "$1"
 }
+ready() {  # waits (up to 10 s, a loaded machine) until the emulator's links are plugged
+  for _ in $(seq 1 100); do grep -q "^emulating the robot" "$1" 2>/dev/null && return 0; sleep 0.1; done
+  echo "emulator not ready: $1"; return 1
+}
 # 1. No mission: the robot holds still.
 ("$bin" emulate --dir emu --duration-s 6 > emu0.log 2>&1 &)
-sleep 1
+ready emu0.log
 # A 1 us budget makes the drive row overrun at every release, so the skip_next policy skips every
 # other one: what the executive did on the real clock must replay bit for bit.
 sed 's/^localization: .*/tasks: {drive: {budget_us: 1}}/' robot.yaml > overrun.yaml
@@ -30,7 +34,7 @@ sleep 3
 test "$(truth emu0.log)" = "0 0"
 # 1b. The devices vanish mid-run (the emulator ends first): run says so at once and at the end.
 ("$bin" emulate --dir emu --duration-s 3 > emu_gone.log 2>&1 &)
-sleep 1
+ready emu_gone.log
 rc=0
 "$bin" run --config robot.yaml --duration-s 5 --out gone > gone.log 2>&1 || rc=$?
 test "$rc" -eq 1  # it ran, and its devices were lost: outcome device_lost
@@ -41,7 +45,7 @@ grep -q "^wrote gone/summary.json, gone/run.png" gone.log
 python3 -c "import json, sys; d = json.load(open('gone/summary.json'))['devices']; sys.exit(0 if d['base']['losses'] == 1 else 1)"
 # 2. Explore and save the map.
 ("$bin" emulate --dir emu --duration-s 44 > emu1.log 2>&1 &)
-sleep 1
+ready emu1.log
 rc=0
 "$bin" run --config robot.yaml --duration-s 40 --mission explore --save-map map.tpm --record \
   --out explore > explore.log 2>&1 || rc=$?
@@ -55,7 +59,7 @@ sleep 4
 # empty square, which a global start would rightly reject as ambiguous).
 rc=0
 ("$bin" emulate --dir emu --duration-s 34 > emu2.log 2>&1 &)
-sleep 1
+ready emu2.log
 "$bin" run --config robot.yaml --duration-s 30 --map map.tpm --map-start 0,0,0 \
   --route-to 2.0,-2.0,0.0 --record \
   --out route > route.log 2>&1 || rc=$?
