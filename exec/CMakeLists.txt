@@ -9,6 +9,7 @@ toponav_library(toponav_exec exec_core
   worker.cc
   histogram.cc
   rng.cc
+  sampled_cpu_meter.cc
   task_stats.cc
   task_table.cc
 )

@@ -148,6 +148,7 @@ void Executive::RunFrame() {
   const std::vector<uint8_t>* recorded =
       environment_ != nullptr ? environment_->RecordedSchedule() : nullptr;
   bool irregular = false;
+  meter_->BeginFrame();
   for (size_t i = 0; i < tasks_.size(); ++i) {
     actions_[i] = static_cast<uint8_t>(TaskAction::kNotReleased);
     if (!IsReleased(table_[i], options_.frame_ms, frame_)) continue;
@@ -158,6 +159,7 @@ void Executive::RunFrame() {
     actions_[i] = static_cast<uint8_t>(action);
     irregular = irregular || action == TaskAction::kSkipped || action == TaskAction::kDegraded;
   }
+  meter_->EndFrame();
   EndFrame(release, irregular);
   ++frame_stats_.frames;
 }

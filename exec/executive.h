@@ -39,7 +39,8 @@ struct ExecutiveOptions {
   int max_catchup_frames = 5;     // further behind than this, skip ahead and count missed
 };
 
-// Measures one release. The real meter reads thread CPU time and CLOCK_MONOTONIC; tests script
+// Measures one release. ThreadTimeMeter reads thread CPU time and CLOCK_MONOTONIC at each;
+// SampledCpuMeter (sampled_cpu_meter.h, the robot's) the monotonic clock alone; tests script
 // durations to exercise the overload policies deterministically.
 class ExecutionMeter {
  public:
@@ -48,6 +49,9 @@ class ExecutionMeter {
     int64_t wall_ns = 0;
   };
   virtual ~ExecutionMeter() = default;
+  // Around each frame's releases (after the wait for the frame, before its observers).
+  virtual void BeginFrame() {}
+  virtual void EndFrame() {}
   virtual void Start(int task_index) = 0;
   virtual Sample Stop(int task_index) = 0;
 };

@@ -17,6 +17,7 @@ endfunction()
 
 include(GoogleTest)
 toponav_test(exec_test LIBS toponav_log SOURCES exec/atomic_file_test.cc exec/executive_test.cc exec/histogram_test.cc
+             exec/sampled_cpu_meter_test.cc
              exec/task_table_test.cc exec/byte_stream_test.cc exec/spsc_queue_test.cc)
 toponav_test(hal_test LIBS toponav_app SOURCES hal/kobuki/kobuki_protocol_test.cc
              hal/kobuki/kobuki_base_test.cc hal/urg/scip_protocol_test.cc hal/sim/pty_test.cc

@@ -13,6 +13,7 @@
 #include "exec/app/session/session.h"
 #include "exec/clock.h"
 #include "exec/executive.h"
+#include "exec/sampled_cpu_meter.h"
 
 namespace toponav::app::bench {
 namespace {
@@ -112,12 +113,17 @@ nlohmann::json BenchExec(const BenchExecArgs& args) {
       {"work_ms_per_cycle", args.work_ms},       {"replay_sim_s", args.replay_s},
       {"long_run_sim_s", args.long_run_s}};
 
-  // Dispatch: the extra wall time per task release, from runs with and without the tasks,
-  // with the real meter (thread CPU time + monotonic, as in every run) and without any meter.
-  exec::ThreadTimeMeter real_meter;
+  // Dispatch: the extra wall time per task release, from runs with and without the tasks, with
+  // the robot's meter (SampledCpuMeter: the monotonic clock per release, the CPU clock every 16th
+  // frame), the exact one of simulation and the tests (ThreadTimeMeter: both clocks per release)
+  // and without any meter.
+  exec::SampledCpuMeter robot_meter;
+  exec::ThreadTimeMeter thread_meter;
   NullMeter null_meter;
   for (auto [key, meter] :
-       {std::pair{"dispatch_ns_per_task", static_cast<exec::ExecutionMeter*>(&real_meter)},
+       {std::pair{"dispatch_ns_per_task", static_cast<exec::ExecutionMeter*>(&robot_meter)},
+        std::pair{"dispatch_ns_per_task_thread_cpu_meter",
+                  static_cast<exec::ExecutionMeter*>(&thread_meter)},
         std::pair{"dispatch_ns_per_task_no_meter",
                   static_cast<exec::ExecutionMeter*>(&null_meter)}}) {
     std::vector<double> per_task;

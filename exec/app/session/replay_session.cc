@@ -205,7 +205,7 @@ class ReplaySession final : public internal::SessionKind {
     for (const TelemetryTopic& t : kTelemetryTopics) source_.ExpectTopic(t.topic, t.type());
     core_.frame_ms = core_.config.executive.frame_ms;
     core_.executive = std::make_unique<exec::Executive>(ExecutiveOptionsFrom(core_.config), &clock_,
-                                                        &core_.meter);
+                                                        core_.meter.get());
     core_.executive->SetEnvironment(&source_);
     return RecordedWaypoints(meta_, args_.log_path, &core_.waypoints);
   }

@@ -10,6 +10,7 @@
 #include "exec/app/session/mission_outcome.h"
 #include "exec/app/session/robot_run.h"
 #include "exec/app/session/ros_messages.h"
+#include "exec/sampled_cpu_meter.h"
 
 namespace toponav::app {
 namespace internal {
@@ -118,8 +119,9 @@ exec::Status RobotSession::Open() {
   run_.realtime_refused = RequestRealtime(config.executive);
   if (exec::Status s = run_.devices.OpenSensors(config, &run_.ports); !s.ok()) return s;
   if (run_.bridge) run_.ports.operator_in = run_.bridge->operator_stream();
-  run_.executive =
-      std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run_.clock, &run_.meter);
+  run_.meter = std::make_unique<exec::SampledCpuMeter>();
+  run_.executive = std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run_.clock,
+                                                     run_.meter.get());
   run_.frame_ms = config.executive.frame_ms;
   if (args_.record) {
     exec::Status s = exec::Status::Ok();

@@ -54,7 +54,10 @@ struct SessionCore {
   bool on_map = false;   // a saved map to localize on and route over (`loaded`)
   LoadedMap loaded;
   std::vector<algorithms::Pose2d> waypoints;  // odom frame: the scripted drive's or the goals
-  exec::ThreadTimeMeter meter;
+  // The executive's meter: exact thread CPU time per release in simulation and replay (tests
+  // compare its percentiles with the budgets), SampledCpuMeter on the robot (a few nanoseconds a
+  // release instead of microseconds; exec/sampled_cpu_meter.h says how it estimates).
+  std::unique_ptr<exec::ExecutionMeter> meter = std::make_unique<exec::ThreadTimeMeter>();
   std::unique_ptr<exec::Executive> executive;
   std::unique_ptr<exec::log::Recorder> recorder;
   std::string bag_path;

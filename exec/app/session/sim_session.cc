@@ -158,8 +158,8 @@ exec::Status SimSession::Open() {
   if (exec::Status s = PrepareOnMap(); !s.ok()) return s;
   Config& config = run_.config;
   if (run_.scenario.has_seed) config.executive.seed = run_.scenario.seed;
-  run_.executive =
-      std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run_.clock, &run_.meter);
+  run_.executive = std::make_unique<exec::Executive>(ExecutiveOptionsFrom(config), &run_.clock,
+                                                     run_.meter.get());
   run_.sim = std::make_unique<hal::sim::SimEnvironment>(
       EnvironmentParamsFrom(config), run_.world.grid, run_.scenario, config.executive.seed);
   run_.executive->SetEnvironment(run_.sim.get());
