@@ -55,6 +55,9 @@ grep -q "^map map.tpm: " explore.log
 if [ "$rc" -eq 0 ]; then grep -q "^outcome: completed (exit 0): the exploration ended" explore.log
 else test "$rc" -eq 1 && grep -q "^outcome: time_limit (exit 1)" explore.log; fi
 "$bin" map info map.tpm > info.txt
+# The robot's own account of the exploration (no truth): how it ended, its nodes, what its map saw.
+grep -q "^exploration (vantage): .*finished: .*, [0-9]* nodes, its map's scans saw [0-9]* m2" explore.log
+python3 -c "import json, sys; e = json.load(open('explore/summary.json'))['exploration']; sys.exit(0 if e['nodes'] >= 1 and e['map_seen_area_m2'] > 1.0 and e['end'] != '' else 1)"
 sleep 4
 # 3. On the map, routed to (2, -2) from where the mission started (given: the emulated room is an
 # empty square, which a global start would rightly reject as ambiguous).

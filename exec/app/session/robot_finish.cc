@@ -3,6 +3,7 @@
 // disk): the devices' losses, the explored map saved, the picture over the map.
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "exec/app/mapfile/map_file.h"
@@ -15,8 +16,9 @@
 
 namespace toponav::app::internal {
 
-void RobotSession::AddSections(SessionResult*, nlohmann::json* summary) {
+void RobotSession::AddSections(SessionResult* result, nlohmann::json* summary) {
   (*summary)["realtime_refused"] = run_.realtime_refused;
+  if (summary->contains("exploration")) result->exploration = (*summary)["exploration"];
   for (int i = 0; i < 3; ++i) {
     const char* name = DeviceWatch::kNames[i];
     if ((*summary)["devices"].contains(name))
@@ -44,8 +46,6 @@ void RobotSession::SaveMap(const SessionResult& result, nlohmann::json* summary,
                            RunOutcome* outcome) {
   const bool save = !args_.save_map_path.empty();
   if (run_.stack.explore() == nullptr || (!save && !run_.recorder)) return;
-  run_.stack.mutable_explore()->FinishPoseGraph();
-  run_.stack.mutable_explore()->FinishPlaces();
   const algorithms::TopoMap m = mapfile::MissionMap(*run_.stack.explore(), run_.config, nullptr);
   const exec::Duration end = exec::Milliseconds(result.frames * run_.frame_ms);
   std::vector<uint8_t> grid;
@@ -113,6 +113,20 @@ void DrawRun(const RunArgs& args, const RobotRun& run, const RunOutcome& outcome
 }
 
 }  // namespace
+
+// An explore mission's line: how it ended and what its own map saw (no truth on the robot).
+void RobotSession::Print(const SessionResult& result) {
+  const nlohmann::json& e = result.exploration;
+  if (e.is_null()) return;
+  std::cout << "exploration (" << e["method"].get<std::string>()
+            << "): " << (e["finished"].get<bool>() ? "finished: " : "not finished: ")
+            << e["end"].get<std::string>() << ", " << e["nodes"] << " nodes";
+  if (e.contains("map_seen_area_m2")) {
+    std::cout << ", its map's scans saw " << std::llround(e["map_seen_area_m2"].get<double>())
+              << " m2";
+  }
+  std::cout << "\n";
+}
 
 void RobotSession::Draw(const SessionResult& result, const RunOutcome& outcome) {
   DrawRun(args_, run_, outcome, result);

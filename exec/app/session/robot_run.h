@@ -84,6 +84,7 @@ class RobotSession final : public SessionKind {
   void AddOutcome(nlohmann::json* summary, RunOutcome* outcome) override;
   void SaveMap(const SessionResult& result, nlohmann::json* summary, RunOutcome* outcome) override;
   void Draw(const SessionResult& result, const RunOutcome& outcome) override;
+  void Print(const SessionResult& result) override;
 
  private:
   exec::Status PrepareMission();

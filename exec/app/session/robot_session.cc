@@ -190,6 +190,12 @@ void RobotSession::Run() {
     if (settle > 0 && --settle == 0) break;
   }
   run_.stack.base()->SendVelocity(0.0, 0.0);
+  // The explored map complete (its last loop closures, every node's place) for the end's
+  // summary and map file: after the base is stopped, outside the frames.
+  if (tasks::ExploreTask* ex = run_.stack.mutable_explore(); ex != nullptr) {
+    ex->FinishPoseGraph();
+    ex->FinishPlaces();
+  }
 }
 
 }  // namespace internal

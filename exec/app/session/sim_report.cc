@@ -122,34 +122,16 @@ nlohmann::json OnlinePlacesJson(const SimRun& run, const tasks::PlaceJob* job) {
   return j;
 }
 
-// summary.json's `exploration`: the explorer's own account and the meter's figures against truth.
-nlohmann::json ExplorationJson(const SimRun& run, SessionResult* result) {
+// summary.json's `exploration`: the explorer's own account (`own`, the common section) and the
+// meter's figures against the truth.
+nlohmann::json ExplorationJson(const SimRun& run, const nlohmann::json& own,
+                               SessionResult* result) {
   const tasks::ExploreTask& ex = *run.stack.explore();
-  const tasks::ExploreStatusMsg& st = ex.status();
-  const bool vantage = ex.vantage() != nullptr;
-  nlohmann::json j = run.explore_meter->Finish(vantage ? &ex.map() : nullptr);
-  j["method"] = vantage ? "vantage" : "frontier";
+  nlohmann::json j = run.explore_meter->Finish(ex.vantage() != nullptr ? &ex.map() : nullptr);
+  j.update(own);
   const algorithms::Pose2d& s = run.scenario.start;
   j["start"] = {s.x_m, s.y_m, s.yaw_rad};
-  j["finished"] = st.finished;
-  j["end"] = algorithms::ExploreEndName(static_cast<algorithms::ExploreEnd>(st.end));
-  j["nodes"] = vantage ? ex.map().nodes().size() : ex.frontier()->goals().size();
-  j["base_points"] = st.bases;
-  j["nodes_scan_matched"] = vantage ? ex.map().matched() : 0;
-  j["loop_closures"] = vantage ? ex.map().loop_closures() : 0;
-  j["pose_graph_optimizations"] = vantage ? ex.map().optimizations() : 0;
-  j["unexplored_left"] = st.unexplored;
-  j["fault_steps"] = st.fault_steps;
   j["collisions"] = run.sim->collisions();
-  if (!vantage) j["blacklisted"] = ex.frontier()->blacklisted();
-  const exec::Executive& executive = *run.executive;
-  for (size_t i = 0; i < executive.table().size(); ++i) {
-    if (executive.table()[i].name != "explore") continue;
-    const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
-    j["explore_us_p50"] = static_cast<double>(h.Percentile(0.5)) / 1000.0;
-    j["explore_us_p99"] = static_cast<double>(h.Percentile(0.99)) / 1000.0;
-    j["explore_budget_us"] = executive.table()[i].budget_us;
-  }
   if (const tasks::PlaceJob* job = ex.finished_places(); job != nullptr)
     j["online_places"] = OnlinePlacesJson(run, job);
   result->exploration = j;
@@ -289,7 +271,7 @@ void AddSimSections(const SimRun& run, SessionResult* result, nlohmann::json* su
   result->controller = ToString(run.config.nav.controller);
   result->path_length_m = run.nav_meter ? run.nav_meter->path_m() : 0.0;
   if (run.stack.nav() != nullptr) s["navigation"] = NavigationJson(run, result);
-  if (run.explore_meter) s["exploration"] = ExplorationJson(run, result);
+  if (run.explore_meter) s["exploration"] = ExplorationJson(run, s["exploration"], result);
   result->peak_rss_kb = PeakRssKb();
   s["peak_rss_kb"] = result->peak_rss_kb;
 }

@@ -3,6 +3,8 @@
 // its own in SessionKind::AddSections (sim: the truth's figures).
 #include <spdlog/spdlog.h>
 
+#include "exec/app/mapfile/map_tools.h"
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/session_core.h"
 #include "exec/task_stats.h"
 
@@ -109,6 +111,49 @@ nlohmann::json PacingSection(const SessionCore& c) {
 
 nlohmann::json DurationSection(const SessionCore& c) { return c.Seconds(c.frames_run()); }
 
+// The free area the map's own node scans saw (5 cm cells): what the robot can say of its
+// coverage without the truth.
+double MapSeenAreaM2(const SessionCore& c) {
+  const algorithms::TopoMap map = mapfile::MissionMap(*c.stack.explore(), c.config, nullptr);
+  const std::unique_ptr<algorithms::ScanGrid> grid =
+      mapfile::MapScanGrid(map, 0.05, c.config.explore.tau_max_m);
+  size_t free = 0;
+  const size_t cells = static_cast<size_t>(grid->width()) * static_cast<size_t>(grid->width());
+  for (size_t i = 0; i < cells; ++i) free += grid->state(i) == algorithms::CellState::kFree;
+  return static_cast<double>(free) * 0.05 * 0.05;
+}
+
+// An explore mission as the robot knows it, without the truth: how it ended and what its map
+// holds (a simulated run adds the truth's figures to the same section).
+nlohmann::json ExplorationSection(const SessionCore& c) {
+  const tasks::ExploreTask* ex = c.stack.explore();
+  if (ex == nullptr) return nullptr;
+  const tasks::ExploreStatusMsg& st = ex->status();
+  const bool vantage = ex->vantage() != nullptr;
+  nlohmann::json j = {
+      {"method", vantage ? "vantage" : "frontier"},
+      {"finished", st.finished},
+      {"end", algorithms::ExploreEndName(static_cast<algorithms::ExploreEnd>(st.end))},
+      {"nodes", vantage ? ex->map().nodes().size() : ex->frontier()->goals().size()},
+      {"base_points", st.bases},
+      {"nodes_scan_matched", vantage ? ex->map().matched() : 0},
+      {"loop_closures", vantage ? ex->map().loop_closures() : 0},
+      {"pose_graph_optimizations", vantage ? ex->map().optimizations() : 0},
+      {"unexplored_left", st.unexplored},
+      {"fault_steps", st.fault_steps}};
+  if (!vantage) j["blacklisted"] = ex->frontier()->blacklisted();
+  if (vantage) j["map_seen_area_m2"] = MapSeenAreaM2(c);
+  const exec::Executive& executive = *c.executive;
+  for (size_t i = 0; i < executive.table().size(); ++i) {
+    if (executive.table()[i].name != "explore") continue;
+    const exec::Histogram& h = executive.task_stats()[i].cpu_ns;
+    j["explore_us_p50"] = static_cast<double>(h.Percentile(0.5)) / 1000.0;
+    j["explore_us_p99"] = static_cast<double>(h.Percentile(0.99)) / 1000.0;
+    j["explore_budget_us"] = executive.table()[i].budget_us;
+  }
+  return j;
+}
+
 struct Section {
   const char* key;
   nlohmann::json (*build)(const SessionCore&);
@@ -120,6 +165,7 @@ constexpr Section kSections[] = {
     {"duration_s", DurationSection},       {"devices", DevicesSection},
     {"localization", LocalizationSection}, {"route_hierarchy", RouteHierarchySection},
     {"global_start", GlobalStartSection},  {"pacing", PacingSection},
+    {"exploration", ExplorationSection},
 };
 
 }  // namespace
