@@ -8,7 +8,6 @@
 
 #include "exec/app/mapfile/map_file.h"
 #include "exec/app/mapfile/map_tools.h"
-#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/report/run_png.h"
 #include "exec/app/session/mission_outcome.h"
 #include "exec/app/session/robot_run.h"
@@ -46,7 +45,7 @@ void RobotSession::SaveMap(const SessionResult& result, nlohmann::json* summary,
                            RunOutcome* outcome) {
   const bool save = !args_.save_map_path.empty();
   if (run_.stack.explore() == nullptr || (!save && !run_.recorder)) return;
-  const algorithms::TopoMap m = mapfile::MissionMap(*run_.stack.explore(), run_.config, nullptr);
+  const algorithms::TopoMap& m = run_.explored;
   const exec::Duration end = exec::Milliseconds(result.frames * run_.frame_ms);
   std::vector<uint8_t> grid;
   if (run_.recorder && MapGridMessage(m, run_.config, run_.recorder->BagTimeNs(end), &grid)) {

@@ -99,11 +99,7 @@ exec::Status RobotSession::PrepareMission() {
 // Devices, bridge, recording and mission, in that order.
 exec::Status RobotSession::Open() {
   const Config& config = args_.config;
-  run_.config = config;
-  run_.out_dir = args_.out_dir;
-  run_.stop = args_.stop;
-  run_.stop_signal = args_.stop_signal;
-  run_.verbose = args_.verbose;
+  TakeCommonArgs(args_, &run_);
   std::string error;
   // The base first: without it nothing else is worth starting.
   if (!run_.devices.base.Open(&error)) {
@@ -190,12 +186,7 @@ void RobotSession::Run() {
     if (settle > 0 && --settle == 0) break;
   }
   run_.stack.base()->SendVelocity(0.0, 0.0);
-  // The explored map complete (its last loop closures, every node's place) for the end's
-  // summary and map file: after the base is stopped, outside the frames.
-  if (tasks::ExploreTask* ex = run_.stack.mutable_explore(); ex != nullptr) {
-    ex->FinishPoseGraph();
-    ex->FinishPlaces();
-  }
+  FinishExploration(&run_);  // after the base is stopped, outside the frames
 }
 
 }  // namespace internal

@@ -54,6 +54,7 @@ struct SessionCore {
   bool on_map = false;   // a saved map to localize on and route over (`loaded`)
   LoadedMap loaded;
   std::vector<algorithms::Pose2d> waypoints;  // odom frame: the scripted drive's or the goals
+  algorithms::TopoMap explored;  // an explore mission's map at its end (FinishExploration)
   // The executive's meter: exact thread CPU time per release in simulation and replay (tests
   // compare its percentiles with the budgets), SampledCpuMeter on the robot (a few nanoseconds a
   // release instead of microseconds; exec/sampled_cpu_meter.h says how it estimates).
@@ -106,6 +107,21 @@ class SessionKind {
 
 // Open, Build, Attach, Run, Finish; exit code 2 (the message said) when the start is refused.
 SessionResult RunSession(SessionKind* kind);
+
+// The options every kind of run takes alike (SimArgs and RunArgs both have them).
+template <class Args>
+void TakeCommonArgs(const Args& args, SessionCore* core) {
+  core->config = args.config;
+  core->out_dir = args.out_dir;
+  core->stop = args.stop;
+  core->stop_signal = args.stop_signal;
+  core->verbose = args.verbose;
+}
+
+// After the frames of an explore mission: the pose graph's last loop closures and every node's
+// place reach the map, and `core->explored` is the mission's map, built once for the summary,
+// the map file and the log's last /map.
+void FinishExploration(SessionCore* core);
 
 // Localize on `core->loaded`, and route over its edges and places to its tour.
 void UseLoadedMap(SessionCore* core);

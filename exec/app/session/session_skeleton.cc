@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/ros_messages.h"
 
 namespace toponav::app::internal {
@@ -71,6 +72,14 @@ int SessionKind::Finish(SessionResult* result) {
     std::cout << ClosingLines(c.out_dir, outcome, exit_code) << std::flush;
   }
   return exit_code;
+}
+
+void FinishExploration(SessionCore* core) {
+  tasks::ExploreTask* ex = core->stack.mutable_explore();
+  if (ex == nullptr) return;
+  ex->FinishPoseGraph();
+  ex->FinishPlaces();
+  core->explored = mapfile::MissionMap(*ex, core->config, nullptr);
 }
 
 void UseLoadedMap(SessionCore* core) {

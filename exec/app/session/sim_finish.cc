@@ -5,7 +5,6 @@
 
 #include <iostream>
 
-#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/ros_messages.h"
 #include "exec/app/session/sim_run.h"
 
@@ -32,11 +31,8 @@ void SimSession::EndLog(const SessionResult& result, nlohmann::json* closing) {
   const tasks::ExploreTask* ex = run_.stack.explore();
   if (ex == nullptr) return;
   if (ex->vantage() != nullptr) {
-    const algorithms::TopoMap explored =
-        run_.saved_map.nodes.empty() ? mapfile::MissionMap(*ex, run_.config, &run_.scenario.start)
-                                     : run_.saved_map;
     std::vector<uint8_t> grid;
-    if (MapGridMessage(explored, run_.config, run_.recorder->BagTimeNs(end), &grid)) {
+    if (MapGridMessage(run_.explored, run_.config, run_.recorder->BagTimeNs(end), &grid)) {
       run_.recorder->WriteFinal("/map", OccupancyGridType(), end, grid);
     }
   }

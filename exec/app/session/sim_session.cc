@@ -149,11 +149,7 @@ exec::Status SimSession::Open() {
   args_ = WithScenarioMission(args_, run_.scenario.mission);
   args_.operator_goals = args_.ros;
   if (!world.ok()) return world;
-  run_.config = args_.config;
-  run_.out_dir = args_.out_dir;
-  run_.stop = args_.stop;
-  run_.stop_signal = args_.stop_signal;
-  run_.verbose = args_.verbose;
+  TakeCommonArgs(args_, &run_);
   run_.quiet = args_.quiet;
   if (exec::Status s = PrepareOnMap(); !s.ok()) return s;
   Config& config = run_.config;
@@ -262,12 +258,9 @@ void SimSession::Run() {
     }
     if (settle == 0) break;
   }
-  // A pose graph job still in flight reaches the map: after the last frame, so the run is the same.
-  // Then the place job's last run: every node gets its place.
-  if (tasks::ExploreTask* ex = run->stack.mutable_explore(); ex != nullptr) {
-    ex->FinishPoseGraph();
-    ex->FinishPlaces();
-  }
+  // A pose graph job still in flight reaches the map after the last frame, so the run is the
+  // same; then every node gets its place.
+  FinishExploration(run);
   // The last save (even with no node since the previous one) is Finish's, after the summary.
 }
 
@@ -281,7 +274,14 @@ void SimSession::SaveMapIfGrown(size_t* saved_nodes) {
   if ((!save && !run->bridge) || ex == nullptr || ex->vantage() == nullptr) return;
   const size_t nodes = ex->map().complete_nodes();
   if (nodes == *saved_nodes) return;
-  run->saved_map = mapfile::MissionMap(*ex, run->config, &run->scenario.start);
+  // The last save (after the frames) is the mission's map, already built.
+  if (*saved_nodes == static_cast<size_t>(-1) && !run->explored.nodes.empty()) {
+    run->saved_map = run->explored;
+    run->saved_map.has_world_origin = true;
+    run->saved_map.world_origin = run->scenario.start;
+  } else {
+    run->saved_map = mapfile::MissionMap(*ex, run->config, &run->scenario.start);
+  }
   if (run->bridge) {  // /map and /toponav/topomap grow as the robot explores
     PublishMap(run->bridge.get(), run->saved_map, run->config,
                run->epoch_ns + exec::Milliseconds(run->frames_run() * run->frame_ms).count());

@@ -4,7 +4,6 @@
 #include <spdlog/spdlog.h>
 
 #include "exec/app/mapfile/map_tools.h"
-#include "exec/app/mapfile/mission_map.h"
 #include "exec/app/session/session_core.h"
 #include "exec/task_stats.h"
 
@@ -114,9 +113,8 @@ nlohmann::json DurationSection(const SessionCore& c) { return c.Seconds(c.frames
 // The free area the map's own node scans saw (5 cm cells): what the robot can say of its
 // coverage without the truth.
 double MapSeenAreaM2(const SessionCore& c) {
-  const algorithms::TopoMap map = mapfile::MissionMap(*c.stack.explore(), c.config, nullptr);
   const std::unique_ptr<algorithms::ScanGrid> grid =
-      mapfile::MapScanGrid(map, 0.05, c.config.explore.tau_max_m);
+      mapfile::MapScanGrid(c.explored, 0.05, c.config.explore.tau_max_m);
   size_t free = 0;
   const size_t cells = static_cast<size_t>(grid->width()) * static_cast<size_t>(grid->width());
   for (size_t i = 0; i < cells; ++i) free += grid->state(i) == algorithms::CellState::kFree;
