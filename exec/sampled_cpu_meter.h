@@ -14,7 +14,8 @@
 // took from it (an interrupt, a page fault), never less than it ran. A preempted thread is charged
 // its share of the wall time: what it ran on average, not release by release. A release that
 // blocks is charged the time it blocked (no fixed-rate task should block). The histograms and
-// the budget checks keep their meaning on the safe side; tests and simulation, which compare
+// the budget checks keep their meaning (on the safe side unless the thread is preempted, then
+// on average); tests and simulation, which compare
 // CPU percentiles with budgets on a shared machine, keep the exact ThreadTimeMeter.
 #pragma once
 

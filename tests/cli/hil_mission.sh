@@ -22,13 +22,14 @@ ready() {  # waits (up to 10 s, a loaded machine) until the emulator's links are
 # 1. No mission: the robot holds still.
 ("$bin" emulate --dir emu --duration-s 6 > emu0.log 2>&1 &)
 ready emu0.log
-# A 1 us budget makes the drive row overrun at most releases (a hold step can take under 1 us of
-# CPU on an idle core, so not every one), and the skip_next policy skips the release after each
-# overrun: what the executive did on the real clock must replay bit for bit.
+# A 1 us budget makes the drive row overrun at some releases (a hold step takes under 1 us of CPU,
+# and the robot's meter charges a release its wall time times the thread's sampled CPU share, so
+# on a loaded machine only a few overrun), and the skip_next policy skips the release after each
+# overrun: the irregular schedule the executive ran on the real clock must replay bit for bit.
 sed 's/^localization: .*/tasks: {drive: {budget_us: 1}}/' robot.yaml > overrun.yaml
 "$bin" run --config overrun.yaml --duration-s 3 --out hold --record > hold.log 2>&1
 grep -q "no mission: holding the base still" hold.log
-python3 -c "import json, sys; t = [t for t in json.load(open('hold/summary.json'))['tasks'] if t['name'] == 'drive'][0]; sys.exit(0 if t['skips'] >= 5 and t['overruns'] - 1 <= t['skips'] <= t['overruns'] else 1)"
+python3 -c "import json, sys; t = [t for t in json.load(open('hold/summary.json'))['tasks'] if t['name'] == 'drive'][0]; sys.exit(0 if t['skips'] >= 1 and t['overruns'] - 1 <= t['skips'] <= t['overruns'] else 1)"
 "$bin" replay hold/run.bag --verify > replay_hold.log 2>&1 || true
 grep -q "every channel hash matches" replay_hold.log
 sleep 3
