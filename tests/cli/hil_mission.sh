@@ -1,7 +1,7 @@
 #!/bin/sh
 # hil_mission.sh TOPONAV OUT: hardware in the loop, in real time. `toponav run` against
 # `toponav emulate` (the simulated Kobuki and two URG-04LX behind pseudo-terminals): first with
-# no mission (the base must not move; its overrunning drive row replays), then devices that vanish mid-run, then a mission that explores the emulated room and saves
+# no mission (the base must not move; its overrunning laser row replays), then devices that vanish mid-run, then a mission that explores the emulated room and saves
 # the map, then a run that localizes on that map and is routed to a goal. Every run replays bit
 # for bit; the emulator's ground truth says where the robot really ended.
 set -eu
@@ -22,14 +22,15 @@ ready() {  # waits (up to 10 s, a loaded machine) until the emulator's links are
 # 1. No mission: the robot holds still.
 ("$bin" emulate --dir emu --duration-s 6 > emu0.log 2>&1 &)
 ready emu0.log
-# A 1 us budget makes the drive row overrun at some releases (a hold step takes under 1 us of CPU,
-# and the robot's meter charges a release its wall time times the thread's sampled CPU share, so
-# on a loaded machine only a few overrun), and the skip_next policy skips the release after each
-# overrun: the irregular schedule the executive ran on the real clock must replay bit for bit.
-sed 's/^localization: .*/tasks: {drive: {budget_us: 1}}/' robot.yaml > overrun.yaml
+# A 1 us budget with skip_next on the laser row makes it overrun whenever it reads or decodes
+# (two pseudo-terminal reads, a 682-ray scan at 10 Hz: microseconds of wall time on any machine,
+# which the robot's meter charges), and the release after each overrun is skipped: the irregular
+# schedule the executive ran on the real clock must replay bit for bit. (A hold step of the drive
+# row takes well under 1 us, so on a fast machine it never overran: not a test of anything.)
+sed 's/^localization: .*/tasks: {laser: {budget_us: 1, overload: skip_next}}/' robot.yaml > overrun.yaml
 "$bin" run --config overrun.yaml --duration-s 3 --out hold --record > hold.log 2>&1
 grep -q "no mission: holding the base still" hold.log
-python3 -c "import json, sys; t = [t for t in json.load(open('hold/summary.json'))['tasks'] if t['name'] == 'drive'][0]; sys.exit(0 if t['skips'] >= 1 and t['overruns'] - 1 <= t['skips'] <= t['overruns'] else 1)"
+python3 -c "import json, sys; t = [t for t in json.load(open('hold/summary.json'))['tasks'] if t['name'] == 'laser'][0]; print('laser: overruns', t['overruns'], 'skips', t['skips']); sys.exit(0 if t['overruns'] >= 10 and t['overruns'] - 1 <= t['skips'] <= t['overruns'] else 1)"
 "$bin" replay hold/run.bag --verify > replay_hold.log 2>&1 || true
 grep -q "every channel hash matches" replay_hold.log
 sleep 3
