@@ -58,7 +58,8 @@ nav:                      # navigation to the goal sequence (thesis chapter 2)
   tau_alpha_rad: 0.03     # to within this of its heading
 
 localization:             # camera + laser localization fused by the EKF (thesis chapter 4)
-  enabled: true           # on a saved map (--map M from --mission explore --save-map M)
+  enabled: true           # on a saved map (--map M from --mission explore --save-map M), or
+  keyframes: true         # with no map, driving to goals, on the robot's own scans (a node every 0.8 m)
   laser_every: 2          # every 2nd merged scan: 5 Hz
   camera_every_frames: 25 # 2 Hz
   match_degenerate_info: 2  # along a corridor's axis keep the EKF's prior, once anchored (0: off)

@@ -3,10 +3,10 @@
 # tables like thesis tables 2.1 and 2.3: time, normalized path length and arrival heading error
 # for the reactive navigator and A* + DWA, per scenario and averaged. With --barn DIR it runs
 # every BARN world in DIR instead and prints the challenge's success, collisions, time and score.
-# With --config F every run uses that config (config/kobuki.yaml: the camera on; localization
-# needs a saved map, which bench nav does not take, so the controllers drive on odometry;
-# config/buildings.yaml: localization on the robot's own scans, localization.keyframes, and
-# A* + DWA's A* on a worker, nav.astar_on_worker).
+# With --config F every run uses that config (default: the built-in defaults, which localize on
+# the robot's own scans, localization.keyframes, and plan A* + DWA's A* on a worker,
+# nav.astar_on_worker; config/kobuki.yaml: the same with the camera on;
+# config/thesis_baseline.yaml: on odometry, A* inline on a 24 m window, as the thesis ran it).
 #   scripts/bench_nav.sh [SCENARIO_DIR] [--barn WORLD_DIR] [--config F] [--json OUT.json]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -100,7 +100,7 @@ add_test(NAME cli.bad_inputs_exit_2_naming_the_file
 set_tests_properties(cli.bad_inputs_exit_2_naming_the_file PROPERTIES TIMEOUT 300)
 # check-config checks the table sim runs: an unwired or unschedulable one is refused by both.
 add_test(NAME cli.check_config_as_sim_with_a_scenario
-         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\nmission: {kind: map, map: m.tpm, route_to: {x: 1, y: 1}}\\n' > on_map.yaml && ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario on_map.yaml | grep -q '^planner ' && ! ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -qE '^(planner|ekf|laser_loc) ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario on_map.yaml | grep -q '^ekf '")
+         COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\nmission: {kind: map, map: m.tpm, route_to: {x: 1, y: 1}}\\n' > on_map.yaml && ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario on_map.yaml | grep -q '^planner ' && ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml > goals_nomap.txt && grep -q '^laser_loc ' goals_nomap.txt && grep -q '^ekf ' goals_nomap.txt && ! grep -q '^planner ' goals_nomap.txt && ! ${TOPONAV_BIN} check-config ${CMAKE_SOURCE_DIR}/config/thesis_baseline.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml | grep -qE '^(planner|ekf|laser_loc) ' && printf 'localization: {enabled: true}\\ndevices:\\n  camera: {enabled: false}\\n' > loc_nocam.yaml && ${TOPONAV_BIN} check-config loc_nocam.yaml --scenario on_map.yaml | grep -q '^ekf '")
 set_tests_properties(cli.check_config_as_sim_with_a_scenario PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Formatting is part of the build's contract (.clang-format at the root).
@@ -136,8 +136,9 @@ add_test(NAME sim.demo_scenario_reaches_every_goal_without_collision
 # No mission localizes on ground truth: with goals but no map, localization stays off and says so
 # (no laser_loc, camera_loc or ekf row; no localization section), and the goals are driven on
 # odometry.
+# Keyframes off (as the thesis ran it) and no map: no localization, and the run says so.
 add_test(NAME sim.without_a_map_no_localization_and_it_says_so
-         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --duration-s 3 --out w_nomap --overwrite 2>&1 | grep -q 'localization is off, driving on odometry' && python3 -c 'import json,sys; d=json.load(open(\"w_nomap/summary.json\")); names=[t[\"name\"] for t in d[\"tasks\"]]; sys.exit(0 if \"localization\" not in d and not set(names) & {\"laser_loc\", \"camera_loc\", \"ekf\"} and \"drive\" in names else 1)'")
+         COMMAND sh -c "${TOPONAV_BIN} sim --config ${CMAKE_SOURCE_DIR}/config/thesis_baseline.yaml --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/demo.yaml --duration-s 3 --out w_nomap --overwrite 2>&1 | grep -q 'localization is off, driving on odometry' && python3 -c 'import json,sys; d=json.load(open(\"w_nomap/summary.json\")); names=[t[\"name\"] for t in d[\"tasks\"]]; sys.exit(0 if \"localization\" not in d and not set(names) & {\"laser_loc\", \"camera_loc\", \"ekf\"} and \"drive\" in names else 1)'")
 set_tests_properties(sim.without_a_map_no_localization_and_it_says_so PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sim.goal_inside_obstacle_exits_2
          COMMAND sh -c "printf 'world: ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml\\nstart: {x: 1, y: 1}\\ngoals: [{x: 5.0, y: 1.0}]\\n' > bad_goal.yaml; ${TOPONAV_BIN} sim --scenario bad_goal.yaml --out w_bad_goal --overwrite 2>err_goal.txt; rc=$?; grep -q 'goals\\[0\\]' err_goal.txt && test $rc -eq 2")
@@ -151,8 +152,9 @@ add_test(NAME sim.bad_scenario_key_exits_2
 add_test(NAME places.bench_explore_scores_the_online_places
          COMMAND sh -c "${TOPONAV_BIN} bench places --world ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.yaml --labels ${CMAKE_SOURCE_DIR}/config/worlds/two_rooms.labels.json --explore --config ${CMAKE_SOURCE_DIR}/config/kobuki.yaml --out w_places_explore --json | python3 -c 'import json,sys; d=json.load(sys.stdin); ok=d[\"explore\"] and d[\"rooms_visited\"] >= 2 and d[\"boundary_recall\"] > 0.5 and d[\"recognized\"] >= 1 and d[\"added_in_place\"] >= 1; sys.exit(0 if ok else 1)' && { ${TOPONAV_BIN} bench places --world x.yaml --labels y.json 2>/dev/null; test $? -eq 2; }")
 set_tests_properties(places.bench_explore_scores_the_online_places PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A building tour (a tuning floor) with the default config: keyframe localization and the guide.
 add_test(NAME nav.building_tour_with_guide
-         COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_saarbrucken_seq1.yaml --out w_building --overwrite | grep -Eq 'goals [34]/4, collisions 0'")
+         COMMAND sh -c "${TOPONAV_BIN} sim --scenario ${CMAKE_SOURCE_DIR}/config/scenarios/buildings/cold_freiburg_seq3.yaml --duration-s 400 --out w_building --overwrite | grep -Eq 'goals 1[23]/13, collisions 0'")
 set_tests_properties(nav.building_tour_with_guide PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Exploration from nothing (thesis chapter 3) with each method, recorded and replayed.

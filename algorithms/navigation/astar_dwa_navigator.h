@@ -68,7 +68,7 @@ struct AstarDwaParams {
   double occdist_scale = 0.01;
   double lookahead_m = 1.0;
   bool respect_governor = false;
-  bool defer_plan = false;        // the drive task plans on its worker (TakePlanRequest, AdoptPlan)
+  bool defer_plan = true;         // the drive task plans on its worker (TakePlanRequest, AdoptPlan)
   double governor_stop_m = 0.08;  // safety.stop_distance_m
   double governor_margin_m = 0.03;  // kFrontLateralMargin_m
   double guide_horizon_m = 8.0;
@@ -94,7 +94,7 @@ inline ParamRows<AstarDwaParams> AstarDwaParamRows() {
        "the thesis ran it)"},
       {"nav.astar_on_worker", &AstarDwaParams::defer_plan, 0, 0, "",
        "A* on a worker: the drive row declares DWA's budget, not the flood's (off: as the thesis "
-       "ran it)"},
+       "ran it, which does not fit its frame beside localization)"},
   };
   return kRows;
 }

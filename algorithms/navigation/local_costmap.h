@@ -19,7 +19,10 @@
 namespace toponav::algorithms {
 
 struct CostmapParams {
-  double size_m = 24.0;  // square window side
+  // Square window side. It follows the robot as a local costmap does under a global route (the
+  // guide's); 24 m made A* flood four times the cells on building floors when the target was
+  // blocked (docs/benchmarks/navigation.md, "Real buildings").
+  double size_m = 12.0;
   double resolution_m = 0.05;
   double max_distance_m = 1.0;  // distance transform cap
 };

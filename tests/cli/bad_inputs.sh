@@ -218,7 +218,7 @@ expect2 "bench loc --world without a map" "--map M with --world W" "$bin" bench 
   --world "$src/config/worlds/two_rooms.yaml"
 # A* + DWA inline beside keyframe localization does not fit the frame: refused by both check-config
 # and sim, naming the way out.
-printf 'nav:\n  controller: astar-dwa\nlocalization:\n  enabled: true\n  keyframes: true\n' > astar_loc.yaml
+printf 'nav:\n  controller: astar-dwa\n  astar_on_worker: false\nlocalization:\n  enabled: true\n  keyframes: true\n' > astar_loc.yaml
 expect2 "check-config astar-dwa inline with localization" "nav.astar_on_worker" \
   "$bin" check-config astar_loc.yaml --scenario "$src/config/scenarios/nav/place1_sparse1.yaml"
 expect2 "sim astar-dwa inline with localization" "nav.astar_on_worker" \

@@ -57,6 +57,9 @@ TEST(RealtimeTest, NavigationControllersAllocateNothingAfterStart) {
     const std::string name = controller;
     config.nav.controller = *app::ParseNavController(name.substr(0, name.find(' ')));
     config.nav.task.astar_dwa.defer_plan = name.ends_with("worker");
+    // Inline, A* does not fit its frame beside keyframe localization (the thesis ran it on
+    // odometry); the others drive on the keyframes' pose, as by default.
+    config.localization.keyframes = name != "astar-dwa";
     testing::SimStack s(config, {}, RoomWithPost(), ShuttleGoals());
     ASSERT_TRUE(s.build_status.ok()) << s.build_status.message();
     ASSERT_NE(s.stack.nav(), nullptr);

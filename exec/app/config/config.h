@@ -76,9 +76,9 @@ struct NavConfig {
 };
 
 // Localization against reference nodes (thesis chapter 4): the nodes of a map saved by an
-// exploration (--map M). With no map it stays off, with a warning.
+// exploration (--map M), or with no map the robot's own scans (keyframes, below).
 struct LocalizationConfig {
-  bool enabled = false;
+  bool enabled = true;
   int laser_every = 2;           // every 2nd merged scan: 5 Hz
   int camera_every_frames = 25;  // at most 2 Hz
   algorithms::PoseEkfParams ekf;
@@ -91,10 +91,11 @@ struct LocalizationConfig {
   // A map run that has fused no fix this long after the EKF started is ended (not_localized)
   // instead of driving blind on odometry (mission_outcome.h); 0: never.
   double give_up_s = 20.0;
-  // With no map: laser_loc's reference nodes are the robot's own scans, one every
-  // keyframe_spacing_m, at most keyframes_max (tasks/localization/laser_loc_task.h), and the
-  // stack drives on the EKF's pose in the odom frame at the start. Off: no map, no localization.
-  bool keyframes = false;
+  // With no map and goals to drive to: laser_loc's reference nodes are the robot's own scans,
+  // one every keyframe_spacing_m, at most keyframes_max (tasks/localization/laser_loc_task.h),
+  // and the stack drives on the EKF's pose in the odom frame at the start. Off: no map, no
+  // localization (the goals then drift with the odometry against the walls).
+  bool keyframes = true;
   double keyframe_spacing_m = 0.8;
   int keyframes_max = 1000;
 };

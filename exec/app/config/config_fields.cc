@@ -86,7 +86,7 @@ ParamRows<LocalizationConfig> LocalizationRows() {
       {"localization.give_up_s", &L::give_up_s, 0.0, 1e5, "s",
        "a map run with no fix this long after the EKF started ends not_localized (0: never)"},
       {"localization.keyframes", &L::keyframes, 0, 0, "",
-       "with no map: the robot's own scans are the reference nodes"},
+       "with no map, driving to goals: the robot's own scans are the reference nodes"},
       {"localization.keyframe_spacing_m", &L::keyframe_spacing_m, 0.1, 5.0, "m",
        "one keyframe every this much travel"},
       {"localization.keyframes_max", &L::keyframes_max, 1, 100000, "", "at most this many"},

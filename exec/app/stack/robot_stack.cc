@@ -46,7 +46,8 @@ StackShape RobotStack::ResolveShape(const Config& config, size_t goals) const {
     spdlog::warn("{}: exploring needs the lasers and a navigation controller: not exploring",
                  config.source);
   }
-  if (config.localization.enabled && !shape.localization && !shape.explore) {
+  if (config.localization.enabled && !shape.localization && !shape.explore &&
+      IsController(shape.drive)) {
     // Exploring builds the map instead; otherwise the goals are driven on odometry.
     spdlog::warn(
         "{}: localization.enabled, but {}: localization is off, driving on odometry", config.source,

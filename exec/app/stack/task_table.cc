@@ -255,8 +255,11 @@ StackShape ShapeFor(const Config& config, size_t goals, bool have_map, bool rout
   const bool asked = shape.explore || (route_requested && have_map);
   shape.drive = DriveKindFor(config, asked ? std::max<size_t>(goals, 1) : goals);
   if (!IsController(shape.drive)) shape.explore = false;
-  shape.localization = config.localization.enabled && shape.lasers &&
-                       (have_map || config.localization.keyframes) && !shape.explore;
+  // Without a map the robot localizes on its own scans when it drives to goals (keyframes), not
+  // when it holds still or runs the scripted drive.
+  const bool keyframes = config.localization.keyframes && IsController(shape.drive);
+  shape.localization =
+      config.localization.enabled && shape.lasers && (have_map || keyframes) && !shape.explore;
   shape.keyframes = shape.localization && !have_map;
   shape.route = shape.localization && route_requested && IsController(shape.drive);
   shape.guide = config.nav.guide;

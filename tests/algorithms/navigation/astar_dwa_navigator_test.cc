@@ -49,6 +49,7 @@ Pose2d Drive(const Pose2d& robot, double v, double w) {
 
 TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
   AstarDwaParams p;
+  p.defer_plan = false;  // plans in Step
   p.costmap.size_m = 8.0;
   AstarDwaNavigator nav(p, {0.0, 0.0, 0.0});
   const std::vector<Circle> wall = WallAhead();
@@ -83,6 +84,7 @@ TEST(AstarDwaTest, PlansAroundAWallAndDrivesToTheGoal) {
 // blockage. The run then drives round the wall as the inline one does.
 TEST(AstarDwaTest, DeferredPlansComeFromACopyOfTheCostmapAndStaleOnesAreDropped) {
   AstarDwaParams p;
+  p.defer_plan = false;  // plans in Step
   p.costmap.size_m = 8.0;
   AstarDwaParams deferred = p;
   deferred.defer_plan = true;
@@ -159,6 +161,7 @@ TEST(AstarDwaTest, WhereTheGovernorWouldHoldItTurnsInPlaceInsteadOfCreeping) {
   // asks for no forward speed and turns away from the post (right), where the band is clear.
   for (const bool post : {false, true}) {
     AstarDwaParams p;
+    p.defer_plan = false;  // plans in Step
     p.costmap.size_m = 8.0;
     p.respect_governor = true;
     AstarDwaNavigator nav(p, {0.0, 0.0, 0.0});
