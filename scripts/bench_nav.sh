@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Runs `toponav bench nav` over a folder of scenarios (default: config/scenarios/nav) and prints
-# tables like thesis tables 2.1 and 2.3: time, normalized path length and arrival heading error
-# for the reactive navigator and A* + DWA, per scenario and averaged. With --barn DIR it runs
-# every BARN world in DIR instead and prints the challenge's success, collisions, time and score.
+# Runs `toponav bench nav` over a folder of scenarios (default: config/scenarios/nav) and prints,
+# per scenario and planner (both from the same run) and in total: goals arrived of the reachable
+# ones, collisions, time, normalized path length, arrival heading error and controller CPU
+# p50/p99 (scripts/bench_nav_tables.py). With --barn DIR it runs every BARN world in DIR instead
+# and prints the challenge's success, collisions, time and both scores (2022-2025 and 2026).
 # With --config F every run uses that config (default: the built-in defaults, which localize on
 # the robot's own scans, localization.keyframes, and plan A* + DWA's A* on a worker,
 # nav.astar_on_worker; config/kobuki.yaml: the same with the camera on;
@@ -42,52 +43,4 @@ else
   run_all --scenario .yaml "$DIR"/*.yaml
 fi
 echo >&2
-python3 - "$TMP" "${OUT}" <<'PY'
-import glob, json, os, sys
-tmp, out = sys.argv[1], sys.argv[2]
-docs = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(tmp, "*.json")))]
-if out:
-    json.dump(docs, open(out, "w"), indent=1)
-def run(d, name):
-    r = next(r for r in d["runs"] if r["planner"] == name)
-    if "error" in r:  # refused (for example unschedulable): show it as empty
-        r = dict(r, time_s=float("nan"), normalized_path_length=float("nan"),
-                 heading_error_rad_mean=float("nan"), goals_arrived=0,
-                 goals_total=len(d["runs"][0].get("heading_error_rad", [])), collisions=0,
-                 controller_us_p99=float("nan"),
-                 barn={"success": False, "kobuki_time_s": 0.0, "score": 0.0})
-    return r
-barn = any("barn" in r for d in docs for r in d["runs"])
-if barn:
-    print("| planner | worlds | success | collisions | mean time (s) | mean score |")
-    print("|---|---|---|---|---|---|")
-    for name in ("reactive", "astar-dwa"):
-        rs = [run(d, name) for d in docs]
-        ok = [r for r in rs if r["barn"]["success"]]
-        t = sum(r["barn"]["kobuki_time_s"] for r in ok) / max(1, len(ok))
-        print("| %s | %d | %.3f | %.3f | %.1f | %.4f |" % (
-            name, len(rs), len(ok) / len(rs), sum(r["collisions"] > 0 for r in rs) / len(rs), t,
-            sum(r["barn"]["score"] for r in rs) / len(rs)))
-    sys.exit(0)
-print("| scenario | time (s) reactive | A*+DWA | norm. path reactive | A*+DWA | heading err (rad) reactive | A*+DWA | goals reactive | A*+DWA | collisions |")
-print("|---|---|---|---|---|---|---|---|---|---|")
-tot = {"n": 0}
-for d in docs:
-    name = os.path.basename(d["scenario"]).replace(".yaml", "")
-    a, b = run(d, "reactive"), run(d, "astar-dwa")
-    print("| %s | %.1f | %.1f | %.2f | %.2f | %.3f | %.3f | %d/%d | %d/%d | %d / %d |" % (
-        name, a["time_s"], b["time_s"], a["normalized_path_length"], b["normalized_path_length"],
-        a["heading_error_rad_mean"], b["heading_error_rad_mean"], a["goals_arrived"],
-        a["goals_total"], b["goals_arrived"], b["goals_total"], a["collisions"], b["collisions"]))
-    for k, r in (("a", a), ("b", b)):
-        for m in ("time_s", "normalized_path_length", "heading_error_rad_mean"):
-            tot[k + m] = tot.get(k + m, 0.0) + r[m]
-    tot["n"] += 1
-n = max(1, tot["n"])
-print("| **mean** | %.1f | %.1f | %.2f | %.2f | %.3f | %.3f | | | |" % (
-    tot.get("atime_s", 0) / n, tot.get("btime_s", 0) / n, tot.get("anormalized_path_length", 0) / n,
-    tot.get("bnormalized_path_length", 0) / n, tot.get("aheading_error_rad_mean", 0) / n,
-    tot.get("bheading_error_rad_mean", 0) / n))
-p99 = [run(d, "reactive")["controller_us_p99"] for d in docs]
-print("\nreactive controller p99 per scenario (us): " + ", ".join("%.0f" % v for v in p99))
-PY
+python3 scripts/bench_nav_tables.py "$TMP" "$OUT"

@@ -26,10 +26,12 @@ sim world_movingai --world "$shared/movingai/arena.map" --duration-s 10
 sim world_barn --world "$shared/barn/worlds_sample/world_0.world" --duration-s 10
 sim explore_vantage --world config/worlds/two_rooms.yaml --mission explore
 sim explore_frontier --world config/worlds/two_rooms.yaml --mission explore --config config/explore_frontier.yaml
-# The A* + DWA baseline, inline and with its A* on the worker (the defaults otherwise).
+# The A* + DWA baseline with its A* on the worker (the default), and inline as the thesis ran it
+# (config/thesis_baseline.yaml: on odometry, 24 m window; inline it does not fit beside
+# localization).
 mkdir -p "$out"
-printf 'nav:\n  controller: astar-dwa\n' >"$out/astar_dwa.yaml"
-printf 'nav:\n  controller: astar-dwa\n  astar_on_worker: true\n' >"$out/astar_worker.yaml"
+printf 'nav:\n  controller: astar-dwa\n  astar_on_worker: false\n  costmap_size_m: 24\nlocalization:\n  keyframes: false\n' >"$out/astar_dwa.yaml"
+printf 'nav:\n  controller: astar-dwa\n' >"$out/astar_worker.yaml"
 sim demo_astar_dwa --config "$out/astar_dwa.yaml" --scenario config/scenarios/demo.yaml
 sim demo_astar_worker --config "$out/astar_worker.yaml" --scenario config/scenarios/demo.yaml
 for s in config/scenarios/nav/*.yaml; do

@@ -126,6 +126,11 @@ add_test(NAME sim.world_map_server
 add_test(NAME sim.world_movingai
          COMMAND ${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/movingai/arena.map --out w_mai --overwrite --duration-s 10)
 # 10 s is too short for BARN's course: the run ends by its time limit and says so (exit 1).
+# bench nav on a BARN world: both challenge scores, each within its rule's bound, from one run;
+# and scripts/bench_nav_tables.py prints them.
+add_test(NAME nav.bench_barn_both_scores
+         COMMAND sh -c "mkdir -p barn_docs && ${TOPONAV_BIN} bench nav --world ${TOPONAV_SHARED_DIR}/data/barn/worlds_sample/world_0.world --planner both --json --out w_barn_bench > barn_docs/world_0.json && python3 -c 'import json,sys; rs=json.load(open(\"barn_docs/world_0.json\"))[\"runs\"]; b=[r[\"barn\"] for r in rs]; sys.exit(0 if any(x[\"success\"] for x in b) and all(0 <= x[\"score_2022\"] <= 0.25 and x[\"score_2022\"] <= x[\"score\"] <= 0.5 and (x[\"score\"] > 0) == x[\"success\"] for x in b) else 1)' && python3 ${CMAKE_SOURCE_DIR}/scripts/bench_nav_tables.py barn_docs | grep -Eq '^[|] reactive [|] 1 [|] [01][.]000 [|] 0[.]000 [|].*[|] 0[.][0-9]{4} [|] 0[.][0-9]{4} [|]'")
+set_tests_properties(nav.bench_barn_both_scores PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sim.world_barn
          COMMAND sh -c "${TOPONAV_BIN} sim --world ${TOPONAV_SHARED_DIR}/data/barn/worlds_sample/world_0.world --out w_barn --overwrite --duration-s 10 > w_barn.log; rc=$?; test $rc -eq 1 && grep -q '^outcome: time_limit (exit 1): the time limit (10 s)' w_barn.log")
 # A real building: a COLD floor, whose map_server image is an 8-bit PNG (100 m x 100 m at 2 cm).

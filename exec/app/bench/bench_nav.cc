@@ -226,7 +226,8 @@ nlohmann::json RunJson(const std::string& planner, const SessionResult& r, doubl
 }
 
 // The BARN challenge's rule: within 1 m of the goal, no collision, under 100 s; score =
-// success * T_opt / clip(t, 2 T_opt, 8 T_opt) with T_opt = reference length / 2 m/s.
+// success * T_opt / clip(t, 2 T_opt, 8 T_opt) with T_opt = reference length / 2 m/s (the 2026
+// rule, at most 0.5); `score_2022` clips at 4 T_opt (the 2022-2025 rule, at most 0.25).
 nlohmann::json BarnJson(const SessionResult& r, const std::string& world_path, double shortest) {
   const SessionResult::Goal& g = r.goals.back();
   const bool success =
@@ -235,9 +236,13 @@ nlohmann::json BarnJson(const SessionResult& r, const std::string& world_path, d
   const bool reference_known = reference > 0.0;
   if (!reference_known) reference = shortest;
   const double t_opt = reference / 2.0;
-  const double t = std::clamp(g.end_s, 2.0 * t_opt, 8.0 * t_opt);
+  const auto score = [&](double clip_low) {
+    const double t = std::clamp(g.end_s, clip_low * t_opt, 8.0 * t_opt);
+    return success && t > 0.0 ? t_opt / t : 0.0;
+  };
   return {{"success", success},
-          {"score", success && t > 0.0 ? t_opt / t : 0.0},
+          {"score", score(2.0)},
+          {"score_2022", score(4.0)},
           {"t_opt_s", t_opt},
           {"reference", reference_known ? "barn_path_lengths.csv" : "own shortest path"},
           {"kobuki_time_s", g.end_s}};
