@@ -14,6 +14,7 @@ toponav_library(toponav_algorithms algorithms
   localization/ceres_refine.cc
   localization/global_start.cc
   localization/point_hash.cc
+  localization/radius_cover.cc
   localization/pose_ekf.cc
   localization/scan_matcher.cc
   navigation/astar_dwa_navigator.cc

@@ -36,6 +36,7 @@ toponav_test(algorithms_test LIBS toponav_algorithms SOURCES
              algorithms/localization/scan_matcher_test.cc algorithms/localization/pose_ekf_test.cc
              algorithms/localization/appearance_test.cc algorithms/localization/global_start_test.cc
              algorithms/localization/point_hash_test.cc
+             algorithms/localization/radius_cover_test.cc
              algorithms/exploration/laser_bubble_test.cc algorithms/exploration/view_directions_test.cc
              algorithms/exploration/local_decisions_test.cc
              algorithms/exploration/vantage_explorer_test.cc algorithms/exploration/explored_map_test.cc

@@ -82,6 +82,7 @@ bool ScanMatcher::SetReference(std::span<const double> xs, std::span<const doubl
   }
   ref_disk_hash_.Build({ref_dx_.data(), ref_disk_n_}, {ref_dy_.data(), ref_disk_n_},
                        params_.match_m);
+  ref_cover_.Build({}, {}, -1.0);  // built for the search's radius in MatchDisks
   ref_hash_.Build({ref_x_.data(), ref_n_}, {ref_y_.data(), ref_n_}, params_.correspond_min_m);
   ComputeNormals();
   return ref_n_ >= 10 && ref_disk_n_ > 0;
@@ -159,13 +160,48 @@ bool ScanMatcher::FacesSensor(size_t j, const Pose2d& pose) const {
 
 int ScanMatcher::CountMatches(const Pose2d& robot, double theta, double radius_m) const {
   const double c = std::cos(theta), s = std::sin(theta);
+  const bool cover = ref_cover_.radius_m() == radius_m;
   int count = 0;
   for (size_t k = 0; k < cur_disk_n_; ++k) {
     const double dx = moved_x_[k] - robot.x_m, dy = moved_y_[k] - robot.y_m;
     const double x = robot.x_m + c * dx - s * dy, y = robot.y_m + s * dx + c * dy;
-    if (ref_disk_hash_.AnyWithin(x, y, radius_m)) ++count;
+    // The cover answers most disks in one lookup, the hash the rest: the same count.
+    const RadiusCover::Cell cell = cover ? ref_cover_.At(x, y) : RadiusCover::Cell::kEdge;
+    count += cell == RadiusCover::Cell::kInside ||
+             (cell == RadiusCover::Cell::kEdge && ref_disk_hash_.AnyWithin(x, y, radius_m));
   }
   return count;
+}
+
+double ScanMatcher::BestHeading(const Pose2d& robot, double window_rad, double radius_m) {
+  if (ref_cover_.radius_m() != radius_m) {
+    ref_cover_.Build({ref_dx_.data(), ref_disk_n_}, {ref_dy_.data(), ref_disk_n_}, radius_m);
+  }
+  // The middle of the widest plateau of the best count (ties: the plateau nearer 0).
+  const int steps = static_cast<int>(std::floor(window_rad / params_.heading_step_rad));
+  int best = -1, run = 0, best_run = 0;
+  double theta = 0.0, run_start = 0.0;
+  for (int k = -steps; k <= steps; ++k) {
+    const double t = k * params_.heading_step_rad;
+    const int n = CountMatches(robot, t, radius_m);
+    if (n > best) {
+      best = n;
+      run = 1;
+      best_run = 1;
+      run_start = t;
+      theta = t;
+    } else if (n == best) {
+      if (run == 0) run_start = t;
+      ++run;
+      if (run > best_run || (run == best_run && std::abs(run_start) < std::abs(theta))) {
+        best_run = run;
+        theta = run_start + 0.5 * (run - 1) * params_.heading_step_rad;
+      }
+    } else {
+      run = 0;
+    }
+  }
+  return theta;
 }
 
 MatchResult ScanMatcher::MatchDisks(const Pose2d& guess) {
@@ -184,32 +220,10 @@ MatchResult ScanMatcher::MatchDisks(const Pose2d& guess) {
   double radius = std::max(params_.match_m, params_.match_start_m);
   bool full_search = true;
   for (int it = 0; it < params_.n_max; ++it) {
-    // Heading (eq. 4.14, F.7): the middle of the widest plateau of the best count.
-    const double window = full_search ? params_.heading_window_rad : params_.local_window_rad;
+    // Heading (eq. 4.14, F.7).
+    const double theta = BestHeading(
+        robot, full_search ? params_.heading_window_rad : params_.local_window_rad, radius);
     full_search = false;
-    const int steps = static_cast<int>(std::floor(window / params_.heading_step_rad));
-    int best = -1, run = 0, best_run = 0;
-    double theta = 0.0, run_start = 0.0;
-    for (int k = -steps; k <= steps; ++k) {
-      const double t = k * params_.heading_step_rad;
-      const int n = CountMatches(robot, t, radius);
-      if (n > best) {
-        best = n;
-        run = 1;
-        best_run = 1;
-        run_start = t;
-        theta = t;
-      } else if (n == best) {
-        if (run == 0) run_start = t;
-        ++run;
-        if (run > best_run || (run == best_run && std::abs(run_start) < std::abs(theta))) {
-          best_run = run;
-          theta = run_start + 0.5 * (run - 1) * params_.heading_step_rad;
-        }
-      } else {
-        run = 0;
-      }
-    }
     const double c = std::cos(theta), s = std::sin(theta);
     for (size_t k = 0; k < cur_disk_n_; ++k) {
       const double dx = moved_x_[k] - robot.x_m, dy = moved_y_[k] - robot.y_m;

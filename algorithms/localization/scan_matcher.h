@@ -39,6 +39,7 @@
 
 #include "algorithms/geometry/pose2d.h"
 #include "algorithms/localization/point_hash.h"
+#include "algorithms/localization/radius_cover.h"
 #include "algorithms/navigation/covering_disks.h"
 #include "algorithms/param_table.h"
 
@@ -145,6 +146,9 @@ class ScanMatcher {
 
  private:
   int CountMatches(const Pose2d& robot, double theta, double radius_m) const;
+  // The heading turn within +-window_rad (steps of heading_step_rad) that the most current disks
+  // agree with at radius_m (eq. 4.14, F.7).
+  double BestHeading(const Pose2d& robot, double window_rad, double radius_m);
   // Reference point j's surface faces the current scan's origin at `pose`: the two lasers saw the
   // same side of it (a thin wall seen from both sides must not pair its two faces).
   bool FacesSensor(size_t j, const Pose2d& pose) const;
@@ -164,6 +168,7 @@ class ScanMatcher {
   size_t ref_disk_n_ = 0, cur_disk_n_ = 0;
   std::vector<double> ref_dx_, ref_dy_;  // reference disk centres
   PointHash ref_disk_hash_;
+  RadiusCover ref_cover_;  // the reference disks' balls at the heading search's radius
   std::vector<double> ref_x_, ref_y_, ref_nx_, ref_ny_;
   std::vector<uint8_t> ref_normal_ok_;
   size_t ref_n_ = 0;
