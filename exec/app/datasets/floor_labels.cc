@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -70,8 +71,6 @@ exec::Status LoadFloorLabels(const std::string& path, std::vector<algorithms::Ro
   if (!doc.is_object() || !doc.contains("rooms") || !doc["rooms"].is_object())
     return exec::Status::Error(path + ": key 'rooms': expected an object of rooms");
   rooms->clear();
-  // Hand-drawn outlines close to a few centimetres (gaps of 2-8 cm in the COLD labels).
-  constexpr double kJoin_m = 0.1;
   for (const auto& [name, room] : doc["rooms"].items()) {
     const std::string where = path + ": room '" + Printable(name) + "'";
     if (!room.is_object() || !room.contains("outline") || !room["outline"].is_array())
@@ -94,11 +93,15 @@ exec::Status LoadFloorLabels(const std::string& path, std::vector<algorithms::Ro
     for (size_t i = 0; i < s.size(); ++i) {
       const auto& a = s[i];
       const auto& b = s[(i + 1) % s.size()];
-      if (std::hypot(a[2] - b[0], a[3] - b[1]) > kJoin_m) {
-        return exec::Status::Error(where + ": outline is not closed: segment " + std::to_string(i) +
-                                   " ends at " + Point(a[2], a[3]) + ", segment " +
-                                   std::to_string((i + 1) % s.size()) + " starts at " +
-                                   Point(b[0], b[1]));
+      const double gap_m = std::hypot(a[2] - b[0], a[3] - b[1]);
+      if (gap_m > kOutlineJoinM) {
+        char gap[64];
+        std::snprintf(gap, sizeof(gap), "a gap of %.2f m (outlines close within %.2f m)", gap_m,
+                      kOutlineJoinM);
+        return exec::Status::Error(where + ": outline is not closed: " + gap + ": segment " +
+                                   std::to_string(i) + " ends at " + Point(a[2], a[3]) +
+                                   ", segment " + std::to_string((i + 1) % s.size()) +
+                                   " starts at " + Point(b[0], b[1]));
       }
       poly.vertices_m.emplace_back(a[0], a[1]);
     }

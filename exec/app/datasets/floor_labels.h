@@ -2,7 +2,9 @@
 //   - labels.json: {"rooms": {NAME: {"outline": [[[x1, y1, 0], [x2, y2, 0]], ...]}}}, each room a
 //     closed polygon given as segments in map metres. Refused, naming the room: a segment that is
 //     not two points, an outline that does not close (segment i's end is not segment i+1's
-//     start, within 10 cm: the hand-drawn COLD outlines miss by 2-8 cm), fewer than three segments,
+//     start, within kOutlineJoinM: hand-drawn outlines miss by centimetres, the COLD ones by
+//     2-8 cm, a gap is closed by the next segment's start; the error gives the gap), fewer than
+//     three segments,
 //     and two rooms sharing more than kMaxOverlapM2 (the hand-drawn outlines of neighbouring rooms
 //     touch along walls; we allow that much; a doorway, DW, straddles the rooms it joins and may
 //     overlap them).
@@ -26,6 +28,7 @@
 namespace toponav::app::datasets {
 
 inline constexpr double kMaxOverlapM2 = 0.5;
+inline constexpr double kOutlineJoinM = 0.25;
 
 // A doorway's label: the room class DW in the name's middle part ("1-DW-3").
 inline bool IsDoorway(const std::string& room_name) {

@@ -53,7 +53,18 @@ TEST(FloorLabelsTest, AnOpenOutlineNamesTheRoomAndTheSegments) {
   const exec::Status s = LoadFloorLabels(Write("open.json", text), &rooms);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("room '1-CR-1'"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find("not closed"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("not closed: a gap of 1.00 m"), std::string::npos) << s.message();
+}
+
+// A hand-drawn gap under 0.25 m is closed (the next segment's start is the vertex).
+TEST(FloorLabelsTest, AGapOfAFewCentimetresIsClosed) {
+  std::string text = kSquare;
+  text.replace(text.find("[[4, 3, 0], [0, 3, 0]]"), 22, "[[4, 3, 0], [0, 2.8, 0]]");
+  std::vector<algorithms::RoomPolygon> rooms;
+  const exec::Status s = LoadFloorLabels(Write("gap.json", text), &rooms);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_FALSE(rooms.empty());
+  EXPECT_EQ(rooms[0].vertices_m.size(), 4u);
 }
 
 TEST(FloorLabelsTest, OverlappingRoomsAreNamedButADoorwayMayStraddle) {
