@@ -1,5 +1,7 @@
 #include "algorithms/localization/point_hash.h"
 
+#include "algorithms/geometry/point_extent.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,13 +24,7 @@ void PointHash::Build(std::span<const double> xs, std::span<const double> ys, do
     side_x_ = side_y_ = 0;
     return;
   }
-  double min_x = xs[0], max_x = xs[0], min_y = ys[0], max_y = ys[0];
-  for (size_t i = 0; i < n_; ++i) {
-    min_x = std::min(min_x, xs[i]);
-    max_x = std::max(max_x, xs[i]);
-    min_y = std::min(min_y, ys[i]);
-    max_y = std::max(max_y, ys[i]);
-  }
+  const auto [min_x, max_x, min_y, max_y] = ExtentOf(xs, ys, n_);
   const double extent = std::max(max_x - min_x, max_y - min_y);
   cell_m_ = std::max(cell_m, extent / (max_side_ - 1));
   x0_ = min_x;

@@ -1,5 +1,7 @@
 #include "algorithms/localization/radius_cover.h"
 
+#include "algorithms/geometry/point_extent.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,13 +16,7 @@ void RadiusCover::Build(std::span<const double> xs, std::span<const double> ys, 
   radius_m_ = radius_m;
   side_x_ = side_y_ = 0;
   if (n == 0 || radius_m <= 0.0) return;
-  double min_x = xs[0], max_x = xs[0], min_y = ys[0], max_y = ys[0];
-  for (size_t i = 0; i < n; ++i) {
-    min_x = std::min(min_x, xs[i]);
-    max_x = std::max(max_x, xs[i]);
-    min_y = std::min(min_y, ys[i]);
-    max_y = std::max(max_y, ys[i]);
-  }
+  const auto [min_x, max_x, min_y, max_y] = ExtentOf(xs, ys, n);
   // The balls' bounding square, a cell wider on each side.
   const double extent = std::max(max_x - min_x, max_y - min_y) + 2.0 * radius_m;
   cell_m_ = std::max(0.25 * radius_m, extent / (max_side_ - 4));

@@ -82,7 +82,7 @@ bool ScanMatcher::SetReference(std::span<const double> xs, std::span<const doubl
   }
   ref_disk_hash_.Build({ref_dx_.data(), ref_disk_n_}, {ref_dy_.data(), ref_disk_n_},
                        params_.match_m);
-  ref_cover_.Build({}, {}, -1.0);  // built for the search's radius in MatchDisks
+  ref_cover_.Build({}, {}, -1.0);  // built for the search's radius in BestHeading
   ref_hash_.Build({ref_x_.data(), ref_n_}, {ref_y_.data(), ref_n_}, params_.correspond_min_m);
   ComputeNormals();
   return ref_n_ >= 10 && ref_disk_n_ > 0;
